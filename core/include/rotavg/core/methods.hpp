@@ -1,0 +1,64 @@
+// The averaging methods of Sharf, Wolf & Rubin (2010) and beyond, behind one
+// entry point. Method ids are fixed: the CLI, the GUI and the tests use them.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rotavg/core/rotation_set.hpp"
+
+namespace rotavg {
+
+enum class Status { ok, failed, not_converged };
+const char* to_string(Status s);
+
+struct Residuals {  // geodesic angle from the result to each sample, radians
+  double rms = 0.0;     // weighted
+  double median = 0.0;  // weighted median
+  double max = 0.0;     // over samples with non-zero weight
+};
+
+struct MethodResult {
+  std::string id;
+  Status status = Status::failed;
+  std::string message;  // reason when not ok; notes (e.g. certification) when ok
+  Quat rotation = Quat::Identity();
+  int iterations = 0;
+  double time_ms = 0.0;  // the algorithm proper, without residuals
+  Residuals residual;
+};
+
+struct MethodInfo {
+  std::string id;        // e.g. "ri-rv"
+  std::string name;      // e.g. "Riemannian mean, rotation-vector equations"
+  std::string equation;  // e.g. "Eq. 14-18"
+  std::string summary;   // one line: what it computes and when to trust it
+};
+
+// All methods in their fixed display order.
+const std::vector<MethodInfo>& method_catalog();
+const MethodInfo* find_method(std::string_view id);
+// Parses "all" or a comma list of ids; throws std::invalid_argument naming an
+// unknown id.
+std::vector<std::string> parse_method_list(std::string_view list);
+
+struct SolverOptions {
+  int max_iterations = 100;
+  double tolerance = 1e-13;  // on the step / gradient norm, radians
+};
+
+// Throws std::invalid_argument for an empty set or bad weights (negative,
+// non-finite, all zero, wrong count). Never throws for numerical failure:
+// that is reported in the result's status.
+MethodResult average(std::string_view id, const RotationSet& set,
+                     const SolverOptions& options = {});
+std::vector<MethodResult> average_all(const std::vector<std::string>& ids,
+                                      const RotationSet& set,
+                                      const SolverOptions& options = {});
+
+// Geodesic angle from `mean` to every sample, radians.
+std::vector<double> residual_angles(const RotationSet& set, const Quat& mean);
+Residuals summarize_residuals(const RotationSet& set, const std::vector<double>& angles);
+
+}  // namespace rotavg

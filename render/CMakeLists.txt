@@ -1,0 +1,1 @@
+# rotavg::render — placeholder until the render issue lands.

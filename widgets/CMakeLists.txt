@@ -1,0 +1,1 @@
+# rotavg::widgets — placeholder until the desktop issue lands.
