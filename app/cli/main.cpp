@@ -10,8 +10,9 @@ int main(int argc, char** argv) {
       "\"Arithmetic and geometric solutions for average rigid-body rotation\" (2010)."};
   app.set_version_flag("--version", std::string("rotavg ") + ROTAVG_VERSION);
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 done (a method that failed says so in its status), 2 bad usage or\n"
-             "bad input, 1 internal error. Run `rotavg COMMAND --help` for a command's options.");
+  app.footer(
+      "Exit codes: 0 done (a method that failed says so in its status), 2 bad usage or\n"
+      "bad input, 1 internal error. Run `rotavg COMMAND --help` for a command's options.");
   rotavg::cli::add_average_command(app);
   rotavg::cli::add_generate_command(app);
 #ifdef ROTAVG_HAVE_RENDER

@@ -13,7 +13,7 @@ namespace rotavg {
 enum class Status { ok, failed, not_converged };
 const char* to_string(Status s);
 
-struct Residuals {  // geodesic angle from the result to each sample, radians
+struct Residuals {      // geodesic angle from the result to each sample, radians
   double rms = 0.0;     // weighted
   double median = 0.0;  // weighted median
   double max = 0.0;     // over samples with non-zero weight
@@ -53,8 +53,7 @@ struct SolverOptions {
 // that is reported in the result's status.
 MethodResult average(std::string_view id, const RotationSet& set,
                      const SolverOptions& options = {});
-std::vector<MethodResult> average_all(const std::vector<std::string>& ids,
-                                      const RotationSet& set,
+std::vector<MethodResult> average_all(const std::vector<std::string>& ids, const RotationSet& set,
                                       const SolverOptions& options = {});
 
 // Geodesic angle from `mean` to every sample, radians.

@@ -1,0 +1,100 @@
+// `rotavg average`: every selected method on one data set, as a table or JSON.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/input_options.hpp"
+#include "rotavg/core/methods.hpp"
+#include "rotavg/core/results_json.hpp"
+
+namespace rotavg::cli {
+namespace {
+
+struct AverageOptions {
+  InputOptions input;
+  std::string methods = "all";
+  bool json = false;
+  int max_iterations = SolverOptions{}.max_iterations;
+};
+
+std::string method_help() {
+  std::ostringstream out;
+  out << "Methods (ids for --methods):\n";
+  for (const MethodInfo& m : method_catalog()) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-7s %-11s %s\n", m.id.c_str(), m.equation.c_str(),
+                  m.name.c_str());
+    out << line;
+  }
+  return out.str();
+}
+
+void print_table(const io::ReadResult& input, const std::vector<MethodResult>& results) {
+  std::printf("%s: %zu rotations, format %s%s\n\n", input.path.c_str(), input.set.size(),
+              input.format.c_str(), input.set.weighted() ? ", weighted" : "");
+  std::printf("%-7s %-13s %10s %10s  %-29s %9s %9s %5s %9s\n", "method", "status", "angle/rad",
+              "angle/deg", "axis", "rms/deg", "max/deg", "iter", "time/ms");
+  const double deg = 180.0 / M_PI;
+  for (const MethodResult& r : results) {
+    if (r.status == Status::failed) {
+      std::printf("%-7s %-13s %10s %10s  %-29s %9s %9s %5d %9.3f\n", r.id.c_str(),
+                  to_string(r.status), "-", "-", "-", "-", "-", r.iterations, r.time_ms);
+      continue;
+    }
+    const AxisAngle aa = axis_angle_from_quat(r.rotation);
+    char axis[64];
+    std::snprintf(axis, sizeof axis, "[%8.5f, %8.5f, %8.5f]", aa.axis.x(), aa.axis.y(),
+                  aa.axis.z());
+    std::printf("%-7s %-13s %10.6f %10.5f  %-29s %9.5f %9.5f %5d %9.3f\n", r.id.c_str(),
+                to_string(r.status), aa.angle, aa.angle * deg, axis, r.residual.rms * deg,
+                r.residual.max * deg, r.iterations, r.time_ms);
+  }
+  bool header = false;
+  for (const MethodResult& r : results) {
+    if (r.message.empty()) continue;
+    if (!header) std::printf("\n");
+    header = true;
+    std::printf("%s: %s\n", r.id.c_str(), r.message.c_str());
+  }
+}
+
+}  // namespace
+
+void add_average_command(CLI::App& app) {
+  auto opt = std::make_shared<AverageOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "average", "Average the rotations of FILE (or - for stdin) by each selected method.");
+  add_input_options(*cmd, opt->input);
+  cmd->add_option("--methods", opt->methods, "Comma-separated method ids, or all (default: all)");
+  cmd->add_flag("--json", opt->json, "Print the results as JSON instead of a table");
+  cmd->add_option("--max-iterations", opt->max_iterations,
+                  "Iteration limit of the iterative methods (default 100)")
+      ->check(CLI::Range(1, 100000));
+  cmd->footer(method_help() +
+              "\nA method that fails or does not converge says so in its status; the exit code "
+              "is still 0.\nResiduals are geodesic angles from the average to each sample.");
+  cmd->callback([opt]() {
+    std::vector<std::string> ids;
+    try {
+      ids = parse_method_list(opt->methods);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    if (ids.empty()) throw UsageError("--methods selects no method");
+    const io::ReadResult input = load_input(opt->input);
+    if (input.set.size() == 0) throw UsageError(input.path + ": no rotations");
+    SolverOptions solver;
+    solver.max_iterations = opt->max_iterations;
+    const std::vector<MethodResult> results = average_all(ids, input.set, solver);
+    if (opt->json) {
+      const InputSummary summary{input.path, input.format, input.set.size(), input.set.weighted()};
+      std::cout << results_to_json(summary, results).dump(2) << "\n";
+    } else {
+      print_table(input, results);
+    }
+  });
+}
+
+}  // namespace rotavg::cli

@@ -1,0 +1,26 @@
+// The JSON document of `rotavg average --json`, shared by the CLI and the GUI's
+// Export Results so both write the same thing.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rotavg/core/methods.hpp"
+
+namespace rotavg {
+
+struct InputSummary {
+  std::string path;
+  std::string format;
+  std::size_t count = 0;
+  bool weighted = false;
+};
+
+// {"input": {...}, "methods": [{"id", "status", "message", "angle_rad", "axis",
+// "rotvec", "quat_wxyz", "matrix", "iterations", "time_ms", "residual_deg"}]}.
+// A failed method has null rotation fields: no number is dressed as a result.
+nlohmann::json results_to_json(const InputSummary& input, const std::vector<MethodResult>& results);
+nlohmann::json method_result_to_json(const MethodResult& result);
+
+}  // namespace rotavg

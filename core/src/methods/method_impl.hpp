@@ -1,0 +1,50 @@
+// Internal entry points of the averaging methods. `average()` validates the
+// input, times the call and fills id and residuals; these fill the rest.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "rotavg/core/methods.hpp"
+
+namespace rotavg::detail {
+
+struct RawResult {
+  Status status = Status::failed;
+  std::string message;
+  Quat rotation = Quat::Identity();
+  int iterations = 0;
+};
+
+RawResult eu_svd(const RotationSet& set);
+RawResult eu_pd(const RotationSet& set);
+RawResult qaa(const RotationSet& set);
+RawResult rva(const RotationSet& set);
+RawResult ri_m(const RotationSet& set, const SolverOptions& options);
+RawResult ri_rv(const RotationSet& set, const SolverOptions& options);
+RawResult ri_l1(const RotationSet& set, const SolverOptions& options);
+
+// Weighted arithmetic mean of the rotation matrices, sum w_i R_i / sum w_i.
+Mat3 arithmetic_mean_matrix(const RotationSet& set);
+double total_weight(const RotationSet& set);
+
+// Quaternion of the principal log map of q* q_i: the sample seen from q.
+struct Relative {
+  Vec3 vec;      // vector part of the canonical relative quaternion (w >= 0)
+  double w;      // its scalar part, >= 0
+  double angle;  // geodesic angle, [0, pi]
+};
+inline Relative relative(const Quat& q, const Quat& qi) {
+  const Quat r = q.conjugate() * qi;
+  const double sign = r.w() < 0 ? -1.0 : 1.0;
+  Relative out;
+  out.vec = sign * r.vec();
+  out.w = sign * r.w();
+  out.angle = 2.0 * std::atan2(out.vec.norm(), out.w);
+  return out;
+}
+
+// Starting points and candidates shared by the iterative methods.
+std::vector<Quat> candidate_starts(const RotationSet& set, std::size_t extra_samples);
+
+}  // namespace rotavg::detail

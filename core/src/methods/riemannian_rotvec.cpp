@@ -1,0 +1,150 @@
+// ri-rv: the Riemannian mean (Eq. 14) in rotation-vector coordinates, from the
+// paper's gradient (Eq. 15-16) by a damped Newton solve of Eq. 18.
+#include <Eigen/Cholesky>
+#include <sstream>
+
+#include "methods/parallel_sum.hpp"
+#include "methods/riemannian_common.hpp"
+#include "rotavg/core/riemannian_gradient.hpp"
+
+namespace rotavg {
+
+EstimateTerms estimate_terms(const Vec3& phi) {
+  EstimateTerms e;
+  const double t = phi.norm();
+  e.angle = t;
+  e.axis = t > 0 ? Vec3(phi / t) : Vec3(1, 0, 0);  // any axis: its terms vanish at t = 0
+  e.cos_t = std::cos(t);
+  e.sin_t = std::sin(t);
+  e.sinc_t = sinc(t);
+  const double h = sinc(0.5 * t);
+  e.a1 = t * h * h;  // 2 (1 - cos t) / t
+  if (t < 0.05) {    // sin t - 2 (1 - cos t) / t, series against cancellation
+    const double t2 = t * t, t3 = t2 * t;
+    e.a3 = t3 * (-1.0 / 12 + t2 * (1.0 / 180 + t2 * (-1.0 / 6720 + t2 / 453600)));
+  } else {
+    e.a3 = e.sin_t - e.a1;
+  }
+  e.a4 = e.cos_t - e.sinc_t;  // cos t - sin t / t
+  return e;
+}
+
+Vec3 g_vector(const EstimateTerms& e, const Quat& sample) {
+  // Sample terms from the canonical quaternion (w >= 0): 1 - cos phi_i = 2|v|^2,
+  // sin phi_i f_i = 2 w v, 1 + cos phi_i = 2 w^2. Exact at phi_i = 0 and pi.
+  const double sign = sample.w() < 0 ? -1.0 : 1.0;
+  const double w = sign * sample.w();
+  const Vec3 v = sign * sample.vec();
+  const double vf = v.dot(e.axis);
+  // Eq. 16
+  return (2.0 * e.a1 * vf + 4.0 * e.sinc_t * w) * v +
+         (2.0 * e.a3 * vf * vf - 2.0 * w * w * e.sin_t + 4.0 * w * vf * e.a4) * e.axis;
+}
+
+double angle_over_sin(double angle) {
+  return angle < 1e-4 ? 1.0 + angle * angle / 6.0 : angle / std::sin(angle);
+}
+
+Vec3 eq18_sum(const RotationSet& set, const Vec3& phi) {
+  const EstimateTerms e = estimate_terms(phi);
+  const Quat q = quat_from_rotvec(phi);
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const detail::Relative r = detail::relative(q, set.rotations[i]);
+    if (r.w < detail::kCutLocusW) continue;
+    sum += set.weight(i) * angle_over_sin(r.angle) * g_vector(e, set.rotations[i]);
+  }
+  return sum;
+}
+
+namespace detail {
+namespace {
+
+struct RvStats {
+  Vec3 eq18 = Vec3::Zero();     // sum w_i (dphi_i / sin dphi_i) g_i = -grad f, Eq. 18
+  Mat3 hessian = Mat3::Zero();  // sum w_i Hess (1/2) d_i^2, body frame
+  double cost = 0;              // f = sum w_i dphi_i^2, Eq. 14
+  double max_angle = 0;
+  long long at_pi = 0;
+  RvStats& operator+=(const RvStats& o) {
+    eq18 += o.eq18, hessian += o.hessian, cost += o.cost, at_pi += o.at_pi;
+    max_angle = std::max(max_angle, o.max_angle);
+    return *this;
+  }
+};
+
+RvStats rv_stats(const RotationSet& set, const Vec3& phi) {
+  const EstimateTerms e = estimate_terms(phi);
+  const Quat q = quat_from_rotvec(phi);
+  const Quat* qs = set.rotations.data();
+  return parallel_sum(set.size(), RvStats{}, [&](std::size_t i, RvStats& s) {
+    const double w = set.weight(i);
+    if (w == 0) return;
+    const Relative r = relative(q, qs[i]);
+    s.max_angle = std::max(s.max_angle, r.angle);
+    s.cost += w * r.angle * r.angle;
+    // On the cut locus (dphi_i = pi) f is not differentiable and g_i / sin
+    // dphi_i is 0/0: the sample adds no gradient and the line search moves on.
+    if (r.w < kCutLocusW) {
+      ++s.at_pi;
+      return;
+    }
+    s.eq18 += (w * angle_over_sin(r.angle)) * g_vector(e, qs[i]);
+    s.hessian += w * half_squared_distance_hessian(r);
+  });
+}
+
+LocalSolution newton_rotvec(const RotationSet& set, const Quat& start, const SolverOptions& opt) {
+  const double total = total_weight(set);
+  LocalSolution out;
+  Vec3 phi = rotvec_from_quat(start);
+  RvStats s = rv_stats(set, phi);
+  for (int it = 0;; ++it) {
+    out.iterations = it;
+    const Vec3 F = s.eq18 / total;
+    if (F.norm() <= 1e-14 || it >= opt.max_iterations) break;
+    const Mat3 jr = right_jacobian(phi);
+    // Newton on Eq. 18: Hess_phi f = 2 Jr^T H Jr at a stationary point.
+    const Mat3 h = 2.0 * jr.transpose() * (s.hessian / total) * jr;
+    Vec3 step = h.ldlt().solve(F);
+    if (!step.allFinite() || step.dot(F) <= 0) step = 0.5 * F;  // steepest descent
+    double t = 1.0;
+    Vec3 phin;
+    RvStats sn;
+    for (int k = 0; k < 60; ++k, t *= 0.5) {
+      phin = phi + t * step;
+      sn = rv_stats(set, phin);
+      if (t * step.norm() < 1e-6 || sn.cost <= s.cost - 1e-4 * t * total * step.dot(F)) break;
+    }
+    phi = wrap_rotvec(phin);
+    s = sn;
+    if (t * step.norm() <= opt.tolerance) {
+      out.iterations = it + 1;
+      break;
+    }
+  }
+  const double residual = (s.eq18 / total).norm();
+  out.rotation = canonical(quat_from_rotvec(phi));
+  out.objective = s.cost;
+  out.max_angle = s.max_angle;
+  if (s.at_pi == 0 && residual <= 1e-10) {
+    out.status = Status::ok;
+  } else {
+    std::ostringstream msg;
+    msg << "no root of Eq. 18 after " << out.iterations << " iterations: |sum| / W = " << residual;
+    if (s.at_pi) msg << "; " << s.at_pi << " sample(s) at relative angle pi";
+    out.status = Status::not_converged;
+    out.message = msg.str();
+  }
+  return out;
+}
+
+}  // namespace
+
+RawResult ri_rv(const RotationSet& set, const SolverOptions& options) {
+  return minimize_globally(
+      set, [&](const Quat& start) { return newton_rotvec(set, start, options); }, false);
+}
+
+}  // namespace detail
+}  // namespace rotavg
