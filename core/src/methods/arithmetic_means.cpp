@@ -78,7 +78,13 @@ RawResult qaa(const RotationSet& set) {
 RawResult rva(const RotationSet& set) {
   const Quat* q = set.rotations.data();
   const Sum3 sum = parallel_sum(set.size(), Sum3{}, [&](std::size_t i, Sum3& acc) {
-    acc.v += set.weight(i) * rotvec_from_quat(q[i]);
+    // Principal log of the canonical quaternion (Eq. 19 summand), inline for speed.
+    const double sign = q[i].w() < 0 ? -1.0 : 1.0;
+    const double w = sign * q[i].w();
+    const Vec3 v = sign * q[i].vec();
+    const double s = v.norm();
+    const double factor = s < 1e-8 ? 2.0 / w : 2.0 * atan2_nonneg(s, w) / s;
+    acc.v += (set.weight(i) * factor) * v;
   });
   RawResult out;
   out.rotation = quat_from_rotvec(sum.v / total_weight(set));  // Eq. 19

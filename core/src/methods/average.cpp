@@ -58,7 +58,7 @@ MethodResult average(std::string_view id, const RotationSet& set, const SolverOp
   out.rotation = canonical(raw.rotation);
   out.iterations = raw.iterations;
   out.time_ms = std::chrono::duration<double, std::milli>(stop - start).count();
-  if (out.status != Status::failed) {
+  if (out.status != Status::failed && options.residuals) {
     out.residual = summarize_residuals(set, residual_angles(set, out.rotation));
   }
   return out;

@@ -41,12 +41,14 @@ L1Stats l1_stats(const RotationSet& set, const Quat& q) {
       s.coincident_weight += w;
       return;
     }
-    if (r.w < kCutLocusW) {  // direction to a sample at pi is not unique
+    const double a = r.norm;
+    const Vec3 u = r.vec / a;
+    if (r.w < kCutLocusW) {  // at pi: any direction lowers d_i; one-sided pull
       ++s.at_pi;
+      s.unit_sum += w * u;
+      s.inverse_sum += w / r.angle;
       return;
     }
-    const double a = r.vec.norm();
-    const Vec3 u = r.vec / a;
     s.unit_sum += w * u;
     s.inverse_sum += w / r.angle;
     const double c = 0.5 * r.angle * r.w / a;  // (t/2) cot(t/2)
@@ -65,7 +67,7 @@ LocalSolution weiszfeld_newton(const RotationSet& set, const Quat& start,
     out.iterations = it;
     const double g = s.unit_sum.norm();
     // Optimality: 0 is in the subdifferential, |sum w_i u_i| <= coincident weight.
-    if (g <= s.coincident_weight + 1e-12 * total) {
+    if (g <= s.coincident_weight + 1e-12 * total && s.at_pi == 0) {
       optimal = true;
       break;
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "methods/fast_math.hpp"
 #include "rotavg/core/methods.hpp"
 
 namespace rotavg::detail {
@@ -32,6 +33,7 @@ double total_weight(const RotationSet& set);
 struct Relative {
   Vec3 vec;      // vector part of the canonical relative quaternion (w >= 0)
   double w;      // its scalar part, >= 0
+  double norm;   // |vec| = sin(angle / 2)
   double angle;  // geodesic angle, [0, pi]
 };
 inline Relative relative(const Quat& q, const Quat& qi) {
@@ -40,8 +42,19 @@ inline Relative relative(const Quat& q, const Quat& qi) {
   Relative out;
   out.vec = sign * r.vec();
   out.w = sign * r.w();
-  out.angle = 2.0 * std::atan2(out.vec.norm(), out.w);
+  out.norm = out.vec.norm();
+  out.angle = 2.0 * atan2_nonneg(out.norm, out.w);
   return out;
+}
+
+// Principal log of the relative rotation: angle * vec / |vec|.
+inline Vec3 relative_log(const Relative& r) {
+  return r.norm < 1e-8 ? Vec3(r.vec * (2.0 / r.w)) : Vec3(r.vec * (r.angle / r.norm));
+}
+
+// angle / sin(angle) from the relative quaternion, sin(angle) = 2 |vec| w.
+inline double relative_angle_over_sin(const Relative& r) {
+  return r.norm < 1e-4 ? 1.0 + r.angle * r.angle / 6.0 : r.angle / (2.0 * r.norm * r.w);
 }
 
 // Starting points and candidates shared by the iterative methods.

@@ -6,7 +6,7 @@
 namespace rotavg::detail {
 
 Mat3 half_squared_distance_hessian(const Relative& r) {
-  const double a = r.vec.norm();
+  const double a = r.norm;
   const double half = 0.5 * r.angle;
   double c;  // (t/2) cot(t/2)
   double k;  // (1 - c) / a^2, finite as a -> 0
@@ -45,18 +45,25 @@ RawResult minimize_globally(const RotationSet& set,
   const bool certified = best.status == Status::ok && best.max_angle < 0.5 * M_PI;
   std::ostringstream note;
   if (!certified && !(primary_failure_is_final && best.status == Status::failed)) {
-    int tried = 1, reached = best.status == Status::ok ? 1 : 0;
+    std::vector<LocalSolution> reached;
+    if (best.status == Status::ok) reached.push_back(best);
+    int tried = 1;
     for (const Quat& q : candidate_starts(set, 16)) {
       LocalSolution s = local(q);
       iterations += s.iterations;
       ++tried;
       if (s.status != Status::ok) continue;
-      ++reached;
+      reached.push_back(s);
       if (best.status != Status::ok || s.objective < best.objective * (1 - 1e-12)) best = s;
     }
     if (best.status == Status::ok) {
+      int same = 0;
+      for (const LocalSolution& s : reached) {
+        same += geodesic_distance(s.rotation, best.rotation) < 1e-8;
+      }
       note << "global minimum not certified (a sample is " << best.max_angle * 180 / M_PI
-           << " deg away, >= 90): best of " << reached << " converged starts out of " << tried;
+           << " deg away, >= 90): lowest of " << reached.size() << " converged starts out of "
+           << tried << ", " << same << " of them reach it";
     }
   } else if (certified) {
     note << "global minimum (all samples within 90 deg of it)";

@@ -38,7 +38,7 @@ LogStats log_stats(const RotationSet& set, const Quat& q) {
       ++s.at_pi;
       return;
     }
-    s.log_sum += w * rotvec_from_quat(Quat(r.w, r.vec.x(), r.vec.y(), r.vec.z()));
+    s.log_sum += w * relative_log(r);
     s.hessian += w * half_squared_distance_hessian(r);
   });
 }

@@ -63,11 +63,13 @@ namespace {
 struct RvStats {
   Vec3 eq18 = Vec3::Zero();     // sum w_i (dphi_i / sin dphi_i) g_i = -grad f, Eq. 18
   Mat3 hessian = Mat3::Zero();  // sum w_i Hess (1/2) d_i^2, body frame
+  Vec3 cut_sum = Vec3::Zero();  // sum w_i pi u_i over samples at relative angle pi
   double cost = 0;              // f = sum w_i dphi_i^2, Eq. 14
   double max_angle = 0;
   long long at_pi = 0;
   RvStats& operator+=(const RvStats& o) {
-    eq18 += o.eq18, hessian += o.hessian, cost += o.cost, at_pi += o.at_pi;
+    eq18 += o.eq18, hessian += o.hessian, cut_sum += o.cut_sum, cost += o.cost;
+    at_pi += o.at_pi;
     max_angle = std::max(max_angle, o.max_angle);
     return *this;
   }
@@ -84,12 +86,16 @@ RvStats rv_stats(const RotationSet& set, const Vec3& phi) {
     s.max_angle = std::max(s.max_angle, r.angle);
     s.cost += w * r.angle * r.angle;
     // On the cut locus (dphi_i = pi) f is not differentiable and g_i / sin
-    // dphi_i is 0/0: the sample adds no gradient and the line search moves on.
+    // dphi_i is 0/0. Every direction lowers dphi_i; take the one-sided
+    // derivative along the relative axis so a point on a ridge moves off it.
     if (r.w < kCutLocusW) {
       ++s.at_pi;
+      const Vec3 u = r.vec / r.norm;
+      s.cut_sum += (w * M_PI) * u;
+      s.hessian += w * u * u.transpose();
       return;
     }
-    s.eq18 += (w * angle_over_sin(r.angle)) * g_vector(e, qs[i]);
+    s.eq18 += (w * relative_angle_over_sin(r)) * g_vector(e, qs[i]);
     s.hessian += w * half_squared_distance_hessian(r);
   });
 }
@@ -101,9 +107,10 @@ LocalSolution newton_rotvec(const RotationSet& set, const Quat& start, const Sol
   RvStats s = rv_stats(set, phi);
   for (int it = 0;; ++it) {
     out.iterations = it;
-    const Vec3 F = s.eq18 / total;
-    if (F.norm() <= 1e-14 || it >= opt.max_iterations) break;
     const Mat3 jr = right_jacobian(phi);
+    // -grad f: Eq. 18, plus the one-sided pull of samples on the cut locus.
+    const Vec3 F = (s.eq18 + 2.0 * jr.transpose() * s.cut_sum) / total;
+    if ((F.norm() <= 1e-14 && s.at_pi == 0) || it >= opt.max_iterations) break;
     // Newton on Eq. 18: Hess_phi f = 2 Jr^T H Jr at a stationary point.
     const Mat3 h = 2.0 * jr.transpose() * (s.hessian / total) * jr;
     Vec3 step = h.ldlt().solve(F);

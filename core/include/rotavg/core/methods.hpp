@@ -46,6 +46,7 @@ std::vector<std::string> parse_method_list(std::string_view list);
 struct SolverOptions {
   int max_iterations = 100;
   double tolerance = 1e-13;  // on the step / gradient norm, radians
+  bool residuals = true;     // fill MethodResult::residual (one more pass over the data)
 };
 
 // Throws std::invalid_argument for an empty set or bad weights (negative,

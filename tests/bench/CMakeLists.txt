@@ -1,0 +1,6 @@
+# Google Benchmark programs: speed goals live here, not in timed unit tests.
+if(ROTAVG_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_methods bench_methods.cpp)
+  target_link_libraries(bench_methods PRIVATE rotavg::core benchmark::benchmark)
+endif()

@@ -1,0 +1,35 @@
+// The vectorisable atan2 kernel of the method loops against libm.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "methods/fast_math.hpp"
+
+namespace {
+
+TEST(FastAtan2, WithinFourUlpOfLibmOverTheQuadrant) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> angle(0.0, M_PI / 2);
+  std::uniform_real_distribution<double> scale(1e-3, 1e3);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double a = angle(rng), r = scale(rng);
+    const double s = r * std::sin(a), c = r * std::cos(a);
+    const double ref = std::atan2(s, c);
+    const double err = std::abs(rotavg::detail::atan2_nonneg(s, c) - ref) / std::max(ref, 1e-300);
+    worst = std::max(worst, err);
+  }
+  EXPECT_LT(worst, 4 * 2.220446049250313e-16);
+}
+
+TEST(FastAtan2, EdgesAreExact) {
+  using rotavg::detail::atan2_nonneg;
+  EXPECT_EQ(atan2_nonneg(0.0, 1.0), 0.0);
+  EXPECT_EQ(atan2_nonneg(0.0, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(atan2_nonneg(1.0, 0.0), M_PI / 2);
+  EXPECT_DOUBLE_EQ(atan2_nonneg(1.0, 1.0), M_PI / 4);
+  EXPECT_DOUBLE_EQ(atan2_nonneg(1e-300, 1.0), 1e-300);
+}
+
+}  // namespace
