@@ -59,6 +59,8 @@ TEST(Table2, TestCase3ToPrintedDecimals) {
   expect_axis_angle(average("eu-svd", set), 1.0065, Vec3(0.5774, 0.8165, 0), 5e-5);
   expect_axis_angle(average("eu-pd", set), 1.0065, Vec3(0.5774, 0.8165, 0), 5e-5);
   expect_axis_angle(average("ri-rv", set), 1.4556, Vec3(0.3567, 0.5045, 0.7863), 5e-5);
+  // The paper's Ri-M failed here (MATLAB logm); Newton on Eq. 11 from rva converges.
+  expect_axis_angle(average("ri-m", set), 1.4556, Vec3(0.3567, 0.5045, 0.7863), 5e-5);
   // The paper prints 0.3789; the exact first component is 0.37796.
   expect_axis_angle(average("qaa", set), 1.3984, Vec3(0.37796, 0.5345, 0.7559), 5e-5);
   expect_axis_angle(average("rva", set), 1.2217, Vec3(0.2857, 0.4286, 0.8571), 5e-5);

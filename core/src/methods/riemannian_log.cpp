@@ -59,7 +59,7 @@ LocalSolution newton_log(const RotationSet& set, const Quat& start, const Solver
       return out;
     }
     const Vec3 g = s.log_sum / total;  // mean log: zero at a root of Eq. 11
-    if (g.norm() <= 1e-14 || it >= opt.max_iterations) {
+    if (g.norm() <= opt.tolerance || it >= opt.max_iterations) {
       break;
     }
     Vec3 step = (s.hessian / total).ldlt().solve(g);      // Newton step on Eq. 11

@@ -110,7 +110,7 @@ LocalSolution newton_rotvec(const RotationSet& set, const Quat& start, const Sol
     const Mat3 jr = right_jacobian(phi);
     // -grad f: Eq. 18, plus the one-sided pull of samples on the cut locus.
     const Vec3 F = (s.eq18 + 2.0 * jr.transpose() * s.cut_sum) / total;
-    if ((F.norm() <= 1e-14 && s.at_pi == 0) || it >= opt.max_iterations) break;
+    if ((F.norm() <= opt.tolerance && s.at_pi == 0) || it >= opt.max_iterations) break;
     // Newton on Eq. 18: Hess_phi f = 2 Jr^T H Jr at a stationary point.
     const Mat3 h = 2.0 * jr.transpose() * (s.hessian / total) * jr;
     Vec3 step = h.ldlt().solve(F);

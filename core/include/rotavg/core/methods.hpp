@@ -45,7 +45,7 @@ std::vector<std::string> parse_method_list(std::string_view list);
 
 struct SolverOptions {
   int max_iterations = 100;
-  double tolerance = 1e-13;  // on the step / gradient norm, radians
+  double tolerance = 1e-13;  // stop when the step or the mean gradient is below this, radians
   bool residuals = true;     // fill MethodResult::residual (one more pass over the data)
 };
 
