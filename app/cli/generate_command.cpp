@@ -1,0 +1,298 @@
+// `rotavg generate case1|case2|case3|pendulum`: the paper's test data sets
+// (Sharf, Wolf & Rubin 2010, Section 4) as CSV on stdout or in a file.
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "cli/commands.hpp"
+#include "rotavg/core/generators.hpp"
+#include "rotavg/core/io/write_rotations.hpp"
+
+namespace rotavg::cli {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct OutputOptions {
+  std::string path;  // empty or "-": standard output
+  std::string format = "quat-wxyz";
+};
+
+// A plain number, or a multiple of pi: "pi", "-pi/2", "2pi/3", "2*pi/3", "0.25pi".
+double parse_angle(const std::string& text, const char* option) {
+  const auto fail = [&]() -> double {
+    throw UsageError(std::string(option) + ": '" + text +
+                     "' is not a number or multiple of pi (e.g. 0.785, pi/4, 2*pi/3)");
+  };
+  const auto number = [&](const std::string& s) {
+    if (s.empty()) return fail();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) return fail();
+    return v;
+  };
+  const std::size_t pi = text.find("pi");
+  if (pi == std::string::npos) return number(text);
+  std::string coef = text.substr(0, pi);
+  if (!coef.empty() && coef.back() == '*') coef.pop_back();
+  const double c = coef.empty() ? 1.0 : coef == "-" ? -1.0 : coef == "+" ? 1.0 : number(coef);
+  const std::string rest = text.substr(pi + 2);
+  if (rest.empty()) return c * kPi;
+  if (rest[0] != '/') return fail();
+  const double d = number(rest.substr(1));
+  if (d == 0.0) return fail();
+  return c * kPi / d;
+}
+
+// "x,y,z" with each entry as parse_angle accepts.
+Vec3 parse_vec3(const std::string& text, const char* option) {
+  Vec3 v;
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = text.find(',', start);
+    if ((i < 2) == (comma == std::string::npos))
+      throw UsageError(std::string(option) + ": expected three comma-separated numbers, got '" +
+                       text + "'");
+    const std::size_t end = i < 2 ? comma : text.size();
+    v[i] = parse_angle(text.substr(start, end - start), option);
+    start = end + 1;
+  }
+  return v;
+}
+
+// The shortest text that reads back as exactly v (at most 17 digits).
+std::string num(double v) {
+  char buf[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+std::string vec(const Vec3& v) { return num(v.x()) + "," + num(v.y()) + "," + num(v.z()); }
+
+void add_output_options(CLI::App* cmd, OutputOptions& out) {
+  cmd->add_option("-o,--output", out.path, "Write to FILE instead of standard output")
+      ->type_name("FILE");
+  cmd->add_option("--format", out.format,
+                  "Output representation: matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle or "
+                  "euler-<seq> (radians; euler-ZYX intrinsic, euler-zyx extrinsic)")
+      ->type_name("FORMAT")
+      ->capture_default_str();
+}
+
+// Checks the format first, so a bad option fails before any work.
+void check_format(const OutputOptions& out) {
+  if (!io::is_writable_format(out.format))
+    throw UsageError("--format: unknown output format '" + out.format +
+                     "' (matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle, euler-<seq> such as "
+                     "euler-ZYX or euler-zxz)");
+}
+
+void write_output(const OutputOptions& out, const RotationSet& set, const std::string& comment) {
+  if (out.path.empty() || out.path == "-") {
+    io::write_rotations_csv(std::cout, set, out.format, comment);
+    return;
+  }
+  try {
+    io::write_rotations_file(out.path, set, out.format, comment);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());  // unwritable path: bad usage, exit code 2
+  }
+}
+
+// Generator parameters are checked by the library; report them as bad usage.
+template <typename F>
+RotationSet generate(F&& make) {
+  try {
+    return make();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
+void add_case1(CLI::App& generate_cmd) {
+  struct Options {
+    OutputOptions out;
+    int n = 50;
+    std::string theta = "pi/4", alpha = "pi/3";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = generate_cmd.add_subcommand(
+      "case1", "Test case 1 (Section 4.2): equal angles about axes on a cone around z");
+  cmd->footer(
+      "N rotations through THETA about n_i = [sin(ALPHA) cos(b_i), sin(ALPHA) sin(b_i),\n"
+      "cos(ALPHA)], b_i = 2(i-1)pi/N. Every bi-invariant mean is about z, through the angle\n"
+      "of Eq. 29: tan(mean/2) = cos(ALPHA) tan(THETA/2). Angles: a number or a multiple of\n"
+      "pi such as pi/4 or 2*pi/3.");
+  cmd->add_option("-n,--count", o->n, "Number of rotations N")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--theta", o->theta, "Rotation angle, radians (e.g. 0.785 or pi/4)")
+      ->type_name("ANGLE")
+      ->capture_default_str();
+  cmd->add_option("--alpha", o->alpha, "Cone angle of the axes from z, radians")
+      ->type_name("ANGLE")
+      ->capture_default_str();
+  add_output_options(cmd, o->out);
+  cmd->callback([o]() {
+    check_format(o->out);
+    const double theta = parse_angle(o->theta, "--theta");
+    const double alpha = parse_angle(o->alpha, "--alpha");
+    const RotationSet set = generate([&] { return generate_case1(o->n, theta, alpha); });
+    write_output(o->out, set,
+                 "generate case1 --count " + std::to_string(o->n) + " --theta " + num(theta) +
+                     " --alpha " + num(alpha) + " (Sharf, Wolf & Rubin 2010, test case 1)");
+  });
+}
+
+void add_case2(CLI::App& generate_cmd) {
+  struct Options {
+    OutputOptions out;
+    int n = 100;
+    std::string sigma = "0.2", mean;
+    std::uint64_t seed = 1;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = generate_cmd.add_subcommand(
+      "case2", "Test case 2 (Section 4.3): random rotations scattered about a mean");
+  cmd->footer(
+      "N rotations R_i = Rbar exp(phi_i x) with Rbar = exp(MEAN x) and phi_i ~ N(0, SIGMA^2 I).\n"
+      "The same seed gives the same data on every platform.");
+  cmd->add_option("-n,--count", o->n, "Number of rotations N")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--sigma", o->sigma, "Standard deviation of each component of phi_i, radians")
+      ->type_name("ANGLE")
+      ->capture_default_str();
+  cmd->add_option("--mean", o->mean,
+                  "Mean rotation vector X,Y,Z, radians (default: pi/5 [1,1,1]/sqrt(3), the "
+                  "paper's)")
+      ->type_name("X,Y,Z");
+  cmd->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  add_output_options(cmd, o->out);
+  cmd->callback([o]() {
+    check_format(o->out);
+    const double sigma = parse_angle(o->sigma, "--sigma");
+    const Vec3 mean = o->mean.empty() ? case2_default_mean() : parse_vec3(o->mean, "--mean");
+    const RotationSet set = generate([&] { return generate_case2(o->n, sigma, mean, o->seed); });
+    write_output(o->out, set,
+                 "generate case2 --count " + std::to_string(o->n) + " --sigma " + num(sigma) +
+                     " --mean " + vec(mean) + " --seed " + std::to_string(o->seed) +
+                     " (Sharf, Wolf & Rubin 2010, test case 2)");
+  });
+}
+
+void add_case3(CLI::App& generate_cmd) {
+  auto o = std::make_shared<OutputOptions>();
+  CLI::App* cmd = generate_cmd.add_subcommand(
+      "case3", "Test case 3 (Section 4.4): pi/3 about x, pi/2 about y, pi about z");
+  cmd->footer(
+      "Large rotations about orthogonal axes, where the Euclidean and Riemannian means differ\n"
+      "most and Ri-M's principal logarithm fails.");
+  add_output_options(cmd, *o);
+  cmd->callback([o]() {
+    check_format(*o);
+    write_output(*o, generate_case3(), "generate case3 (Sharf, Wolf & Rubin 2010, test case 3)");
+  });
+}
+
+void add_pendulum(CLI::App& generate_cmd) {
+  struct Options {
+    OutputOptions out;
+    PendulumOptions p;
+    std::string axis, amplitude, offset, phase;
+    bool all = false;
+  };
+  auto o = std::make_shared<Options>();
+  const PendulumOptions d;
+  o->amplitude = num(d.amplitude_rad);
+  o->offset = num(d.offset_rad);
+  o->phase = num(d.phase_rad);
+  CLI::App* cmd = generate_cmd.add_subcommand(
+      "pendulum", "Test case 4 (Section 4.5) simulated: marker-based pendulum rotations");
+  cmd->footer(
+      "A rod swings about a hinge while a mass on springs oscillates along it; five markers\n"
+      "on the mass are measured with Gaussian noise at RATE Hz, and each frame's rotation is a\n"
+      "least-squares rigid fit of the markers. Swing angle: OFFSET + AMPLITUDE exp(-t/DECAY)\n"
+      "cos(2 pi FREQUENCY t + PHASE). Only frames with a positive angle are kept (the paper's\n"
+      "right half: about 2090 of 4000). The label column is the frame time in seconds.");
+  cmd->add_option("--seed", o->p.seed, "Random seed of the marker noise")->capture_default_str();
+  cmd->add_option("--frames", o->p.frames, "Number of frames simulated")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--rate", o->p.rate_hz, "Frame rate, Hz")->capture_default_str();
+  cmd->add_option("--axis", o->axis,
+                  "Hinge axis X,Y,Z, normalised (default: the paper's [0.06137,-0.99338,"
+                  "-0.09713])")
+      ->type_name("X,Y,Z");
+  cmd->add_option("--amplitude", o->amplitude, "Initial swing amplitude, radians")
+      ->type_name("ANGLE")
+      ->capture_default_str();
+  cmd->add_option("--offset", o->offset, "Centre of the swing, radians")
+      ->type_name("ANGLE")
+      ->capture_default_str();
+  cmd->add_option("--frequency", o->p.frequency_hz, "Swing frequency, Hz")->capture_default_str();
+  cmd->add_option("--phase", o->phase, "Swing phase at t = 0, radians")
+      ->type_name("ANGLE")
+      ->capture_default_str();
+  cmd->add_option("--decay", o->p.decay_time_s, "Amplitude decay time, s")->capture_default_str();
+  cmd->add_option("--rod-length", o->p.rod_length_m, "Hinge to mass at rest, m")
+      ->capture_default_str();
+  cmd->add_option("--spring-amplitude", o->p.spring_amplitude_m,
+                  "Oscillation of the mass along the rod, m")
+      ->capture_default_str();
+  cmd->add_option("--spring-frequency", o->p.spring_frequency_hz,
+                  "Frequency of that oscillation, Hz")
+      ->capture_default_str();
+  cmd->add_option("--noise", o->p.marker_noise_m, "Standard deviation of each marker coordinate, m")
+      ->capture_default_str();
+  cmd->add_flag("--all-frames", o->all, "Keep the frames with negative angle too");
+  add_output_options(cmd, o->out);
+  cmd->callback([o]() {
+    check_format(o->out);
+    PendulumOptions p = o->p;
+    if (!o->axis.empty()) p.hinge_axis = parse_vec3(o->axis, "--axis");
+    p.amplitude_rad = parse_angle(o->amplitude, "--amplitude");
+    p.offset_rad = parse_angle(o->offset, "--offset");
+    p.phase_rad = parse_angle(o->phase, "--phase");
+    p.positive_only = !o->all;
+    const RotationSet set = generate([&] { return generate_pendulum(p); });
+    std::ostringstream c;
+    c << "generate pendulum --seed " << p.seed << " --frames " << p.frames << " --rate "
+      << num(p.rate_hz) << " --axis " << vec(p.hinge_axis) << " --amplitude "
+      << num(p.amplitude_rad) << " --offset " << num(p.offset_rad) << " --frequency "
+      << num(p.frequency_hz) << " --phase " << num(p.phase_rad) << " --decay "
+      << num(p.decay_time_s) << " --rod-length " << num(p.rod_length_m) << " --spring-amplitude "
+      << num(p.spring_amplitude_m) << " --spring-frequency " << num(p.spring_frequency_hz)
+      << " --noise " << num(p.marker_noise_m) << (o->all ? " --all-frames" : "") << "\n"
+      << set.size() << " of " << p.frames
+      << " frames (simulated Sharf, Wolf & Rubin 2010 test case 4); label = time in s";
+    write_output(o->out, set, c.str());
+  });
+}
+
+}  // namespace
+
+void add_generate_command(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "generate",
+      "Write a data set of the paper's test cases (Sharf, Wolf & Rubin 2010, Section 4).");
+  cmd->require_subcommand(1);
+  cmd->footer(
+      "Run `rotavg generate CASE --help` for a case's parameters; defaults are the paper's.\n"
+      "Output: CSV with a header (quat-wxyz unless --format), on stdout unless -o FILE.");
+  add_case1(*cmd);
+  add_case2(*cmd);
+  add_case3(*cmd);
+  add_pendulum(*cmd);
+}
+
+}  // namespace rotavg::cli

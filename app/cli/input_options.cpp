@@ -1,0 +1,52 @@
+#include "cli/input_options.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <iostream>
+
+namespace rotavg::cli {
+
+void add_input_options(CLI::App& cmd, InputOptions& options) {
+  cmd.add_option("FILE", options.path,
+                 "Data set: CSV, TSV or whitespace-separated text, `#` comments, optional "
+                 "header; `-` reads standard input")
+      ->required();
+  const std::vector<std::string> formats = io::supported_formats();
+  cmd.add_option("--format", options.read.format,
+                 "Rotation format: auto (from the header names, or 9 columns: matrix, "
+                 "3: rotvec), matrix (r11..r33 row-major), quat-wxyz, quat-xyzw, rotvec, "
+                 "axis-angle (ax,ay,az,angle), euler-<seq> (12 sequences; upper case "
+                 "euler-ZYX intrinsic, lower case euler-zyx extrinsic)")
+      ->default_val("auto")
+      ->type_name("FORMAT")
+      ->transform(CLI::Validator(
+          [formats](std::string& value) -> std::string {
+            std::string low = value;  // only Euler sequences are case-sensitive
+            for (char& c : low) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            if (low.rfind("euler-", 0) != 0) value = low;
+            if (std::find(formats.begin(), formats.end(), value) != formats.end()) return {};
+            return "unknown format '" + value +
+                   "' (auto, matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle or euler-<seq> "
+                   "such as euler-ZYX or euler-zyx)";
+          },
+          "", "format"));
+  cmd.add_flag("--degrees", options.read.degrees,
+               "Angles (euler-*, axis-angle, rotvec) are in degrees, not radians");
+  cmd.add_option("--weights", options.read.weights_column,
+                 "Column of non-negative sample weights: a header name or a 1-based number")
+      ->type_name("COL");
+  cmd.add_option("--label", options.read.label_column,
+                 "Column of sample labels or times (default: a column named label or time)")
+      ->type_name("COL");
+  cmd.add_flag("--orthonormalize", options.read.orthonormalize,
+               "Project matrices that are not orthonormal (beyond 1e-6) onto the nearest "
+               "rotation instead of rejecting them");
+}
+
+io::ReadResult load_input(const InputOptions& options) {
+  io::ReadResult result = io::read_rotations(options.path, options.read);
+  for (const std::string& w : result.warnings) std::cerr << "rotavg: warning: " << w << '\n';
+  return result;
+}
+
+}  // namespace rotavg::cli

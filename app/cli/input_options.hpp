@@ -1,0 +1,24 @@
+// The input options every command that reads a data set shares: FILE|-,
+// --format, --degrees, --weights, --label, --orthonormalize.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "rotavg/core/io/read_rotations.hpp"
+
+namespace rotavg::cli {
+
+struct InputOptions {
+  std::string path;  // "-" is standard input
+  io::ReadOptions read;
+};
+
+// Adds the positional FILE|- (required) and the reading options to `cmd`.
+void add_input_options(CLI::App& cmd, InputOptions& options);
+
+// Reads the data set; prints its warnings to stderr as "rotavg: warning: ...".
+// Throws io::InputError.
+io::ReadResult load_input(const InputOptions& options);
+
+}  // namespace rotavg::cli

@@ -1,0 +1,74 @@
+// Data sets of the paper's four test cases (Sharf, Wolf & Rubin 2010, Section 4).
+// Random draws use std::mt19937_64 bits and our own normal sampler, so a seed
+// gives the same data on every platform (std::normal_distribution does not).
+// Invalid parameters throw std::invalid_argument.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "rotavg/core/rotation_set.hpp"
+
+namespace rotavg {
+
+// Standard normal deviates by Marsaglia's polar method on mt19937_64 bits.
+class NormalSampler {
+ public:
+  explicit NormalSampler(std::uint64_t seed) : rng_(seed) {}
+  double operator()();
+  Vec3 vec3(double sigma) {  // three independent N(0, sigma^2) components x, y, z
+    const double x = (*this)(), y = (*this)(), z = (*this)();
+    return sigma * Vec3(x, y, z);
+  }
+  double uniform();  // in [0, 1), 53 random bits
+
+ private:
+  std::mt19937_64 rng_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+// Test case 1 (Section 4.2): n rotations through theta about
+// n_i = [sin a cos b_i, sin a sin b_i, cos a], b_i = 2 (i - 1) pi / n.
+// The paper: n = 50, theta = pi/4, alpha = pi/3.
+RotationSet generate_case1(int n = 50, double theta = 3.14159265358979323846 / 4.0,
+                           double alpha = 3.14159265358979323846 / 3.0);
+
+// Test case 2 (Section 4.3): R_i = Rbar exp(phi_i x), phi_i ~ N(0, sigma^2 I),
+// Rbar = exp(mean_rotvec x). The paper: n = 100, sigma = 0.2,
+// mean = pi/5 [1, 1, 1] / sqrt(3).
+Vec3 case2_default_mean();
+RotationSet generate_case2(int n, double sigma, const Vec3& mean_rotvec, std::uint64_t seed);
+
+// Test case 3 (Section 4.4): pi/3 about x, pi/2 about y, pi about z.
+RotationSet generate_case3();
+
+// Test case 4 (Section 4.5) simulated: a rod swinging about a hinge axis with
+// a mass on springs that also oscillates along the rod; five markers on the
+// mass are measured in the lab frame with Gaussian noise at `rate_hz`, and each
+// frame's rotation (relative to the rest pose) is recovered by a least-squares
+// rigid fit. Angle: offset + amplitude exp(-t / decay) cos(2 pi f t + phase).
+struct PendulumOptions {
+  std::uint64_t seed = 1;
+  int frames = 4000;
+  double rate_hz = 500.0;
+  Vec3 hinge_axis{0.06137, -0.99338, -0.09713};  // the paper's result; normalised on use
+  double amplitude_rad = 0.6;
+  double offset_rad = 0.032;   // small positive offset: about 2090 of 4000 angles > 0
+  double frequency_hz = 0.75;  // 6 full swings in 8 s
+  double phase_rad = 0.0;
+  double decay_time_s = 15.0;
+  double rod_length_m = 0.5;         // hinge to the mass at rest
+  double spring_amplitude_m = 0.01;  // oscillation of the mass along the rod
+  double spring_frequency_hz = 3.1;
+  double marker_noise_m = 0.0005;  // standard deviation of each coordinate
+  bool positive_only = true;       // keep frames with positive angle (the paper's half)
+};
+RotationSet generate_pendulum(const PendulumOptions& options = {});
+
+// Least-squares proper rotation R minimising sum |R (p_k - pbar) - (y_k - ybar)|^2
+// (Kabsch / Horn, by SVD with the det = +1 correction). Needs >= 3 points.
+Quat fit_rigid_rotation(const std::vector<Vec3>& reference, const std::vector<Vec3>& measured);
+
+}  // namespace rotavg

@@ -1,0 +1,41 @@
+// Reading rotation data sets: CSV, TSV or whitespace-separated text with `#`
+// comments and an optional header (see the README's "File formats").
+// Formats: matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle, euler-<seq>.
+// Every problem with the input is an InputError naming file, line and column.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rotavg/core/io/input_error.hpp"
+#include "rotavg/core/rotation_set.hpp"
+
+namespace rotavg::io {
+
+struct ReadOptions {
+  std::string format = "auto";  // or one of supported_formats()
+  bool degrees = false;         // angles of euler-*, axis-angle and rotvec in degrees
+  std::string weights_column;   // header name or 1-based column number; empty: unweighted
+  std::string label_column;     // header name or 1-based number; empty: `label`/`time` if named
+  bool orthonormalize = false;  // project non-orthonormal matrices onto the nearest rotation
+};
+
+struct ReadResult {
+  RotationSet set;
+  std::string path;                   // as given ("-" for stdin)
+  std::string format;                 // the format used, e.g. "quat-wxyz" (never "auto")
+  std::vector<std::string> warnings;  // "FILE:LINE:COLUMN: ..."; many collapse into a count
+};
+
+// Reads a file; "-" reads standard input. Throws InputError.
+ReadResult read_rotations(const std::string& path, const ReadOptions& options = {});
+// Parses text already in memory; `name` stands for the file in messages.
+ReadResult parse_rotations(std::string_view text, const std::string& name,
+                           const ReadOptions& options = {});
+
+// "auto", "matrix", "quat-wxyz", "quat-xyzw", "rotvec", "axis-angle", then the
+// 24 Euler formats (12 intrinsic "euler-XYZ"..., 12 extrinsic "euler-xyz"...).
+std::vector<std::string> supported_formats();
+
+}  // namespace rotavg::io

@@ -1,0 +1,33 @@
+// Writing rotation data sets as CSV in the formats the reader accepts (see
+// /work/format-contract.md): a `# rotavg <version>` comment line, a header of
+// canonical names, 17 significant digits, then `weight` and `label` columns
+// when the set has them. Read back, a written file gives the same rotations.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "rotavg/core/rotation_set.hpp"
+
+namespace rotavg::io {
+
+// "matrix", "quat-wxyz", "quat-xyzw", "rotvec", "axis-angle" and the 24
+// "euler-<seq>" (radians; SciPy's convention, e.g. "euler-ZYX" intrinsic).
+std::vector<std::string> writable_formats();
+bool is_writable_format(const std::string& format);
+
+// `comment` (may be empty, may hold several lines) follows the version on the
+// first comment line; further lines become comment lines of their own.
+// Throws std::invalid_argument for an unknown format or weights/labels whose
+// count differs from the rotations', std::runtime_error if the stream fails.
+void write_rotations_csv(std::ostream& out, const RotationSet& set, const std::string& format,
+                         const std::string& comment);
+
+// Writes to a temporary file next to `path` and renames it over `path`, so an
+// error never leaves a partial file. Throws std::runtime_error naming the path
+// when it cannot be written (and std::invalid_argument as above).
+void write_rotations_file(const std::string& path, const RotationSet& set,
+                          const std::string& format, const std::string& comment);
+
+}  // namespace rotavg::io

@@ -1,0 +1,77 @@
+// Test case 4 (Section 4.5) simulated: marker-based pose of a pendulum mass.
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "rotavg/core/generators.hpp"
+
+namespace rotavg {
+namespace {
+
+void check(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("pendulum: ") + what);
+}
+
+}  // namespace
+
+RotationSet generate_pendulum(const PendulumOptions& o) {
+  check(o.frames >= 1, "frames must be at least 1");
+  check(std::isfinite(o.rate_hz) && o.rate_hz > 0.0, "rate must be positive");
+  check(o.hinge_axis.allFinite() && o.hinge_axis.norm() > 0.0, "hinge axis must be non-zero");
+  check(std::isfinite(o.amplitude_rad) && std::isfinite(o.offset_rad) &&
+            std::isfinite(o.frequency_hz) && std::isfinite(o.phase_rad),
+        "swing parameters must be finite");
+  check(std::isfinite(o.decay_time_s) && o.decay_time_s > 0.0, "decay time must be positive");
+  check(std::isfinite(o.rod_length_m) && o.rod_length_m > 0.0, "rod length must be positive");
+  check(std::isfinite(o.spring_amplitude_m) && std::isfinite(o.spring_frequency_hz),
+        "spring parameters must be finite");
+  check(std::isfinite(o.marker_noise_m) && o.marker_noise_m >= 0.0,
+        "marker noise must be finite and non-negative");
+  constexpr double kPi = 3.14159265358979323846;
+
+  // Frame of the rod at rest: hanging "down" (-z) as far as the hinge allows.
+  const Vec3 n = o.hinge_axis.normalized();
+  Vec3 down = -Vec3::UnitZ() + n.z() * n;
+  if (down.norm() < 1e-6) down = -Vec3::UnitX() + n.x() * n;
+  const Vec3 d0 = down.normalized();
+  const Vec3 w = n.cross(d0);
+  const Vec3 hinge(0.1, 0.2, 1.2);  // lab coordinates, metres
+
+  // Five non-coplanar markers around the mass centre, metres in (d0, n, w).
+  const double layout[5][3] = {{0.075, 0.06, 0.03},
+                               {-0.075, 0.06, -0.015},
+                               {0.045, -0.075, 0.045},
+                               {-0.06, -0.045, -0.045},
+                               {0.0, 0.015, 0.09}};
+  std::vector<Vec3> body(5), reference(5), measured(5);
+  for (int k = 0; k < 5; ++k) {
+    body[k] = layout[k][0] * d0 + layout[k][1] * n + layout[k][2] * w;
+    reference[k] = hinge + o.rod_length_m * d0 + body[k];  // rest pose
+  }
+
+  NormalSampler normal(o.seed);
+  RotationSet set;
+  set.rotations.reserve(o.frames);
+  set.labels.reserve(o.frames);
+  for (int i = 0; i < o.frames; ++i) {
+    const double t = i / o.rate_hz;
+    const double angle = o.offset_rad + o.amplitude_rad * std::exp(-t / o.decay_time_s) *
+                                            std::cos(2.0 * kPi * o.frequency_hz * t + o.phase_rad);
+    const double r =
+        o.rod_length_m + o.spring_amplitude_m * std::sin(2.0 * kPi * o.spring_frequency_hz * t);
+    const Quat rot = quat_from_rotvec(angle * n);
+    const Vec3 centre = hinge + r * (rot * d0);
+    for (int k = 0; k < 5; ++k)
+      measured[k] = centre + rot * body[k] + normal.vec3(o.marker_noise_m);
+    const Quat fit = fit_rigid_rotation(reference, measured);
+    // The paper keeps the right half of the cloud: positive angle about the axis.
+    if (o.positive_only && rotvec_from_quat(fit).dot(n) <= 0.0) continue;
+    set.rotations.push_back(fit);
+    char label[32];
+    std::snprintf(label, sizeof label, "%.9g", t);
+    set.labels.emplace_back(label);
+  }
+  return set;
+}
+
+}  // namespace rotavg

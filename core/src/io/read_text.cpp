@@ -1,0 +1,233 @@
+#include "read_text.hpp"
+
+#include <fast_float/fast_float.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace rotavg::io::detail {
+
+const char* parse_double(const char* p, const char* end, double& value) {
+  const char* s = p;
+  if (s < end && *s == '+') {  // fast_float, like std::from_chars, rejects a leading '+'
+    ++s;
+    if (s < end && *s == '-') return nullptr;
+  }
+  const fast_float::from_chars_result r = fast_float::from_chars(s, end, value);
+  if (r.ec == std::errc::result_out_of_range) {  // too large to be a double
+    value = HUGE_VAL;
+    return r.ptr;
+  }
+  if (r.ec != std::errc() || r.ptr == s) return nullptr;
+  return r.ptr;
+}
+
+const char* scan_field(const char* p, const char* end, const Dialect& d, FieldText& field) {
+  field.quoted = false;
+  if (p < end && *p == '"') {  // quoted: "" stands for one quote; no newlines inside
+    const char* start = ++p;
+    while (p < end && *p != '\n') {
+      if (*p == '"') {
+        if (p + 1 < end && p[1] == '"') {
+          p += 2;
+          continue;
+        }
+        break;
+      }
+      ++p;
+    }
+    if (p >= end || *p != '"') return nullptr;
+    field.content = std::string_view(start, static_cast<std::size_t>(p - start));
+    field.quoted = true;
+    ++p;
+    if (!d.whitespace()) {
+      while (p < end && d.trims(*p)) ++p;
+    }
+    return p;
+  }
+  const char* start = p;
+  while (p < end && !d.ends_field(*p)) ++p;
+  const char* last = p;
+  while (last > start && is_blank(last[-1])) --last;
+  field.content = std::string_view(start, static_cast<std::size_t>(last - start));
+  return p;
+}
+
+std::string field_string(const FieldText& field) {
+  if (!field.quoted) return std::string(field.content);
+  std::string s;
+  s.reserve(field.content.size());
+  for (std::size_t i = 0; i < field.content.size(); ++i) {
+    s += field.content[i];
+    if (field.content[i] == '"') ++i;  // skip the second quote of ""
+  }
+  return s;
+}
+
+std::optional<std::vector<LineField>> split_line(const char* begin, const char* end,
+                                                 const Dialect& d, Diag& error) {
+  std::vector<LineField> fields;
+  const char* p = begin;
+  if (d.whitespace()) {
+    while (p < end && is_blank(*p)) ++p;
+    if (p == end || *p == '#') return fields;
+  }
+  for (;;) {
+    if (!d.whitespace()) {
+      while (p < end && d.trims(*p)) ++p;
+    }
+    LineField f;
+    f.column = static_cast<long>(p - begin) + 1;
+    FieldText text;
+    const char* after = scan_field(p, end, d, text);
+    if (after == nullptr) {
+      error = {0, f.column, "unterminated quote"};
+      return std::nullopt;
+    }
+    if (after < end && !d.ends_field(*after)) {
+      error = {0, static_cast<long>(after - begin) + 1, "unexpected text after a quoted field"};
+      return std::nullopt;
+    }
+    f.text = field_string(text);
+    f.quoted = text.quoted;
+    fields.push_back(std::move(f));
+    p = after;
+    if (d.whitespace()) {
+      while (p < end && is_blank(*p)) ++p;
+      if (p == end || *p == '#') break;
+    } else {
+      if (p == end || *p == '#') break;
+      ++p;  // the delimiter
+    }
+  }
+  return fields;
+}
+
+namespace {
+
+// Length of the valid UTF-8 sequence at s[i], 0 if invalid, -1 if cut off by the end.
+int utf8_sequence(std::string_view s, std::size_t i) {
+  const auto b0 = static_cast<unsigned char>(s[i]);
+  if (b0 < 0x80) return 1;
+  int n = 0;
+  unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (b0 >= 0xC2 && b0 <= 0xDF) {
+    n = 2;
+  } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+    n = 3;
+    if (b0 == 0xE0) lo = 0xA0;  // overlong
+    if (b0 == 0xED) hi = 0x9F;  // surrogates
+  } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+    n = 4;
+    if (b0 == 0xF0) lo = 0x90;  // overlong
+    if (b0 == 0xF4) hi = 0x8F;  // beyond U+10FFFF
+  } else {
+    return 0;
+  }
+  for (int k = 1; k < n; ++k) {
+    if (i + k >= s.size()) return -1;
+    const auto b = static_cast<unsigned char>(s[i + k]);
+    if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return 0;
+  }
+  return n;
+}
+
+}  // namespace
+
+bool valid_utf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const int n = utf8_sequence(text, i);
+    if (n <= 0) return false;
+    i += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+std::string quoted_snippet(std::string_view text) {
+  constexpr std::size_t kMax = 40;
+  bool cut = false;
+  if (text.size() > kMax) {
+    std::size_t n = kMax;
+    while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+    text = text.substr(0, n);
+    cut = true;
+  }
+  const bool utf8 = valid_utf8(text);
+  std::string s = "'";
+  for (char c : text) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b < 0x20 || b == 0x7F || (b >= 0x80 && !utf8)) {
+      static const char* hex = "0123456789abcdef";
+      s += "\\x";
+      s += hex[b >> 4];
+      s += hex[b & 15];
+    } else {
+      s += c;
+    }
+  }
+  s += cut ? "...'" : "'";
+  return s;
+}
+
+std::string number_text(double v) {
+  char buf[64];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::size_t count_newlines(const char* begin, const char* end) {
+  std::size_t n = 0;
+  const char* p = begin;
+#if defined(__SSE2__)
+  // Byte lanes count up to 255 matches (a match is -1), then fold into 64 bits.
+  const __m128i nl = _mm_set1_epi8('\n');
+  const __m128i zero = _mm_setzero_si128();
+  __m128i total = zero;
+  while (end - p >= 16) {
+    __m128i lanes = zero;
+    for (int k = 0; k < 255 && end - p >= 16; ++k, p += 16) {
+      const __m128i block = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+      lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(block, nl));
+    }
+    total = _mm_add_epi64(total, _mm_sad_epu8(lanes, zero));
+  }
+  n = static_cast<std::size_t>(_mm_cvtsi128_si64(total)) +
+      static_cast<std::size_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(total, total)));
+#endif
+  for (; p < end; ++p) n += *p == '\n';
+  return n;
+}
+
+Diag position_of(const char* begin, const char* at, long first_line) {
+  Diag d;
+  d.line = first_line + static_cast<long>(count_newlines(begin, at));
+  const char* line_start = at;
+  while (line_start > begin && line_start[-1] != '\n') --line_start;
+  d.column = static_cast<long>(at - line_start) + 1;
+  return d;
+}
+
+std::optional<Diag> find_binary(std::string_view text) {
+  const std::size_t n = std::min(text.size(), kBinaryCheckBytes);
+  for (std::size_t i = 0; i < n;) {
+    if (text[i] == '\0') {
+      Diag d = position_of(text.data(), text.data() + i, 1);
+      d.message = "binary data (NUL byte), not a text table";
+      return d;
+    }
+    const int len = utf8_sequence(text, i);
+    if (len <= 0) {  // invalid, or a sequence cut off by the end of the text
+      Diag d = position_of(text.data(), text.data() + i, 1);
+      d.message = "binary data (invalid UTF-8), not a text table";
+      return d;
+    }
+    i += static_cast<std::size_t>(len);
+  }
+  return std::nullopt;
+}
+
+}  // namespace rotavg::io::detail

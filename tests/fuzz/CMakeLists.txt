@@ -1,0 +1,18 @@
+# libFuzzer target on the data set parser; only with -DROTAVG_FUZZ=ON and clang:
+#   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
+#         -DROTAVG_FUZZ=ON -DROTAVG_RENDER=OFF -DROTAVG_GUI=OFF
+#   cmake --build build-fuzz --target fuzz_parse_rotations -j2
+#   tests/fuzz/run-fuzz.sh build-fuzz 60
+if(ROTAVG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ROTAVG_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  # The reader's own sources, instrumented; the rest comes from rotavg::core.
+  file(GLOB ROTAVG_READER_SOURCES CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/core/src/io/read_*.cpp ${PROJECT_SOURCE_DIR}/core/src/io/input_error.cpp)
+  add_executable(fuzz_parse_rotations fuzz_parse_rotations.cpp ${ROTAVG_READER_SOURCES})
+  target_compile_options(fuzz_parse_rotations PRIVATE -fsanitize=fuzzer,address,undefined
+                                                      -fno-sanitize-recover=undefined -g)
+  target_link_options(fuzz_parse_rotations PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_parse_rotations PRIVATE rotavg::core FastFloat::fast_float)
+endif()

@@ -1,0 +1,34 @@
+// The bundled data sets in resources/datasets are what the generators make at
+// the defaults tools/regenerate-datasets.sh uses (guards against stale files).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "rotavg/core/generators.hpp"
+#include "rotavg/core/io/read_rotations.hpp"
+
+namespace rotavg {
+namespace {
+
+void expect_bundled(const char* name, const RotationSet& want, const char* format) {
+  const io::ReadResult r = io::read_rotations(std::string(ROTAVG_DATASETS) + "/" + name);
+  EXPECT_EQ(r.format, format) << name;
+  ASSERT_EQ(r.set.size(), want.size()) << name << ": run tools/regenerate-datasets.sh";
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    const Quat& a = r.set.rotations[i];
+    const Quat& b = want.rotations[i];
+    EXPECT_LE(std::min((a.coeffs() - b.coeffs()).norm(), (a.coeffs() + b.coeffs()).norm()), 1e-12)
+        << name << " row " << i;
+  }
+  EXPECT_EQ(r.set.labels, want.labels) << name;
+}
+
+TEST(BundledDatasets, MatchTheGenerators) {
+  expect_bundled("case1.csv", generate_case1(), "quat-wxyz");
+  expect_bundled("case2.csv", generate_case2(100, 0.2, case2_default_mean(), 1), "quat-wxyz");
+  expect_bundled("case3.csv", generate_case3(), "quat-wxyz");
+  expect_bundled("pendulum.csv", generate_pendulum(), "quat-wxyz");
+}
+
+}  // namespace
+}  // namespace rotavg

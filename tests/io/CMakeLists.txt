@@ -1,0 +1,17 @@
+# The data set reader: formats, detection, error positions, robustness, large
+# inputs, standard input, and the command line's input options.
+if(ROTAVG_TESTS)
+  add_executable(rotavg_io_tests
+    read_formats_test.cpp
+    read_detect_test.cpp
+    read_errors_test.cpp
+    read_options_test.cpp
+    read_robustness_test.cpp
+    read_large_test.cpp
+    read_stdin_test.cpp
+    input_options_test.cpp
+    ${PROJECT_SOURCE_DIR}/app/cli/input_options.cpp)
+  target_include_directories(rotavg_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
+  target_link_libraries(rotavg_io_tests PRIVATE rotavg::core CLI11::CLI11 GTest::gtest_main)
+  gtest_discover_tests(rotavg_io_tests)
+endif()

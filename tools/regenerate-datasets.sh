@@ -1,0 +1,26 @@
+#!/bin/sh
+# Regenerates the bundled data sets resources/datasets/{case1,case2,case3,pendulum}.csv
+# with `rotavg generate` at the paper's defaults (seeded, so the files are reproducible).
+# Builds the headless `rotavg` first if it is missing or out of date.
+#   tools/regenerate-datasets.sh [BUILD_DIR]    (default: build/datasets)
+set -eu
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build/datasets}
+out=$root/resources/datasets
+
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DROTAVG_RENDER=OFF -DROTAVG_GUI=OFF \
+    -DROTAVG_TESTS=OFF -DROTAVG_BENCHMARKS=OFF
+fi
+cmake --build "$build" --target rotavg -j2
+rotavg=$build/app/rotavg
+
+mkdir -p "$out"
+"$rotavg" generate case1 -o "$out/case1.csv"              # N = 50, theta = pi/4, alpha = pi/3
+"$rotavg" generate case2 --seed 1 -o "$out/case2.csv"     # N = 100, sigma = 0.2
+"$rotavg" generate case3 -o "$out/case3.csv"
+"$rotavg" generate pendulum --seed 1 -o "$out/pendulum.csv"  # ~2090 of 4000 frames, time labels
+for f in case1 case2 case3 pendulum; do
+  echo "$out/$f.csv: $(($(grep -vc '^#' "$out/$f.csv") - 1)) rotations"
+done
