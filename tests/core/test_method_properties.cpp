@@ -253,3 +253,24 @@ TEST(Residuals, StatisticsOfKnownAngles) {
 
 }  // namespace
 }  // namespace rotavg
+
+namespace rotavg {
+namespace {
+
+TEST(Cancel, IterativeMethodsStopAndSaySo) {
+  std::atomic<bool> stop{true};
+  SolverOptions options;
+  options.cancel = &stop;
+  std::mt19937_64 rng(43);
+  const RotationSet set = test::clustered(rng, test::random_rotation(rng), 100, 0.3);
+  for (const char* id : {"ri-m", "ri-rv", "ri-l1"}) {
+    const MethodResult r = average(id, set, options);
+    EXPECT_EQ(r.status, Status::failed) << id;
+    EXPECT_EQ(r.message, "cancelled") << id;
+  }
+  stop = false;
+  EXPECT_EQ(average("ri-rv", set, options).status, Status::ok);
+}
+
+}  // namespace
+}  // namespace rotavg

@@ -65,6 +65,7 @@ LocalSolution weiszfeld_newton(const RotationSet& set, const Quat& start,
   bool optimal = false;
   for (int it = 0;; ++it) {
     out.iterations = it;
+    if (cancelled(opt)) return cancelled_solution(it);
     const double g = s.unit_sum.norm();
     // Optimality: 0 is in the subdifferential, |sum w_i u_i| <= coincident weight.
     if (g <= s.coincident_weight + 1e-12 * total && s.at_pi == 0) {
@@ -123,7 +124,8 @@ LocalSolution weiszfeld_newton(const RotationSet& set, const Quat& start,
 
 RawResult ri_l1(const RotationSet& set, const SolverOptions& options) {
   return minimize_globally(
-      set, [&](const Quat& start) { return weiszfeld_newton(set, start, options); }, false);
+      set, options, [&](const Quat& start) { return weiszfeld_newton(set, start, options); },
+      false);
 }
 
 }  // namespace rotavg::detail

@@ -36,7 +36,7 @@ Vec3 wrap_rotvec(const Vec3& phi) {
   return rotvec_from_quat(quat_from_rotvec(phi));
 }
 
-RawResult minimize_globally(const RotationSet& set,
+RawResult minimize_globally(const RotationSet& set, const SolverOptions& options,
                             const std::function<LocalSolution(const Quat&)>& local,
                             bool primary_failure_is_final) {
   const RawResult start = rva(set);
@@ -49,6 +49,10 @@ RawResult minimize_globally(const RotationSet& set,
     if (best.status == Status::ok) reached.push_back(best);
     int tried = 1;
     for (const Quat& q : candidate_starts(set, 16)) {
+      if (cancelled(options)) {
+        best = cancelled_solution(0);
+        break;
+      }
       LocalSolution s = local(q);
       iterations += s.iterations;
       ++tried;

@@ -33,12 +33,23 @@ struct LocalSolution {
   double max_angle = 0.0;  // largest geodesic angle to a sample
 };
 
+inline bool cancelled(const SolverOptions& o) {
+  return o.cancel != nullptr && o.cancel->load(std::memory_order_relaxed);
+}
+inline LocalSolution cancelled_solution(int iterations) {
+  LocalSolution s;
+  s.status = Status::failed;
+  s.message = "cancelled";
+  s.iterations = iterations;
+  return s;
+}
+
 // Runs `local` from the paper's start (rva). Where the solution is not
 // certified as the global minimum (some sample pi/2 or more away; Afsari's
 // bound for SO(3)) it also starts from the other estimates and samples and
 // keeps the lowest cost. `primary_failure_is_final`: a failure from the first
 // start is the answer (ri-m reports that its principal log broke down).
-RawResult minimize_globally(const RotationSet& set,
+RawResult minimize_globally(const RotationSet& set, const SolverOptions& options,
                             const std::function<LocalSolution(const Quat&)>& local,
                             bool primary_failure_is_final);
 

@@ -50,6 +50,7 @@ LocalSolution newton_log(const RotationSet& set, const Quat& start, const Solver
   LogStats s = log_stats(set, q);
   for (int it = 0;; ++it) {
     out.iterations = it;
+    if (cancelled(opt)) return cancelled_solution(it);
     if (s.at_pi > 0) {
       std::ostringstream msg;
       msg << "principal logarithm of R_i^T R does not exist: sample " << s.at_pi_index + 1
@@ -100,7 +101,7 @@ LocalSolution newton_log(const RotationSet& set, const Quat& start, const Solver
 
 RawResult ri_m(const RotationSet& set, const SolverOptions& options) {
   return minimize_globally(
-      set, [&](const Quat& start) { return newton_log(set, start, options); }, true);
+      set, options, [&](const Quat& start) { return newton_log(set, start, options); }, true);
 }
 
 }  // namespace rotavg::detail

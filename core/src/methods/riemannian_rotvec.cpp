@@ -107,6 +107,7 @@ LocalSolution newton_rotvec(const RotationSet& set, const Quat& start, const Sol
   RvStats s = rv_stats(set, phi);
   for (int it = 0;; ++it) {
     out.iterations = it;
+    if (cancelled(opt)) return cancelled_solution(it);
     const Mat3 jr = right_jacobian(phi);
     // -grad f: Eq. 18, plus the one-sided pull of samples on the cut locus.
     const Vec3 F = (s.eq18 + 2.0 * jr.transpose() * s.cut_sum) / total;
@@ -150,7 +151,7 @@ LocalSolution newton_rotvec(const RotationSet& set, const Quat& start, const Sol
 
 RawResult ri_rv(const RotationSet& set, const SolverOptions& options) {
   return minimize_globally(
-      set, [&](const Quat& start) { return newton_rotvec(set, start, options); }, false);
+      set, options, [&](const Quat& start) { return newton_rotvec(set, start, options); }, false);
 }
 
 }  // namespace detail

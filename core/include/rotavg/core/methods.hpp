@@ -2,6 +2,7 @@
 // entry point. Method ids are fixed: the CLI, the GUI and the tests use them.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,6 +48,8 @@ struct SolverOptions {
   int max_iterations = 100;
   double tolerance = 1e-13;  // stop when the step or the mean gradient is below this, radians
   bool residuals = true;     // fill MethodResult::residual (one more pass over the data)
+  // Set from another thread to stop the iterative methods: status failed, "cancelled".
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // Throws std::invalid_argument for an empty set or bad weights (negative,
