@@ -74,7 +74,8 @@ TEST(ReadErrors, EmptyInput) {
 TEST(ReadErrors, BinaryJunk) {
   expect_at(error_of(std::string("qw,qx\nab\0cd", 11)), 2, 3, "binary data (NUL byte)");
   expect_at(error_of("1,0,0\n\xff\xfe\n"), 2, 1, "binary data (invalid UTF-8)");
-  expect_at(error_of("\xc0\xaf"), 1, 1, "invalid UTF-8");             // overlong '/'
+  expect_at(error_of("\xc0\xaf"), 1, 1, "invalid UTF-8");  // overlong '/'
+  expect_at(error_of(std::string("\xff\xfeq\0w\0", 6)), 1, 1, "UTF-16");
   expect_at(error_of("0,0,0\n0,0,\xe2\x82"), 2, 5, "invalid UTF-8");  // cut short
 }
 
@@ -86,6 +87,8 @@ TEST(ReadErrors, HugeLines) {
   expect_at(error_of("#" + std::string(100000, 'c') + "\n" + kHead + "1,0,0,0\n"), 1, 0,
             "line longer than");
   expect_at(error_of(std::string(kHead) + "1,0,0,0\n#" + pad + "\n"), 3, 0, "line longer than");
+  expect_at(error_of(std::string(kHead) + "1,0,0,0\n" + pad + "\n1,0,0,0\n"), 3, 0,
+            "line longer than");
 }
 
 TEST(ReadErrors, BadWeights) {

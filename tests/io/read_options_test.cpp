@@ -98,8 +98,10 @@ TEST(ReadOptions, LabelsAndTimes) {
       "label,qw,qx,qy,qz\nfirst,1,0,0,0\n\"a, \"\"quoted\"\" one\",1,0,0,0\n"
       "  ,1,0,0,0\nπ/2,1,0,0,0\n");
   EXPECT_EQ(r.set.labels, (std::vector<std::string>{"first", "a, \"quoted\" one", "", "π/2"}));
-  const auto t = parse("time\tqw\tqx\tqy\tqz\n0.002\t1\t0\t0\t0\n");
-  EXPECT_EQ(t.set.labels, (std::vector<std::string>{"0.002"}));
+  const auto t = parse("time\tqw\tqx\tqy\tqz\n0.002\t1\t0\t0\t0\nframe 2 \t1\t0\t0\t0\n");
+  EXPECT_EQ(t.set.labels, (std::vector<std::string>{"0.002", "frame 2"}));
+  const auto ws = parse("label qw qx qy qz\n\"frame 1\"  1 0 0 0\n");
+  EXPECT_EQ(ws.set.labels, (std::vector<std::string>{"frame 1"}));
   rotavg::io::ReadOptions o;
   o.label_column = "1";
   o.format = "rotvec";

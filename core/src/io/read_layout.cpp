@@ -124,6 +124,9 @@ class LayoutBuilder {
       layout_.data_line = first->line;
     }
     layout_.columns.resize(fields_.size());
+    for (std::size_t i = 0; i < fields_.size(); ++i) {  // until set_role names them
+      layout_.columns[i].name = header_ && !fields_[i].text.empty() ? fields_[i].text : "unused";
+    }
 
     weight_col_ = find_column(options_.weights_column, "--weights");
     label_col_ = find_column(options_.label_column, "--label");
@@ -193,7 +196,8 @@ class LayoutBuilder {
     Column& c = layout_.columns[static_cast<std::size_t>(col)];
     c.role = role;
     c.component = component;
-    c.name = header_ ? fields_[static_cast<std::size_t>(col)].text : fallback;
+    const std::string& named = fields_[static_cast<std::size_t>(col)].text;
+    c.name = header_ && !named.empty() ? named : fallback;
   }
 
   bool free_column(std::size_t i) const {

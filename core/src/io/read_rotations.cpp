@@ -10,6 +10,7 @@
 #include <cstring>
 #include <deque>
 #include <exception>
+#include <system_error>
 #include <thread>
 
 #include "read_diagnostics.hpp"
@@ -123,9 +124,11 @@ std::size_t next_line_start(const detail::Input& input, std::size_t offset) {
   std::string scratch;
   while (offset < input.size()) {
     const std::string_view block = input.peek(offset, kSampleBytes, scratch);
+    if (block.empty()) break;  // the file shrank
     const void* nl = std::memchr(block.data(), '\n', block.size());
-    if (nl != nullptr)
+    if (nl != nullptr) {
       return offset + static_cast<std::size_t>(static_cast<const char*>(nl) - block.data()) + 1;
+    }
     offset += block.size();
   }
   return input.size();
@@ -137,7 +140,8 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
   std::string scratch;
   std::size_t want = kPrefixBytes;
   std::string_view prefix = input.peek(0, want, scratch);
-  while (prefix.size() < input.size() && !detail::has_first_content_line(prefix)) {
+  while (prefix.size() == want && prefix.size() < input.size() &&
+         !detail::has_first_content_line(prefix)) {
     want *= 4;
     prefix = input.peek(0, want, scratch);
   }
@@ -186,12 +190,19 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
     attach(ranges[i].pieces.emplace_back(), set.rotations.data() + base[i],
            layout.weighted ? set.weights.data() + base[i] : nullptr, base[i + 1] - base[i], layout);
   }
+  std::thread other;
   if (ranges.size() == 2) {
-    std::thread other(parse_range, std::cref(input), std::ref(ranges[1]), std::cref(layout));
-    parse_range(input, ranges[0], layout);
+    try {
+      other = std::thread(parse_range, std::cref(input), std::ref(ranges[1]), std::cref(layout));
+    } catch (const std::system_error&) {
+      // No thread to be had: the second half after the first, on this one.
+    }
+  }
+  parse_range(input, ranges[0], layout);
+  if (other.joinable()) {
     other.join();
-  } else {
-    parse_range(input, ranges[0], layout);
+  } else if (ranges.size() == 2) {
+    parse_range(input, ranges[1], layout);
   }
 
   // The first problem in file order; the second half numbered its lines from 1.

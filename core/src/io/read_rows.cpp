@@ -31,20 +31,17 @@ class RowParser {
       line_start_ = p;
       const char* q = p;
       while (q < end_ && is_blank(*q)) ++q;
-      if (q == end_) break;
-      if (*q == '#') {
-        q = line_end(q);
-        if (static_cast<std::size_t>(q - p) > kMaxLineBytes) {
-          fail(nullptr, too_long());
-          return;
-        }
-      } else if (*q != '\n') {
+      if (q < end_ && *q == '#') q = line_end(q);
+      if (q < end_ && *q != '\n') {
         if (out_.rows == out_.capacity) {
           out_.stopped = p;
           break;
         }
         q = parse_row(d_.whitespace() ? q : p);
         if (q == nullptr) return;
+      } else if (static_cast<std::size_t>(q - p) > kMaxLineBytes) {  // blank or comment
+        fail(nullptr, too_long());
+        return;
       }
       p = q < end_ ? q + 1 : end_;
       ++line_;

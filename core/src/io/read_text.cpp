@@ -212,6 +212,9 @@ Diag position_of(const char* begin, const char* at, long first_line) {
 }
 
 std::optional<Diag> find_binary(std::string_view text) {
+  if (text.substr(0, 2) == "\xFF\xFE" || text.substr(0, 2) == "\xFE\xFF") {
+    return Diag{1, 1, "UTF-16 text: save it as UTF-8 (or ASCII)"};
+  }
   const std::size_t n = std::min(text.size(), kBinaryCheckBytes);
   for (std::size_t i = 0; i < n;) {
     if (text[i] == '\0') {
