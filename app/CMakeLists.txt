@@ -8,7 +8,9 @@ if(ROTAVG_RENDER)
   file(GLOB ROTAVG_CLI_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/render/*.cpp)
   if(ROTAVG_CLI_RENDER_SOURCES)
     target_sources(rotavg PRIVATE ${ROTAVG_CLI_RENDER_SOURCES})
-    target_link_libraries(rotavg PRIVATE rotavg::render)
+    # The OSMesa glX* redirection first, before VTK and libGL on the link line;
+    # only this headless process links it, never the GUI.
+    target_link_libraries(rotavg PRIVATE rotavg::render_osmesa rotavg::render)
     target_compile_definitions(rotavg PRIVATE ROTAVG_HAVE_RENDER=1)
   endif()
 endif()

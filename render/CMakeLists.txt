@@ -1,1 +1,44 @@
-# rotavg::render — placeholder until the render issue lands.
+# rotavg::render — the VTK scene of a data set and its averages, snapshots and
+# figure export. No Qt, no OSMesa: the OSMesa redirection is the separate
+# rotavg::render_osmesa, for headless processes only (see osmesa.hpp).
+set(ROTAVG_VTK_COMPONENTS
+    CommonCore CommonDataModel CommonExecutionModel CommonTransforms FiltersSources
+    RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingGL2PSOpenGL2
+    IOImage IOExportGL2PS)
+find_package(VTK REQUIRED COMPONENTS ${ROTAVG_VTK_COMPONENTS})
+find_package(OSMesa QUIET)  # VTK's FindOSMesa.cmake; else the plain library name
+if(TARGET OSMesa::OSMesa)
+  set(ROTAVG_OSMESA_LIBRARY OSMesa::OSMesa)
+else()
+  set(ROTAVG_OSMESA_LIBRARY OSMesa)
+endif()
+
+add_library(rotavg_render STATIC
+    src/colors.cpp src/scene.cpp src/scene_actors.cpp src/views.cpp src/snapshot.cpp
+    src/offscreen_context.cpp src/image_compare.cpp src/vector_overlay.cpp)
+add_library(rotavg::render ALIAS rotavg_render)
+target_include_directories(rotavg_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(rotavg_render PUBLIC rotavg::core ${VTK_LIBRARIES})
+set_target_properties(rotavg_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+vtk_module_autoinit(TARGETS rotavg_render MODULES ${VTK_LIBRARIES})
+
+# Shared, so its glX* definitions come before libGL's in the process's lookup
+# order when it is linked before VTK.
+add_library(rotavg_render_osmesa SHARED osmesa/osmesa_backend.cpp)
+add_library(rotavg::render_osmesa ALIAS rotavg_render_osmesa)
+target_link_libraries(rotavg_render_osmesa PUBLIC rotavg_render PRIVATE ${ROTAVG_OSMESA_LIBRARY} ${CMAKE_DL_LIBS})
+
+# `rotavg` is headless: give it the OSMesa backend. app/ is configured after
+# render/, hence the deferred call. rotavg_render_osmesa must precede VTK on
+# the link line (install_osmesa_backend() checks it at run time).
+function(rotavg_link_osmesa_into_cli)
+  if(TARGET rotavg)
+    get_target_property(libs rotavg LINK_LIBRARIES)
+    if(NOT "rotavg::render_osmesa" IN_LIST libs AND NOT "rotavg_render_osmesa" IN_LIST libs)
+      list(PREPEND libs rotavg::render_osmesa)
+      set_target_properties(rotavg PROPERTIES LINK_LIBRARIES "${libs}")
+    endif()
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL rotavg_link_osmesa_into_cli)

@@ -1,0 +1,3 @@
+# `rotavg-gui`: the Qt6 desktop application.
+add_executable(rotavg-gui main.cpp)
+target_link_libraries(rotavg-gui PRIVATE rotavg::widgets)

@@ -1,0 +1,157 @@
+// `rotavg-gui [FILE] [--format F] [--degrees] [--screenshot PNG]`: the desktop
+// application. With --screenshot it opens FILE, waits for the first complete
+// frame, saves the whole window and exits 0 (README pictures and CI).
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "rotavg/core/io/read_rotations.hpp"
+#include "rotavg/render/scene.hpp"
+#include "rotavg/widgets/main_window.hpp"
+#include "rotavg/widgets/scene_view.hpp"
+#include "rotavg/widgets/vtk_view.hpp"
+
+namespace {
+const auto process_start = std::chrono::steady_clock::now();
+
+double ms_since_start() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - process_start)
+      .count();
+}
+
+bool have_display() {
+  return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY") ||
+         qEnvironmentVariableIsSet("QT_QPA_PLATFORM");
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  // VTK's GLEW is GLX-only: Qt must create GLX contexts, not EGL ones.
+  if (qEnvironmentVariableIsEmpty("QT_XCB_GL_INTEGRATION")) {
+    qputenv("QT_XCB_GL_INTEGRATION", "xcb_glx");
+  }
+  if (!have_display()) {
+    std::fprintf(stderr,
+                 "rotavg-gui: no display (DISPLAY is not set). Run it under `xvfb-run -a "
+                 "rotavg-gui ...`, or make the figure headless with `rotavg render FILE -o "
+                 "figure.png`.\n");
+    return 2;
+  }
+  QSurfaceFormat::setDefaultFormat(rotavg::widgets::VtkView::default_format());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("rotavg");
+  QApplication::setApplicationName("rotavg-gui");
+  QApplication::setApplicationVersion(ROTAVG_VERSION);
+
+  QCommandLineParser cli;
+  cli.setApplicationDescription(
+      "Explore a set of 3D rotations and its averages by every method of Sharf, Wolf & Rubin "
+      "(2010) in an interactive VTK view.");
+  cli.addHelpOption();
+  cli.addVersionOption();
+  cli.addPositionalArgument("FILE", "Rotations to open (CSV/TSV/text, as `rotavg average`).");
+  QCommandLineOption format({"f", "format"}, "Input format (as `rotavg average --format`).", "F",
+                            "auto");
+  QCommandLineOption degrees("degrees", "Angles in the file are in degrees.");
+  QCommandLineOption screenshot("screenshot",
+                                "Open FILE, wait for the first complete frame, save a PNG of "
+                                "the whole window to PNG and exit.",
+                                "PNG");
+  QCommandLineOption size("size", "Window size for --screenshot (default 1500x950).", "WxH");
+  QCommandLineOption timing("timing", "Print the time from start to the first frame.");
+  QCommandLineOption view("view", "Named view to start with: iso, +x, -x, +y, -y, +z, -z.", "NAME");
+  QCommandLineOption select("select", "Select sample INDEX (0-based) once loaded.", "INDEX");
+  QCommandLineOption no_settings("no-settings",
+                                 "Start with default layout and options; save nothing.");
+  cli.addOptions({format, degrees, screenshot, size, view, select, timing, no_settings});
+  cli.process(app);
+
+  const QStringList files = cli.positionalArguments();
+  if (files.size() > 1) {
+    std::fprintf(stderr, "rotavg-gui: give at most one FILE\n");
+    return 2;
+  }
+  rotavg::io::ReadOptions options;
+  options.format = cli.value(format).toStdString();
+  options.degrees = cli.isSet(degrees);
+  bool known = false;
+  for (const auto& f : rotavg::io::supported_formats()) known = known || f == options.format;
+  if (!known) {
+    std::fprintf(stderr, "rotavg-gui: unknown format '%s' (see `rotavg average --help`)\n",
+                 options.format.c_str());
+    return 2;
+  }
+  const QString shot = cli.value(screenshot);
+  if (!shot.isEmpty() && files.isEmpty()) {
+    std::fprintf(stderr, "rotavg-gui: --screenshot needs a FILE\n");
+    return 2;
+  }
+
+  QTemporaryDir fresh_settings;
+  if (!shot.isEmpty() || cli.isSet(no_settings)) {
+    // Pictures for the README and CI must not depend on this user's layout.
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, fresh_settings.path());
+  }
+  rotavg::widgets::MainWindow window;
+  if (cli.isSet(size)) {
+    const QStringList wh = cli.value(size).split('x');
+    if (wh.size() == 2 && wh[0].toInt() > 0 && wh[1].toInt() > 0) {
+      window.resize(wh[0].toInt(), wh[1].toInt());
+    }
+  }
+  if (cli.isSet(view)) {
+    const auto& names = rotavg::render::view_names();
+    if (std::find(names.begin(), names.end(), cli.value(view).toStdString()) == names.end()) {
+      std::fprintf(stderr, "rotavg-gui: unknown view '%s'\n", qPrintable(cli.value(view)));
+      return 2;
+    }
+  }
+  QObject::connect(&window, &rotavg::widgets::MainWindow::dataset_loaded, &window, [&] {
+    if (cli.isSet(view)) window.view()->apply_view(cli.value(view).toStdString());
+    if (cli.isSet(select)) window.select_sample(cli.value(select).toULongLong());
+  });
+  int exit_code = 0;
+  bool first = true;
+  QObject::connect(&window, &rotavg::widgets::MainWindow::frame_ready, &window, [&] {
+    if (!first) return;
+    first = false;
+    if (cli.isSet(timing)) std::printf("first frame after %.0f ms\n", ms_since_start());
+    if (shot.isEmpty()) return;
+    // Let the compositor pick up the frame, then grab the whole window.
+    QTimer::singleShot(100, &window, [&] {
+      if (!window.grab().save(shot)) {
+        std::fprintf(stderr, "rotavg-gui: cannot write %s\n", qPrintable(shot));
+        exit_code = 1;
+      }
+      window.close();
+      app.exit(exit_code);
+    });
+  });
+  if (!shot.isEmpty()) {
+    QObject::connect(&window, &rotavg::widgets::MainWindow::load_failed, &window,
+                     [&](const QString& message) {
+                       std::fprintf(stderr, "rotavg-gui: %s\n", qPrintable(message));
+                       app.exit(2);
+                     });
+  }
+  if (cli.isSet(timing)) {
+    std::printf("window built after %.0f ms\n", ms_since_start());
+    QObject::connect(&window, &rotavg::widgets::MainWindow::dataset_loaded, &window, [] {
+      std::printf("data set read and averaged after %.0f ms\n", ms_since_start());
+    });
+  }
+  // Start reading before the window maps: the two overlap.
+  if (!files.isEmpty()) window.open_file(files.first(), options);
+  window.show();
+  if (cli.isSet(timing)) std::printf("window shown after %.0f ms\n", ms_since_start());
+  return app.exec();
+}

@@ -1,0 +1,94 @@
+// The VTK figure of a rotation set and its averages: the rotation-vector point
+// cloud inside the ball of radius pi, labelled axes, each method's average as a
+// marker and an axis line, legend, colour bar, title. Owns a vtkRenderer only:
+// no window, no Qt, so `rotavg render` and the GUI show the same scene.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rotavg/core/methods.hpp"
+#include "rotavg/core/rotation_set.hpp"
+
+class vtkRenderer;
+
+namespace rotavg::render {
+
+enum class ColorBy { angle, residual, index, none };
+
+// Parses "angle", "residual:ID", "index", "none"; sets residual_method for
+// "residual:ID". Throws std::invalid_argument naming the bad value.
+ColorBy parse_color_by(std::string_view text, std::string* residual_method);
+
+struct SceneOptions {
+  std::vector<std::string> methods;  // ids whose averages are drawn, in this order
+  ColorBy color_by = ColorBy::angle;
+  std::string residual_method;  // for ColorBy::residual
+  double point_size = 4;        // pixels; grows in proportion in images over 900 px
+  bool show_ball = true, show_axes = true, show_grid = true, show_legend = true;
+  bool show_results_text = false;
+  double axis_length = 1.3;  // method axis lines, as a multiple of the cloud radius
+  std::string title;
+};
+
+struct Rgb {
+  double r, g, b;  // 0..1
+};
+
+// One fixed colour-blind-safe colour per method id (Okabe-Ito palette), used
+// by the scene, the GUI's swatches and the legend. Unknown ids get grey.
+Rgb method_color(std::string_view id);
+// Colour of the plain point cloud (ColorBy::none).
+Rgb cloud_color();
+
+// The named views: "iso", "+x", "-x", "+y", "-y", "+z", "-z".
+const std::vector<std::string>& view_names();
+
+class Scene {
+ public:
+  Scene();
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  // `results` may hold any methods; those named in SceneOptions::methods are
+  // drawn. A method with status failed is named in the legend as failed and
+  // not drawn. The data is shared with clones, not copied again.
+  void set_data(const RotationSet& set, const std::vector<MethodResult>& results);
+  // Throws std::invalid_argument for a non-positive point size or axis length;
+  // a residual colouring whose method has no result (or failed) is drawn as
+  // ColorBy::none.
+  void set_options(const SceneOptions& options);
+  const SceneOptions& options() const;
+
+  vtkRenderer* renderer() const;  // add to any vtkRenderWindow
+
+  // Automatic camera: iso direction, the cloud, the pi ball and every axis
+  // line in view.
+  void reset_camera();
+  // Throws std::invalid_argument for a name not in view_names().
+  void apply_view(std::string_view name);
+  void set_camera(const Vec3& position, const Vec3& focal, const Vec3& up);
+
+  // The sample under display coordinates (VTK convention: origin bottom-left)
+  // of the window the renderer is in, if any.
+  std::optional<std::size_t> pick_sample(int x, int y);
+
+  // Radius of the cloud (max |phi| over the samples; 0 for no data), radians.
+  double cloud_radius() const;
+
+  // A new scene with the same data (shared, not copied), options and camera,
+  // for rendering into another window (snapshots) without touching this one.
+  std::unique_ptr<Scene> clone() const;
+
+ private:
+  friend struct SceneInternals;  // snapshot.cpp: vector export switches
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rotavg::render

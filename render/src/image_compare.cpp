@@ -1,0 +1,111 @@
+// Thresholded per-pixel comparison with a shift tolerance, and PNG I/O for it.
+#include "rotavg/render/image_compare.hpp"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace rotavg::render {
+
+namespace {
+
+bool close(const unsigned char* a, const unsigned char* b, int threshold) {
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(int(a[c]) - int(b[c])) > threshold) return false;
+  return true;
+}
+
+// Is pixel (x, y) of `a` matched by some pixel of `b` within `radius`?
+bool matched(const Image& a, const Image& b, int x, int y, int radius, int threshold) {
+  const unsigned char* p = &a.rgb[(std::size_t(y) * a.width + x) * 3];
+  for (int dy = -radius; dy <= radius; ++dy) {
+    const int yy = y + dy;
+    if (yy < 0 || yy >= b.height) continue;
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const int xx = x + dx;
+      if (xx < 0 || xx >= b.width) continue;
+      if (close(p, &b.rgb[(std::size_t(yy) * b.width + xx) * 3], threshold)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+CompareResult compare_images(const Image& expected, const Image& actual,
+                             const CompareOptions& options) {
+  CompareResult result;
+  result.same_size = expected.width == actual.width && expected.height == actual.height &&
+                     expected.rgb.size() == actual.rgb.size();
+  if (!result.same_size) {
+    result.differing = std::size_t(std::max(expected.width, actual.width)) *
+                       std::max(expected.height, actual.height);
+    return result;
+  }
+  result.diff = expected;
+  for (int y = 0; y < expected.height; ++y) {
+    for (int x = 0; x < expected.width; ++x) {
+      unsigned char* d = &result.diff.rgb[(std::size_t(y) * expected.width + x) * 3];
+      // Both ways: a line missing from `actual` and a line added to it.
+      const bool differs = !matched(expected, actual, x, y, options.radius, options.threshold) ||
+                           !matched(actual, expected, x, y, options.radius, options.threshold);
+      if (differs) {
+        ++result.differing;
+        d[0] = 255;
+        d[1] = d[2] = 0;
+      } else {
+        for (int c = 0; c < 3; ++c) d[c] = static_cast<unsigned char>(191 + d[c] / 4);
+      }
+    }
+  }
+  result.passed = result.differing <= options.max_differing;
+  return result;
+}
+
+Image read_png(const std::string& path) {
+  if (!std::ifstream(path)) throw std::runtime_error("cannot read '" + path + "'");
+  vtkNew<vtkPNGReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+    throw std::runtime_error("not a PNG file: '" + path + "'");
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* data = reader->GetOutput();
+  const int* dims = data->GetDimensions();
+  const int comps = data->GetNumberOfScalarComponents();
+  if (data->GetScalarType() != VTK_UNSIGNED_CHAR || comps < 3)
+    throw std::runtime_error("unsupported PNG (need 8-bit RGB or RGBA): '" + path + "'");
+  Image image;
+  image.width = dims[0];
+  image.height = dims[1];
+  image.rgb.resize(std::size_t(image.width) * image.height * 3);
+  const auto* src = static_cast<const unsigned char*>(data->GetScalarPointer());
+  for (int y = 0; y < image.height; ++y)  // VTK rows bottom to top
+    for (int x = 0; x < image.width; ++x)
+      std::memcpy(&image.rgb[(std::size_t(y) * image.width + x) * 3],
+                  src + (std::size_t(image.height - 1 - y) * image.width + x) * comps, 3);
+  return image;
+}
+
+void write_png(const Image& image, const std::string& path) {
+  vtkNew<vtkImageData> data;
+  data->SetDimensions(image.width, image.height, 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* dst = static_cast<unsigned char*>(data->GetScalarPointer());
+  const std::size_t row = std::size_t(image.width) * 3;
+  for (int y = 0; y < image.height; ++y)
+    std::memcpy(dst + row * (image.height - 1 - y), image.rgb.data() + row * y, row);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(data);
+  writer->Write();
+  if (writer->GetErrorCode() != 0) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+}  // namespace rotavg::render

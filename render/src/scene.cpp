@@ -1,0 +1,444 @@
+// Scene: holds the data and options, builds the actors lazily at the first
+// render after a change, and lays out text and the camera for the size of the
+// window it is rendered in.
+#include "rotavg/render/scene.hpp"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkMapper.h>
+#include <vtkNew.h>
+#include <vtkPointPicker.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "scene_actors.hpp"
+#include "scene_internals.hpp"
+#include "vector_overlay.hpp"
+#include "views.hpp"
+
+namespace rotavg::render {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+}  // namespace
+
+struct Scene::Impl {
+  std::shared_ptr<const RotationSet> set = std::make_shared<RotationSet>();
+  std::shared_ptr<const std::vector<MethodResult>> results =
+      std::make_shared<std::vector<MethodResult>>();
+  std::shared_ptr<const std::vector<Vec3>> phi = std::make_shared<std::vector<Vec3>>();
+  double radius = 0.0;
+  SceneOptions options;
+
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkCallbackCommand> on_start;
+  bool dirty = true;
+  std::optional<std::string> pending_view = std::string("iso");
+
+  // Pieces whose size follows the window.
+  vtkSmartPointer<vtkActor> cloud;
+  std::vector<vtkSmartPointer<vtkActor>> lines;
+  vtkSmartPointer<vtkActor> ball;
+  vtkSmartPointer<vtkTextActor> title, results_text, note;
+  vtkSmartPointer<vtkScalarBarActor> bar;
+  vtkSmartPointer<vtkCubeAxesActor> axes;
+  std::vector<vtkSmartPointer<vtkActor>> markers;
+  vtkNew<detail::VectorOverlay> vectors;
+  bool raster_without_vectors = false;
+  // Every prop the scene added, so a rebuild leaves props of others (the GUI's
+  // highlights, say) in the renderer.
+  std::vector<vtkSmartPointer<vtkProp>> owned;
+
+  void add(vtkProp* prop) {
+    owned.emplace_back(prop);
+    renderer->AddViewProp(prop);
+  }
+
+  Impl() {
+    // Coinciding averages (ri-m = ri-rv, eu-svd = eu-pd) are separated by
+    // per-method depth offsets; VTK applies them only in this global mode.
+    vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+    renderer->SetBackground(1, 1, 1);
+    on_start->SetClientData(this);
+    on_start->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      static_cast<Impl*>(self)->prepare_frame();
+    });
+    renderer->AddObserver(vtkCommand::StartEvent, on_start);
+  }
+  // A window may still hold the renderer: it must not call back into us.
+  ~Impl() { renderer->RemoveObserver(on_start); }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  const MethodResult* result(std::string_view id) const {
+    for (const auto& r : *results)
+      if (r.id == id) return &r;
+    return nullptr;
+  }
+
+  // Half-length of the method axis lines.
+  double line_half_length() const {
+    double r = radius;
+    for (const auto& id : options.methods)
+      if (const auto* m = result(id)) r = std::max(r, rotvec_from_quat(m->rotation).norm());
+    return options.axis_length * std::max(r, 0.1 * kPi);
+  }
+
+  // Half-size of the axes box: the pi ball when it is shown, else the content.
+  double axes_half() const {
+    if (options.show_ball) return kPi;
+    return std::max(line_half_length(), radius);
+  }
+
+  std::array<double, 6> bounds() const {
+    const double h = std::max({line_half_length(), radius, axes_half()});
+    return {-h, h, -h, h, -h, h};
+  }
+
+  void rebuild();
+  void prepare_frame();
+  void fit_camera(const std::string& view);
+  std::vector<double> scalars(std::string* bar_title) const;
+};
+
+std::vector<double> Scene::Impl::scalars(std::string* bar_title) const {
+  const auto& s = *set;
+  std::vector<double> v;
+  switch (options.color_by) {
+    case ColorBy::angle:
+      *bar_title = "angle (rad)";
+      v.reserve(s.size());
+      for (const auto& p : *phi) v.push_back(p.norm());
+      break;
+    case ColorBy::index:
+      *bar_title = "sample index";
+      v.reserve(s.size());
+      for (std::size_t i = 0; i < s.size(); ++i) v.push_back(double(i));
+      break;
+    case ColorBy::residual: {
+      const auto* m = result(options.residual_method);
+      if (!m || m->status == Status::failed || s.size() == 0) break;
+      *bar_title = "residual to\n" + m->id + " (rad)";
+      v = residual_angles(s, m->rotation);
+      break;
+    }
+    case ColorBy::none:
+      break;
+  }
+  return v;
+}
+
+void Scene::Impl::rebuild() {
+  for (auto& prop : owned) renderer->RemoveViewProp(prop);
+  owned.clear();
+  lines.clear();
+  cloud = nullptr;
+  ball = nullptr;
+  title = results_text = note = nullptr;
+  bar = nullptr;
+  axes = nullptr;
+  markers.clear();
+  vectors->geometry = {};
+
+  if (options.show_ball) {
+    ball = detail::make_ball(kPi);
+    add(ball);
+  }
+  if (options.show_axes || options.show_grid) {
+    axes = detail::make_axes(axes_half(), renderer->GetActiveCamera(), options.show_grid);
+    if (!options.show_axes) {  // grid only
+      axes->XAxisLabelVisibilityOff();
+      axes->YAxisLabelVisibilityOff();
+      axes->ZAxisLabelVisibilityOff();
+      axes->XAxisTickVisibilityOff();
+      axes->YAxisTickVisibilityOff();
+      axes->ZAxisTickVisibilityOff();
+    }
+    add(axes);
+  }
+
+  std::string bar_title;
+  const std::vector<double> values = scalars(&bar_title);
+  vtkSmartPointer<vtkLookupTable> lut;
+  if (!values.empty()) {
+    auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
+    double lo = *lo_it, hi = *hi_it;
+    if (hi - lo < 1e-9) {  // one value: centre it on a readable range
+      const double pad = options.color_by == ColorBy::index ? 0.5 : std::max(0.05, 0.05 * lo);
+      lo -= pad;
+      hi += pad;
+    }
+    lut = detail::make_colormap(lo, hi);
+  }
+  auto& vg = vectors->geometry;
+  if (options.show_ball) {  // the ball's circles as segments, for vector export
+    auto* data = vtkPolyData::SafeDownCast(ball->GetMapper()->GetInput());
+    auto* cells = data->GetLines();
+    const Rgb c{0.80, 0.82, 0.86};
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    cells->InitTraversal();
+    while (cells->GetNextCell(n, ids))
+      for (vtkIdType k = 0; k + 1 < n; ++k) {
+        Vec3 a, b;
+        data->GetPoint(ids[k], a.data());
+        data->GetPoint(ids[k + 1], b.data());
+        vg.segments.push_back({a, b, c, false});
+      }
+  }
+  if (set->size() > 0) {
+    cloud = detail::make_cloud(*phi, values, lut, options.point_size);
+    add(cloud);
+    for (std::size_t i = 0; i < phi->size(); ++i) {
+      Rgb c = cloud_color();
+      if (lut) lut->GetColor(values[i], &c.r);
+      vg.dots.push_back({(*phi)[i], c, options.point_size / 2, false});
+      vg.marker_radius_world.push_back(0.0);
+    }
+  }
+
+  // Methods: marker at the average rotation vector and its axis line (Figs. 1, 4).
+  std::vector<detail::LegendEntry> entries;
+  std::string results_lines;
+  const double half = line_half_length();
+  const double marker = 0.045 * (bounds()[1] - bounds()[0]) / 2;
+  int layer = 0;
+  for (const auto& id : options.methods) {
+    const auto* m = result(id);
+    if (!m) continue;
+    ++layer;
+    const auto* info = find_method(id);
+    const std::string eq = info ? " (" + info->equation + ")" : "";
+    if (m->status == Status::failed) {
+      entries.push_back({id + eq + ": failed", method_color(id)});
+      results_lines += id + ": failed";
+      if (!m->message.empty()) results_lines += " (" + m->message + ")";
+      results_lines += "\n";
+      continue;
+    }
+    const AxisAngle aa = axis_angle_from_quat(m->rotation);
+    const Vec3 v = rotvec_from_quat(m->rotation);
+    markers.push_back(detail::make_marker(id, v, marker, layer));
+    add(markers.back());
+    vg.dots.push_back({v, method_color(id), 0.0, true});
+    vg.marker_radius_world.push_back(0.5 * marker);
+    if (aa.angle > 1e-12) {
+      lines.push_back(detail::make_axis_line(aa.axis, half, method_color(id), layer));
+      add(lines.back());
+      constexpr int pieces = 24;  // short pieces sort well against the points
+      for (int k = 0; k < pieces; ++k) {
+        const Vec3 a = (-1 + 2.0 * k / pieces) * half * aa.axis;
+        const Vec3 b = (-1 + 2.0 * (k + 1) / pieces) * half * aa.axis;
+        vg.segments.push_back({a, b, method_color(id), true});
+      }
+    }
+    entries.push_back(
+        {id + eq + (m->status == Status::ok ? "" : ": not converged"), method_color(id)});
+    results_lines += id + ": " + fixed(aa.angle, 4) + " rad (" + fixed(aa.angle * 180 / kPi, 2) +
+                     " deg) about [" + fixed(aa.axis.x(), 4) + ", " + fixed(aa.axis.y(), 4) + ", " +
+                     fixed(aa.axis.z(), 4) + "]\n";
+  }
+
+  if (options.show_legend && !entries.empty()) {
+    auto legend = detail::make_legend(entries);
+    const double h = std::min(0.05 * entries.size(), 0.42);
+    legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    legend->GetPositionCoordinate()->SetValue(0.74, 0.92 - h);
+    legend->GetPosition2Coordinate()->SetValue(0.25, h);
+    add(legend);
+  }
+  if (options.show_legend && lut) {
+    bar = detail::make_color_bar(lut, bar_title);
+    bar->SetLabelFormat(options.color_by == ColorBy::index ? "%.0f" : "%.3f");
+    bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    bar->GetPositionCoordinate()->SetValue(0.87, 0.08);
+    bar->SetWidth(0.11);
+    bar->SetHeight(0.36);
+    bar->SetBarRatio(0.3);
+    add(bar);
+  }
+  if (options.show_legend && set->size() > 0) {
+    note = detail::make_text(
+        "Points: rotation vectors phi = angle * axis, |phi| <= pi. Near |phi| = pi (antipodal "
+        "shell),\nphi and -phi (2 pi - |phi|) / |phi| are the same rotation; points stay at "
+        "their phi.",
+        0.01, 0.935, 0, 2, false);
+    add(note);
+  }
+  if (!options.title.empty()) {
+    title = detail::make_text(options.title, 0.5, 0.985, 1, 2, true);
+    add(title);
+  }
+  if (options.show_results_text && !results_lines.empty()) {
+    results_lines.pop_back();
+    results_text = detail::make_text(results_lines, 0.01, 0.01, 0, 0, false);
+    results_text->GetTextProperty()->SetFontFamilyToCourier();
+    add(results_text);
+  }
+  add(vectors);
+  dirty = false;
+}
+
+void Scene::Impl::prepare_frame() {
+  if (dirty) rebuild();
+  const int* size = renderer->GetSize();
+  const double unit = std::max(1.0, std::min(size[0] / (4.0 / 3.0), double(size[1])));
+  auto font = [&](double f) { return std::max(9, int(std::lround(f * unit))); };
+  if (title) title->GetTextProperty()->SetFontSize(font(0.034));
+  if (results_text) results_text->GetTextProperty()->SetFontSize(font(0.02));
+  if (note) note->GetTextProperty()->SetFontSize(font(0.016));
+  if (bar) {
+    bar->GetTitleTextProperty()->SetFontSize(font(0.022));
+    bar->GetLabelTextProperty()->SetFontSize(font(0.02));
+    bar->SetVerticalTitleSeparation(font(0.012));
+  }
+  if (axes) {  // its text and offsets are in pixels: keep them in proportion
+    axes->SetScreenSize(std::max(8.5, 11.0 * unit / 800));
+    axes->SetLabelOffset(std::max(9.0, 14.0 * unit / 800));
+    axes->SetTitleOffset(std::max(12.0, 20.0 * unit / 800));
+  }
+  const double line_width = std::max(2.0, std::round(unit / 400));
+  const double ball_width = std::max(1.0, std::round(unit / 1200));
+  for (auto& l : lines) l->GetProperty()->SetLineWidth(line_width);
+  if (ball) ball->GetProperty()->SetLineWidth(ball_width);
+  // Points keep their pixel size up to window-sized views and grow with
+  // larger exports, so a 4000-pixel figure looks like the screen, only finer.
+  const double point_scale = std::max(1.0, unit / 900);
+  if (cloud) cloud->GetProperty()->SetPointSize(options.point_size * point_scale);
+  vectors->geometry.point_scale = point_scale;
+  vectors->geometry.line_width_px = line_width;
+  vectors->geometry.ball_width_px = ball_width;
+  // While GL2PS exports, the vector overlay draws these; the raster under it
+  // (the exporter's background pass) must not have them too.
+  const bool show_raster = !(raster_without_vectors || detail::VectorOverlay::exporting());
+  if (cloud) cloud->SetVisibility(show_raster);
+  if (ball) ball->SetVisibility(show_raster);
+  for (auto& l : lines) l->SetVisibility(show_raster);
+  for (auto& m : markers) m->SetVisibility(show_raster);
+  // Shift the 3-D figure left and up, clear of the legend and the note.
+  const bool overlays = options.show_legend;
+  renderer->GetActiveCamera()->SetWindowCenter(overlays ? 0.14 : 0.0, overlays ? -0.1 : 0.0);
+  if (pending_view) {
+    fit_camera(*pending_view);
+    pending_view.reset();
+  }
+  if (axes) {  // an axis seen end-on is a clutter of ticks in one spot: hide it
+    double d[3];
+    renderer->GetActiveCamera()->GetDirectionOfProjection(d);
+    axes->SetXAxisVisibility(std::abs(d[0]) < 0.995);
+    axes->SetYAxisVisibility(std::abs(d[1]) < 0.995);
+    axes->SetZAxisVisibility(std::abs(d[2]) < 0.995);
+  }
+  auto b = bounds();
+  renderer->ResetCameraClippingRange(b.data());
+}
+
+void Scene::Impl::fit_camera(const std::string& view) {
+  const detail::ViewDirection d = detail::view_direction(view);
+  auto* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(d.towards_camera.data());
+  camera->SetViewUp(d.up.data());
+  camera->SetViewAngle(30);
+  auto b = bounds();
+  renderer->ResetCamera(b.data());
+  camera->Zoom(0.98);  // room for the tick labels outside the box
+}
+
+Scene::Scene() : impl_(std::make_unique<Impl>()) {}
+Scene::~Scene() = default;
+
+void Scene::set_data(const RotationSet& set, const std::vector<MethodResult>& results) {
+  auto phi = std::make_shared<std::vector<Vec3>>();
+  phi->reserve(set.size());
+  double r = 0.0;
+  for (const auto& q : set.rotations) {
+    phi->push_back(rotvec_from_quat(q));
+    r = std::max(r, phi->back().norm());
+  }
+  impl_->set = std::make_shared<const RotationSet>(set);
+  impl_->results = std::make_shared<const std::vector<MethodResult>>(results);
+  impl_->phi = std::move(phi);
+  impl_->radius = r;
+  impl_->dirty = true;
+}
+
+void Scene::set_options(const SceneOptions& options) {
+  if (!(options.point_size > 0) || !std::isfinite(options.point_size))
+    throw std::invalid_argument("point size must be positive");
+  if (!(options.axis_length > 0) || !std::isfinite(options.axis_length))
+    throw std::invalid_argument("axis length must be positive");
+  impl_->options = options;
+  impl_->dirty = true;
+}
+
+const SceneOptions& Scene::options() const { return impl_->options; }
+vtkRenderer* Scene::renderer() const { return impl_->renderer; }
+double Scene::cloud_radius() const { return impl_->radius; }
+
+void Scene::reset_camera() { impl_->pending_view = std::string("iso"); }
+
+void Scene::apply_view(std::string_view name) {
+  detail::view_direction(name);  // validates
+  impl_->pending_view = std::string(name);
+}
+
+void Scene::set_camera(const Vec3& position, const Vec3& focal, const Vec3& up) {
+  const Vec3 dir = focal - position;
+  if (!position.allFinite() || !focal.allFinite() || !up.allFinite())
+    throw std::invalid_argument("camera: coordinates must be finite");
+  if (dir.norm() < 1e-12) throw std::invalid_argument("camera: position equals focal point");
+  if (up.norm() < 1e-12 || dir.normalized().cross(up.normalized()).norm() < 1e-6)
+    throw std::invalid_argument("camera: up vector is zero or parallel to the view direction");
+  auto* camera = impl_->renderer->GetActiveCamera();
+  camera->SetPosition(position.data());
+  camera->SetFocalPoint(focal.data());
+  camera->SetViewUp(up.data());
+  camera->OrthogonalizeViewUp();
+  impl_->pending_view.reset();
+}
+
+std::optional<std::size_t> Scene::pick_sample(int x, int y) {
+  if (!impl_->cloud || !impl_->renderer->GetRenderWindow()) return std::nullopt;
+  vtkNew<vtkPointPicker> picker;
+  picker->SetTolerance(0.01);
+  picker->PickFromListOn();
+  picker->AddPickList(impl_->cloud);
+  if (!picker->Pick(x, y, 0, impl_->renderer)) return std::nullopt;
+  const vtkIdType id = picker->GetPointId();
+  if (id < 0 || std::size_t(id) >= impl_->set->size()) return std::nullopt;
+  return std::size_t(id);
+}
+
+void SceneInternals::set_raster_without_vectors(Scene& scene, bool on) {
+  scene.impl_->raster_without_vectors = on;
+}
+
+std::unique_ptr<Scene> Scene::clone() const {
+  auto copy = std::make_unique<Scene>();
+  copy->impl_->set = impl_->set;
+  copy->impl_->results = impl_->results;
+  copy->impl_->phi = impl_->phi;
+  copy->impl_->radius = impl_->radius;
+  copy->impl_->options = impl_->options;
+  copy->impl_->pending_view = impl_->pending_view;
+  copy->impl_->renderer->GetActiveCamera()->DeepCopy(impl_->renderer->GetActiveCamera());
+  return copy;
+}
+
+}  // namespace rotavg::render

@@ -1,0 +1,296 @@
+// Builders for the pieces of the figure: cloud, pi ball, axes, method markers
+// and axis lines, legend, colour bar, text.
+#include "scene_actors.hpp"
+
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkPlatonicSolidSource.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
+
+namespace rotavg::render::detail {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+const Rgb kText{0.15, 0.15, 0.15};
+
+void set_color(vtkProperty* p, Rgb c) { p->SetColor(c.r, c.g, c.b); }
+void set_color(vtkTextProperty* p, Rgb c) { p->SetColor(c.r, c.g, c.b); }
+
+vtkSmartPointer<vtkActor> actor_for(vtkPolyData* data) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(data);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+}  // namespace
+
+vtkSmartPointer<vtkActor> make_cloud(const std::vector<Vec3>& points,
+                                     const std::vector<double>& scalars, vtkLookupTable* lut,
+                                     double point_size) {
+  const auto n = static_cast<vtkIdType>(points.size());
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i) pts->SetPoint(i, points[i].data());
+  // One vertex cell per point, written straight into the cell array.
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto conn = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfValues(n + 1);
+  conn->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i <= n; ++i) offsets->SetValue(i, i);
+  for (vtkIdType i = 0; i < n; ++i) conn->SetValue(i, i);
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  verts->SetData(offsets, conn);
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(pts);
+  data->SetVerts(verts);
+
+  auto actor = actor_for(data);
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  if (!scalars.empty() && lut) {
+    auto values = vtkSmartPointer<vtkDoubleArray>::New();
+    values->SetName("value");
+    values->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i) values->SetValue(i, scalars[i]);
+    data->GetPointData()->SetScalars(values);
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUsePointData();
+    mapper->SetLookupTable(lut);
+    mapper->UseLookupTableScalarRangeOn();
+  } else {
+    set_color(actor->GetProperty(), cloud_color());
+  }
+  actor->GetProperty()->SetPointSize(point_size);
+  actor->GetProperty()->RenderPointsAsSpheresOn();
+  actor->GetProperty()->SetAmbient(0.45);  // shaded dots, colours close to the bar
+  actor->GetProperty()->SetDiffuse(0.65);
+  return actor;
+}
+
+vtkSmartPointer<vtkActor> make_ball(double radius) {
+  // Meridians every 30 degrees and parallels every 30 degrees of latitude.
+  constexpr int segments = 96;
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  auto add_circle = [&](auto point_at) {
+    lines->InsertNextCell(segments + 1);
+    for (int k = 0; k <= segments; ++k) {
+      const Vec3 p = point_at(2 * kPi * k / segments);
+      lines->InsertCellPoint(pts->InsertNextPoint(p.data()));
+    }
+  };
+  for (int m = 0; m < 6; ++m) {
+    const double lon = kPi * m / 6;
+    add_circle([&](double t) {
+      return Vec3(radius * std::cos(t) * std::cos(lon), radius * std::cos(t) * std::sin(lon),
+                  radius * std::sin(t));
+    });
+  }
+  for (int p = -2; p <= 2; ++p) {
+    const double lat = kPi * p / 6, r = radius * std::cos(lat), z = radius * std::sin(lat);
+    add_circle([&](double t) { return Vec3(r * std::cos(t), r * std::sin(t), z); });
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(pts);
+  data->SetLines(lines);
+  auto actor = actor_for(data);
+  set_color(actor->GetProperty(), Rgb{0.80, 0.82, 0.86});
+  actor->GetProperty()->LightingOff();
+  actor->GetProperty()->SetLineWidth(1);
+  actor->PickableOff();
+  return actor;
+}
+
+vtkSmartPointer<vtkCubeAxesActor> make_axes(double half, vtkCamera* camera, bool grid) {
+  auto axes = vtkSmartPointer<vtkCubeAxesActor>::New();
+  axes->SetBounds(-half, half, -half, half, -half, half);
+  axes->SetCamera(camera);
+  axes->SetXTitle("x (rad)");
+  axes->SetYTitle("y (rad)");
+  axes->SetZTitle("z (rad)");
+  axes->SetFlyModeToOuterEdges();
+  axes->SetTickLocationToOutside();
+  axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
+  axes->SetDrawXGridlines(grid);
+  axes->SetDrawYGridlines(grid);
+  axes->SetDrawZGridlines(grid);
+  axes->SetScreenSize(12.0);
+  axes->SetLabelOffset(14.0);
+  axes->SetTitleOffset(18.0);
+  const Rgb axis_color{0.35, 0.35, 0.35}, grid_color{0.88, 0.88, 0.88};
+  for (int i = 0; i < 3; ++i) {
+    set_color(axes->GetTitleTextProperty(i), kText);
+    set_color(axes->GetLabelTextProperty(i), kText);
+  }
+  set_color(axes->GetXAxesLinesProperty(), axis_color);
+  set_color(axes->GetYAxesLinesProperty(), axis_color);
+  set_color(axes->GetZAxesLinesProperty(), axis_color);
+  set_color(axes->GetXAxesGridlinesProperty(), grid_color);
+  set_color(axes->GetYAxesGridlinesProperty(), grid_color);
+  set_color(axes->GetZAxesGridlinesProperty(), grid_color);
+  axes->PickableOff();
+  return axes;
+}
+
+vtkSmartPointer<vtkActor> make_marker(std::string_view id, const Vec3& position, double size,
+                                      int layer) {
+  // A distinct shape per method, so markers differ without colour too.
+  vtkSmartPointer<vtkPolyDataAlgorithm> source;
+  auto solid = [&](int type) {
+    auto s = vtkSmartPointer<vtkPlatonicSolidSource>::New();
+    s->SetSolidType(type);
+    source = s;
+  };
+  if (id == "eu-svd")
+    solid(VTK_SOLID_CUBE);
+  else if (id == "eu-pd")
+    solid(VTK_SOLID_OCTAHEDRON);
+  else if (id == "ri-m")
+    solid(VTK_SOLID_ICOSAHEDRON);
+  else if (id == "qaa")
+    solid(VTK_SOLID_TETRAHEDRON);
+  else if (id == "rva")
+    solid(VTK_SOLID_DODECAHEDRON);
+  else {
+    auto s = vtkSmartPointer<vtkSphereSource>::New();
+    s->SetThetaResolution(24);
+    s->SetPhiResolution(16);
+    s->SetRadius(0.5);
+    source = s;
+  }
+  auto transform = vtkSmartPointer<vtkTransform>::New();
+  transform->Translate(position.data());
+  transform->Scale(size, size, size);
+  auto place = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
+  place->SetInputConnection(source->GetOutputPort());
+  place->SetTransform(transform);
+  place->Update();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->DeepCopy(place->GetOutput());
+  auto actor = actor_for(data);
+  actor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(0, 4.0 * layer);
+  set_color(actor->GetProperty(), method_color(id));
+  actor->GetProperty()->SetAmbient(0.35);
+  actor->GetProperty()->SetDiffuse(0.75);
+  actor->GetProperty()->EdgeVisibilityOn();
+  actor->GetProperty()->SetEdgeColor(0.1, 0.1, 0.1);
+  actor->PickableOff();
+  return actor;
+}
+
+vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, Rgb color,
+                                         int layer) {
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  const Vec3 a = -half_length * axis, b = half_length * axis;
+  pts->InsertNextPoint(a.data());
+  pts->InsertNextPoint(b.data());
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType ids[2] = {0, 1};
+  lines->InsertNextCell(2, ids);
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(pts);
+  data->SetLines(lines);
+  auto actor = actor_for(data);
+  actor->GetMapper()->SetRelativeCoincidentTopologyLineOffsetParameters(0, 4.0 * layer);
+  set_color(actor->GetProperty(), color);
+  actor->GetProperty()->LightingOff();
+  actor->GetProperty()->SetLineWidth(3);
+  actor->PickableOff();
+  return actor;
+}
+
+vtkSmartPointer<vtkLegendBoxActor> make_legend(const std::vector<LegendEntry>& entries) {
+  auto legend = vtkSmartPointer<vtkLegendBoxActor>::New();
+  legend->SetNumberOfEntries(static_cast<int>(entries.size()));
+  // Symbol: a short thick bar in the method's colour (cell scalars), so the
+  // entry's own colour can stay the dark text colour.
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    auto pts = vtkSmartPointer<vtkPoints>::New();
+    pts->InsertNextPoint(0, 0, 0);
+    pts->InsertNextPoint(1, 0, 0);
+    pts->InsertNextPoint(1, 0.3, 0);
+    pts->InsertNextPoint(0, 0.3, 0);
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    const vtkIdType quad[4] = {0, 1, 2, 3};
+    polys->InsertNextCell(4, quad);
+    auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    colors->SetNumberOfComponents(3);
+    const Rgb c = entries[i].color;
+    colors->InsertNextTuple3(std::lround(255 * c.r), std::lround(255 * c.g),
+                             std::lround(255 * c.b));
+    auto symbol = vtkSmartPointer<vtkPolyData>::New();
+    symbol->SetPoints(pts);
+    symbol->SetPolys(polys);
+    symbol->GetCellData()->SetScalars(colors);
+    double text[3] = {kText.r, kText.g, kText.b};
+    legend->SetEntry(static_cast<int>(i), symbol, ("  " + entries[i].text).c_str(), text);
+  }
+  legend->ScalarVisibilityOn();
+  legend->GetEntryTextProperty()->SetColor(kText.r, kText.g, kText.b);
+  legend->GetEntryTextProperty()->SetFontFamilyToArial();
+  legend->BorderOn();
+  legend->GetProperty()->SetColor(0.6, 0.6, 0.6);
+  legend->UseBackgroundOff();
+  legend->SetBackgroundColor(1, 1, 1);
+  legend->SetBackgroundOpacity(0.85);
+  legend->SetPadding(4);
+  legend->PickableOff();
+  return legend;
+}
+
+vtkSmartPointer<vtkScalarBarActor> make_color_bar(vtkLookupTable* lut, const std::string& title) {
+  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+  bar->SetLookupTable(lut);
+  bar->SetTitle(title.c_str());
+  bar->SetNumberOfLabels(5);
+  bar->SetLabelFormat("%.4g");
+  bar->SetOrientationToVertical();
+  bar->UnconstrainedFontSizeOn();
+  for (auto* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
+    set_color(p, kText);
+    p->ShadowOff();
+    p->ItalicOff();
+    p->SetFontFamilyToArial();
+  }
+  bar->GetTitleTextProperty()->BoldOn();
+  bar->SetTextPositionToPrecedeScalarBar();
+  bar->PickableOff();
+  return bar;
+}
+
+vtkSmartPointer<vtkTextActor> make_text(const std::string& text, double x, double y, int justify,
+                                        int vjustify, bool bold) {
+  auto actor = vtkSmartPointer<vtkTextActor>::New();
+  actor->SetInput(text.c_str());
+  actor->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  actor->SetPosition(x, y);
+  auto* p = actor->GetTextProperty();
+  set_color(p, kText);
+  p->SetFontFamilyToArial();
+  p->SetBold(bold);
+  p->SetBackgroundColor(1, 1, 1);  // readable where it overlaps the figure
+  p->SetBackgroundOpacity(0.8);
+  p->SetJustification(justify);
+  p->SetVerticalJustification(vjustify);
+  actor->PickableOff();
+  return actor;
+}
+
+}  // namespace rotavg::render::detail

@@ -1,0 +1,58 @@
+// Builders for the pieces of the figure. Internal to rotavg::render.
+#pragma once
+
+#include <vtkActor.h>
+#include <vtkCubeAxesActor.h>
+#include <vtkLegendBoxActor.h>
+#include <vtkLookupTable.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+
+#include <string>
+#include <vector>
+
+#include "rotavg/core/rotation.hpp"
+#include "rotavg/render/scene.hpp"
+
+class vtkCamera;
+
+namespace rotavg::render::detail {
+
+vtkSmartPointer<vtkLookupTable> make_colormap(double lo, double hi);
+
+// One vertex per rotation vector; coloured through `lut` when `scalars` is
+// non-empty, else plain cloud_color().
+vtkSmartPointer<vtkActor> make_cloud(const std::vector<Vec3>& points,
+                                     const std::vector<double>& scalars, vtkLookupTable* lut,
+                                     double point_size);
+
+// Faint wire sphere (meridians and parallels) of the given radius.
+vtkSmartPointer<vtkActor> make_ball(double radius);
+
+// Box axes over [-half, half]^3 with ticks in radians and optional grid.
+vtkSmartPointer<vtkCubeAxesActor> make_axes(double half, vtkCamera* camera, bool grid);
+
+// A method's average: a solid marker (shape by method) at its rotation vector.
+// `layer` (0 = front) breaks depth ties between methods that coincide, so the
+// same one is on top in every rendering path.
+vtkSmartPointer<vtkActor> make_marker(std::string_view id, const Vec3& position, double size,
+                                      int layer);
+// The average's axis as a line through the origin, from -half_length to
+// +half_length along `axis` (unit).
+vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, Rgb color,
+                                         int layer);
+
+struct LegendEntry {
+  std::string text;
+  Rgb color;
+};
+vtkSmartPointer<vtkLegendBoxActor> make_legend(const std::vector<LegendEntry>& entries);
+vtkSmartPointer<vtkScalarBarActor> make_color_bar(vtkLookupTable* lut, const std::string& title);
+
+// Text in normalized viewport coordinates; justification 0 left, 1 centre,
+// 2 right; vertical 0 bottom, 2 top.
+vtkSmartPointer<vtkTextActor> make_text(const std::string& text, double x, double y, int justify,
+                                        int vjustify, bool bold);
+
+}  // namespace rotavg::render::detail

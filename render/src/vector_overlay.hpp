@@ -1,0 +1,57 @@
+// Vector output of the 3-D figure for GL2PS. Debian's VTK 9.1 (OpenGL2)
+// vectorizes only text: polydata, 3-D or 2-D, reaches GL2PS as nothing. This
+// prop, during the exporter's capture pass, projects the points, lines and
+// markers to the window and hands them to GL2PS as paths, back to front.
+// Internal to rotavg::render.
+#pragma once
+
+#include <vtkProp.h>
+
+#include <vector>
+
+#include "rotavg/core/rotation.hpp"
+#include "rotavg/render/scene.hpp"
+
+namespace rotavg::render::detail {
+
+struct VectorGeometry {
+  struct Dot {
+    Vec3 at;
+    Rgb color;
+    double radius_px;  // on screen
+    bool outline;
+  };
+  struct Segment {
+    Vec3 a, b;
+    Rgb color;
+    bool method_line;  // else a line of the pi ball
+  };
+  std::vector<Dot> dots;
+  std::vector<double> marker_radius_world;  // per dot: > 0 means a world-size marker
+  std::vector<Segment> segments;
+  double line_width_px = 3, ball_width_px = 1;  // set per frame by the scene
+  double point_scale = 1;                       // multiplies Dot::radius_px
+};
+
+class VectorOverlay : public vtkProp {
+ public:
+  static VectorOverlay* New();
+  vtkTypeMacro(VectorOverlay, vtkProp);
+
+  VectorGeometry geometry;
+
+  int RenderOverlay(vtkViewport* viewport) override;
+
+  // True while the GL2PS exporter renders (background or capture pass).
+  static bool exporting();
+
+ protected:
+  VectorOverlay() = default;
+  ~VectorOverlay() override = default;
+
+ private:
+  VectorOverlay(const VectorOverlay&) = delete;
+  void operator=(const VectorOverlay&) = delete;
+};
+
+}  // namespace rotavg::render::detail

@@ -1,0 +1,55 @@
+# rotavg::render: image comparison, scene, snapshot (OSMesa), CLI and x11 tests.
+if(NOT TARGET rotavg_render)
+  return()
+endif()
+
+set(ROTAVG_SNAPSHOT_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/snapshot-output)
+# Sanitizer builds: Mesa's own leaks are suppressed (the rotavg children of
+# the CLI tests inherit this).
+set(ROTAVG_RENDER_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+
+# Headless: OSMesa. rotavg::render_osmesa goes first so its glX* definitions
+# and libOSMesa's gl* come before libGL's.
+add_executable(rotavg_render_tests
+    headless_main.cpp snapshot_cases.cpp snapshot_check.cpp
+    image_compare_test.cpp scene_test.cpp snapshot_test.cpp export_test.cpp)
+target_link_libraries(rotavg_render_tests PRIVATE rotavg::render_osmesa rotavg::render GTest::gtest)
+target_compile_definitions(rotavg_render_tests PRIVATE
+    ROTAVG_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"
+    ROTAVG_SNAPSHOT_OUTPUT_DIR="${ROTAVG_SNAPSHOT_OUTPUT_DIR}")
+gtest_discover_tests(rotavg_render_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
+
+# `rotavg render` end to end: exit codes, messages, no partial files.
+if(TARGET rotavg)
+  add_executable(rotavg_render_cli_tests render_cli_test.cpp)
+  target_link_libraries(rotavg_render_cli_tests PRIVATE rotavg::render GTest::gtest GTest::gtest_main)
+  target_compile_definitions(rotavg_render_cli_tests PRIVATE
+      ROTAVG_EXE="$<TARGET_FILE:rotavg>"
+      ROTAVG_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli-tmp")
+  add_dependencies(rotavg_render_cli_tests rotavg)
+  gtest_discover_tests(rotavg_render_cli_tests DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
+endif()
+
+# The x11 backend, cross-checked against the OSMesa baselines. Registered at
+# ctest time only when DISPLAY is set (run: xvfb-run -a ctest -L x11
+# --no-tests=error), so a headless run neither skips nor passes it.
+add_executable(rotavg_render_x11_tests
+    x11_main.cpp snapshot_cases.cpp snapshot_check.cpp x11_test.cpp)
+target_link_libraries(rotavg_render_x11_tests PRIVATE rotavg::render_osmesa rotavg::render GTest::gtest)
+target_compile_definitions(rotavg_render_x11_tests PRIVATE
+    ROTAVG_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"
+    ROTAVG_SNAPSHOT_OUTPUT_DIR="${ROTAVG_SNAPSHOT_OUTPUT_DIR}-x11"
+    $<$<TARGET_EXISTS:rotavg>:ROTAVG_EXE="$<TARGET_FILE:rotavg>">)
+if(TARGET rotavg)
+  add_dependencies(rotavg_render_x11_tests rotavg)
+endif()
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/x11_tests.cmake CONTENT
+"if(DEFINED ENV{DISPLAY} AND NOT \"\$ENV{DISPLAY}\" STREQUAL \"\")
+  add_test(render_x11 \"$<TARGET_FILE:rotavg_render_x11_tests>\")
+  set_tests_properties(render_x11 PROPERTIES LABELS x11 TIMEOUT 300
+                       ENVIRONMENT \"${ROTAVG_RENDER_TEST_ENV}\")
+endif()
+")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/x11_tests.cmake)

@@ -1,0 +1,84 @@
+// The snapshot scenes: the paper's Figs. 1 and 4, test case 2 by residual, a
+// single rotation, no methods, and the six axis views of one set.
+#include "snapshot_cases.hpp"
+
+#include <stdexcept>
+
+#include "rotavg/core/generators.hpp"
+#include "rotavg/core/methods.hpp"
+
+namespace rotavg::render::testing {
+
+namespace {
+
+std::vector<std::string> all_ids() {
+  std::vector<std::string> ids;
+  for (const auto& m : method_catalog()) ids.push_back(m.id);
+  return ids;
+}
+
+void show(Scene& scene, const RotationSet& set, SceneOptions options) {
+  const std::vector<std::string> ids = all_ids();
+  scene.set_data(set, average_all(ids, set));
+  scene.set_options(options);
+}
+
+SceneOptions with(std::vector<std::string> methods, std::string title, double point_size = 4) {
+  SceneOptions o;
+  o.methods = std::move(methods);
+  o.title = std::move(title);
+  o.point_size = point_size;
+  return o;
+}
+
+RotationSet case2() { return generate_case2(100, 0.2, case2_default_mean(), 7); }
+
+}  // namespace
+
+const std::vector<SnapshotCase>& snapshot_cases() {
+  static const std::vector<SnapshotCase> cases = [] {
+    std::vector<SnapshotCase> c;
+    c.push_back({"case3-all-methods", [](Scene& s) {
+                   show(s, generate_case3(), with(all_ids(), "Test case 3, all methods", 10));
+                 }});
+    c.push_back({"pendulum-all-methods", [](Scene& s) {
+                   auto o = with(all_ids(), "Pendulum (test case 4), all methods", 3);
+                   o.show_ball = false;  // frame the cloud, as the paper's Fig. 4
+                   o.color_by = ColorBy::index;
+                   show(s, generate_pendulum(), o);
+                 }});
+    c.push_back({"case2-residual", [](Scene& s) {
+                   auto o = with(all_ids(), "Test case 2, residual to ri-rv", 6);
+                   o.color_by = ColorBy::residual;
+                   o.residual_method = "ri-rv";
+                   show(s, case2(), o);
+                 }});
+    c.push_back({"single-rotation", [](Scene& s) {
+                   RotationSet one;
+                   one.rotations.push_back(quat_from_rotvec(Vec3(0.9, -0.6, 1.2)));
+                   auto o = with(all_ids(), "One rotation", 10);
+                   o.show_results_text = true;
+                   show(s, one, o);
+                 }});
+    c.push_back({"no-methods", [](Scene& s) {
+                   show(s, case2(), with({}, "Test case 2, no methods selected", 6));
+                 }});
+    for (const char* view : {"+x", "-x", "+y", "-y", "+z", "-z"}) {
+      std::string name = std::string("view") + (view[0] == '+' ? "-plus-" : "-minus-") + view[1];
+      c.push_back({name, [view](Scene& s) {
+                     show(s, case2(), with(all_ids(), std::string("Test case 2, view ") + view, 6));
+                     s.apply_view(view);
+                   }});
+    }
+    return c;
+  }();
+  return cases;
+}
+
+const SnapshotCase& snapshot_case(const std::string& name) {
+  for (const auto& c : snapshot_cases())
+    if (c.name == name) return c;
+  throw std::invalid_argument("no snapshot case " + name);
+}
+
+}  // namespace rotavg::render::testing

@@ -1,0 +1,31 @@
+# GUI tests: GoogleTest cases driving the real window with QTest (mouse
+# clicks, waits) on an X display. run-with-display.sh uses the current
+# DISPLAY or starts a private Xvfb, so plain `ctest` works headless too.
+if(NOT TARGET rotavg_widgets)
+  return()
+endif()
+find_package(Qt6 REQUIRED COMPONENTS Test)
+
+add_executable(rotavg_widgets_tests
+    test_main.cpp gui_test_util.cpp loader_test.cpp window_test.cpp view_test.cpp)
+target_link_libraries(rotavg_widgets_tests PRIVATE rotavg::widgets Qt6::Test GTest::gtest)
+set_target_properties(rotavg_widgets_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(rotavg_widgets_tests PRIVATE
+    ROTAVG_CLI="$<TARGET_FILE:rotavg>"
+    ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets")
+add_dependencies(rotavg_widgets_tests rotavg)
+# Every test (and the discovery run) goes through the display wrapper.
+set_target_properties(rotavg_widgets_tests PROPERTIES
+    CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh)
+gtest_discover_tests(rotavg_widgets_tests
+    TEST_PREFIX "widgets."
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx" TIMEOUT 300 LABELS gui)
+# The view and picking tests again at device pixel ratio 2.
+add_test(NAME widgets.Dpr2.ViewAndPicking
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh
+                 $<TARGET_FILE:rotavg_widgets_tests>
+                 --gtest_filter=View.*:Window.ClickingAPointSelectsThatSample)
+set_tests_properties(widgets.Dpr2.ViewAndPicking PROPERTIES
+    ENVIRONMENT "QT_SCALE_FACTOR=2;ROTAVG_EXPECT_DPR=2;QT_XCB_GL_INTEGRATION=xcb_glx"
+    TIMEOUT 300 LABELS gui)

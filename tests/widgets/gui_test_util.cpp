@@ -1,0 +1,81 @@
+#include "gui_test_util.hpp"
+
+#include <QApplication>
+#include <QScreen>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cstdlib>
+
+#include "rotavg/widgets/scene_view.hpp"
+
+namespace rotavg::test {
+
+std::unique_ptr<widgets::MainWindow> make_window() {
+  QSettings().clear();
+  auto w = std::make_unique<widgets::MainWindow>();
+  w->resize(1400, 900);
+  w->show();
+  (void)QTest::qWaitForWindowExposed(w.get(), 10000);
+  return w;
+}
+
+bool open_and_wait(widgets::MainWindow& w, const QString& path, const io::ReadOptions& o,
+                   int timeout_ms) {
+  QSignalSpy frame(&w, &widgets::MainWindow::frame_ready);
+  QSignalSpy failed(&w, &widgets::MainWindow::load_failed);
+  w.open_file(path, o);
+  const bool ok =
+      QTest::qWaitFor([&] { return frame.count() > 0 || failed.count() > 0; }, timeout_ms);
+  return ok && failed.count() == 0;
+}
+
+bool frame_after(widgets::MainWindow& w, const std::function<void()>& action, int timeout_ms) {
+  QSignalSpy spy(w.view(), &widgets::VtkView::frame_rendered);
+  action();
+  return spy.count() > 0 || spy.wait(timeout_ms);
+}
+
+int count_color(const QImage& image, const render::Rgb& color, int tolerance) {
+  const int r = int(color.r * 255 + 0.5), g = int(color.g * 255 + 0.5),
+            b = int(color.b * 255 + 0.5);
+  int n = 0;
+  const QImage img = image.convertToFormat(QImage::Format_RGB32);
+  for (int y = 0; y < img.height(); ++y) {
+    const QRgb* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb p = line[x];
+      if (std::abs(qRed(p) - r) <= tolerance && std::abs(qGreen(p) - g) <= tolerance &&
+          std::abs(qBlue(p) - b) <= tolerance) {
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
+int count_non_background(const QImage& image) {
+  const QImage img = image.convertToFormat(QImage::Format_RGB32);
+  const QRgb bg = img.pixel(0, img.height() - 1);
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) n += img.pixel(x, y) != bg;
+  return n;
+}
+
+QString temp_path(const QString& name) {
+  static QTemporaryDir dir;
+  return dir.filePath(name);
+}
+
+void screenshot(const QString& name) {
+  const QString dir = qEnvironmentVariable("ROTAVG_SCREENSHOT_DIR");
+  if (dir.isEmpty()) return;
+  QTest::qWait(150);  // let the dialogs paint
+  QGuiApplication::primaryScreen()->grabWindow(0).save(dir + "/" + name);
+}
+
+QString data_file(const QString& name) { return QStringLiteral(ROTAVG_TEST_DATA_DIR) + "/" + name; }
+
+}  // namespace rotavg::test

@@ -1,0 +1,35 @@
+// Helpers of the GUI tests: waiting for the window, finding colours in the
+// view's framebuffer, data files in a temporary directory.
+#pragma once
+
+#include <QImage>
+#include <QString>
+#include <functional>
+#include <memory>
+
+#include "rotavg/render/scene.hpp"
+#include "rotavg/widgets/main_window.hpp"
+
+namespace rotavg::test {
+
+// A shown main window with fresh settings.
+std::unique_ptr<widgets::MainWindow> make_window();
+// Opens through MainWindow::open_file (the File > Open path) and waits for
+// the load to end and a frame of it to be drawn; false on timeout/failure.
+bool open_and_wait(widgets::MainWindow& w, const QString& path, const io::ReadOptions& o = {},
+                   int timeout_ms = 60000);
+// Runs `action`, then waits for the view to render a new frame.
+bool frame_after(widgets::MainWindow& w, const std::function<void()>& action,
+                 int timeout_ms = 20000);
+// Pixels of `image` within `tolerance` (per channel, 0..255) of `color`.
+int count_color(const QImage& image, const render::Rgb& color, int tolerance = 12);
+// Pixels that differ from the image's corner (background) colour.
+int count_non_background(const QImage& image);
+// A writable temporary directory for the whole test program.
+QString temp_path(const QString& name);
+QString data_file(const QString& name);  // resources/datasets/NAME
+// With ROTAVG_SCREENSHOT_DIR set, saves the whole screen there as NAME
+// (tools/gui-screenshots.sh uses it for states only a test can reach).
+void screenshot(const QString& name);
+
+}  // namespace rotavg::test

@@ -1,0 +1,357 @@
+// The window as a user drives it: open samples, toggle methods, pick points,
+// bad files, exports, a 10^6-row load with progress, persistence.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProcess>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTest>
+#include <QTimer>
+#include <QUrl>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "gui_test_util.hpp"
+#include "rotavg/core/generators.hpp"
+#include "rotavg/core/io/write_rotations.hpp"
+#include "rotavg/core/results_json.hpp"
+#include "rotavg/core/rotation.hpp"
+#include "rotavg/render/image_compare.hpp"
+#include "rotavg/widgets/display_panel.hpp"
+#include "rotavg/widgets/format_dialog.hpp"
+#include "rotavg/widgets/methods_panel.hpp"
+#include "rotavg/widgets/sample_model.hpp"
+#include "rotavg/widgets/scene_view.hpp"
+
+using namespace rotavg;
+using widgets::MethodsPanel;
+
+namespace {
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+QString cell(const MethodsPanel& p, const std::string& id, int column) {
+  const auto* it = p.table()->item(MethodsPanel::row_of(id), column);
+  return it ? it->text() : QString();
+}
+
+// Changes display options as the panel does and waits for the new frame.
+bool set_display(widgets::MainWindow& w, const std::function<void(render::SceneOptions&)>& f) {
+  render::SceneOptions o;
+  w.display_panel()->apply_to(o);
+  f(o);
+  w.display_panel()->set_from(o);
+  return test::frame_after(w, [&] { emit w.display_panel()->changed(); });
+}
+}  // namespace
+
+TEST(Window, SamplesShowTheCoreLibrarysNumbers) {
+  auto w = test::make_window();
+  for (const char* name : {"case1", "case2", "case3", "pendulum"}) {
+    const QString path = widgets::MainWindow::sample_path(name);
+    ASSERT_TRUE(QFileInfo::exists(path)) << name;
+    ASSERT_TRUE(test::open_and_wait(*w, path)) << name << ": " << w->last_error().toStdString();
+    // Independently: the core library on the same file.
+    const io::ReadResult in = io::read_rotations(path.toStdString());
+    ASSERT_EQ(w->dataset()->input.set.size(), in.set.size());
+    for (const MethodInfo& m : method_catalog()) {
+      const MethodResult r = average(m.id, in.set);
+      EXPECT_EQ(cell(*w->methods_panel(), m.id, MethodsPanel::Status), to_string(r.status))
+          << name << " " << m.id;
+      if (r.status == Status::failed) {
+        EXPECT_EQ(cell(*w->methods_panel(), m.id, MethodsPanel::AngleDeg).toStdString(), r.message);
+        continue;
+      }
+      const AxisAngle aa = axis_angle_from_quat(r.rotation);
+      const double shown_deg = cell(*w->methods_panel(), m.id, MethodsPanel::AngleDeg).toDouble();
+      const double shown_rad = cell(*w->methods_panel(), m.id, MethodsPanel::AngleRad).toDouble();
+      EXPECT_NEAR(shown_deg, aa.angle * kDeg, 0.6e-4) << name << " " << m.id;
+      EXPECT_NEAR(shown_rad, aa.angle, 0.6e-6) << name << " " << m.id;
+      const double rms = cell(*w->methods_panel(), m.id, MethodsPanel::RmsDeg).toDouble();
+      EXPECT_NEAR(rms, r.residual.rms * kDeg, 0.6e-3) << name << " " << m.id;
+    }
+  }
+}
+
+TEST(Window, TogglingAMethodAddsAndRemovesItsColour) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+  // Only the method colours in the picture: no legend, plain points.
+  ASSERT_TRUE(set_display(*w, [](render::SceneOptions& o) {
+    o.show_legend = false;
+    o.color_by = render::ColorBy::none;
+  }));
+  const render::Rgb rva = render::method_color("rva");
+  const int before = test::count_color(w->view()->grabFramebuffer(), rva);
+  EXPECT_GT(before, 30);
+
+  auto* item = w->methods_panel()->table()->item(MethodsPanel::row_of("rva"), 0);
+  ASSERT_TRUE(test::frame_after(*w, [&] { item->setCheckState(Qt::Unchecked); }));
+  EXPECT_LT(test::count_color(w->view()->grabFramebuffer(), rva), before / 20);
+
+  ASSERT_TRUE(test::frame_after(*w, [&] { item->setCheckState(Qt::Checked); }));
+  EXPECT_GT(test::count_color(w->view()->grabFramebuffer(), rva), before * 9 / 10);
+}
+
+TEST(Window, ExportedFigureMatchesTheHeadlessRender) {
+  auto w = test::make_window();
+  const QString data = test::data_file("pendulum.csv");
+  ASSERT_TRUE(test::open_and_wait(*w, data));
+  const QString gui_png = test::temp_path("gui-export.png");
+  const QString ref_png = test::temp_path("headless.png");
+  w->export_figure(gui_png, 640, 480);
+  ASSERT_TRUE(QFileInfo::exists(gui_png));
+  // The headless path: `rotavg render` through OSMesa in its own process.
+  QProcess cli;
+  cli.start(ROTAVG_CLI, {"render", data, "-o", ref_png, "--size", "640x480"});
+  ASSERT_TRUE(cli.waitForFinished(120000));
+  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+  const render::Image expected = render::read_png(ref_png.toStdString());
+  const render::Image actual = render::read_png(gui_png.toStdString());
+  const render::CompareResult c = render::compare_images(expected, actual);
+  EXPECT_TRUE(c.same_size);
+  if (!c.passed) {
+    // Keep the evidence next to the test's output.
+    const QString dir = QDir::currentPath();
+    render::write_png(expected, (dir + "/export-expected.png").toStdString());
+    render::write_png(actual, (dir + "/export-actual.png").toStdString());
+    render::write_png(c.diff, (dir + "/export-diff.png").toStdString());
+    ADD_FAILURE() << c.differing << " differing pixels; see " << dir.toStdString()
+                  << "/export-{expected,actual,diff}.png";
+  }
+
+  // And a different figure is told apart (the comparison can fail).
+  ASSERT_TRUE(set_display(*w, [](render::SceneOptions& o) { o.show_ball = false; }));
+  const QString other = test::temp_path("gui-export-noball.png");
+  w->export_figure(other, 640, 480);
+  EXPECT_FALSE(render::compare_images(expected, render::read_png(other.toStdString())).passed);
+}
+
+TEST(Window, MalformedFileShowsAnErrorAndKeepsThePreviousDataSet) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case1.csv")));
+  const auto before = w->dataset();
+  const QString bad = test::temp_path("bad.csv");
+  {
+    QFile f(bad);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("qw,qx,qy,qz\n1,0,0,0\n0.5,0.5,zz,0.5\n");
+  }
+  QSignalSpy failed(w.get(), &widgets::MainWindow::load_failed);
+  w->open_file(bad);
+  ASSERT_TRUE(failed.wait(20000));
+  EXPECT_TRUE(w->last_error().startsWith(bad + ":3:")) << w->last_error().toStdString();
+  EXPECT_EQ(w->dataset(), before);
+  EXPECT_EQ(w->sample_model()->rowCount(), 50);
+  test::screenshot("gui-error.png");
+  bool dialog = false;
+  for (auto* box : w->findChildren<QMessageBox*>()) {
+    if (box->isVisible() && box->text().contains(":3:")) {
+      dialog = true;
+      box->close();
+    }
+  }
+  EXPECT_TRUE(dialog);
+  // The view still draws the old set.
+  ASSERT_TRUE(test::frame_after(*w, [&] { w->view()->request_render(); }));
+  EXPECT_GT(test::count_non_background(w->view()->grabFramebuffer()), 1000);
+}
+
+TEST(Window, ClickingAPointSelectsThatSample) {
+  auto w = test::make_window();
+  // Test case 3: three samples far apart, so a click has one answer.
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+  widgets::SceneView* view = w->view();
+  const render::Rgb marker{0.85, 0.0, 0.85};
+  EXPECT_EQ(test::count_color(view->grabFramebuffer(), marker, 40), 0);
+  for (std::size_t k : {std::size_t(2), std::size_t(0), std::size_t(1)}) {
+    const auto d = view->display_position(k);
+    ASSERT_TRUE(d);
+    const double dpr = view->devicePixelRatioF();
+    const int dev_h = int(std::lround(view->height() * dpr));
+    const QPoint logical(int(std::lround(d->x() / dpr)),
+                         int(std::lround((dev_h - 1 - d->y()) / dpr)));
+    QTest::mouseClick(view, Qt::LeftButton, {}, logical);
+    ASSERT_TRUE(view->selected()) << k;
+    EXPECT_EQ(*view->selected(), k);
+    EXPECT_EQ(w->sample_table()->currentIndex().row(), int(k));
+  }
+  // The selection marker is drawn (magenta, a colour no method uses).
+  ASSERT_TRUE(test::frame_after(*w, [&] { view->request_render(); }));
+  EXPECT_GT(test::count_color(view->grabFramebuffer(), marker, 40), 10);
+  // A click on empty space selects nothing new.
+  QTest::mouseClick(view, Qt::LeftButton, {}, QPoint(5, view->height() - 5));
+  EXPECT_EQ(*view->selected(), 1u);
+  // And the other way: choosing a table row highlights the sample.
+  w->sample_table()->selectRow(0);
+  ASSERT_TRUE(view->selected());
+  EXPECT_EQ(*view->selected(), 0u);
+}
+
+TEST(Window, MillionRowsLoadWithProgressAndAResponsiveWindow) {
+  const QString big = test::temp_path("million.csv");
+  io::write_rotations_file(big.toStdString(), generate_case2(1000000, 0.2, case2_default_mean(), 5),
+                           "quat-wxyz", "10^6 rows for the GUI test");
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+
+  std::vector<int> progress;
+  QObject::connect(w.get(), &widgets::MainWindow::progress_changed, [&](int p) {
+    if (p >= 30 && std::none_of(progress.begin(), progress.end(), [](int q) { return q >= 30; })) {
+      test::screenshot("gui-loading.png");
+    }
+    progress.push_back(p);
+  });
+  // A timer on the GUI thread: its ticks show the event loop keeps running.
+  using clock = std::chrono::steady_clock;
+  std::vector<clock::time_point> ticks;
+  QTimer timer;
+  QObject::connect(&timer, &QTimer::timeout, [&] { ticks.push_back(clock::now()); });
+  timer.start(10);
+  QSignalSpy loaded(w.get(), &widgets::MainWindow::dataset_loaded);
+  const auto start = clock::now();
+  w->open_file(big);
+  ASSERT_TRUE(w->busy());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return loaded.count() > 0; }, 180000));
+  const auto end = clock::now();
+  timer.stop();
+  ASSERT_EQ(w->dataset()->input.set.size(), 1000000u);
+  ASSERT_FALSE(progress.empty());
+  EXPECT_EQ(progress.back(), 100);
+  EXPECT_TRUE(
+      std::any_of(progress.begin(), progress.end(), [](int p) { return p > 0 && p < 100; }));
+  // Ticks all through the load, no long stall.
+  int during = 0;
+  double worst_gap_ms = 0;
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    if (ticks[i] < start || ticks[i] > end) continue;
+    ++during;
+    if (i > 0) {
+      worst_gap_ms = std::max(
+          worst_gap_ms, std::chrono::duration<double, std::milli>(ticks[i] - ticks[i - 1]).count());
+    }
+  }
+  const double load_ms = std::chrono::duration<double, std::milli>(end - start).count();
+  std::printf("10^6 rows: loaded and averaged in %.0f ms, %d timer ticks, longest gap %.0f ms\n",
+              load_ms, during, worst_gap_ms);
+  EXPECT_GE(during, 10) << "load took " << load_ms << " ms";
+  EXPECT_LT(worst_gap_ms, 1000.0) << "the event loop stalled";
+}
+
+TEST(Window, CancelKeepsThePreviousDataSet) {
+  const QString big = test::temp_path("cancel-big.csv");
+  io::write_rotations_file(big.toStdString(), generate_case2(300000, 0.2, case2_default_mean(), 9),
+                           "quat-wxyz", "");
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case1.csv")));
+  const auto before = w->dataset();
+  w->open_file(big);
+  ASSERT_TRUE(w->busy());
+  w->cancel();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w->busy(); }, 60000));
+  EXPECT_EQ(w->dataset(), before);
+}
+
+TEST(Window, ExportResultsWritesTheJsonOfRotavgAverage) {
+  auto w = test::make_window();
+  const QString data = test::data_file("case3.csv");
+  ASSERT_TRUE(test::open_and_wait(*w, data));
+  const QString json_path = test::temp_path("results.json");
+  w->export_results(json_path);
+  QFile f(json_path);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const nlohmann::json got = nlohmann::json::parse(f.readAll().toStdString());
+  const auto& d = *w->dataset();
+  InputSummary in{d.input.path, d.input.format, d.input.set.size(), d.input.set.weighted()};
+  EXPECT_EQ(got, results_to_json(in, d.results));
+  EXPECT_EQ(got["methods"].size(), method_catalog().size());
+
+  const QString csv_path = test::temp_path("results.csv");
+  w->export_results(csv_path);
+  QFile c(csv_path);
+  ASSERT_TRUE(c.open(QIODevice::ReadOnly));
+  const QStringList lines = QString::fromUtf8(c.readAll()).trimmed().split('\n');
+  ASSERT_EQ(lines.size(), int(method_catalog().size()) + 1);
+  EXPECT_TRUE(lines[1].startsWith(QString::fromStdString(method_catalog()[0].id) + ","));
+}
+
+TEST(Window, DisplayOptionsMethodsAndRecentFilesPersist) {
+  const QString data = test::data_file("case1.csv");
+  {
+    auto w = test::make_window();
+    ASSERT_TRUE(test::open_and_wait(*w, data));
+    ASSERT_TRUE(set_display(*w, [](render::SceneOptions& o) {
+      o.point_size = 9;
+      o.show_grid = false;
+    }));
+    w->methods_panel()
+        ->table()
+        ->item(MethodsPanel::row_of("ri-l1"), 0)
+        ->setCheckState(Qt::Unchecked);
+    w->close();
+  }
+  widgets::MainWindow again;  // settings not cleared this time
+  render::SceneOptions o;
+  again.display_panel()->apply_to(o);
+  EXPECT_EQ(o.point_size, 9);
+  EXPECT_FALSE(o.show_grid);
+  const auto shown = again.methods_panel()->shown();
+  EXPECT_EQ(std::count(shown.begin(), shown.end(), "ri-l1"), 0);
+  EXPECT_EQ(shown.size(), method_catalog().size() - 1);
+  const QStringList recent = QSettings().value("recent").toStringList();
+  ASSERT_FALSE(recent.isEmpty());
+  EXPECT_TRUE(recent.first().endsWith(QFileInfo(data).absoluteFilePath()));
+}
+
+TEST(Window, DroppingAFileOpensIt) {
+  auto w = test::make_window();
+  const QString data = test::data_file("case3.csv");
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(data)});
+  QSignalSpy loaded(w.get(), &widgets::MainWindow::dataset_loaded);
+  QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(w.get(), &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(w.get(), &drop);
+  ASSERT_TRUE(loaded.wait(30000));
+  EXPECT_EQ(w->dataset()->input.set.size(), 3u);
+}
+
+TEST(FormatDialog, PreviewShowsTheParsersVerdict) {
+  // Four columns, no header: ambiguous until a format is chosen.
+  const QString path = test::temp_path("four-columns.csv");
+  {
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("1,0,0,0\n0.7071067811865476,0.7071067811865476,0,0\n");
+  }
+  widgets::FormatDialog dlg(path, io::ReadOptions{});
+  EXPECT_FALSE(dlg.preview_error().isEmpty());
+  auto* combo = dlg.findChild<QComboBox*>();
+  ASSERT_NE(combo, nullptr);
+  combo->setCurrentIndex(combo->findData("quat-wxyz"));
+  EXPECT_TRUE(dlg.preview_error().isEmpty()) << dlg.preview_error().toStdString();
+  EXPECT_EQ(dlg.options().format, "quat-wxyz");
+  // A bad row in the preview is shown with its line.
+  {
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::Append));
+    f.write("1,2,oops,4\n");
+  }
+  widgets::FormatDialog again(path, dlg.options());
+  EXPECT_TRUE(again.preview_error().contains(":3:")) << again.preview_error().toStdString();
+}

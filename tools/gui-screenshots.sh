@@ -1,0 +1,35 @@
+#!/bin/sh
+# Screenshots of rotavg-gui in its main states, for the README and for review:
+#   tools/gui-screenshots.sh [BUILD_DIR] [OUT_DIR]
+# Runs under a private Xvfb (1600x1000x24) when there is no display. Each
+# picture is the whole window after the first complete frame of the data set.
+set -eu
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build}
+out=${2:-$root/docs/screenshots}
+gui=$build/app/gui/rotavg-gui
+data=$root/resources/datasets
+if [ ! -x "$gui" ]; then
+  echo "gui-screenshots: $gui not found; build it first (cmake --build $build --target rotavg-gui)" >&2
+  exit 2
+fi
+mkdir -p "$out"
+run() {
+  if [ -n "${DISPLAY:-}" ]; then
+    "$@"
+  else
+    xvfb-run -a -s "-screen 0 1600x1000x24" "$@"
+  fi
+}
+export QT_XCB_GL_INTEGRATION=xcb_glx
+run "$gui" "$data/pendulum.csv" --size 1500x950 --timing --screenshot "$out/gui-pendulum.png"
+run "$gui" "$data/case3.csv" --size 1500x950 --select 2 --screenshot "$out/gui-case3-selected.png"
+run "$gui" "$data/case1.csv" --size 1500x950 --view +z --screenshot "$out/gui-case1-top.png"
+run "$gui" "$data/case2.csv" --size 1500x950 --screenshot "$out/gui-case2.png"
+# States only a driven window reaches: an error dialog, a 10^6-row load in progress.
+tests=$build/tests/widgets/rotavg_widgets_tests
+if [ -x "$tests" ]; then
+  ROTAVG_SCREENSHOT_DIR=$out run "$tests" \
+    --gtest_filter='Window.MalformedFile*:Window.MillionRows*' >/dev/null
+fi
+echo "gui-screenshots: wrote $out/gui-{pendulum,case3-selected,case1-top,case2,error,loading}.png"

@@ -1,0 +1,37 @@
+// Display options of the view: point size, colour by (angle, residual to a
+// method, index, none), the pi ball, axes, grid, legend, results text and the
+// length of the method axis lines.
+#pragma once
+
+#include <QWidget>
+
+#include "rotavg/render/scene.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+
+namespace rotavg::widgets {
+
+class DisplayPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit DisplayPanel(QWidget* parent = nullptr);
+
+  // Fills everything but SceneOptions::methods and title.
+  void apply_to(render::SceneOptions& options) const;
+  void set_from(const render::SceneOptions& options);
+
+ signals:
+  void changed();
+
+ private:
+  QDoubleSpinBox* point_size_;
+  QComboBox* color_by_;
+  QComboBox* residual_method_;
+  QCheckBox *ball_, *axes_, *grid_, *legend_, *results_text_;
+  QDoubleSpinBox* axis_length_;
+  bool updating_ = false;
+};
+
+}  // namespace rotavg::widgets

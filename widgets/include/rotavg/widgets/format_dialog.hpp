@@ -1,0 +1,41 @@
+// Choose how a file is parsed: format and degrees, with a preview of the
+// file's first lines and of what the parser makes of them (or its error).
+#pragma once
+
+#include <QDialog>
+#include <string>
+
+#include "rotavg/core/io/read_rotations.hpp"
+
+class QComboBox;
+class QCheckBox;
+class QLabel;
+class QPlainTextEdit;
+
+namespace rotavg::widgets {
+
+class FormatDialog : public QDialog {
+  Q_OBJECT
+ public:
+  FormatDialog(const QString& path, const io::ReadOptions& options, QWidget* parent = nullptr);
+
+  io::ReadOptions options() const;
+  // The preview's verdict: empty when the first rows parse.
+  QString preview_error() const { return error_; }
+
+  // Human-readable name of a format id (e.g. "quaternion (w, x, y, z)").
+  static QString describe(const std::string& format);
+
+ private:
+  void reparse();
+
+  QString path_;
+  io::ReadOptions base_;
+  QComboBox* format_;
+  QCheckBox* degrees_;
+  QPlainTextEdit* head_;
+  QLabel* verdict_;
+  QString error_;
+};
+
+}  // namespace rotavg::widgets

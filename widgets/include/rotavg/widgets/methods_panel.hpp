@@ -1,0 +1,57 @@
+// Every averaging method with a checkbox (drawn in the view or not), its
+// colour swatch (the scene's colour) and its results: status, angle in degrees
+// and radians, axis, residual RMS and max, iterations, time. A method that
+// failed shows its reason instead of numbers.
+#pragma once
+
+#include <QWidget>
+#include <string>
+#include <vector>
+
+#include "rotavg/core/methods.hpp"
+
+class QTableWidget;
+class QLabel;
+
+namespace rotavg::widgets {
+
+class MethodsPanel : public QWidget {
+  Q_OBJECT
+ public:
+  enum Column {
+    Method,
+    Status,
+    AngleDeg,
+    AngleRad,
+    Axis,
+    RmsDeg,
+    MaxDeg,
+    Iterations,
+    TimeMs,
+    Count
+  };
+
+  explicit MethodsPanel(QWidget* parent = nullptr);
+
+  void set_results(const std::vector<MethodResult>& results);
+  void clear_results(const QString& why);
+  std::vector<std::string> shown() const;  // catalogue order
+  void set_shown(const std::vector<std::string>& ids);
+  std::string current() const;  // the highlighted row's id ("" for none)
+  void set_current(const std::string& id);
+
+  QTableWidget* table() const { return table_; }
+  // Row of a method id, -1 if unknown.
+  static int row_of(const std::string& id);
+
+ signals:
+  void shown_changed();
+  void current_changed(const std::string& id);
+
+ private:
+  QTableWidget* table_;
+  QLabel* note_;
+  bool updating_ = false;
+};
+
+}  // namespace rotavg::widgets

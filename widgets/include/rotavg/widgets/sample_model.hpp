@@ -1,0 +1,41 @@
+// The samples of a data set as a table model: index, label/time, the input
+// representation, rotation vector, angle, weight and the residual to one
+// method. Every value is computed when a row is drawn, so 10^6 rows cost no
+// more than the data itself and switching the residual method is instant.
+#pragma once
+
+#include <QAbstractTableModel>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rotavg/widgets/dataset.hpp"
+
+namespace rotavg::widgets {
+
+class SampleModel : public QAbstractTableModel {
+  Q_OBJECT
+ public:
+  enum Column { Index, Label, Input, PhiX, PhiY, PhiZ, AngleDeg, Weight, ResidualDeg, Count };
+
+  explicit SampleModel(QObject* parent = nullptr);
+
+  void set_dataset(std::shared_ptr<const Dataset> data);
+  // The method whose residuals fill the last column ("" for none).
+  void set_residual_method(const std::string& id);
+  const std::string& residual_method() const { return residual_method_; }
+  // Residual of one sample to the residual method, radians (NaN when none).
+  double residual(std::size_t i) const;
+
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  QVariant headerData(int section, Qt::Orientation o, int role = Qt::DisplayRole) const override;
+
+ private:
+  std::shared_ptr<const Dataset> data_;
+  std::string residual_method_;
+  const MethodResult* residual_result_ = nullptr;  // in data_; null: no column
+};
+
+}  // namespace rotavg::widgets

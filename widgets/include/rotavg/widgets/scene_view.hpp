@@ -1,0 +1,62 @@
+// The interactive view of a rotavg::render::Scene: the same figure as
+// `rotavg render`, turned with the mouse. Adds a highlight of the selected
+// sample (not part of exported figures) and picking by click.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "rotavg/render/scene.hpp"
+#include "rotavg/widgets/vtk_view.hpp"
+
+class vtkActor;
+class vtkPolyData;
+
+namespace rotavg::widgets {
+
+class SceneView : public VtkView {
+  Q_OBJECT
+ public:
+  explicit SceneView(QWidget* parent = nullptr);
+  ~SceneView() override;
+
+  render::Scene& scene() { return *scene_; }
+  const render::Scene& scene() const { return *scene_; }
+
+  void set_data(const RotationSet& set, const std::vector<MethodResult>& results);
+  // Shows a scene whose data was set elsewhere (e.g. on a worker thread, where
+  // Scene::set_data of 10^6 samples does not stall the window). `set` is the
+  // data it was given, kept for the highlight and screen positions.
+  void adopt_scene(std::shared_ptr<render::Scene> scene, std::shared_ptr<const RotationSet> set);
+  // Throws std::invalid_argument as render::Scene::set_options does.
+  void set_options(const render::SceneOptions& options);
+  void reset_camera();
+  void apply_view(const std::string& name);
+
+  // Highlights one sample (or none) without changing the camera.
+  void set_selected(std::optional<std::size_t> index);
+  std::optional<std::size_t> selected() const { return selected_; }
+
+  // The sample under a display position (VTK coordinates), as a click picks it.
+  std::optional<std::size_t> pick(QPoint display);
+  // Display position (VTK coordinates) of a sample's point, if in front of the camera.
+  std::optional<QPoint> display_position(std::size_t index);
+
+ signals:
+  void sample_picked(std::size_t index);
+  void pick_missed();
+
+ private:
+  void on_clicked(QPoint display);
+  void update_highlight();
+
+  std::shared_ptr<render::Scene> scene_;
+  std::shared_ptr<const RotationSet> set_ = std::make_shared<RotationSet>();
+  std::optional<std::size_t> selected_;
+  vtkActor* highlight_ = nullptr;
+  vtkPolyData* marker_ = nullptr;
+  vtkRenderer* overlay_ = nullptr;  // layer 1: the selection marker
+};
+
+}  // namespace rotavg::widgets

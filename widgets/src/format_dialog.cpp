@@ -1,0 +1,111 @@
+#include "rotavg/widgets/format_dialog.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFontDatabase>
+#include <QFormLayout>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "rotavg/widgets/loader.hpp"
+
+namespace rotavg::widgets {
+
+namespace {
+constexpr int kPreviewLines = 200;  // parsed for the verdict
+constexpr int kShownLines = 14;     // shown as text
+}  // namespace
+
+QString FormatDialog::describe(const std::string& f) {
+  if (f == "auto") return QObject::tr("auto-detect (header names or column count)");
+  if (f == "matrix") return QObject::tr("rotation matrix (9 columns, row-major)");
+  if (f == "quat-wxyz") return QObject::tr("quaternion (w, x, y, z)");
+  if (f == "quat-xyzw") return QObject::tr("quaternion (x, y, z, w)");
+  if (f == "rotvec") return QObject::tr("rotation vector (x, y, z)");
+  if (f == "axis-angle") return QObject::tr("axis-angle (x, y, z, angle)");
+  if (f.rfind("euler-", 0) == 0) {
+    const std::string seq = f.substr(6);
+    const bool intrinsic = !seq.empty() && seq[0] >= 'A' && seq[0] <= 'Z';
+    return QObject::tr("Euler angles %1 (%2)")
+        .arg(QString::fromStdString(seq),
+             intrinsic ? QObject::tr("intrinsic") : QObject::tr("extrinsic"));
+  }
+  return QString::fromStdString(f);
+}
+
+FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, QWidget* parent)
+    : QDialog(parent), path_(path), base_(options) {
+  setWindowTitle(tr("Format of %1").arg(path));
+  auto* layout = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  format_ = new QComboBox(this);
+  for (const std::string& f : io::supported_formats()) {
+    format_->addItem(describe(f) + "  —  " + QString::fromStdString(f), QString::fromStdString(f));
+  }
+  format_->setCurrentIndex(std::max(0, format_->findData(QString::fromStdString(options.format))));
+  degrees_ = new QCheckBox(tr("angles in degrees (Euler, axis-angle, rotation vector)"), this);
+  degrees_->setChecked(options.degrees);
+  form->addRow(tr("Format"), format_);
+  form->addRow(QString(), degrees_);
+  layout->addLayout(form);
+
+  layout->addWidget(new QLabel(tr("First lines of the file:"), this));
+  head_ = new QPlainTextEdit(this);
+  head_->setReadOnly(true);
+  head_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  head_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  QString text;
+  for (const auto& l : read_head(path.toStdString(), kShownLines)) {
+    text += QString::fromUtf8(l.c_str()) + "\n";
+  }
+  head_->setPlainText(text);
+  head_->setMinimumSize(640, 220);
+  layout->addWidget(head_);
+
+  verdict_ = new QLabel(this);
+  verdict_->setWordWrap(true);
+  verdict_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(verdict_);
+
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+  buttons->button(QDialogButtonBox::Ok)->setText(tr("Load"));
+  connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  layout->addWidget(buttons);
+
+  connect(format_, &QComboBox::currentIndexChanged, this, &FormatDialog::reparse);
+  connect(degrees_, &QCheckBox::toggled, this, &FormatDialog::reparse);
+  reparse();
+}
+
+io::ReadOptions FormatDialog::options() const {
+  io::ReadOptions o = base_;
+  o.format = format_->currentData().toString().toStdString();
+  o.degrees = degrees_->isChecked();
+  return o;
+}
+
+void FormatDialog::reparse() {
+  // Parse only the head: the verdict is instant even for huge files.
+  std::string head;
+  for (const auto& l : read_head(path_.toStdString(), kPreviewLines)) head += l + "\n";
+  try {
+    const io::ReadResult r = io::parse_rotations(head, path_.toStdString(), options());
+    error_.clear();
+    verdict_->setStyleSheet("color: #1a7f37;");
+    QString msg = tr("The first rows parse as %1: %2 rotation(s) in the preview.")
+                      .arg(describe(r.format))
+                      .arg(r.set.size());
+    if (!r.warnings.empty()) msg += "\n" + QString::fromStdString(r.warnings.front());
+    verdict_->setText(msg);
+  } catch (const io::InputError& e) {
+    error_ = QString::fromStdString(e.what());
+    verdict_->setStyleSheet("color: #b42318;");
+    verdict_->setText(error_);
+  }
+}
+
+}  // namespace rotavg::widgets

@@ -1,0 +1,54 @@
+#include "rotavg/widgets/help_text.hpp"
+
+#include "rotavg/core/methods.hpp"
+#include "rotavg/render/scene.hpp"
+
+namespace rotavg::widgets {
+
+QString methods_help_html() {
+  QString html =
+      "<h2>The averaging methods</h2>"
+      "<p>Each method returns one rotation, drawn in the view as a marker at its rotation vector "
+      "and as its axis through the origin. The residuals are the geodesic angles from the result "
+      "to each sample.</p><table cellpadding='4' cellspacing='0' border='1' "
+      "style='border-collapse:collapse'><tr><th></th><th>id</th><th>method</th>"
+      "<th>paper</th><th>what it computes, when to trust it</th></tr>";
+  for (const MethodInfo& m : method_catalog()) {
+    const render::Rgb c = render::method_color(m.id);
+    html += QString(
+                "<tr><td style='background:rgb(%1,%2,%3)'>&nbsp;&nbsp;&nbsp;</td>"
+                "<td><code>%4</code></td><td>%5</td><td>%6</td><td>%7</td></tr>")
+                .arg(int(c.r * 255))
+                .arg(int(c.g * 255))
+                .arg(int(c.b * 255))
+                .arg(QString::fromStdString(m.id).toHtmlEscaped(),
+                     QString::fromStdString(m.name).toHtmlEscaped(),
+                     QString::fromStdString(m.equation).toHtmlEscaped(),
+                     QString::fromStdString(m.summary).toHtmlEscaped());
+  }
+  html +=
+      "</table>"
+      "<h3>Which one to use (after the paper's conclusions)</h3><ul>"
+      "<li><b>Bi-invariant methods</b> (<code>eu-*</code>, <code>ri-*</code>) do not depend on "
+      "the choice of body or lab frame; <code>qaa</code> and <code>rva</code> are not "
+      "bi-invariant.</li>"
+      "<li>Of the two Euclidean solutions, the <b>SVD</b> one (<code>eu-svd</code>) is "
+      "preferable: more general and computationally robust. The polar decomposition "
+      "(<code>eu-pd</code>) fails when the mean matrix has det &le; 0.</li>"
+      "<li>Of the Riemannian solutions, the <b>rotation-vector realization</b> "
+      "(<code>ri-rv</code>) is more robust than the principal-logarithm one "
+      "(<code>ri-m</code>), and much faster. Use it when you need the Riemannian mean.</li>"
+      "<li>Under extreme conditions (large rotations about orthogonal axes, e.g. test case 3) "
+      "Euclidean and Riemannian averages differ markedly. When the samples are close, as in "
+      "most measurements, <b>all methods agree</b>, including the simple means.</li>"
+      "<li>The <b>rotation-vector mean</b> (<code>rva</code>) is probably the most robust "
+      "technique then: no nonlinear solver, no normalization. <code>rva</code> and "
+      "<code>qaa</code> are trivial to compute and suit real-time use.</li>"
+      "<li><code>ri-l1</code>, the geodesic median, is not in the paper: it resists outliers "
+      "(a few wrong frames do not pull it).</li>"
+      "<li>A method that did not converge or failed says so in its status, with the reason; "
+      "its numbers are not shown as a result.</li></ul>";
+  return html;
+}
+
+}  // namespace rotavg::widgets

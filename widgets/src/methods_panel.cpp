@@ -1,0 +1,191 @@
+#include "rotavg/widgets/methods_panel.hpp"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QPainter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "rotavg/core/rotation.hpp"
+#include "rotavg/render/scene.hpp"
+
+namespace rotavg::widgets {
+
+namespace {
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+QIcon swatch(const std::string& id) {
+  const render::Rgb c = render::method_color(id);
+  QPixmap pm(14, 14);
+  pm.fill(Qt::transparent);
+  QPainter p(&pm);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(QPen(QColor(60, 60, 60), 1));
+  p.setBrush(QColor::fromRgbF(float(c.r), float(c.g), float(c.b)));
+  p.drawRoundedRect(QRectF(0.5, 0.5, 13, 13), 3, 3);
+  return QIcon(pm);
+}
+
+// Fixed decimals without "-0.0000" for values that round to zero.
+QString fixed(double v, int decimals) {
+  const QString t = QString::number(v, 'f', decimals);
+  bool nonzero = false;
+  for (QChar c : t) nonzero = nonzero || (c >= '1' && c <= '9');
+  return nonzero ? t : QString::number(0.0, 'f', decimals);
+}
+
+QTableWidgetItem* number_item(const QString& text) {
+  auto* it = new QTableWidgetItem(text);
+  it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+  return it;
+}
+}  // namespace
+
+int MethodsPanel::row_of(const std::string& id) {
+  const auto& cat = method_catalog();
+  for (std::size_t i = 0; i < cat.size(); ++i)
+    if (cat[i].id == id) return int(i);
+  return -1;
+}
+
+MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  table_ = new QTableWidget(int(method_catalog().size()), Count, this);
+  table_->setHorizontalHeaderLabels({tr("method"), tr("status"), tr("angle (°)"), tr("angle (rad)"),
+                                     tr("axis"), tr("RMS (°)"), tr("max (°)"), tr("iter."),
+                                     tr("ms")});
+  table_->horizontalHeaderItem(RmsDeg)->setToolTip(
+      tr("Residual RMS: geodesic angles to the samples"));
+  table_->horizontalHeaderItem(MaxDeg)->setToolTip(tr("Largest residual (geodesic angle)"));
+  table_->horizontalHeaderItem(Iterations)->setToolTip(tr("Iterations of the solver"));
+  table_->horizontalHeaderItem(TimeMs)->setToolTip(
+      tr("Time of the algorithm proper, milliseconds"));
+  table_->verticalHeader()->hide();
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 8);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setAlternatingRowColors(true);
+  table_->setWordWrap(false);
+  table_->horizontalHeader()->setStretchLastSection(false);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  const auto& cat = method_catalog();
+  for (std::size_t i = 0; i < cat.size(); ++i) {
+    auto* it = new QTableWidgetItem(swatch(cat[i].id), QString::fromStdString(cat[i].id));
+    it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable);
+    it->setCheckState(Qt::Checked);
+    it->setData(Qt::UserRole, QString::fromStdString(cat[i].id));
+    it->setToolTip(
+        QString::fromStdString(cat[i].name + " (" + cat[i].equation + ")\n" + cat[i].summary));
+    table_->setItem(int(i), Method, it);
+  }
+  layout->addWidget(table_);
+  note_ = new QLabel(this);
+  note_->setWordWrap(true);
+  note_->setStyleSheet("color: palette(mid);");
+  layout->addWidget(note_);
+  clear_results(tr("No data set loaded."));
+
+  connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* it) {
+    if (!updating_ && it->column() == Method) emit shown_changed();
+  });
+  connect(table_, &QTableWidget::itemSelectionChanged, this,
+          [this] { emit current_changed(current()); });
+}
+
+void MethodsPanel::clear_results(const QString& why) {
+  updating_ = true;
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    if (table_->columnSpan(r, AngleDeg) > 1) table_->setSpan(r, AngleDeg, 1, 1);
+    for (int c = Status; c < Count; ++c) table_->setItem(r, c, number_item("—"));
+  }
+  updating_ = false;
+  note_->setText(why);
+}
+
+void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
+  updating_ = true;
+  clear_results({});
+  updating_ = true;
+  for (const MethodResult& m : results) {
+    const int r = row_of(m.id);
+    if (r < 0) continue;
+    auto* status = number_item(QString::fromUtf8(to_string(m.status)));
+    status->setTextAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+    if (m.status != rotavg::Status::ok) {
+      status->setForeground(QColor(180, 40, 20));
+      status->setToolTip(QString::fromStdString(m.message));
+    }
+    table_->setItem(r, Status, status);
+    if (m.status == rotavg::Status::failed) {
+      // The reason instead of numbers.
+      auto* why = new QTableWidgetItem(QString::fromStdString(m.message));
+      why->setToolTip(QString::fromStdString(m.message));
+      why->setForeground(QColor(180, 40, 20));
+      why->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+      table_->setItem(r, AngleDeg, why);
+      table_->setSpan(r, AngleDeg, 1, Count - AngleDeg);
+      continue;
+    }
+    const AxisAngle aa = axis_angle_from_quat(m.rotation);
+    table_->setItem(r, AngleDeg, number_item(fixed(aa.angle * kDeg, 4)));
+    table_->setItem(r, AngleRad, number_item(fixed(aa.angle, 6)));
+    table_->setItem(
+        r, Axis,
+        number_item(QString("[%1, %2, %3]")
+                        .arg(fixed(aa.axis.x(), 4), fixed(aa.axis.y(), 4), fixed(aa.axis.z(), 4))));
+    table_->setItem(r, RmsDeg, number_item(QString::number(m.residual.rms * kDeg, 'f', 3)));
+    table_->setItem(r, MaxDeg, number_item(QString::number(m.residual.max * kDeg, 'f', 3)));
+    table_->setItem(r, Iterations, number_item(QString::number(m.iterations)));
+    table_->setItem(r, TimeMs, number_item(QString::number(m.time_ms, 'f', 2)));
+    if (m.status == rotavg::Status::not_converged) {
+      for (int c = AngleDeg; c < Count; ++c) table_->item(r, c)->setForeground(QColor(150, 110, 0));
+    }
+    if (!m.message.empty()) {
+      for (int c = AngleDeg; c < Count; ++c)
+        table_->item(r, c)->setToolTip(QString::fromStdString(m.message));
+    }
+  }
+  updating_ = false;
+  note_->setText(
+      tr("Angles and axes of the average rotations; residuals are geodesic angles "
+         "to the samples. Tick a method to draw its average and axis."));
+}
+
+std::vector<std::string> MethodsPanel::shown() const {
+  std::vector<std::string> ids;
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    const auto* it = table_->item(r, Method);
+    if (it->checkState() == Qt::Checked)
+      ids.push_back(it->data(Qt::UserRole).toString().toStdString());
+  }
+  return ids;
+}
+
+void MethodsPanel::set_shown(const std::vector<std::string>& ids) {
+  updating_ = true;
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    auto* it = table_->item(r, Method);
+    const std::string id = it->data(Qt::UserRole).toString().toStdString();
+    const bool on = std::find(ids.begin(), ids.end(), id) != ids.end();
+    it->setCheckState(on ? Qt::Checked : Qt::Unchecked);
+  }
+  updating_ = false;
+  emit shown_changed();
+}
+
+std::string MethodsPanel::current() const {
+  const auto rows = table_->selectionModel()->selectedRows();
+  if (rows.isEmpty()) return {};
+  return table_->item(rows.first().row(), Method)->data(Qt::UserRole).toString().toStdString();
+}
+
+void MethodsPanel::set_current(const std::string& id) {
+  const int r = row_of(id);
+  if (r >= 0) table_->selectRow(r);
+}
+
+}  // namespace rotavg::widgets

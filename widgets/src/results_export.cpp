@@ -1,0 +1,79 @@
+#include "rotavg/widgets/results_export.hpp"
+
+#include <QFileInfo>
+#include <QSaveFile>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "rotavg/core/results_json.hpp"
+#include "rotavg/core/rotation.hpp"
+
+namespace rotavg::widgets {
+
+namespace {
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string csv_quote(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+}  // namespace
+
+std::string results_json_text(const io::ReadResult& input,
+                              const std::vector<MethodResult>& results) {
+  InputSummary summary;
+  summary.path = input.path;
+  summary.format = input.format;
+  summary.count = input.set.size();
+  summary.weighted = input.set.weighted();
+  return results_to_json(summary, results).dump(2) + "\n";
+}
+
+std::string results_csv_text(const std::vector<MethodResult>& results) {
+  std::string out =
+      "id,status,message,angle_rad,angle_deg,axis_x,axis_y,axis_z,rotvec_x,rotvec_y,rotvec_z,"
+      "quat_w,quat_x,quat_y,quat_z,iterations,time_ms,residual_rms_deg,residual_median_deg,"
+      "residual_max_deg\n";
+  for (const MethodResult& m : results) {
+    out += m.id + "," + to_string(m.status) + "," + csv_quote(m.message);
+    if (m.status == Status::failed) {
+      // No number dressed as a result (as in the JSON).
+      out += ",,,,,,,,,,,,," + std::to_string(m.iterations) + "," + num(m.time_ms) + ",,,\n";
+      continue;
+    }
+    const AxisAngle aa = axis_angle_from_quat(m.rotation);
+    const Vec3 v = rotvec_from_quat(m.rotation);
+    const Quat q = canonical(m.rotation);
+    for (double x : {aa.angle, aa.angle * kDeg, aa.axis.x(), aa.axis.y(), aa.axis.z(), v.x(), v.y(),
+                     v.z(), q.w(), q.x(), q.y(), q.z()}) {
+      out += "," + num(x);
+    }
+    out += "," + std::to_string(m.iterations) + "," + num(m.time_ms);
+    for (double x : {m.residual.rms, m.residual.median, m.residual.max}) out += "," + num(x * kDeg);
+    out += "\n";
+  }
+  return out;
+}
+
+void write_results_file(const std::string& path, const io::ReadResult& input,
+                        const std::vector<MethodResult>& results) {
+  const QString qpath = QString::fromStdString(path);
+  const bool csv = QFileInfo(qpath).suffix().compare("csv", Qt::CaseInsensitive) == 0;
+  const std::string text = csv ? results_csv_text(results) : results_json_text(input, results);
+  QSaveFile f(qpath);
+  if (!f.open(QIODevice::WriteOnly) ||
+      f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit()) {
+    throw std::runtime_error(path + ": cannot write: " + f.errorString().toStdString());
+  }
+}
+
+}  // namespace rotavg::widgets

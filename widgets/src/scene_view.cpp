@@ -1,0 +1,151 @@
+#include "rotavg/widgets/scene_view.hpp"
+
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkCoordinate.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
+
+#include "rotavg/core/rotation.hpp"
+
+namespace rotavg::widgets {
+
+SceneView::SceneView(QWidget* parent) : VtkView(parent), scene_(std::make_shared<render::Scene>()) {
+  add_renderer(scene_->renderer());
+
+  // The selection marker: a big magenta dot (no method uses magenta) at the
+  // selected point, a fixed size on screen whatever the zoom.
+  marker_ = vtkPolyData::New();
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  vtkNew<vtkCellArray> verts;
+  const vtkIdType id = 0;
+  verts->InsertNextCell(1, &id);
+  marker_->SetPoints(pts);
+  marker_->SetVerts(verts);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(marker_);
+  highlight_ = vtkActor::New();
+  highlight_->SetMapper(mapper);
+  highlight_->GetProperty()->SetColor(0.85, 0.0, 0.85);
+  highlight_->GetProperty()->SetRenderPointsAsSpheres(true);
+  highlight_->PickableOff();
+  highlight_->VisibilityOff();
+  // On an overlay layer with the scene's camera: the scene clears its own
+  // renderer's props when it rebuilds, and the marker must stay on top.
+  overlay_ = vtkRenderer::New();
+  overlay_->SetLayer(1);
+  overlay_->InteractiveOff();
+  overlay_->AddActor(highlight_);
+  overlay_->SetActiveCamera(scene_->renderer()->GetActiveCamera());
+  render_window()->SetNumberOfLayers(2);
+  render_window()->AddRenderer(overlay_);
+
+  connect(this, &VtkView::clicked, this, &SceneView::on_clicked);
+  connect(this, &VtkView::key_pressed, this, [this](int key) {
+    if (key == Qt::Key_R) reset_camera();
+  });
+}
+
+SceneView::~SceneView() {
+  overlay_->Delete();
+  highlight_->Delete();
+  marker_->Delete();
+}
+
+void SceneView::set_data(const RotationSet& set, const std::vector<MethodResult>& results) {
+  scene_->set_data(set, results);
+  set_ = std::make_shared<RotationSet>(set);
+  selected_.reset();
+  update_highlight();
+  request_render();
+}
+
+void SceneView::adopt_scene(std::shared_ptr<render::Scene> scene,
+                            std::shared_ptr<const RotationSet> set) {
+  // Releasing the old scene's GL resources needs our context.
+  auto swap = [&] {
+    render_window()->RemoveRenderer(scene_->renderer());
+    scene_ = std::move(scene);
+  };
+  if (!with_context(swap)) swap();
+  add_renderer(scene_->renderer());
+  overlay_->SetActiveCamera(scene_->renderer()->GetActiveCamera());
+  set_ = std::move(set);
+  selected_.reset();
+  update_highlight();
+  request_render();
+}
+
+void SceneView::set_options(const render::SceneOptions& options) {
+  scene_->set_options(options);
+  update_highlight();
+  request_render();
+}
+
+void SceneView::reset_camera() {
+  scene_->reset_camera();
+  request_render();
+}
+
+void SceneView::apply_view(const std::string& name) {
+  scene_->apply_view(name);
+  request_render();
+}
+
+void SceneView::set_selected(std::optional<std::size_t> index) {
+  if (index && *index >= set_->size()) index.reset();
+  selected_ = index;
+  update_highlight();
+  request_render();
+}
+
+void SceneView::update_highlight() {
+  if (!selected_) {
+    highlight_->VisibilityOff();
+    return;
+  }
+  const Vec3 p = rotvec_from_quat(set_->rotations[*selected_]);
+  marker_->GetPoints()->SetPoint(0, p.x(), p.y(), p.z());
+  marker_->GetPoints()->Modified();
+  marker_->Modified();
+  const double size = std::max(11.0, 2.5 * scene_->options().point_size);
+  highlight_->GetProperty()->SetPointSize(float(size * devicePixelRatioF()));
+  highlight_->VisibilityOn();
+}
+
+std::optional<std::size_t> SceneView::pick(QPoint display) {
+  std::optional<std::size_t> hit;
+  // The picker may need the render window's current size and camera.
+  if (!with_context([&] { hit = scene_->pick_sample(display.x(), display.y()); })) {
+    hit = scene_->pick_sample(display.x(), display.y());
+  }
+  return hit;
+}
+
+std::optional<QPoint> SceneView::display_position(std::size_t index) {
+  if (index >= set_->size()) return std::nullopt;
+  const Vec3 p = rotvec_from_quat(set_->rotations[index]);
+  vtkNew<vtkCoordinate> c;
+  c->SetCoordinateSystemToWorld();
+  c->SetValue(p.x(), p.y(), p.z());
+  const int* d = c->GetComputedDisplayValue(scene_->renderer());
+  return QPoint(d[0], d[1]);
+}
+
+void SceneView::on_clicked(QPoint display) {
+  if (const auto hit = pick(display)) {
+    set_selected(hit);
+    emit sample_picked(*hit);
+  } else {
+    emit pick_missed();
+  }
+}
+
+}  // namespace rotavg::widgets
