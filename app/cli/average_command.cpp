@@ -90,9 +90,16 @@ void add_average_command(CLI::App& app) {
     const std::vector<MethodResult> results = average_all(ids, input.set, solver);
     if (opt->json) {
       const InputSummary summary{input.path, input.format, input.set.size(), input.set.weighted()};
-      std::cout << results_to_json(summary, results).dump(2) << "\n";
+      // File names need not be UTF-8: replace invalid bytes rather than fail.
+      std::cout << results_to_json(summary, results)
+                       .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+                << "\n";
     } else {
       print_table(input, results);
+    }
+    std::cout.flush();
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      throw std::runtime_error("writing the results to standard output failed");
     }
   });
 }

@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
       "rotavg: the average of a set of 3D rotations by every method of Sharf, Wolf & Rubin,\n"
       "\"Arithmetic and geometric solutions for average rigid-body rotation\" (2010)."};
   app.set_version_flag("--version", std::string("rotavg ") + ROTAVG_VERSION);
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
   app.footer(
       "Exit codes: 0 done (a method that failed says so in its status), 2 bad usage or\n"
       "bad input, 1 internal error. Run `rotavg COMMAND --help` for a command's options.");
@@ -41,6 +41,14 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "rotavg: internal error: " << e.what() << "\n";
     return 1;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cerr << "rotavg: a command is required (average, generate"
+#ifdef ROTAVG_HAVE_RENDER
+              << ", render"
+#endif
+              << ")\nRun `rotavg --help` for usage.\n";
+    return 2;
   }
   return 0;
 }

@@ -184,7 +184,8 @@ TEST(GlobalMinimum, RiemannianMeansLeaveAPoorLocalMinimum) {
     const MethodResult r = average(id, set);
     ASSERT_EQ(r.status, Status::ok) << id << ": " << r.message;
     EXPECT_NEAR(rotation_angle(r.rotation), M_PI, 1e-9) << id;
-    EXPECT_NE(r.message.find("not certified"), std::string::npos) << r.message;
+    // Both samples are 60 deg from Rz(pi): once found, it is certified.
+    EXPECT_EQ(r.message.rfind("global minimum (all samples", 0), 0u) << r.message;
   }
 }
 

@@ -163,12 +163,14 @@ class LayoutBuilder {
     if (spec.empty()) return -1;
     const std::string low = lower(spec);
     for (std::size_t i = 0; i < names_.size(); ++i) {
-      if (names_[i] == low) return static_cast<int>(i);
+      if (names_[i] == low) return not_a_component(static_cast<int>(i), spec, option);
     }
     const std::string n = std::to_string(fields_.size());
     if (all_digits(spec)) {
       const long k = std::stol(spec);
-      if (k >= 1 && k <= static_cast<long>(fields_.size())) return static_cast<int>(k - 1);
+      if (k >= 1 && k <= static_cast<long>(fields_.size())) {
+        return not_a_component(static_cast<int>(k - 1), spec, option);
+      }
       throw InputError(file_, where_, 0,
                        std::string(option) + " " + spec + ": the file has " + n + " columns");
     }
@@ -180,6 +182,27 @@ class LayoutBuilder {
     throw InputError(
         file_, where_, 0,
         std::string(option) + " '" + spec + "': no such column (columns: " + join(names_) + ")");
+  }
+
+  // A weight or label column named like a rotation component would silently
+  // shift the rotation columns: refuse it.
+  int not_a_component(int col, const std::string& spec, const char* option) const {
+    if (!header_) return col;
+    const std::string& name = names_[static_cast<std::size_t>(col)];
+    for (Kind kind : {Kind::matrix, Kind::quat, Kind::rotvec, Kind::axis_angle}) {
+      for (const std::vector<std::string>& accepted : component_names(kind)) {
+        for (const std::string& a : accepted) {
+          if (name == a) {
+            throw InputError(file_, where_, col + 1,
+                             std::string(option) + " " + spec + ": column '" +
+                                 fields_[static_cast<std::size_t>(col)].text +
+                                 "' is a rotation component, not " +
+                                 (std::string(option) == "--label" ? "a label" : "a weight"));
+          }
+        }
+      }
+    }
+    return col;
   }
 
   int named_column(const std::vector<std::string>& wanted) const {
@@ -280,6 +303,12 @@ class LayoutBuilder {
       format = *parse_format("matrix");
     } else if (m == 3) {
       format = *parse_format("rotvec");
+      if (header_) {
+        warnings_.add(where_, 0,
+                      "3" + what +
+                          ": read as rotvec (rx, ry, rz, radians) by position; give --format if "
+                          "they are something else (e.g. euler-ZYX --degrees)");
+      }
     } else if (m == 4) {
       throw InputError(file_, where_, 0,
                        "4" + what +

@@ -62,7 +62,13 @@ std::vector<std::string> parse_method_list(std::string_view list) {
     std::size_t end = list.find(',', start);
     if (end == std::string_view::npos) end = list.size();
     const std::string id(list.substr(start, end - start));
-    if (!id.empty()) {
+    if (id == "all") {
+      for (const MethodInfo& m : method_catalog()) {
+        bool seen = false;
+        for (const std::string& s : ids) seen = seen || s == m.id;
+        if (!seen) ids.push_back(m.id);
+      }
+    } else if (!id.empty()) {
       if (!find_method(id)) {
         std::ostringstream msg;
         msg << "unknown method '" << id << "'; known: all";

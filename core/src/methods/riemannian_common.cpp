@@ -60,7 +60,9 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
       reached.push_back(s);
       if (best.status != Status::ok || s.objective < best.objective * (1 - 1e-12)) best = s;
     }
-    if (best.status == Status::ok) {
+    if (best.status == Status::ok && best.max_angle < 0.5 * M_PI) {
+      note << "global minimum (all samples within 90 deg of it)";
+    } else if (best.status == Status::ok) {
       int same = 0;
       for (const LocalSolution& s : reached) {
         same += geodesic_distance(s.rotation, best.rotation) < 1e-8;
