@@ -24,9 +24,12 @@ Acc parallel_sum(std::size_t n, const Acc& zero, Body body) {
   const long long count = static_cast<long long>(n);
 #pragma omp parallel num_threads(threads)
   {
-    Acc& acc = parts[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static)
+    // A private accumulator on each thread's stack: partials written next to
+    // each other in `parts` would share cache lines on every update.
+    Acc acc = zero;
+#pragma omp for schedule(static) nowait
     for (long long i = 0; i < count; ++i) body(static_cast<std::size_t>(i), acc);
+    parts[static_cast<std::size_t>(omp_get_thread_num())] = acc;
   }
   Acc total = zero;
   for (const Acc& p : parts) total += p;
