@@ -33,3 +33,35 @@ TEST(FastAtan2, EdgesAreExact) {
 }
 
 }  // namespace
+
+namespace {
+
+// log_factor(w, |v|^2) * |v| is the rotation angle of the canonical unit
+// quaternion (w, v); libm's atan2 is the second computation.
+double reference_angle(double w, double s) { return 2.0 * std::atan2(s, w); }
+
+TEST(LogFactor, AngleWithinFourUlpOfLibmOverZeroToPi) {
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> angle(0.0, M_PI);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double a = angle(rng);
+    const double w = std::cos(a / 2), s = std::sin(a / 2);
+    const double ref = reference_angle(w, s);
+    const double got = rotavg::detail::log_factor(w, s * s) * s;
+    worst = std::max(worst, std::abs(got - ref) / ref);
+  }
+  EXPECT_LT(worst, 4 * 2.220446049250313e-16);
+}
+
+TEST(LogFactor, ExactAtTheLimits) {
+  using rotavg::detail::log_factor;
+  EXPECT_DOUBLE_EQ(log_factor(1.0, 0.0), 2.0);   // angle 0: log q = 2 v
+  EXPECT_DOUBLE_EQ(log_factor(0.0, 1.0), M_PI);  // angle pi: |log q| = pi
+  for (double a : {1e-9, 1e-6, 1e-3, M_PI - 1e-9, M_PI - 1e-12}) {
+    const double w = std::cos(a / 2), s = std::sin(a / 2);
+    EXPECT_NEAR(log_factor(w, s * s) * s, a, 4e-16 * a) << "angle " << a;
+  }
+}
+
+}  // namespace

@@ -6,6 +6,7 @@
 
 #include "methods/method_impl.hpp"
 #include "methods/parallel_sum.hpp"
+#include "methods/rotvec_sum.hpp"
 
 namespace rotavg::detail {
 namespace {
@@ -30,14 +31,6 @@ struct Sum4 {
   Sum4& operator+=(const Sum4& o) {
     v += o.v;
     ties += o.ties;
-    return *this;
-  }
-};
-
-struct Sum3 {
-  Vec3 v = Vec3::Zero();
-  Sum3& operator+=(const Sum3& o) {
-    v += o.v;
     return *this;
   }
 };
@@ -76,18 +69,13 @@ RawResult qaa(const RotationSet& set) {
 }
 
 RawResult rva(const RotationSet& set) {
-  const Quat* q = set.rotations.data();
-  const Sum3 sum = parallel_sum(set.size(), Sum3{}, [&](std::size_t i, Sum3& acc) {
-    // Principal log of the canonical quaternion (Eq. 19 summand), inline for speed.
-    const double sign = q[i].w() < 0 ? -1.0 : 1.0;
-    const double w = sign * q[i].w();
-    const Vec3 v = sign * q[i].vec();
-    const double s = v.norm();
-    const double factor = s < 1e-8 ? 2.0 / w : 2.0 * atan2_nonneg(s, w) / s;
-    acc.v += (set.weight(i) * factor) * v;
-  });
+  const double* weights = set.weights.empty() ? nullptr : set.weights.data();
+  const Vec3 sum =
+      parallel_block_sum(set.size(), Vec3(Vec3::Zero()), [&](std::size_t b, std::size_t e) {
+        return weighted_rotvec_sum(set.rotations.data(), weights, b, e);  // Eq. 19 numerator
+      });
   RawResult out;
-  out.rotation = quat_from_rotvec(sum.v / total_weight(set));  // Eq. 19
+  out.rotation = quat_from_rotvec(sum / total_weight(set));  // Eq. 19
   out.status = Status::ok;
   return out;
 }

@@ -1,6 +1,8 @@
 // Branch-free kernels for the per-sample loops (vectorisable, no libm call).
 #pragma once
 
+#include <cstddef>
+
 namespace rotavg::detail {
 
 // atan2(s, c) for s, c >= 0, in [0, pi/2], within 2 ulp: one reduction to
@@ -29,6 +31,37 @@ inline double atan2_nonneg(double s, double c) {
   double r = x + x * z * p;
   r = big ? r + kPi4 : r;
   return swap ? kPi2 - r : r;
+}
+
+// Principal log of a canonical unit quaternion (w >= 0, |vec|^2 = s2): the
+// rotation vector is log_factor(w, s2) * vec, the angle log_factor * |vec|.
+// Half-angle identity: t = |vec| / (1 + w) = tan(angle / 4) lies in [0, 1] and
+// angle = 4 atan(t), so factor = 4 (atan(t) / t) / (1 + w) needs one division
+// and no square root, and is exact at angle 0 (factor 2) and pi (factor pi).
+// atan(t) / t is a polynomial in x = 2 t^2 - 1 (tools/fit-log-polynomial.py:
+// degree 19, max relative error 1.5e-16).
+inline constexpr double kLogFactorCoeffs[] = {
+    -3.7911007666480145e-11, 1.1639955665998514e-10, -1.7826007336907423e-10, 5.830517180172023e-10,
+    -2.2685209266626316e-09, 7.2355111763178215e-09, -2.280584943115116e-08,  7.3839477645124e-08,
+    -2.407998766357222e-07,  7.899115071928128e-07,  -2.614072596164932e-06,  8.74492601320013e-06,
+    -2.9650040741209006e-05, 0.00010227656307048516, -0.00036098208705202003, 0.0013155859494772622,
+    -0.005030863660250188,   0.02085185120711272,    -0.10187654235021819,    0.8704197513671031,
+};
+
+// Horner's rule, unrolled at compile time (19 steps exceed GCC's full-unroll limit).
+template <std::size_t K = 1>
+inline double log_factor_horner(double x, double p) {
+  if constexpr (K == sizeof(kLogFactorCoeffs) / sizeof(kLogFactorCoeffs[0])) {
+    return p;
+  } else {
+    return log_factor_horner<K + 1>(x, p * x + kLogFactorCoeffs[K]);
+  }
+}
+
+inline double log_factor(double w, double s2) {
+  const double d = 1.0 / (1.0 + w);
+  const double x = 2.0 * s2 * d * d - 1.0;
+  return 4.0 * d * log_factor_horner(x, kLogFactorCoeffs[0]);
 }
 
 }  // namespace rotavg::detail

@@ -36,4 +36,23 @@ Acc parallel_sum(std::size_t n, const Acc& zero, Body body) {
   return total;
 }
 
+// The same reduction for a kernel that takes a whole range: body(begin, end)
+// returns the partial sum of [begin, end). Each thread gets one contiguous
+// block, so the result is deterministic for a given thread count.
+template <class Acc, class Body>
+Acc parallel_block_sum(std::size_t n, const Acc& zero, Body body) {
+  if (n < kParallelThreshold || omp_get_max_threads() < 2) return body(std::size_t{0}, n);
+  const int threads = omp_get_max_threads();
+  std::vector<Acc> parts(static_cast<std::size_t>(threads), zero);
+#pragma omp parallel num_threads(threads)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto count = static_cast<std::size_t>(omp_get_num_threads());
+    parts[t] = body(n * t / count, n * (t + 1) / count);
+  }
+  Acc total = zero;
+  for (const Acc& p : parts) total += p;
+  return total;
+}
+
 }  // namespace rotavg::detail

@@ -1,0 +1,66 @@
+#include "methods/rotvec_sum.hpp"
+
+#include <cmath>
+
+#include "methods/fast_math.hpp"
+
+namespace rotavg::detail {
+namespace {
+
+// Samples per step: the factor loop then runs as independent vector lanes
+// (two AVX2 registers, four SSE2), hiding the latency of the polynomial.
+constexpr std::size_t kLanes = 8;
+
+// The factor with the canonical sign (w >= 0) folded in: log(-q) = log(q).
+inline double signed_factor(double x, double y, double z, double w) {
+  return std::copysign(log_factor(std::abs(w), x * x + y * y + z * z), w);
+}
+
+// The loop proper; inlined into each clone so it is compiled for its target.
+template <bool kWeighted>
+__attribute__((always_inline)) inline Vec3 rotvec_sum(const Quat* q, const double* weights,
+                                                      std::size_t begin, std::size_t end) {
+  // Eigen stores each quaternion as x, y, z, w; plain strided loads let the
+  // compiler vectorise across the lanes.
+  static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat must be four packed doubles");
+  if (begin >= end) return Vec3::Zero();
+  const double* c = q[0].coeffs().data();
+  double sx[kLanes] = {}, sy[kLanes] = {}, sz[kLanes] = {};
+  std::size_t i = begin;
+  for (; i + kLanes <= end; i += kLanes) {
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      const double* r = c + 4 * (i + j);
+      const double f = signed_factor(r[0], r[1], r[2], r[3]);
+      const double wf = kWeighted ? weights[i + j] * f : f;
+      sx[j] += wf * r[0];
+      sy[j] += wf * r[1];
+      sz[j] += wf * r[2];
+    }
+  }
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t j = 0; j < kLanes; ++j) sum += Vec3(sx[j], sy[j], sz[j]);
+  for (; i < end; ++i) {
+    const double* r = c + 4 * i;
+    const double f = (kWeighted ? weights[i] : 1.0) * signed_factor(r[0], r[1], r[2], r[3]);
+    sum += f * Vec3(r[0], r[1], r[2]);
+  }
+  return sum;
+}
+
+}  // namespace
+
+// Cloned for x86-64-v3 (AVX2 + FMA) with a baseline fallback, chosen at load
+// time: FMA and 4-wide division make the kernel about three times faster.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define ROTAVG_CLONE_FOR_AVX2 __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define ROTAVG_CLONE_FOR_AVX2
+#endif
+
+ROTAVG_CLONE_FOR_AVX2 Vec3 weighted_rotvec_sum(const Quat* q, const double* weights,
+                                               std::size_t begin, std::size_t end) {
+  return weights ? rotvec_sum<true>(q, weights, begin, end)
+                 : rotvec_sum<false>(q, weights, begin, end);
+}
+
+}  // namespace rotavg::detail
