@@ -4,7 +4,7 @@
 set(ROTAVG_VTK_COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonTransforms FiltersSources
     RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingGL2PSOpenGL2
-    IOImage IOExportGL2PS)
+    IOImage IOExportGL2PS ImagingCore)
 find_package(VTK REQUIRED COMPONENTS ${ROTAVG_VTK_COMPONENTS})
 find_package(OSMesa QUIET)  # VTK's FindOSMesa.cmake; else the plain library name
 if(TARGET OSMesa::OSMesa)
@@ -14,7 +14,7 @@ else()
 endif()
 
 add_library(rotavg_render STATIC
-    src/colors.cpp src/scene.cpp src/scene_actors.cpp src/views.cpp src/snapshot.cpp
+    src/box_axes.cpp src/colors.cpp src/scene.cpp src/vector_fixups.cpp src/text_lines.cpp src/scene_actors.cpp src/views.cpp src/snapshot.cpp
     src/offscreen_context.cpp src/image_compare.cpp src/vector_overlay.cpp)
 add_library(rotavg::render ALIAS rotavg_render)
 target_include_directories(rotavg_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -20,8 +20,9 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "box_axes.hpp"
 #include "scene_actors.hpp"
-#include "scene_internals.hpp"
+#include "text_lines.hpp"
 #include "vector_overlay.hpp"
 #include "views.hpp"
 
@@ -54,12 +55,12 @@ struct Scene::Impl {
   vtkSmartPointer<vtkActor> cloud;
   std::vector<vtkSmartPointer<vtkActor>> lines;
   vtkSmartPointer<vtkActor> ball;
-  vtkSmartPointer<vtkTextActor> title, results_text, note;
+  vtkSmartPointer<vtkTextActor> title;
+  std::unique_ptr<detail::TextLines> results_text, note;
   vtkSmartPointer<vtkScalarBarActor> bar;
-  vtkSmartPointer<vtkCubeAxesActor> axes;
+  std::unique_ptr<detail::BoxAxes> axes;
   std::vector<vtkSmartPointer<vtkActor>> markers;
   vtkNew<detail::VectorOverlay> vectors;
-  bool raster_without_vectors = false;
   // Every prop the scene added, so a rebuild leaves props of others (the GUI's
   // highlights, say) in the renderer.
   std::vector<vtkSmartPointer<vtkProp>> owned;
@@ -110,6 +111,14 @@ struct Scene::Impl {
     return {-h, h, -h, h, -h, h};
   }
 
+  // A cube whose circumscribed sphere just holds the figure (the axes box's
+  // corners, the method lines, the cloud): ResetCamera frames that sphere.
+  std::array<double, 6> fit_bounds() const {
+    const double r = std::max({axes_half() * std::sqrt(3.0), line_half_length(), radius});
+    const double h = r / std::sqrt(3.0);
+    return {-h, h, -h, h, -h, h};
+  }
+
   void rebuild();
   void prepare_frame();
   void fit_camera(const std::string& view);
@@ -149,9 +158,11 @@ void Scene::Impl::rebuild() {
   lines.clear();
   cloud = nullptr;
   ball = nullptr;
-  title = results_text = note = nullptr;
+  title = nullptr;
+  results_text.reset();
+  note.reset();
   bar = nullptr;
-  axes = nullptr;
+  axes.reset();
   markers.clear();
   vectors->geometry = {};
 
@@ -160,16 +171,8 @@ void Scene::Impl::rebuild() {
     add(ball);
   }
   if (options.show_axes || options.show_grid) {
-    axes = detail::make_axes(axes_half(), renderer->GetActiveCamera(), options.show_grid);
-    if (!options.show_axes) {  // grid only
-      axes->XAxisLabelVisibilityOff();
-      axes->YAxisLabelVisibilityOff();
-      axes->ZAxisLabelVisibilityOff();
-      axes->XAxisTickVisibilityOff();
-      axes->YAxisTickVisibilityOff();
-      axes->ZAxisTickVisibilityOff();
-    }
-    add(axes);
+    axes = std::make_unique<detail::BoxAxes>(axes_half(), options.show_axes, options.show_grid);
+    for (vtkProp* p : axes->props()) add(p);
   }
 
   std::string bar_title;
@@ -273,12 +276,13 @@ void Scene::Impl::rebuild() {
     add(bar);
   }
   if (options.show_legend && set->size() > 0) {
-    note = detail::make_text(
-        "Points: rotation vectors phi = angle * axis, |phi| <= pi. Near |phi| = pi (antipodal "
-        "shell),\nphi and -phi (2 pi - |phi|) / |phi| are the same rotation; points stay at "
+    note = std::make_unique<detail::TextLines>(
+        // No '|' here: VTK takes it for math text and GL2PS would get paths.
+        "Points: rotation vectors phi = angle * axis, angle <= pi. Near angle pi (antipodal "
+        "shell),\nphi and -phi (2 pi - angle) / angle are the same rotation; points stay at "
         "their phi.",
-        0.01, 0.935, 0, 2, false);
-    add(note);
+        0.01, 0.935, true);
+    for (const auto& a : note->actors()) add(a);
   }
   if (!options.title.empty()) {
     title = detail::make_text(options.title, 0.5, 0.985, 1, 2, true);
@@ -286,9 +290,9 @@ void Scene::Impl::rebuild() {
   }
   if (options.show_results_text && !results_lines.empty()) {
     results_lines.pop_back();
-    results_text = detail::make_text(results_lines, 0.01, 0.01, 0, 0, false);
-    results_text->GetTextProperty()->SetFontFamilyToCourier();
-    add(results_text);
+    results_text = std::make_unique<detail::TextLines>(results_lines, 0.01, 0.01, false);
+    results_text->set_courier();
+    for (const auto& a : results_text->actors()) add(a);
   }
   add(vectors);
   dirty = false;
@@ -300,17 +304,14 @@ void Scene::Impl::prepare_frame() {
   const double unit = std::max(1.0, std::min(size[0] / (4.0 / 3.0), double(size[1])));
   auto font = [&](double f) { return std::max(9, int(std::lround(f * unit))); };
   if (title) title->GetTextProperty()->SetFontSize(font(0.034));
-  if (results_text) results_text->GetTextProperty()->SetFontSize(font(0.02));
-  if (note) note->GetTextProperty()->SetFontSize(font(0.016));
+  const bool exporting = detail::VectorOverlay::exporting();
+  if (results_text) results_text->layout(renderer, font(0.02), exporting);
+  if (note) note->layout(renderer, font(0.016), exporting);
+  if (title) title->GetTextProperty()->SetBackgroundOpacity(exporting ? 0.0 : 0.8);
   if (bar) {
     bar->GetTitleTextProperty()->SetFontSize(font(0.022));
     bar->GetLabelTextProperty()->SetFontSize(font(0.02));
     bar->SetVerticalTitleSeparation(font(0.012));
-  }
-  if (axes) {  // its text and offsets are in pixels: keep them in proportion
-    axes->SetScreenSize(std::max(8.5, 11.0 * unit / 800));
-    axes->SetLabelOffset(std::max(9.0, 14.0 * unit / 800));
-    axes->SetTitleOffset(std::max(12.0, 20.0 * unit / 800));
   }
   const double line_width = std::max(2.0, std::round(unit / 400));
   const double ball_width = std::max(1.0, std::round(unit / 1200));
@@ -325,24 +326,34 @@ void Scene::Impl::prepare_frame() {
   vectors->geometry.ball_width_px = ball_width;
   // While GL2PS exports, the vector overlay draws these; the raster under it
   // (the exporter's background pass) must not have them too.
-  const bool show_raster = !(raster_without_vectors || detail::VectorOverlay::exporting());
+  const bool show_raster = !exporting;
   if (cloud) cloud->SetVisibility(show_raster);
   if (ball) ball->SetVisibility(show_raster);
   for (auto& l : lines) l->SetVisibility(show_raster);
   for (auto& m : markers) m->SetVisibility(show_raster);
-  // Shift the 3-D figure left and up, clear of the legend and the note.
+  // Shift the 3-D figure left and up, clear of the legend and the note, and
+  // up again over the results text at the bottom.
   const bool overlays = options.show_legend;
-  renderer->GetActiveCamera()->SetWindowCenter(overlays ? 0.14 : 0.0, overlays ? -0.1 : 0.0);
+  const double results_height =  // fraction of the window
+      results_text && size[1] > 0
+          ? 1.2 * font(0.02) * double(results_text->actors().size()) / size[1] + 0.02
+          : 0.0;
+  renderer->GetActiveCamera()->SetWindowCenter(overlays ? 0.14 : 0.0,
+                                               (overlays ? -0.1 : 0.0) - results_height);
   if (pending_view) {
     fit_camera(*pending_view);
+    if (results_height > 0) renderer->GetActiveCamera()->Zoom(1.0 - results_height);
     pending_view.reset();
   }
-  if (axes) {  // an axis seen end-on is a clutter of ticks in one spot: hide it
-    double d[3];
-    renderer->GetActiveCamera()->GetDirectionOfProjection(d);
-    axes->SetXAxisVisibility(std::abs(d[0]) < 0.995);
-    axes->SetYAxisVisibility(std::abs(d[1]) < 0.995);
-    axes->SetZAxisVisibility(std::abs(d[2]) < 0.995);
+  if (axes) {  // after the camera: the box's layout depends on the view
+    axes->update(renderer, font(0.019), line_width);
+    axes->set_lines_visible(show_raster);
+    vectors->geometry.axes_width_px = std::max(1.0, 0.5 * line_width);
+    vectors->geometry.axes.clear();
+    for (const auto& seg : axes->segments())
+      vectors->geometry.axes.push_back(
+          {seg.a, seg.b, seg.grid ? detail::BoxAxes::grid_color() : detail::BoxAxes::axis_color(),
+           seg.grid});
   }
   auto b = bounds();
   renderer->ResetCameraClippingRange(b.data());
@@ -355,10 +366,37 @@ void Scene::Impl::fit_camera(const std::string& view) {
   camera->SetPosition(d.towards_camera.data());
   camera->SetViewUp(d.up.data());
   camera->SetViewAngle(30);
-  auto b = bounds();
+  // An axis view is a projection onto a coordinate plane, read like a 2-D
+  // plot: parallel, so the box's front and back faces (and the ball) coincide.
+  camera->SetParallelProjection(view != "iso");
+  auto b = fit_bounds();
   renderer->ResetCamera(b.data());
-  camera->Zoom(0.98);  // room for the tick labels outside the box
+  if (camera->GetParallelProjection()) {
+    // The plane's own extent, not a sphere: the box's square, the method
+    // lines' projections and the cloud.
+    const Vec3 up = d.up.normalized(), right = d.towards_camera.cross(d.up).normalized();
+    const double h = axes_half();
+    double half_h = std::max(h, radius), half_w = half_h;
+    const double length = line_half_length();
+    for (const auto& id : options.methods)
+      if (const auto* m = result(id)) {
+        const Vec3 phi = rotvec_from_quat(m->rotation);
+        if (phi.norm() < 1e-12) continue;
+        const Vec3 end = length * phi.normalized();
+        half_h = std::max(half_h, std::abs(end.dot(up)));
+        half_w = std::max(half_w, std::abs(end.dot(right)));
+      }
+    const int* size = renderer->GetSize();
+    const double aspect = size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+    // Room for the tick labels, and for the title and note above the origin
+    // (the figure's centre sits a tenth of the height above the window's).
+    camera->SetParallelScale(std::max(half_h, half_w / aspect) / 0.63);
+  } else {
+    camera->Zoom(0.85);  // room for the tick labels and titles outside the box
+  }
 }
+
+bool ball_suits(double cloud_radius) { return cloud_radius >= 0.5 * kPi; }
 
 Scene::Scene() : impl_(std::make_unique<Impl>()) {}
 Scene::~Scene() = default;
@@ -410,6 +448,7 @@ void Scene::set_camera(const Vec3& position, const Vec3& focal, const Vec3& up) 
   camera->SetFocalPoint(focal.data());
   camera->SetViewUp(up.data());
   camera->OrthogonalizeViewUp();
+  camera->ParallelProjectionOff();
   impl_->pending_view.reset();
 }
 
@@ -423,10 +462,6 @@ std::optional<std::size_t> Scene::pick_sample(int x, int y) {
   const vtkIdType id = picker->GetPointId();
   if (id < 0 || std::size_t(id) >= impl_->set->size()) return std::nullopt;
   return std::size_t(id);
-}
-
-void SceneInternals::set_raster_without_vectors(Scene& scene, bool on) {
-  scene.impl_->raster_without_vectors = on;
 }
 
 std::unique_ptr<Scene> Scene::clone() const {

@@ -2,7 +2,6 @@
 // and axis lines, legend, colour bar, text.
 #include "scene_actors.hpp"
 
-#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -116,37 +115,6 @@ vtkSmartPointer<vtkActor> make_ball(double radius) {
   actor->GetProperty()->SetLineWidth(1);
   actor->PickableOff();
   return actor;
-}
-
-vtkSmartPointer<vtkCubeAxesActor> make_axes(double half, vtkCamera* camera, bool grid) {
-  auto axes = vtkSmartPointer<vtkCubeAxesActor>::New();
-  axes->SetBounds(-half, half, -half, half, -half, half);
-  axes->SetCamera(camera);
-  axes->SetXTitle("x (rad)");
-  axes->SetYTitle("y (rad)");
-  axes->SetZTitle("z (rad)");
-  axes->SetFlyModeToOuterEdges();
-  axes->SetTickLocationToOutside();
-  axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
-  axes->SetDrawXGridlines(grid);
-  axes->SetDrawYGridlines(grid);
-  axes->SetDrawZGridlines(grid);
-  axes->SetScreenSize(12.0);
-  axes->SetLabelOffset(14.0);
-  axes->SetTitleOffset(18.0);
-  const Rgb axis_color{0.35, 0.35, 0.35}, grid_color{0.88, 0.88, 0.88};
-  for (int i = 0; i < 3; ++i) {
-    set_color(axes->GetTitleTextProperty(i), kText);
-    set_color(axes->GetLabelTextProperty(i), kText);
-  }
-  set_color(axes->GetXAxesLinesProperty(), axis_color);
-  set_color(axes->GetYAxesLinesProperty(), axis_color);
-  set_color(axes->GetZAxesLinesProperty(), axis_color);
-  set_color(axes->GetXAxesGridlinesProperty(), grid_color);
-  set_color(axes->GetYAxesGridlinesProperty(), grid_color);
-  set_color(axes->GetZAxesGridlinesProperty(), grid_color);
-  axes->PickableOff();
-  return axes;
 }
 
 vtkSmartPointer<vtkActor> make_marker(std::string_view id, const Vec3& position, double size,

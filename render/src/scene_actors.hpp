@@ -2,7 +2,6 @@
 #pragma once
 
 #include <vtkActor.h>
-#include <vtkCubeAxesActor.h>
 #include <vtkLegendBoxActor.h>
 #include <vtkLookupTable.h>
 #include <vtkScalarBarActor.h>
@@ -14,8 +13,6 @@
 
 #include "rotavg/core/rotation.hpp"
 #include "rotavg/render/scene.hpp"
-
-class vtkCamera;
 
 namespace rotavg::render::detail {
 
@@ -29,9 +26,6 @@ vtkSmartPointer<vtkActor> make_cloud(const std::vector<Vec3>& points,
 
 // Faint wire sphere (meridians and parallels) of the given radius.
 vtkSmartPointer<vtkActor> make_ball(double radius);
-
-// Box axes over [-half, half]^3 with ticks in radians and optional grid.
-vtkSmartPointer<vtkCubeAxesActor> make_axes(double half, vtkCamera* camera, bool grid);
 
 // A method's average: a solid marker (shape by method) at its rotation vector.
 // `layer` (0 = front) breaks depth ties between methods that coincide, so the

@@ -3,12 +3,15 @@
 // exported, and written atomically.
 #include "rotavg/render/snapshot.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
-#include <vtkActor2D.h>
-#include <vtkActor2DCollection.h>
 #include <vtkGL2PSExporter.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
+#include <vtkImageShiftScale.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLGL2PSExporter.h>
+#include <vtkOpenGLGL2PSHelper.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -22,12 +25,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <string>
 
+#include "export_internals.hpp"
 #include "rotavg/render/offscreen_context.hpp"
-#include "scene_internals.hpp"
+#include "vector_fixups.hpp"
 
 namespace rotavg::render {
 
@@ -70,15 +73,41 @@ void check_size(int width, int height) {
                                 std::to_string(max_snapshot_size) + " pixels per side)");
 }
 
+// The GL2PS exporter's background pass on its own (it is protected there).
+class BackgroundPass : public vtkOpenGLGL2PSExporter {
+ public:
+  static BackgroundPass* New();
+  vtkTypeMacro(BackgroundPass, vtkOpenGLGL2PSExporter);
+  vtkSmartPointer<vtkImageData> grab() {
+    auto helper = vtkSmartPointer<vtkOpenGLGL2PSHelper>::New();
+    vtkOpenGLGL2PSHelper::SetInstance(helper);
+    vtkNew<vtkImageData> floats;  // RGB in [0, 1]
+    RasterizeBackground(floats);
+    vtkOpenGLGL2PSHelper::SetInstance(nullptr);
+    vtkNew<vtkImageShiftScale> bytes;
+    bytes->SetInputData(floats);
+    bytes->SetShift(0.5 / 255.0);  // round, not truncate, back to bytes
+    bytes->SetScale(255.0);
+    bytes->SetOutputScalarTypeToUnsignedChar();
+    bytes->ClampOverflowOn();
+    bytes->Update();
+    auto out = vtkSmartPointer<vtkImageData>::New();
+    out->DeepCopy(bytes->GetOutput());
+    return out;
+  }
+
+ protected:
+  BackgroundPass() = default;
+  ~BackgroundPass() override = default;
+};
+vtkStandardNewMacro(BackgroundPass);
+
 // A scene clone rendered once in a window of the chosen backend. Members are
 // destroyed in reverse order: window resources go while the context lives.
 class Frame {
  public:
-  Frame(const Scene& scene, int width, int height, Backend backend,
-        bool raster_without_vectors = false)
-      : scene_(scene.clone()) {
+  Frame(const Scene& scene, int width, int height, Backend backend) : scene_(scene.clone()) {
     check_size(width, height);
-    SceneInternals::set_raster_without_vectors(*scene_, raster_without_vectors);
     if (backend == Backend::osmesa) {
       const auto factory = offscreen_context_factory();
       if (!factory)
@@ -119,12 +148,13 @@ class Frame {
   Frame& operator=(const Frame&) = delete;
 
   vtkRenderWindow* window() { return window_; }
-  // Hides the 2-D overlays (text, legend, colour bar) and renders again.
-  void hide_overlays() {
-    vtkActor2DCollection* overlays = scene_->renderer()->GetActors2D();
-    overlays->InitTraversal();
-    while (vtkActor2D* a = overlays->GetNextActor2D()) a->VisibilityOff();
-    window_->Render();
+  // What the GL2PS exporter puts under the vectors: the scene rendered in
+  // GL2PS's background state (the vector overlay's props and all text stay
+  // out of it), grabbed through the exporter's own background pass.
+  vtkSmartPointer<vtkImageData> background_pixels() {
+    vtkNew<BackgroundPass> pass;
+    pass->SetRenderWindow(window_);
+    return pass->grab();
   }
   vtkSmartPointer<vtkImageData> pixels() {
     vtkNew<vtkWindowToImageFilter> grab;
@@ -180,53 +210,41 @@ void commit(const std::string& temp, const std::string& path) {
   }
 }
 
-std::string base64(const unsigned char* data, std::size_t n) {
-  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((n + 2) / 3 * 4);
-  for (std::size_t i = 0; i < n; i += 3) {
-    const unsigned v = (unsigned(data[i]) << 16) | (i + 1 < n ? unsigned(data[i + 1]) << 8 : 0u) |
-                       (i + 2 < n ? unsigned(data[i + 2]) : 0u);
-    out += digits[(v >> 18) & 63];
-    out += digits[(v >> 12) & 63];
-    out += i + 1 < n ? digits[(v >> 6) & 63] : '=';
-    out += i + 2 < n ? digits[v & 63] : '=';
-  }
-  return out;
-}
-
-// GL2PS here cannot embed images in SVG (built without PNG support), so the
-// raster part (the axes box and its labels) goes in as an embedded PNG under
-// the vector paths and text.
-void embed_3d_raster(const Scene& scene, int width, int height, Backend backend,
-                     const std::string& svg_path) {
-  Frame frame(scene, width, height, backend, /*raster_without_vectors=*/true);
-  frame.hide_overlays();
+std::string png_bytes(vtkImageData* image) {
   vtkNew<vtkPNGWriter> writer;
   writer->WriteToMemoryOn();
-  writer->SetInputData(frame.pixels());
+  writer->SetInputData(image);
   writer->Write();
   vtkUnsignedCharArray* png = writer->GetResult();
-  std::ifstream in(svg_path, std::ios::binary);
-  std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  const auto at = svg.find("<g>");
-  if (!png || at == std::string::npos) return;
-  const std::string image =
-      "<image x=\"0\" y=\"0\" width=\"" + std::to_string(width) + "\" height=\"" +
-      std::to_string(height) + "\" xlink:href=\"data:image/png;base64," +
-      base64(png->GetPointer(0), std::size_t(png->GetNumberOfValues())) + "\"/>\n";
-  svg.insert(at + 3, "\n" + image);
-  std::ofstream out(svg_path, std::ios::binary | std::ios::trunc);
-  out << svg;
-  if (!out) throw std::runtime_error("cannot write '" + svg_path + "'");
+  if (!png) return {};
+  return std::string(reinterpret_cast<const char*>(png->GetPointer(0)),
+                     std::size_t(png->GetNumberOfValues()));
 }
 
-}  // namespace
+// Points file descriptor 2 at /dev/null for its lifetime.
+class StderrSilenced {
+ public:
+  StderrSilenced() : saved_(dup(2)) {
+    const int null = open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      dup2(null, 2);
+      close(null);
+    }
+  }
+  ~StderrSilenced() {
+    if (saved_ >= 0) {
+      dup2(saved_, 2);
+      close(saved_);
+    }
+  }
+  StderrSilenced(const StderrSilenced&) = delete;
+  StderrSilenced& operator=(const StderrSilenced&) = delete;
 
-Image render_image(const Scene& scene, int width, int height, Backend backend) {
-  Frame frame(scene, width, height, backend);
-  auto data = frame.pixels();
+ private:
+  int saved_;
+};
+
+Image to_image(vtkImageData* data, int width, int height) {
   Image image;
   image.width = width;
   image.height = height;
@@ -236,6 +254,18 @@ Image render_image(const Scene& scene, int width, int height, Backend backend) {
   for (int y = 0; y < height; ++y)  // VTK rows run bottom to top
     std::memcpy(image.rgb.data() + row * y, src + row * (height - 1 - y), row);
   return image;
+}
+
+}  // namespace
+
+Image detail::render_export_background(const Scene& scene, int width, int height, Backend backend) {
+  Frame frame(scene, width, height, backend);
+  return to_image(frame.background_pixels(), width, height);
+}
+
+Image render_image(const Scene& scene, int width, int height, Backend backend) {
+  Frame frame(scene, width, height, backend);
+  return to_image(frame.pixels(), width, height);
 }
 
 void render_png(const Scene& scene, int width, int height, const std::string& path,
@@ -276,8 +306,17 @@ void export_vector(const Scene& scene, Format format, int width, int height,
     exporter->TextAsPathOff();
     exporter->Write3DPropsAsRasterImageOff();  // the vector overlay draws the 3-D figure
     exporter->SetSortToSimple();
-    exporter->Write();
-    if (format == Format::svg) embed_3d_raster(scene, width, height, backend, temp);
+    if (format == Format::svg) {
+      // GL2PS would warn on stderr that it cannot embed the background in
+      // SVG; repair_svg does that below.
+      StderrSilenced quiet;
+      exporter->Write();
+    } else {
+      exporter->Write();
+    }
+    if (format == Format::svg)
+      detail::repair_svg(temp, png_bytes(frame.background_pixels()), width, height);
+    if (format == Format::pdf) detail::repair_pdf(temp);
   } catch (...) {
     std::remove(temp.c_str());
     throw;

@@ -63,24 +63,32 @@ int VectorOverlay::RenderOverlay(vtkViewport* viewport) {
   if (!gl2ps || gl2ps->GetActiveState() != vtkOpenGLGL2PSHelper::Capture || !ren) return 0;
 
   // Every primitive with its depth; drawn far to near (painter's algorithm).
+  enum class Kind { dot, segment, axes };
   struct Item {
     double depth;
-    bool dot;
+    Kind kind;
     std::size_t index;
     Projected a, b;
   };
   std::vector<Item> items;
-  items.reserve(geometry.dots.size() + geometry.segments.size());
+  items.reserve(geometry.dots.size() + geometry.segments.size() + geometry.axes.size());
   double focal[3];
   ren->GetActiveCamera()->GetFocalPoint(focal);
   for (std::size_t i = 0; i < geometry.dots.size(); ++i) {
     const Projected p = project(ren, geometry.dots[i].at);
-    items.push_back({p.depth, true, i, p, p});
+    items.push_back({p.depth, Kind::dot, i, p, p});
   }
   for (std::size_t i = 0; i < geometry.segments.size(); ++i) {
     const Projected a = project(ren, geometry.segments[i].a);
     const Projected b = project(ren, geometry.segments[i].b);
-    items.push_back({0.5 * (a.depth + b.depth), false, i, a, b});
+    items.push_back({0.5 * (a.depth + b.depth), Kind::segment, i, a, b});
+  }
+  for (std::size_t i = 0; i < geometry.axes.size(); ++i) {
+    const Projected a = project(ren, geometry.axes[i].a);
+    const Projected b = project(ren, geometry.axes[i].b);
+    // The grid lies on the far faces: behind everything else, whatever the midpoint depth says.
+    const double depth = geometry.axes[i].grid ? 2.0 : 0.5 * (a.depth + b.depth);
+    items.push_back({depth, Kind::axes, i, a, b});
   }
   std::stable_sort(items.begin(), items.end(),
                    [](const Item& l, const Item& r) { return l.depth > r.depth; });
@@ -90,7 +98,7 @@ int VectorOverlay::RenderOverlay(vtkViewport* viewport) {
   unsigned char color[4];
   for (const Item& it : items) {
     vtkNew<vtkPath> path;
-    if (it.dot) {
+    if (it.kind == Kind::dot) {
       const auto& d = geometry.dots[it.index];
       double r = d.radius_px * geometry.point_scale;
       const double world = geometry.marker_radius_world[it.index];
@@ -107,6 +115,13 @@ int VectorOverlay::RenderOverlay(vtkViewport* viewport) {
         gl2ps->DrawPath(path, raster, origin, const_cast<unsigned char*>(edge), nullptr, 0.0, 1.f,
                         "rotavg marker edge");
       }
+    } else if (it.kind == Kind::axes) {
+      const auto& s = geometry.axes[it.index];
+      path->InsertNextPoint(it.a.x, it.a.y, 0, vtkPath::MOVE_TO);
+      path->InsertNextPoint(it.b.x, it.b.y, 0, vtkPath::LINE_TO);
+      rgba(s.color, color);
+      const double width = s.grid ? 1.0 : geometry.axes_width_px;
+      gl2ps->DrawPath(path, raster, origin, color, nullptr, 0.0, float(width), "rotavg axes");
     } else {
       const auto& s = geometry.segments[it.index];
       path->InsertNextPoint(it.a.x, it.a.y, 0, vtkPath::MOVE_TO);

@@ -29,6 +29,13 @@ struct VectorGeometry {
   std::vector<Dot> dots;
   std::vector<double> marker_radius_world;  // per dot: > 0 means a world-size marker
   std::vector<Segment> segments;
+  struct AxesLine {
+    Vec3 a, b;
+    Rgb color;
+    bool grid;  // else an axis edge or tick
+  };
+  std::vector<AxesLine> axes;  // the axes box, laid out again every frame
+  double axes_width_px = 1;
   double line_width_px = 3, ball_width_px = 1;  // set per frame by the scene
   double point_scale = 1;                       // multiplies Dot::radius_px
 };

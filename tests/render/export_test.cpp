@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "export_internals.hpp"
 #include "rotavg/render/image_compare.hpp"
 #include "rotavg/render/snapshot.hpp"
 #include "snapshot_cases.hpp"
@@ -75,7 +76,16 @@ TEST(Export, VectorFiguresHaveTextAsText) {
   const std::string svg = slurp(dir + "/fig.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("ri-rv (Eq. 14-18)</text>"), std::string::npos);  // legend as text
-  EXPECT_NE(svg.find("data:image/png;base64,"), std::string::npos);    // raster axes box
+  // The axes box: tick labels and titles as text, lines as paths.
+  EXPECT_NE(svg.find(">-3</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">x (rad)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">z (rad)</text>"), std::string::npos);
+  EXPECT_NE(svg.find("<!--  rotavg axes -->"), std::string::npos);
+  // The note, two lines, as text too (GL2PS turns multi-line or '|' text into paths).
+  EXPECT_EQ(svg.find("Pathified"), std::string::npos);
+  EXPECT_NE(svg.find("are the same rotation; points stay at their phi.</text>"), std::string::npos);
+  // The background (legend symbols, colour bar) as the one embedded image.
+  EXPECT_NE(svg.find("data:image/png;base64,"), std::string::npos);
   // Lines and points as vector paths: the eu-svd axis line in its colour.
   const Rgb blue = method_color("eu-svd");
   const std::string stroke = "stroke=\"rgb(" + std::to_string(std::lround(255 * blue.r)) + "," +
@@ -83,12 +93,52 @@ TEST(Export, VectorFiguresHaveTextAsText) {
                              std::to_string(std::lround(255 * blue.b)) + ")\"";
   EXPECT_NE(svg.find(stroke), std::string::npos) << stroke;
   EXPECT_NE(svg.find("<!--  rotavg point -->"), std::string::npos);
-  EXPECT_EQ(slurp(dir + "/fig.pdf").rfind("%PDF", 0), 0u);
+  const std::string pdf = slurp(dir + "/fig.pdf");
+  EXPECT_EQ(pdf.rfind("%PDF", 0), 0u);
+  EXPECT_NE(pdf.find("(x (rad)) Tj"), std::string::npos);  // tick label text in PDF
+  // No alpha operators or undeclared graphics states left (see repair_pdf).
+  EXPECT_EQ(pdf.find(" CA\n"), std::string::npos);
+  EXPECT_EQ(pdf.find("/GS10 gs"), std::string::npos);
   const std::string eps = slurp(dir + "/fig.eps");
   EXPECT_EQ(eps.rfind("%!PS-Adobe", 0), 0u);
   EXPECT_NE(eps.find("(Test case 3, all methods)"), std::string::npos);  // title as text
   EXPECT_NE(eps.find("rotavg line"), std::string::npos);                 // lines as paths
+  EXPECT_NE(eps.find("(x (rad)) "), std::string::npos);                  // axis title as text
   EXPECT_EQ(files_in(dir), 3u);
+}
+
+// Everything of the 3-D figure is a vector: the raster under the vectors
+// (GL2PS's background pass) is blank where the figure is, while the PNG of
+// the same scene is not.
+TEST(Export, VectorFigureRasterHoldsNothingOfThe3dFigure) {
+  Scene scene;
+  testing::snapshot_case("case3-all-methods").setup(scene);
+  const int w = 640, h = 480;
+  const Image background = detail::render_export_background(scene, w, h);
+  const Image png = render_image(scene, w, h);
+  auto dark_pixels = [&](const Image& im) {
+    std::size_t n = 0;
+    for (int y = int(0.15 * h); y < h; ++y)     // below the title and note,
+      for (int x = 0; x < int(0.7 * w); ++x) {  // left of the legend and colour bar
+        const unsigned char* p = &im.rgb[(std::size_t(y) * w + x) * 3];
+        n += p[0] < 240 || p[1] < 240 || p[2] < 240;
+      }
+    return n;
+  };
+  EXPECT_EQ(dark_pixels(background), 0u);
+  EXPECT_GT(dark_pixels(png), 5000u);
+}
+
+TEST(Export, SvgTitleWithMarkupCharactersIsValidXml) {
+  const std::string dir = fresh_dir("svg-escape");
+  Scene scene;
+  testing::snapshot_case("single-rotation").setup(scene);
+  SceneOptions o = scene.options();
+  o.title = "a < b & c > d";
+  scene.set_options(o);
+  export_vector(scene, Format::svg, 320, 240, dir + "/fig.svg");
+  const std::string svg = slurp(dir + "/fig.svg");
+  EXPECT_NE(svg.find(">a &lt; b &amp; c &gt; d</text>"), std::string::npos);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "rotavg/render/image_compare.hpp"
 
@@ -85,6 +86,34 @@ TEST_F(RenderCli, EmptyMethodSelectionAndExplicitCamera) {
   EXPECT_EQ(files(), 3u);
 }
 
+// --ball auto (the default) draws the pi ball for a cloud reaching pi/2 and
+// frames a smaller cloud without it: the same pixels as --ball show / hide.
+TEST_F(RenderCli, BallAutoFollowsTheCloudRadius) {
+  auto bytes = [&](const std::string& name) {
+    std::ifstream in(dir_ + "/" + name, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string small = dir_ + "/small.csv";  // angles up to 0.3 rad
+  std::ofstream(small) << "rx,ry,rz\n0.1,0,0\n0,0.2,0\n0,0,0.3\n";
+  for (const char* ball : {"auto", "show", "hide"}) {
+    ASSERT_EQ(run("render " + small + " -o " + dir_ + "/small-" + ball +
+                  ".png --size 200x150 --ball " + ball)
+                  .code,
+              0);
+    ASSERT_EQ(run("render " + data_ + " -o " + dir_ + "/big-" + ball +
+                  ".png --size 200x150 --ball " + ball)
+                  .code,
+              0);
+  }
+  EXPECT_EQ(bytes("small-auto.png"), bytes("small-hide.png"));
+  EXPECT_NE(bytes("small-auto.png"), bytes("small-show.png"));
+  EXPECT_EQ(bytes("big-auto.png"), bytes("big-show.png"));  // case 3 reaches pi
+  EXPECT_NE(bytes("big-auto.png"), bytes("big-hide.png"));
+  ASSERT_EQ(run("render " + data_ + " -o " + dir_ + "/no-ball.png --size 200x150 --no-ball").code,
+            0);
+  EXPECT_EQ(bytes("no-ball.png"), bytes("big-hide.png"));
+}
+
 TEST_F(RenderCli, BadOptionsExit2AndWriteNothing) {
   const std::string out = " -o " + dir_ + "/fig.png";
   expect_usage_error(data_ + out + " --size 0x100", "--size");
@@ -100,6 +129,7 @@ TEST_F(RenderCli, BadOptionsExit2AndWriteNothing) {
   expect_usage_error(data_ + out + " --format jpg", "jpg");
   expect_usage_error(data_ + out + " --format svg", "does not match");
   expect_usage_error(data_ + out + " --point-size 0", "point size");
+  expect_usage_error(data_ + out + " --ball maybe", "--ball maybe: expected auto, show or hide");
   expect_usage_error(data_ + " -o /nonexistent-dir/fig.png", "does not exist");
   expect_usage_error(data_ + " -o " + dir_, "is a directory");
 }

@@ -51,6 +51,7 @@ const std::vector<SnapshotCase>& snapshot_cases() {
                    auto o = with(all_ids(), "Test case 2, residual to ri-rv", 6);
                    o.color_by = ColorBy::residual;
                    o.residual_method = "ri-rv";
+                   o.show_ball = false;  // as `rotavg render` draws a cloud this small
                    show(s, case2(), o);
                  }});
     c.push_back({"single-rotation", [](Scene& s) {

@@ -116,7 +116,9 @@ TEST(Window, ExportedFigureMatchesTheHeadlessRender) {
   ASSERT_TRUE(QFileInfo::exists(gui_png));
   // The headless path: `rotavg render` through OSMesa in its own process.
   QProcess cli;
-  cli.start(ROTAVG_CLI, {"render", data, "-o", ref_png, "--size", "640x480"});
+  // The window shows the ball (its default); the command line decides by the
+  // cloud (--ball auto), so ask it for the same figure.
+  cli.start(ROTAVG_CLI, {"render", data, "-o", ref_png, "--size", "640x480", "--ball", "show"});
   ASSERT_TRUE(cli.waitForFinished(120000));
   ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
   const render::Image expected = render::read_png(ref_png.toStdString());

@@ -35,6 +35,7 @@ struct RenderOptions {
   double axis_length = 1.3;
   std::string title;
   std::string backend = "osmesa";
+  std::string ball = "auto";
   bool results = false, no_ball = false, no_axes = false, no_grid = false, no_legend = false;
 };
 
@@ -55,7 +56,10 @@ void run(const RenderOptions& opt, bool title_given) {
   scene_options.color_by = render::parse_color_by(opt.color_by, &scene_options.residual_method);
   scene_options.point_size = opt.point_size;
   scene_options.axis_length = opt.axis_length;
-  scene_options.show_ball = !opt.no_ball;
+  if (opt.ball != "auto" && opt.ball != "show" && opt.ball != "hide")
+    throw UsageError("--ball " + opt.ball + ": expected auto, show or hide");
+  const std::string ball = opt.no_ball ? "hide" : opt.ball;
+  scene_options.show_ball = ball == "show";
   scene_options.show_axes = !opt.no_axes;
   scene_options.show_grid = !opt.no_grid;
   scene_options.show_legend = !opt.no_legend;
@@ -96,6 +100,10 @@ void run(const RenderOptions& opt, bool title_given) {
   const std::vector<MethodResult> results =
       ids.empty() ? std::vector<MethodResult>{} : average_all(ids, data.set);
   scene.set_data(data.set, results);
+  if (ball == "auto" && render::ball_suits(scene.cloud_radius())) {
+    scene_options.show_ball = true;
+    scene.set_options(scene_options);
+  }
   try {
     render::export_vector(scene, figure.format, width, height, opt.output, backend);
   } catch (const std::runtime_error& e) {
@@ -146,7 +154,11 @@ void add_render_command(CLI::App& app) {
                   "osmesa (no display needed) or x11 (off-screen X window; needs DISPLAY)")
       ->capture_default_str();
   cmd->add_flag("--results", opt->results, "Print each method's angle and axis in the figure");
-  cmd->add_flag("--no-ball", opt->no_ball, "Hide the ball of radius pi");
+  cmd->add_option("--ball", opt->ball,
+                  "The ball of radius pi: show, hide, or auto (shown when the cloud reaches "
+                  "|phi| >= pi/2; else the view frames the data, as the paper's Fig. 4)")
+      ->capture_default_str();
+  cmd->add_flag("--no-ball", opt->no_ball, "Same as --ball hide");
   cmd->add_flag("--no-axes", opt->no_axes, "Hide the axes and their tick labels");
   cmd->add_flag("--no-grid", opt->no_grid, "Hide the grid");
   cmd->add_flag("--no-legend", opt->no_legend, "Hide the legend, colour bar and note");

@@ -48,6 +48,11 @@ Rgb cloud_color();
 // The named views: "iso", "+x", "-x", "+y", "-y", "+z", "-z".
 const std::vector<std::string>& view_names();
 
+// Whether the ball of radius pi helps a figure of a cloud of this radius: it
+// does once the cloud reaches half-way to it; a smaller cloud drawn inside it
+// is lost, so figures of it frame the data instead (as the paper's Fig. 4).
+bool ball_suits(double cloud_radius);
+
 class Scene {
  public:
   Scene();
@@ -86,7 +91,6 @@ class Scene {
   std::unique_ptr<Scene> clone() const;
 
  private:
-  friend struct SceneInternals;  // snapshot.cpp: vector export switches
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,27 @@
+// Repairs of what Debian's GL2PS and VTK 9.1 write into vector figures.
+// Internal to rotavg::render.
+#pragma once
+
+#include <string>
+
+namespace rotavg::render::detail {
+
+// Two repairs of an SVG written by GL2PS:
+// - GL2PS here has no PNG support, so it drops the raster background (legend
+//   symbols, colour bar); this puts `png` (the background pass, the size of
+//   the figure) under the vector paths and text, as GL2PS does in PDF.
+// - GL2PS writes text unescaped: a title with '<' or '&' is not XML. The
+//   content of every <text> element is escaped here.
+void repair_svg(const std::string& svg_path, const std::string& png, int width, int height);
+
+// The content of each <text ...>...</text> element with &, < and > escaped.
+std::string escape_svg_text(const std::string& svg);
+
+// VTK 9.1 writes each path into an uncompressed PDF with an undeclared
+// ExtGState ("/GS340 gs") and a stroke/fill alpha given as an operator
+// ("1.00 CA"), which is not PDF: viewers complain and some grey the page.
+// The paths are opaque, so these lines are blanked out with spaces, which
+// keeps every byte offset (and so the xref table) valid.
+void repair_pdf(const std::string& pdf_path);
+
+}  // namespace rotavg::render::detail

@@ -1,0 +1,47 @@
+// The repairs of GL2PS output: SVG text escaping, PDF alpha operators.
+#include "vector_fixups.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+namespace rotavg::render::detail {
+namespace {
+
+TEST(EscapeSvgText, EscapesOnlyTextContent) {
+  const std::string in =
+      "<svg><g><text x=\"1\" y=\"2\">a < b & c > d</text><path d=\"M 0 0\"/>"
+      "<text fill=\"#000\">plain</text></g></svg>";
+  EXPECT_EQ(escape_svg_text(in),
+            "<svg><g><text x=\"1\" y=\"2\">a &lt; b &amp; c &gt; d</text><path d=\"M 0 0\"/>"
+            "<text fill=\"#000\">plain</text></g></svg>");
+  EXPECT_EQ(escape_svg_text("<svg/>"), "<svg/>");
+}
+
+TEST(RepairPdf, BlanksUndeclaredStatesAndAlphaKeepingEveryOffset) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "rotavg-repair-pdf-test.pdf").string();
+  const std::string in =
+      "%PDF-1.4\n/GSa gs\n/GS340 gs\nq\n0.86 0.86 0.88 RG\n1.00 CA\n0.50 ca\n320.50 529.53 m\n"
+      "Q\n/ExtGState\n<<\n/GSa 7 0 R\n>>\n";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << in;
+  }
+  repair_pdf(path);
+  std::ifstream back(path, std::ios::binary);
+  const std::string got((std::istreambuf_iterator<char>(back)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(path);
+  ASSERT_EQ(got.size(), in.size());
+  EXPECT_NE(got.find("/GSa gs\n"), std::string::npos);  // declared: kept
+  EXPECT_EQ(got.find("/GS340 gs"), std::string::npos);
+  EXPECT_EQ(got.find(" CA\n"), std::string::npos);
+  EXPECT_EQ(got.find(" ca\n"), std::string::npos);
+  EXPECT_NE(got.find("0.86 0.86 0.88 RG\n"), std::string::npos);  // colour kept
+  EXPECT_EQ(got.find("320.50 529.53 m"), in.find("320.50 529.53 m"));
+}
+
+}  // namespace
+}  // namespace rotavg::render::detail
