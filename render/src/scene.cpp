@@ -21,6 +21,7 @@
 #include <stdexcept>
 
 #include "box_axes.hpp"
+#include "figure_keys.hpp"
 #include "scene_actors.hpp"
 #include "text_lines.hpp"
 #include "vector_overlay.hpp"
@@ -57,7 +58,8 @@ struct Scene::Impl {
   vtkSmartPointer<vtkActor> ball;
   vtkSmartPointer<vtkTextActor> title;
   std::unique_ptr<detail::TextLines> results_text, note;
-  vtkSmartPointer<vtkScalarBarActor> bar;
+  std::unique_ptr<detail::Legend> legend;
+  std::unique_ptr<detail::ColorBar> bar;
   std::unique_ptr<detail::BoxAxes> axes;
   std::vector<vtkSmartPointer<vtkActor>> markers;
   vtkNew<detail::VectorOverlay> vectors;
@@ -161,7 +163,8 @@ void Scene::Impl::rebuild() {
   title = nullptr;
   results_text.reset();
   note.reset();
-  bar = nullptr;
+  legend.reset();
+  bar.reset();
   axes.reset();
   markers.clear();
   vectors->geometry = {};
@@ -216,7 +219,7 @@ void Scene::Impl::rebuild() {
   }
 
   // Methods: marker at the average rotation vector and its axis line (Figs. 1, 4).
-  std::vector<detail::LegendEntry> entries;
+  std::vector<detail::LegendEntry> entries;  // figure_keys.hpp
   std::string results_lines;
   const double half = line_half_length();
   const double marker = 0.045 * (bounds()[1] - bounds()[0]) / 2;
@@ -258,22 +261,13 @@ void Scene::Impl::rebuild() {
   }
 
   if (options.show_legend && !entries.empty()) {
-    auto legend = detail::make_legend(entries);
-    const double h = std::min(0.05 * entries.size(), 0.42);
-    legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    legend->GetPositionCoordinate()->SetValue(0.74, 0.92 - h);
-    legend->GetPosition2Coordinate()->SetValue(0.25, h);
-    add(legend);
+    legend = std::make_unique<detail::Legend>(entries);
+    for (vtkProp* p : legend->props()) add(p);
   }
   if (options.show_legend && lut) {
-    bar = detail::make_color_bar(lut, bar_title);
-    bar->SetLabelFormat(options.color_by == ColorBy::index ? "%.0f" : "%.3f");
-    bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    bar->GetPositionCoordinate()->SetValue(0.87, 0.08);
-    bar->SetWidth(0.11);
-    bar->SetHeight(0.36);
-    bar->SetBarRatio(0.3);
-    add(bar);
+    bar = std::make_unique<detail::ColorBar>(lut, bar_title,
+                                             options.color_by == ColorBy::index ? "%.0f" : "%.3f");
+    for (vtkProp* p : bar->props()) add(p);
   }
   if (options.show_legend && set->size() > 0) {
     note = std::make_unique<detail::TextLines>(
@@ -308,10 +302,16 @@ void Scene::Impl::prepare_frame() {
   if (results_text) results_text->layout(renderer, font(0.02), exporting);
   if (note) note->layout(renderer, font(0.016), exporting);
   if (title) title->GetTextProperty()->SetBackgroundOpacity(exporting ? 0.0 : 0.8);
+  vectors->geometry.keys.clear();
+  if (legend) {
+    legend->layout(renderer, font(0.02));
+    legend->set_shapes_visible(!exporting);
+    for (const auto& r : legend->shapes().rects()) vectors->geometry.keys.push_back(r);
+  }
   if (bar) {
-    bar->GetTitleTextProperty()->SetFontSize(font(0.022));
-    bar->GetLabelTextProperty()->SetFontSize(font(0.02));
-    bar->SetVerticalTitleSeparation(font(0.012));
+    bar->layout(renderer, font(0.022), font(0.02), exporting);
+    bar->set_shapes_visible(!exporting);
+    for (const auto& r : bar->shapes().rects()) vectors->geometry.keys.push_back(r);
   }
   const double line_width = std::max(2.0, std::round(unit / 400));
   const double ball_width = std::max(1.0, std::round(unit / 1200));

@@ -184,65 +184,6 @@ vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, R
   return actor;
 }
 
-vtkSmartPointer<vtkLegendBoxActor> make_legend(const std::vector<LegendEntry>& entries) {
-  auto legend = vtkSmartPointer<vtkLegendBoxActor>::New();
-  legend->SetNumberOfEntries(static_cast<int>(entries.size()));
-  // Symbol: a short thick bar in the method's colour (cell scalars), so the
-  // entry's own colour can stay the dark text colour.
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    auto pts = vtkSmartPointer<vtkPoints>::New();
-    pts->InsertNextPoint(0, 0, 0);
-    pts->InsertNextPoint(1, 0, 0);
-    pts->InsertNextPoint(1, 0.3, 0);
-    pts->InsertNextPoint(0, 0.3, 0);
-    auto polys = vtkSmartPointer<vtkCellArray>::New();
-    const vtkIdType quad[4] = {0, 1, 2, 3};
-    polys->InsertNextCell(4, quad);
-    auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    colors->SetNumberOfComponents(3);
-    const Rgb c = entries[i].color;
-    colors->InsertNextTuple3(std::lround(255 * c.r), std::lround(255 * c.g),
-                             std::lround(255 * c.b));
-    auto symbol = vtkSmartPointer<vtkPolyData>::New();
-    symbol->SetPoints(pts);
-    symbol->SetPolys(polys);
-    symbol->GetCellData()->SetScalars(colors);
-    double text[3] = {kText.r, kText.g, kText.b};
-    legend->SetEntry(static_cast<int>(i), symbol, ("  " + entries[i].text).c_str(), text);
-  }
-  legend->ScalarVisibilityOn();
-  legend->GetEntryTextProperty()->SetColor(kText.r, kText.g, kText.b);
-  legend->GetEntryTextProperty()->SetFontFamilyToArial();
-  legend->BorderOn();
-  legend->GetProperty()->SetColor(0.6, 0.6, 0.6);
-  legend->UseBackgroundOff();
-  legend->SetBackgroundColor(1, 1, 1);
-  legend->SetBackgroundOpacity(0.85);
-  legend->SetPadding(4);
-  legend->PickableOff();
-  return legend;
-}
-
-vtkSmartPointer<vtkScalarBarActor> make_color_bar(vtkLookupTable* lut, const std::string& title) {
-  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
-  bar->SetLookupTable(lut);
-  bar->SetTitle(title.c_str());
-  bar->SetNumberOfLabels(5);
-  bar->SetLabelFormat("%.4g");
-  bar->SetOrientationToVertical();
-  bar->UnconstrainedFontSizeOn();
-  for (auto* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
-    set_color(p, kText);
-    p->ShadowOff();
-    p->ItalicOff();
-    p->SetFontFamilyToArial();
-  }
-  bar->GetTitleTextProperty()->BoldOn();
-  bar->SetTextPositionToPrecedeScalarBar();
-  bar->PickableOff();
-  return bar;
-}
-
 vtkSmartPointer<vtkTextActor> make_text(const std::string& text, double x, double y, int justify,
                                         int vjustify, bool bold) {
   auto actor = vtkSmartPointer<vtkTextActor>::New();

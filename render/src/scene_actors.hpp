@@ -2,9 +2,7 @@
 #pragma once
 
 #include <vtkActor.h>
-#include <vtkLegendBoxActor.h>
 #include <vtkLookupTable.h>
-#include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 
@@ -36,13 +34,6 @@ vtkSmartPointer<vtkActor> make_marker(std::string_view id, const Vec3& position,
 // +half_length along `axis` (unit).
 vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, Rgb color,
                                          int layer);
-
-struct LegendEntry {
-  std::string text;
-  Rgb color;
-};
-vtkSmartPointer<vtkLegendBoxActor> make_legend(const std::vector<LegendEntry>& entries);
-vtkSmartPointer<vtkScalarBarActor> make_color_bar(vtkLookupTable* lut, const std::string& title);
 
 // Text in normalized viewport coordinates; justification 0 left, 1 centre,
 // 2 right; vertical 0 bottom, 2 top.

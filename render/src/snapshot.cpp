@@ -19,6 +19,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -314,8 +315,15 @@ void export_vector(const Scene& scene, Format format, int width, int height,
     } else {
       exporter->Write();
     }
-    if (format == Format::svg)
-      detail::repair_svg(temp, png_bytes(frame.background_pixels()), width, height);
+    if (format == Format::svg) {
+      const auto background = frame.background_pixels();
+      const auto* p = static_cast<const unsigned char*>(background->GetScalarPointer());
+      const std::size_t n = std::size_t(width) * std::size_t(height) * 3;
+      const bool solid = std::all_of(p, p + n, [&](const unsigned char& c) {
+        return c == p[(&c - p) % 3];  // every pixel equals the first
+      });
+      detail::repair_svg(temp, solid ? std::string() : png_bytes(background), p, width, height);
+    }
     if (format == Format::pdf) detail::repair_pdf(temp);
   } catch (...) {
     std::remove(temp.c_str());

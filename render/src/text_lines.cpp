@@ -9,11 +9,20 @@
 
 namespace rotavg::render::detail {
 
-TextLines::TextLines(const std::string& text, double x, double y, bool top)
+TextLines::TextLines(const std::string& text, double x, double y, bool top, int justify)
     : x_(x), y_(y), top_(top) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);)
-    lines_.push_back(make_text(line, x, y, 0, top ? 2 : 0, false));
+    lines_.push_back(make_text(line, x, y, justify, top ? 2 : 0, false));
+}
+
+void TextLines::set_position(double x, double y) {
+  x_ = x;
+  y_ = y;
+}
+
+void TextLines::set_bold() {
+  for (auto& l : lines_) l->GetTextProperty()->BoldOn();
 }
 
 void TextLines::layout(vtkRenderer* renderer, int font_px, bool exporting) {

@@ -16,8 +16,9 @@ namespace rotavg::render::detail {
 class TextLines {
  public:
   // text: lines separated by '\n'. (x, y): normalized viewport position of
-  // the block's top-left (top) or bottom-left (!top) corner.
-  TextLines(const std::string& text, double x, double y, bool top);
+  // the block's top (top) or bottom (!top) edge, at its left (justify 0) or
+  // centre (justify 1).
+  TextLines(const std::string& text, double x, double y, bool top, int justify = 0);
 
   const std::vector<vtkSmartPointer<vtkTextActor>>& actors() const { return lines_; }
 
@@ -27,6 +28,8 @@ class TextLines {
   void layout(vtkRenderer* renderer, int font_px, bool exporting);
 
   void set_courier();
+  void set_bold();
+  void set_position(double x, double y);
 
  private:
   std::vector<vtkSmartPointer<vtkTextActor>> lines_;

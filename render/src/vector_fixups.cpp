@@ -69,16 +69,21 @@ std::string escape_svg_text(const std::string& svg) {
   return out;
 }
 
-void repair_svg(const std::string& svg_path, const std::string& png, int width, int height) {
+void repair_svg(const std::string& svg_path, const std::string& png, const unsigned char solid[3],
+                int width, int height) {
   std::string svg = escape_svg_text(slurp(svg_path));
   const auto at = svg.find("<g>");
-  if (at == std::string::npos || png.empty())
+  if (at == std::string::npos)
     throw std::runtime_error("'" + svg_path +
                              "': GL2PS wrote no drawing group to put the background under");
-  const std::string image = "<image x=\"0\" y=\"0\" width=\"" + std::to_string(width) +
-                            "\" height=\"" + std::to_string(height) +
-                            "\" xlink:href=\"data:image/png;base64," + base64(png) + "\"/>\n";
-  svg.insert(at + 3, "\n" + image);
+  const std::string size =
+      "width=\"" + std::to_string(width) + "\" height=\"" + std::to_string(height) + "\"";
+  const std::string under =
+      png.empty() ? "<rect x=\"0\" y=\"0\" " + size + " fill=\"rgb(" + std::to_string(solid[0]) +
+                        "," + std::to_string(solid[1]) + "," + std::to_string(solid[2]) + ")\"/>\n"
+                  : "<image x=\"0\" y=\"0\" " + size + " xlink:href=\"data:image/png;base64," +
+                        base64(png) + "\"/>\n";
+  svg.insert(at + 3, "\n" + under);
   spill(svg_path, svg);
 }
 

@@ -7,12 +7,15 @@
 namespace rotavg::render::detail {
 
 // Two repairs of an SVG written by GL2PS:
-// - GL2PS here has no PNG support, so it drops the raster background (legend
-//   symbols, colour bar); this puts `png` (the background pass, the size of
-//   the figure) under the vector paths and text, as GL2PS does in PDF.
+// - GL2PS here has no PNG support, so it drops the raster background; this
+//   puts `png` (the background pass, the size of the figure) under the
+//   vector paths and text, as GL2PS does in PDF, or, when `png` is empty (the
+//   background is one colour, as with rotavg's own scenes), a rectangle of
+//   colour `solid`.
 // - GL2PS writes text unescaped: a title with '<' or '&' is not XML. The
 //   content of every <text> element is escaped here.
-void repair_svg(const std::string& svg_path, const std::string& png, int width, int height);
+void repair_svg(const std::string& svg_path, const std::string& png, const unsigned char solid[3],
+                int width, int height);
 
 // The content of each <text ...>...</text> element with &, < and > escaped.
 std::string escape_svg_text(const std::string& svg);

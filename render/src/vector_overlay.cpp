@@ -131,6 +131,25 @@ int VectorOverlay::RenderOverlay(vtkViewport* viewport) {
       gl2ps->DrawPath(path, raster, origin, color, nullptr, 0.0, float(width), "rotavg line");
     }
   }
+  // The keys last: they sit over the figure.
+  for (const auto& k : geometry.keys) {
+    vtkNew<vtkPath> path;
+    path->InsertNextPoint(k.x0, k.y0, 0, vtkPath::MOVE_TO);
+    path->InsertNextPoint(k.x1, k.y0, 0, vtkPath::LINE_TO);
+    path->InsertNextPoint(k.x1, k.y1, 0, vtkPath::LINE_TO);
+    path->InsertNextPoint(k.x0, k.y1, 0, vtkPath::LINE_TO);
+    path->InsertNextPoint(k.x0, k.y0, 0, vtkPath::LINE_TO);
+    if (k.fill_opacity > 0) {
+      // Opaque: a translucent fill reaches PDF as an undeclared graphics state.
+      rgba(k.fill, color);
+      gl2ps->DrawPath(path, raster, origin, color, nullptr, 0.0, -1.f, "rotavg key");
+    }
+    if (k.edge_px > 0) {
+      rgba(k.edge, color);
+      gl2ps->DrawPath(path, raster, origin, color, nullptr, 0.0, float(k.edge_px),
+                      "rotavg key edge");
+    }
+  }
   return 1;
 }
 

@@ -35,6 +35,15 @@ struct VectorGeometry {
     bool grid;  // else an axis edge or tick
   };
   std::vector<AxesLine> axes;  // the axes box, laid out again every frame
+  // An axis-aligned rectangle in display pixels (origin bottom left).
+  struct ScreenRect {
+    double x0, y0, x1, y1;
+    Rgb fill;
+    double fill_opacity;  // 0: outline only
+    Rgb edge;
+    double edge_px;  // 0: no outline
+  };
+  std::vector<ScreenRect> keys;  // legend and colour bar, drawn over the figure
   double axes_width_px = 1;
   double line_width_px = 3, ball_width_px = 1;  // set per frame by the scene
   double point_scale = 1;                       // multiplies Dot::radius_px

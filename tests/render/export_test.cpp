@@ -84,8 +84,13 @@ TEST(Export, VectorFiguresHaveTextAsText) {
   // The note, two lines, as text too (GL2PS turns multi-line or '|' text into paths).
   EXPECT_EQ(svg.find("Pathified"), std::string::npos);
   EXPECT_NE(svg.find("are the same rotation; points stay at their phi.</text>"), std::string::npos);
-  // The background (legend symbols, colour bar) as the one embedded image.
-  EXPECT_NE(svg.find("data:image/png;base64,"), std::string::npos);
+  // The legend's swatches and the colour bar as paths: no image at all, and
+  // a white rectangle (not transparency) under the figure.
+  EXPECT_NE(svg.find("<!--  rotavg key -->"), std::string::npos);
+  EXPECT_EQ(svg.find("<image"), std::string::npos);
+  EXPECT_NE(
+      svg.find("<rect x=\"0\" y=\"0\" width=\"640\" height=\"480\" fill=\"rgb(255,255,255)\"/>"),
+      std::string::npos);
   // Lines and points as vector paths: the eu-svd axis line in its colour.
   const Rgb blue = method_color("eu-svd");
   const std::string stroke = "stroke=\"rgb(" + std::to_string(std::lround(255 * blue.r)) + "," +
@@ -107,26 +112,21 @@ TEST(Export, VectorFiguresHaveTextAsText) {
   EXPECT_EQ(files_in(dir), 3u);
 }
 
-// Everything of the 3-D figure is a vector: the raster under the vectors
-// (GL2PS's background pass) is blank where the figure is, while the PNG of
-// the same scene is not.
-TEST(Export, VectorFigureRasterHoldsNothingOfThe3dFigure) {
+// Everything is a vector: the raster under the vectors (GL2PS's background
+// pass) is blank white, while the PNG of the same scene is not.
+TEST(Export, VectorFigureCarriesNoRaster) {
   Scene scene;
-  testing::snapshot_case("case3-all-methods").setup(scene);
+  testing::snapshot_case("case2-residual").setup(scene);  // legend and colour bar
   const int w = 640, h = 480;
   const Image background = detail::render_export_background(scene, w, h);
   const Image png = render_image(scene, w, h);
-  auto dark_pixels = [&](const Image& im) {
+  auto non_white = [&](const Image& im) {
     std::size_t n = 0;
-    for (int y = int(0.15 * h); y < h; ++y)     // below the title and note,
-      for (int x = 0; x < int(0.7 * w); ++x) {  // left of the legend and colour bar
-        const unsigned char* p = &im.rgb[(std::size_t(y) * w + x) * 3];
-        n += p[0] < 240 || p[1] < 240 || p[2] < 240;
-      }
+    for (std::size_t i = 0; i < im.rgb.size(); ++i) n += im.rgb[i] != 255;
     return n;
   };
-  EXPECT_EQ(dark_pixels(background), 0u);
-  EXPECT_GT(dark_pixels(png), 5000u);
+  EXPECT_EQ(non_white(background), 0u);
+  EXPECT_GT(non_white(png), 20000u);
 }
 
 TEST(Export, SvgTitleWithMarkupCharactersIsValidXml) {

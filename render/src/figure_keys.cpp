@@ -1,0 +1,181 @@
+#include "figure_keys.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCoordinate.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderer.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "scene_actors.hpp"
+
+namespace rotavg::render::detail {
+namespace {
+
+const Rgb kText{0.15, 0.15, 0.15};
+
+unsigned char byte(double v) { return static_cast<unsigned char>(std::lround(255 * v)); }
+
+vtkSmartPointer<vtkTextActor> key_text(const std::string& text, int justify, bool bold) {
+  auto t = vtkSmartPointer<vtkTextActor>::New();
+  t->SetInput(text.c_str());
+  t->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  auto* p = t->GetTextProperty();
+  p->SetColor(kText.r, kText.g, kText.b);
+  p->SetFontFamilyToArial();
+  p->SetBold(bold);
+  p->SetJustification(justify);
+  p->SetVerticalJustificationToCentered();
+  t->PickableOff();
+  return t;
+}
+
+}  // namespace
+
+RectLayer::RectLayer() : actor_(vtkSmartPointer<vtkActor2D>::New()) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+  mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  mapper->SetScalarModeToUseCellData();
+  actor_->SetMapper(mapper);
+  actor_->PickableOff();
+}
+
+void RectLayer::set(std::vector<ScreenRect> rects) {
+  rects_ = std::move(rects);
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys, lines;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(4);
+  // Cell data runs over verts, lines, polys in that order: polys first here
+  // would mismatch, so colours are collected per kind and joined.
+  std::vector<std::array<unsigned char, 4>> line_colors, poly_colors;
+  for (const auto& r : rects_) {
+    const vtkIdType base = points->GetNumberOfPoints();
+    points->InsertNextPoint(r.x0, r.y0, 0);
+    points->InsertNextPoint(r.x1, r.y0, 0);
+    points->InsertNextPoint(r.x1, r.y1, 0);
+    points->InsertNextPoint(r.x0, r.y1, 0);
+    if (r.fill_opacity > 0) {
+      const vtkIdType quad[4] = {base, base + 1, base + 2, base + 3};
+      polys->InsertNextCell(4, quad);
+      poly_colors.push_back({byte(r.fill.r), byte(r.fill.g), byte(r.fill.b), byte(r.fill_opacity)});
+    }
+    if (r.edge_px > 0) {
+      const vtkIdType loop[5] = {base, base + 1, base + 2, base + 3, base};
+      lines->InsertNextCell(5, loop);
+      line_colors.push_back({byte(r.edge.r), byte(r.edge.g), byte(r.edge.b), 255});
+    }
+  }
+  for (const auto& c : line_colors) colors->InsertNextTypedTuple(c.data());
+  for (const auto& c : poly_colors) colors->InsertNextTypedTuple(c.data());
+  auto* mapper = vtkPolyDataMapper2D::SafeDownCast(actor_->GetMapper());
+  auto* data = vtkPolyData::SafeDownCast(mapper->GetInput());
+  data->SetPoints(points);
+  data->SetLines(lines);
+  data->SetPolys(polys);
+  data->GetCellData()->SetScalars(colors);
+  data->Modified();
+}
+
+Legend::Legend(const std::vector<LegendEntry>& entries) : entries_(entries) {
+  for (const auto& e : entries_) texts_.push_back(key_text(e.text, 0, false));
+}
+
+std::vector<vtkProp*> Legend::props() const {
+  std::vector<vtkProp*> out = {shapes_.actor()};
+  for (const auto& t : texts_) out.push_back(t);
+  return out;
+}
+
+void Legend::layout(vtkRenderer* renderer, int font_px) {
+  const int* size = renderer->GetSize();
+  const double w = size[0], h = size[1];
+  std::size_t longest = 1;
+  for (const auto& e : entries_) longest = std::max(longest, e.text.size());
+  // Box: at most 0.3 of the width, its right edge at 0.99 w, its top at
+  // 0.92 h; the text shrinks to fit and the box to the text.
+  const double swatch_em = 2.2, gap_em = 0.6, pad_em = 0.8;
+  const double em_per_char = 0.5;  // Arial's mean advance, in ems (a little generous)
+  const double box_ems = 2 * pad_em + swatch_em + gap_em + em_per_char * double(longest);
+  const int font = std::max(6, std::min(font_px, int(std::floor(0.3 * w / box_ems))));
+  const double box_w = box_ems * font;
+  const double line = 1.9 * font, pad = pad_em * font;
+  const double x0 = 0.99 * w - box_w, top = 0.92 * h;
+  const double box_h = 2 * pad + line * double(entries_.size());
+  std::vector<ScreenRect> rects;
+  rects.push_back({x0, top - box_h, x0 + box_w, top, {1, 1, 1}, 0.0, {0.6, 0.6, 0.6}, 1});
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    const double cy = top - pad - line * (double(i) + 0.5);
+    const double sx = x0 + pad;
+    rects.push_back({sx,
+                     cy - 0.2 * font,
+                     sx + swatch_em * font,
+                     cy + 0.2 * font,
+                     entries_[i].color,
+                     1.0,
+                     {},
+                     0});
+    texts_[i]->GetTextProperty()->SetFontSize(font);
+    texts_[i]->SetDisplayPosition(int(std::lround(sx + (swatch_em + gap_em) * font)),
+                                  int(std::lround(cy)));
+  }
+  shapes_.set(std::move(rects));
+}
+
+ColorBar::ColorBar(vtkLookupTable* lut, const std::string& title, const char* label_format)
+    : lut_(lut), title_(std::make_unique<TextLines>(title, 0, 0, false, 1)) {
+  title_->set_bold();
+  double range[2];
+  lut->GetTableRange(range);
+  constexpr int kLabels = 5;
+  for (int k = 0; k < kLabels; ++k) {
+    const double v = range[0] + (range[1] - range[0]) * k / (kLabels - 1);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, label_format, v);
+    labels_.push_back(key_text(buf, 2, true));
+  }
+}
+
+std::vector<vtkProp*> ColorBar::props() const {
+  std::vector<vtkProp*> out = {shapes_.actor()};
+  for (const auto& l : labels_) out.push_back(l);
+  for (const auto& t : title_->actors()) out.push_back(t);
+  return out;
+}
+
+void ColorBar::layout(vtkRenderer* renderer, int title_px, int label_px, bool exporting) {
+  const int* size = renderer->GetSize();
+  const double w = size[0], h = size[1];
+  // The bar: x from 0.945 w, 0.033 w wide; y from 0.08 h to 0.44 h.
+  const double x1 = 0.978 * w, x0 = x1 - 0.033 * w;
+  const double y0 = 0.08 * h, y1 = 0.44 * h;
+  constexpr int kBands = 64;  // smooth to the eye, few paths
+  double range[2];
+  lut_->GetTableRange(range);
+  std::vector<ScreenRect> rects;
+  for (int k = 0; k < kBands; ++k) {
+    Rgb c;
+    lut_->GetColor(range[0] + (range[1] - range[0]) * (k + 0.5) / kBands, &c.r);
+    const double a = y0 + (y1 - y0) * k / kBands, b = y0 + (y1 - y0) * (k + 1) / kBands;
+    rects.push_back({x0, a, x1, b + (k + 1 < kBands ? 0.5 : 0.0), c, 1.0, {}, 0});
+  }
+  shapes_.set(std::move(rects));
+  for (std::size_t k = 0; k < labels_.size(); ++k) {
+    labels_[k]->GetTextProperty()->SetFontSize(label_px);
+    const double y = y0 + (y1 - y0) * double(k) / double(labels_.size() - 1);
+    labels_[k]->SetDisplayPosition(int(std::lround(x0 - 0.5 * label_px)), int(std::lround(y)));
+  }
+  title_->set_position(0.5 * (x0 + x1) / w - 0.03, (y1 + 0.8 * title_px) / h);
+  title_->layout(renderer, title_px, exporting);
+}
+
+}  // namespace rotavg::render::detail

@@ -1,0 +1,79 @@
+// The figure's keys: the legend of methods and the colour bar. Built from
+// 2-D text actors (GL2PS exports them as text) and flat rectangles that the
+// vector overlay redraws as paths, so a vector figure carries no raster at
+// all (VTK's vtkLegendBoxActor and vtkScalarBarActor reach GL2PS only as an
+// image, and a two-line bar title as paths). Internal to rotavg::render.
+#pragma once
+
+#include <vtkActor2D.h>
+#include <vtkLookupTable.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rotavg/render/scene.hpp"
+#include "text_lines.hpp"
+#include "vector_overlay.hpp"
+
+class vtkRenderer;
+
+namespace rotavg::render::detail {
+
+using ScreenRect = VectorGeometry::ScreenRect;
+
+// Rectangles drawn by one 2-D actor in the raster image, kept for the overlay.
+class RectLayer {
+ public:
+  RectLayer();
+  vtkActor2D* actor() const { return actor_; }
+  void set(std::vector<ScreenRect> rects);
+  const std::vector<ScreenRect>& rects() const { return rects_; }
+
+ private:
+  vtkSmartPointer<vtkActor2D> actor_;
+  std::vector<ScreenRect> rects_;
+};
+
+struct LegendEntry {
+  std::string text;
+  Rgb color;
+};
+
+// Methods and their colours in a box at the top right: a swatch, then the name.
+class Legend {
+ public:
+  explicit Legend(const std::vector<LegendEntry>& entries);
+  std::vector<vtkProp*> props() const;
+  // font_px: the wanted text size; smaller if the longest entry would not fit.
+  void layout(vtkRenderer* renderer, int font_px);
+  const RectLayer& shapes() const { return shapes_; }
+  // Shows or hides the rectangles in the raster (the overlay draws them in export).
+  void set_shapes_visible(bool on) { shapes_.actor()->SetVisibility(on); }
+
+ private:
+  std::vector<LegendEntry> entries_;
+  std::vector<vtkSmartPointer<vtkTextActor>> texts_;
+  RectLayer shapes_;
+};
+
+// A vertical colour bar at the bottom right: the lookup table's colours in
+// bands, five value labels to its left, the title above.
+class ColorBar {
+ public:
+  ColorBar(vtkLookupTable* lut, const std::string& title, const char* label_format);
+  std::vector<vtkProp*> props() const;
+  void layout(vtkRenderer* renderer, int title_px, int label_px, bool exporting);
+  const RectLayer& shapes() const { return shapes_; }
+  void set_shapes_visible(bool on) { shapes_.actor()->SetVisibility(on); }
+
+ private:
+  vtkSmartPointer<vtkLookupTable> lut_;
+  std::vector<vtkSmartPointer<vtkTextActor>> labels_;
+  std::unique_ptr<TextLines> title_;
+  RectLayer shapes_;
+};
+
+}  // namespace rotavg::render::detail

@@ -1,0 +1,72 @@
+// The legend and the colour bar: layout in the window, colours, labels.
+#include "figure_keys.hpp"
+
+#include <gtest/gtest.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextProperty.h>
+
+#include "scene_actors.hpp"
+
+namespace rotavg::render::detail {
+namespace {
+
+struct Window {
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  Window(int w, int h) {
+    window->SetSize(w, h);
+    window->AddRenderer(renderer);
+  }
+};
+
+TEST(Legend, BoxAtTheTopRightWithOneSwatchPerMethod) {
+  const std::vector<LegendEntry> entries = {{"eu-svd (Eq. 4)", {0.0, 0.45, 0.70}},
+                                            {"ri-l1 (Hartley et al. 2011)", {0, 0, 0}}};
+  Legend legend(entries);
+  Window win(800, 600);
+  legend.layout(win.renderer, 12);
+  const auto& r = legend.shapes().rects();
+  ASSERT_EQ(r.size(), 3u);  // box, two swatches
+  EXPECT_NEAR(r[0].x1, 0.99 * 800, 1e-9);
+  EXPECT_NEAR(r[0].y1, 0.92 * 600, 1e-9);
+  EXPECT_LE(r[0].x1 - r[0].x0, 0.3 * 800 + 1e-9);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const auto& s = r[i + 1];
+    EXPECT_EQ(s.fill.b, entries[i].color.b);
+    EXPECT_GT(s.x0, r[0].x0);  // inside the box
+    EXPECT_LT(s.y1, r[0].y1);
+    EXPECT_GT(s.y0, r[0].y0);
+  }
+  EXPECT_GT(r[1].y0, r[2].y1);  // first entry on top
+  // A narrow window: the text shrinks so the box still fits 0.3 of it.
+  legend.layout(win.renderer, 40);
+  EXPECT_LE(legend.shapes().rects()[0].x1 - legend.shapes().rects()[0].x0, 0.3 * 800 + 1e-9);
+}
+
+TEST(ColorBar, BandsFollowTheColormapAndLabelsSpanItsRange) {
+  auto lut = make_colormap(0.5, 2.5);
+  ColorBar bar(lut, "angle (rad)", "%.3f");
+  Window win(640, 480);
+  bar.layout(win.renderer, 13, 12, false);
+  const auto& bands = bar.shapes().rects();
+  ASSERT_EQ(bands.size(), 64u);
+  Rgb lo, hi;
+  lut->GetColor(0.5, &lo.r);
+  lut->GetColor(2.5, &hi.r);
+  EXPECT_NEAR(bands.front().fill.g, lo.g, 0.05);  // bottom: the low end
+  EXPECT_NEAR(bands.back().fill.g, hi.g, 0.05);
+  EXPECT_LT(bands.front().y0, bands.back().y0);
+  std::vector<std::string> labels;
+  for (vtkProp* p : bar.props())
+    if (auto* t = vtkTextActor::SafeDownCast(p)) labels.push_back(t->GetInput());
+  ASSERT_GE(labels.size(), 6u);  // five values and the title
+  EXPECT_EQ(labels[0], "0.500");
+  EXPECT_EQ(labels[2], "1.500");
+  EXPECT_EQ(labels[4], "2.500");
+  EXPECT_EQ(labels[5], "angle (rad)");
+}
+
+}  // namespace
+}  // namespace rotavg::render::detail
