@@ -32,25 +32,26 @@ void validate(const RotationSet& set) {
   if (!(sum > 0)) throw std::invalid_argument("all weights are zero");
 }
 
-detail::RawResult dispatch(std::string_view id, const RotationSet& set, const SolverOptions& o) {
+detail::RawResult dispatch(std::string_view id, const RotationSet& set, const SolverOptions& o,
+                           detail::StartEstimates& starts) {
   if (id == "eu-svd") return detail::eu_svd(set);
   if (id == "eu-pd") return detail::eu_pd(set);
-  if (id == "ri-m") return detail::ri_m(set, o);
-  if (id == "ri-rv") return detail::ri_rv(set, o);
+  if (id == "ri-m") return detail::ri_m(set, o, starts);
+  if (id == "ri-rv") return detail::ri_rv(set, o, starts);
   if (id == "qaa") return detail::qaa(set);
   if (id == "rva") return detail::rva(set);
-  if (id == "ri-l1") return detail::ri_l1(set, o);
+  if (id == "ri-l1") return detail::ri_l1(set, o, starts);
   throw std::invalid_argument("unknown method '" + std::string(id) + "'");
 }
 
-}  // namespace
-
-MethodResult average(std::string_view id, const RotationSet& set, const SolverOptions& options) {
-  if (!find_method(id)) throw std::invalid_argument("unknown method '" + std::string(id) + "'");
-  validate(set);
+// One method on a validated set. A method the iterative ones start from still
+// computes (and times) its own result, then offers it to `starts`.
+MethodResult run(std::string_view id, const RotationSet& set, const SolverOptions& options,
+                 detail::StartEstimates& starts) {
   const auto start = std::chrono::steady_clock::now();
-  detail::RawResult raw = dispatch(id, set, options);
+  detail::RawResult raw = dispatch(id, set, options, starts);
   const auto stop = std::chrono::steady_clock::now();
+  starts.offer(id, raw);
   MethodResult out;
   out.id = std::string(id);
   out.status = raw.status;
@@ -64,11 +65,31 @@ MethodResult average(std::string_view id, const RotationSet& set, const SolverOp
   return out;
 }
 
+void check_id(std::string_view id) {
+  if (!find_method(id)) throw std::invalid_argument("unknown method '" + std::string(id) + "'");
+}
+
+}  // namespace
+
+MethodResult average(std::string_view id, const RotationSet& set, const SolverOptions& options) {
+  check_id(id);
+  validate(set);
+  detail::StartEstimates starts(set);
+  return run(id, set, options, starts);
+}
+
+// The starts of the iterative methods (rva, eu-svd, qaa) are computed once for
+// all of them.
 std::vector<MethodResult> average_all(const std::vector<std::string>& ids, const RotationSet& set,
                                       const SolverOptions& options) {
   std::vector<MethodResult> out;
   out.reserve(ids.size());
-  for (const std::string& id : ids) out.push_back(average(id, set, options));
+  detail::StartEstimates starts(set);
+  for (const std::string& id : ids) {
+    check_id(id);
+    if (out.empty()) validate(set);  // as average() would, in the same order
+    out.push_back(run(id, set, options, starts));
+  }
   return out;
 }
 

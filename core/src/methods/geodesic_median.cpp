@@ -1,10 +1,9 @@
 // ri-l1: the geodesic L1 median, argmin sum_i w_i d(R, R_i), by Weiszfeld's
 // iteration on SO(3) (Hartley et al., CVPR 2011), accelerated by Newton steps.
 #include <Eigen/Cholesky>
-#include <sstream>
 
+#include "methods/damped_newton.hpp"
 #include "methods/parallel_sum.hpp"
-#include "methods/riemannian_common.hpp"
 
 namespace rotavg::detail {
 namespace {
@@ -56,23 +55,22 @@ L1Stats l1_stats(const RotationSet& set, const Quat& q) {
   });
 }
 
-LocalSolution weiszfeld_newton(const RotationSet& set, const Quat& start,
-                               const SolverOptions& opt) {
+// Weiszfeld steps on SO(3), replaced by Newton steps on the sum of distances
+// where those descend, q <- q exp(step).
+struct WeiszfeldNewton : QuatCoordinates {
+  const RotationSet& set;
   const double total = total_weight(set);
-  LocalSolution out;
-  Quat q = start;
-  L1Stats s = l1_stats(set, q);
-  bool optimal = false;
-  for (int it = 0;; ++it) {
-    out.iterations = it;
-    if (cancelled(opt)) return cancelled_solution(it);
+  static constexpr LineSearch line_search{40, 1e-9, false};
+
+  L1Stats evaluate(const Quat& q) const { return l1_stats(set, q); }
+
+  Proposal propose(const Quat&, const L1Stats& s, int) const {
     const double g = s.unit_sum.norm();
     // Optimality: 0 is in the subdifferential, |sum w_i u_i| <= coincident weight.
     if (g <= s.coincident_weight + 1e-12 * total && s.at_pi == 0) {
-      optimal = true;
-      break;
+      return Proposal::stop(Proposal::Kind::stationary);
     }
-    if (it >= opt.max_iterations || s.inverse_sum == 0) break;
+    if (s.inverse_sum == 0) return Proposal::stop(Proposal::Kind::stalled);
     // Weiszfeld step, shortened at a data point as by Vardi & Zhang (2000).
     const Vec3 weiszfeld = s.unit_sum / s.inverse_sum * (1.0 - s.coincident_weight / g);
     Vec3 step = weiszfeld;
@@ -80,52 +78,29 @@ LocalSolution weiszfeld_newton(const RotationSet& set, const Quat& start,
       const Vec3 newton = s.hessian.ldlt().solve(s.unit_sum);
       if (newton.allFinite() && newton.dot(s.unit_sum) > 0) step = newton;
     }
-    double t = 1.0;
-    Quat qn;
-    L1Stats sn;
-    bool accepted = false;
-    for (int k = 0; k < 40; ++k, t *= 0.5) {
-      qn = (q * quat_from_rotvec(t * step)).normalized();
-      sn = l1_stats(set, qn);
-      if (sn.cost <= s.cost - 1e-4 * t * step.dot(s.unit_sum) || t * step.norm() < 1e-9) {
-        accepted = true;
-        break;
-      }
-      if (k == 3 && step != weiszfeld) {  // Newton keeps failing: fall back
-        step = weiszfeld;
-        t = 2.0;
-      }
-    }
-    if (!accepted) break;
-    q = qn;
-    s = sn;
-    if (t * step.norm() <= opt.tolerance) {
-      out.iterations = it + 1;
-      optimal = s.unit_sum.norm() <= s.coincident_weight + 1e-9 * total;
-      break;
-    }
+    Proposal p = Proposal::descend(step, s.unit_sum, 1.0);  // -grad = sum w_i u_i
+    p.fallback = weiszfeld;  // Newton keeps failing after 4 halvings: fall back
+    p.fallback_after = 4;
+    return p;
   }
-  out.rotation = canonical(q);
-  out.objective = s.cost;
-  out.max_angle = s.max_angle;
-  if (optimal && s.at_pi == 0) {
-    out.status = Status::ok;
-  } else {
-    std::ostringstream msg;
-    msg << "Weiszfeld iteration did not reach the median after " << out.iterations
-        << " iterations: |sum w u| / W = " << s.unit_sum.norm() / total;
-    out.status = Status::not_converged;
-    out.message = msg.str();
+
+  Verdict verdict(const L1Stats& s, LoopEnd end) const {
+    const double g = s.unit_sum.norm();
+    // A step below tolerance is optimal with a looser subgradient test.
+    const bool optimal = end == LoopEnd::stationary ||
+                         (end == LoopEnd::small_step && g <= s.coincident_weight + 1e-9 * total);
+    return {optimal && s.at_pi == 0,
+            "Weiszfeld iteration did not reach the median",
+            "|sum w u| / W",
+            g / total,
+            {}};
   }
-  return out;
-}
+};
 
 }  // namespace
 
-RawResult ri_l1(const RotationSet& set, const SolverOptions& options) {
-  return minimize_globally(
-      set, options, [&](const Quat& start) { return weiszfeld_newton(set, start, options); },
-      false);
+RawResult ri_l1(const RotationSet& set, const SolverOptions& options, StartEstimates& starts) {
+  return minimize_globally(WeiszfeldNewton{{}, set}, set, options, starts, false);
 }
 
 }  // namespace rotavg::detail

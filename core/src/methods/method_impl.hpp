@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "methods/fast_math.hpp"
@@ -21,9 +23,28 @@ RawResult eu_svd(const RotationSet& set);
 RawResult eu_pd(const RotationSet& set);
 RawResult qaa(const RotationSet& set);
 RawResult rva(const RotationSet& set);
-RawResult ri_m(const RotationSet& set, const SolverOptions& options);
-RawResult ri_rv(const RotationSet& set, const SolverOptions& options);
-RawResult ri_l1(const RotationSet& set, const SolverOptions& options);
+
+// The estimates the iterative methods start from (rva, as the paper does) and
+// try next (eu-svd, qaa), each computed on first use. `average_all` shares one
+// set across its methods so that each is computed once.
+class StartEstimates {
+ public:
+  explicit StartEstimates(const RotationSet& set) : set_(set) {}
+  const RawResult& rva() { return get(rva_, &detail::rva); }
+  const RawResult& eu_svd() { return get(eu_svd_, &detail::eu_svd); }
+  const RawResult& qaa() { return get(qaa_, &detail::qaa); }
+  // Keeps `result` of method `id` run on the same set, if it is one of these.
+  void offer(std::string_view id, const RawResult& result);
+
+ private:
+  const RawResult& get(std::optional<RawResult>& slot, RawResult (*method)(const RotationSet&));
+  const RotationSet& set_;
+  std::optional<RawResult> rva_, eu_svd_, qaa_;
+};
+
+RawResult ri_m(const RotationSet& set, const SolverOptions& options, StartEstimates& starts);
+RawResult ri_rv(const RotationSet& set, const SolverOptions& options, StartEstimates& starts);
+RawResult ri_l1(const RotationSet& set, const SolverOptions& options, StartEstimates& starts);
 
 // Weighted arithmetic mean of the rotation matrices, sum w_i R_i / sum w_i.
 Mat3 arithmetic_mean_matrix(const RotationSet& set);
@@ -57,7 +78,9 @@ inline double relative_angle_over_sin(const Relative& r) {
   return r.norm < 1e-4 ? 1.0 + r.angle * r.angle / 6.0 : r.angle / (2.0 * r.norm * r.w);
 }
 
-// Starting points and candidates shared by the iterative methods.
-std::vector<Quat> candidate_starts(const RotationSet& set, std::size_t extra_samples);
+// Further starts for the global minimum: eu-svd and qaa where they succeed,
+// then `extra_samples` evenly strided samples.
+std::vector<Quat> candidate_starts(const RotationSet& set, std::size_t extra_samples,
+                                   StartEstimates& estimates);
 
 }  // namespace rotavg::detail

@@ -37,10 +37,10 @@ Vec3 wrap_rotvec(const Vec3& phi) {
 }
 
 RawResult minimize_globally(const RotationSet& set, const SolverOptions& options,
+                            StartEstimates& starts,
                             const std::function<LocalSolution(const Quat&)>& local,
                             bool primary_failure_is_final) {
-  const RawResult start = rva(set);
-  LocalSolution best = local(start.rotation);
+  LocalSolution best = local(starts.rva().rotation);
   int iterations = best.iterations;
   const bool certified = best.status == Status::ok && best.max_angle < 0.5 * M_PI;
   std::ostringstream note;
@@ -48,9 +48,9 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
     std::vector<LocalSolution> reached;
     if (best.status == Status::ok) reached.push_back(best);
     int tried = 1;
-    for (const Quat& q : candidate_starts(set, 16)) {
+    for (const Quat& q : candidate_starts(set, 16, starts)) {
       if (cancelled(options)) {
-        best = cancelled_solution(0);
+        best = failed_solution("cancelled", 0);
         break;
       }
       LocalSolution s = local(q);
@@ -82,15 +82,30 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
   return out;
 }
 
-std::vector<Quat> candidate_starts(const RotationSet& set, std::size_t extra_samples) {
+std::vector<Quat> candidate_starts(const RotationSet& set, std::size_t extra_samples,
+                                   StartEstimates& estimates) {
   std::vector<Quat> starts;
-  for (const RawResult& r : {eu_svd(set), qaa(set)}) {
-    if (r.status == Status::ok) starts.push_back(r.rotation);
+  for (const RawResult* r : {&estimates.eu_svd(), &estimates.qaa()}) {
+    if (r->status == Status::ok) starts.push_back(r->rotation);
   }
   const std::size_t n = set.size();
   const std::size_t k = std::min(n, extra_samples);
   for (std::size_t j = 0; j < k; ++j) starts.push_back(set.rotations[j * n / k]);
   return starts;
+}
+
+const RawResult& StartEstimates::get(std::optional<RawResult>& slot,
+                                     RawResult (*method)(const RotationSet&)) {
+  if (!slot) slot = method(set_);
+  return *slot;
+}
+
+void StartEstimates::offer(std::string_view id, const RawResult& result) {
+  std::optional<RawResult>* slot = id == "rva"      ? &rva_
+                                   : id == "eu-svd" ? &eu_svd_
+                                   : id == "qaa"    ? &qaa_
+                                                    : nullptr;
+  if (slot && !*slot) *slot = result;
 }
 
 }  // namespace rotavg::detail

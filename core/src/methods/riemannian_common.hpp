@@ -1,10 +1,12 @@
 // Pieces shared by the iterative Riemannian methods (ri-m, ri-rv, ri-l1):
 // the per-sample tangent geometry, the right Jacobian and the multi-start
-// driver that certifies a global minimum where it can.
+// driver that certifies a global minimum where it can. The damped Newton loop
+// itself is in damped_newton.hpp.
 #pragma once
 
 #include <functional>
 #include <string>
+#include <utility>
 
 #include "methods/method_impl.hpp"
 
@@ -36,20 +38,21 @@ struct LocalSolution {
 inline bool cancelled(const SolverOptions& o) {
   return o.cancel != nullptr && o.cancel->load(std::memory_order_relaxed);
 }
-inline LocalSolution cancelled_solution(int iterations) {
+inline LocalSolution failed_solution(std::string message, int iterations) {
   LocalSolution s;
   s.status = Status::failed;
-  s.message = "cancelled";
+  s.message = std::move(message);
   s.iterations = iterations;
   return s;
 }
 
-// Runs `local` from the paper's start (rva). Where the solution is not
-// certified as the global minimum (some sample pi/2 or more away; Afsari's
-// bound for SO(3)) it also starts from the other estimates and samples and
-// keeps the lowest cost. `primary_failure_is_final`: a failure from the first
+// Runs `local` from the paper's start (rva, taken from `starts`). Where the
+// solution is not certified as the global minimum (some sample pi/2 or more
+// away; Afsari's bound for SO(3)) it also starts from the other estimates and
+// samples and keeps the lowest cost. `primary_failure_is_final`: a failure from the first
 // start is the answer (ri-m reports that its principal log broke down).
 RawResult minimize_globally(const RotationSet& set, const SolverOptions& options,
+                            StartEstimates& starts,
                             const std::function<LocalSolution(const Quat&)>& local,
                             bool primary_failure_is_final);
 

@@ -3,8 +3,8 @@
 #include <Eigen/Cholesky>
 #include <sstream>
 
+#include "methods/damped_newton.hpp"
 #include "methods/parallel_sum.hpp"
-#include "methods/riemannian_common.hpp"
 
 namespace rotavg::detail {
 namespace {
@@ -43,65 +43,40 @@ LogStats log_stats(const RotationSet& set, const Quat& q) {
   });
 }
 
-LocalSolution newton_log(const RotationSet& set, const Quat& start, const SolverOptions& opt) {
+// Newton on Eq. 11 in body coordinates, q <- q exp(step).
+struct LogNewton : QuatCoordinates {
+  const RotationSet& set;
+  const SolverOptions& opt;
   const double total = total_weight(set);
-  LocalSolution out;
-  Quat q = start;
-  LogStats s = log_stats(set, q);
-  for (int it = 0;; ++it) {
-    out.iterations = it;
-    if (cancelled(opt)) return cancelled_solution(it);
+  static constexpr LineSearch line_search{60, 1e-6, true};
+
+  LogStats evaluate(const Quat& q) const { return log_stats(set, q); }
+
+  Proposal propose(const Quat&, const LogStats& s, int it) const {
     if (s.at_pi > 0) {
       std::ostringstream msg;
       msg << "principal logarithm of R_i^T R does not exist: sample " << s.at_pi_index + 1
           << " is at relative angle pi from the estimate at iteration " << it;
-      out.status = Status::failed;
-      out.message = msg.str();
-      return out;
+      return Proposal::stop(Proposal::Kind::failed, msg.str());
     }
     const Vec3 g = s.log_sum / total;  // mean log: zero at a root of Eq. 11
-    if (g.norm() <= opt.tolerance || it >= opt.max_iterations) {
-      break;
-    }
+    if (g.norm() <= opt.tolerance) return Proposal::stop(Proposal::Kind::stationary);
     Vec3 step = (s.hessian / total).ldlt().solve(g);      // Newton step on Eq. 11
     if (!step.allFinite() || step.dot(g) <= 0) step = g;  // Karcher step
-    double t = 1.0;
-    Quat qn;
-    LogStats sn;
-    for (int k = 0; k < 60; ++k, t *= 0.5) {
-      qn = (q * quat_from_rotvec(t * step)).normalized();
-      sn = log_stats(set, qn);
-      // Tiny steps are inside Newton's quadratic region, where the cost's
-      // rounding hides the decrease: accept them.
-      if (t * step.norm() < 1e-6 || sn.cost <= s.cost - 1e-4 * t * 2 * total * step.dot(g)) break;
-    }
-    q = qn;
-    s = sn;
-    if (t * step.norm() <= opt.tolerance) {
-      out.iterations = it + 1;
-      break;
-    }
+    return Proposal::descend(step, g, 2 * total);         // grad of Eq. 10 = -2 W g
   }
-  const double residual = (s.log_sum / total).norm();
-  out.rotation = canonical(q);
-  out.objective = s.cost;
-  out.max_angle = s.max_angle;
-  if (s.at_pi == 0 && residual <= 1e-10) {
-    out.status = Status::ok;
-  } else {
-    std::ostringstream msg;
-    msg << "no root of Eq. 11 after " << out.iterations << " iterations: |mean log| = " << residual;
-    out.status = Status::not_converged;
-    out.message = msg.str();
+
+  Verdict verdict(const LogStats& s, LoopEnd) const {
+    const double residual = (s.log_sum / total).norm();
+    return {s.at_pi == 0 && residual <= 1e-10, "no root of Eq. 11", "|mean log|", residual, {}};
   }
-  return out;
-}
+};
 
 }  // namespace
 
-RawResult ri_m(const RotationSet& set, const SolverOptions& options) {
-  return minimize_globally(
-      set, options, [&](const Quat& start) { return newton_log(set, start, options); }, true);
+RawResult ri_m(const RotationSet& set, const SolverOptions& options, StartEstimates& starts) {
+  // A failure from rva is final: the principal log broke down on the paper's path.
+  return minimize_globally(LogNewton{{}, set, options}, set, options, starts, true);
 }
 
 }  // namespace rotavg::detail

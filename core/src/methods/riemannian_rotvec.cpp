@@ -1,10 +1,10 @@
 // ri-rv: the Riemannian mean (Eq. 14) in rotation-vector coordinates, from the
 // paper's gradient (Eq. 15-16) by a damped Newton solve of Eq. 18.
 #include <Eigen/Cholesky>
-#include <sstream>
+#include <string>
 
+#include "methods/damped_newton.hpp"
 #include "methods/parallel_sum.hpp"
-#include "methods/riemannian_common.hpp"
 #include "rotavg/core/riemannian_gradient.hpp"
 
 namespace rotavg {
@@ -107,58 +107,46 @@ RvStats rv_stats(const RotationSet& set, const Vec3& phi) {
   });
 }
 
-LocalSolution newton_rotvec(const RotationSet& set, const Quat& start, const SolverOptions& opt) {
+// Damped Newton on Eq. 18 in rotation-vector coordinates, phi <- phi + step.
+struct RotvecNewton {
+  const RotationSet& set;
+  const SolverOptions& opt;
   const double total = total_weight(set);
-  LocalSolution out;
-  Vec3 phi = rotvec_from_quat(start);
-  RvStats s = rv_stats(set, phi);
-  for (int it = 0;; ++it) {
-    out.iterations = it;
-    if (cancelled(opt)) return cancelled_solution(it);
+  static constexpr LineSearch line_search{60, 1e-6, true};
+
+  using Point = Vec3;
+  static Vec3 from_rotation(const Quat& q) { return rotvec_from_quat(q); }
+  static Vec3 trial(const Vec3& phi, const Vec3& dphi) { return phi + dphi; }
+  static Vec3 settle(const Vec3& phi) { return wrap_rotvec(phi); }
+  static Quat rotation(const Vec3& phi) { return quat_from_rotvec(phi); }
+  RvStats evaluate(const Vec3& phi) const { return rv_stats(set, phi); }
+
+  Proposal propose(const Vec3& phi, const RvStats& s, int) const {
     const Mat3 jr = right_jacobian(phi);
     // -grad f: Eq. 18, plus the one-sided pull of samples on the cut locus.
     const Vec3 F = (s.eq18 + 2.0 * jr.transpose() * s.cut_sum) / total;
-    if ((F.norm() <= opt.tolerance && s.at_pi == 0) || it >= opt.max_iterations) break;
+    if (F.norm() <= opt.tolerance && s.at_pi == 0) {
+      return Proposal::stop(Proposal::Kind::stationary);
+    }
     // Newton on Eq. 18: Hess_phi f = 2 Jr^T H Jr at a stationary point.
     const Mat3 h = 2.0 * jr.transpose() * (s.hessian / total) * jr;
     Vec3 step = h.ldlt().solve(F);
     if (!step.allFinite() || step.dot(F) <= 0) step = 0.5 * F;  // steepest descent
-    double t = 1.0;
-    Vec3 phin;
-    RvStats sn;
-    for (int k = 0; k < 60; ++k, t *= 0.5) {
-      phin = phi + t * step;
-      sn = rv_stats(set, phin);
-      if (t * step.norm() < 1e-6 || sn.cost <= s.cost - 1e-4 * t * total * step.dot(F)) break;
-    }
-    phi = wrap_rotvec(phin);
-    s = sn;
-    if (t * step.norm() <= opt.tolerance) {
-      out.iterations = it + 1;
-      break;
-    }
+    return Proposal::descend(step, F, total);                   // -grad f = W F
   }
-  const double residual = (s.eq18 / total).norm();
-  out.rotation = canonical(quat_from_rotvec(phi));
-  out.objective = s.cost;
-  out.max_angle = s.max_angle;
-  if (s.at_pi == 0 && residual <= 1e-10) {
-    out.status = Status::ok;
-  } else {
-    std::ostringstream msg;
-    msg << "no root of Eq. 18 after " << out.iterations << " iterations: |sum| / W = " << residual;
-    if (s.at_pi) msg << "; " << s.at_pi << " sample(s) at relative angle pi";
-    out.status = Status::not_converged;
-    out.message = msg.str();
+
+  Verdict verdict(const RvStats& s, LoopEnd) const {
+    const double residual = (s.eq18 / total).norm();
+    Verdict v{s.at_pi == 0 && residual <= 1e-10, "no root of Eq. 18", "|sum| / W", residual, {}};
+    if (s.at_pi) v.note = "; " + std::to_string(s.at_pi) + " sample(s) at relative angle pi";
+    return v;
   }
-  return out;
-}
+};
 
 }  // namespace
 
-RawResult ri_rv(const RotationSet& set, const SolverOptions& options) {
-  return minimize_globally(
-      set, options, [&](const Quat& start) { return newton_rotvec(set, start, options); }, false);
+RawResult ri_rv(const RotationSet& set, const SolverOptions& options, StartEstimates& starts) {
+  return minimize_globally(RotvecNewton{set, options}, set, options, starts, false);
 }
 
 }  // namespace detail
