@@ -21,11 +21,15 @@ gtest_discover_tests(rotavg_widgets_tests
     TEST_PREFIX "widgets."
     DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx" TIMEOUT 300 LABELS gui)
-# The view and picking tests again at device pixel ratio 2.
-add_test(NAME widgets.Dpr2.ViewAndPicking
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh
-                 $<TARGET_FILE:rotavg_widgets_tests>
-                 --gtest_filter=View.*:Window.ClickingAPointSelectsThatSample)
-set_tests_properties(widgets.Dpr2.ViewAndPicking PROPERTIES
-    ENVIRONMENT "QT_SCALE_FACTOR=2;ROTAVG_EXPECT_DPR=2;QT_XCB_GL_INTEGRATION=xcb_glx"
-    TIMEOUT 300 LABELS gui)
+# The view and picking tests again at device pixel ratios 2 and 1.5 (a
+# fractional ratio rounds framebuffer sizes and click positions).
+foreach(dpr 2 1.5)
+  string(REPLACE "." "_" tag "${dpr}")
+  add_test(NAME widgets.Dpr${tag}.ViewAndPicking
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh
+                   $<TARGET_FILE:rotavg_widgets_tests>
+                   --gtest_filter=View.*:Window.ClickingAPointSelectsThatSample)
+  set_tests_properties(widgets.Dpr${tag}.ViewAndPicking PROPERTIES
+      ENVIRONMENT "QT_SCALE_FACTOR=${dpr};ROTAVG_EXPECT_DPR=${dpr};QT_XCB_GL_INTEGRATION=xcb_glx"
+      TIMEOUT 300 LABELS gui)
+endforeach()

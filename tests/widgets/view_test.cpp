@@ -1,5 +1,5 @@
 // The view is not blank and shows the cloud at the device pixel ratio the
-// test runs with (1, or 2 under QT_SCALE_FACTOR=2 in a second ctest entry),
+// test runs with (1, or 2 and 1.5 under QT_SCALE_FACTOR in further ctest entries),
 // and survives hide/show and resize.
 #include <gtest/gtest.h>
 
