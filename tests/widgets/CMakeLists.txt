@@ -7,7 +7,8 @@ endif()
 find_package(Qt6 REQUIRED COMPONENTS Test)
 
 add_executable(rotavg_widgets_tests
-    test_main.cpp gui_test_util.cpp loader_test.cpp window_test.cpp view_test.cpp)
+    test_main.cpp gui_test_util.cpp loader_test.cpp window_test.cpp view_test.cpp
+    dialogs_test.cpp)
 target_link_libraries(rotavg_widgets_tests PRIVATE rotavg::widgets Qt6::Test GTest::gtest)
 set_target_properties(rotavg_widgets_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(rotavg_widgets_tests PRIVATE

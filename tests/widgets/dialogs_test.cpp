@@ -1,0 +1,160 @@
+// The window's own dialogs, driven as a user would: File > Open, Export
+// Figure (file, then size), Export Results, Help > Methods, and cancelling
+// each. A timer finds the modal dialog while its exec() runs.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QDialog>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QSettings>
+#include <QSpinBox>
+#include <QTest>
+#include <QTextBrowser>
+#include <QTimer>
+#include <functional>
+
+#include "gui_test_util.hpp"
+#include "rotavg/core/methods.hpp"
+#include "rotavg/render/image_compare.hpp"
+
+using namespace rotavg;
+
+namespace {
+
+QAction* action(widgets::MainWindow& w, const QString& text) {
+  for (QAction* a : w.findChildren<QAction*>())
+    if (a->text() == text) return a;
+  return nullptr;
+}
+
+// Runs `steps` one after the other, each on the next modal dialog that
+// appears (not the one the previous step handled), polling every 20 ms.
+void on_modal_dialogs(std::vector<std::function<void(QWidget*)>> steps) {
+  auto remaining = std::make_shared<std::vector<std::function<void(QWidget*)>>>(std::move(steps));
+  auto last = std::make_shared<QWidget*>(nullptr);
+  auto* timer = new QTimer(qApp);
+  QObject::connect(timer, &QTimer::timeout, [timer, remaining, last] {
+    QWidget* modal = QApplication::activeModalWidget();
+    if (!modal || modal == *last || !modal->isVisible()) return;
+    *last = modal;
+    auto step = remaining->front();
+    remaining->erase(remaining->begin());
+    if (remaining->empty()) {
+      timer->stop();
+      timer->deleteLater();
+    }
+    step(modal);
+  });
+  timer->start(20);
+}
+
+// The file dialog: chooses `path` and accepts.
+std::function<void(QWidget*)> choose_file(const QString& path) {
+  return [path](QWidget* modal) {
+    auto* dlg = qobject_cast<QFileDialog*>(modal);
+    if (!dlg) {  // close it anyway: a dialog left open would hang the test
+      ADD_FAILURE() << "expected a file dialog, got " << modal->metaObject()->className();
+      if (auto* other = qobject_cast<QDialog*>(modal)) other->reject();
+      return;
+    }
+    dlg->selectFile(path);
+    static_cast<QDialog*>(dlg)->accept();  // public in QDialog, virtual
+  };
+}
+
+std::function<void(QWidget*)> reject() {
+  return [](QWidget* modal) {
+    if (auto* dlg = qobject_cast<QDialog*>(modal)) dlg->reject();
+  };
+}
+
+TEST(Dialogs, FileOpenLoadsTheChosenFile) {
+  auto w = test::make_window();
+  QAction* open = action(*w, "&Open…");
+  ASSERT_NE(open, nullptr);
+  const QString path = test::data_file("case3.csv");
+  on_modal_dialogs({choose_file(path)});
+  open->trigger();  // returns once the dialog is closed; the load runs on
+  for (int i = 0; i < 600 && (w->busy() || !w->dataset()); ++i) QTest::qWait(50);
+  ASSERT_NE(w->dataset(), nullptr);
+  EXPECT_EQ(w->dataset()->input.set.size(), 3u);
+  EXPECT_EQ(QFileInfo(QString::fromStdString(w->dataset()->input.path)).fileName(), "case3.csv");
+  // The folder is remembered for the next Open.
+  EXPECT_EQ(QSettings().value("last_dir").toString(), QFileInfo(path).path());
+}
+
+TEST(Dialogs, CancelledOpenChangesNothing) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+  const auto before = w->dataset();
+  on_modal_dialogs({reject()});
+  action(*w, "&Open…")->trigger();
+  QTest::qWait(200);
+  EXPECT_FALSE(w->busy());
+  EXPECT_EQ(w->dataset(), before);
+}
+
+TEST(Dialogs, ExportFigureAsksForFileThenSize) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+  const QString path = test::temp_path("dialog-figure");  // no suffix: PNG from the filter
+  QFile::remove(path + ".png");
+  on_modal_dialogs({choose_file(path), [](QWidget* modal) {
+                      const auto spins = modal->findChildren<QSpinBox*>();
+                      EXPECT_EQ(spins.size(), 2);
+                      if (spins.size() == 2) {
+                        spins[0]->setValue(320);
+                        spins[1]->setValue(200);
+                      }
+                      qobject_cast<QDialog*>(modal)->accept();
+                    }});
+  action(*w, "Export &Figure…")->trigger();
+  ASSERT_TRUE(QFileInfo::exists(path + ".png"));
+  const render::Image im = render::read_png((path + ".png").toStdString());
+  EXPECT_EQ(im.width, 320);
+  EXPECT_EQ(im.height, 200);
+  // The size is remembered for the next export.
+  EXPECT_EQ(QSettings().value("export/width").toInt(), 320);
+}
+
+TEST(Dialogs, CancelledFigureSizeWritesNothing) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+  const QString path = test::temp_path("dialog-cancelled.png");
+  QFile::remove(path);
+  on_modal_dialogs({choose_file(path), reject()});
+  action(*w, "Export &Figure…")->trigger();
+  EXPECT_FALSE(QFileInfo::exists(path));
+}
+
+TEST(Dialogs, ExportResultsWritesTheChosenFile) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+  const QString path = test::temp_path("dialog-results.csv");
+  QFile::remove(path);
+  on_modal_dialogs({choose_file(path)});
+  action(*w, "Export &Results…")->trigger();
+  QFile f(path);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const QString csv = QString::fromUtf8(f.readAll());
+  for (const auto& m : method_catalog()) EXPECT_TRUE(csv.contains(QString::fromStdString(m.id)));
+}
+
+TEST(Dialogs, HelpNamesEveryMethodWithItsEquation) {
+  auto w = test::make_window();
+  QString shown;
+  on_modal_dialogs({[&shown](QWidget* modal) {
+    if (auto* text = modal->findChild<QTextBrowser*>()) shown = text->toPlainText();
+    qobject_cast<QDialog*>(modal)->reject();  // what its Close button does
+  }});
+  action(*w, "&Methods…")->trigger();
+  ASSERT_FALSE(shown.isEmpty());
+  for (const auto& m : method_catalog()) {
+    EXPECT_TRUE(shown.contains(QString::fromStdString(m.id))) << m.id;
+    EXPECT_TRUE(shown.contains(QString::fromStdString(m.equation))) << m.id << " " << m.equation;
+  }
+}
+
+}  // namespace
