@@ -45,7 +45,15 @@ struct Scene::Impl {
       std::make_shared<std::vector<MethodResult>>();
   std::shared_ptr<const std::vector<Vec3>> phi = std::make_shared<std::vector<Vec3>>();
   double radius = 0.0;
+  // One vertex per rotation vector, built with the data (off the GUI thread
+  // when the GUI loads); every rebuild shares it.
+  vtkSmartPointer<vtkPolyData> cloud_geometry = detail::make_cloud_geometry({});
   SceneOptions options;
+  // The cloud's colour values and map of the last rebuild; the overlay's dots
+  // for them are made at the first exporting frame (10^6 dots cost ~0.1 s).
+  std::vector<double> cloud_values;
+  vtkSmartPointer<vtkLookupTable> cloud_lut;
+  bool cloud_dots_built = false;
 
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkCallbackCommand> on_start;
@@ -122,6 +130,7 @@ struct Scene::Impl {
   }
 
   void rebuild();
+  void add_cloud_dots();
   void prepare_frame();
   void fit_camera(const std::string& view);
   std::vector<double> scalars(std::string* bar_title) const;
@@ -207,15 +216,12 @@ void Scene::Impl::rebuild() {
         vg.segments.push_back({a, b, c, false});
       }
   }
+  cloud_values = values;
+  cloud_lut = lut;
+  cloud_dots_built = false;  // the vector overlay's copy: only when exporting
   if (set->size() > 0) {
-    cloud = detail::make_cloud(*phi, values, lut, options.point_size);
+    cloud = detail::make_cloud(cloud_geometry, values, lut, options.point_size);
     add(cloud);
-    for (std::size_t i = 0; i < phi->size(); ++i) {
-      Rgb c = cloud_color();
-      if (lut) lut->GetColor(values[i], &c.r);
-      vg.dots.push_back({(*phi)[i], c, options.point_size / 2, false});
-      vg.marker_radius_world.push_back(0.0);
-    }
   }
 
   // Methods: marker at the average rotation vector and its axis line (Figs. 1, 4).
@@ -292,6 +298,22 @@ void Scene::Impl::rebuild() {
   dirty = false;
 }
 
+void Scene::Impl::add_cloud_dots() {
+  auto& vg = vectors->geometry;
+  std::vector<detail::VectorGeometry::Dot> dots;
+  dots.reserve(phi->size() + vg.dots.size());
+  for (std::size_t i = 0; i < phi->size(); ++i) {
+    Rgb c = cloud_color();
+    if (cloud_lut) cloud_lut->GetColor(cloud_values[i], &c.r);
+    dots.push_back({(*phi)[i], c, options.point_size / 2, false});
+  }
+  // The cloud first, under the markers where depths tie.
+  dots.insert(dots.end(), vg.dots.begin(), vg.dots.end());
+  vg.dots = std::move(dots);
+  vg.marker_radius_world.insert(vg.marker_radius_world.begin(), phi->size(), 0.0);
+  cloud_dots_built = true;
+}
+
 void Scene::Impl::prepare_frame() {
   if (dirty) rebuild();
   const int* size = renderer->GetSize();
@@ -299,6 +321,7 @@ void Scene::Impl::prepare_frame() {
   auto font = [&](double f) { return std::max(9, int(std::lround(f * unit))); };
   if (title) title->GetTextProperty()->SetFontSize(font(0.034));
   const bool exporting = detail::VectorOverlay::exporting();
+  if (exporting && !cloud_dots_built) add_cloud_dots();
   if (results_text) results_text->layout(renderer, font(0.02), exporting);
   if (note) note->layout(renderer, font(0.016), exporting);
   if (title) title->GetTextProperty()->SetBackgroundOpacity(exporting ? 0.0 : 0.8);
@@ -411,6 +434,7 @@ void Scene::set_data(const RotationSet& set, const std::vector<MethodResult>& re
   }
   impl_->set = std::make_shared<const RotationSet>(set);
   impl_->results = std::make_shared<const std::vector<MethodResult>>(results);
+  impl_->cloud_geometry = detail::make_cloud_geometry(*phi);
   impl_->phi = std::move(phi);
   impl_->radius = r;
   impl_->dirty = true;
@@ -469,6 +493,7 @@ std::unique_ptr<Scene> Scene::clone() const {
   copy->impl_->set = impl_->set;
   copy->impl_->results = impl_->results;
   copy->impl_->phi = impl_->phi;
+  copy->impl_->cloud_geometry = impl_->cloud_geometry;
   copy->impl_->radius = impl_->radius;
   copy->impl_->options = impl_->options;
   copy->impl_->pending_view = impl_->pending_view;

@@ -40,9 +40,7 @@ vtkSmartPointer<vtkActor> actor_for(vtkPolyData* data) {
 }
 }  // namespace
 
-vtkSmartPointer<vtkActor> make_cloud(const std::vector<Vec3>& points,
-                                     const std::vector<double>& scalars, vtkLookupTable* lut,
-                                     double point_size) {
+vtkSmartPointer<vtkPolyData> make_cloud_geometry(const std::vector<Vec3>& points) {
   const auto n = static_cast<vtkIdType>(points.size());
   auto pts = vtkSmartPointer<vtkPoints>::New();
   pts->SetDataTypeToDouble();
@@ -60,7 +58,15 @@ vtkSmartPointer<vtkActor> make_cloud(const std::vector<Vec3>& points,
   auto data = vtkSmartPointer<vtkPolyData>::New();
   data->SetPoints(pts);
   data->SetVerts(verts);
+  return data;
+}
 
+vtkSmartPointer<vtkActor> make_cloud(vtkPolyData* geometry, const std::vector<double>& scalars,
+                                     vtkLookupTable* lut, double point_size) {
+  const vtkIdType n = geometry->GetNumberOfPoints();
+  auto data = vtkSmartPointer<vtkPolyData>::New();  // shares the points and cells
+  data->SetPoints(geometry->GetPoints());
+  data->SetVerts(geometry->GetVerts());
   auto actor = actor_for(data);
   auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
   if (!scalars.empty() && lut) {

@@ -3,6 +3,7 @@
 
 #include <vtkActor.h>
 #include <vtkLookupTable.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 
@@ -16,11 +17,13 @@ namespace rotavg::render::detail {
 
 vtkSmartPointer<vtkLookupTable> make_colormap(double lo, double hi);
 
-// One vertex per rotation vector; coloured through `lut` when `scalars` is
-// non-empty, else plain cloud_color().
-vtkSmartPointer<vtkActor> make_cloud(const std::vector<Vec3>& points,
-                                     const std::vector<double>& scalars, vtkLookupTable* lut,
-                                     double point_size);
+// One vertex per rotation vector: the cloud's points and cells.
+vtkSmartPointer<vtkPolyData> make_cloud_geometry(const std::vector<Vec3>& points);
+
+// The cloud's actor over `geometry` (shared, not copied); coloured through
+// `lut` when `scalars` (one per point) is non-empty, else plain cloud_color().
+vtkSmartPointer<vtkActor> make_cloud(vtkPolyData* geometry, const std::vector<double>& scalars,
+                                     vtkLookupTable* lut, double point_size);
 
 // Faint wire sphere (meridians and parallels) of the given radius.
 vtkSmartPointer<vtkActor> make_ball(double radius);
