@@ -116,9 +116,8 @@ TEST(Window, ExportedFigureMatchesTheHeadlessRender) {
   ASSERT_TRUE(QFileInfo::exists(gui_png));
   // The headless path: `rotavg render` through OSMesa in its own process.
   QProcess cli;
-  // The window shows the ball (its default); the command line decides by the
-  // cloud (--ball auto), so ask it for the same figure.
-  cli.start(ROTAVG_CLI, {"render", data, "-o", ref_png, "--size", "640x480", "--ball", "show"});
+  // Both draw the ball as the cloud calls for it (no ball for the pendulum).
+  cli.start(ROTAVG_CLI, {"render", data, "-o", ref_png, "--size", "640x480"});
   ASSERT_TRUE(cli.waitForFinished(120000));
   ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
   const render::Image expected = render::read_png(ref_png.toStdString());
@@ -136,7 +135,7 @@ TEST(Window, ExportedFigureMatchesTheHeadlessRender) {
   }
 
   // And a different figure is told apart (the comparison can fail).
-  ASSERT_TRUE(set_display(*w, [](render::SceneOptions& o) { o.show_ball = false; }));
+  ASSERT_TRUE(set_display(*w, [](render::SceneOptions& o) { o.show_ball = true; }));
   const QString other = test::temp_path("gui-export-noball.png");
   w->export_figure(other, 640, 480);
   EXPECT_FALSE(render::compare_images(expected, render::read_png(other.toStdString())).passed);
@@ -356,4 +355,31 @@ TEST(FormatDialog, PreviewShowsTheParsersVerdict) {
   }
   widgets::FormatDialog again(path, dlg.options());
   EXPECT_TRUE(again.preview_error().contains(":3:")) << again.preview_error().toStdString();
+}
+
+// The pi ball follows each data set (as `rotavg render --ball auto`) until
+// the user clicks it; then it stays as they set it, across loads and runs.
+TEST(Window, BallFollowsTheDataSetUntilTheUserSetsIt) {
+  auto w = test::make_window();
+  QCheckBox* ball = nullptr;
+  for (QCheckBox* b : w->display_panel()->findChildren<QCheckBox*>())
+    if (b->text() == QString::fromUtf8("π ball")) ball = b;
+  ASSERT_NE(ball, nullptr);
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("pendulum.csv")));  // |phi| < 0.7
+  EXPECT_FALSE(ball->isChecked());
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));  // reaches pi
+  EXPECT_TRUE(ball->isChecked());
+  ASSERT_TRUE(test::frame_after(*w, [&] { QTest::mouseClick(ball, Qt::LeftButton); }));
+  EXPECT_FALSE(ball->isChecked());
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+  EXPECT_FALSE(ball->isChecked());                       // the user's choice, not the data's
+  w->close();                                            // saves the settings
+  auto again = std::make_unique<widgets::MainWindow>();  // settings not cleared this time
+  again->resize(1400, 900);
+  again->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(again.get(), 10000));
+  for (QCheckBox* b : again->display_panel()->findChildren<QCheckBox*>())
+    if (b->text() == QString::fromUtf8("π ball")) ball = b;
+  ASSERT_TRUE(test::open_and_wait(*again, test::data_file("case3.csv")));
+  EXPECT_FALSE(ball->isChecked());
 }

@@ -40,6 +40,10 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Residual to"), residual_method_);
 
   ball_ = new QCheckBox(tr("π ball"), this);
+  ball_->setToolTip(
+      tr("The ball of radius π around the rotation vectors. Until you set it, it is shown for "
+         "a data set whose cloud reaches |φ| ≥ π/2 and left out for a smaller one, as "
+         "`rotavg render --ball auto` does."));
   axes_ = new QCheckBox(tr("axes"), this);
   grid_ = new QCheckBox(tr("grid"), this);
   legend_ = new QCheckBox(tr("legend"), this);
@@ -76,7 +80,10 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   for (QCheckBox* b : {ball_, axes_, grid_, legend_, results_text_}) {
     connect(b, &QCheckBox::toggled, this, emit_changed);
   }
+  connect(ball_, &QCheckBox::clicked, this, &DisplayPanel::ball_chosen);  // clicks only
 }
+
+void DisplayPanel::set_ball(bool on) { ball_->setChecked(on); }
 
 void DisplayPanel::apply_to(render::SceneOptions& o) const {
   o.point_size = point_size_->value();

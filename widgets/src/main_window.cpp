@@ -24,6 +24,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -139,6 +140,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     update_status_selection();
   });
   connect(display_, &DisplayPanel::changed, this, &MainWindow::update_scene_options);
+  connect(display_, &DisplayPanel::ball_chosen, this, [this] { ball_auto_ = false; });
 
   resize(1500, 950);
   load_settings();
@@ -425,6 +427,10 @@ void MainWindow::apply_dataset(std::shared_ptr<Dataset> data,
     scene = std::make_shared<render::Scene>();
     scene->set_data(in.set, data_->results);
   }
+  if (ball_auto_) {  // before the scene is adopted: one options change, one rebuild
+    QSignalBlocker quiet(display_);
+    display_->set_ball(render::ball_suits(scene->cloud_radius()));
+  }
   view_->adopt_scene(std::move(scene),
                      std::shared_ptr<const RotationSet>(data_, &data_->input.set));
   update_scene_options();
@@ -538,6 +544,7 @@ void MainWindow::load_settings() {
   o.color_by = render::ColorBy(s.value("display/color_by", int(o.color_by)).toInt());
   o.residual_method = s.value("display/residual_method", "ri-rv").toString().toStdString();
   o.show_ball = s.value("display/ball", o.show_ball).toBool();
+  ball_auto_ = s.value("display/ball_auto", true).toBool();
   o.show_axes = s.value("display/axes", o.show_axes).toBool();
   o.show_grid = s.value("display/grid", o.show_grid).toBool();
   o.show_legend = s.value("display/legend", o.show_legend).toBool();
@@ -563,6 +570,7 @@ void MainWindow::save_settings() const {
   s.setValue("display/color_by", int(o.color_by));
   s.setValue("display/residual_method", QString::fromStdString(o.residual_method));
   s.setValue("display/ball", o.show_ball);
+  s.setValue("display/ball_auto", ball_auto_);
   s.setValue("display/axes", o.show_axes);
   s.setValue("display/grid", o.show_grid);
   s.setValue("display/legend", o.show_legend);

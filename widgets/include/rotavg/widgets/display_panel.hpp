@@ -21,9 +21,13 @@ class DisplayPanel : public QWidget {
   // Fills everything but SceneOptions::methods and title.
   void apply_to(render::SceneOptions& options) const;
   void set_from(const render::SceneOptions& options);
+  // Ticks or clears the pi ball as the program's choice (emits changed, not ball_chosen).
+  void set_ball(bool on);
 
  signals:
   void changed();
+  // The user clicked the pi ball: from now on the ball is theirs to set.
+  void ball_chosen();
 
  private:
   QDoubleSpinBox* point_size_;

@@ -114,6 +114,8 @@ class MainWindow : public QMainWindow {
   std::optional<std::pair<QString, io::ReadOptions>> queued_;
   QString last_error_;
   bool waiting_frame_ = false;
+  // The pi ball follows each data set (render::ball_suits) until the user sets it.
+  bool ball_auto_ = true;
   bool syncing_selection_ = false;
 };
 
