@@ -157,6 +157,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--ball", opt->ball,
                   "The ball of radius pi: show, hide, or auto (shown when the cloud reaches "
                   "|phi| >= pi/2; else the view frames the data, as the paper's Fig. 4)")
+      ->type_name("auto|show|hide")
       ->capture_default_str();
   cmd->add_flag("--no-ball", opt->no_ball, "Same as --ball hide");
   cmd->add_flag("--no-axes", opt->no_axes, "Hide the axes and their tick labels");
