@@ -8,6 +8,7 @@
 #include <QDialog>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLineEdit>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTest>
@@ -50,7 +51,21 @@ void on_modal_dialogs(std::vector<std::function<void(QWidget*)>> steps) {
   timer->start(20);
 }
 
-// The file dialog: chooses `path` and accepts.
+// Types `path` into the file dialog's name field and accepts, as a user
+// would. The dialog applies its own initial selection a moment after it
+// appears (later on a bigger screen), which can swallow an early choice: so
+// this waits a little, and tries again while the dialog stays open.
+void type_and_accept(QFileDialog* dlg, const QString& path, int tries_left) {
+  if (!dlg->isVisible()) return;
+  if (auto* name = dlg->findChild<QLineEdit*>("fileNameEdit"))
+    name->setText(path);
+  else
+    dlg->selectFile(path);
+  static_cast<QDialog*>(dlg)->accept();  // public in QDialog, virtual
+  if (tries_left > 0)
+    QTimer::singleShot(100, dlg, [=] { type_and_accept(dlg, path, tries_left - 1); });
+}
+
 std::function<void(QWidget*)> choose_file(const QString& path) {
   return [path](QWidget* modal) {
     auto* dlg = qobject_cast<QFileDialog*>(modal);
@@ -59,8 +74,7 @@ std::function<void(QWidget*)> choose_file(const QString& path) {
       if (auto* other = qobject_cast<QDialog*>(modal)) other->reject();
       return;
     }
-    dlg->selectFile(path);
-    static_cast<QDialog*>(dlg)->accept();  // public in QDialog, virtual
+    QTimer::singleShot(150, dlg, [=] { type_and_accept(dlg, path, 30); });
   };
 }
 
