@@ -14,11 +14,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scene_actors.hpp"
+
 namespace rotavg::render::detail {
 namespace {
 
 constexpr std::size_t kMaxTicks = 7;
-const Rgb kText{0.15, 0.15, 0.15};
 
 struct Screen {
   double x, y;
@@ -104,14 +105,7 @@ BoxAxes::BoxAxes(double half, bool labels, bool grid)
       grid_lines_(line_actor(grid_color())) {
   step_ = ticks_.size() > 1 ? ticks_[1] - ticks_[0] : half;
   for (std::size_t i = 0; i < 3 * (ticks_.size() + 1); ++i) {
-    auto t = vtkSmartPointer<vtkTextActor>::New();
-    t->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-    auto* p = t->GetTextProperty();
-    p->SetColor(kText.r, kText.g, kText.b);
-    p->SetFontFamilyToArial();
-    p->SetJustificationToCentered();
-    p->SetVerticalJustificationToCentered();
-    t->PickableOff();
+    auto t = make_display_text("", 1, false);
     t->VisibilityOff();
     texts_.push_back(t);
   }

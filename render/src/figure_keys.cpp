@@ -21,23 +21,7 @@
 namespace rotavg::render::detail {
 namespace {
 
-const Rgb kText{0.15, 0.15, 0.15};
-
 unsigned char byte(double v) { return static_cast<unsigned char>(std::lround(255 * v)); }
-
-vtkSmartPointer<vtkTextActor> key_text(const std::string& text, int justify, bool bold) {
-  auto t = vtkSmartPointer<vtkTextActor>::New();
-  t->SetInput(text.c_str());
-  t->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-  auto* p = t->GetTextProperty();
-  p->SetColor(kText.r, kText.g, kText.b);
-  p->SetFontFamilyToArial();
-  p->SetBold(bold);
-  p->SetJustification(justify);
-  p->SetVerticalJustificationToCentered();
-  t->PickableOff();
-  return t;
-}
 
 }  // namespace
 
@@ -87,7 +71,7 @@ void RectLayer::set(std::vector<ScreenRect> rects) {
 }
 
 Legend::Legend(const std::vector<LegendEntry>& entries) : entries_(entries) {
-  for (const auto& e : entries_) texts_.push_back(key_text(e.text, 0, false));
+  for (const auto& e : entries_) texts_.push_back(make_display_text(e.text, 0, false));
 }
 
 std::vector<vtkProp*> Legend::props() const {
@@ -141,7 +125,7 @@ ColorBar::ColorBar(vtkLookupTable* lut, const std::string& title, const char* la
     const double v = range[0] + (range[1] - range[0]) * k / (kLabels - 1);
     char buf[64];
     std::snprintf(buf, sizeof buf, label_format, v);
-    labels_.push_back(key_text(buf, 2, true));
+    labels_.push_back(make_display_text(buf, 2, true));
   }
 }
 

@@ -208,4 +208,18 @@ vtkSmartPointer<vtkTextActor> make_text(const std::string& text, double x, doubl
   return actor;
 }
 
+vtkSmartPointer<vtkTextActor> make_display_text(const std::string& text, int justify, bool bold) {
+  auto actor = vtkSmartPointer<vtkTextActor>::New();
+  actor->SetInput(text.c_str());
+  actor->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  auto* p = actor->GetTextProperty();
+  set_color(p, kText);
+  p->SetFontFamilyToArial();
+  p->SetBold(bold);
+  p->SetJustification(justify);
+  p->SetVerticalJustificationToCentered();
+  actor->PickableOff();
+  return actor;
+}
+
 }  // namespace rotavg::render::detail

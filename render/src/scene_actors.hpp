@@ -38,6 +38,10 @@ vtkSmartPointer<vtkActor> make_marker(std::string_view id, const Vec3& position,
 vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, Rgb color,
                                          int layer);
 
+// Text placed in display pixels (SetDisplayPosition), vertically centred;
+// justification 0 left, 1 centre, 2 right.
+vtkSmartPointer<vtkTextActor> make_display_text(const std::string& text, int justify, bool bold);
+
 // Text in normalized viewport coordinates; justification 0 left, 1 centre,
 // 2 right; vertical 0 bottom, 2 top.
 vtkSmartPointer<vtkTextActor> make_text(const std::string& text, double x, double y, int justify,
