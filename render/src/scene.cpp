@@ -64,8 +64,7 @@ struct Scene::Impl {
   vtkSmartPointer<vtkActor> cloud;
   std::vector<vtkSmartPointer<vtkActor>> lines;
   vtkSmartPointer<vtkActor> ball;
-  vtkSmartPointer<vtkTextActor> title;
-  std::unique_ptr<detail::TextLines> results_text, note;
+  std::unique_ptr<detail::TextLines> title, results_text, note;
   std::unique_ptr<detail::Legend> legend;
   std::unique_ptr<detail::ColorBar> bar;
   std::unique_ptr<detail::BoxAxes> axes;
@@ -169,7 +168,7 @@ void Scene::Impl::rebuild() {
   lines.clear();
   cloud = nullptr;
   ball = nullptr;
-  title = nullptr;
+  title.reset();
   results_text.reset();
   note.reset();
   legend.reset();
@@ -285,8 +284,9 @@ void Scene::Impl::rebuild() {
     for (const auto& a : note->actors()) add(a);
   }
   if (!options.title.empty()) {
-    title = detail::make_text(options.title, 0.5, 0.985, 1, 2, true);
-    add(title);
+    title = std::make_unique<detail::TextLines>(options.title, 0.5, 0.985, true, 1);
+    title->set_bold();
+    for (const auto& a : title->actors()) add(a);
   }
   if (options.show_results_text && !results_lines.empty()) {
     results_lines.pop_back();
@@ -319,12 +319,11 @@ void Scene::Impl::prepare_frame() {
   const int* size = renderer->GetSize();
   const double unit = std::max(1.0, std::min(size[0] / (4.0 / 3.0), double(size[1])));
   auto font = [&](double f) { return std::max(9, int(std::lround(f * unit))); };
-  if (title) title->GetTextProperty()->SetFontSize(font(0.034));
   const bool exporting = detail::VectorOverlay::exporting();
   if (exporting && !cloud_dots_built) add_cloud_dots();
   if (results_text) results_text->layout(renderer, font(0.02), exporting);
   if (note) note->layout(renderer, font(0.016), exporting);
-  if (title) title->GetTextProperty()->SetBackgroundOpacity(exporting ? 0.0 : 0.8);
+  if (title) title->layout(renderer, font(0.034), exporting);
   vectors->geometry.keys.clear();
   if (legend) {
     legend->layout(renderer, font(0.02));
