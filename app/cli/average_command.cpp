@@ -47,8 +47,10 @@ void print_table(const io::ReadResult& input, const std::vector<MethodResult>& r
     char axis[64];
     std::snprintf(axis, sizeof axis, "[%8.5f, %8.5f, %8.5f]", aa.axis.x(), aa.axis.y(),
                   aa.axis.z());
+    const std::string status =
+        std::string(to_string(r.status)) + (r.warnings.empty() ? "" : "*");  // * a caveat below
     std::printf("%-7s %-13s %10.6f %10.5f  %-29s %9.5f %9.5f %5d %9.3f\n", r.id.c_str(),
-                to_string(r.status), aa.angle, aa.angle * deg, axis, r.residual.rms * deg,
+                status.c_str(), aa.angle, aa.angle * deg, axis, r.residual.rms * deg,
                 r.residual.max * deg, r.iterations, r.time_ms);
   }
   bool header = false;
@@ -57,6 +59,11 @@ void print_table(const io::ReadResult& input, const std::vector<MethodResult>& r
     if (!header) std::printf("\n");
     header = true;
     std::printf("%s: %s\n", r.id.c_str(), r.message.c_str());
+  }
+  for (const MethodResult& r : results) {
+    if (r.warnings.empty()) continue;
+    std::printf("\n*: the result comes with a caveat, in its message above\n");
+    break;
   }
 }
 

@@ -13,6 +13,7 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
   j["equation"] = info ? info->equation : "";
   j["status"] = to_string(r.status);
   j["message"] = r.message;
+  j["warnings"] = r.warnings;
   if (r.status == Status::failed) {
     for (const char* k : {"angle_rad", "axis", "rotvec", "quat_wxyz", "matrix", "residual_deg"}) {
       j[k] = nullptr;

@@ -42,8 +42,9 @@ TEST_P(CliTableDataset, PrintsARowPerMethod) {
   const auto rows = table_rows(r.out);
   EXPECT_EQ(rows.size(), kIds.size()) << r.out;
   for (const auto& [id, f] : rows) {
-    EXPECT_TRUE(f[1] == "ok" || f[1] == "failed" || f[1] == "not-converged") << id;
-    if (f[1] == "ok") {  // angle in rad and deg agree
+    EXPECT_TRUE(f[1] == "ok" || f[1] == "ok*" || f[1] == "failed" || f[1] == "not-converged")
+        << id;
+    if (f[1] == "ok" || f[1] == "ok*") {  // angle in rad and deg agree
       ASSERT_GE(f.size(), 4u);
       EXPECT_NEAR(std::stod(f[2]) * 180.0 / M_PI, std::stod(f[3]), 1e-3) << id;
     }

@@ -55,6 +55,16 @@ TEST(SharedStarts, AverageAllEqualsEachMethodAlone) {
   }
 }
 
+TEST(SharedStarts, ReportsEachResultAsItIsDone) {
+  const RotationSet set = generate_case3();
+  const std::vector<std::string> ids = {"ri-l1", "eu-svd", "rva"};
+  std::vector<std::string> seen;
+  const std::vector<MethodResult> results =
+      average_all(ids, set, {}, [&](const MethodResult& r) { seen.push_back(r.id); });
+  EXPECT_EQ(seen, ids);
+  ASSERT_EQ(results.size(), ids.size());
+}
+
 TEST(SharedStarts, IterativeMethodsFirstFillTheStartsThemselves) {
   // Here no estimate is run as a method before the iterative ones need it.
   const std::vector<std::string> ids = {"ri-l1", "ri-rv", "ri-m", "qaa", "rva", "eu-svd"};

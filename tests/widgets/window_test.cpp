@@ -11,6 +11,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
+#include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProcess>
@@ -69,8 +70,17 @@ TEST(Window, SamplesShowTheCoreLibrarysNumbers) {
     ASSERT_EQ(w->dataset()->input.set.size(), in.set.size());
     for (const MethodInfo& m : method_catalog()) {
       const MethodResult r = average(m.id, in.set);
-      EXPECT_EQ(cell(*w->methods_panel(), m.id, MethodsPanel::Status), to_string(r.status))
+      // "ok, caveat" where the CLI says ok*, and each caveat in plain sight
+      // under the table, in the CLI's words.
+      const QString status = QString(to_string(r.status)) +
+                             (r.warnings.empty() || r.status == Status::failed ? "" : ", caveat");
+      EXPECT_EQ(cell(*w->methods_panel(), m.id, MethodsPanel::Status), status)
           << name << " " << m.id;
+      for (const std::string& caveat : r.warnings) {
+        EXPECT_TRUE(w->methods_panel()->caveats_text().contains(QString::fromStdString(caveat)))
+            << name << " " << m.id << ": " << caveat;
+        EXPECT_TRUE(w->methods_panel()->findChild<QLabel*>("caveats")->isVisible()) << name;
+      }
       if (r.status == Status::failed) {
         EXPECT_EQ(cell(*w->methods_panel(), m.id, MethodsPanel::AngleDeg).toStdString(), r.message);
         continue;
@@ -84,6 +94,22 @@ TEST(Window, SamplesShowTheCoreLibrarysNumbers) {
       EXPECT_NEAR(rms, r.residual.rms * kDeg, 0.6e-3) << name << " " << m.id;
     }
   }
+}
+
+// Case 3 carries caveats (qaa ambiguous, minima not certified): the panel
+// must show them without hovering; the pendulum carries none.
+TEST(Window, CaveatsAreShownUnderTheMethodsTable) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, widgets::MainWindow::sample_path("case3")));
+  const QString caveats = w->methods_panel()->caveats_text();
+  EXPECT_TRUE(caveats.contains("qaa: ")) << caveats.toStdString();
+  EXPECT_TRUE(caveats.contains("ambiguous")) << caveats.toStdString();
+  EXPECT_TRUE(caveats.contains("not certified")) << caveats.toStdString();
+  EXPECT_TRUE(w->methods_panel()->findChild<QLabel*>("caveats")->isVisible());
+  ASSERT_TRUE(test::open_and_wait(*w, widgets::MainWindow::sample_path("pendulum")));
+  EXPECT_TRUE(w->methods_panel()->caveats_text().isEmpty())
+      << w->methods_panel()->caveats_text().toStdString();
+  EXPECT_FALSE(w->methods_panel()->findChild<QLabel*>("caveats")->isVisible());
 }
 
 TEST(Window, TogglingAMethodAddsAndRemovesItsColour) {

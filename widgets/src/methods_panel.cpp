@@ -3,6 +3,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPainter>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -83,6 +84,13 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
     table_->setItem(int(i), Method, it);
   }
   layout->addWidget(table_);
+  caveats_ = new QLabel(this);
+  caveats_->setObjectName("caveats");
+  caveats_->setWordWrap(true);
+  caveats_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  caveats_->setStyleSheet("color: rgb(150, 80, 0);");
+  caveats_->hide();
+  layout->addWidget(caveats_);
   note_ = new QLabel(this);
   note_->setWordWrap(true);
   note_->setStyleSheet("color: palette(mid);");
@@ -103,8 +111,35 @@ void MethodsPanel::clear_results(const QString& why) {
     for (int c = Status; c < Count; ++c) table_->setItem(r, c, number_item("—"));
   }
   updating_ = false;
+  caveats_->clear();
+  caveats_->hide();
   note_->setText(why);
 }
+
+QString MethodsPanel::caveats_text() const { return caveats_->text(); }
+
+namespace {
+// Each caveat once, with the methods it applies to: "rva, qaa: the mean is ...".
+QString caveat_lines(const std::vector<MethodResult>& results) {
+  std::vector<std::pair<std::string, std::string>> grouped;  // (caveat, ids)
+  for (const MethodResult& m : results) {
+    for (const std::string& w : m.warnings) {
+      auto it =
+          std::find_if(grouped.begin(), grouped.end(), [&](const auto& g) { return g.first == w; });
+      if (it == grouped.end()) {
+        grouped.emplace_back(w, m.id);
+      } else {
+        it->second += ", " + m.id;
+      }
+    }
+  }
+  QStringList lines;
+  for (const auto& [caveat, ids] : grouped)
+    lines << QString::fromUtf8("\u26A0 %1: %2")
+                 .arg(QString::fromStdString(ids), QString::fromStdString(caveat));
+  return lines.join('\n');
+}
+}  // namespace
 
 void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
   updating_ = true;
@@ -113,12 +148,17 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
   for (const MethodResult& m : results) {
     const int r = row_of(m.id);
     if (r < 0) continue;
-    auto* status = number_item(QString::fromUtf8(to_string(m.status)));
+    const bool caveat = m.status != rotavg::Status::failed && !m.warnings.empty();
+    auto* status =
+        number_item(QString::fromUtf8(to_string(m.status)) + (caveat ? tr(", caveat") : QString()));
     status->setTextAlignment(Qt::AlignLeft | Qt::AlignVCenter);
     if (m.status != rotavg::Status::ok) {
       status->setForeground(QColor(180, 40, 20));
-      status->setToolTip(QString::fromStdString(m.message));
+    } else if (caveat) {
+      status->setForeground(QColor(150, 80, 0));
     }
+    if (caveat) status->setIcon(table_->style()->standardIcon(QStyle::SP_MessageBoxWarning));
+    if (!m.message.empty()) status->setToolTip(QString::fromStdString(m.message));
     table_->setItem(r, Status, status);
     if (m.status == rotavg::Status::failed) {
       // The reason instead of numbers.
@@ -150,6 +190,9 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
     }
   }
   updating_ = false;
+  const QString caveats = caveat_lines(results);
+  caveats_->setText(caveats);
+  caveats_->setVisible(!caveats.isEmpty());
   note_->setText(
       tr("Angles and axes of the average rotations; residuals are geodesic angles "
          "to the samples. Tick a method to draw its average and axis."));

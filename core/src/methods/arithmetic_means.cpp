@@ -35,6 +35,18 @@ struct Sum4 {
   }
 };
 
+// Whether every sample of non-zero weight is the same rotation (up to rounding):
+// then the mean is that rotation, whatever representation averages it.
+bool all_same_rotation(const RotationSet& set) {
+  const Quat* first = nullptr;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (set.weight(i) == 0) continue;
+    if (!first) first = &set.rotations[i];
+    if ((first->conjugate() * set.rotations[i]).vec().norm() > 1e-12) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 RawResult qaa(const RotationSet& set) {
@@ -63,20 +75,27 @@ RawResult qaa(const RotationSet& set) {
     std::ostringstream msg;
     msg << sum.ties << " sample(s) lie 180 degrees from the reference rotation: their quaternion "
         << "sign, and so this mean, is ambiguous";
-    out.message = msg.str();
+    out.warnings.push_back(msg.str());
   }
   return out;
 }
 
 RawResult rva(const RotationSet& set) {
   const double* weights = set.weights.empty() ? nullptr : set.weights.data();
-  const Vec3 sum =
-      parallel_block_sum(set.size(), Vec3(Vec3::Zero()), [&](std::size_t b, std::size_t e) {
+  const RotvecSum sum =
+      parallel_block_sum(set.size(), RotvecSum{}, [&](std::size_t b, std::size_t e) {
         return weighted_rotvec_sum(set.rotations.data(), weights, b, e);  // Eq. 19 numerator
       });
   RawResult out;
-  out.rotation = quat_from_rotvec(sum / total_weight(set));  // Eq. 19
+  out.rotation = quat_from_rotvec(sum.sum / total_weight(set));  // Eq. 19
   out.status = Status::ok;
+  if (sum.near_pi > 0 && !all_same_rotation(set)) {
+    std::ostringstream msg;
+    msg << sum.near_pi << " sample(s) are rotations by 180 degrees, whose rotation vector is "
+        << "+pi or -pi times the axis: the mean takes the sign of the canonical quaternion and "
+        << "depends on that choice, so it is ambiguous";
+    out.warnings.push_back(msg.str());
+  }
   return out;
 }
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,15 +12,17 @@
 namespace rotavg {
 namespace {
 
-void validate(const RotationSet& set) {
+// Throws for an empty set or bad weights; returns the largest weight (1 when
+// unweighted).
+double validate(const RotationSet& set) {
   if (set.rotations.empty()) throw std::invalid_argument("no rotations to average");
-  if (!set.weighted()) return;
+  if (!set.weighted()) return 1.0;
   if (set.weights.size() != set.rotations.size()) {
     std::ostringstream msg;
     msg << set.weights.size() << " weights for " << set.rotations.size() << " rotations";
     throw std::invalid_argument(msg.str());
   }
-  double sum = 0;
+  double largest = 0;
   for (std::size_t i = 0; i < set.weights.size(); ++i) {
     const double w = set.weights[i];
     if (!std::isfinite(w) || w < 0) {
@@ -27,68 +30,111 @@ void validate(const RotationSet& set) {
       msg << "weight of sample " << i + 1 << " is " << w << ": weights must be finite and >= 0";
       throw std::invalid_argument(msg.str());
     }
-    sum += w;
+    largest = std::max(largest, w);
   }
-  if (!(sum > 0)) throw std::invalid_argument("all weights are zero");
+  if (!(largest > 0)) throw std::invalid_argument("all weights are zero");
+  return largest;
 }
 
-detail::RawResult dispatch(std::string_view id, const RotationSet& set, const SolverOptions& o,
-                           detail::StartEstimates& starts) {
-  if (id == "eu-svd") return detail::eu_svd(set);
-  if (id == "eu-pd") return detail::eu_pd(set);
-  if (id == "ri-m") return detail::ri_m(set, o, starts);
-  if (id == "ri-rv") return detail::ri_rv(set, o, starts);
-  if (id == "qaa") return detail::qaa(set);
-  if (id == "rva") return detail::rva(set);
-  if (id == "ri-l1") return detail::ri_l1(set, o, starts);
-  throw std::invalid_argument("unknown method '" + std::string(id) + "'");
+// Every mean is invariant to the scale of the weights, but their sums (and
+// sums of their squares) are not safe near the ends of the double range. A
+// set whose largest weight is outside [2^-kSafeExponent, 2^kSafeExponent] is
+// averaged with its weights scaled by a power of two so the largest is in
+// [0.5, 1): power-of-two scaling is exact, so the result has the same bits as
+// for weights in range. A positive weight that would underflow keeps the
+// smallest positive value: it still counts as a sample.
+constexpr int kSafeExponent = 100;
+
+const RotationSet& in_safe_range(const RotationSet& set, double largest, RotationSet& storage) {
+  int exponent = 0;
+  std::frexp(largest, &exponent);
+  if (!set.weighted() || std::abs(exponent) <= kSafeExponent) return set;
+  storage.rotations = set.rotations;
+  storage.labels.clear();
+  storage.weights.resize(set.weights.size());
+  for (std::size_t i = 0; i < set.weights.size(); ++i) {
+    const double w = std::ldexp(set.weights[i], -exponent);
+    storage.weights[i] =
+        w == 0 && set.weights[i] > 0 ? std::numeric_limits<double>::denorm_min() : w;
+  }
+  return storage;
+}
+
+// The note and the caveats in one message, as the CLI prints it.
+std::string join_message(const std::string& note, const std::vector<std::string>& warnings) {
+  std::string out = note;
+  for (const std::string& w : warnings) out += (out.empty() ? "" : "; ") + w;
+  return out;
 }
 
 // One method on a validated set. A method the iterative ones start from still
-// computes (and times) its own result, then offers it to `starts`.
-MethodResult run(std::string_view id, const RotationSet& set, const SolverOptions& options,
-                 detail::StartEstimates& starts) {
+// computes (and times) its own result, then offers it to `work`.
+MethodResult run(const detail::MethodEntry& method, const RotationSet& set,
+                 const SolverOptions& options, detail::SharedWork& work) {
   const auto start = std::chrono::steady_clock::now();
-  detail::RawResult raw = dispatch(id, set, options, starts);
+  detail::RawResult raw = method.run(set, options, work);
   const auto stop = std::chrono::steady_clock::now();
-  starts.offer(id, raw);
+  work.offer(method.info.id, raw);
   MethodResult out;
-  out.id = std::string(id);
+  out.id = method.info.id;
   out.status = raw.status;
-  out.message = std::move(raw.message);
   out.rotation = canonical(raw.rotation);
   out.iterations = raw.iterations;
   out.time_ms = std::chrono::duration<double, std::milli>(stop - start).count();
+  // Never a number dressed as a result: a rotation that is not a finite unit
+  // quaternion is a failure of the method, whatever it said.
+  if (out.status != Status::failed &&
+      !(out.rotation.coeffs().allFinite() && std::abs(out.rotation.norm() - 1.0) < 1e-12)) {
+    out.status = Status::failed;
+    raw.message = "the method produced a non-finite or non-unit rotation (an internal error)";
+    raw.warnings.clear();
+  }
+  if (out.status == Status::failed) {
+    out.rotation = Quat::Identity();
+  } else {
+    out.warnings = std::move(raw.warnings);
+    const std::vector<std::string>& spread = work.spread_warnings();
+    out.warnings.insert(out.warnings.end(), spread.begin(), spread.end());
+  }
+  out.message = join_message(raw.message, out.warnings);
   if (out.status != Status::failed && options.residuals) {
     out.residual = summarize_residuals(set, residual_angles(set, out.rotation));
   }
   return out;
 }
 
-void check_id(std::string_view id) {
-  if (!find_method(id)) throw std::invalid_argument("unknown method '" + std::string(id) + "'");
+const detail::MethodEntry& entry(std::string_view id) {
+  const detail::MethodEntry* m = detail::find_entry(id);
+  if (!m) throw std::invalid_argument("unknown method '" + std::string(id) + "'");
+  return *m;
 }
 
 }  // namespace
 
 MethodResult average(std::string_view id, const RotationSet& set, const SolverOptions& options) {
-  check_id(id);
-  validate(set);
-  detail::StartEstimates starts(set);
-  return run(id, set, options, starts);
+  const detail::MethodEntry& method = entry(id);
+  RotationSet storage;
+  const RotationSet& safe = in_safe_range(set, validate(set), storage);
+  detail::SharedWork work(safe);
+  return run(method, safe, options, work);
 }
 
-// The starts of the iterative methods (rva, eu-svd, qaa) are computed once for
-// all of them.
+// The moments, the spread check and the starts of the iterative methods (rva,
+// eu-svd, qaa) are computed once for all of them.
 std::vector<MethodResult> average_all(const std::vector<std::string>& ids, const RotationSet& set,
-                                      const SolverOptions& options) {
+                                      const SolverOptions& options,
+                                      const std::function<void(const MethodResult&)>& on_result) {
+  std::vector<const detail::MethodEntry*> methods;
+  for (const std::string& id : ids) methods.push_back(&entry(id));  // as average() would
   std::vector<MethodResult> out;
-  out.reserve(ids.size());
-  detail::StartEstimates starts(set);
-  for (const std::string& id : ids) {
-    check_id(id);
-    if (out.empty()) validate(set);  // as average() would, in the same order
-    out.push_back(run(id, set, options, starts));
+  if (methods.empty()) return out;
+  out.reserve(methods.size());
+  RotationSet storage;
+  const RotationSet& safe = in_safe_range(set, validate(set), storage);
+  detail::SharedWork work(safe);
+  for (const detail::MethodEntry* m : methods) {
+    out.push_back(run(*m, safe, options, work));
+    if (on_result) on_result(out.back());
   }
   return out;
 }
@@ -104,18 +150,31 @@ std::vector<double> residual_angles(const RotationSet& set, const Quat& mean) {
 
 Residuals summarize_residuals(const RotationSet& set, const std::vector<double>& angles) {
   Residuals r;
-  double sum_w = 0, sum_sq = 0;
+  // Weights scaled by a power of two (exact) so their sum cannot overflow.
+  int exponent = 0;
+  if (set.weighted())
+    std::frexp(*std::max_element(set.weights.begin(), set.weights.end()), &exponent);
+  // Compensated sums (Neumaier): 10^5 equal terms summed plainly are off by 1e-11.
+  double sum_w = 0, sum_sq = 0, c_w = 0, c_sq = 0;
+  const auto add = [](double& sum, double& c, double x) {
+    const double t = sum + x;
+    c += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
+    sum = t;
+  };
   std::vector<std::pair<double, double>> pairs;  // (angle, weight) with weight > 0
   pairs.reserve(angles.size());
   for (std::size_t i = 0; i < angles.size(); ++i) {
-    const double w = set.weight(i);
-    if (w <= 0) continue;
-    sum_w += w;
-    sum_sq += w * angles[i] * angles[i];
+    if (!(set.weight(i) > 0)) continue;
+    const double w =
+        std::max(std::ldexp(set.weight(i), -exponent), std::numeric_limits<double>::denorm_min());
+    add(sum_w, c_w, w);
+    add(sum_sq, c_sq, w * angles[i] * angles[i]);
     r.max = std::max(r.max, angles[i]);
     pairs.emplace_back(angles[i], w);
   }
   if (pairs.empty()) return r;
+  sum_w += c_w;
+  sum_sq += c_sq;
   r.rms = std::sqrt(sum_sq / sum_w);
   if (!set.weighted()) {
     const std::size_t mid = pairs.size() / 2;

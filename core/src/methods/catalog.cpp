@@ -2,7 +2,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rotavg/core/methods.hpp"
+#include "methods/method_impl.hpp"
 
 namespace rotavg {
 
@@ -18,37 +18,76 @@ const char* to_string(Status s) {
   return "unknown";
 }
 
-const std::vector<MethodInfo>& method_catalog() {
-  static const std::vector<MethodInfo> catalog = {
-      {"eu-svd", "Euclidean mean by SVD", "Eq. 4",
-       "Projection of the arithmetic mean of the rotation matrices on SO(3) (Eq. 2). Closed "
-       "form, fast, bi-invariant; the paper's preferred Euclidean method."},
-      {"eu-pd", "Euclidean mean by polar decomposition", "Eq. 3",
-       "The same projection by polar decomposition; fails when the mean has det <= 0."},
-      {"ri-m", "Riemannian mean from the matrix logarithm", "Eq. 10-11",
-       "Root of sum log(Ri^T R) = 0 with the principal log; fails where a relative rotation "
-       "reaches pi."},
-      {"ri-rv", "Riemannian mean from rotation-vector equations", "Eq. 14-18",
-       "Minimiser of the sum of squared rotation angles (Eq. 14), solved from the paper's "
-       "gradient (Eq. 16-18); the paper's recommended Riemannian method."},
-      {"qaa", "Normalised quaternion mean", "Eq. 7",
-       "Hemisphere-aligned arithmetic mean of quaternions, normalised. Not bi-invariant; very "
-       "close to the Riemannian mean for clustered data."},
-      {"rva", "Rotation-vector mean", "Eq. 19",
-       "Arithmetic mean of rotation vectors. Not bi-invariant; first-order approximation of the "
-       "Riemannian mean (Section 3)."},
-      {"ri-l1", "Geodesic L1 median", "Hartley et al. 2011",
-       "Minimiser of the sum of rotation angles (not squared) by Weiszfeld iteration; robust to "
-       "outliers."},
+namespace detail {
+namespace {
+
+RawResult run_eu_svd(const RotationSet&, const SolverOptions&, SharedWork& w) {
+  return eu_svd(w.moments());
+}
+RawResult run_eu_pd(const RotationSet&, const SolverOptions&, SharedWork& w) {
+  return eu_pd(w.moments());
+}
+RawResult run_qaa(const RotationSet& set, const SolverOptions&, SharedWork&) { return qaa(set); }
+RawResult run_rva(const RotationSet& set, const SolverOptions&, SharedWork&) { return rva(set); }
+
+}  // namespace
+
+// The one list of methods: id, description and the function that runs it.
+const std::vector<MethodEntry>& method_table() {
+  static const std::vector<MethodEntry> table = {
+      {{"eu-svd", "Euclidean mean by SVD", "Eq. 4",
+        "Projection of the arithmetic mean of the rotation matrices on SO(3) (Eq. 2). Closed "
+        "form, fast, bi-invariant; the paper's preferred Euclidean method."},
+       &run_eu_svd},
+      {{"eu-pd", "Euclidean mean by polar decomposition", "Eq. 3",
+        "The same projection by polar decomposition; fails when the mean has det <= 0."},
+       &run_eu_pd},
+      {{"ri-m", "Riemannian mean from the matrix logarithm", "Eq. 10-11",
+        "Root of sum log(Ri^T R) = 0 with the principal log; fails where a relative rotation "
+        "reaches pi."},
+       &ri_m},
+      {{"ri-rv", "Riemannian mean from rotation-vector equations", "Eq. 14-18",
+        "Minimiser of the sum of squared rotation angles (Eq. 14), solved from the paper's "
+        "gradient (Eq. 16-18); the paper's recommended Riemannian method."},
+       &ri_rv},
+      {{"qaa", "Normalised quaternion mean", "Eq. 7",
+        "Hemisphere-aligned arithmetic mean of quaternions, normalised. Bi-invariant up to the "
+        "hemisphere choice; very close to the Riemannian mean for clustered data."},
+       &run_qaa},
+      {{"rva", "Rotation-vector mean", "Eq. 19",
+        "Arithmetic mean of rotation vectors. Not bi-invariant; first-order approximation of "
+        "the Riemannian mean (Section 3)."},
+       &run_rva},
+      {{"ri-l1", "Geodesic L1 median", "Hartley et al. 2011",
+        "Minimiser of the sum of rotation angles (not squared) by Weiszfeld iteration; robust "
+        "to outliers."},
+       &ri_l1},
   };
+  return table;
+}
+
+const MethodEntry* find_entry(std::string_view id) {
+  for (const MethodEntry& m : method_table()) {
+    if (m.info.id == id) return &m;
+  }
+  return nullptr;
+}
+
+}  // namespace detail
+
+const std::vector<MethodInfo>& method_catalog() {
+  static const std::vector<MethodInfo> catalog = [] {
+    std::vector<MethodInfo> infos;
+    for (const detail::MethodEntry& m : detail::method_table()) infos.push_back(m.info);
+    return infos;
+  }();
   return catalog;
 }
 
 const MethodInfo* find_method(std::string_view id) {
-  for (const MethodInfo& m : method_catalog()) {
-    if (m.id == id) return &m;
-  }
-  return nullptr;
+  const detail::MethodEntry* m = detail::find_entry(id);
+  return m ? &method_catalog()[static_cast<std::size_t>(m - detail::method_table().data())]
+           : nullptr;
 }
 
 std::vector<std::string> parse_method_list(std::string_view list) {

@@ -33,6 +33,10 @@ struct Proposal {
   // full length along `fallback`, unless that is the step already.
   Vec3 fallback = Vec3::Zero();
   int fallback_after = 0;
+  // A step shorter than this is accepted as it is; negative: line_search.tiny.
+  // Methods whose data may be spread over far less than line_search.tiny set
+  // it to their own scale.
+  double tiny = -1;
   std::string failure;  // Kind::failed: the reason, reported as the status message
 
   static Proposal descend(const Vec3& step, const Vec3& descent, double scale) {
@@ -107,13 +111,13 @@ LocalSolution damped_newton(const Method& m, const Quat& start, const SolverOpti
     typename Method::Point xn = x;
     decltype(s) sn = s;
     bool accepted = false;
+    const double tiny = p.tiny >= 0 ? p.tiny : m.line_search.tiny;
     for (int k = 0; k < m.line_search.trials; ++k, t *= 0.5) {
       xn = m.trial(x, t * step);
       sn = m.evaluate(xn);
       // Tiny steps are inside Newton's quadratic region, where the cost's
       // rounding hides the decrease: accept them.
-      if (t * step.norm() < m.line_search.tiny ||
-          sn.cost <= s.cost - 1e-4 * t * p.scale * step.dot(p.descent)) {
+      if (t * step.norm() < tiny || sn.cost <= s.cost - 1e-4 * t * p.scale * step.dot(p.descent)) {
         accepted = true;
         break;
       }
@@ -146,7 +150,7 @@ LocalSolution damped_newton(const Method& m, const Quat& start, const SolverOpti
 // minimize_globally (riemannian_common.hpp) with damped_newton as the local solver.
 template <class Method>
 RawResult minimize_globally(const Method& m, const RotationSet& set, const SolverOptions& opt,
-                            StartEstimates& starts, bool primary_failure_is_final) {
+                            SharedWork& starts, bool primary_failure_is_final) {
   return minimize_globally(
       set, opt, starts, [&](const Quat& start) { return damped_newton(m, start, opt); },
       primary_failure_is_final);

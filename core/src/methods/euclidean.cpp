@@ -8,50 +8,43 @@
 #include "methods/parallel_sum.hpp"
 
 namespace rotavg::detail {
-namespace {
 
-// Second moment sum w_i q_i q_i^T, upper triangle as 10 numbers: R(q) is
-// quadratic in q, so sum w_i R_i follows from it exactly (Step 1 of Alg. 1).
-struct Moments {
-  double ww = 0, wx = 0, wy = 0, wz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0, sum_w = 0;
-  Moments& operator+=(const Moments& o) {
-    ww += o.ww, wx += o.wx, wy += o.wy, wz += o.wz, xx += o.xx, xy += o.xy, xz += o.xz;
-    yy += o.yy, yz += o.yz, zz += o.zz, sum_w += o.sum_w;
-    return *this;
-  }
-};
+Eigen::Matrix4d QuatMoments::scatter() const {
+  Eigen::Matrix4d k;
+  k << ww, wx, wy, wz, wx, xx, xy, xz, wy, xy, yy, yz, wz, xz, yz, zz;
+  return k / sum_w;
+}
 
-Moments second_moments(const RotationSet& set) {
+QuatMoments quaternion_moments(const RotationSet& set) {
   const Quat* q = set.rotations.data();
   if (!set.weighted()) {
-    return parallel_sum(set.size(), Moments{}, [q](std::size_t i, Moments& m) {
+    QuatMoments m = parallel_sum(set.size(), QuatMoments{}, [q](std::size_t i, QuatMoments& a) {
       const double w = q[i].w(), x = q[i].x(), y = q[i].y(), z = q[i].z();
-      m.ww += w * w, m.wx += w * x, m.wy += w * y, m.wz += w * z, m.xx += x * x;
-      m.xy += x * y, m.xz += x * z, m.yy += y * y, m.yz += y * z, m.zz += z * z;
-      m.sum_w += 1.0;
+      a.ww += w * w, a.wx += w * x, a.wy += w * y, a.wz += w * z, a.xx += x * x;
+      a.xy += x * y, a.xz += x * z, a.yy += y * y, a.yz += y * z, a.zz += z * z;
     });
+    m.sum_w = m.sum_w2 = static_cast<double>(set.size());
+    return m;
   }
   const double* wt = set.weights.data();
-  return parallel_sum(set.size(), Moments{}, [q, wt](std::size_t i, Moments& m) {
+  return parallel_sum(set.size(), QuatMoments{}, [q, wt](std::size_t i, QuatMoments& m) {
     const double k = wt[i];
     const double w = q[i].w(), x = q[i].x(), y = q[i].y(), z = q[i].z();
     m.ww += k * w * w, m.wx += k * w * x, m.wy += k * w * y, m.wz += k * w * z;
     m.xx += k * x * x, m.xy += k * x * y, m.xz += k * x * z, m.yy += k * y * y;
-    m.yz += k * y * z, m.zz += k * z * z, m.sum_w += k;
+    m.yz += k * y * z, m.zz += k * z * z, m.sum_w += k, m.sum_w2 += k * k;
   });
 }
 
-}  // namespace
-
 double total_weight(const RotationSet& set) {
   if (!set.weighted()) return static_cast<double>(set.size());
-  double s = 0;
-  for (double w : set.weights) s += w;
-  return s;
+  const double* w = set.weights.data();
+  // Blocked like every other sum: a plain loop over 10^5 equal weights is off
+  // by 1e-11 relative, which moved rva's mean by 3e-12 rad.
+  return parallel_sum(set.size(), 0.0, [w](std::size_t i, double& acc) { acc += w[i]; });
 }
 
-Mat3 arithmetic_mean_matrix(const RotationSet& set) {
-  const Moments m = second_moments(set);
+Mat3 arithmetic_mean_matrix(const QuatMoments& m) {
   Mat3 r;
   // Entries of R(q) (Eigen's toRotationMatrix convention) summed over samples.
   r(0, 0) = m.ww + m.xx - m.yy - m.zz;
@@ -66,8 +59,8 @@ Mat3 arithmetic_mean_matrix(const RotationSet& set) {
   return r / m.sum_w;
 }
 
-RawResult eu_svd(const RotationSet& set) {
-  const Mat3 mean = arithmetic_mean_matrix(set);
+RawResult eu_svd(const QuatMoments& moments) {
+  const Mat3 mean = arithmetic_mean_matrix(moments);
   Eigen::JacobiSVD<Mat3> svd(mean, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Mat3& u = svd.matrixU();
   const Mat3& v = svd.matrixV();
@@ -88,8 +81,8 @@ RawResult eu_svd(const RotationSet& set) {
   return out;
 }
 
-RawResult eu_pd(const RotationSet& set) {
-  const Mat3 mean = arithmetic_mean_matrix(set);
+RawResult eu_pd(const QuatMoments& moments) {
+  const Mat3 mean = arithmetic_mean_matrix(moments);
   RawResult out;
   const double det = mean.determinant();
   if (!(det > 0)) {

@@ -1,8 +1,11 @@
 // ri-l1: the geodesic L1 median, argmin sum_i w_i d(R, R_i), by Weiszfeld's
 // iteration on SO(3) (Hartley et al., CVPR 2011), accelerated by Newton steps.
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <limits>
 
 #include "methods/damped_newton.hpp"
+#include "methods/median_exact.hpp"
 #include "methods/parallel_sum.hpp"
 
 namespace rotavg::detail {
@@ -55,6 +58,14 @@ L1Stats l1_stats(const RotationSet& set, const Quat& q) {
   });
 }
 
+// Each u_i is the relative quaternion's vector part over its norm, sin(t_i/2):
+// its rounding error is about 4 eps / t_i, so |sum w_i u_i| cannot be known
+// better than about 4 eps sum w_i / t_i. The optimality tests allow this
+// much, so that samples 1e-9 rad apart converge as samples 1 rad apart do.
+inline double unit_sum_noise(const L1Stats& s) {
+  return 16.0 * std::numeric_limits<double>::epsilon() * s.inverse_sum;
+}
+
 // Weiszfeld steps on SO(3), replaced by Newton steps on the sum of distances
 // where those descend, q <- q exp(step).
 struct WeiszfeldNewton : QuatCoordinates {
@@ -67,7 +78,7 @@ struct WeiszfeldNewton : QuatCoordinates {
   Proposal propose(const Quat&, const L1Stats& s, int) const {
     const double g = s.unit_sum.norm();
     // Optimality: 0 is in the subdifferential, |sum w_i u_i| <= coincident weight.
-    if (g <= s.coincident_weight + 1e-12 * total && s.at_pi == 0) {
+    if (g <= s.coincident_weight + 1e-12 * total + unit_sum_noise(s) && s.at_pi == 0) {
       return Proposal::stop(Proposal::Kind::stationary);
     }
     if (s.inverse_sum == 0) return Proposal::stop(Proposal::Kind::stalled);
@@ -81,14 +92,17 @@ struct WeiszfeldNewton : QuatCoordinates {
     Proposal p = Proposal::descend(step, s.unit_sum, 1.0);  // -grad = sum w_i u_i
     p.fallback = weiszfeld;  // Newton keeps failing after 4 halvings: fall back
     p.fallback_after = 4;
+    // "Tiny" is relative to the mean distance to the samples.
+    p.tiny = std::min(line_search.tiny, 1e-6 * s.cost / total);
     return p;
   }
 
   Verdict verdict(const L1Stats& s, LoopEnd end) const {
     const double g = s.unit_sum.norm();
     // A step below tolerance is optimal with a looser subgradient test.
-    const bool optimal = end == LoopEnd::stationary ||
-                         (end == LoopEnd::small_step && g <= s.coincident_weight + 1e-9 * total);
+    const bool optimal =
+        end == LoopEnd::stationary ||
+        (end == LoopEnd::small_step && g <= s.coincident_weight + 1e-9 * total + unit_sum_noise(s));
     return {optimal && s.at_pi == 0,
             "Weiszfeld iteration did not reach the median",
             "|sum w u| / W",
@@ -99,8 +113,31 @@ struct WeiszfeldNewton : QuatCoordinates {
 
 }  // namespace
 
-RawResult ri_l1(const RotationSet& set, const SolverOptions& options, StartEstimates& starts) {
-  return minimize_globally(WeiszfeldNewton{{}, set}, set, options, starts, false);
+RawResult ri_l1(const RotationSet& set, const SolverOptions& options, SharedWork& starts) {
+  const WeiszfeldNewton method{{}, set};
+  // Each start's iteration, finished off exactly where the median is a sample.
+  const auto local = [&](const Quat& start) {
+    LocalSolution s = damped_newton(method, start, options);
+    if (s.status == Status::failed) return s;
+    if (const std::optional<Quat> vertex = median_at_nearest_sample(set, s.rotation)) {
+      const L1Stats at = l1_stats(set, *vertex);
+      s.status = Status::ok;
+      s.message.clear();
+      s.rotation = *vertex;
+      s.objective = at.cost;
+      s.max_angle = at.max_angle;
+    }
+    return s;
+  };
+  RawResult out = minimize_globally(set, options, starts, local, false);
+  if (out.status == Status::failed) return out;
+  if (const std::optional<MedianArc> arc = median_arc(set)) {
+    if (out.status != Status::ok) out.message.clear();  // the arc is the answer, found exactly
+    out.status = Status::ok;
+    out.rotation = arc->midpoint;
+    out.warnings.push_back(arc->caveat);
+  }
+  return out;
 }
 
 }  // namespace rotavg::detail

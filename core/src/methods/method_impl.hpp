@@ -8,46 +8,66 @@
 #include <vector>
 
 #include "methods/fast_math.hpp"
+#include "methods/moments.hpp"
 #include "rotavg/core/methods.hpp"
 
 namespace rotavg::detail {
 
 struct RawResult {
   Status status = Status::failed;
-  std::string message;
+  std::string message;                // the reason when not ok; a note when ok
+  std::vector<std::string> warnings;  // caveats on an ok result
   Quat rotation = Quat::Identity();
   int iterations = 0;
 };
 
-RawResult eu_svd(const RotationSet& set);
-RawResult eu_pd(const RotationSet& set);
+RawResult eu_svd(const QuatMoments& moments);
+RawResult eu_pd(const QuatMoments& moments);
 RawResult qaa(const RotationSet& set);
 RawResult rva(const RotationSet& set);
 
-// The estimates the iterative methods start from (rva, as the paper does) and
-// try next (eu-svd, qaa), each computed on first use. `average_all` shares one
-// set across its methods so that each is computed once.
-class StartEstimates {
+// What several methods need of one set, each computed on first use:
+// the quaternion moments (eu-svd, eu-pd, the spread check) and the estimates
+// the iterative methods start from (rva, as the paper does) and try next
+// (eu-svd, qaa). `average_all` shares one of these across its methods.
+class SharedWork {
  public:
-  explicit StartEstimates(const RotationSet& set) : set_(set) {}
-  const RawResult& rva() { return get(rva_, &detail::rva); }
-  const RawResult& eu_svd() { return get(eu_svd_, &detail::eu_svd); }
-  const RawResult& qaa() { return get(qaa_, &detail::qaa); }
+  explicit SharedWork(const RotationSet& set) : set_(set) {}
+  const QuatMoments& moments();
+  // Sentences for every method's result when the set has no meaningful mean.
+  const std::vector<std::string>& spread_warnings();
+  const RawResult& rva() {
+    return get(rva_, [](SharedWork& w) { return detail::rva(w.set_); });
+  }
+  const RawResult& eu_svd() {
+    return get(eu_svd_, [](SharedWork& w) { return detail::eu_svd(w.moments()); });
+  }
+  const RawResult& qaa() {
+    return get(qaa_, [](SharedWork& w) { return detail::qaa(w.set_); });
+  }
   // Keeps `result` of method `id` run on the same set, if it is one of these.
   void offer(std::string_view id, const RawResult& result);
 
  private:
-  const RawResult& get(std::optional<RawResult>& slot, RawResult (*method)(const RotationSet&));
+  const RawResult& get(std::optional<RawResult>& slot, RawResult (*method)(SharedWork&));
   const RotationSet& set_;
+  std::optional<QuatMoments> moments_;
+  std::optional<std::vector<std::string>> spread_warnings_;
   std::optional<RawResult> rva_, eu_svd_, qaa_;
 };
 
-RawResult ri_m(const RotationSet& set, const SolverOptions& options, StartEstimates& starts);
-RawResult ri_rv(const RotationSet& set, const SolverOptions& options, StartEstimates& starts);
-RawResult ri_l1(const RotationSet& set, const SolverOptions& options, StartEstimates& starts);
+RawResult ri_m(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
+RawResult ri_rv(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
+RawResult ri_l1(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
 
-// Weighted arithmetic mean of the rotation matrices, sum w_i R_i / sum w_i.
-Mat3 arithmetic_mean_matrix(const RotationSet& set);
+// A row of the one method table (catalog.cpp): what the method is, and how to run it.
+struct MethodEntry {
+  MethodInfo info;
+  RawResult (*run)(const RotationSet& set, const SolverOptions& options, SharedWork& work);
+};
+const std::vector<MethodEntry>& method_table();
+const MethodEntry* find_entry(std::string_view id);  // nullptr for an unknown id
+
 double total_weight(const RotationSet& set);
 
 // Quaternion of the principal log map of q* q_i: the sample seen from q.
@@ -81,6 +101,6 @@ inline double relative_angle_over_sin(const Relative& r) {
 // Further starts for the global minimum: eu-svd and qaa where they succeed,
 // then `extra_samples` evenly strided samples.
 std::vector<Quat> candidate_starts(const RotationSet& set, std::size_t extra_samples,
-                                   StartEstimates& estimates);
+                                   SharedWork& estimates);
 
 }  // namespace rotavg::detail

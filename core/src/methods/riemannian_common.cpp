@@ -37,17 +37,17 @@ Vec3 wrap_rotvec(const Vec3& phi) {
 }
 
 RawResult minimize_globally(const RotationSet& set, const SolverOptions& options,
-                            StartEstimates& starts,
+                            SharedWork& starts,
                             const std::function<LocalSolution(const Quat&)>& local,
                             bool primary_failure_is_final) {
   LocalSolution best = local(starts.rva().rotation);
   int iterations = best.iterations;
+  int tried = 1;
   const bool certified = best.status == Status::ok && best.max_angle < 0.5 * M_PI;
-  std::ostringstream note;
+  std::ostringstream note, caveat;
   if (!certified && !(primary_failure_is_final && best.status == Status::failed)) {
     std::vector<LocalSolution> reached;
     if (best.status == Status::ok) reached.push_back(best);
-    int tried = 1;
     for (const Quat& q : candidate_starts(set, 16, starts)) {
       if (cancelled(options)) {
         best = failed_solution("cancelled", 0);
@@ -67,9 +67,9 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
       for (const LocalSolution& s : reached) {
         same += geodesic_distance(s.rotation, best.rotation) < 1e-8;
       }
-      note << "global minimum not certified (a sample is " << best.max_angle * 180 / M_PI
-           << " deg away, >= 90): lowest of " << reached.size() << " converged starts out of "
-           << tried << ", " << same << " of them reach it";
+      caveat << "global minimum not certified (a sample is " << best.max_angle * 180 / M_PI
+             << " deg away, >= 90): lowest of " << reached.size() << " converged starts out of "
+             << tried << ", " << same << " of them reach it";
     }
   } else if (certified) {
     note << "global minimum (all samples within 90 deg of it)";
@@ -79,11 +79,18 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
   out.rotation = best.rotation;
   out.iterations = iterations;
   out.message = best.status == Status::ok ? note.str() : best.message;
+  // `iterations` counts every start's iterations: say so where a message
+  // quotes the count of one of them.
+  if (tried > 1 && iterations != best.iterations && best.status != Status::ok) {
+    out.message += " (" + std::to_string(iterations) + " iterations in all over " +
+                   std::to_string(tried) + " starts)";
+  }
+  if (best.status == Status::ok && !caveat.str().empty()) out.warnings.push_back(caveat.str());
   return out;
 }
 
 std::vector<Quat> candidate_starts(const RotationSet& set, std::size_t extra_samples,
-                                   StartEstimates& estimates) {
+                                   SharedWork& estimates) {
   std::vector<Quat> starts;
   for (const RawResult* r : {&estimates.eu_svd(), &estimates.qaa()}) {
     if (r->status == Status::ok) starts.push_back(r->rotation);
@@ -92,20 +99,6 @@ std::vector<Quat> candidate_starts(const RotationSet& set, std::size_t extra_sam
   const std::size_t k = std::min(n, extra_samples);
   for (std::size_t j = 0; j < k; ++j) starts.push_back(set.rotations[j * n / k]);
   return starts;
-}
-
-const RawResult& StartEstimates::get(std::optional<RawResult>& slot,
-                                     RawResult (*method)(const RotationSet&)) {
-  if (!slot) slot = method(set_);
-  return *slot;
-}
-
-void StartEstimates::offer(std::string_view id, const RawResult& result) {
-  std::optional<RawResult>* slot = id == "rva"      ? &rva_
-                                   : id == "eu-svd" ? &eu_svd_
-                                   : id == "qaa"    ? &qaa_
-                                                    : nullptr;
-  if (slot && !*slot) *slot = result;
 }
 
 }  // namespace rotavg::detail

@@ -52,7 +52,7 @@ inline LocalSolution failed_solution(std::string message, int iterations) {
 // samples and keeps the lowest cost. `primary_failure_is_final`: a failure from the first
 // start is the answer (ri-m reports that its principal log broke down).
 RawResult minimize_globally(const RotationSet& set, const SolverOptions& options,
-                            StartEstimates& starts,
+                            SharedWork& starts,
                             const std::function<LocalSolution(const Quat&)>& local,
                             bool primary_failure_is_final);
 

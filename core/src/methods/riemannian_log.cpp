@@ -74,7 +74,7 @@ struct LogNewton : QuatCoordinates {
 
 }  // namespace
 
-RawResult ri_m(const RotationSet& set, const SolverOptions& options, StartEstimates& starts) {
+RawResult ri_m(const RotationSet& set, const SolverOptions& options, SharedWork& starts) {
   // A failure from rva is final: the principal log broke down on the paper's path.
   return minimize_globally(LogNewton{{}, set, options}, set, options, starts, true);
 }

@@ -145,7 +145,7 @@ struct RotvecNewton {
 
 }  // namespace
 
-RawResult ri_rv(const RotationSet& set, const SolverOptions& options, StartEstimates& starts) {
+RawResult ri_rv(const RotationSet& set, const SolverOptions& options, SharedWork& starts) {
   return minimize_globally(RotvecNewton{set, options}, set, options, starts, false);
 }
 

@@ -11,21 +11,24 @@ namespace {
 // (two AVX2 registers, four SSE2), hiding the latency of the polynomial.
 constexpr std::size_t kLanes = 8;
 
-// The factor with the canonical sign (w >= 0) folded in: log(-q) = log(q).
+// The factor with the canonical sign folded in: log(-q) = log(q). At w = 0
+// (either sign of zero) the sign of the first non-zero of x, y, z decides, as
+// in canonical(), so a rotation by pi gives the same vector for q and -q.
 inline double signed_factor(double x, double y, double z, double w) {
-  return std::copysign(log_factor(std::abs(w), x * x + y * y + z * z), w);
+  const double sign = w != 0 ? w : (x != 0 ? x : (y != 0 ? y : z));
+  return std::copysign(log_factor(std::abs(w), x * x + y * y + z * z), sign);
 }
 
 // The loop proper; inlined into each clone so it is compiled for its target.
 template <bool kWeighted>
-__attribute__((always_inline)) inline Vec3 rotvec_sum(const Quat* q, const double* weights,
-                                                      std::size_t begin, std::size_t end) {
+__attribute__((always_inline)) inline RotvecSum rotvec_sum(const Quat* q, const double* weights,
+                                                           std::size_t begin, std::size_t end) {
   // Eigen stores each quaternion as x, y, z, w; plain strided loads let the
   // compiler vectorise across the lanes.
   static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat must be four packed doubles");
-  if (begin >= end) return Vec3::Zero();
+  if (begin >= end) return {};
   const double* c = q[0].coeffs().data();
-  double sx[kLanes] = {}, sy[kLanes] = {}, sz[kLanes] = {};
+  double sx[kLanes] = {}, sy[kLanes] = {}, sz[kLanes] = {}, pi[kLanes] = {};
   std::size_t i = begin;
   for (; i + kLanes <= end; i += kLanes) {
     for (std::size_t j = 0; j < kLanes; ++j) {
@@ -35,16 +38,21 @@ __attribute__((always_inline)) inline Vec3 rotvec_sum(const Quat* q, const doubl
       sx[j] += wf * r[0];
       sy[j] += wf * r[1];
       sz[j] += wf * r[2];
+      pi[j] += std::abs(r[3]) < kNearPiW && (!kWeighted || weights[i + j] > 0) ? 1.0 : 0.0;
     }
   }
-  Vec3 sum = Vec3::Zero();
-  for (std::size_t j = 0; j < kLanes; ++j) sum += Vec3(sx[j], sy[j], sz[j]);
+  RotvecSum out;
+  for (std::size_t j = 0; j < kLanes; ++j) {
+    out.sum += Vec3(sx[j], sy[j], sz[j]);
+    out.near_pi += pi[j];
+  }
   for (; i < end; ++i) {
     const double* r = c + 4 * i;
     const double f = (kWeighted ? weights[i] : 1.0) * signed_factor(r[0], r[1], r[2], r[3]);
-    sum += f * Vec3(r[0], r[1], r[2]);
+    out.sum += f * Vec3(r[0], r[1], r[2]);
+    out.near_pi += std::abs(r[3]) < kNearPiW && (!kWeighted || weights[i] > 0) ? 1.0 : 0.0;
   }
-  return sum;
+  return out;
 }
 
 }  // namespace
@@ -57,8 +65,8 @@ __attribute__((always_inline)) inline Vec3 rotvec_sum(const Quat* q, const doubl
 #define ROTAVG_CLONE_FOR_AVX2
 #endif
 
-ROTAVG_CLONE_FOR_AVX2 Vec3 weighted_rotvec_sum(const Quat* q, const double* weights,
-                                               std::size_t begin, std::size_t end) {
+ROTAVG_CLONE_FOR_AVX2 RotvecSum weighted_rotvec_sum(const Quat* q, const double* weights,
+                                                    std::size_t begin, std::size_t end) {
   return weights ? rotvec_sum<true>(q, weights, begin, end)
                  : rotvec_sum<false>(q, weights, begin, end);
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,7 +24,12 @@ struct Residuals {      // geodesic angle from the result to each sample, radian
 struct MethodResult {
   std::string id;
   Status status = Status::failed;
-  std::string message;  // reason when not ok; notes (e.g. certification) when ok
+  // The reason when not ok; when ok, notes (e.g. certification) followed by
+  // the caveats of `warnings`, joined by "; ".
+  std::string message;
+  // Caveats on a result that is not failed: the mean is ambiguous, not
+  // certified as the global minimum, or the set has no meaningful mean.
+  std::vector<std::string> warnings;
   Quat rotation = Quat::Identity();
   int iterations = 0;
   double time_ms = 0.0;  // the algorithm proper, without residuals
@@ -57,8 +63,12 @@ struct SolverOptions {
 // that is reported in the result's status.
 MethodResult average(std::string_view id, const RotationSet& set,
                      const SolverOptions& options = {});
-std::vector<MethodResult> average_all(const std::vector<std::string>& ids, const RotationSet& set,
-                                      const SolverOptions& options = {});
+// Every method of `ids`, sharing the work they have in common (moments,
+// spread check, starts). `on_result`, if given, is called after each method
+// with its result (for progress); `options.cancel` stops the iterative ones.
+std::vector<MethodResult> average_all(
+    const std::vector<std::string>& ids, const RotationSet& set, const SolverOptions& options = {},
+    const std::function<void(const MethodResult&)>& on_result = nullptr);
 
 // Geodesic angle from `mean` to every sample, radians.
 std::vector<double> residual_angles(const RotationSet& set, const Quat& mean);

@@ -17,7 +17,7 @@ struct InputSummary {
   bool weighted = false;
 };
 
-// {"input": {...}, "methods": [{"id", "status", "message", "angle_rad", "axis",
+// {"input": {...}, "methods": [{"id", "status", "message", "warnings", "angle_rad", "axis",
 // "rotvec", "quat_wxyz", "matrix", "iterations", "time_ms", "residual_deg"}]}.
 // A failed method has null rotation fields: no number is dressed as a result.
 nlohmann::json results_to_json(const InputSummary& input, const std::vector<MethodResult>& results);

@@ -1,7 +1,9 @@
 // Every averaging method with a checkbox (drawn in the view or not), its
 // colour swatch (the scene's colour) and its results: status, angle in degrees
 // and radians, axis, residual RMS and max, iterations, time. A method that
-// failed shows its reason instead of numbers.
+// failed shows its reason instead of numbers; a result with a caveat says
+// "ok, caveat" with a warning icon, and the caveats are listed, in the CLI's
+// words, in plain sight under the table.
 #pragma once
 
 #include <QWidget>
@@ -41,6 +43,8 @@ class MethodsPanel : public QWidget {
   void set_current(const std::string& id);
 
   QTableWidget* table() const { return table_; }
+  // The caveats shown under the table ("" when there are none).
+  QString caveats_text() const;
   // Row of a method id, -1 if unknown.
   static int row_of(const std::string& id);
 
@@ -51,6 +55,7 @@ class MethodsPanel : public QWidget {
  private:
   QTableWidget* table_;
   QLabel* note_;
+  QLabel* caveats_;
   bool updating_ = false;
 };
 
