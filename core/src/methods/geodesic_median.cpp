@@ -119,7 +119,9 @@ RawResult ri_l1(const RotationSet& set, const SolverOptions& options, SharedWork
   const auto local = [&](const Quat& start) {
     LocalSolution s = damped_newton(method, start, options);
     if (s.status == Status::failed) return s;
-    if (const std::optional<Quat> vertex = median_at_nearest_sample(set, s.rotation)) {
+    const double mean_distance = s.status == Status::ok ? s.objective / method.total : M_PI;
+    if (const std::optional<Quat> vertex =
+            median_at_nearest_sample(set, s.rotation, mean_distance)) {
       const L1Stats at = l1_stats(set, *vertex);
       s.status = Status::ok;
       s.message.clear();

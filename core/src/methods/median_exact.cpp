@@ -6,59 +6,98 @@
 #include <sstream>
 #include <vector>
 
+#include "methods/parallel_sum.hpp"
+
 namespace rotavg::detail {
 
-std::optional<Quat> median_at_nearest_sample(const RotationSet& set, const Quat& estimate) {
-  std::size_t nearest = set.size();
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    if (set.weight(i) == 0) continue;
-    const double d = relative(estimate, set.rotations[i]).angle;
-    if (d < best) best = d, nearest = i;
+namespace {
+
+struct Nearest {
+  double angle = std::numeric_limits<double>::infinity();
+  std::size_t index = 0;
+  Nearest& operator+=(const Nearest& o) {  // the lower index on a tie: any thread count agrees
+    if (o.angle < angle || (o.angle == angle && o.index < index)) *this = o;
+    return *this;
   }
-  if (nearest == set.size()) return std::nullopt;
-  const Quat& q = set.rotations[nearest];
-  Vec3 pull = Vec3::Zero();
-  double own = 0, noise = 0;
-  for (std::size_t i = 0; i < set.size(); ++i) {
+};
+
+struct Pull {
+  Vec3 sum = Vec3::Zero();  // sum w_i u_i over the other samples
+  double own = 0;           // weight at the sample itself
+  double noise = 0;         // sum w_i / t_i, for the rounding of each u_i
+  long long at_pi = 0;
+  Pull& operator+=(const Pull& o) {
+    sum += o.sum, own += o.own, noise += o.noise, at_pi += o.at_pi;
+    return *this;
+  }
+};
+
+}  // namespace
+
+std::optional<Quat> median_at_nearest_sample(const RotationSet& set, const Quat& estimate,
+                                             double mean_distance) {
+  const Nearest nearest = parallel_sum(set.size(), Nearest{}, [&](std::size_t i, Nearest& acc) {
+    if (set.weight(i) == 0) return;
+    const double d = relative(estimate, set.rotations[i]).angle;
+    if (d < acc.angle) acc.angle = d, acc.index = i;
+  });
+  if (!(nearest.angle <= kNearSample * mean_distance)) return std::nullopt;
+  const Quat& q = set.rotations[nearest.index];
+  const Pull pull = parallel_sum(set.size(), Pull{}, [&](std::size_t i, Pull& acc) {
     const double w = set.weight(i);
-    if (w == 0) continue;
+    if (w == 0) return;
     const Relative r = relative(q, set.rotations[i]);
     if (r.angle < 1e-15) {  // the sample itself, or a copy of it
-      own += w;
-      continue;
+      acc.own += w;
+      return;
     }
-    if (r.w < 1e-12) return std::nullopt;  // a sample at pi: not differentiable there
-    pull += (w / r.norm) * r.vec;
-    noise += w / r.angle;  // rounding of each unit vector, as in unit_sum_noise
-  }
-  const double slack = 16.0 * std::numeric_limits<double>::epsilon() * noise;
-  if (pull.norm() <= own + slack) return canonical(q);
+    if (r.w < 1e-12) ++acc.at_pi;  // not differentiable there
+    acc.sum += (w / r.norm) * r.vec;
+    acc.noise += w / r.angle;
+  });
+  if (pull.at_pi > 0) return std::nullopt;
+  const double slack = 16.0 * std::numeric_limits<double>::epsilon() * pull.noise;
+  if (pull.sum.norm() <= pull.own + slack) return canonical(q);
   return std::nullopt;
 }
 
+namespace {
+// Whether v lies along the unit vector d, to rounding.
+bool along(const Vec3& v, const Vec3& d) {
+  return v.cross(d).norm() <= 1e-12 * std::max(1.0, v.norm());
+}
+}  // namespace
+
 std::optional<MedianArc> median_arc(const RotationSet& set) {
-  // Tangent coordinates at the first sample of non-zero weight.
+  // Tangent coordinates at the first sample of non-zero weight. Pass 1: every
+  // sample along the longest tangent vector so far (most sets fail at their
+  // third sample); pass 2: coordinates along the longest of all.
   std::size_t first = 0;
   while (first < set.size() && set.weight(first) == 0) ++first;
   if (first == set.size()) return std::nullopt;
   const Quat& base = set.rotations[first];
-  std::vector<Vec3> v;
-  std::vector<std::size_t> index;
-  Vec3 dir = Vec3::Zero();
-  for (std::size_t i = 0; i < set.size(); ++i) {
+  const auto tangent = [&](std::size_t i) {
+    return relative_log(relative(base, set.rotations[i]));
+  };
+  Vec3 longest = Vec3::Zero();
+  for (std::size_t i = first; i < set.size(); ++i) {
     if (set.weight(i) == 0) continue;
-    v.push_back(relative_log(relative(base, set.rotations[i])));
-    index.push_back(i);
-    if (v.back().norm() > dir.norm()) dir = v.back();
+    const Vec3 v = tangent(i);
+    if (v.norm() > longest.norm()) {
+      if (!longest.isZero() && !along(longest, v.normalized())) return std::nullopt;
+      longest = v;
+    } else if (!longest.isZero() && !along(v, longest.normalized())) {
+      return std::nullopt;
+    }
   }
-  if (dir.norm() == 0) return std::nullopt;  // all at one rotation
-  dir.normalize();
-  // On one geodesic through `base`: every tangent vector along `dir`.
+  if (longest.isZero()) return std::nullopt;  // all at one rotation
+  const Vec3 dir = longest.normalized();
   std::vector<std::pair<double, std::size_t>> line;  // (coordinate, sample)
-  for (std::size_t j = 0; j < v.size(); ++j) {
-    if (v[j].cross(dir).norm() > 1e-12 * std::max(1.0, v[j].norm())) return std::nullopt;
-    line.emplace_back(v[j].dot(dir), index[j]);
+  for (std::size_t i = first; i < set.size(); ++i) {
+    if (set.weight(i) == 0) continue;
+    const Vec3 v = tangent(i);
+    if (!along(v, dir)) return std::nullopt;
+    line.emplace_back(v.dot(dir), i);
   }
   std::sort(line.begin(), line.end());
   if (line.back().first - line.front().first >= M_PI) return std::nullopt;

@@ -13,8 +13,11 @@ namespace rotavg::detail {
 
 // Sample k is the median iff |sum_{i != k} w_i u_i| <= w_k at it, with u_i the
 // unit tangent towards sample i (the subgradient condition; Vardi & Zhang
-// 2000). Returns the sample nearest `estimate` if it passes.
-std::optional<Quat> median_at_nearest_sample(const RotationSet& set, const Quat& estimate);
+// 2000). Returns the sample nearest `estimate` if it is within kNearSample
+// times `mean_distance` (the mean distance to the samples) and passes.
+constexpr double kNearSample = 1e-4;
+std::optional<Quat> median_at_nearest_sample(const RotationSet& set, const Quat& estimate,
+                                             double mean_distance);
 
 struct MedianArc {
   Quat midpoint;        // the answer given: the arc's midpoint
