@@ -9,33 +9,6 @@
 
 namespace rotavg::detail {
 
-Eigen::Matrix4d QuatMoments::scatter() const {
-  Eigen::Matrix4d k;
-  k << ww, wx, wy, wz, wx, xx, xy, xz, wy, xy, yy, yz, wz, xz, yz, zz;
-  return k / sum_w;
-}
-
-QuatMoments quaternion_moments(const RotationSet& set) {
-  const Quat* q = set.rotations.data();
-  if (!set.weighted()) {
-    QuatMoments m = parallel_sum(set.size(), QuatMoments{}, [q](std::size_t i, QuatMoments& a) {
-      const double w = q[i].w(), x = q[i].x(), y = q[i].y(), z = q[i].z();
-      a.ww += w * w, a.wx += w * x, a.wy += w * y, a.wz += w * z, a.xx += x * x;
-      a.xy += x * y, a.xz += x * z, a.yy += y * y, a.yz += y * z, a.zz += z * z;
-    });
-    m.sum_w = m.sum_w2 = static_cast<double>(set.size());
-    return m;
-  }
-  const double* wt = set.weights.data();
-  return parallel_sum(set.size(), QuatMoments{}, [q, wt](std::size_t i, QuatMoments& m) {
-    const double k = wt[i];
-    const double w = q[i].w(), x = q[i].x(), y = q[i].y(), z = q[i].z();
-    m.ww += k * w * w, m.wx += k * w * x, m.wy += k * w * y, m.wz += k * w * z;
-    m.xx += k * x * x, m.xy += k * x * y, m.xz += k * x * z, m.yy += k * y * y;
-    m.yz += k * y * z, m.zz += k * z * z, m.sum_w += k, m.sum_w2 += k * k;
-  });
-}
-
 double total_weight(const RotationSet& set) {
   if (!set.weighted()) return static_cast<double>(set.size());
   const double* w = set.weights.data();
