@@ -1,0 +1,296 @@
+// io::OutputFile: a regular file is replaced atomically, a symbolic link is
+// written through, a FIFO or character device is written in place, and
+// everything else is refused before anything is written; no temporary file
+// survives an error.
+#include "rotavg/core/io/output_file.hpp"
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace rotavg::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::vector<std::string> names_in(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+class OutputFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = (fs::temp_directory_path() /
+            ("rotavg-output-test-" + std::to_string(::getpid()) + "-" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+               .string();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(dir_, ec);
+  }
+  std::string at(const std::string& name) const { return dir_ + "/" + name; }
+  // The message of the OutputError that writing `path` throws.
+  static std::string refusal(const std::string& path) { return refusal_with(path, "data"); }
+  static std::string refusal_with(const std::string& path, const std::string& content) {
+    try {
+      write_output_file(path, content);
+    } catch (const OutputError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+  std::string dir_;
+};
+
+TEST_F(OutputFileTest, NewFileIsWrittenAndNoTemporaryRemains) {
+  write_output_file(at("out.txt"), "hello\n");
+  EXPECT_EQ(slurp(at("out.txt")), "hello\n");
+  EXPECT_EQ(names_in(dir_), std::vector<std::string>{"out.txt"});
+  EXPECT_EQ(check_output_path(at("out.txt")), OutputKind::file);
+}
+
+TEST_F(OutputFileTest, ExistingFileIsReplacedAndKeepsItsPermissions) {
+  std::ofstream(at("out.txt")) << "old content that is longer";
+  ::chmod(at("out.txt").c_str(), 0640);
+  write_output_file(at("out.txt"), "new");
+  EXPECT_EQ(slurp(at("out.txt")), "new");
+  struct stat st {};
+  ASSERT_EQ(::stat(at("out.txt").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0640u);
+  EXPECT_EQ(names_in(dir_), std::vector<std::string>{"out.txt"});
+}
+
+TEST_F(OutputFileTest, TemporaryFileIsNextToTheTargetWithTheSuffix) {
+  OutputFile out(at("fig.svg"), ".svg");
+  EXPECT_EQ(out.kind(), OutputKind::file);
+  EXPECT_EQ(fs::path(out.temp_path()).parent_path(), fs::path(dir_));
+  EXPECT_EQ(fs::path(out.temp_path()).extension(), ".svg");
+  EXPECT_TRUE(fs::exists(out.temp_path()));
+  EXPECT_FALSE(fs::exists(at("fig.svg")));  // nothing at the destination before commit()
+}
+
+TEST_F(OutputFileTest, UncommittedOutputLeavesNothingAndKeepsTheOldFile) {
+  std::ofstream(at("keep.txt")) << "precious";
+  {
+    OutputFile out(at("keep.txt"));
+    std::ofstream(out.temp_path()) << "half";
+  }  // e.g. the renderer threw
+  EXPECT_EQ(slurp(at("keep.txt")), "precious");
+  { OutputFile out(at("new.txt")); }
+  EXPECT_EQ(names_in(dir_), std::vector<std::string>{"keep.txt"});
+}
+
+TEST_F(OutputFileTest, SymlinkIsWrittenThroughAndStaysALink) {
+  std::ofstream(at("target.txt")) << "old";
+  fs::create_symlink("target.txt", at("relative-link"));
+  fs::create_symlink(at("target.txt"), at("absolute-link"));
+  write_output_file(at("relative-link"), "via relative");
+  EXPECT_TRUE(fs::is_symlink(at("relative-link")));
+  EXPECT_EQ(slurp(at("target.txt")), "via relative");
+  write_output_file(at("absolute-link"), "via absolute");
+  EXPECT_TRUE(fs::is_symlink(at("absolute-link")));
+  EXPECT_EQ(fs::read_symlink(at("absolute-link")), fs::path(at("target.txt")));
+  EXPECT_EQ(slurp(at("target.txt")), "via absolute");
+  EXPECT_EQ(names_in(dir_),
+            (std::vector<std::string>{"absolute-link", "relative-link", "target.txt"}));
+}
+
+TEST_F(OutputFileTest, SymlinkIntoAnotherDirectoryAndChainsOfLinks) {
+  fs::create_directories(at("sub"));
+  std::ofstream(at("sub/target.txt")) << "old";
+  fs::create_symlink("sub/target.txt", at("one"));
+  fs::create_symlink("one", at("two"));
+  write_output_file(at("two"), "through two links");
+  EXPECT_TRUE(fs::is_symlink(at("one")));
+  EXPECT_TRUE(fs::is_symlink(at("two")));
+  EXPECT_EQ(slurp(at("sub/target.txt")), "through two links");
+  EXPECT_EQ(names_in(at("sub")), std::vector<std::string>{"target.txt"});
+}
+
+TEST_F(OutputFileTest, DanglingSymlinkCreatesItsTarget) {
+  fs::create_directories(at("sub"));
+  fs::create_symlink("sub/new.txt", at("link"));
+  write_output_file(at("link"), "created");
+  EXPECT_TRUE(fs::is_symlink(at("link")));
+  EXPECT_EQ(slurp(at("sub/new.txt")), "created");
+  fs::create_symlink("missing-dir/new.txt", at("bad-link"));
+  EXPECT_NE(refusal(at("bad-link")).find("does not exist"), std::string::npos)
+      << refusal(at("bad-link"));
+}
+
+TEST_F(OutputFileTest, SymlinkLoopAndLinkToDirectoryAreRefused) {
+  fs::create_symlink("loop-b", at("loop-a"));
+  fs::create_symlink("loop-a", at("loop-b"));
+  EXPECT_NE(refusal(at("loop-a")).find("too many levels of symbolic links"), std::string::npos)
+      << refusal(at("loop-a"));
+  fs::create_directories(at("sub"));
+  fs::create_symlink("sub", at("dir-link"));
+  EXPECT_NE(refusal(at("dir-link")).find("is a symbolic link to what is a directory"),
+            std::string::npos)
+      << refusal(at("dir-link"));
+  EXPECT_TRUE(fs::is_directory(at("sub")));
+}
+
+TEST_F(OutputFileTest, FifoIsWrittenInPlace) {
+  ASSERT_EQ(::mkfifo(at("pipe").c_str(), 0600), 0);
+  EXPECT_EQ(check_output_path(at("pipe")), OutputKind::stream);
+  std::string received;
+  std::thread reader([&] {
+    std::ifstream in(at("pipe"), std::ios::binary);
+    received.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  });
+  const std::string big(1 << 20, 'x');  // more than a pipe buffer
+  write_output_file(at("pipe"), big);
+  reader.join();
+  EXPECT_EQ(received, big);
+  struct stat st {};
+  ASSERT_EQ(::lstat(at("pipe").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  EXPECT_EQ(names_in(dir_), std::vector<std::string>{"pipe"});
+}
+
+TEST_F(OutputFileTest, FifoThroughASymlink) {
+  ASSERT_EQ(::mkfifo(at("pipe").c_str(), 0600), 0);
+  fs::create_symlink("pipe", at("link"));
+  std::string received;
+  std::thread reader([&] {
+    std::ifstream in(at("pipe"), std::ios::binary);
+    received.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  });
+  write_output_file(at("link"), "through the link");
+  reader.join();
+  EXPECT_EQ(received, "through the link");
+  EXPECT_TRUE(fs::is_symlink(at("link")));
+  EXPECT_TRUE(fs::is_fifo(at("pipe")));
+}
+
+TEST_F(OutputFileTest, FifoReaderThatLeavesEarlyIsAnErrorNotADeath) {
+  ASSERT_EQ(::mkfifo(at("pipe").c_str(), 0600), 0);
+  std::thread reader([&] {
+    const int fd = ::open(at("pipe").c_str(), O_RDONLY);
+    char c;
+    if (fd >= 0) {
+      (void)::read(fd, &c, 1);
+      ::close(fd);
+    }
+  });
+  const std::string big(8 << 20, 'x');
+  const std::string message = refusal_with(at("pipe"), big);
+  reader.join();
+  EXPECT_NE(message.find("the reader closed the pipe"), std::string::npos) << message;
+}
+
+TEST_F(OutputFileTest, DevNullIsWrittenAndStaysACharacterDevice) {
+  // The stream's content waits in TMPDIR: it must be gone afterwards.
+  const std::string tmp = at("tmp");
+  fs::create_directories(tmp);
+  const char* old = std::getenv("TMPDIR");
+  const std::string saved = old ? old : "";
+  ::setenv("TMPDIR", tmp.c_str(), 1);
+  EXPECT_EQ(check_output_path("/dev/null"), OutputKind::stream);
+  write_output_file("/dev/null", "discarded");
+  {
+    OutputFile out("/dev/null", ".svg");
+    EXPECT_EQ(fs::path(out.temp_path()).parent_path(), fs::path(tmp));
+  }
+  if (old)
+    ::setenv("TMPDIR", saved.c_str(), 1);
+  else
+    ::unsetenv("TMPDIR");
+  struct stat st {};
+  ASSERT_EQ(::lstat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  EXPECT_TRUE(names_in(tmp).empty());
+}
+
+TEST_F(OutputFileTest, FullDeviceReportsTheFailure) {
+  const std::string message = refusal("/dev/full");
+  EXPECT_NE(message.find("/dev/full: write failed: No space left on device"), std::string::npos)
+      << message;
+  struct stat st {};
+  ASSERT_EQ(::lstat("/dev/full", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+}
+
+TEST_F(OutputFileTest, WhatCannotBeWrittenIsRefusedBeforeWriting) {
+  fs::create_directories(at("sub"));
+  EXPECT_EQ(refusal(at("sub")), at("sub") + ": is a directory");
+  EXPECT_EQ(refusal(at("sub") + "/"), at("sub") + "/: not a file name (ends with '/')");
+  EXPECT_EQ(refusal(""), "'': not a file name (empty)");
+  EXPECT_EQ(refusal(at("missing/out.txt")),
+            at("missing/out.txt") + ": directory " + at("missing") + " does not exist");
+  std::ofstream(at("file.txt")) << "x";
+  EXPECT_EQ(refusal(at("file.txt/out.txt")),
+            at("file.txt/out.txt") + ": " + at("file.txt") + " is not a directory");
+  EXPECT_NE(refusal(std::string(5000, 'a')).find("File name too long"), std::string::npos);
+  // A block device, if the machine shows one.
+  for (const char* dev : {"/dev/loop0", "/dev/sda", "/dev/vda", "/dev/nvme0n1"}) {
+    struct stat st {};
+    if (::stat(dev, &st) == 0 && S_ISBLK(st.st_mode)) {
+      EXPECT_NE(refusal(dev).find("is a block device"), std::string::npos) << refusal(dev);
+      break;
+    }
+  }
+  EXPECT_EQ(names_in(dir_), (std::vector<std::string>{"file.txt", "sub"}));
+  EXPECT_TRUE(names_in(at("sub")).empty());
+}
+
+TEST_F(OutputFileTest, SocketIsRefused) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  const std::string path = at("sock");
+  if (path.size() >= sizeof addr.sun_path) GTEST_SKIP() << "temp path too long for a socket";
+  std::copy(path.begin(), path.end(), addr.sun_path);
+  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  EXPECT_NE(refusal(path).find("is a socket"), std::string::npos) << refusal(path);
+  ::close(fd);
+}
+
+TEST_F(OutputFileTest, UnwritableDirectoryAndFileAreRefused) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root may write anywhere";
+  fs::create_directories(at("ro"));
+  std::ofstream(at("ro/old.txt")) << "x";
+  ::chmod(at("ro").c_str(), 0500);
+  EXPECT_NE(refusal(at("ro/new.txt")).find("is not writable"), std::string::npos);
+  EXPECT_NE(refusal(at("ro/old.txt")).find("is not writable"), std::string::npos);
+  ::chmod(at("ro").c_str(), 0700);
+  std::ofstream(at("locked.txt")) << "x";
+  ::chmod(at("locked.txt").c_str(), 0400);
+  EXPECT_NE(refusal(at("locked.txt")).find("is not writable"), std::string::npos);
+  EXPECT_EQ(slurp(at("locked.txt")), "x");
+}
+
+TEST_F(OutputFileTest, CheckingCreatesNothing) {
+  EXPECT_EQ(check_output_path(at("new.txt")), OutputKind::file);
+  EXPECT_THROW(check_output_path(at("missing/new.txt")), OutputError);
+  EXPECT_TRUE(names_in(dir_).empty());
+}
+
+}  // namespace
+}  // namespace rotavg::io
