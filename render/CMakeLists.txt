@@ -6,6 +6,7 @@ set(ROTAVG_VTK_COMPONENTS
     RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingGL2PSOpenGL2
     IOImage IOExportGL2PS ImagingCore)
 find_package(VTK REQUIRED COMPONENTS ${ROTAVG_VTK_COMPONENTS})
+find_package(X11 REQUIRED)  # the x11 backend checks the display before VTK aborts on it
 find_package(OSMesa QUIET)  # VTK's FindOSMesa.cmake; else the plain library name
 if(TARGET OSMesa::OSMesa)
   set(ROTAVG_OSMESA_LIBRARY OSMesa::OSMesa)
@@ -15,11 +16,11 @@ endif()
 
 add_library(rotavg_render STATIC
     src/box_axes.cpp src/colors.cpp src/scene.cpp src/vector_fixups.cpp src/text_lines.cpp src/figure_keys.cpp src/scene_actors.cpp src/views.cpp src/snapshot.cpp
-    src/offscreen_context.cpp src/image_compare.cpp src/vector_overlay.cpp)
+    src/offscreen_context.cpp src/image_compare.cpp src/vector_overlay.cpp src/x11_probe.cpp)
 add_library(rotavg::render ALIAS rotavg_render)
 target_include_directories(rotavg_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rotavg_render PUBLIC rotavg::core ${VTK_LIBRARIES})
+target_link_libraries(rotavg_render PUBLIC rotavg::core ${VTK_LIBRARIES} PRIVATE X11::X11)
 set_target_properties(rotavg_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 vtk_module_autoinit(TARGETS rotavg_render MODULES ${VTK_LIBRARIES})
 

@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "rotavg/core/generators.hpp"
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
 
 namespace rotavg::cli {
@@ -79,7 +80,9 @@ std::string num(double v) {
 std::string vec(const Vec3& v) { return num(v.x()) + "," + num(v.y()) + "," + num(v.z()); }
 
 void add_output_options(CLI::App* cmd, OutputOptions& out) {
-  cmd->add_option("-o,--output", out.path, "Write to FILE instead of standard output")
+  cmd->add_option("-o,--output", out.path,
+                  "Write to FILE instead of standard output (a file is replaced atomically, a "
+                  "symbolic link written through, a FIFO or character device written in place)")
       ->type_name("FILE");
   cmd->add_option("--format", out.format,
                   "Output representation: matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle or "
@@ -88,12 +91,19 @@ void add_output_options(CLI::App* cmd, OutputOptions& out) {
       ->capture_default_str();
 }
 
-// Checks the format first, so a bad option fails before any work.
+// Checks the format and the output path first, so a bad option fails before
+// any work.
 void check_format(const OutputOptions& out) {
   if (!io::is_writable_format(out.format))
     throw UsageError("--format: unknown output format '" + out.format +
                      "' (matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle, euler-<seq> such as "
                      "euler-ZYX or euler-zxz)");
+  if (out.path.empty() || out.path == "-") return;
+  try {
+    io::check_output_path(out.path);
+  } catch (const io::OutputError& e) {
+    throw UsageError(std::string("-o ") + e.what());
+  }
 }
 
 void write_output(const OutputOptions& out, const RotationSet& set, const std::string& comment) {

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 
 int main(int argc, char** argv) {
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
     std::cerr << "rotavg: " << e.what() << "\nRun `rotavg --help` for usage.\n";
     return 2;
   } catch (const rotavg::cli::UsageError& e) {
+    std::cerr << "rotavg: " << e.what() << "\n";
+    return 2;
+  } catch (const rotavg::io::OutputError& e) {  // an output path that cannot be written
     std::cerr << "rotavg: " << e.what() << "\n";
     return 2;
   } catch (const rotavg::io::InputError& e) {

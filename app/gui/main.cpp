@@ -2,6 +2,7 @@
 // application. With --screenshot it opens FILE, waits for the first complete
 // frame, saves the whole window and exits 0 (README pictures and CI).
 #include <QApplication>
+#include <QBuffer>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -12,7 +13,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
 
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/render/scene.hpp"
 #include "rotavg/widgets/main_window.hpp"
@@ -90,6 +93,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const QString shot = cli.value(screenshot);
+  if (!shot.isEmpty()) {
+    try {
+      rotavg::io::check_output_path(shot.toStdString());  // before any window opens
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rotavg-gui: --screenshot %s\n", e.what());
+      return 2;
+    }
+  }
   if (!shot.isEmpty() && files.isEmpty()) {
     std::fprintf(stderr, "rotavg-gui: --screenshot needs a FILE\n");
     return 2;
@@ -128,9 +139,22 @@ int main(int argc, char** argv) {
     if (shot.isEmpty()) return;
     // Let the compositor pick up the frame, then grab the whole window.
     QTimer::singleShot(100, &window, [&] {
-      if (!window.grab().save(shot)) {
-        std::fprintf(stderr, "rotavg-gui: cannot write %s\n", qPrintable(shot));
+      // Encoded in memory, then written as every rotavg output is.
+      QByteArray bytes;
+      QBuffer buffer(&bytes);
+      buffer.open(QIODevice::WriteOnly);
+      const QByteArray suffix = QFileInfo(shot).suffix().toLower().toLatin1();
+      if (!window.grab().save(&buffer, suffix.isEmpty() ? "PNG" : suffix.constData())) {
+        std::fprintf(stderr, "rotavg-gui: %s: cannot encode the screenshot\n", qPrintable(shot));
         exit_code = 1;
+      } else {
+        try {
+          rotavg::io::write_output_file(
+              shot.toStdString(), std::string_view(bytes.constData(), std::size_t(bytes.size())));
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "rotavg-gui: %s\n", e.what());
+          exit_code = 1;
+        }
       }
       window.close();
       app.exit(exit_code);

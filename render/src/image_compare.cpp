@@ -5,12 +5,16 @@
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <string_view>
+
+#include "rotavg/core/io/output_file.hpp"
 
 namespace rotavg::render {
 
@@ -102,10 +106,14 @@ void write_png(const Image& image, const std::string& path) {
   for (int y = 0; y < image.height; ++y)
     std::memcpy(dst + row * (image.height - 1 - y), image.rgb.data() + row * y, row);
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.c_str());
+  writer->WriteToMemoryOn();
   writer->SetInputData(data);
   writer->Write();
-  if (writer->GetErrorCode() != 0) throw std::runtime_error("cannot write '" + path + "'");
+  vtkUnsignedCharArray* png = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || !png || png->GetNumberOfValues() == 0)
+    throw std::runtime_error(path + ": encoding the PNG failed");
+  io::write_output_file(path, std::string_view(reinterpret_cast<const char*>(png->GetPointer(0)),
+                                               std::size_t(png->GetNumberOfValues())));
 }
 
 }  // namespace rotavg::render

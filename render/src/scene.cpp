@@ -22,6 +22,7 @@
 
 #include "box_axes.hpp"
 #include "figure_keys.hpp"
+#include "rotavg/core/text.hpp"
 #include "scene_actors.hpp"
 #include "text_lines.hpp"
 #include "vector_overlay.hpp"
@@ -440,11 +441,17 @@ void Scene::set_data(const RotationSet& set, const std::vector<MethodResult>& re
 }
 
 void Scene::set_options(const SceneOptions& options) {
-  if (!(options.point_size > 0) || !std::isfinite(options.point_size))
-    throw std::invalid_argument("point size must be positive");
-  if (!(options.axis_length > 0) || !std::isfinite(options.axis_length))
-    throw std::invalid_argument("axis length must be positive");
+  if (!(options.point_size > 0 && options.point_size <= max_point_size))
+    throw std::invalid_argument("point size must be a number above 0 and at most " +
+                                std::to_string(int(max_point_size)) + " (pixels)");
+  if (!(options.axis_length > 0 && options.axis_length <= max_axis_length))
+    throw std::invalid_argument("axis length must be a number above 0 and at most " +
+                                std::to_string(int(max_axis_length)) +
+                                " (multiples of the cloud radius)");
   impl_->options = options;
+  // Titles come from file names too, which need not be UTF-8: every figure
+  // format gets valid text.
+  impl_->options.title = repair_text(options.title);
   impl_->dirty = true;
 }
 
@@ -460,12 +467,21 @@ void Scene::apply_view(std::string_view name) {
 }
 
 void Scene::set_camera(const Vec3& position, const Vec3& focal, const Vec3& up) {
-  const Vec3 dir = focal - position;
   if (!position.allFinite() || !focal.allFinite() || !up.allFinite())
     throw std::invalid_argument("camera: coordinates must be finite");
+  const double limit = max_camera_coordinate;
+  if (position.cwiseAbs().maxCoeff() > limit || focal.cwiseAbs().maxCoeff() > limit)
+    throw std::invalid_argument(
+        "camera: position and focal point must lie within 1e6 of the origin on each axis "
+        "(the figure spans a few units)");
+  const Vec3 dir = focal - position;
   if (dir.norm() < 1e-12) throw std::invalid_argument("camera: position equals focal point");
-  if (up.norm() < 1e-12 || dir.normalized().cross(up.normalized()).norm() < 1e-6)
-    throw std::invalid_argument("camera: up vector is zero or parallel to the view direction");
+  // The up vector's length does not matter: scale it before normalising, so
+  // tiny or huge components neither vanish nor overflow.
+  const double up_scale = up.cwiseAbs().maxCoeff();
+  if (up_scale == 0) throw std::invalid_argument("camera: up vector is zero");
+  if (dir.normalized().cross((up / up_scale).normalized()).norm() < 1e-6)
+    throw std::invalid_argument("camera: up vector is parallel to the view direction");
   auto* camera = impl_->renderer->GetActiveCamera();
   camera->SetPosition(position.data());
   camera->SetFocalPoint(focal.data());

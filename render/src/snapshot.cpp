@@ -1,17 +1,20 @@
 // Headless rendering of a Scene: a clone of the scene is put into a window of
 // its own (OSMesa context or off-screen X window), rendered once, read back or
-// exported, and written atomically.
+// exported, and written through io::OutputFile.
 #include "rotavg/render/snapshot.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vtkGL2PSExporter.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkImageShiftScale.h>
+#include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLGL2PSExporter.h>
 #include <vtkOpenGLGL2PSHelper.h>
+#include <vtkOutputWindow.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -20,18 +23,17 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 
 #include "export_internals.hpp"
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/render/offscreen_context.hpp"
 #include "vector_fixups.hpp"
+#include "x11_probe.hpp"
 
 namespace rotavg::render {
 
@@ -65,13 +67,36 @@ const char* extension(Format format) {
   return "png";
 }
 
+void check_backend(Backend backend) {
+  if (backend == Backend::osmesa) {
+    if (!offscreen_context_factory())
+      throw std::runtime_error(
+          "the osmesa backend is not available in this program (it must link "
+          "rotavg::render_osmesa and call install_osmesa_backend())");
+    return;
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+    throw std::runtime_error(
+        "the x11 backend needs a display and DISPLAY is not set (use --backend osmesa, or "
+        "run under xvfb-run)");
+  if (!detail::x11_display_opens())
+    throw std::runtime_error("the x11 backend cannot connect to the X server at DISPLAY=" +
+                             std::string(display) + " (use --backend osmesa)");
+}
+
 namespace {
 
 void check_size(int width, int height) {
-  if (width < 1 || height < 1 || width > max_snapshot_size || height > max_snapshot_size)
-    throw std::invalid_argument("image size " + std::to_string(width) + "x" +
-                                std::to_string(height) + " is out of range (1 to " +
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width < min_snapshot_size || height < min_snapshot_size || width > max_snapshot_size ||
+      height > max_snapshot_size)
+    throw std::invalid_argument("image size " + size + " is out of range (" +
+                                std::to_string(min_snapshot_size) + " to " +
                                 std::to_string(max_snapshot_size) + " pixels per side)");
+  if (long(width) * long(height) > max_snapshot_pixels)
+    throw std::invalid_argument("image size " + size + " has more than " +
+                                std::to_string(max_snapshot_pixels) + " pixels (4096x4096) in all");
 }
 
 // The GL2PS exporter's background pass on its own (it is protected there).
@@ -103,19 +128,80 @@ class BackgroundPass : public vtkOpenGLGL2PSExporter {
 };
 vtkStandardNewMacro(BackgroundPass);
 
+// A VTK message without its "ERROR: In file, line N" header.
+std::string last_line(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  const auto line = text.find_last_of('\n');
+  return line == std::string::npos ? text : text.substr(line + 1);
+}
+
+// Turns VTK's error messages into an exception for as long as it lives: a
+// figure VTK could not make is an error (and no file), not a message on
+// stderr followed by success. Warnings still go to VTK's usual output.
+class VtkErrorCapture : public vtkOutputWindow {
+ public:
+  static VtkErrorCapture* New();
+  vtkTypeMacro(VtkErrorCapture, vtkOutputWindow);
+  void DisplayErrorText(const char* text) override {
+    if (first_error_.empty() && text) first_error_ = text;
+  }
+  void DisplayText(const char* text) override {
+    if (previous_) previous_->DisplayText(text);
+  }
+  // VTK's logger, which would print them too, is off meanwhile.
+  void DisplayWarningText(const char* text) override { warn(text); }
+  void DisplayGenericWarningText(const char* text) override { warn(text); }
+  void DisplayDebugText(const char* text) override {
+    if (previous_) previous_->DisplayDebugText(text);
+  }
+  vtkSmartPointer<vtkOutputWindow> previous_;
+  std::string first_error_;
+
+ protected:
+  static void warn(const char* text) {
+    if (text) std::fprintf(stderr, "rotavg: VTK warning: %s\n", last_line(text).c_str());
+  }
+  VtkErrorCapture() = default;
+  ~VtkErrorCapture() override = default;
+};
+vtkStandardNewMacro(VtkErrorCapture);
+
+class VtkErrorsThrow {
+ public:
+  VtkErrorsThrow()
+      : capture_(vtkSmartPointer<VtkErrorCapture>::New()),
+        verbosity_(vtkLogger::GetCurrentVerbosityCutoff()) {
+    capture_->previous_ = vtkOutputWindow::GetInstance();
+    vtkOutputWindow::SetInstance(capture_);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  }
+  ~VtkErrorsThrow() {
+    vtkLogger::SetStderrVerbosity(verbosity_);
+    vtkOutputWindow::SetInstance(capture_->previous_);
+  }
+  VtkErrorsThrow(const VtkErrorsThrow&) = delete;
+  VtkErrorsThrow& operator=(const VtkErrorsThrow&) = delete;
+  // Throws the first error VTK reported so far, as its last line (the
+  // message without VTK's "ERROR: In file, line" header).
+  void check() const {
+    if (!capture_->first_error_.empty())
+      throw RenderError("rendering failed: VTK: " + last_line(capture_->first_error_));
+  }
+
+ private:
+  vtkSmartPointer<VtkErrorCapture> capture_;
+  vtkLogger::Verbosity verbosity_;
+};
+
 // A scene clone rendered once in a window of the chosen backend. Members are
 // destroyed in reverse order: window resources go while the context lives.
 class Frame {
  public:
   Frame(const Scene& scene, int width, int height, Backend backend) : scene_(scene.clone()) {
     check_size(width, height);
+    check_backend(backend);
     if (backend == Backend::osmesa) {
-      const auto factory = offscreen_context_factory();
-      if (!factory)
-        throw std::runtime_error(
-            "the osmesa backend is not available in this program (it must link "
-            "rotavg::render_osmesa and call install_osmesa_backend())");
-      context_ = factory(width, height);
+      context_ = offscreen_context_factory()(width, height);
       auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
       window->SetOwnContext(false);
       window->SetIsCurrent(true);
@@ -126,11 +212,6 @@ class Frame {
         throw std::runtime_error("osmesa: VTK could not initialise OpenGL in the OSMesa context");
       window_ = window;
     } else {
-      const char* display = std::getenv("DISPLAY");
-      if (!display || !*display)
-        throw std::runtime_error(
-            "the x11 backend needs a display and DISPLAY is not set (use --backend osmesa, or "
-            "run under xvfb-run)");
       window_ = vtkSmartPointer<vtkRenderWindow>::New();
       window_->SetOffScreenRendering(1);
       window_->SetMultiSamples(0);
@@ -175,40 +256,12 @@ class Frame {
   vtkSmartPointer<vtkRenderWindow> window_;
 };
 
-std::string directory_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1);
-}
-
-// A temporary name next to `path`, created (and so known to be writable).
-std::string reserve_temp(const std::string& path, const char* ext) {
-  static std::atomic<unsigned> counter{0};
-  const auto slash = path.find_last_of('/');
-  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::string dir = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
-  if (base.empty()) throw std::runtime_error("cannot write '" + path + "': not a file name");
-  const std::string prefix =
-      dir + "." + base + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const std::string temp = prefix + "." + ext;
-  std::ofstream probe(temp, std::ios::binary | std::ios::trunc);
-  if (!probe)
-    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno) +
-                             " (directory " + directory_of(path) + ")");
-  probe.close();
-  return prefix;
-}
-
-void commit(const std::string& temp, const std::string& path) {
-  std::ifstream check(temp, std::ios::binary | std::ios::ate);
-  if (!check || check.tellg() <= 0) {
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': the exporter produced no output");
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
-  }
+// Moves a finished figure into place, unless the exporter wrote nothing.
+void commit(io::OutputFile& out) {
+  struct stat st {};
+  if (::stat(out.temp_path().c_str(), &st) != 0 || st.st_size <= 0)
+    throw io::OutputError(out.path() + ": the exporter produced no output");
+  out.commit();
 }
 
 std::string png_bytes(vtkImageData* image) {
@@ -260,41 +313,49 @@ Image to_image(vtkImageData* data, int width, int height) {
 }  // namespace
 
 Image detail::render_export_background(const Scene& scene, int width, int height, Backend backend) {
+  VtkErrorsThrow errors;
   Frame frame(scene, width, height, backend);
-  return to_image(frame.background_pixels(), width, height);
+  Image image = to_image(frame.background_pixels(), width, height);
+  errors.check();
+  return image;
 }
 
 Image render_image(const Scene& scene, int width, int height, Backend backend) {
+  VtkErrorsThrow errors;
   Frame frame(scene, width, height, backend);
-  return to_image(frame.pixels(), width, height);
+  Image image = to_image(frame.pixels(), width, height);
+  errors.check();
+  return image;
 }
 
 void render_png(const Scene& scene, int width, int height, const std::string& path,
                 Backend backend) {
   check_size(width, height);
-  const std::string temp = reserve_temp(path, "png") + ".png";
-  try {
+  io::OutputFile out(path, ".png");  // removes its temporary file on error
+  {
+    VtkErrorsThrow errors;
     Frame frame(scene, width, height, backend);
     vtkNew<vtkPNGWriter> writer;
     writer->SetCompressionLevel(3);
-    writer->SetFileName(temp.c_str());
+    writer->SetFileName(out.temp_path().c_str());
     writer->SetInputData(frame.pixels());
     writer->Write();
-    if (writer->GetErrorCode() != 0) throw std::runtime_error("cannot write '" + path + "'");
-  } catch (...) {
-    std::remove(temp.c_str());
-    throw;
+    if (writer->GetErrorCode() != 0) throw io::OutputError(path + ": writing the PNG failed");
+    errors.check();
   }
-  commit(temp, path);
+  commit(out);
 }
 
 void export_vector(const Scene& scene, Format format, int width, int height,
                    const std::string& path, Backend backend) {
   if (format == Format::png) return render_png(scene, width, height, path, backend);
   check_size(width, height);
-  const std::string prefix = reserve_temp(path, extension(format));
-  const std::string temp = prefix + "." + extension(format);
-  try {
+  io::OutputFile out(path, std::string(".") + extension(format));
+  const std::string& temp = out.temp_path();
+  // GL2PS appends the extension itself.
+  const std::string prefix = temp.substr(0, temp.size() - std::strlen(extension(format)) - 1);
+  {
+    VtkErrorsThrow errors;
     Frame frame(scene, width, height, backend);
     auto exporter = vtkSmartPointer<vtkGL2PSExporter>::New();
     exporter->SetRenderWindow(frame.window());
@@ -325,11 +386,9 @@ void export_vector(const Scene& scene, Format format, int width, int height,
       detail::repair_svg(temp, solid ? std::string() : png_bytes(background), p, width, height);
     }
     if (format == Format::pdf) detail::repair_pdf(temp);
-  } catch (...) {
-    std::remove(temp.c_str());
-    throw;
+    errors.check();
   }
-  commit(temp, path);
+  commit(out);
 }
 
 }  // namespace rotavg::render

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "rotavg/core/text.hpp"
+
 namespace rotavg::render::detail {
 namespace {
 
@@ -52,8 +54,11 @@ std::string escape_svg_text(const std::string& svg) {
     const std::size_t close = body == std::string::npos ? body : svg.find("</text>", body);
     if (close == std::string::npos) break;
     out.append(svg, pos, body + 1 - pos);
-    for (std::size_t i = body + 1; i < close; ++i) {
-      const char c = svg[i];
+    // Text that is not UTF-8, or holds characters XML forbids, is repaired
+    // too: the file must parse whatever the title was.
+    const std::string content =
+        repair_text(std::string_view(svg).substr(body + 1, close - body - 1));
+    for (const char c : content) {
       if (c == '&')
         out += "&amp;";
       else if (c == '<')

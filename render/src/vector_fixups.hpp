@@ -17,7 +17,8 @@ namespace rotavg::render::detail {
 void repair_svg(const std::string& svg_path, const std::string& png, const unsigned char solid[3],
                 int width, int height);
 
-// The content of each <text ...>...</text> element with &, < and > escaped.
+// The content of each <text ...>...</text> element with &, < and > escaped,
+// invalid UTF-8 and XML-forbidden control characters replaced by U+FFFD.
 std::string escape_svg_text(const std::string& svg);
 
 // VTK 9.1 writes each path into an uncompressed PDF with an undeclared

@@ -3,6 +3,9 @@ if(NOT TARGET rotavg_render)
   return()
 endif()
 
+# Every SVG a test writes is parsed with expat (svg_check.hpp).
+find_package(EXPAT REQUIRED)
+
 set(ROTAVG_SNAPSHOT_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/snapshot-output)
 # Sanitizer builds: Mesa's own leaks are suppressed (the rotavg children of
 # the CLI tests inherit this).
@@ -13,8 +16,9 @@ set(ROTAVG_RENDER_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR
 add_executable(rotavg_render_tests
     headless_main.cpp snapshot_cases.cpp snapshot_check.cpp
     image_compare_test.cpp scene_test.cpp snapshot_test.cpp export_test.cpp
-    box_axes_test.cpp vector_fixups_test.cpp figure_keys_test.cpp)
-target_link_libraries(rotavg_render_tests PRIVATE rotavg::render_osmesa rotavg::render GTest::gtest)
+    box_axes_test.cpp vector_fixups_test.cpp figure_keys_test.cpp svg_check.cpp)
+target_link_libraries(rotavg_render_tests PRIVATE rotavg::render_osmesa rotavg::render GTest::gtest
+    EXPAT::EXPAT)
 # The render library's internals under test (box axes, vector repairs).
 target_include_directories(rotavg_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 target_compile_definitions(rotavg_render_tests PRIVATE
@@ -25,8 +29,9 @@ gtest_discover_tests(rotavg_render_tests DISCOVERY_TIMEOUT 60
 
 # `rotavg render` end to end: exit codes, messages, no partial files.
 if(TARGET rotavg)
-  add_executable(rotavg_render_cli_tests render_cli_test.cpp)
-  target_link_libraries(rotavg_render_cli_tests PRIVATE rotavg::render GTest::gtest GTest::gtest_main)
+  add_executable(rotavg_render_cli_tests render_cli_test.cpp svg_check.cpp)
+  target_link_libraries(rotavg_render_cli_tests PRIVATE rotavg::render GTest::gtest GTest::gtest_main
+      EXPAT::EXPAT)
   target_compile_definitions(rotavg_render_cli_tests PRIVATE
       ROTAVG_EXE="$<TARGET_FILE:rotavg>"
       ROTAVG_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli-tmp")

@@ -1,5 +1,6 @@
 // Files: PNG at the requested size (also 4000 x 4000), vector figures with
-// text as text, atomic writes that leave nothing behind on error.
+// text as text and SVG that parses as XML, writes through io::OutputFile that
+// leave nothing behind on error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,9 +9,11 @@
 #include <iterator>
 
 #include "export_internals.hpp"
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/render/image_compare.hpp"
 #include "rotavg/render/snapshot.hpp"
 #include "snapshot_cases.hpp"
+#include "svg_check.hpp"
 
 namespace rotavg::render {
 namespace {
@@ -59,11 +62,40 @@ TEST(Export, LargePng4000) {
 
 TEST(Export, UnwritableDirectoryLeavesNothing) {
   Scene scene;
-  EXPECT_THROW(render_png(scene, 10, 10, "/nonexistent-dir/fig.png"), std::runtime_error);
+  EXPECT_THROW(render_png(scene, 20, 20, "/nonexistent-dir/fig.png"), io::OutputError);
   EXPECT_FALSE(fs::exists("/nonexistent-dir/fig.png"));
   const std::string dir = fresh_dir("bad-size");
   EXPECT_THROW(render_png(scene, -1, 10, dir + "/fig.png"), std::invalid_argument);
+  EXPECT_THROW(render_png(scene, 10, 10, dir + "/fig.png"), std::invalid_argument);
+  EXPECT_THROW(export_vector(scene, Format::svg, 15, 100, dir + "/fig.svg"), std::invalid_argument);
   EXPECT_EQ(files_in(dir), 0u);
+  EXPECT_THROW(export_vector(scene, Format::svg, 20, 20, dir), io::OutputError);  // a directory
+  EXPECT_EQ(files_in(dir), 0u);
+}
+
+// Memory: sides up to 8192, but not 8192 x 8192 (about 4 GB while rendering).
+TEST(Export, SizeIsBoundedPerSideAndInAll) {
+  Scene scene;
+  EXPECT_THROW(render_image(scene, 8192, 8192), std::invalid_argument);
+  EXPECT_THROW(render_image(scene, 4097, 4096), std::invalid_argument);
+  EXPECT_THROW(render_image(scene, 100000, 100000), std::invalid_argument);
+  EXPECT_NO_THROW(render_image(scene, 8192, 16));
+  EXPECT_NO_THROW(render_image(scene, min_snapshot_size, min_snapshot_size));
+}
+
+TEST(Export, SymlinkIsWrittenThroughAndDevicesInPlace) {
+  const std::string dir = fresh_dir("links");
+  Scene scene;
+  testing::snapshot_case("single-rotation").setup(scene);
+  std::ofstream(dir + "/target.svg") << "old";
+  fs::create_symlink("target.svg", dir + "/link.svg");
+  export_vector(scene, Format::svg, 160, 120, dir + "/link.svg");
+  EXPECT_TRUE(fs::is_symlink(dir + "/link.svg"));
+  EXPECT_TRUE(render_test::well_formed_svg_file(dir + "/target.svg"));
+  export_vector(scene, Format::pdf, 160, 120, "/dev/null");
+  render_png(scene, 160, 120, "/dev/null");
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_EQ(files_in(dir), 2u);
 }
 
 TEST(Export, VectorFiguresHaveTextAsText) {
@@ -74,6 +106,7 @@ TEST(Export, VectorFiguresHaveTextAsText) {
   export_vector(scene, Format::pdf, 640, 480, dir + "/fig.pdf");
   export_vector(scene, Format::eps, 640, 480, dir + "/fig.eps");
   const std::string svg = slurp(dir + "/fig.svg");
+  EXPECT_TRUE(render_test::well_formed_xml(svg));
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("ri-rv (Eq. 14-18)</text>"), std::string::npos);  // legend as text
   // The axes box: tick labels and titles as text, lines as paths.
@@ -138,7 +171,24 @@ TEST(Export, SvgTitleWithMarkupCharactersIsValidXml) {
   scene.set_options(o);
   export_vector(scene, Format::svg, 320, 240, dir + "/fig.svg");
   const std::string svg = slurp(dir + "/fig.svg");
+  EXPECT_TRUE(render_test::well_formed_xml(svg));
   EXPECT_NE(svg.find(">a &lt; b &amp; c &gt; d</text>"), std::string::npos);
+}
+
+// A title from a file name need not be UTF-8, and may hold control
+// characters: the scene repairs it, and the SVG stays well-formed.
+TEST(Export, SvgTitleThatIsNotTextIsRepaired) {
+  const std::string dir = fresh_dir("svg-repair");
+  Scene scene;
+  testing::snapshot_case("single-rotation").setup(scene);
+  SceneOptions o = scene.options();
+  o.title = "caf\xE9 \x01 \xC3";
+  scene.set_options(o);
+  EXPECT_EQ(scene.options().title, "caf\xEF\xBF\xBD \xEF\xBF\xBD \xEF\xBF\xBD");
+  export_vector(scene, Format::svg, 320, 240, dir + "/fig.svg");
+  const std::string svg = slurp(dir + "/fig.svg");
+  EXPECT_TRUE(render_test::well_formed_xml(svg));
+  EXPECT_NE(svg.find(">caf\xEF\xBF\xBD \xEF\xBF\xBD \xEF\xBF\xBD</text>"), std::string::npos);
 }
 
 }  // namespace

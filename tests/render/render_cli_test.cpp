@@ -1,14 +1,17 @@
 // `rotavg render` end to end: figures are written, and every kind of bad
 // input or option exits 2 with a clear message and leaves no file.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 #include "rotavg/render/image_compare.hpp"
+#include "svg_check.hpp"
 
 namespace {
 
@@ -19,8 +22,13 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
-Outcome run(const std::string& args) {
-  const std::string command = "env -u DISPLAY " + std::string(ROTAVG_EXE) + " " + args + " 2>&1";
+// TMPDIR: where the content of a FIFO or device output waits (a test's own
+// directory, so that a temporary file left behind is seen).
+// `env`: more NAME=VALUE settings for the child.
+Outcome run(const std::string& args, const std::string& tmpdir = "", const std::string& env = "") {
+  const std::string command =
+      "env -u DISPLAY " + (tmpdir.empty() ? std::string() : "TMPDIR=" + tmpdir + " ") +
+      (env.empty() ? std::string() : env + " ") + std::string(ROTAVG_EXE) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -45,7 +53,7 @@ class RenderCli : public ::testing::Test {
   }
   // Exit 2, the message contains `what`, and only the data file remains.
   void expect_usage_error(const std::string& args, const std::string& what) {
-    const Outcome r = run("render " + args);
+    const Outcome r = run("render " + args, dir_);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find(what), std::string::npos) << args << "\n" << r.output;
     EXPECT_EQ(files(), 1u) << args << ": a file was left behind";
@@ -64,6 +72,7 @@ TEST_F(RenderCli, WritesPngOfTheRequestedSize) {
 
 TEST_F(RenderCli, VectorFormatsFromFlagOrExtension) {
   ASSERT_EQ(run("render " + data_ + " -o " + dir_ + "/a.svg --size 320x240").code, 0);
+  EXPECT_TRUE(rotavg::render_test::well_formed_svg_file(dir_ + "/a.svg"));
   ASSERT_EQ(run("render " + data_ + " -o " + dir_ + "/b --format pdf --size 320x240").code, 0);
   ASSERT_EQ(run("render " + data_ + " --format quat-wxyz --format eps -o " + dir_ +
                 "/c.eps --size 320x240 --methods ri-rv,qaa --color-by residual:qaa")
@@ -128,7 +137,7 @@ TEST_F(RenderCli, BadOptionsExit2AndWriteNothing) {
   expect_usage_error(data_ + out + " --backend egl", "egl");
   expect_usage_error(data_ + out + " --format jpg", "jpg");
   expect_usage_error(data_ + out + " --format svg", "does not match");
-  expect_usage_error(data_ + out + " --point-size 0", "point size");
+  expect_usage_error(data_ + out + " --point-size 0", "--point-size 0: expected a number above 0");
   expect_usage_error(data_ + out + " --ball maybe", "--ball maybe: expected auto, show or hide");
   expect_usage_error(data_ + " -o /nonexistent-dir/fig.png", "does not exist");
   expect_usage_error(data_ + " -o " + dir_, "is a directory");
@@ -136,6 +145,15 @@ TEST_F(RenderCli, BadOptionsExit2AndWriteNothing) {
 
 TEST_F(RenderCli, X11WithoutDisplayExits2) {
   expect_usage_error(data_ + " -o " + dir_ + "/fig.png --backend x11", "DISPLAY");
+  // A DISPLAY nobody answers at: VTK would abort the process.
+  const Outcome r =
+      run("render " + data_ + " -o " + dir_ + "/fig.png --backend x11", dir_, "DISPLAY=:9876");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--backend x11: the x11 backend cannot connect to the X server at "
+                          "DISPLAY=:9876"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(files(), 1u);
 }
 
 TEST_F(RenderCli, BadInputExits2WithFileLineColumn) {
@@ -148,6 +166,193 @@ TEST_F(RenderCli, BadInputExits2WithFileLineColumn) {
   const Outcome missing = run("render " + dir_ + "/missing.csv -o " + dir_ + "/fig.png");
   EXPECT_EQ(missing.code, 2) << missing.output;
   EXPECT_FALSE(fs::exists(dir_ + "/fig.png"));
+}
+
+// Hostile option values: each is exit 2 with a message naming the option,
+// never a crash, a VTK error print or a file left behind.
+TEST_F(RenderCli, HostileSizesAreRefused) {
+  const std::string out = " -o " + dir_ + "/fig.png";
+  for (const char* size :
+       {"100000x100000", "1x1", "15x100", "100x8193", "0x0", "-100x100", "+100x100", "' 100x100'",
+        "100x100x100", "99999999999999999999x100", "1e3x100", "nanxnan", "x", "''", "100X"})
+    expect_usage_error(data_ + out + " --size " + size, "--size");
+  const Outcome r = run("render " + data_ + out + " --size 100000x100000", dir_);
+  EXPECT_NE(r.output.find("each side must be a whole number from 16 to 8192"), std::string::npos)
+      << r.output;
+}
+
+TEST_F(RenderCli, HostileNumbersAreRefused) {
+  const std::string out = " -o " + dir_ + "/fig.png";
+  for (const char* v : {"nan", "inf", "-inf", "-1", "0", "1e308", "101"})
+    expect_usage_error(data_ + out + " --point-size " + v, "--point-size");
+  for (const char* v : {"nan", "inf", "0", "-2", "1e300", "101"})
+    expect_usage_error(data_ + out + " --axis-length " + v, "--axis-length");
+  expect_usage_error(data_ + out + " --point-size 1e308",
+                     "--point-size 1e+308: expected a number above 0 and at most 100 (pixels)");
+  for (const char* camera : {"nan,0,0,0,0,0,0,0,1", "inf,0,0,0,0,0,0,0,1", "1e400,0,0,0,0,0,0,0,1",
+                             "1,2,3,4,5,6,7,8,9,10", "1,2,3,4,5,6,7,8", "''", "10,0,0,0,0,0,0,0,1,",
+                             "a,b,c,d,e,f,g,h,i"})
+    expect_usage_error(data_ + out + " --camera " + camera, "--camera");
+  // Far away: refused by the bound, not misreported as a parallel up vector.
+  expect_usage_error(data_ + out + " --camera 1e300,0,0,0,0,0,0,0,1", "within 1e6 of the origin");
+  expect_usage_error(data_ + out + " --camera 1e200,1e200,1e200,0,0,0,0,0,1",
+                     "within 1e6 of the origin");
+  expect_usage_error(data_ + out + " --camera 10,0,0,0,0,0,0,0,0", "up vector is zero");
+  expect_usage_error(data_ + out + " --camera 10,0,0,0,0,0,1,0,0", "parallel");
+}
+
+TEST_F(RenderCli, FarCameraAndTinyUpVectorRender) {
+  for (const char* camera : {"1e5,1e5,1e5,0,0,0,0,0,1", "1e6,0,0,0,0,0,0,0,1",
+                             "10,0,0,0,0,0,0,0,1e-200", "10,0,0,0,0,0,0,1e300,1e300"}) {
+    const Outcome r =
+        run("render " + data_ + " -o " + dir_ + "/far.png --size 200x150 --camera " + camera);
+    EXPECT_EQ(r.code, 0) << camera << "\n" << r.output;
+    EXPECT_EQ(r.output, "") << camera;  // no VTK message either
+  }
+}
+
+TEST_F(RenderCli, EmptyAndUnknownEnumValuesAreRefused) {
+  const std::string out = " -o " + dir_ + "/fig.png";
+  expect_usage_error(data_ + out + " --view ''", "unknown view ''");
+  expect_usage_error(data_ + out + " --view ISO", "unknown view 'ISO'");
+  expect_usage_error(data_ + out + " --color-by ''", "unknown colouring ''");
+  expect_usage_error(data_ + out + " --color-by residual:", "residual");
+  expect_usage_error(data_ + out + " --backend ''", "unknown backend ''");
+  expect_usage_error(data_ + out + " --ball ''", "--ball : expected auto, show or hide");
+  expect_usage_error(data_ + out + " --format ''", "--format");
+  expect_usage_error(data_ + out + " --methods ' '", "--methods: unknown method ' '");
+  expect_usage_error(data_ + out + " --methods ALL", "--methods: unknown method 'ALL'");
+}
+
+TEST_F(RenderCli, BadOutputPathsAreRefused) {
+  expect_usage_error(data_ + " -o ''", "-o '': not a file name (empty)");
+  expect_usage_error(data_ + " -o " + dir_ + "/", "not a file name (ends with '/')");
+  expect_usage_error(data_ + " -o " + dir_ + "/fig.jpg",
+                     "'.jpg' is not a figure format (png, svg, pdf, eps)");
+  expect_usage_error(data_ + " -o " + dir_ + "/missing/fig.png",
+                     "directory " + dir_ + "/missing does not exist");
+  expect_usage_error(data_ + " -o " + data_ + "/fig.png", data_ + " is not a directory");
+  expect_usage_error(data_ + " -o " + dir_ + "/" + std::string(300, 'a') + ".png",
+                     "File name too long");
+  fs::create_directory(dir_ + "/sub.png");
+  fs::create_symlink("sub.png", dir_ + "/link.png");
+  const Outcome r = run("render " + data_ + " -o " + dir_ + "/sub.png", dir_);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find(dir_ + "/sub.png: is a directory"), std::string::npos) << r.output;
+  const Outcome l = run("render " + data_ + " -o " + dir_ + "/link.png", dir_);
+  EXPECT_EQ(l.code, 2);
+  EXPECT_NE(l.output.find("is a symbolic link to what is a directory"), std::string::npos)
+      << l.output;
+  EXPECT_TRUE(fs::is_empty(dir_ + "/sub.png"));
+  EXPECT_EQ(files(), 3u);
+}
+
+TEST_F(RenderCli, UnwritableDirectoryIsRefused) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root may write anywhere";
+  fs::create_directory(dir_ + "/ro");
+  fs::permissions(dir_ + "/ro", fs::perms::owner_read | fs::perms::owner_exec);
+  const Outcome r = run("render " + data_ + " -o " + dir_ + "/ro/fig.png", dir_);
+  fs::permissions(dir_ + "/ro", fs::perms::owner_all);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("is not writable"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(dir_ + "/ro"));
+}
+
+TEST_F(RenderCli, SymlinkIsWrittenThrough) {
+  std::ofstream(dir_ + "/target.png") << "old";
+  fs::create_symlink("target.png", dir_ + "/link.png");
+  const Outcome r = run("render " + data_ + " -o " + dir_ + "/link.png --size 200x150", dir_);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::is_symlink(dir_ + "/link.png"));
+  EXPECT_EQ(fs::read_symlink(dir_ + "/link.png"), fs::path("target.png"));
+  const auto im = rotavg::render::read_png(dir_ + "/target.png");
+  EXPECT_EQ(im.width, 200);
+  // A dangling link: its target is created.
+  fs::create_symlink("new.svg", dir_ + "/dangling.svg");
+  const Outcome d = run("render " + data_ + " -o " + dir_ + "/dangling.svg --size 200x150", dir_);
+  ASSERT_EQ(d.code, 0) << d.output;
+  EXPECT_TRUE(fs::is_symlink(dir_ + "/dangling.svg"));
+  EXPECT_TRUE(rotavg::render_test::well_formed_svg_file(dir_ + "/new.svg"));
+  EXPECT_EQ(files(), 5u);  // data, target, link, dangling link, its new target
+}
+
+TEST_F(RenderCli, FifoIsWrittenInPlace) {
+  const std::string pipe = dir_ + "/pipe.svg";
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] {
+    std::ifstream in(pipe, std::ios::binary);
+    received.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  });
+  const Outcome r = run("render " + data_ + " -o " + pipe + " --size 200x150", dir_);
+  if (r.code != 0) std::ofstream(pipe) << "";  // let the reader finish
+  reader.join();
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(rotavg::render_test::well_formed_xml(received));
+  struct stat st {};
+  ASSERT_EQ(::lstat(pipe.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  EXPECT_EQ(files(), 2u);  // no temporary file left in TMPDIR (= dir_)
+}
+
+TEST_F(RenderCli, CharacterDevicesAreWrittenInPlace) {
+  const Outcome r = run("render " + data_ + " -o /dev/null --size 200x150", dir_);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output, "");
+  struct stat st {};
+  ASSERT_EQ(::lstat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  const Outcome svg = run("render " + data_ + " -o /dev/null --format svg --size 200x150", dir_);
+  EXPECT_EQ(svg.code, 0) << svg.output;
+  // A device that cannot take the figure: exit 2, and the content waiting in
+  // TMPDIR is gone.
+  const Outcome full = run("render " + data_ + " -o /dev/full --size 200x150", dir_);
+  EXPECT_EQ(full.code, 2) << full.output;
+  EXPECT_NE(full.output.find("/dev/full: write failed: No space left on device"), std::string::npos)
+      << full.output;
+  ASSERT_EQ(::lstat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  EXPECT_EQ(files(), 1u);
+}
+
+TEST_F(RenderCli, TitlesMustBeText) {
+  const std::string out = " -o " + dir_ + "/fig.svg --size 200x150";
+  expect_usage_error(data_ + out + " --title 'ab\xFF'",
+                     "--title: invalid UTF-8 byte 0xFF at byte 2");
+  expect_usage_error(data_ + out + " --title '\xC3('",
+                     "--title: invalid UTF-8 byte 0xC3 at byte 0");
+  expect_usage_error(data_ + out + " --title \"$(printf 'a\\001b')\"",
+                     "--title: control character U+0001 at byte 1");
+  // Text the SVG must escape, and no title at all: well-formed.
+  for (const char* title : {"'a < b & c > \"d\" ]]> &amp;'", "''", "'\xCF\x86 = \xCE\xB8 n'"}) {
+    const Outcome r = run("render " + data_ + out + " --title " + title, dir_);
+    ASSERT_EQ(r.code, 0) << title << "\n" << r.output;
+    EXPECT_EQ(r.output, "") << title;
+    EXPECT_TRUE(rotavg::render_test::well_formed_svg_file(dir_ + "/fig.svg")) << title;
+  }
+}
+
+TEST_F(RenderCli, DefaultTitleFromANonUtf8FileNameIsRepaired) {
+  const std::string latin1 = dir_ + "/caf\xE9.csv";
+  fs::copy_file(data_, latin1);
+  const Outcome r = run("render '" + latin1 + "' -o " + dir_ + "/fig.svg --size 200x150", dir_);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(rotavg::render_test::well_formed_svg_file(dir_ + "/fig.svg"));
+  std::ifstream in(dir_ + "/fig.svg", std::ios::binary);
+  const std::string svg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  EXPECT_NE(svg.find("caf\xEF\xBF\xBD.csv (3 rotations)"), std::string::npos);
+}
+
+TEST_F(RenderCli, SmallestSizeRendersWithoutVtkMessages) {
+  for (const char* ext : {"png", "svg", "pdf", "eps"}) {
+    const std::string path = dir_ + "/small." + ext;
+    const Outcome r = run("render " + data_ + " -o " + path + " --size 16x16 --results", dir_);
+    EXPECT_EQ(r.code, 0) << ext << "\n" << r.output;
+    EXPECT_EQ(r.output, "") << ext;
+    if (std::string(ext) == "svg") {
+      EXPECT_TRUE(rotavg::render_test::well_formed_svg_file(path));
+    }
+  }
 }
 
 }  // namespace

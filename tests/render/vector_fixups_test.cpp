@@ -7,6 +7,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "svg_check.hpp"
+
 namespace rotavg::render::detail {
 namespace {
 
@@ -18,6 +20,19 @@ TEST(EscapeSvgText, EscapesOnlyTextContent) {
             "<svg><g><text x=\"1\" y=\"2\">a &lt; b &amp; c &gt; d</text><path d=\"M 0 0\"/>"
             "<text fill=\"#000\">plain</text></g></svg>");
   EXPECT_EQ(escape_svg_text("<svg/>"), "<svg/>");
+  EXPECT_TRUE(rotavg::render_test::well_formed_xml(escape_svg_text(in)));
+}
+
+TEST(EscapeSvgText, RepairsTextThatIsNotUtf8OrHoldsControls) {
+  const std::string in =
+      "<svg><text>\xFF a\x01"
+      "b \xC3</text><text>\xCF\x86</text></svg>";
+  EXPECT_FALSE(rotavg::render_test::well_formed_xml(in));
+  const std::string out = escape_svg_text(in);
+  EXPECT_EQ(out,
+            "<svg><text>\xEF\xBF\xBD a\xEF\xBF\xBD"
+            "b \xEF\xBF\xBD</text><text>\xCF\x86</text></svg>");
+  EXPECT_TRUE(rotavg::render_test::well_formed_xml(out));
 }
 
 TEST(RepairPdf, BlanksUndeclaredStatesAndAlphaKeepingEveryOffset) {

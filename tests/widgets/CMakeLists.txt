@@ -5,11 +5,14 @@ if(NOT TARGET rotavg_widgets)
   return()
 endif()
 find_package(Qt6 REQUIRED COMPONENTS Test)
+find_package(EXPAT REQUIRED)  # exported SVG figures are parsed (../render/svg_check.hpp)
 
 add_executable(rotavg_widgets_tests
     test_main.cpp gui_test_util.cpp loader_test.cpp window_test.cpp view_test.cpp
-    dialogs_test.cpp)
-target_link_libraries(rotavg_widgets_tests PRIVATE rotavg::widgets Qt6::Test GTest::gtest)
+    dialogs_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../render/svg_check.cpp)
+target_include_directories(rotavg_widgets_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../render)
+target_link_libraries(rotavg_widgets_tests PRIVATE rotavg::widgets Qt6::Test GTest::gtest
+    EXPAT::EXPAT)
 set_target_properties(rotavg_widgets_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(rotavg_widgets_tests PRIVATE
     ROTAVG_CLI="$<TARGET_FILE:rotavg>"

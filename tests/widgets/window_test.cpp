@@ -24,9 +24,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "gui_test_util.hpp"
 #include "rotavg/core/generators.hpp"
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
 #include "rotavg/core/results_json.hpp"
 #include "rotavg/core/rotation.hpp"
@@ -36,6 +38,7 @@
 #include "rotavg/widgets/methods_panel.hpp"
 #include "rotavg/widgets/sample_model.hpp"
 #include "rotavg/widgets/scene_view.hpp"
+#include "svg_check.hpp"
 
 using namespace rotavg;
 using widgets::MethodsPanel;
@@ -287,6 +290,53 @@ TEST(Window, ExportResultsWritesTheJsonOfRotavgAverage) {
   const QStringList lines = QString::fromUtf8(c.readAll()).trimmed().split('\n');
   ASSERT_EQ(lines.size(), int(method_catalog().size()) + 1);
   EXPECT_TRUE(lines[1].startsWith(QString::fromStdString(method_catalog()[0].id) + ","));
+}
+
+// Export Results and Export Figure write through io::OutputFile: a symbolic
+// link is written through (and stays a link), a character device in place, a
+// directory or a figure format the name does not say is refused.
+TEST(Window, ExportsWriteThroughLinksAndRefuseWhatIsNotAFile) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+  const auto write = [](const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+  };
+  const auto read = [](const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+  };
+  const QString target = test::temp_path("results-target.json");
+  const QString link = test::temp_path("results-link.json");
+  write(target, "old");
+  ASSERT_TRUE(QFile::link(target, link));
+  w->export_results(link);
+  EXPECT_TRUE(QFileInfo(link).isSymLink());
+  EXPECT_TRUE(QJsonDocument::fromJson(read(target)).isObject());
+
+  const QString fig_target = test::temp_path("figure-target.svg");
+  const QString fig_link = test::temp_path("figure-link.svg");
+  write(fig_target, "old");
+  ASSERT_TRUE(QFile::link(fig_target, fig_link));
+  w->export_figure(fig_link, 320, 240);
+  EXPECT_TRUE(QFileInfo(fig_link).isSymLink());
+  EXPECT_TRUE(render_test::well_formed_svg_file(fig_target.toStdString()));
+
+  w->export_results("/dev/null");
+  w->export_figure("/dev/null", 320, 240);
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+
+  const QString dir = QFileInfo(target).absolutePath();
+  const auto entries = [&] {
+    return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot).size();
+  };
+  const auto before = entries();
+  EXPECT_THROW(w->export_results(dir), io::OutputError);
+  EXPECT_THROW(w->export_figure(dir, 320, 240), io::OutputError);
+  EXPECT_THROW(w->export_figure(test::temp_path("figure.jpg"), 320, 240), std::invalid_argument);
+  EXPECT_THROW(w->export_results(test::temp_path("missing/results.json")), io::OutputError);
+  EXPECT_EQ(entries(), before);  // nothing written, no temporary file left
 }
 
 TEST(Window, DisplayOptionsMethodsAndRecentFilesPersist) {

@@ -643,6 +643,9 @@ void MainWindow::export_figure(const QString& path, int width, int height) {
   if (ext == "svg" || ext == "pdf" || ext == "eps") {
     render::export_vector(view_->scene(), render::parse_format(ext.toStdString()), width, height, p,
                           render::Backend::x11);
+  } else if (!ext.isEmpty() && ext != "png") {  // a PNG named .jpg would not be what it says
+    throw std::invalid_argument(p + ": '." + ext.toStdString() +
+                                "' is not a figure format (png, svg, pdf, eps)");
   } else {
     render::render_png(view_->scene(), width, height, p, render::Backend::x11);
   }

@@ -1,11 +1,10 @@
 #include "rotavg/widgets/results_export.hpp"
 
 #include <QFileInfo>
-#include <QSaveFile>
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/results_json.hpp"
 #include "rotavg/core/rotation.hpp"
 
@@ -69,11 +68,7 @@ void write_results_file(const std::string& path, const io::ReadResult& input,
   const QString qpath = QString::fromStdString(path);
   const bool csv = QFileInfo(qpath).suffix().compare("csv", Qt::CaseInsensitive) == 0;
   const std::string text = csv ? results_csv_text(results) : results_json_text(input, results);
-  QSaveFile f(qpath);
-  if (!f.open(QIODevice::WriteOnly) ||
-      f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit()) {
-    throw std::runtime_error(path + ": cannot write: " + f.errorString().toStdString());
-  }
+  io::write_output_file(path, text);
 }
 
 }  // namespace rotavg::widgets

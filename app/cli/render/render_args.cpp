@@ -1,17 +1,15 @@
 // Parsing and checks of `rotavg render`'s option values.
 #include "cli/render/render_args.hpp"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <stdexcept>
 
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::cli::render_args {
 
@@ -32,12 +30,13 @@ std::string extension_of(const std::string& path) {
 
 // Whole-string integer in [1, max].
 int parse_dimension(const std::string& text, const std::string& whole) {
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno != 0 || v < 1 || v > render::max_snapshot_size)
-    throw std::invalid_argument("--size " + whole +
-                                ": each side must be a whole number from 1 to " +
+  // Digits only (strtol would take blanks, a sign and overflow quietly).
+  const bool digits = !text.empty() && text.size() <= 9 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  const long v = digits ? std::strtol(text.c_str(), nullptr, 10) : -1;
+  if (v < render::min_snapshot_size || v > render::max_snapshot_size)
+    throw std::invalid_argument("--size " + whole + ": each side must be a whole number from " +
+                                std::to_string(render::min_snapshot_size) + " to " +
                                 std::to_string(render::max_snapshot_size));
   return static_cast<int>(v);
 }
@@ -66,7 +65,12 @@ Figure figure_format(const std::vector<std::string>& values, const std::string& 
   }
   const std::string ext = extension_of(output);
   if (!have_figure) {
-    if (is_figure_format(ext)) figure.format = render::parse_format(ext);
+    if (is_figure_format(ext))
+      figure.format = render::parse_format(ext);
+    else if (!ext.empty())  // a PNG named .jpg would not be what it says
+      throw std::invalid_argument("-o " + output + ": '." + ext +
+                                  "' is not a figure format (png, svg, pdf, eps); give --format "
+                                  "to write it anyway");
   } else if (is_figure_format(ext) && ext != render::extension(figure.format)) {
     throw std::invalid_argument(std::string("--format ") + render::extension(figure.format) +
                                 " does not match the extension of " + output);
@@ -78,7 +82,13 @@ std::pair<int, int> parse_size(const std::string& text) {
   const auto x = text.find_first_of("xX");
   if (x == std::string::npos)
     throw std::invalid_argument("--size " + text + ": expected WxH, for example 1600x1200");
-  return {parse_dimension(text.substr(0, x), text), parse_dimension(text.substr(x + 1), text)};
+  const int width = parse_dimension(text.substr(0, x), text);
+  const int height = parse_dimension(text.substr(x + 1), text);
+  if (long(width) * long(height) > render::max_snapshot_pixels)
+    throw std::invalid_argument("--size " + text + ": at most " +
+                                std::to_string(render::max_snapshot_pixels) +
+                                " pixels in all (4096x4096, or e.g. 8192x2048)");
+  return {width, height};
 }
 
 std::vector<std::string> parse_methods(const std::string& text) {
@@ -106,17 +116,29 @@ Camera parse_camera(const std::string& text) {
 }
 
 void check_output(const std::string& path) {
-  if (path.empty() || path.back() == '/')
-    throw std::invalid_argument("-o " + path + ": not a file name");
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-    throw std::invalid_argument("-o " + path + ": is a directory");
-  const auto slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash + 1);
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-    throw std::invalid_argument("-o " + path + ": directory " + dir + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw std::invalid_argument("-o " + path + ": directory " + dir + " is not writable");
+  try {
+    io::check_output_path(path);
+  } catch (const io::OutputError& e) {
+    throw std::invalid_argument(std::string("-o ") + e.what());
+  }
+}
+
+std::string check_title(const std::string& title) {
+  if (const auto fault = find_text_fault(title))
+    throw std::invalid_argument("--title: " + fault->what + " at byte " +
+                                std::to_string(fault->offset) +
+                                " (a title is UTF-8 text; line breaks and tabs are allowed)");
+  return title;
+}
+
+double check_number(const std::string& option, double value, double max, const char* unit) {
+  if (!(value > 0 && value <= max)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s %g: expected a number above 0 and at most %g (%s)",
+                  option.c_str(), value, max, unit);
+    throw std::invalid_argument(buf);
+  }
+  return value;
 }
 
 }  // namespace rotavg::cli::render_args

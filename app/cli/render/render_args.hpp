@@ -27,7 +27,14 @@ struct Camera {
 };
 Camera parse_camera(const std::string& text);  // nine comma-separated numbers
 
-// OUT must name a file in an existing, writable directory.
+// OUT must be something io::OutputFile writes: a file in an existing,
+// writable directory, a link to one, a FIFO or a character device.
 void check_output(const std::string& path);
+
+// The --title text, unless it is not UTF-8 or holds a control character.
+std::string check_title(const std::string& title);
+
+// `value` if it lies in (0, max]; else names `option` and the range.
+double check_number(const std::string& option, double value, double max, const char* unit);
 
 }  // namespace rotavg::cli::render_args

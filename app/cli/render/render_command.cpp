@@ -45,7 +45,7 @@ std::string basename_of(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-void run(const RenderOptions& opt, bool title_given) {
+void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   // Everything that can be checked without the data is checked first.
   const render_args::Figure figure = render_args::figure_format(opt.formats, opt.output);
   InputOptions input = opt.input;
@@ -54,8 +54,11 @@ void run(const RenderOptions& opt, bool title_given) {
   render::SceneOptions scene_options;
   scene_options.methods = render_args::parse_methods(opt.methods);
   scene_options.color_by = render::parse_color_by(opt.color_by, &scene_options.residual_method);
-  scene_options.point_size = opt.point_size;
-  scene_options.axis_length = opt.axis_length;
+  scene_options.point_size =
+      render_args::check_number("--point-size", opt.point_size, render::max_point_size, "pixels");
+  scene_options.axis_length = render_args::check_number(
+      "--axis-length", opt.axis_length, render::max_axis_length, "multiples of the cloud radius");
+  if (title_given) render_args::check_title(opt.title);
   if (opt.ball != "auto" && opt.ball != "show" && opt.ball != "hide")
     throw UsageError("--ball " + opt.ball + ": expected auto, show or hide");
   const std::string ball = opt.no_ball ? "hide" : opt.ball;
@@ -66,7 +69,7 @@ void run(const RenderOptions& opt, bool title_given) {
   scene_options.show_results_text = opt.results;
   const render::Backend backend = render::parse_backend(opt.backend);
   std::optional<render_args::Camera> camera;
-  if (!opt.camera.empty()) camera = render_args::parse_camera(opt.camera);
+  if (camera_given) camera = render_args::parse_camera(opt.camera);
   render::Scene scene;
   scene.set_options(scene_options);  // validates point size and axis length
   try {
@@ -79,11 +82,11 @@ void run(const RenderOptions& opt, bool title_given) {
   }
   render_args::check_output(opt.output);
   if (backend == render::Backend::osmesa) render::install_osmesa_backend();
-  const char* display = std::getenv("DISPLAY");
-  if (backend == render::Backend::x11 && (!display || !*display))
-    throw UsageError(
-        "--backend x11 needs a display and DISPLAY is not set (use --backend "
-        "osmesa, or run under xvfb-run)");
+  try {
+    render::check_backend(backend);
+  } catch (const std::runtime_error& e) {
+    throw UsageError("--backend " + opt.backend + ": " + e.what());
+  }
 
   const io::ReadResult data = load_input(input);
   const std::size_t n = data.set.size();
@@ -106,6 +109,8 @@ void run(const RenderOptions& opt, bool title_given) {
   }
   try {
     render::export_vector(scene, figure.format, width, height, opt.output, backend);
+  } catch (const render::RenderError&) {
+    throw;  // VTK failed on valid options: an internal error, exit 1
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());  // unwritable output or unavailable backend: exit 2
   }
@@ -129,7 +134,10 @@ void add_render_command(CLI::App& app) {
       ->type_name("FORMAT")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option("-o,--output", opt->output, "Output figure file (written atomically)")
+  cmd->add_option(
+         "-o,--output", opt->output,
+         "Output figure: a file (replaced atomically; a symbolic link is written through), a "
+         "FIFO or a character device")
       ->required()
       ->type_name("OUT");
   cmd->add_option("--size", opt->size, "Image size WxH in pixels (points for vector formats)")
@@ -141,15 +149,17 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--view", opt->view, "Named view: iso, +x, -x, +y, -y, +z, -z")
       ->capture_default_str();
-  cmd->add_option("--camera", opt->camera,
-                  "Explicit camera px,py,pz,fx,fy,fz,ux,uy,uz (position, focal point, up); "
-                  "overrides --view")
-      ->type_name("P,F,U");
+  auto* camera =
+      cmd->add_option("--camera", opt->camera,
+                      "Explicit camera px,py,pz,fx,fy,fz,ux,uy,uz (position, focal point, up); "
+                      "overrides --view")
+          ->type_name("P,F,U");
   cmd->add_option("--point-size", opt->point_size, "Point size in pixels")->capture_default_str();
   cmd->add_option("--axis-length", opt->axis_length,
                   "Method axis lines' half-length as a multiple of the cloud radius")
       ->capture_default_str();
-  auto* title = cmd->add_option("--title", opt->title, "Figure title (default: file name)");
+  auto* title = cmd->add_option("--title", opt->title,
+                                "Figure title, UTF-8 (default: the file name; '' for none)");
   cmd->add_option("--backend", opt->backend,
                   "osmesa (no display needed) or x11 (off-screen X window; needs DISPLAY)")
       ->capture_default_str();
@@ -167,9 +177,9 @@ void add_render_command(CLI::App& app) {
       "Points are rotation vectors phi = angle * axis (|phi| <= pi). Near |phi| = pi, phi and\n"
       "-phi (2 pi - |phi|)/|phi| are the same rotation: such samples sit on the antipodal\n"
       "shell and are drawn where their phi is. Bad input or options: exit 2, no file written.");
-  cmd->callback([opt, title]() {
+  cmd->callback([opt, title, camera]() {
     try {
-      run(*opt, title->count() > 0);
+      run(*opt, title->count() > 0, camera->count() > 0);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

@@ -1,17 +1,13 @@
 // CSV writer for rotation data sets; the inverse of read_rotations.
 #include "rotavg/core/io/write_rotations.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
 
 #include "rotavg/core/euler.hpp"
+#include "rotavg/core/io/output_file.hpp"
 
 namespace rotavg::io {
 namespace {
@@ -157,36 +153,20 @@ void write_rotations_file(const std::string& path, const RotationSet& set,
                           const std::string& format, const std::string& comment) {
   // Check the arguments before touching the file system.
   check_arguments(set, format);
-  // A temporary name in the same directory, so that rename() is atomic.
-  std::string tmp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(attempt);
-    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0666);  // honours the umask
-    if (fd < 0 && errno != EEXIST) break;
-  }
-  if (fd < 0) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  ::close(fd);
+  OutputFile out(path);  // refuses what cannot be written; removes its temporary on error
   try {
-    {
-      std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-      if (!file) throw std::runtime_error(path + ": cannot write");
-      write_rotations_csv(file, set, format, comment);
-      file.close();
-      if (!file) throw std::runtime_error(path + ": write failed");
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  } catch (const std::runtime_error& e) {
-    std::remove(tmp.c_str());
-    // Stream failures deep in the writer name no path: add it.
-    const std::string what = e.what();
-    if (what.rfind(path, 0) == 0) throw;
-    throw std::runtime_error(path + ": " + what);
-  } catch (...) {
-    std::remove(tmp.c_str());
+    std::ofstream file(out.temp_path(), std::ios::binary | std::ios::trunc);
+    if (!file) throw OutputError(path + ": cannot write");
+    write_rotations_csv(file, set, format, comment);
+    file.close();
+    if (!file) throw OutputError(path + ": write failed");
+  } catch (const OutputError&) {
     throw;
+  } catch (const std::runtime_error& e) {
+    // Stream failures deep in the writer name no path: add it.
+    throw OutputError(path + ": " + e.what());
   }
+  out.commit();
 }
 
 }  // namespace rotavg::io

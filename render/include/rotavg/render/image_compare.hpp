@@ -27,7 +27,8 @@ struct CompareResult {
 CompareResult compare_images(const Image& expected, const Image& actual,
                              const CompareOptions& options = {});
 
-// Throw std::runtime_error when the file cannot be read or written.
+// Throw std::runtime_error when the file cannot be read or written
+// (write_png writes through io::write_output_file).
 Image read_png(const std::string& path);
 void write_png(const Image& image, const std::string& path);
 

@@ -24,6 +24,13 @@ enum class ColorBy { angle, residual, index, none };
 // "residual:ID". Throws std::invalid_argument naming the bad value.
 ColorBy parse_color_by(std::string_view text, std::string* residual_method);
 
+// Bounds of SceneOptions::point_size and axis_length (Scene::set_options
+// refuses values outside (0, max]).
+inline constexpr double max_point_size = 100;   // pixels
+inline constexpr double max_axis_length = 100;  // multiples of the cloud radius
+// Scene::set_camera refuses a position or focal point farther out on any axis.
+inline constexpr double max_camera_coordinate = 1e6;
+
 struct SceneOptions {
   std::vector<std::string> methods;  // ids whose averages are drawn, in this order
   ColorBy color_by = ColorBy::angle;
@@ -32,7 +39,7 @@ struct SceneOptions {
   bool show_ball = true, show_axes = true, show_grid = true, show_legend = true;
   bool show_results_text = false;
   double axis_length = 1.3;  // method axis lines, as a multiple of the cloud radius
-  std::string title;
+  std::string title;         // invalid UTF-8 and XML-forbidden controls become U+FFFD
 };
 
 struct Rgb {

@@ -13,8 +13,10 @@ namespace rotavg::widgets {
 std::string results_json_text(const io::ReadResult& input,
                               const std::vector<MethodResult>& results);
 std::string results_csv_text(const std::vector<MethodResult>& results);
-// By extension: ".csv" writes CSV, anything else JSON. Atomic (temporary file,
-// then rename). Throws std::runtime_error naming the path on failure.
+// By extension: ".csv" writes CSV, anything else JSON. Written through
+// io::write_output_file (atomic for a file, through a link, in place for a
+// FIFO or character device). Throws io::OutputError (a std::runtime_error)
+// naming the path on failure.
 void write_results_file(const std::string& path, const io::ReadResult& input,
                         const std::vector<MethodResult>& results);
 

@@ -24,9 +24,11 @@ bool is_writable_format(const std::string& format);
 void write_rotations_csv(std::ostream& out, const RotationSet& set, const std::string& format,
                          const std::string& comment);
 
-// Writes to a temporary file next to `path` and renames it over `path`, so an
-// error never leaves a partial file. Throws std::runtime_error naming the path
-// when it cannot be written (and std::invalid_argument as above).
+// Writes `path` through io::OutputFile (output_file.hpp): atomically for a
+// file, through a symbolic link, in place for a FIFO or character device; an
+// error never leaves a partial file. Throws io::OutputError (a
+// std::runtime_error) naming the path when it cannot be written (and
+// std::invalid_argument as above).
 void write_rotations_file(const std::string& path, const RotationSet& set,
                           const std::string& format, const std::string& comment);
 
