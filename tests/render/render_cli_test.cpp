@@ -315,6 +315,16 @@ TEST_F(RenderCli, CharacterDevicesAreWrittenInPlace) {
   EXPECT_EQ(files(), 1u);
 }
 
+TEST_F(RenderCli, StandardOutputIsWrittenInPlace) {
+  // Standard output is the test's pipe: "-" and /dev/stdout (a link to it).
+  for (const char* out : {"-", "/dev/stdout"}) {
+    const Outcome r = run("render " + data_ + " -o " + out + " --format svg --size 200x150", dir_);
+    EXPECT_EQ(r.code, 0) << out;
+    EXPECT_TRUE(rotavg::render_test::well_formed_xml(r.output)) << out;
+  }
+  EXPECT_EQ(files(), 1u);
+}
+
 TEST_F(RenderCli, TitlesMustBeText) {
   const std::string out = " -o " + dir_ + "/fig.svg --size 200x150";
   expect_usage_error(data_ + out + " --title 'ab\xFF'",

@@ -80,7 +80,9 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   } catch (const std::invalid_argument& e) {
     throw UsageError((camera ? "--camera " + opt.camera : "--view " + opt.view) + ": " + e.what());
   }
-  render_args::check_output(opt.output);
+  // "-": standard output, written in place like any FIFO or device.
+  const std::string output = opt.output == "-" ? std::string("/dev/stdout") : opt.output;
+  render_args::check_output(output);
   if (backend == render::Backend::osmesa) render::install_osmesa_backend();
   try {
     render::check_backend(backend);
@@ -108,7 +110,7 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
     scene.set_options(scene_options);
   }
   try {
-    render::export_vector(scene, figure.format, width, height, opt.output, backend);
+    render::export_vector(scene, figure.format, width, height, output, backend);
   } catch (const render::RenderError&) {
     throw;  // VTK failed on valid options: an internal error, exit 1
   } catch (const std::runtime_error& e) {
@@ -127,20 +129,23 @@ void add_render_command(CLI::App& app) {
   add_input_options(*cmd, opt->input);
   // --format names the figure format, the rotation format, or both (given twice).
   cmd->remove_option(cmd->get_option("--format"));
-  cmd->add_option("--format", opt->formats,
-                  "Figure format png|svg|pdf|eps (default: from OUT's extension, else png) "
-                  "and/or the rotation format of FILE as in `rotavg average` (auto, matrix, "
-                  "quat-wxyz, ...); give --format twice for both")
+  cmd->add_option(
+         "--format", opt->formats,
+         "Figure format png|svg|pdf|eps (default: from OUT's extension; png when it has none) "
+         "and/or the rotation format of FILE as in `rotavg average` (auto, matrix, "
+         "quat-wxyz, ...); give --format twice for both")
       ->type_name("FORMAT")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option(
          "-o,--output", opt->output,
          "Output figure: a file (replaced atomically; a symbolic link is written through), a "
-         "FIFO or a character device")
+         "FIFO or a character device, or - for standard output")
       ->required()
       ->type_name("OUT");
-  cmd->add_option("--size", opt->size, "Image size WxH in pixels (points for vector formats)")
+  cmd->add_option("--size", opt->size,
+                  "Image size WxH in pixels (points for vector formats): 16 to 8192 per side, "
+                  "at most 4096x4096 in all")
       ->capture_default_str()
       ->type_name("WxH");
   cmd->add_option("--methods", opt->methods, "Comma-separated method ids, all, or none")
@@ -154,9 +159,11 @@ void add_render_command(CLI::App& app) {
                       "Explicit camera px,py,pz,fx,fy,fz,ux,uy,uz (position, focal point, up); "
                       "overrides --view")
           ->type_name("P,F,U");
-  cmd->add_option("--point-size", opt->point_size, "Point size in pixels")->capture_default_str();
+  cmd->add_option("--point-size", opt->point_size, "Point size in pixels (above 0, at most 100)")
+      ->capture_default_str();
   cmd->add_option("--axis-length", opt->axis_length,
-                  "Method axis lines' half-length as a multiple of the cloud radius")
+                  "Method axis lines' half-length as a multiple of the cloud radius (above 0, at "
+                  "most 100)")
       ->capture_default_str();
   auto* title = cmd->add_option("--title", opt->title,
                                 "Figure title, UTF-8 (default: the file name; '' for none)");
