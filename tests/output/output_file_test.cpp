@@ -84,6 +84,18 @@ TEST_F(OutputFileTest, ExistingFileIsReplacedAndKeepsItsPermissions) {
   EXPECT_EQ(names_in(dir_), std::vector<std::string>{"out.txt"});
 }
 
+TEST_F(OutputFileTest, ExistingFileKeepsItsOwnerWhereAllowed) {
+  if (::geteuid() != 0) GTEST_SKIP() << "only root may give a file away";
+  std::ofstream(at("theirs.txt")) << "old";
+  ASSERT_EQ(::chown(at("theirs.txt").c_str(), 65534, 65534), 0);
+  write_output_file(at("theirs.txt"), "new");
+  struct stat st {};
+  ASSERT_EQ(::stat(at("theirs.txt").c_str(), &st), 0);
+  EXPECT_EQ(st.st_uid, 65534u);
+  EXPECT_EQ(st.st_gid, 65534u);
+  EXPECT_EQ(slurp(at("theirs.txt")), "new");
+}
+
 TEST_F(OutputFileTest, TemporaryFileIsNextToTheTargetWithTheSuffix) {
   OutputFile out(at("fig.svg"), ".svg");
   EXPECT_EQ(out.kind(), OutputKind::file);

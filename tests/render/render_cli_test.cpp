@@ -247,6 +247,17 @@ TEST_F(RenderCli, BadOutputPathsAreRefused) {
   EXPECT_EQ(files(), 3u);
 }
 
+// Found only when the temporary file cannot be made (even root cannot create
+// files in /proc): exit 2 after the data was read, nothing left anywhere.
+TEST_F(RenderCli, DirectoryThatRefusesNewFilesIsAnError) {
+  const Outcome r = run("render " + data_ + " -o /proc/rotavg-fig.png --size 100x100", dir_);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("/proc/rotavg-fig.png: cannot create a temporary file in /proc"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(files(), 1u);
+}
+
 TEST_F(RenderCli, UnwritableDirectoryIsRefused) {
   if (::geteuid() == 0) GTEST_SKIP() << "root may write anywhere";
   fs::create_directory(dir_ + "/ro");

@@ -65,6 +65,7 @@ struct Resolved {
   OutputKind kind = OutputKind::file;
   std::string target;  // the file to create or replace; for a stream, the path as given
   int mode = -1;       // permission bits of an existing file
+  long long owner = -1, group = -1;
 };
 
 // An existing regular file `target` (maybe reached through links from `path`).
@@ -75,6 +76,8 @@ Resolved existing_file(const std::string& path, const std::string& target, const
   Resolved r;
   r.target = target;
   r.mode = int(st.st_mode & 07777);
+  r.owner = static_cast<long long>(st.st_uid);
+  r.group = static_cast<long long>(st.st_gid);
   return r;
 }
 
@@ -253,6 +256,8 @@ OutputFile::OutputFile(std::string path, const std::string& temp_suffix) : path_
   kind_ = r.kind;
   target_ = r.target;
   mode_ = r.mode;
+  owner_ = r.owner;
+  group_ = r.group;
   if (kind_ == OutputKind::file) {
     // Next to the file, so that rename() is atomic; hidden, and short enough
     // for NAME_MAX whatever the file's name.
@@ -288,6 +293,12 @@ void OutputFile::commit() {
   const int fd = ::open(temp_.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0 || ::fsync(fd) != 0) err = errno;
   if (fd >= 0) ::close(fd);
+  if (err == 0 && owner_ >= 0) {
+    struct stat st {};
+    if (::stat(temp_.c_str(), &st) == 0 && (static_cast<long long>(st.st_uid) != owner_ ||
+                                            static_cast<long long>(st.st_gid) != group_))
+      (void)::chown(temp_.c_str(), uid_t(owner_), gid_t(group_));  // only where allowed
+  }
   if (err == 0 && mode_ >= 0 && ::chmod(temp_.c_str(), mode_t(mode_)) != 0) err = errno;
   if (err == 0 && std::rename(temp_.c_str(), target_.c_str()) != 0) err = errno;
   if (err != 0) {

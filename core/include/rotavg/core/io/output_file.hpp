@@ -3,7 +3,8 @@
 // - a regular file, or a name that does not exist yet, is written to a
 //   temporary file in the same directory and renamed over the name at the end
 //   (atomic: an error or a crash before commit() never leaves a partial file;
-//   an existing file keeps its permission bits);
+//   an existing file keeps its permission bits, and its owner and group where
+//   the process may set them; other hard links to it keep the old content);
 // - a symbolic link is written through: its final target is written as above
 //   (a dangling link's target is created), and the link stays a link;
 // - a FIFO or a character device (/dev/null, /dev/stdout, a terminal) is
@@ -62,7 +63,8 @@ class OutputFile {
   std::string target_;  // what is replaced or written: the link's final target, or path_
   std::string temp_;
   OutputKind kind_ = OutputKind::file;
-  int mode_ = -1;  // permission bits to keep (existing file), -1: as created
+  int mode_ = -1;                      // permission bits to keep (existing file), -1: as created
+  long long owner_ = -1, group_ = -1;  // owner and group to keep where allowed (existing file)
   bool done_ = false;
 };
 
