@@ -10,11 +10,9 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkImageShiftScale.h>
-#include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLGL2PSExporter.h>
 #include <vtkOpenGLGL2PSHelper.h>
-#include <vtkOutputWindow.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -33,6 +31,7 @@
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/render/offscreen_context.hpp"
 #include "vector_fixups.hpp"
+#include "vtk_errors.hpp"
 #include "x11_probe.hpp"
 
 namespace rotavg::render {
@@ -127,71 +126,6 @@ class BackgroundPass : public vtkOpenGLGL2PSExporter {
   ~BackgroundPass() override = default;
 };
 vtkStandardNewMacro(BackgroundPass);
-
-// A VTK message without its "ERROR: In file, line N" header.
-std::string last_line(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  const auto line = text.find_last_of('\n');
-  return line == std::string::npos ? text : text.substr(line + 1);
-}
-
-// Turns VTK's error messages into an exception for as long as it lives: a
-// figure VTK could not make is an error (and no file), not a message on
-// stderr followed by success. Warnings still go to VTK's usual output.
-class VtkErrorCapture : public vtkOutputWindow {
- public:
-  static VtkErrorCapture* New();
-  vtkTypeMacro(VtkErrorCapture, vtkOutputWindow);
-  void DisplayErrorText(const char* text) override {
-    if (first_error_.empty() && text) first_error_ = text;
-  }
-  void DisplayText(const char* text) override {
-    if (previous_) previous_->DisplayText(text);
-  }
-  // VTK's logger, which would print them too, is off meanwhile.
-  void DisplayWarningText(const char* text) override { warn(text); }
-  void DisplayGenericWarningText(const char* text) override { warn(text); }
-  void DisplayDebugText(const char* text) override {
-    if (previous_) previous_->DisplayDebugText(text);
-  }
-  vtkSmartPointer<vtkOutputWindow> previous_;
-  std::string first_error_;
-
- protected:
-  static void warn(const char* text) {
-    if (text) std::fprintf(stderr, "rotavg: VTK warning: %s\n", last_line(text).c_str());
-  }
-  VtkErrorCapture() = default;
-  ~VtkErrorCapture() override = default;
-};
-vtkStandardNewMacro(VtkErrorCapture);
-
-class VtkErrorsThrow {
- public:
-  VtkErrorsThrow()
-      : capture_(vtkSmartPointer<VtkErrorCapture>::New()),
-        verbosity_(vtkLogger::GetCurrentVerbosityCutoff()) {
-    capture_->previous_ = vtkOutputWindow::GetInstance();
-    vtkOutputWindow::SetInstance(capture_);
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  }
-  ~VtkErrorsThrow() {
-    vtkLogger::SetStderrVerbosity(verbosity_);
-    vtkOutputWindow::SetInstance(capture_->previous_);
-  }
-  VtkErrorsThrow(const VtkErrorsThrow&) = delete;
-  VtkErrorsThrow& operator=(const VtkErrorsThrow&) = delete;
-  // Throws the first error VTK reported so far, as its last line (the
-  // message without VTK's "ERROR: In file, line" header).
-  void check() const {
-    if (!capture_->first_error_.empty())
-      throw RenderError("rendering failed: VTK: " + last_line(capture_->first_error_));
-  }
-
- private:
-  vtkSmartPointer<VtkErrorCapture> capture_;
-  vtkLogger::Verbosity verbosity_;
-};
 
 // A scene clone rendered once in a window of the chosen backend. Members are
 // destroyed in reverse order: window resources go while the context lives.
@@ -313,7 +247,7 @@ Image to_image(vtkImageData* data, int width, int height) {
 }  // namespace
 
 Image detail::render_export_background(const Scene& scene, int width, int height, Backend backend) {
-  VtkErrorsThrow errors;
+  detail::VtkErrorsThrow errors;
   Frame frame(scene, width, height, backend);
   Image image = to_image(frame.background_pixels(), width, height);
   errors.check();
@@ -321,7 +255,7 @@ Image detail::render_export_background(const Scene& scene, int width, int height
 }
 
 Image render_image(const Scene& scene, int width, int height, Backend backend) {
-  VtkErrorsThrow errors;
+  detail::VtkErrorsThrow errors;
   Frame frame(scene, width, height, backend);
   Image image = to_image(frame.pixels(), width, height);
   errors.check();
@@ -333,7 +267,7 @@ void render_png(const Scene& scene, int width, int height, const std::string& pa
   check_size(width, height);
   io::OutputFile out(path, ".png");  // removes its temporary file on error
   {
-    VtkErrorsThrow errors;
+    detail::VtkErrorsThrow errors;
     Frame frame(scene, width, height, backend);
     vtkNew<vtkPNGWriter> writer;
     writer->SetCompressionLevel(3);
@@ -355,7 +289,7 @@ void export_vector(const Scene& scene, Format format, int width, int height,
   // GL2PS appends the extension itself.
   const std::string prefix = temp.substr(0, temp.size() - std::strlen(extension(format)) - 1);
   {
-    VtkErrorsThrow errors;
+    detail::VtkErrorsThrow errors;
     Frame frame(scene, width, height, backend);
     auto exporter = vtkSmartPointer<vtkGL2PSExporter>::New();
     exporter->SetRenderWindow(frame.window());

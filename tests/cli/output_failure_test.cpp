@@ -112,7 +112,7 @@ TEST_F(GenerateOutput, WhatCannotBeWrittenIsRefusedWithExit2) {
   expect_refused(at("sub") + "/", "not a file name (ends with '/')");
   expect_refused(at("missing/out.csv"), "directory " + at("missing") + " does not exist");
   fs::create_symlink("sub", at("dir-link"));
-  expect_refused(at("dir-link"), "is a symbolic link to what is a directory");
+  expect_refused(at("dir-link"), "is a symbolic link to a directory");
   EXPECT_EQ(entries(dir_.path()), 2u);
   EXPECT_EQ(entries(at("sub")), 0u);
 }

@@ -161,8 +161,7 @@ TEST_F(OutputFileTest, SymlinkLoopAndLinkToDirectoryAreRefused) {
       << refusal(at("loop-a"));
   fs::create_directories(at("sub"));
   fs::create_symlink("sub", at("dir-link"));
-  EXPECT_NE(refusal(at("dir-link")).find("is a symbolic link to what is a directory"),
-            std::string::npos)
+  EXPECT_NE(refusal(at("dir-link")).find("is a symbolic link to a directory"), std::string::npos)
       << refusal(at("dir-link"));
   EXPECT_TRUE(fs::is_directory(at("sub")));
 }

@@ -241,8 +241,7 @@ TEST_F(RenderCli, BadOutputPathsAreRefused) {
   EXPECT_NE(r.output.find(dir_ + "/sub.png: is a directory"), std::string::npos) << r.output;
   const Outcome l = run("render " + data_ + " -o " + dir_ + "/link.png", dir_);
   EXPECT_EQ(l.code, 2);
-  EXPECT_NE(l.output.find("is a symbolic link to what is a directory"), std::string::npos)
-      << l.output;
+  EXPECT_NE(l.output.find("is a symbolic link to a directory"), std::string::npos) << l.output;
   EXPECT_TRUE(fs::is_empty(dir_ + "/sub.png"));
   EXPECT_EQ(files(), 3u);
 }

@@ -28,7 +28,7 @@ std::string extension_of(const std::string& path) {
   return ext;
 }
 
-// Whole-string integer in [1, max].
+// Whole-string integer in [min_snapshot_size, max_snapshot_size].
 int parse_dimension(const std::string& text, const std::string& whole) {
   // Digits only (strtol would take blanks, a sign and overflow quietly).
   const bool digits = !text.empty() && text.size() <= 9 &&

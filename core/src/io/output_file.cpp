@@ -54,11 +54,13 @@ void check_directory(const std::string& path, const std::string& target, const s
     fail(path, what + "directory " + dir + " is not writable");
 }
 
-const char* refused_kind(mode_t mode) {
-  if (S_ISDIR(mode)) return "is a directory";
-  if (S_ISBLK(mode)) return "is a block device (rotavg writes files, FIFOs and character devices)";
-  if (S_ISSOCK(mode)) return "is a socket (rotavg writes files, FIFOs and character devices)";
-  return "is not a file, FIFO or character device";
+// What an output cannot be, as "a directory".
+std::string refused_kind(mode_t mode) {
+  const char* why = " (rotavg writes files, FIFOs and character devices)";
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISBLK(mode)) return std::string("a block device") + why;
+  if (S_ISSOCK(mode)) return std::string("a socket") + why;
+  return std::string("neither a file, a FIFO nor a character device");
 }
 
 struct Resolved {
@@ -136,7 +138,7 @@ Resolved resolve(const std::string& path) {
       return existing_file(path, real.get(), final_st, "the link's target ");
     }
     if (!S_ISFIFO(final_st.st_mode) && !S_ISCHR(final_st.st_mode))
-      fail(path, std::string("is a symbolic link to what ") + refused_kind(final_st.st_mode));
+      fail(path, "is a symbolic link to " + refused_kind(final_st.st_mode));
     st = final_st;
   }
   if (S_ISREG(st.st_mode)) return existing_file(path, path, st, "");
@@ -146,7 +148,7 @@ Resolved resolve(const std::string& path) {
     r.target = path;
     return r;
   }
-  fail(path, refused_kind(st.st_mode));
+  fail(path, "is " + refused_kind(st.st_mode));
 }
 
 // Creates a fresh, empty file `prefix + N + suffix`; returns its name.
