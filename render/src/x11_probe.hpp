@@ -3,8 +3,9 @@
 
 namespace rotavg::render::detail {
 
-// True when XOpenDisplay(DISPLAY) succeeds. VTK's X window aborts the process
-// when it cannot connect, so the x11 backend asks first.
+// True when XOpenDisplay(DISPLAY) succeeds (asked once per DISPLAY value).
+// VTK's X window aborts the process when it cannot connect, so the x11
+// backend asks first.
 bool x11_display_opens();
 
 }  // namespace rotavg::render::detail
