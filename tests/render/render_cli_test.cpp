@@ -257,6 +257,22 @@ TEST_F(RenderCli, DirectoryThatRefusesNewFilesIsAnError) {
   EXPECT_EQ(files(), 1u);
 }
 
+TEST_F(RenderCli, TheInputFileIsNotReplaced) {
+  const std::string before = [&] {
+    std::ifstream in(data_, std::ios::binary);
+    return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }();
+  expect_usage_error(data_ + " -o " + data_ + " --format png",
+                     "-o " + data_ + ": is the input file " + data_);
+  fs::create_symlink("case3.csv", dir_ + "/alias.png");
+  const Outcome r = run("render " + data_ + " -o " + dir_ + "/alias.png", dir_);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("is the input file"), std::string::npos) << r.output;
+  std::ifstream in(data_, std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),
+            before);
+}
+
 TEST_F(RenderCli, UnwritableDirectoryIsRefused) {
   if (::geteuid() == 0) GTEST_SKIP() << "root may write anywhere";
   fs::create_directory(dir_ + "/ro");

@@ -1,6 +1,8 @@
 // Parsing and checks of `rotavg render`'s option values.
 #include "cli/render/render_args.hpp"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -121,6 +123,15 @@ void check_output(const std::string& path) {
   } catch (const io::OutputError& e) {
     throw std::invalid_argument(std::string("-o ") + e.what());
   }
+}
+
+void check_not_input(const std::string& output, const std::string& input) {
+  struct stat out {
+  }, in{};
+  if (input == "-" || ::stat(output.c_str(), &out) != 0 || ::stat(input.c_str(), &in) != 0) return;
+  if (S_ISREG(out.st_mode) && out.st_dev == in.st_dev && out.st_ino == in.st_ino)
+    throw std::invalid_argument("-o " + output + ": is the input file " + input +
+                                " (the figure would replace the data)");
 }
 
 std::string check_title(const std::string& title) {

@@ -31,6 +31,9 @@ Camera parse_camera(const std::string& text);  // nine comma-separated numbers
 // writable directory, a link to one, a FIFO or a character device.
 void check_output(const std::string& path);
 
+// OUT must not be the data file FILE (same file, maybe through a link).
+void check_not_input(const std::string& output, const std::string& input);
+
 // The --title text, unless it is not UTF-8 or holds a control character.
 std::string check_title(const std::string& title);
 

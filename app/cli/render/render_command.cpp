@@ -83,6 +83,7 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   // "-": standard output, written in place like any FIFO or device.
   const std::string output = opt.output == "-" ? std::string("/dev/stdout") : opt.output;
   render_args::check_output(output);
+  render_args::check_not_input(output, input.path);
   if (backend == render::Backend::osmesa) render::install_osmesa_backend();
   try {
     render::check_backend(backend);
