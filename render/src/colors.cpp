@@ -35,8 +35,7 @@ ColorBy parse_color_by(std::string_view text, std::string* residual_method) {
   const std::string_view prefix = "residual:";
   if (text.substr(0, prefix.size()) == prefix) {
     const std::string id(text.substr(prefix.size()));
-    if (!find_method(id))
-      throw std::invalid_argument("unknown method '" + id + "' in --color-by " + std::string(text));
+    if (!find_method(id)) throw std::invalid_argument("unknown method '" + id + "' in residual:ID");
     if (residual_method) *residual_method = id;
     return ColorBy::residual;
   }

@@ -45,6 +45,16 @@ std::string basename_of(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// parse() with its std::invalid_argument prefixed by the option and value.
+template <typename F>
+auto named(const char* option, const std::string& value, F&& parse) {
+  try {
+    return parse();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string(option) + " " + value + ": " + e.what());
+  }
+}
+
 void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   // Everything that can be checked without the data is checked first.
   const render_args::Figure figure = render_args::figure_format(opt.formats, opt.output);
@@ -53,7 +63,9 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   const auto [width, height] = render_args::parse_size(opt.size);
   render::SceneOptions scene_options;
   scene_options.methods = render_args::parse_methods(opt.methods);
-  scene_options.color_by = render::parse_color_by(opt.color_by, &scene_options.residual_method);
+  scene_options.color_by = named("--color-by", opt.color_by, [&] {
+    return render::parse_color_by(opt.color_by, &scene_options.residual_method);
+  });
   scene_options.point_size =
       render_args::check_number("--point-size", opt.point_size, render::max_point_size, "pixels");
   scene_options.axis_length = render_args::check_number(
@@ -67,7 +79,8 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   scene_options.show_grid = !opt.no_grid;
   scene_options.show_legend = !opt.no_legend;
   scene_options.show_results_text = opt.results;
-  const render::Backend backend = render::parse_backend(opt.backend);
+  const render::Backend backend =
+      named("--backend", opt.backend, [&] { return render::parse_backend(opt.backend); });
   std::optional<render_args::Camera> camera;
   if (camera_given) camera = render_args::parse_camera(opt.camera);
   render::Scene scene;
