@@ -1,9 +1,10 @@
 // Headless rendering of a Scene: a clone of the scene is put into a window of
 // its own (OSMesa context or off-screen X window), rendered once, read back or
-// exported, and written atomically.
+// exported, and written through io::OutputFile.
 #include "rotavg/render/snapshot.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vtkGL2PSExporter.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -20,18 +21,18 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 
 #include "export_internals.hpp"
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/render/offscreen_context.hpp"
 #include "vector_fixups.hpp"
+#include "vtk_errors.hpp"
+#include "x11_probe.hpp"
 
 namespace rotavg::render {
 
@@ -65,13 +66,36 @@ const char* extension(Format format) {
   return "png";
 }
 
+void check_backend(Backend backend) {
+  if (backend == Backend::osmesa) {
+    if (!offscreen_context_factory())
+      throw std::runtime_error(
+          "the osmesa backend is not available in this program (it must link "
+          "rotavg::render_osmesa and call install_osmesa_backend())");
+    return;
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+    throw std::runtime_error(
+        "the x11 backend needs a display and DISPLAY is not set (use --backend osmesa, or "
+        "run under xvfb-run)");
+  if (!detail::x11_display_opens())
+    throw std::runtime_error("the x11 backend cannot connect to the X server at DISPLAY=" +
+                             std::string(display) + " (use --backend osmesa)");
+}
+
 namespace {
 
 void check_size(int width, int height) {
-  if (width < 1 || height < 1 || width > max_snapshot_size || height > max_snapshot_size)
-    throw std::invalid_argument("image size " + std::to_string(width) + "x" +
-                                std::to_string(height) + " is out of range (1 to " +
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width < min_snapshot_size || height < min_snapshot_size || width > max_snapshot_size ||
+      height > max_snapshot_size)
+    throw std::invalid_argument("image size " + size + " is out of range (" +
+                                std::to_string(min_snapshot_size) + " to " +
                                 std::to_string(max_snapshot_size) + " pixels per side)");
+  if (long(width) * long(height) > max_snapshot_pixels)
+    throw std::invalid_argument("image size " + size + " has more than " +
+                                std::to_string(max_snapshot_pixels) + " pixels (4096x4096) in all");
 }
 
 // The GL2PS exporter's background pass on its own (it is protected there).
@@ -109,13 +133,9 @@ class Frame {
  public:
   Frame(const Scene& scene, int width, int height, Backend backend) : scene_(scene.clone()) {
     check_size(width, height);
+    check_backend(backend);
     if (backend == Backend::osmesa) {
-      const auto factory = offscreen_context_factory();
-      if (!factory)
-        throw std::runtime_error(
-            "the osmesa backend is not available in this program (it must link "
-            "rotavg::render_osmesa and call install_osmesa_backend())");
-      context_ = factory(width, height);
+      context_ = offscreen_context_factory()(width, height);
       auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
       window->SetOwnContext(false);
       window->SetIsCurrent(true);
@@ -126,11 +146,6 @@ class Frame {
         throw std::runtime_error("osmesa: VTK could not initialise OpenGL in the OSMesa context");
       window_ = window;
     } else {
-      const char* display = std::getenv("DISPLAY");
-      if (!display || !*display)
-        throw std::runtime_error(
-            "the x11 backend needs a display and DISPLAY is not set (use --backend osmesa, or "
-            "run under xvfb-run)");
       window_ = vtkSmartPointer<vtkRenderWindow>::New();
       window_->SetOffScreenRendering(1);
       window_->SetMultiSamples(0);
@@ -175,40 +190,12 @@ class Frame {
   vtkSmartPointer<vtkRenderWindow> window_;
 };
 
-std::string directory_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1);
-}
-
-// A temporary name next to `path`, created (and so known to be writable).
-std::string reserve_temp(const std::string& path, const char* ext) {
-  static std::atomic<unsigned> counter{0};
-  const auto slash = path.find_last_of('/');
-  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::string dir = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
-  if (base.empty()) throw std::runtime_error("cannot write '" + path + "': not a file name");
-  const std::string prefix =
-      dir + "." + base + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const std::string temp = prefix + "." + ext;
-  std::ofstream probe(temp, std::ios::binary | std::ios::trunc);
-  if (!probe)
-    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno) +
-                             " (directory " + directory_of(path) + ")");
-  probe.close();
-  return prefix;
-}
-
-void commit(const std::string& temp, const std::string& path) {
-  std::ifstream check(temp, std::ios::binary | std::ios::ate);
-  if (!check || check.tellg() <= 0) {
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': the exporter produced no output");
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
-  }
+// Moves a finished figure into place, unless the exporter wrote nothing.
+void commit(io::OutputFile& out) {
+  struct stat st {};
+  if (::stat(out.temp_path().c_str(), &st) != 0 || st.st_size <= 0)
+    throw io::OutputError(out.path() + ": the exporter produced no output");
+  out.commit();
 }
 
 std::string png_bytes(vtkImageData* image) {
@@ -260,41 +247,49 @@ Image to_image(vtkImageData* data, int width, int height) {
 }  // namespace
 
 Image detail::render_export_background(const Scene& scene, int width, int height, Backend backend) {
+  detail::VtkErrorsThrow errors;
   Frame frame(scene, width, height, backend);
-  return to_image(frame.background_pixels(), width, height);
+  Image image = to_image(frame.background_pixels(), width, height);
+  errors.check();
+  return image;
 }
 
 Image render_image(const Scene& scene, int width, int height, Backend backend) {
+  detail::VtkErrorsThrow errors;
   Frame frame(scene, width, height, backend);
-  return to_image(frame.pixels(), width, height);
+  Image image = to_image(frame.pixels(), width, height);
+  errors.check();
+  return image;
 }
 
 void render_png(const Scene& scene, int width, int height, const std::string& path,
                 Backend backend) {
   check_size(width, height);
-  const std::string temp = reserve_temp(path, "png") + ".png";
-  try {
+  io::OutputFile out(path, ".png");  // removes its temporary file on error
+  {
+    detail::VtkErrorsThrow errors;
     Frame frame(scene, width, height, backend);
     vtkNew<vtkPNGWriter> writer;
     writer->SetCompressionLevel(3);
-    writer->SetFileName(temp.c_str());
+    writer->SetFileName(out.temp_path().c_str());
     writer->SetInputData(frame.pixels());
     writer->Write();
-    if (writer->GetErrorCode() != 0) throw std::runtime_error("cannot write '" + path + "'");
-  } catch (...) {
-    std::remove(temp.c_str());
-    throw;
+    if (writer->GetErrorCode() != 0) throw io::OutputError(path + ": writing the PNG failed");
+    errors.check();
   }
-  commit(temp, path);
+  commit(out);
 }
 
 void export_vector(const Scene& scene, Format format, int width, int height,
                    const std::string& path, Backend backend) {
   if (format == Format::png) return render_png(scene, width, height, path, backend);
   check_size(width, height);
-  const std::string prefix = reserve_temp(path, extension(format));
-  const std::string temp = prefix + "." + extension(format);
-  try {
+  io::OutputFile out(path, std::string(".") + extension(format));
+  const std::string& temp = out.temp_path();
+  // GL2PS appends the extension itself.
+  const std::string prefix = temp.substr(0, temp.size() - std::strlen(extension(format)) - 1);
+  {
+    detail::VtkErrorsThrow errors;
     Frame frame(scene, width, height, backend);
     auto exporter = vtkSmartPointer<vtkGL2PSExporter>::New();
     exporter->SetRenderWindow(frame.window());
@@ -325,11 +320,9 @@ void export_vector(const Scene& scene, Format format, int width, int height,
       detail::repair_svg(temp, solid ? std::string() : png_bytes(background), p, width, height);
     }
     if (format == Format::pdf) detail::repair_pdf(temp);
-  } catch (...) {
-    std::remove(temp.c_str());
-    throw;
+    errors.check();
   }
-  commit(temp, path);
+  commit(out);
 }
 
 }  // namespace rotavg::render
