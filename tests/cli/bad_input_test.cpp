@@ -1,9 +1,12 @@
 // Bad input: exit code 2, a message naming file, line and column where they apply, and
 // nothing on stdout (so a script never mistakes an error for a result).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdio>
 #include <random>
 #include <regex>
+#include <tuple>
 
 #include "run_rotavg.hpp"
 
@@ -21,6 +24,12 @@ void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 
 std::string quat_file(const std::string& bad_row) { return "qw,qx,qy,qz\n1,0,0,0\n" + bad_row; }
 const std::string kIdentity = "1,0,0,0,1,0,0,0,1\n";
+
+std::string repeat(const std::string& s, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
 
 std::vector<BadCase> bad_cases() {
   return {
@@ -48,6 +57,54 @@ std::vector<BadCase> bad_cases() {
        "FILE:3:9:",
        {"--weights", "weight"}},
       {"no_such_weight_column", quat_file(""), "FILE.*nosuch", {"--weights", "nosuch"}},
+      // A first line with numbers is a data row, not a header to drop.
+      {"typo_in_first_row", "0.1,1O,0.2\n0.1,0.2,0.3\n", "FILE:1:5: malformed number '1O'", {}},
+      {"typo_in_first_row_quat",
+       "1,0,0,O\n1,0,0,0\n",
+       "FILE:1:7: malformed number 'O'",
+       {"--format", "quat-wxyz"}},
+      {"text_label_without_header",
+       "a,1,0,0,0\nb,0,1,0,0\n",
+       "FILE:1:1: malformed number 'a'.*--label 1",
+       {"--format", "quat-wxyz"}},
+      {"duplicate_header_name",
+       "qw,qx,qy,qz,QX\n1,0,0,0,0\n",
+       "FILE:1:13: duplicate column name 'QX'",
+       {}},
+      {"duplicate_weight_name",
+       "rx,ry,rz,weight,weight\n0,0,0,1,1\n",
+       "FILE:1:17: duplicate column name",
+       {"--weights", "weight"}},
+      // Angles of absurd magnitude, in every angle format.
+      {"euler_1e300",
+       "a1,a2,a3\n0,1e300,0\n",
+       "FILE:2:3: field 2 \\(a2\\): angle 1e\\+300 rad is too large",
+       {"--format", "euler-ZYX"}},
+      {"euler_degrees_1e8",
+       "10,20,30\n1e8,0,0\n",
+       "FILE:2:1: .*deg",
+       {"--format", "euler-zyx", "--degrees"}},
+      {"axis_angle_1e7", "ax,ay,az,angle\n0,0,1,1e7\n", "FILE:2:7: field 4 \\(angle\\)", {}},
+      {"rotvec_1e150", "rx,ry,rz\n1e150,0,0\n", "FILE:2:1: rotation vector of length", {}},
+      // All-zero weights: where the weight column is.
+      {"all_zero_weights",
+       "qw,qx,qy,qz,weight\n1,0,0,0,0\n1,0,0,0,0\n",
+       "FILE:1:13: every weight in column 'weight' is zero",
+       {"--weights", "weight"}},
+      {"all_zero_weights_numbered",
+       "0 0.1 0.2 0.3\n0 0 0 0\n",
+       "FILE:1:1: every weight",
+       {"--weights", "1"}},
+      // Binary anywhere: beyond the first 64 KiB, in comments.
+      {"nul_in_comment_after_64k",
+       quat_file(repeat("1,0,0,0\n", 20000) + std::string("# a\0b\n", 6)),
+       "FILE:20003:4: binary data \\(NUL byte\\)",
+       {}},
+      {"invalid_utf8_after_64k",
+       quat_file(repeat("1,0,0,0\n", 20000) + "1,0,0,0 # caf\xe9\n"),
+       "FILE:20003:14: binary data \\(invalid UTF-8\\)",
+       {}},
+      {"utf16", std::string("\xff\xfeq\0w\0", 6), "FILE:1:1: UTF-16", {}},
   };
 }
 
@@ -99,9 +156,42 @@ TEST(CliBadInputMisc, BinaryJunkFromFileAndStdin) {
 TEST(CliBadInputMisc, MissingFileAndDirectory) {
   TempDir dir;
   const std::string missing = (dir.path() / "no-such.csv").string();
-  expect_rejected(run_rotavg({"average", missing}), escape_regex(missing));
+  expect_rejected(run_rotavg({"average", missing}),
+                  escape_regex(missing) + ": cannot open: No such file");
   const std::string folder = dir.path().string();
-  expect_rejected(run_rotavg({"average", folder}), escape_regex(folder));
+  expect_rejected(run_rotavg({"average", folder}), escape_regex(folder) + ": is a directory");
+}
+
+// Endless devices end with exit 2 at their first block, not out of memory.
+TEST(CliBadInputMisc, EndlessDevices) {
+  expect_rejected(run_rotavg({"average", "/dev/zero"}),
+                  "^rotavg: /dev/zero:1:1: binary data \\(NUL byte\\), not a text table\n$");
+  expect_rejected(run_rotavg({"average", "/dev/urandom"}),
+                  "^rotavg: /dev/urandom:1:[0-9]+: binary data");
+  expect_rejected(run_rotavg({"average", "-"}, "/dev/zero"), "^rotavg: <stdin>:1:1: binary data");
+}
+
+// Through a real pipe: a line without end is refused once it passes 64 KiB,
+// junk after good rows at its line, and good data still reads.
+TEST(CliBadInputMisc, PipedInput) {
+  const auto run_shell = [](const std::string& producer) {
+    const std::string cmd = producer + " | " + ROTAVG_EXE + " average - --methods rva 2>&1";
+    FILE* p = ::popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    const int status = ::pclose(p);
+    return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, out);
+  };
+  auto [code, out] = run_shell("head -c 50000000 /dev/zero | tr '\\0' 1");
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_EQ(out, "rotavg: <stdin>:1:65537: line longer than 65536 bytes: not a rotation table\n");
+  std::tie(code, out) = run_shell("(printf 'rx,ry,rz\\n0,0,0.1\\n'; head -c 1000000 /dev/urandom)");
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex("^rotavg: <stdin>:3:[0-9]+: binary data"))) << out;
+  std::tie(code, out) = run_shell("cat " + dataset("case1.csv"));
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("-: 50 rotations, format quat-wxyz"), std::string::npos) << out;
 }
 
 TEST(CliBadInputMisc, UnknownFormatIsNamed) {
@@ -112,7 +202,8 @@ TEST(CliBadInputMisc, UnknownFormatIsNamed) {
 TEST(CliBadInputMisc, AllZeroWeights) {
   TempDir dir;
   const std::string path = dir.write("z.csv", "qw,qx,qy,qz,weight\n1,0,0,0,0\n1,0,0,0,0\n");
-  expect_rejected(run_rotavg({"average", path, "--weights", "weight"}), "zero");
+  expect_rejected(run_rotavg({"average", path, "--weights", "weight"}),
+                  escape_regex(path) + ":1:13: every weight in column 'weight' is zero");
 }
 
 // Within 1e-6 of unit length: normalised, with a warning that says where.

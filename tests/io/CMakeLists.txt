@@ -9,6 +9,11 @@ if(ROTAVG_TESTS)
     read_robustness_test.cpp
     read_large_test.cpp
     read_stdin_test.cpp
+    read_header_test.cpp
+    read_refusals_test.cpp
+    read_binary_test.cpp
+    read_stream_test.cpp
+    read_control_test.cpp
     input_options_test.cpp
     ${PROJECT_SOURCE_DIR}/app/cli/input_options.cpp)
   target_include_directories(rotavg_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)

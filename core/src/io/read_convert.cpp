@@ -1,6 +1,7 @@
 #include "read_convert.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 #include "read_text.hpp"
@@ -93,10 +94,48 @@ Verdict from_axis_angle(const Layout& layout, const double* c, Quat& out, std::s
   return Verdict::ok;
 }
 
+// An angle too large to mean a rotation (`value` as in the file, before --degrees).
+bool absurd_angle(const Layout& layout, double value, const char* what, std::string& message) {
+  if (std::abs(value * layout.angle_scale) <= kMaxAngle) return false;
+  message = std::string(what) + " " + number_text(value) +
+            (layout.angle_scale == 1.0 ? " rad" : " deg") +
+            " is too large to be a rotation angle (limit 1e6 rad, about 159155 turns)";
+  return true;
+}
+
 }  // namespace
 
 Verdict convert_row(const Layout& layout, const double* c, Quat& out, std::string& message,
-                    bool want_warning_text) {
+                    bool want_warning_text, int& component) {
+  component = -1;
+  switch (layout.format.kind) {
+    case Kind::euler:
+      for (int k = 0; k < 3; ++k) {
+        if (absurd_angle(layout, c[k], "angle", message)) {
+          component = k;
+          return Verdict::error;
+        }
+      }
+      break;
+    case Kind::axis_angle:
+      if (absurd_angle(layout, c[3], "angle", message)) {
+        component = 3;
+        return Verdict::error;
+      }
+      break;
+    case Kind::rotvec: {
+      // The angle is the vector's length (scaled first: the norm of 1e200 overflows).
+      const double scale = std::max({std::abs(c[0]), std::abs(c[1]), std::abs(c[2])});
+      const double angle =
+          scale == 0.0 ? 0.0 : scale * Vec3(c[0] / scale, c[1] / scale, c[2] / scale).norm();
+      if (absurd_angle(layout, angle, "rotation vector of length", message)) {
+        return Verdict::error;
+      }
+      break;
+    }
+    default:
+      break;
+  }
   Verdict v = Verdict::ok;
   switch (layout.format.kind) {
     case Kind::quat:

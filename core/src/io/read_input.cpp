@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "read_stream.hpp"
 #include "read_text.hpp"
 #include "rotavg/core/io/input_error.hpp"
 
@@ -27,9 +28,13 @@ class MemoryInput final : public Input {
     return offset < text_.size() ? text_.substr(offset, n) : std::string_view();
   }
   std::size_t parse(std::size_t begin, std::size_t end, long first_line, const Layout& layout,
-                    ChunkOutput& out) const override {
+                    ChunkOutput& out, Monitor* monitor) const override {
+    if (monitor != nullptr) monitor->check();
     parse_rows(text_.data() + begin, text_.data() + end, first_line, layout, out);
-    return out.stopped ? static_cast<std::size_t>(out.stopped - text_.data()) : end;
+    const std::size_t stop =
+        out.stopped ? static_cast<std::size_t>(out.stopped - text_.data()) : end;
+    if (monitor != nullptr) monitor->advance(stop - begin);
+    return stop;
   }
 
  private:
@@ -56,7 +61,7 @@ class FileInput final : public Input {
   }
 
   std::size_t parse(std::size_t begin, std::size_t end, long first_line, const Layout& layout,
-                    ChunkOutput& out) const override {
+                    ChunkOutput& out, Monitor* monitor) const override {
     // A block plus the longest line allowed carried over from the last one.
     std::vector<char> buffer(kBlockBytes + kMaxLineBytes + 2);
     std::size_t carry = 0;  // bytes of an incomplete line kept at the front
@@ -85,6 +90,7 @@ class FileInput final : public Input {
       }
       parse_rows(buffer.data(), buffer.data() + upto, out.next_line, layout, out);
       if (out.error) return end;
+      if (monitor != nullptr) monitor->advance(got);
       if (out.stopped) {
         const std::size_t at = block_start + static_cast<std::size_t>(out.stopped - buffer.data());
         out.stopped = nullptr;  // points into this buffer, which is going away
@@ -124,7 +130,7 @@ std::unique_ptr<Input> memory_input(std::string_view text) {
   return std::make_unique<MemoryInput>(text);
 }
 
-std::unique_ptr<Input> open_input(const std::string& path, const std::string& name) {
+OpenedInput open_input(const std::string& path, const std::string& name, const Monitor* monitor) {
   const bool std_in = path == "-";
   const int fd = std_in ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(name, 0, 0, std::string("cannot open: ") + std::strerror(errno));
@@ -136,26 +142,25 @@ std::unique_ptr<Input> open_input(const std::string& path, const std::string& na
     if (!std_in) ::close(fd);
     throw InputError(name, 0, 0, why);
   }
-  if (S_ISREG(st.st_mode)) {
+  OpenedInput opened;
+  // A regular file of size 0 may be one that the kernel makes up (/proc): read as a stream.
+  if (S_ISREG(st.st_mode) && st.st_size > 0) {
     ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
-    return std::make_unique<FileInput>(fd, !std_in, static_cast<std::size_t>(st.st_size), name);
+    opened.input =
+        std::make_unique<FileInput>(fd, !std_in, static_cast<std::size_t>(st.st_size), name);
+    return opened;
   }
-  // A pipe or terminal: read it all.
-  std::string text;
-  char chunk[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, chunk, sizeof chunk);
-    if (n == 0) break;
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = std::string("cannot read: ") + std::strerror(errno);
-      if (!std_in) ::close(fd);
-      throw InputError(name, 0, 0, why);
-    }
-    text.append(chunk, static_cast<std::size_t>(n));
+  StreamText stream;
+  try {
+    stream = read_stream(fd, name, monitor);
+  } catch (...) {
+    if (!std_in) ::close(fd);
+    throw;
   }
   if (!std_in) ::close(fd);
-  return std::make_unique<MemoryInput>(std::move(text));
+  opened.input = std::make_unique<MemoryInput>(std::move(stream.text));
+  opened.problem = std::move(stream.problem);
+  return opened;
 }
 
 }  // namespace rotavg::io::detail

@@ -35,6 +35,13 @@ bool all_digits(const std::string& s) {
   return true;
 }
 
+bool has_digit(const std::string& s) {
+  for (char c : s) {
+    if (c >= '0' && c <= '9') return true;
+  }
+  return false;
+}
+
 std::string too_long() {
   return "line longer than " + std::to_string(kMaxLineBytes) + " bytes: not a rotation table";
 }
@@ -105,23 +112,18 @@ class LayoutBuilder {
     if (!fields) throw InputError(file_, first->line, err.column, err.message);
     fields_ = std::move(*fields);
 
-    // A header has a non-numeric field; a label column given by number holds
-    // text in every row, so it does not count.
-    const long label_number =
-        all_digits(options_.label_column) ? std::stol(options_.label_column) : 0;
-    for (std::size_t i = 0; i < fields_.size(); ++i) {
-      const std::string& t = fields_[i].text;
-      if (static_cast<long>(i) + 1 != label_number && !t.empty() && !is_number(t)) header_ = true;
-    }
+    header_ = is_header();
     where_ = first->line;
     if (header_) {
       layout_.header_line = first->line;
       layout_.data_offset = std::min(first->end + 1, text.size());
       layout_.data_line = first->line + 1;
       for (const LineField& f : fields_) names_.push_back(lower(f.text));
+      refuse_duplicate_names();
     } else {
       layout_.data_offset = first->begin;
       layout_.data_line = first->line;
+      refuse_text_in_first_row();
     }
     layout_.columns.resize(fields_.size());
     for (std::size_t i = 0; i < fields_.size(); ++i) {  // until set_role names them
@@ -134,7 +136,11 @@ class LayoutBuilder {
     if (weight_col_ >= 0 && weight_col_ == label_col_) {
       throw InputError(file_, where_, 0, "the weight and the label column are the same");
     }
-    if (weight_col_ >= 0) set_role(weight_col_, Column::Role::weight, 0, "weight");
+    if (weight_col_ >= 0) {
+      set_role(weight_col_, Column::Role::weight, 0, "weight");
+      layout_.weight_line = where_;
+      layout_.weight_field_column = fields_[static_cast<std::size_t>(weight_col_)].column;
+    }
     if (label_col_ >= 0) set_role(label_col_, Column::Role::label, 0, "label");
     layout_.weighted = weight_col_ >= 0;
     layout_.labelled = label_col_ >= 0;
@@ -156,6 +162,72 @@ class LayoutBuilder {
                            "euler-<seq> such as euler-ZYX intrinsic or euler-zyx extrinsic)");
     }
     return f;
+  }
+
+  // The label column given by number holds text in every row.
+  long label_number() const {
+    return all_digits(options_.label_column) ? std::stol(options_.label_column) : 0;
+  }
+
+  // Whether `name` (lower case) is a column name rotavg knows, or one the
+  // options name.
+  bool known_name(const std::string& name) const {
+    if (name.empty()) return false;
+    if (name == "weight" || name == "label" || name == "time") return true;
+    for (const std::string* spec : {&options_.weights_column, &options_.label_column}) {
+      if (!all_digits(*spec) && name == lower(*spec)) return true;
+    }
+    for (Kind kind : {Kind::matrix, Kind::quat, Kind::rotvec, Kind::axis_angle, Kind::euler}) {
+      for (const std::vector<std::string>& accepted : component_names(kind)) {
+        for (const std::string& a : accepted) {
+          if (name == a) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // The first content line is a header when its fields look like names: one
+  // of them is a known column name, or none of them reads as a number. A
+  // first row with one typo (`1O` for `10`) is a data row, and its bad field
+  // an error, not a header silently dropped.
+  bool is_header() const {
+    bool text = false, number = false;
+    for (std::size_t i = 0; i < fields_.size(); ++i) {
+      const std::string& t = fields_[i].text;
+      if (static_cast<long>(i) + 1 == label_number() || t.empty()) continue;
+      if (known_name(lower(t))) return true;
+      (is_number(t) ? number : text) = true;
+    }
+    return text && !number;
+  }
+
+  void refuse_duplicate_names() const {
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+      for (std::size_t j = 0; j < i && !names_[i].empty(); ++j) {
+        if (names_[j] == names_[i]) {
+          throw InputError(file_, where_, fields_[i].column,
+                           "duplicate column name " + quoted_snippet(fields_[i].text) +
+                               " (also column " + std::to_string(j + 1) + "): which one is meant?");
+        }
+      }
+    }
+  }
+
+  // No header: every field but the label column must be a number (or empty,
+  // which the row parser reports as a missing number).
+  void refuse_text_in_first_row() const {
+    for (std::size_t i = 0; i < fields_.size(); ++i) {
+      const std::string& t = fields_[i].text;
+      if (static_cast<long>(i) + 1 == label_number() || t.empty() || is_number(t)) continue;
+      throw InputError(
+          file_, where_, fields_[i].column,
+          "malformed number " + quoted_snippet(t) + " in field " + std::to_string(i + 1) +
+              " (the line has numbers, so it is a data row, not a header" +
+              (has_digit(t)
+                   ? ")"
+                   : "; --label " + std::to_string(i + 1) + " reads the field as a label)"));
+    }
   }
 
   // Column index named by --weights/--label: a header name or a 1-based number.

@@ -6,6 +6,8 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <deque>
@@ -17,6 +19,7 @@
 #include "read_format.hpp"
 #include "read_input.hpp"
 #include "read_layout.hpp"
+#include "read_monitor.hpp"
 #include "read_rows.hpp"
 #include "read_text.hpp"
 
@@ -91,13 +94,14 @@ void attach(Piece& piece, Quat* rotations, double* weights, std::size_t capacity
   if (layout.labelled) piece.out.labels.reserve(std::min<std::size_t>(capacity, 1 << 16));
 }
 
-void parse_range(const detail::Input& input, Range& r, const Layout& layout) {
+void parse_range(const detail::Input& input, Range& r, const Layout& layout,
+                 detail::Monitor* monitor) {
   try {
     std::size_t begin = r.begin;
     long line = r.first_line;
     Piece* piece = &r.pieces.front();
     for (;;) {
-      const std::size_t stop = input.parse(begin, r.end, line, layout, piece->out);
+      const std::size_t stop = input.parse(begin, r.end, line, layout, piece->out, monitor);
       if (piece->out.error || stop >= r.end) break;
       // Out of room: the rest goes to a piece of its own, sized from what was seen.
       const double seen = (static_cast<double>(piece->out.rows) + 1.0) /
@@ -134,8 +138,22 @@ std::size_t next_line_start(const detail::Input& input, std::size_t offset) {
   return input.size();
 }
 
+// All weights zero: nothing to average, said where the weight column is.
+void refuse_zero_weights(const RotationSet& set, const Layout& layout, const std::string& name) {
+  for (double w : set.weights) {
+    if (w != 0.0) return;
+  }
+  std::string column = "weight";
+  for (const detail::Column& c : layout.columns) {
+    if (c.role == detail::Column::Role::weight) column = c.name;
+  }
+  throw InputError(name, layout.weight_line, layout.weight_field_column,
+                   "every weight in column '" + column + "' is zero: nothing to average");
+}
+
 ReadResult read_input(const detail::Input& input, const std::string& name,
-                      const ReadOptions& options) {
+                      const ReadOptions& options, detail::Monitor* monitor) {
+  if (monitor != nullptr) monitor->set_total(input.size());
   // The first lines: binary junk, then the header and what the columns mean.
   std::string scratch;
   std::size_t want = kPrefixBytes;
@@ -152,6 +170,12 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
   }
   detail::Warnings warnings;
   const Layout layout = detail::make_layout(text, name, options, warnings);
+  if (layout.data_offset > detail::kBinaryCheckBytes) {  // long comments before the data
+    const std::string_view head = text.substr(0, layout.data_offset);
+    if (const std::optional<detail::Diag> bin = detail::find_binary(head, head.size())) {
+      throw InputError(name, bin->line, bin->column, bin->message);
+    }
+  }
 
   // One range, or two split at a line start near the middle.
   std::deque<Range> ranges(1);
@@ -191,18 +215,27 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
            layout.weighted ? set.weights.data() + base[i] : nullptr, base[i + 1] - base[i], layout);
   }
   std::thread other;
+  std::atomic<bool> second_done{false};
   if (ranges.size() == 2) {
     try {
-      other = std::thread(parse_range, std::cref(input), std::ref(ranges[1]), std::cref(layout));
+      other = std::thread([&] {
+        parse_range(input, ranges[1], layout, monitor);
+        second_done.store(true);
+      });
     } catch (const std::system_error&) {
       // No thread to be had: the second half after the first, on this one.
     }
   }
-  parse_range(input, ranges[0], layout);
+  parse_range(input, ranges[0], layout, monitor);
   if (other.joinable()) {
+    // Progress goes on being reported while the second half finishes.
+    while (monitor != nullptr && !second_done.load()) {
+      monitor->report();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
     other.join();
   } else if (ranges.size() == 2) {
-    parse_range(input, ranges[1], layout);
+    parse_range(input, ranges[1], layout, monitor);
   }
 
   // The first problem in file order; the second half numbered its lines from 1.
@@ -227,6 +260,7 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
     for (const Piece& p : r.pieces) rows += p.out.rows;
   }
   if (rows == 0) throw InputError(name, 0, 0, "empty input (no data rows)");
+  if (monitor != nullptr) monitor->check();
   if (one_piece_each) {
     // Close the gap the first half left unused.
     std::size_t at = 0;
@@ -261,6 +295,7 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
     set.rotations.swap(all);
     set.weights.swap(all_weights);
   }
+  if (layout.weighted) refuse_zero_weights(set, layout, name);
   if (layout.labelled) {
     set.labels.reserve(rows);
     for (Range& r : ranges) {
@@ -278,14 +313,29 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
 
 ReadResult parse_rotations(std::string_view text, const std::string& name,
                            const ReadOptions& options) {
-  ReadResult r = read_input(*detail::memory_input(text), name, options);
+  ReadResult r = read_input(*detail::memory_input(text), name, options, nullptr);
   r.path = name;
   return r;
 }
 
-ReadResult read_rotations(const std::string& path, const ReadOptions& options) {
+ReadResult read_rotations(const std::string& path, const ReadOptions& options,
+                          const ReadControl& control) {
   const std::string name = path == "-" ? "<stdin>" : path;
-  ReadResult r = read_input(*detail::open_input(path, name), name, options);
+  detail::Monitor monitor(control);
+  monitor.check();
+  detail::OpenedInput opened = detail::open_input(path, name, &monitor);
+  if (opened.problem) {
+    // A stream that turned bad: a problem in the lines before it comes first.
+    const detail::Diag& p = *opened.problem;
+    try {
+      read_input(*opened.input, name, options, &monitor);
+    } catch (const InputError& e) {
+      if (e.line > 0 && e.line < p.line) throw;
+    }
+    throw InputError(name, p.line, p.column, p.message);
+  }
+  ReadResult r = read_input(*opened.input, name, options, &monitor);
+  monitor.finish();
   r.path = path;
   return r;
 }

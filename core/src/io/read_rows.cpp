@@ -108,6 +108,14 @@ class RowParser {
     return malformed(i, start);
   }
 
+  std::size_t field_of_component(int component) const {
+    for (std::size_t i = 0; i < layout_.columns.size(); ++i) {
+      const Column& c = layout_.columns[i];
+      if (c.role == Column::Role::component && c.component == component) return i;
+    }
+    return 0;
+  }
+
   // Fields after the expected ones, for the message.
   std::size_t extra_fields(const char* p) const {
     std::size_t n = 0;
@@ -126,6 +134,7 @@ class RowParser {
   // Parses the row starting at p; returns its newline (or the end), nullptr on error.
   const char* parse_row(const char* p) {
     double comp[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    const char* comp_at[9] = {};
     double weight = 1.0;
     FieldText label;
     const char* rotation_at = nullptr;
@@ -153,6 +162,7 @@ class RowParser {
         }
         if (col.role == Column::Role::component) {
           comp[col.component] = v;
+          comp_at[col.component] = start;
           if (rotation_at == nullptr) rotation_at = start;
         } else if (v < 0.0) {
           return fail(start, "negative weight " + number_text(v) + " in " + field_name(i));
@@ -197,8 +207,14 @@ class RowParser {
 
     Quat q;
     std::string message;
-    const Verdict verdict = convert_row(layout_, comp, q, message, out_.warnings.wants_text());
-    if (verdict == Verdict::error) return fail(rotation_at, message);
+    int component = -1;
+    const Verdict verdict =
+        convert_row(layout_, comp, q, message, out_.warnings.wants_text(), component);
+    if (verdict == Verdict::error) {
+      const char* at = component >= 0 ? comp_at[component] : rotation_at;
+      if (component >= 0) message = field_name(field_of_component(component)) + ": " + message;
+      return fail(at, message);
+    }
     if (verdict == Verdict::warning) {
       if (out_.warnings.wants_text()) {
         out_.warnings.add(line_, column(rotation_at), std::move(message));
@@ -232,7 +248,20 @@ class RowParser {
 
 void parse_rows(const char* begin, const char* end, long first_line, const Layout& layout,
                 ChunkOutput& out) {
-  RowParser(begin, end, first_line, layout, out).run();
+  // NUL bytes and invalid UTF-8 anywhere, comments included: the rows before
+  // the line that has them, then the error (an earlier problem comes first).
+  const char* bad = find_binary_byte(begin, end);
+  if (bad == nullptr) {
+    RowParser(begin, end, first_line, layout, out).run();
+    return;
+  }
+  const char* line_start = bad;
+  while (line_start > begin && line_start[-1] != '\n') --line_start;
+  RowParser(begin, line_start, first_line, layout, out).run();
+  if (out.error || out.stopped) return;
+  Diag d = position_of(line_start, bad, out.next_line);
+  d.message = binary_message(bad);
+  out.error = std::move(d);
 }
 
 }  // namespace rotavg::io::detail

@@ -211,26 +211,65 @@ Diag position_of(const char* begin, const char* at, long first_line) {
   return d;
 }
 
-std::optional<Diag> find_binary(std::string_view text) {
+const char* find_binary_byte(const char* begin, const char* end, bool end_is_final,
+                             const char** cut) {
+  const char* p = begin;
+  if (cut != nullptr) *cut = nullptr;
+  for (;;) {
+#if defined(__SSE2__)
+    // 64 bytes at a time: any byte with its top bit set or equal to zero.
+    const __m128i zero = _mm_setzero_si128();
+    while (end - p >= 64) {
+      const auto* v = reinterpret_cast<const __m128i*>(p);
+      const __m128i a = _mm_loadu_si128(v), b = _mm_loadu_si128(v + 1);
+      const __m128i c = _mm_loadu_si128(v + 2), d = _mm_loadu_si128(v + 3);
+      const __m128i high = _mm_or_si128(_mm_or_si128(a, b), _mm_or_si128(c, d));
+      const __m128i nul =
+          _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(a, zero), _mm_cmpeq_epi8(b, zero)),
+                       _mm_or_si128(_mm_cmpeq_epi8(c, zero), _mm_cmpeq_epi8(d, zero)));
+      if (_mm_movemask_epi8(_mm_or_si128(high, nul)) != 0) break;
+      p += 64;
+    }
+#endif
+    const char* stop = std::min(end, p + 64);
+    while (p < stop && static_cast<unsigned char>(*p) - 1u < 0x7Fu) ++p;  // 0x01..0x7F
+    if (p == end) return nullptr;
+    if (p == stop) continue;
+    if (*p == '\0') return p;
+    const std::string_view rest(p, static_cast<std::size_t>(end - p));
+    const int len = utf8_sequence(rest, 0);
+    if (len == 0) return p;
+    if (len < 0) {
+      if (end_is_final) return p;
+      if (cut != nullptr) *cut = p;
+      return nullptr;
+    }
+    p += len;
+  }
+}
+
+std::string binary_message(const char* at) {
+  return *at == '\0' ? "binary data (NUL byte), not a text table"
+                     : "binary data (invalid UTF-8), not a text table";
+}
+
+std::optional<Diag> find_binary(std::string_view text, std::size_t limit) {
   if (text.substr(0, 2) == "\xFF\xFE" || text.substr(0, 2) == "\xFE\xFF") {
     return Diag{1, 1, "UTF-16 text: save it as UTF-8 (or ASCII)"};
   }
-  const std::size_t n = std::min(text.size(), kBinaryCheckBytes);
-  for (std::size_t i = 0; i < n;) {
-    if (text[i] == '\0') {
-      Diag d = position_of(text.data(), text.data() + i, 1);
-      d.message = "binary data (NUL byte), not a text table";
-      return d;
-    }
-    const int len = utf8_sequence(text, i);
-    if (len <= 0) {  // invalid, or a sequence cut off by the end of the text
-      Diag d = position_of(text.data(), text.data() + i, 1);
-      d.message = "binary data (invalid UTF-8), not a text table";
-      return d;
-    }
-    i += static_cast<std::size_t>(len);
+  const std::size_t n = std::min(text.size(), limit);
+  // A sequence cut off at `limit` is complete in the text beyond it.
+  const char* cut = nullptr;
+  const char* bad = find_binary_byte(text.data(), text.data() + n, n == text.size(),
+                                     n < text.size() ? &cut : nullptr);
+  if (bad == nullptr && cut != nullptr) {
+    const char* e = std::min(text.data() + text.size(), cut + 4);
+    bad = find_binary_byte(cut, e, e == text.data() + text.size());
   }
-  return std::nullopt;
+  if (bad == nullptr) return std::nullopt;
+  Diag d = position_of(text.data(), bad, 1);
+  d.message = binary_message(bad);
+  return d;
 }
 
 }  // namespace rotavg::io::detail

@@ -67,9 +67,19 @@ std::string quoted_snippet(std::string_view text);
 std::string number_text(double v);
 
 bool valid_utf8(std::string_view text);
-// NUL bytes or invalid UTF-8 in the first kBinaryCheckBytes: the position and
-// what was found.
-std::optional<Diag> find_binary(std::string_view text);
+
+// The first byte in [begin, end) that makes the text binary (a NUL byte or
+// the start of invalid UTF-8), or nullptr. Plain ASCII is skipped 64 bytes
+// at a time; only bytes >= 0x80 are decoded. A sequence cut off by `end`
+// counts as invalid only when `end_is_final` (else the caller feeds it again
+// with the rest; `*cut` then points at it).
+const char* find_binary_byte(const char* begin, const char* end, bool end_is_final = true,
+                             const char** cut = nullptr);
+// What find_binary_byte found at `at`, as a message.
+std::string binary_message(const char* at);
+// UTF-16 byte order marks at the start, then NUL bytes or invalid UTF-8 in the
+// first `limit` bytes: the position and what was found.
+std::optional<Diag> find_binary(std::string_view text, std::size_t limit = kBinaryCheckBytes);
 
 // Number of '\n' in [begin, end), 16 bytes at a time.
 std::size_t count_newlines(const char* begin, const char* end);

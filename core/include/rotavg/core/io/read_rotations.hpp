@@ -4,6 +4,9 @@
 // Every problem with the input is an InputError naming file, line and column.
 #pragma once
 
+#include <atomic>
+#include <functional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,6 +24,23 @@ struct ReadOptions {
   bool orthonormalize = false;  // project non-orthonormal matrices onto the nearest rotation
 };
 
+// Watching a read from another thread (the GUI's loading thread and its
+// Cancel button). Both members are optional.
+struct ReadControl {
+  // The fraction of the input read so far, in [0, 1]; called now and then,
+  // only on the thread that called read_rotations. A pipe's size is unknown:
+  // it gets 0 until the end.
+  std::function<void(double)> progress;
+  // Once true (set from any thread), read_rotations stops within a block of
+  // the input, or within 0.1 s of waiting on a pipe, and throws ReadCancelled.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// The read was cancelled through ReadControl::cancel. Not an InputError.
+struct ReadCancelled : std::runtime_error {
+  ReadCancelled() : std::runtime_error("cancelled") {}
+};
+
 struct ReadResult {
   RotationSet set;
   std::string path;                   // as given ("-" for stdin)
@@ -28,8 +48,11 @@ struct ReadResult {
   std::vector<std::string> warnings;  // "FILE:LINE:COLUMN: ..."; many collapse into a count
 };
 
-// Reads a file; "-" reads standard input. Throws InputError.
-ReadResult read_rotations(const std::string& path, const ReadOptions& options = {});
+// Reads a file; "-" reads standard input. Throws InputError (ReadCancelled
+// when `control` cancels). This is the one reader: the command line, the GUI
+// and the tests all load data sets through it.
+ReadResult read_rotations(const std::string& path, const ReadOptions& options = {},
+                          const ReadControl& control = {});
 // Parses text already in memory; `name` stands for the file in messages.
 ReadResult parse_rotations(std::string_view text, const std::string& name,
                            const ReadOptions& options = {});
