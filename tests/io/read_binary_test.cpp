@@ -78,6 +78,8 @@ TEST(ReadBinary, InComments) {
   std::string head;
   for (int i = 0; i < 8000; ++i) head += "# padding\n";
   expect_binary_at(head + "# \0\n"s + "rx,ry,rz\n" + kRow, 8001, 3);
+  // ... or a first data row there: binary, not a malformed number.
+  expect_binary_at(head + "0.1,0.2,\0\n"s + kRow, 8001, 9);
 }
 
 // Large enough for two threads and many 256 KiB blocks.

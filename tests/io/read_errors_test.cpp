@@ -81,13 +81,13 @@ TEST(ReadErrors, BinaryJunk) {
 
 TEST(ReadErrors, HugeLines) {
   const std::string pad(70000, ' ');
-  expect_at(error_of(std::string(kHead) + "1,0,0,0" + pad + "\n"), 2, 0, "line longer than");
-  expect_at(error_of("qw,qx,qy,qz" + pad + "\n1,0,0,0\n"), 1, 0, "line longer than");
+  expect_at(error_of(std::string(kHead) + "1,0,0,0" + pad + "\n"), 2, 65537, "line longer than");
+  expect_at(error_of("qw,qx,qy,qz" + pad + "\n1,0,0,0\n"), 1, 65537, "line longer than");
   // Comment lines too: no table has them.
-  expect_at(error_of("#" + std::string(100000, 'c') + "\n" + kHead + "1,0,0,0\n"), 1, 0,
+  expect_at(error_of("#" + std::string(100000, 'c') + "\n" + kHead + "1,0,0,0\n"), 1, 65537,
             "line longer than");
-  expect_at(error_of(std::string(kHead) + "1,0,0,0\n#" + pad + "\n"), 3, 0, "line longer than");
-  expect_at(error_of(std::string(kHead) + "1,0,0,0\n" + pad + "\n1,0,0,0\n"), 3, 0,
+  expect_at(error_of(std::string(kHead) + "1,0,0,0\n#" + pad + "\n"), 3, 65537, "line longer than");
+  expect_at(error_of(std::string(kHead) + "1,0,0,0\n" + pad + "\n1,0,0,0\n"), 3, 65537,
             "line longer than");
 }
 

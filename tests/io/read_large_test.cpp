@@ -176,7 +176,8 @@ TEST(ReadLargeFile, ErrorsNameTheSameLineAsInMemory) {
   const std::string needle = "\nrow" + std::to_string(kRows / 2) + ",";
   text.insert(text.find(needle) + 1, std::string(300000, ' '));
   const std::string err = error_reading_file(text);
-  EXPECT_EQ(err.rfind(":" + std::to_string(b.line_of_row[kRows / 2]) + ": line longer than", 0), 0u)
+  EXPECT_EQ(
+      err.rfind(":" + std::to_string(b.line_of_row[kRows / 2]) + ":65537: line longer than", 0), 0u)
       << err;
 }
 

@@ -78,9 +78,7 @@ class FileInput final : public Input {
         const char* nl = static_cast<const char*>(memrchr(buffer.data(), '\n', have));
         if (nl == nullptr) {
           if (have > kMaxLineBytes) {
-            out.error = Diag{out.next_line, 0,
-                             "line longer than " + std::to_string(kMaxLineBytes) +
-                                 " bytes: not a rotation table"};
+            out.error = Diag{out.next_line, kTooLongColumn, too_long_message()};
             return end;
           }
           carry = have;

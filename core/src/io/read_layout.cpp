@@ -42,10 +42,6 @@ bool has_digit(const std::string& s) {
   return false;
 }
 
-std::string too_long() {
-  return "line longer than " + std::to_string(kMaxLineBytes) + " bytes: not a rotation table";
-}
-
 struct ContentLine {
   std::size_t begin = 0, end = 0;  // byte offsets, end at the newline
   long line = 0;
@@ -61,7 +57,7 @@ std::optional<ContentLine> first_content_line(std::string_view text, const std::
     std::size_t p = pos;
     while (p < end && is_blank(text[p])) ++p;
     if (p < end && text[p] != '#') return ContentLine{pos, end, line};
-    if (end - pos > kMaxLineBytes) throw InputError(file, line, 0, too_long());
+    if (end - pos > kMaxLineBytes) throw InputError(file, line, kTooLongColumn, too_long_message());
     pos = end + 1;
   }
   return std::nullopt;
@@ -103,7 +99,7 @@ class LayoutBuilder {
     const std::optional<ContentLine> first = first_content_line(text, file_);
     if (!first) throw InputError(file_, 0, 0, "empty input (no data rows)");
     if (first->end - first->begin > kMaxLineBytes)
-      throw InputError(file_, first->line, 0, too_long());
+      throw InputError(file_, first->line, kTooLongColumn, too_long_message());
     const std::string_view line = text.substr(first->begin, first->end - first->begin);
     layout_.dialect = dialect_of(line);
     Diag err;
@@ -224,7 +220,7 @@ class LayoutBuilder {
           file_, where_, fields_[i].column,
           "malformed number " + quoted_snippet(t) + " in field " + std::to_string(i + 1) +
               " (the line has numbers, so it is a data row, not a header" +
-              (has_digit(t)
+              (has_digit(t) || i > 0
                    ? ")"
                    : "; --label " + std::to_string(i + 1) + " reads the field as a label)"));
     }
@@ -428,19 +424,25 @@ class LayoutBuilder {
 
 }  // namespace
 
-bool has_first_content_line(std::string_view prefix) {
+std::size_t first_content_line_end(std::string_view prefix) {
   std::size_t pos = 0;
   while (pos < prefix.size()) {
     const void* nl = std::memchr(prefix.data() + pos, '\n', prefix.size() - pos);
-    if (nl == nullptr) return prefix.size() - pos > kMaxLineBytes;  // make_layout reports it
+    if (nl == nullptr) {  // a line too long is reported by make_layout
+      return prefix.size() - pos > kMaxLineBytes ? prefix.size() : std::string_view::npos;
+    }
     const auto end = static_cast<std::size_t>(static_cast<const char*>(nl) - prefix.data());
-    if (end - pos > kMaxLineBytes) return true;
+    if (end - pos > kMaxLineBytes) return end + 1;
     std::size_t p = pos;
     while (p < end && is_blank(prefix[p])) ++p;
-    if (p < end && prefix[p] != '#') return true;
+    if (p < end && prefix[p] != '#') return end + 1;
     pos = end + 1;
   }
-  return false;
+  return std::string_view::npos;
+}
+
+bool has_first_content_line(std::string_view prefix) {
+  return first_content_line_end(prefix) != std::string_view::npos;
 }
 
 Layout make_layout(std::string_view text, const std::string& file, const ReadOptions& options,

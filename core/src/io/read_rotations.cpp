@@ -165,7 +165,12 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
   }
   const std::size_t bom = prefix.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   const std::string_view text = prefix.substr(bom);
-  if (const std::optional<detail::Diag> bin = detail::find_binary(text)) {
+  // The first 64 KiB, and all lines up to the first content line (which
+  // make_layout reads): binary junk is called that, not a malformed header.
+  const std::size_t first_end = detail::first_content_line_end(text);
+  const std::size_t checked =
+      std::max(detail::kBinaryCheckBytes, first_end == std::string_view::npos ? 0 : first_end);
+  if (const std::optional<detail::Diag> bin = detail::find_binary(text, checked)) {
     throw InputError(name, bin->line, bin->column, bin->message);
   }
   detail::Warnings warnings;

@@ -40,17 +40,13 @@ class RowParser {
         q = parse_row(d_.whitespace() ? q : p);
         if (q == nullptr) return;
       } else if (static_cast<std::size_t>(q - p) > kMaxLineBytes) {  // blank or comment
-        fail(nullptr, too_long());
+        fail(line_start_ + kMaxLineBytes, too_long_message());
         return;
       }
       p = q < end_ ? q + 1 : end_;
       ++line_;
     }
     out_.next_line = line_;
-  }
-
-  static std::string too_long() {
-    return "line longer than " + std::to_string(kMaxLineBytes) + " bytes: not a rotation table";
   }
 
  private:
@@ -202,7 +198,7 @@ class RowParser {
     }
     if (p < end_ && *p == '#') p = line_end(p);
     if (static_cast<std::size_t>(p - line_start_) > kMaxLineBytes) {
-      return fail(nullptr, too_long());
+      return fail(line_start_ + kMaxLineBytes, too_long_message());
     }
 
     Quat q;

@@ -33,9 +33,7 @@ std::optional<Diag> StreamChecker::check(std::string_view text, bool final) {
       const char* line_end = nl ? static_cast<const char*>(nl) : upto;
       if (static_cast<std::size_t>(line_end - begin) - line_start_ > kMaxLineBytes) {
         checked_ = static_cast<std::size_t>(line_end - begin);
-        return Diag{
-            line_, static_cast<long>(kMaxLineBytes) + 1,
-            "line longer than " + std::to_string(kMaxLineBytes) + " bytes: not a rotation table"};
+        return Diag{line_, kTooLongColumn, too_long_message()};
       }
       if (nl == nullptr) break;
       ++line_;

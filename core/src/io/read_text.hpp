@@ -14,6 +14,11 @@ namespace rotavg::io::detail {
 
 // No legitimate rotation row comes near this; longer means the file is not a table.
 constexpr std::size_t kMaxLineBytes = 64 * 1024;
+// "line longer than ...": the column is the first byte beyond the limit.
+constexpr long kTooLongColumn = static_cast<long>(kMaxLineBytes) + 1;
+inline std::string too_long_message() {
+  return "line longer than " + std::to_string(kMaxLineBytes) + " bytes: not a rotation table";
+}
 // Bytes at the start checked for NUL and invalid UTF-8.
 constexpr std::size_t kBinaryCheckBytes = 64 * 1024;
 
