@@ -7,13 +7,15 @@ endif()
 find_package(Qt6 REQUIRED COMPONENTS Test)
 
 add_executable(rotavg_widgets_tests
-    test_main.cpp gui_test_util.cpp loader_test.cpp window_test.cpp view_test.cpp
+    test_main.cpp gui_test_util.cpp corpus_test.cpp window_test.cpp view_test.cpp
     dialogs_test.cpp)
 target_link_libraries(rotavg_widgets_tests PRIVATE rotavg::widgets Qt6::Test GTest::gtest)
 set_target_properties(rotavg_widgets_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(rotavg_widgets_tests PRIVATE
     ROTAVG_CLI="$<TARGET_FILE:rotavg>"
-    ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets")
+    ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets"
+    ROTAVG_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
+target_include_directories(rotavg_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
 add_dependencies(rotavg_widgets_tests rotavg)
 # Every test (and the discovery run) goes through the display wrapper.
 set_target_properties(rotavg_widgets_tests PROPERTIES

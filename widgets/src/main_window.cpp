@@ -313,10 +313,10 @@ void MainWindow::open_file(const QString& path, const io::ReadOptions& options) 
       auto data = std::make_shared<Dataset>();
       data->options = options;
       // Loading is 70 % of the bar, the methods the rest.
-      data->input = load_rotations(p, options, [&](double f) {
-        permille->store(int(std::lround(700 * f)));
-        return !cancel->load();
-      });
+      io::ReadControl control;  // the core reader, as `rotavg average` reads
+      control.cancel = cancel.get();
+      control.progress = [&](double f) { permille->store(int(std::lround(700 * f))); };
+      data->input = io::read_rotations(p, options, control);
       stage->store(1);
       data->results = compute_methods(all_method_ids(), data->input.set, [&](double f) {
         permille->store(700 + int(std::lround(280 * f)));
@@ -329,6 +329,8 @@ void MainWindow::open_file(const QString& path, const io::ReadOptions& options) 
       permille->store(1000);
       out.data = std::move(data);
     } catch (const Cancelled&) {
+      out.cancelled = true;
+    } catch (const io::ReadCancelled&) {
       out.cancelled = true;
     } catch (const std::exception& e) {
       out.error = QString::fromStdString(e.what());

@@ -1,8 +1,7 @@
-// Loading a data set and computing its averages off the GUI thread, with
-// progress and cancellation. Large files are parsed in line-aligned chunks
-// through io::parse_rotations (the same parser as `rotavg average`), so the
-// caller sees progress and can stop between chunks; errors keep the file's
-// own line numbers.
+// Computing the averages of a data set off the GUI thread, with progress and
+// cancellation, and the head of a file for the format preview. Data sets are
+// read by the core reader itself (io::read_rotations with an io::ReadControl),
+// the same function `rotavg average` calls.
 #pragma once
 
 #include <functional>
@@ -10,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/methods.hpp"
 
 namespace rotavg::widgets {
@@ -22,17 +20,12 @@ struct Cancelled : std::runtime_error {
   Cancelled() : std::runtime_error("cancelled") {}
 };
 
-// Throws io::InputError for bad input, std::runtime_error when the file cannot
-// be read, Cancelled when `progress` returned false.
-io::ReadResult load_rotations(const std::string& path, const io::ReadOptions& options,
-                              const ProgressFn& progress = {},
-                              std::size_t chunk_bytes = std::size_t(4) << 20);
-
 // Every method in `ids`, in order, reporting after each; throws Cancelled.
 std::vector<MethodResult> compute_methods(const std::vector<std::string>& ids,
                                           const RotationSet& set, const ProgressFn& progress = {});
 
-// The first `max_lines` lines of a text file (for the format preview).
+// The first `max_lines` lines of a text file (for the format preview), from
+// at most its first 256 KiB; each line cut at 400 bytes.
 std::vector<std::string> read_head(const std::string& path, int max_lines);
 
 }  // namespace rotavg::widgets
