@@ -231,7 +231,7 @@ const char* find_binary_byte(const char* begin, const char* end, bool end_is_fin
       p += 64;
     }
 #endif
-    const char* stop = std::min(end, p + 64);
+    const char* stop = end - p > 64 ? p + 64 : end;  // never past the end (nor off null)
     while (p < stop && static_cast<unsigned char>(*p) - 1u < 0x7Fu) ++p;  // 0x01..0x7F
     if (p == end) return nullptr;
     if (p == stop) continue;
