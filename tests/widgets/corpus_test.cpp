@@ -1,7 +1,8 @@
 // The GUI loads exactly what `rotavg average` loads: for every file of the
 // reader's corpus (tests/fuzz/corpus, options from its first two bytes), for
 // large files whose trouble sits near the old loader's 4 MiB chunk boundaries,
-// and for inputs that are not regular files, the window ends with the same data
+// and for inputs that are not regular files (not /dev/urandom: two reads of it
+// differ), the window ends with the same data
 // set as the command line reads, or with the command line's own error message.
 #include <gtest/gtest.h>
 
@@ -167,6 +168,5 @@ TEST(Corpus, InputsThatAreNotFilesGetTheCliMessage) {
   expect_same_as_cli(*w, QDir::tempPath(), {});  // a directory
   expect_same_as_cli(*w, test::temp_path("no-such-file.csv"), {});
   expect_same_as_cli(*w, "/dev/zero", {});
-  expect_same_as_cli(*w, "/dev/urandom", {});
   expect_same_as_cli(*w, "/dev/null", {});
 }

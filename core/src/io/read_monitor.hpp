@@ -33,6 +33,8 @@ class Monitor {
     report();
   }
 
+  bool wants_progress() const { return static_cast<bool>(control_.progress); }
+
   // Calls the progress callback when on the caller's thread.
   void report() const {
     if (!control_.progress || std::this_thread::get_id() != caller_) return;

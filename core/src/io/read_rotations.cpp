@@ -234,9 +234,9 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
   parse_range(input, ranges[0], layout, monitor);
   if (other.joinable()) {
     // Progress goes on being reported while the second half finishes.
-    while (monitor != nullptr && !second_done.load()) {
+    while (monitor != nullptr && monitor->wants_progress() && !second_done.load()) {
       monitor->report();
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     other.join();
   } else if (ranges.size() == 2) {
