@@ -29,14 +29,18 @@ struct Layout {
   bool orthonormalize = false;
   bool weighted = false;
   bool labelled = false;
-  long header_line = 0;         // 0: no header
-  std::size_t data_offset = 0;  // byte offset in the text of the first line after the header
-  long data_line = 1;           // line number at data_offset
+  long header_line = 0;          // 0: no header
+  std::size_t data_offset = 0;   // byte offset in the text of the first line after the header
+  long data_line = 1;            // line number at data_offset
+  long weight_line = 0;          // where the weight column is set (header or first row)
+  long weight_field_column = 0;  // 1-based byte column of its field in that line
 };
 
 // Whether `prefix` of a longer text is enough for make_layout: it holds the
 // first content line with its newline (or a line too long to be one).
 bool has_first_content_line(std::string_view prefix);
+// Offset just after the first content line (or a line too long), npos if none.
+std::size_t first_content_line_end(std::string_view prefix);
 
 // Throws InputError (empty input, unknown format or column, ambiguous columns).
 // `text` starts at line 1 (any byte order mark already removed).
