@@ -96,11 +96,7 @@ struct Scene::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
-  const MethodResult* result(std::string_view id) const {
-    for (const auto& r : *results)
-      if (r.id == id) return &r;
-    return nullptr;
-  }
+  const MethodResult* result(std::string_view id) const { return find_result(*results, id); }
 
   // Half-length of the method axis lines.
   double line_half_length() const {

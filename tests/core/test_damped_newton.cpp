@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "methods/damped_newton.hpp"
@@ -111,6 +113,35 @@ TEST(SharedStarts, CancelStopsEveryIterativeMethod) {
   }
   // The non-iterative methods ignore the flag.
   EXPECT_EQ(average("eu-svd", set, o).status, Status::ok);
+}
+
+// The GUI's Cancel during ri-l1 on 10^6 samples: the flag is checked before
+// every pass over the data (each iteration and each line-search trial), so the
+// solve returns within about one pass (~10 ms here; sanitizer builds are
+// several times slower, hence their wider bound).
+TEST(SharedStarts, CancelDuringTheMedianOfAMillionSamplesReturnsQuickly) {
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr double kBoundMs = 1000;
+#else
+  constexpr double kBoundMs = 100;
+#endif
+  const RotationSet set = generate_case2(1000000, 2.0, case2_default_mean(), 12);  // not certified
+  std::atomic<bool> stop{false};
+  SolverOptions o;
+  o.cancel = &stop;
+  std::chrono::steady_clock::time_point stopped;
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well inside the solve
+    stopped = std::chrono::steady_clock::now();
+    stop = true;
+  });
+  const MethodResult r = average("ri-l1", set, o);
+  const auto returned = std::chrono::steady_clock::now();
+  canceller.join();
+  ASSERT_EQ(r.status, Status::failed) << "finished before the cancel: " << r.message;
+  EXPECT_EQ(r.message, "cancelled");
+  const double ms = std::chrono::duration<double, std::milli>(returned - stopped).count();
+  EXPECT_LT(ms, kBoundMs);
 }
 
 // A toy method for the driver alone: cost d(q, target)^2, whose exact

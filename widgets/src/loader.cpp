@@ -5,23 +5,19 @@
 
 namespace rotavg::widgets {
 
-namespace {
-
-void report(const ProgressFn& progress, double fraction) {
-  if (progress && !progress(fraction)) throw Cancelled();
-}
-
-}  // namespace
-
 std::vector<MethodResult> compute_methods(const std::vector<std::string>& ids,
-                                          const RotationSet& set, const ProgressFn& progress) {
-  std::vector<MethodResult> out;
-  out.reserve(ids.size());
-  report(progress, 0.0);
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    out.push_back(average(ids[i], set));
-    report(progress, double(i + 1) / double(ids.size()));
-  }
+                                          const RotationSet& set, const std::atomic<bool>* cancel,
+                                          const std::function<void(double)>& progress) {
+  // average_all, as `rotavg average` runs them: shared starts, and the cancel
+  // flag reaches the iterations of every iterative method.
+  SolverOptions options;
+  options.cancel = cancel;
+  std::size_t done = 0;
+  if (progress) progress(0.0);
+  std::vector<MethodResult> out = average_all(ids, set, options, [&](const MethodResult&) {
+    if (progress) progress(double(++done) / double(ids.size()));
+  });
+  if (cancel && cancel->load()) throw Cancelled();
   return out;
 }
 

@@ -318,11 +318,9 @@ void MainWindow::open_file(const QString& path, const io::ReadOptions& options) 
       control.progress = [&](double f) { permille->store(int(std::lround(700 * f))); };
       data->input = io::read_rotations(p, options, control);
       stage->store(1);
-      data->results = compute_methods(all_method_ids(), data->input.set, [&](double f) {
-        permille->store(700 + int(std::lround(280 * f)));
-        return !cancel->load();
-      });
-      if (cancel->load()) throw Cancelled();
+      data->results =
+          compute_methods(all_method_ids(), data->input.set, cancel.get(),
+                          [&](double f) { permille->store(700 + int(std::lround(280 * f))); });
       // VTK objects without GL: safe to prepare here; only drawing is on the GUI thread.
       out.scene = std::make_shared<render::Scene>();
       out.scene->set_data(data->input.set, data->results);

@@ -139,6 +139,12 @@ std::vector<MethodResult> average_all(const std::vector<std::string>& ids, const
   return out;
 }
 
+const MethodResult* find_result(const std::vector<MethodResult>& results, std::string_view id) {
+  for (const MethodResult& r : results)
+    if (r.id == id) return &r;
+  return nullptr;
+}
+
 std::vector<double> residual_angles(const RotationSet& set, const Quat& mean) {
   std::vector<double> angles(set.size());
   const long long n = static_cast<long long>(set.size());

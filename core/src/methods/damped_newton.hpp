@@ -113,6 +113,7 @@ LocalSolution damped_newton(const Method& m, const Quat& start, const SolverOpti
     bool accepted = false;
     const double tiny = p.tiny >= 0 ? p.tiny : m.line_search.tiny;
     for (int k = 0; k < m.line_search.trials; ++k, t *= 0.5) {
+      if (cancelled(opt)) return failed_solution("cancelled", it);  // each trial is a pass
       xn = m.trial(x, t * step);
       sn = m.evaluate(xn);
       // Tiny steps are inside Newton's quadratic region, where the cost's

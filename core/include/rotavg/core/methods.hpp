@@ -70,6 +70,9 @@ std::vector<MethodResult> average_all(
     const std::vector<std::string>& ids, const RotationSet& set, const SolverOptions& options = {},
     const std::function<void(const MethodResult&)>& on_result = nullptr);
 
+// The result of method `id` in `results`, or nullptr.
+const MethodResult* find_result(const std::vector<MethodResult>& results, std::string_view id);
+
 // Geodesic angle from `mean` to every sample, radians.
 std::vector<double> residual_angles(const RotationSet& set, const Quat& mean);
 Residuals summarize_residuals(const RotationSet& set, const std::vector<double>& angles);

@@ -15,11 +15,7 @@ struct Dataset {
   io::ReadOptions options;  // as used to read it (format resolved in input.format)
   std::vector<MethodResult> results;
 
-  const MethodResult* result(const std::string& id) const {
-    for (const auto& r : results)
-      if (r.id == id) return &r;
-    return nullptr;
-  }
+  const MethodResult* result(const std::string& id) const { return find_result(results, id); }
 };
 
 // The sample in the representation of `format` (e.g. "w, x, y, z" for

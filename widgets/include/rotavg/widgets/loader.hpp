@@ -4,6 +4,7 @@
 // the same function `rotavg average` calls.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -13,16 +14,17 @@
 
 namespace rotavg::widgets {
 
-// Called with the fraction done in [0, 1]; returns false to cancel.
-using ProgressFn = std::function<bool(double)>;
-
 struct Cancelled : std::runtime_error {
   Cancelled() : std::runtime_error("cancelled") {}
 };
 
-// Every method in `ids`, in order, reporting after each; throws Cancelled.
+// Every method in `ids` by average_all, in order, reporting the fraction done
+// after each; `cancel` (may be null) stops even an iteration mid-way, and then
+// this throws Cancelled.
 std::vector<MethodResult> compute_methods(const std::vector<std::string>& ids,
-                                          const RotationSet& set, const ProgressFn& progress = {});
+                                          const RotationSet& set,
+                                          const std::atomic<bool>* cancel = nullptr,
+                                          const std::function<void(double)>& progress = {});
 
 // The first `max_lines` lines of a text file (for the format preview), from
 // at most its first 256 KiB; each line cut at 400 bytes.
