@@ -3,6 +3,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPainter>
+#include <QScrollArea>
 #include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -83,14 +84,26 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
         QString::fromStdString(cat[i].name + " (" + cat[i].equation + ")\n" + cat[i].summary));
     table_->setItem(int(i), Method, it);
   }
-  layout->addWidget(table_);
-  caveats_ = new QLabel(this);
+  // Every method's row stays in view; the caveats scroll below it.
+  const int rows_height = table_->horizontalHeader()->sizeHint().height() +
+                          table_->rowCount() * table_->verticalHeader()->defaultSectionSize() +
+                          2 * table_->frameWidth();
+  table_->setMinimumHeight(rows_height);
+  layout->addWidget(table_, 1);
+  caveats_ = new QLabel;
   caveats_->setObjectName("caveats");
   caveats_->setWordWrap(true);
   caveats_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   caveats_->setStyleSheet("color: rgb(150, 80, 0);");
-  caveats_->hide();
-  layout->addWidget(caveats_);
+  caveats_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  caveat_area_ = new QScrollArea(this);
+  caveat_area_->setWidget(caveats_);
+  caveat_area_->setWidgetResizable(true);
+  caveat_area_->setFrameShape(QFrame::NoFrame);
+  caveat_area_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  caveat_area_->setMaximumHeight(caveats_->fontMetrics().lineSpacing() * 5 + 4);
+  caveat_area_->hide();
+  layout->addWidget(caveat_area_);
   note_ = new QLabel(this);
   note_->setWordWrap(true);
   note_->setStyleSheet("color: palette(mid);");
@@ -112,7 +125,7 @@ void MethodsPanel::clear_results(const QString& why) {
   }
   updating_ = false;
   caveats_->clear();
-  caveats_->hide();
+  caveat_area_->hide();
   note_->setText(why);
 }
 
@@ -192,7 +205,7 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
   updating_ = false;
   const QString caveats = caveat_lines(results);
   caveats_->setText(caveats);
-  caveats_->setVisible(!caveats.isEmpty());
+  caveat_area_->setVisible(!caveats.isEmpty());
   note_->setText(
       tr("Angles and axes of the average rotations; residuals are geodesic angles "
          "to the samples. Tick a method to draw its average and axis."));

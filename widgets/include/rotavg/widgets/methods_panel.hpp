@@ -14,6 +14,7 @@
 
 class QTableWidget;
 class QLabel;
+class QScrollArea;
 
 namespace rotavg::widgets {
 
@@ -56,6 +57,7 @@ class MethodsPanel : public QWidget {
   QTableWidget* table_;
   QLabel* note_;
   QLabel* caveats_;
+  QScrollArea* caveat_area_;
   bool updating_ = false;
 };
 
