@@ -1,5 +1,6 @@
 #!/bin/sh
-# Screenshots of rotavg-gui in its main states, for the README and for review:
+# Screenshots of rotavg-gui in its main states and the headless pendulum figure,
+# for the README (docs/screenshots/) and for review:
 #   tools/gui-screenshots.sh [BUILD_DIR] [OUT_DIR]
 # Runs under a private Xvfb (1600x1000x24) when there is no display. Each
 # picture is the whole window after the first complete frame of the data set.
@@ -22,6 +23,8 @@ run() {
   fi
 }
 export QT_XCB_GL_INTEGRATION=xcb_glx
+# The headless figure (OSMesa, no display needed), as the README shows it.
+"$build/app/rotavg" render "$data/pendulum.csv" -o "$out/figure-pendulum.png" --size 1200x900
 run "$gui" "$data/pendulum.csv" --size 1500x950 --timing --screenshot "$out/gui-pendulum.png"
 run "$gui" "$data/case3.csv" --size 1500x950 --select 2 --screenshot "$out/gui-case3-selected.png"
 run "$gui" "$data/case1.csv" --size 1500x950 --view +z --screenshot "$out/gui-case1-top.png"
@@ -32,4 +35,4 @@ if [ -x "$tests" ]; then
   ROTAVG_SCREENSHOT_DIR=$out run "$tests" \
     --gtest_filter='Window.MalformedFile*:Window.MillionRows*' >/dev/null
 fi
-echo "gui-screenshots: wrote $out/gui-{pendulum,case3-selected,case1-top,case2,error,loading}.png"
+echo "gui-screenshots: wrote $out/figure-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,error,loading}.png"

@@ -3,6 +3,7 @@
 // sizes from 1 to 10^5, weighted and not. In the manner of manif's
 // common_tester: one suite, every method.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cfloat>
@@ -245,6 +246,35 @@ TEST(PropertySuite, RotationVectorMeanIsConjugationInvariantOnly) {
         geodesic_distance(p * base.rotation, average("rva", left).rotation) > 1e-6;
   }
   EXPECT_GT(not_left_invariant, kSetsPerProperty / 4);  // the property is real, not vacuous
+}
+
+// Every sum is cut into fixed blocks added in a fixed tree (parallel_sum.hpp):
+// the thread count must not change a single bit of any result.
+TEST(PropertySuite, ResultsAreTheSameBitsForAnyThreadCount) {
+  const int saved = omp_get_max_threads();
+  for (std::uint64_t seed : {1u, 2u}) {
+    std::mt19937_64 rng(seed);
+    RotationSet set = test::clustered(rng, test::random_rotation(rng), seed == 1 ? 100000 : 200000,
+                                      seed == 1 ? 0.2 : 0.3);
+    if (seed == 2) {
+      std::uniform_real_distribution<double> u(0.1, 3.0);
+      for (std::size_t i = 0; i < set.size(); ++i) set.weights.push_back(u(rng));
+    }
+    omp_set_num_threads(1);
+    const std::vector<MethodResult> one = run_all(set);
+    for (int threads : {2, 3, 8}) {
+      omp_set_num_threads(threads);
+      const std::vector<MethodResult> got = run_all(set);
+      for (std::size_t m = 0; m < one.size(); ++m) {
+        EXPECT_EQ(got[m].status, one[m].status) << got[m].id << ", " << threads << " threads";
+        EXPECT_EQ(got[m].rotation.coeffs(), one[m].rotation.coeffs())
+            << got[m].id << ", " << threads << " threads";
+        EXPECT_EQ(got[m].residual.rms, one[m].residual.rms) << got[m].id;
+        EXPECT_EQ(got[m].iterations, one[m].iterations) << got[m].id;
+      }
+    }
+  }
+  omp_set_num_threads(saved);
 }
 
 }  // namespace
