@@ -2,8 +2,25 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
+
+// For the entry point of a per-sample kernel: a clone for x86-64-v3 (AVX2 +
+// FMA) beside the baseline one, chosen at load time.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define ROTAVG_CLONE_FOR_AVX2 __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define ROTAVG_CLONE_FOR_AVX2
+#endif
 
 namespace rotavg::detail {
+
+// The rounding error of a unit vector v / |v| built from a relative
+// quaternion whose vector part has norm sin(t/2) is about 4 eps / t, so a sum
+// of w_i such vectors is known to no better than this, for inverse_sum =
+// sum w_i / t_i (the geodesic median's optimality tests allow it).
+inline double unit_sum_noise(double inverse_sum) {
+  return 16.0 * std::numeric_limits<double>::epsilon() * inverse_sum;
+}
 
 // atan2(s, c) for s, c >= 0, in [0, pi/2], within 2 ulp: one reduction to
 // |x| <= tan(pi/8) and a degree-9 least-squares polynomial in x^2 (fitted

@@ -58,14 +58,6 @@ L1Stats l1_stats(const RotationSet& set, const Quat& q) {
   });
 }
 
-// Each u_i is the relative quaternion's vector part over its norm, sin(t_i/2):
-// its rounding error is about 4 eps / t_i, so |sum w_i u_i| cannot be known
-// better than about 4 eps sum w_i / t_i. The optimality tests allow this
-// much, so that samples 1e-9 rad apart converge as samples 1 rad apart do.
-inline double unit_sum_noise(const L1Stats& s) {
-  return 16.0 * std::numeric_limits<double>::epsilon() * s.inverse_sum;
-}
-
 // Weiszfeld steps on SO(3), replaced by Newton steps on the sum of distances
 // where those descend, q <- q exp(step).
 struct WeiszfeldNewton : QuatCoordinates {
@@ -77,8 +69,9 @@ struct WeiszfeldNewton : QuatCoordinates {
 
   Proposal propose(const Quat&, const L1Stats& s, int) const {
     const double g = s.unit_sum.norm();
-    // Optimality: 0 is in the subdifferential, |sum w_i u_i| <= coincident weight.
-    if (g <= s.coincident_weight + 1e-12 * total + unit_sum_noise(s) && s.at_pi == 0) {
+    // Optimality: 0 is in the subdifferential, |sum w_i u_i| <= coincident weight,
+    // up to the rounding of the u_i (so samples 1e-9 rad apart converge too).
+    if (g <= s.coincident_weight + 1e-12 * total + unit_sum_noise(s.inverse_sum) && s.at_pi == 0) {
       return Proposal::stop(Proposal::Kind::stationary);
     }
     if (s.inverse_sum == 0) return Proposal::stop(Proposal::Kind::stalled);
@@ -100,9 +93,9 @@ struct WeiszfeldNewton : QuatCoordinates {
   Verdict verdict(const L1Stats& s, LoopEnd end) const {
     const double g = s.unit_sum.norm();
     // A step below tolerance is optimal with a looser subgradient test.
-    const bool optimal =
-        end == LoopEnd::stationary ||
-        (end == LoopEnd::small_step && g <= s.coincident_weight + 1e-9 * total + unit_sum_noise(s));
+    const bool optimal = end == LoopEnd::stationary ||
+                         (end == LoopEnd::small_step &&
+                          g <= s.coincident_weight + 1e-9 * total + unit_sum_noise(s.inverse_sum));
     return {optimal && s.at_pi == 0,
             "Weiszfeld iteration did not reach the median",
             "|sum w u| / W",

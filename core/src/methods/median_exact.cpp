@@ -56,8 +56,7 @@ std::optional<Quat> median_at_nearest_sample(const RotationSet& set, const Quat&
     acc.noise += w / r.angle;
   });
   if (pull.at_pi > 0) return std::nullopt;
-  const double slack = 16.0 * std::numeric_limits<double>::epsilon() * pull.noise;
-  if (pull.sum.norm() <= pull.own + slack) return canonical(q);
+  if (pull.sum.norm() <= pull.own + unit_sum_noise(pull.noise)) return canonical(q);
   return std::nullopt;
 }
 

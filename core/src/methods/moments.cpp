@@ -3,6 +3,7 @@
 // fixed order (parallel_sum.hpp).
 #include "methods/moments.hpp"
 
+#include "methods/fast_math.hpp"
 #include "methods/parallel_sum.hpp"
 
 namespace rotavg::detail {
@@ -39,12 +40,6 @@ __attribute__((always_inline)) inline QuatMoments moments_of(const Quat* q, cons
   m.yy = t[7], m.yz = t[8], m.zz = t[9], m.sum_w = t[10], m.sum_w2 = t[11];
   return m;
 }
-
-#if defined(__x86_64__) && defined(__GNUC__)
-#define ROTAVG_CLONE_FOR_AVX2 __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define ROTAVG_CLONE_FOR_AVX2
-#endif
 
 ROTAVG_CLONE_FOR_AVX2 QuatMoments moments_block(const Quat* q, const double* weights,
                                                 std::size_t begin, std::size_t end) {

@@ -57,14 +57,8 @@ __attribute__((always_inline)) inline RotvecSum rotvec_sum(const Quat* q, const 
 
 }  // namespace
 
-// Cloned for x86-64-v3 (AVX2 + FMA) with a baseline fallback, chosen at load
-// time: FMA and 4-wide division make the kernel about three times faster.
-#if defined(__x86_64__) && defined(__GNUC__)
-#define ROTAVG_CLONE_FOR_AVX2 __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define ROTAVG_CLONE_FOR_AVX2
-#endif
-
+// Cloned for x86-64-v3 (fast_math.hpp): FMA and 4-wide division make the
+// kernel about three times faster.
 ROTAVG_CLONE_FOR_AVX2 RotvecSum weighted_rotvec_sum(const Quat* q, const double* weights,
                                                     std::size_t begin, std::size_t end) {
   return weights ? rotvec_sum<true>(q, weights, begin, end)
