@@ -18,6 +18,14 @@ option(ROTAVG_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer
 option(ROTAVG_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
+# ccache, when present, with paths relative to the source tree so that clones
+# and worktrees share hits.
+find_program(ROTAVG_CCACHE ccache)
+if(ROTAVG_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      ${ROTAVG_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_C_COMPILER_LAUNCHER})
+endif()
 if(ROTAVG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -8,7 +8,7 @@ packages=(
   libvtk9-dev libosmesa6-dev libgl1-mesa-dri
   qt6-base-dev libqt6opengl6-dev fonts-dejavu-core
   xvfb xauth
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev ccache
   python3-numpy python3-scipy
 )
 missing=()

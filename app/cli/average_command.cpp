@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/results_json.hpp"
 
@@ -36,7 +37,7 @@ void print_table(const io::ReadResult& input, const std::vector<MethodResult>& r
               input.format.c_str(), input.set.weighted() ? ", weighted" : "");
   std::printf("%-7s %-13s %10s %10s  %-29s %9s %9s %5s %9s\n", "method", "status", "angle/rad",
               "angle/deg", "axis", "rms/deg", "max/deg", "iter", "time/ms");
-  const double deg = 180.0 / M_PI;
+  const double deg = 180.0 / kPi;
   for (const MethodResult& r : results) {
     if (r.status == Status::failed) {
       std::printf("%-7s %-13s %10s %10s  %-29s %9s %9s %5d %9.3f\n", r.id.c_str(),

@@ -10,14 +10,13 @@
 #include <stdexcept>
 
 #include "cli/commands.hpp"
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
 
 namespace rotavg::cli {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct OutputOptions {
   std::string path;  // empty or "-": standard output

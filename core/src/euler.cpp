@@ -6,10 +6,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rotavg/core/angles.hpp"
+
 namespace rotavg {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Middle angle this close to its singular value counts as gimbal lock. The
 // snapped rotation then differs from the input by at most about this angle.
 constexpr double kGimbalEps = 1e-12;

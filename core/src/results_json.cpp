@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "rotavg/core/angles.hpp"
+
 namespace rotavg {
 
 nlohmann::json method_result_to_json(const MethodResult& r) {
@@ -23,13 +25,13 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
     const Vec3 rv = rotvec_from_quat(r.rotation);
     const Mat3 m = matrix_from_quat(r.rotation);
     j["angle_rad"] = aa.angle;
-    j["angle_deg"] = aa.angle * 180.0 / M_PI;
+    j["angle_deg"] = aa.angle * 180.0 / kPi;
     j["axis"] = {aa.axis.x(), aa.axis.y(), aa.axis.z()};
     j["rotvec"] = {rv.x(), rv.y(), rv.z()};
     j["quat_wxyz"] = {r.rotation.w(), r.rotation.x(), r.rotation.y(), r.rotation.z()};
     j["matrix"] = json::array();
     for (int i = 0; i < 3; ++i) j["matrix"].push_back({m(i, 0), m(i, 1), m(i, 2)});
-    const double deg = 180.0 / M_PI;
+    const double deg = 180.0 / kPi;
     j["residual_deg"] = {{"rms", r.residual.rms * deg},
                          {"median", r.residual.median * deg},
                          {"max", r.residual.max * deg}};

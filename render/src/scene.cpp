@@ -22,6 +22,7 @@
 
 #include "box_axes.hpp"
 #include "figure_keys.hpp"
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/text.hpp"
 #include "scene_actors.hpp"
 #include "text_lines.hpp"
@@ -31,7 +32,6 @@
 namespace rotavg::render {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 std::string fixed(double v, int digits) {
   char buf[64];

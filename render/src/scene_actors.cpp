@@ -21,10 +21,11 @@
 
 #include <cmath>
 
+#include "rotavg/core/angles.hpp"
+
 namespace rotavg::render::detail {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 const Rgb kText{0.15, 0.15, 0.15};
 
 void set_color(vtkProperty* p, Rgb c) { p->SetColor(c.r, c.g, c.b); }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/render/scene.hpp"
 
 namespace rotavg::render {
@@ -23,7 +24,7 @@ namespace detail {
 ViewDirection view_direction(std::string_view name) {
   const Vec3 z(0, 0, 1), y(0, 1, 0);
   if (name == "iso") {
-    const double az = 37.5 * M_PI / 180, el = 30 * M_PI / 180;
+    const double az = 37.5 * kPi / 180, el = 30 * kPi / 180;
     return {Vec3(std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el)), z};
   }
   if (name == "+x") return {Vec3(1, 0, 0), z};

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "rotavg/core/angles.hpp"
 #include "run_rotavg.hpp"
 
 namespace rotavg::cli_test {
@@ -42,11 +43,10 @@ TEST_P(CliTableDataset, PrintsARowPerMethod) {
   const auto rows = table_rows(r.out);
   EXPECT_EQ(rows.size(), kIds.size()) << r.out;
   for (const auto& [id, f] : rows) {
-    EXPECT_TRUE(f[1] == "ok" || f[1] == "ok*" || f[1] == "failed" || f[1] == "not-converged")
-        << id;
+    EXPECT_TRUE(f[1] == "ok" || f[1] == "ok*" || f[1] == "failed" || f[1] == "not-converged") << id;
     if (f[1] == "ok" || f[1] == "ok*") {  // angle in rad and deg agree
       ASSERT_GE(f.size(), 4u);
-      EXPECT_NEAR(std::stod(f[2]) * 180.0 / M_PI, std::stod(f[3]), 1e-3) << id;
+      EXPECT_NEAR(std::stod(f[2]) * 180.0 / kPi, std::stod(f[3]), 1e-3) << id;
     }
   }
 }
@@ -111,7 +111,7 @@ TEST(CliAverage, WeightsColumnByNameAndNumber) {
   TempDir dir;
   const std::string path = dir.write(
       "w.csv", "qw,qx,qy,qz,weight\n1,0,0,0,1\n0.70710678118654757,0,0,0.70710678118654757,3\n");
-  const double weighted = 0.75 * M_PI / 2, plain = 0.5 * M_PI / 2;
+  const double weighted = 0.75 * kPi / 2, plain = 0.5 * kPi / 2;
   for (const char* col : {"weight", "5"}) {
     SCOPED_TRACE(col);
     const json doc = average_json({path, "--weights", col, "--methods", "ri-rv,rva"});
@@ -141,7 +141,7 @@ TEST(CliAverage, CrlfAndByteOrderMarkReadLikePlainText) {
   std::string crlf;
   for (char c : body) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
   const double want = angle_of(average_json({dir.write("plain.csv", body)}), "ri-rv");
-  EXPECT_NEAR(want, M_PI / 4, 1e-12);
+  EXPECT_NEAR(want, kPi / 4, 1e-12);
   EXPECT_NEAR(angle_of(average_json({dir.write("crlf.csv", crlf)}), "ri-rv"), want, 1e-14);
   EXPECT_NEAR(angle_of(average_json({dir.write("bom.csv", "\xEF\xBB\xBF" + crlf)}), "ri-rv"), want,
               1e-14);
@@ -159,7 +159,7 @@ TEST(CliAverage, OtherLayoutsAndFormats) {
   // 4 columns without a header, with --format: axis-angle in degrees.
   const json aa = average_json(
       {dir.write("aa.csv", "0,0,1,30\n0,0,1,50\n"), "--format", "axis-angle", "--degrees"});
-  EXPECT_NEAR(angle_of(aa, "ri-rv"), 40.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(angle_of(aa, "ri-rv"), 40.0 * kPi / 180.0, 1e-12);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "rotavg/core/angles.hpp"
 #include "run_rotavg.hpp"
 
 namespace rotavg::cli_test {
@@ -30,7 +31,7 @@ TEST(CliGenerate, Case1RoundTripGivesEq29) {
   ASSERT_EQ(avg.exit_code, 0) << avg.err;
   const json doc = json::parse(avg.out);
   EXPECT_EQ(doc.at("input").at("count"), 50);
-  const double theta = M_PI / 4, alpha = M_PI / 3;
+  const double theta = kPi / 4, alpha = kPi / 3;
   const double eq29 = 2 * std::atan(std::cos(alpha) * std::tan(theta / 2));  // Eq. 29
   for (const char* id : {"eu-svd", "eu-pd", "ri-m", "ri-rv", "qaa"})
     EXPECT_NEAR(angle_of(doc, id), eq29, 1e-10) << id;
@@ -47,7 +48,7 @@ TEST(CliGenerate, Case1OtherParametersAndFormat) {
   ASSERT_EQ(avg.exit_code, 0) << avg.err;
   const json doc = json::parse(avg.out);
   EXPECT_EQ(doc.at("input").at("format"), "matrix");
-  const double eq29 = 2 * std::atan(std::cos(0.4) * std::tan(M_PI / 3));  // Eq. 29
+  const double eq29 = 2 * std::atan(std::cos(0.4) * std::tan(kPi / 3));  // Eq. 29
   EXPECT_NEAR(angle_of(doc, "ri-rv"), eq29, 1e-10);
   EXPECT_NEAR(angle_of(doc, "eu-svd"), eq29, 1e-10);
 }

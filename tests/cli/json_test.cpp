@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "rotavg/core/angles.hpp"
 #include "run_rotavg.hpp"
 
 namespace rotavg::cli_test {
@@ -76,7 +77,7 @@ void check_method_shape(const json& m) {
   }
   const double angle = m.at("angle_rad").get<double>();
   EXPECT_GE(angle, 0.0);
-  EXPECT_LE(angle, M_PI + 1e-12);
+  EXPECT_LE(angle, kPi + 1e-12);
   const Eigen::Vector3d axis = vec3(m.at("axis"));
   const Eigen::Vector3d rotvec = vec3(m.at("rotvec"));
   EXPECT_NEAR(axis.norm(), 1.0, 1e-12);
@@ -178,7 +179,7 @@ TEST(CliJsonPaper, PendulumAveragesLieAboutTheHinge) {
     SCOPED_TRACE(m.at("id").get<std::string>());
     ASSERT_EQ(m.at("status"), "ok") << m.at("message");
     const double cosine = std::abs(vec3(m.at("axis")).dot(hinge));
-    EXPECT_GE(cosine, std::cos(1.0 * M_PI / 180.0));
+    EXPECT_GE(cosine, std::cos(1.0 * kPi / 180.0));
   }
 }
 

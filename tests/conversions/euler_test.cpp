@@ -13,7 +13,7 @@
 namespace rotavg {
 namespace {
 
-using test::kPi;
+using rotavg::kPi;
 
 constexpr double kTol = 1e-12;
 

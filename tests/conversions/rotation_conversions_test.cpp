@@ -10,7 +10,7 @@
 namespace rotavg {
 namespace {
 
-using test::kPi;
+using rotavg::kPi;
 
 constexpr double kTol = 1e-12;
 constexpr int kAxes = 200;

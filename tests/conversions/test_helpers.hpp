@@ -5,11 +5,10 @@
 #include <random>
 #include <vector>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/rotation.hpp"
 
 namespace rotavg::test {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Rodrigues' formula, written out without quaternions (independent of the code under test).
 inline Mat3 rodrigues(const Vec3& unit_axis, double angle) {

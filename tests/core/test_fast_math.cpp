@@ -5,12 +5,15 @@
 #include <random>
 
 #include "methods/fast_math.hpp"
+#include "rotavg/core/angles.hpp"
+
+using rotavg::kPi;
 
 namespace {
 
 TEST(FastAtan2, WithinFourUlpOfLibmOverTheQuadrant) {
   std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> angle(0.0, M_PI / 2);
+  std::uniform_real_distribution<double> angle(0.0, kPi / 2);
   std::uniform_real_distribution<double> scale(1e-3, 1e3);
   double worst = 0;
   for (int i = 0; i < 200000; ++i) {
@@ -27,8 +30,8 @@ TEST(FastAtan2, EdgesAreExact) {
   using rotavg::detail::atan2_nonneg;
   EXPECT_EQ(atan2_nonneg(0.0, 1.0), 0.0);
   EXPECT_EQ(atan2_nonneg(0.0, 0.0), 0.0);
-  EXPECT_DOUBLE_EQ(atan2_nonneg(1.0, 0.0), M_PI / 2);
-  EXPECT_DOUBLE_EQ(atan2_nonneg(1.0, 1.0), M_PI / 4);
+  EXPECT_DOUBLE_EQ(atan2_nonneg(1.0, 0.0), kPi / 2);
+  EXPECT_DOUBLE_EQ(atan2_nonneg(1.0, 1.0), kPi / 4);
   EXPECT_DOUBLE_EQ(atan2_nonneg(1e-300, 1.0), 1e-300);
 }
 
@@ -42,7 +45,7 @@ double reference_angle(double w, double s) { return 2.0 * std::atan2(s, w); }
 
 TEST(LogFactor, AngleWithinFourUlpOfLibmOverZeroToPi) {
   std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> angle(0.0, M_PI);
+  std::uniform_real_distribution<double> angle(0.0, kPi);
   double worst = 0;
   for (int i = 0; i < 200000; ++i) {
     const double a = angle(rng);
@@ -56,9 +59,9 @@ TEST(LogFactor, AngleWithinFourUlpOfLibmOverZeroToPi) {
 
 TEST(LogFactor, ExactAtTheLimits) {
   using rotavg::detail::log_factor;
-  EXPECT_DOUBLE_EQ(log_factor(1.0, 0.0), 2.0);   // angle 0: log q = 2 v
-  EXPECT_DOUBLE_EQ(log_factor(0.0, 1.0), M_PI);  // angle pi: |log q| = pi
-  for (double a : {1e-9, 1e-6, 1e-3, M_PI - 1e-9, M_PI - 1e-12}) {
+  EXPECT_DOUBLE_EQ(log_factor(1.0, 0.0), 2.0);  // angle 0: log q = 2 v
+  EXPECT_DOUBLE_EQ(log_factor(0.0, 1.0), kPi);  // angle pi: |log q| = pi
+  for (double a : {1e-9, 1e-6, 1e-3, kPi - 1e-9, kPi - 1e-12}) {
     const double w = std::cos(a / 2), s = std::sin(a / 2);
     EXPECT_NEAR(log_factor(w, s * s) * s, a, 4e-16 * a) << "angle " << a;
   }

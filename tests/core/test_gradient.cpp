@@ -2,6 +2,7 @@
 // limits: estimate angle 0, a sample at the estimate, a sample near pi.
 #include <gtest/gtest.h>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/riemannian_gradient.hpp"
 #include "test_sets.hpp"
 
@@ -70,7 +71,7 @@ TEST(Gradient, SampleNearPiStaysFiniteAndCorrect) {
   for (double gap : {1e-3, 1e-6}) {
     RotationSet set;
     // A sample at relative angle pi - gap from the estimate.
-    set.rotations = {quat_from_rotvec(phi) * quat_from_rotvec(Vec3(0, 0, M_PI - gap))};
+    set.rotations = {quat_from_rotvec(phi) * quat_from_rotvec(Vec3(0, 0, kPi - gap))};
     const Vec3 g = eq18_sum(set, phi);
     ASSERT_TRUE(g.allFinite());
     // |grad f| = 2 dphi |grad dphi| and grad dphi has unit length in body coordinates.

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/methods.hpp"
 #include "test_sets.hpp"
 
@@ -178,12 +179,12 @@ TEST(GlobalMinimum, RiemannianMeansLeaveAPoorLocalMinimum) {
   // Rz(+-2pi/3): rva is the identity, a stationary point with cost 2 (2pi/3)^2;
   // the global minimum is Rz(pi) with cost 2 (pi/3)^2.
   RotationSet set;
-  set.rotations = {quat_from_rotvec(Vec3(0, 0, 2 * M_PI / 3)),
-                   quat_from_rotvec(Vec3(0, 0, -2 * M_PI / 3))};
+  set.rotations = {quat_from_rotvec(Vec3(0, 0, 2 * kPi / 3)),
+                   quat_from_rotvec(Vec3(0, 0, -2 * kPi / 3))};
   for (const char* id : {"ri-rv", "ri-m"}) {
     const MethodResult r = average(id, set);
     ASSERT_EQ(r.status, Status::ok) << id << ": " << r.message;
-    EXPECT_NEAR(rotation_angle(r.rotation), M_PI, 1e-9) << id;
+    EXPECT_NEAR(rotation_angle(r.rotation), kPi, 1e-9) << id;
     // Both samples are 60 deg from Rz(pi): once found, it is certified.
     EXPECT_EQ(r.message.rfind("global minimum (all samples", 0), 0u) << r.message;
   }
@@ -200,15 +201,15 @@ TEST(GlobalMinimum, ClusteredDataIsCertified) {
 TEST(Failure, LogMeanFailsWhereThePrincipalLogDoesNotExist) {
   // rva of {Rz(pi), Rz(-pi/2), Rz(-pi/2)} is the identity, exactly pi from Rz(pi).
   RotationSet set;
-  set.rotations = {quat_from_rotvec(Vec3(0, 0, M_PI)), quat_from_rotvec(Vec3(0, 0, -M_PI / 2)),
-                   quat_from_rotvec(Vec3(0, 0, -M_PI / 2))};
+  set.rotations = {quat_from_rotvec(Vec3(0, 0, kPi)), quat_from_rotvec(Vec3(0, 0, -kPi / 2)),
+                   quat_from_rotvec(Vec3(0, 0, -kPi / 2))};
   const MethodResult m = average("ri-m", set);
   EXPECT_EQ(m.status, Status::failed);
   EXPECT_NE(m.message.find("principal logarithm"), std::string::npos) << m.message;
   // ri-rv handles the cut locus and finds the global minimum Rz(-2pi/3).
   const MethodResult rv = average("ri-rv", set);
   ASSERT_EQ(rv.status, Status::ok) << rv.message;
-  EXPECT_LT(angle_between(rv.rotation, quat_from_rotvec(Vec3(0, 0, -2 * M_PI / 3))), 1e-9);
+  EXPECT_LT(angle_between(rv.rotation, quat_from_rotvec(Vec3(0, 0, -2 * kPi / 3))), 1e-9);
 }
 
 TEST(Failure, IterationLimitIsReportedNotDressedAsOk) {

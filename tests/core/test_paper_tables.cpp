@@ -4,6 +4,7 @@
 
 #include <map>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/methods.hpp"
 #include "test_sets.hpp"
 
@@ -13,7 +14,7 @@ namespace {
 const std::vector<std::string> kBiInvariantAndQaa = {"eu-svd", "eu-pd", "ri-m", "ri-rv", "qaa"};
 
 TEST(Table1, AllMethodsGivePrintedAngleAboutZ) {
-  const RotationSet set = test::case1(50, M_PI / 4, M_PI / 3);
+  const RotationSet set = test::case1(50, kPi / 4, kPi / 3);
   for (const std::string& id : kBiInvariantAndQaa) {
     const MethodResult r = average(id, set);
     ASSERT_EQ(r.status, Status::ok) << id << ": " << r.message;
@@ -28,8 +29,8 @@ TEST(Table1, AllMethodsGivePrintedAngleAboutZ) {
 
 TEST(Table1, MatchesEquation29OverASweep) {
   for (int n : {2, 3, 7, 50, 201}) {
-    for (double theta : {0.1, M_PI / 4, 1.2, M_PI / 2}) {
-      for (double alpha : {0.2, M_PI / 3, 1.3}) {
+    for (double theta : {0.1, kPi / 4, 1.2, kPi / 2}) {
+      for (double alpha : {0.2, kPi / 3, 1.3}) {
         const RotationSet set = test::case1(n, theta, alpha);
         const double expected = 2 * std::atan(std::cos(alpha) * std::tan(theta / 2));  // Eq. 29
         for (const std::string& id : kBiInvariantAndQaa) {
@@ -69,8 +70,8 @@ TEST(Table2, TestCase3ToPrintedDecimals) {
 TEST(Table2, QaaOfTestCase3IsExactlyTheNormalisedSum) {
   // q3 = (0, 0, 0, 1) is orthogonal to the others' mean: the canonical sign is kept.
   const MethodResult r = average("qaa", test::case3());
-  const Eigen::Vector4d sum(std::cos(M_PI / 6) + std::cos(M_PI / 4), std::sin(M_PI / 6),
-                            std::sin(M_PI / 4), 1.0);
+  const Eigen::Vector4d sum(std::cos(kPi / 6) + std::cos(kPi / 4), std::sin(kPi / 6),
+                            std::sin(kPi / 4), 1.0);
   const Eigen::Vector4d q = sum.normalized();
   EXPECT_NEAR(r.rotation.w(), q(0), 1e-15);
   EXPECT_NEAR(r.rotation.x(), q(1), 1e-15);

@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "methods/rotvec_sum.hpp"
+#include "rotavg/core/angles.hpp"
+
+using rotavg::kPi;
 
 namespace {
 
@@ -66,10 +69,10 @@ TEST(RotvecSum, ExactAtAngleZeroAndPi) {
                                Quat(0.0, 0.6, 0.8, 0.0)};
   EXPECT_EQ(rotavg::detail::weighted_rotvec_sum(q.data(), nullptr, 0, 1).sum, Vec3::Zero());
   EXPECT_LT(
-      (rotavg::detail::weighted_rotvec_sum(q.data(), nullptr, 1, 2).sum - Vec3(0, 0, M_PI)).norm(),
+      (rotavg::detail::weighted_rotvec_sum(q.data(), nullptr, 1, 2).sum - Vec3(0, 0, kPi)).norm(),
       1e-15);
   EXPECT_LT(
-      (rotavg::detail::weighted_rotvec_sum(q.data(), nullptr, 2, 3).sum - Vec3(0.6, 0.8, 0) * M_PI)
+      (rotavg::detail::weighted_rotvec_sum(q.data(), nullptr, 2, 3).sum - Vec3(0.6, 0.8, 0) * kPi)
           .norm(),
       1e-15);
 }
@@ -84,7 +87,7 @@ TEST(RotvecSum, RotationByPiIsSignFree) {
       q.emplace_back(s * 0.0, s * -0.6, s * 0.0, s * 0.8);  // pi about (-0.6, 0, 0.8)
     }
     const auto got = rotavg::detail::weighted_rotvec_sum(q.data(), nullptr, 0, n);
-    EXPECT_LT((got.sum - double(n) * M_PI * Vec3(0.6, 0, -0.8)).norm(), 1e-13 * n) << n;
+    EXPECT_LT((got.sum - double(n) * kPi * Vec3(0.6, 0, -0.8)).norm(), 1e-13 * n) << n;
     EXPECT_EQ(got.near_pi, double(n));
   }
 }

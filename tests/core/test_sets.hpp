@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/rotation_set.hpp"
 
 namespace rotavg::test {
@@ -14,7 +15,7 @@ namespace rotavg::test {
 inline RotationSet case1(int n, double theta, double alpha) {
   RotationSet s;
   for (int i = 0; i < n; ++i) {
-    const double beta = 2.0 * i * M_PI / n;
+    const double beta = 2.0 * i * kPi / n;
     const Vec3 axis(std::sin(alpha) * std::cos(beta), std::sin(alpha) * std::sin(beta),
                     std::cos(alpha));
     s.rotations.push_back(quat_from_rotvec(theta * axis));
@@ -25,8 +26,8 @@ inline RotationSet case1(int n, double theta, double alpha) {
 // Test case 3 (Section 4.4): pi/3 about x, pi/2 about y, pi about z.
 inline RotationSet case3() {
   RotationSet s;
-  s.rotations = {quat_from_rotvec(Vec3(M_PI / 3, 0, 0)), quat_from_rotvec(Vec3(0, M_PI / 2, 0)),
-                 quat_from_rotvec(Vec3(0, 0, M_PI))};
+  s.rotations = {quat_from_rotvec(Vec3(kPi / 3, 0, 0)), quat_from_rotvec(Vec3(0, kPi / 2, 0)),
+                 quat_from_rotvec(Vec3(0, 0, kPi))};
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 
@@ -59,12 +60,12 @@ TEST_F(GenerateCli, WritesTheLibrarysSets) {
             0);
   const io::ReadResult m = io::read_rotations(file("c1m.csv"));
   EXPECT_EQ(m.format, "matrix");
-  expect_same(m.set, generate_case1(7, 2 * 3.14159265358979323846 / 3, 0.5), 1e-14);
+  expect_same(m.set, generate_case1(7, 2 * kPi / 3, 0.5), 1e-14);
 
   ASSERT_EQ(run("generate case2 --seed 5 -n 30 --mean 0.1,-0.2,pi/4 -o '" + file("c2.csv") + "'"),
             0);
   expect_same(io::read_rotations(file("c2.csv")).set,
-              generate_case2(30, 0.2, Vec3(0.1, -0.2, 3.14159265358979323846 / 4), 5), 1e-15);
+              generate_case2(30, 0.2, Vec3(0.1, -0.2, kPi / 4), 5), 1e-15);
 
   ASSERT_EQ(run("generate case3 --format rotvec"), 0);  // to standard output
   expect_same(io::read_rotations(file("out.txt")).set, generate_case3(), 1e-15);

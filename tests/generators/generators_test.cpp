@@ -6,10 +6,10 @@
 
 #include <cmath>
 
+#include "rotavg/core/angles.hpp"
+
 namespace rotavg {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Rodrigues' formula, independent of the library's conversions.
 Mat3 rodrigues(const Vec3& unit_axis, double angle) {

@@ -5,12 +5,11 @@
 #include <random>
 #include <string>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 
 namespace rotavg {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Signed rotation angle about a unit axis, from the quaternion directly.
 double angle_about(const Quat& q, const Vec3& axis) {

@@ -1,5 +1,8 @@
 // Format detection from header names and column counts.
 #include "io_test_util.hpp"
+#include "rotavg/core/angles.hpp"
+
+using rotavg::kPi;
 
 namespace {
 
@@ -67,7 +70,7 @@ TEST(ReadDetect, GivenFormatWithUnnamedColumnsReadsByPosition) {
 TEST(ReadDetect, FormatNamesAreCaseInsensitiveButEulerCaseMatters) {
   EXPECT_EQ(parse("1,0,0,0\n", "QUAT-WXYZ").format, "quat-wxyz");
   // Rx(pi/2) as intrinsic XYZ or extrinsic xyz: the same for one non-zero angle.
-  const double h = M_PI / 2;
+  const double h = kPi / 2;
   const auto in = parse(iotest::join({h, h, 0}) + "\n", "euler-XYZ");
   const auto ex = parse(iotest::join({h, h, 0}) + "\n", "euler-xyz");
   // Intrinsic X then Y differs from extrinsic x then y.

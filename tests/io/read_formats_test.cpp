@@ -2,6 +2,9 @@
 #include <cctype>
 
 #include "io_test_util.hpp"
+#include "rotavg/core/angles.hpp"
+
+using rotavg::kPi;
 
 namespace {
 
@@ -89,7 +92,7 @@ TEST(ReadFormats, RotvecRadiansAndDegrees) {
     const Eigen::AngleAxisd aa(q);
     const Eigen::Vector3d v = aa.axis() * aa.angle();
     rad += join({v.x(), v.y(), v.z()}) + "\n";
-    const Eigen::Vector3d d = v * (180.0 / M_PI);
+    const Eigen::Vector3d d = v * (180.0 / kPi);
     deg += join({d.x(), d.y(), d.z()}, " ") + "\n";
   }
   const auto r = parse(rad);
@@ -107,7 +110,7 @@ TEST(ReadFormats, AxisAngleWithNonUnitAxis) {
     const Eigen::AngleAxisd aa(q);
     const Eigen::Vector3d a = aa.axis() * 2.5;
     text += join({a.x(), a.y(), a.z(), aa.angle()}, "\t") + "\n";
-    deg += join({a.x(), a.y(), a.z(), aa.angle() * 180.0 / M_PI}) + "\n";
+    deg += join({a.x(), a.y(), a.z(), aa.angle() * 180.0 / kPi}) + "\n";
   }
   const auto r = parse(text);
   EXPECT_EQ(r.format, "axis-angle");
@@ -144,7 +147,7 @@ TEST(ReadFormats, EveryEulerSequence) {
                                       elementary(seq[0], a));
       want.push_back(Quat(m));
       rad += join({a, b, c}) + "\n";
-      const double s = 180.0 / M_PI;
+      const double s = 180.0 / kPi;
       deg += join({a * s, b * s, c * s}, "  ") + "\n";
     }
     const auto r = parse(rad, format);

@@ -2,6 +2,7 @@
 #include <random>
 
 #include "io_test_util.hpp"
+#include "rotavg/core/angles.hpp"
 
 namespace {
 

@@ -10,11 +10,13 @@
 
 #include <cmath>
 
+#include "rotavg/core/angles.hpp"
+
 namespace rotavg::render::detail {
 namespace {
 
 TEST(AxisTicks, NiceStepsAtMostSeven) {
-  EXPECT_EQ(axis_ticks(M_PI), (std::vector<double>{-3, -2, -1, 0, 1, 2, 3}));
+  EXPECT_EQ(axis_ticks(kPi), (std::vector<double>{-3, -2, -1, 0, 1, 2, 3}));
   const auto small = axis_ticks(0.8);  // 0.2 would give nine
   ASSERT_EQ(small.size(), 7u);
   EXPECT_DOUBLE_EQ(small.front(), -0.75);
@@ -65,7 +67,7 @@ std::vector<std::pair<int, Vec3>> labelled_edges(const BoxAxes& axes, double h) 
 }
 
 TEST(BoxAxes, IsoViewLabelsTheLowerAndLeftOuterEdges) {
-  const double h = M_PI;
+  const double h = kPi;
   BoxAxes axes(h, true, true);
   View view(Vec3(20, 20, 15), Vec3(0, 0, 1), false);
   axes.update(view.renderer, 12, 2);

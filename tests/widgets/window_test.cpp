@@ -28,6 +28,7 @@
 #include <filesystem>
 
 #include "gui_test_util.hpp"
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
@@ -45,7 +46,6 @@ using namespace rotavg;
 using widgets::MethodsPanel;
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 QString cell(const MethodsPanel& p, const std::string& id, int column) {
   const auto* it = p.table()->item(MethodsPanel::row_of(id), column);
@@ -91,10 +91,10 @@ TEST(Window, SamplesShowTheCoreLibrarysNumbers) {
       const AxisAngle aa = axis_angle_from_quat(r.rotation);
       const double shown_deg = cell(*w->methods_panel(), m.id, MethodsPanel::AngleDeg).toDouble();
       const double shown_rad = cell(*w->methods_panel(), m.id, MethodsPanel::AngleRad).toDouble();
-      EXPECT_NEAR(shown_deg, aa.angle * kDeg, 0.6e-4) << name << " " << m.id;
+      EXPECT_NEAR(shown_deg, aa.angle * kDegPerRad, 0.6e-4) << name << " " << m.id;
       EXPECT_NEAR(shown_rad, aa.angle, 0.6e-6) << name << " " << m.id;
       const double rms = cell(*w->methods_panel(), m.id, MethodsPanel::RmsDeg).toDouble();
-      EXPECT_NEAR(rms, r.residual.rms * kDeg, 0.6e-3) << name << " " << m.id;
+      EXPECT_NEAR(rms, r.residual.rms * kDegPerRad, 0.6e-3) << name << " " << m.id;
     }
   }
 }

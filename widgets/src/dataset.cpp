@@ -2,13 +2,13 @@
 
 #include <cstdio>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/euler.hpp"
 #include "rotavg/core/rotation.hpp"
 
 namespace rotavg::widgets {
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 std::string join(std::initializer_list<double> values) {
   std::string out;
@@ -23,7 +23,7 @@ std::string join(std::initializer_list<double> values) {
 }  // namespace
 
 std::string format_input(const Quat& q, const std::string& format, bool degrees) {
-  const double a = degrees ? kDeg : 1.0;
+  const double a = degrees ? kDegPerRad : 1.0;
   if (format == "quat-wxyz") return join({q.w(), q.x(), q.y(), q.z()});
   if (format == "quat-xyzw") return join({q.x(), q.y(), q.z(), q.w()});
   if (format == "rotvec") {

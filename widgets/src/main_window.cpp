@@ -38,6 +38,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
 #include "rotavg/render/snapshot.hpp"
@@ -53,7 +54,6 @@
 namespace rotavg::widgets {
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 constexpr int kMaxRecent = 10;
 
 struct Outcome {
@@ -483,7 +483,7 @@ void MainWindow::update_status_selection() {
   QString text = tr("Sample %1").arg(i);
   if (i < set.labels.size()) text += tr(" (%1)").arg(QString::fromStdString(set.labels[i]));
   text += tr(" · angle %1° · axis [%2, %3, %4] · residual:")
-              .arg(aa.angle * kDeg, 0, 'f', 3)
+              .arg(aa.angle * kDegPerRad, 0, 'f', 3)
               .arg(aa.axis.x(), 0, 'f', 4)
               .arg(aa.axis.y(), 0, 'f', 4)
               .arg(aa.axis.z(), 0, 'f', 4);
@@ -491,7 +491,7 @@ void MainWindow::update_status_selection() {
     if (m.status == rotavg::Status::failed) continue;
     text += QString(" %1 %2°")
                 .arg(QString::fromStdString(m.id))
-                .arg(geodesic_distance(m.rotation, set.rotations[i]) * kDeg, 0, 'f', 3);
+                .arg(geodesic_distance(m.rotation, set.rotations[i]) * kDegPerRad, 0, 'f', 3);
   }
   status_text_->setText(text);
 }

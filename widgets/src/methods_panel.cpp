@@ -9,13 +9,13 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/rotation.hpp"
 #include "rotavg/render/scene.hpp"
 
 namespace rotavg::widgets {
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 QIcon swatch(const std::string& id) {
   const render::Rgb c = render::method_color(id);
@@ -184,14 +184,14 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
       continue;
     }
     const AxisAngle aa = axis_angle_from_quat(m.rotation);
-    table_->setItem(r, AngleDeg, number_item(fixed(aa.angle * kDeg, 4)));
+    table_->setItem(r, AngleDeg, number_item(fixed(aa.angle * kDegPerRad, 4)));
     table_->setItem(r, AngleRad, number_item(fixed(aa.angle, 6)));
     table_->setItem(
         r, Axis,
         number_item(QString("[%1, %2, %3]")
                         .arg(fixed(aa.axis.x(), 4), fixed(aa.axis.y(), 4), fixed(aa.axis.z(), 4))));
-    table_->setItem(r, RmsDeg, number_item(QString::number(m.residual.rms * kDeg, 'f', 3)));
-    table_->setItem(r, MaxDeg, number_item(QString::number(m.residual.max * kDeg, 'f', 3)));
+    table_->setItem(r, RmsDeg, number_item(QString::number(m.residual.rms * kDegPerRad, 'f', 3)));
+    table_->setItem(r, MaxDeg, number_item(QString::number(m.residual.max * kDegPerRad, 'f', 3)));
     table_->setItem(r, Iterations, number_item(QString::number(m.iterations)));
     table_->setItem(r, TimeMs, number_item(QString::number(m.time_ms, 'f', 2)));
     if (m.status == rotavg::Status::not_converged) {

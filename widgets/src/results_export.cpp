@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/results_json.hpp"
 #include "rotavg/core/rotation.hpp"
@@ -11,7 +12,6 @@
 namespace rotavg::widgets {
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 std::string num(double v) {
   char buf[40];
@@ -52,12 +52,13 @@ std::string results_csv_text(const std::vector<MethodResult>& results) {
     const AxisAngle aa = axis_angle_from_quat(m.rotation);
     const Vec3 v = rotvec_from_quat(m.rotation);
     const Quat q = canonical(m.rotation);
-    for (double x : {aa.angle, aa.angle * kDeg, aa.axis.x(), aa.axis.y(), aa.axis.z(), v.x(), v.y(),
-                     v.z(), q.w(), q.x(), q.y(), q.z()}) {
+    for (double x : {aa.angle, aa.angle * kDegPerRad, aa.axis.x(), aa.axis.y(), aa.axis.z(), v.x(),
+                     v.y(), v.z(), q.w(), q.x(), q.y(), q.z()}) {
       out += "," + num(x);
     }
     out += "," + std::to_string(m.iterations) + "," + num(m.time_ms);
-    for (double x : {m.residual.rms, m.residual.median, m.residual.max}) out += "," + num(x * kDeg);
+    for (double x : {m.residual.rms, m.residual.median, m.residual.max})
+      out += "," + num(x * kDegPerRad);
     out += "\n";
   }
   return out;

@@ -4,13 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/rotation.hpp"
 
 namespace rotavg::widgets {
 
-namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
-}
+namespace {}
 
 SampleModel::SampleModel(QObject* parent) : QAbstractTableModel(parent) {}
 
@@ -78,12 +77,12 @@ QVariant SampleModel::data(const QModelIndex& index, int role) const {
       return QString::number(v[index.column() - PhiX], 'f', 5);
     }
     case AngleDeg:
-      return QString::number(rotation_angle(q) * kDeg, 'f', 3);
+      return QString::number(rotation_angle(q) * kDegPerRad, 'f', 3);
     case Weight:
       return QString::number(set.weight(i), 'g', 6);
     case ResidualDeg: {
       const double r = residual(i);
-      return std::isnan(r) ? QString("—") : QString::number(r * kDeg, 'f', 3);
+      return std::isnan(r) ? QString("—") : QString::number(r * kDegPerRad, 'f', 3);
     }
     default:
       return {};

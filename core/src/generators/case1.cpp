@@ -2,6 +2,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 
 namespace rotavg {
@@ -10,7 +11,6 @@ RotationSet generate_case1(int n, double theta, double alpha) {
   if (n < 1) throw std::invalid_argument("case1: N must be at least 1");
   if (!std::isfinite(theta) || !std::isfinite(alpha))
     throw std::invalid_argument("case1: theta and alpha must be finite");
-  constexpr double kPi = 3.14159265358979323846;
   RotationSet set;
   set.rotations.reserve(n);
   for (int i = 1; i <= n; ++i) {

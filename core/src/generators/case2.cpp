@@ -2,14 +2,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 
 namespace rotavg {
 
-Vec3 case2_default_mean() {
-  constexpr double kPi = 3.14159265358979323846;
-  return Vec3::Constant(kPi / 5.0 / std::sqrt(3.0));
-}
+Vec3 case2_default_mean() { return Vec3::Constant(kPi / 5.0 / std::sqrt(3.0)); }
 
 RotationSet generate_case2(int n, double sigma, const Vec3& mean_rotvec, std::uint64_t seed) {
   if (n < 1) throw std::invalid_argument("case2: N must be at least 1");

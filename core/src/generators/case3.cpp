@@ -1,10 +1,10 @@
 // Test case 3 (Section 4.4): three large rotations about the principal axes.
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 
 namespace rotavg {
 
 RotationSet generate_case3() {
-  constexpr double kPi = 3.14159265358979323846;
   RotationSet set;
   set.rotations = {quat_from_axis_angle(Vec3::UnitX(), kPi / 3.0),
                    quat_from_axis_angle(Vec3::UnitY(), kPi / 2.0),

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 
 namespace rotavg {
@@ -27,7 +28,6 @@ RotationSet generate_pendulum(const PendulumOptions& o) {
         "spring parameters must be finite");
   check(std::isfinite(o.marker_noise_m) && o.marker_noise_m >= 0.0,
         "marker noise must be finite and non-negative");
-  constexpr double kPi = 3.14159265358979323846;
 
   // Frame of the rod at rest: hanging "down" (-z) as far as the hinge allows.
   const Vec3 n = o.hinge_axis.normalized();

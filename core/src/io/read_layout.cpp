@@ -4,10 +4,10 @@
 #include <cstring>
 #include <optional>
 
+#include "rotavg/core/angles.hpp"
+
 namespace rotavg::io::detail {
 namespace {
-
-constexpr double kPi = 3.141592653589793238462643383279502884;
 
 std::string lower(std::string_view s) {
   std::string out(s);

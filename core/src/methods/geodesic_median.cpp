@@ -7,6 +7,7 @@
 #include "methods/damped_newton.hpp"
 #include "methods/median_exact.hpp"
 #include "methods/parallel_sum.hpp"
+#include "rotavg/core/angles.hpp"
 
 namespace rotavg::detail {
 namespace {
@@ -112,7 +113,7 @@ RawResult ri_l1(const RotationSet& set, const SolverOptions& options, SharedWork
   const auto local = [&](const Quat& start) {
     LocalSolution s = damped_newton(method, start, options);
     if (s.status == Status::failed) return s;
-    const double mean_distance = s.status == Status::ok ? s.objective / method.total : M_PI;
+    const double mean_distance = s.status == Status::ok ? s.objective / method.total : kPi;
     if (const std::optional<Quat> vertex =
             median_at_nearest_sample(set, s.rotation, mean_distance)) {
       const L1Stats at = l1_stats(set, *vertex);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "methods/parallel_sum.hpp"
+#include "rotavg/core/angles.hpp"
 
 namespace rotavg::detail {
 
@@ -99,7 +100,7 @@ std::optional<MedianArc> median_arc(const RotationSet& set) {
     line.emplace_back(v.dot(dir), i);
   }
   std::sort(line.begin(), line.end());
-  if (line.back().first - line.front().first >= M_PI) return std::nullopt;
+  if (line.back().first - line.front().first >= kPi) return std::nullopt;
   double total = 0;
   for (const auto& p : line) total += set.weight(p.second);
   double below = 0;
@@ -115,7 +116,7 @@ std::optional<MedianArc> median_arc(const RotationSet& set) {
     arc.midpoint = canonical(a * quat_from_rotvec(0.5 * relative_log(ab)));
     std::ostringstream msg;
     msg << "the median is not unique: the samples lie on one geodesic and their weight splits "
-        << "in half, so every rotation on the " << ab.angle * 180 / M_PI
+        << "in half, so every rotation on the " << ab.angle * 180 / kPi
         << " deg arc between samples " << std::min(line[j].second, line[j + 1].second) + 1
         << " and " << std::max(line[j].second, line[j + 1].second) + 1
         << " is a median; this is the arc's midpoint";

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "rotavg/core/angles.hpp"
+
 namespace rotavg::detail {
 
 Mat3 half_squared_distance_hessian(const Relative& r) {
@@ -32,7 +34,7 @@ Mat3 right_jacobian(const Vec3& phi) {
 
 Vec3 wrap_rotvec(const Vec3& phi) {
   const double t = phi.norm();
-  if (t <= M_PI) return phi;
+  if (t <= kPi) return phi;
   return rotvec_from_quat(quat_from_rotvec(phi));
 }
 
@@ -43,7 +45,7 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
   LocalSolution best = local(starts.rva().rotation);
   int iterations = best.iterations;
   int tried = 1;
-  const bool certified = best.status == Status::ok && best.max_angle < 0.5 * M_PI;
+  const bool certified = best.status == Status::ok && best.max_angle < 0.5 * kPi;
   std::ostringstream note, caveat;
   if (!certified && !(primary_failure_is_final && best.status == Status::failed)) {
     std::vector<LocalSolution> reached;
@@ -60,14 +62,14 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
       reached.push_back(s);
       if (best.status != Status::ok || s.objective < best.objective * (1 - 1e-12)) best = s;
     }
-    if (best.status == Status::ok && best.max_angle < 0.5 * M_PI) {
+    if (best.status == Status::ok && best.max_angle < 0.5 * kPi) {
       note << "global minimum (all samples within 90 deg of it)";
     } else if (best.status == Status::ok) {
       int same = 0;
       for (const LocalSolution& s : reached) {
         same += geodesic_distance(s.rotation, best.rotation) < 1e-8;
       }
-      caveat << "global minimum not certified (a sample is " << best.max_angle * 180 / M_PI
+      caveat << "global minimum not certified (a sample is " << best.max_angle * 180 / kPi
              << " deg away, >= 90): lowest of " << reached.size() << " converged starts out of "
              << tried << ", " << same << " of them reach it";
     }

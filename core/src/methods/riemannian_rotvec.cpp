@@ -5,6 +5,7 @@
 
 #include "methods/damped_newton.hpp"
 #include "methods/parallel_sum.hpp"
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/riemannian_gradient.hpp"
 
 namespace rotavg {
@@ -98,7 +99,7 @@ RvStats rv_stats(const RotationSet& set, const Vec3& phi) {
     if (r.w < kCutLocusW) {
       ++s.at_pi;
       const Vec3 u = r.vec / r.norm;
-      s.cut_sum += (w * M_PI) * u;
+      s.cut_sum += (w * kPi) * u;
       s.hessian += w * u * u.transpose();
       return;
     }

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "rotavg/core/angles.hpp"
 #include "rotavg/core/rotation_set.hpp"
 
 namespace rotavg {
@@ -32,8 +33,7 @@ class NormalSampler {
 // Test case 1 (Section 4.2): n rotations through theta about
 // n_i = [sin a cos b_i, sin a sin b_i, cos a], b_i = 2 (i - 1) pi / n.
 // The paper: n = 50, theta = pi/4, alpha = pi/3.
-RotationSet generate_case1(int n = 50, double theta = 3.14159265358979323846 / 4.0,
-                           double alpha = 3.14159265358979323846 / 3.0);
+RotationSet generate_case1(int n = 50, double theta = kPi / 4.0, double alpha = kPi / 3.0);
 
 // Test case 2 (Section 4.3): R_i = Rbar exp(phi_i x), phi_i ~ N(0, sigma^2 I),
 // Rbar = exp(mean_rotvec x). The paper: n = 100, sigma = 0.2,
