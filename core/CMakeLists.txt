@@ -1,6 +1,17 @@
 # rotavg::core — Eigen and small packaged libraries only. No VTK, no Qt.
-file(GLOB_RECURSE ROTAVG_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(rotavg_core STATIC ${ROTAVG_CORE_SOURCES})
+add_library(rotavg_core STATIC
+    src/euler.cpp src/results_json.cpp src/rotation.cpp src/text.cpp
+    src/generators/case1.cpp src/generators/case2.cpp src/generators/case3.cpp
+    src/generators/normal_sampler.cpp src/generators/pendulum.cpp src/generators/rigid_fit.cpp
+    src/io/input_error.cpp src/io/output_file.cpp src/io/read_convert.cpp
+    src/io/read_diagnostics.cpp src/io/read_format.cpp src/io/read_input.cpp src/io/read_layout.cpp
+    src/io/read_rotations.cpp src/io/read_rows.cpp src/io/read_stream.cpp src/io/read_text.cpp
+    src/io/write_rotations.cpp
+    src/methods/arithmetic_means.cpp src/methods/average.cpp src/methods/catalog.cpp
+    src/methods/damped_newton.cpp src/methods/euclidean.cpp src/methods/geodesic_median.cpp
+    src/methods/median_exact.cpp src/methods/moments.cpp src/methods/riemannian_common.cpp
+    src/methods/riemannian_log.cpp src/methods/riemannian_rotvec.cpp src/methods/rotvec_sum.cpp
+    src/methods/shared_work.cpp src/methods/spread.cpp)
 add_library(rotavg::core ALIAS rotavg_core)
 target_include_directories(rotavg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -8,8 +8,17 @@ if(ROTAVG_FUZZ)
     message(FATAL_ERROR "ROTAVG_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
   endif()
   # The reader's own sources, instrumented; the rest comes from rotavg::core.
-  file(GLOB ROTAVG_READER_SOURCES CONFIGURE_DEPENDS
-       ${PROJECT_SOURCE_DIR}/core/src/io/read_*.cpp ${PROJECT_SOURCE_DIR}/core/src/io/input_error.cpp)
+  set(ROTAVG_READER_SOURCES
+    ${PROJECT_SOURCE_DIR}/core/src/io/input_error.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_convert.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_diagnostics.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_format.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_input.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_layout.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_rotations.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_rows.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_stream.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_text.cpp)
   add_executable(fuzz_parse_rotations fuzz_parse_rotations.cpp ${ROTAVG_READER_SOURCES})
   target_compile_options(fuzz_parse_rotations PRIVATE -fsanitize=fuzzer,address,undefined
                                                       -fno-sanitize-recover=undefined -g)
