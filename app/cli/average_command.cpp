@@ -20,6 +20,11 @@ struct AverageOptions {
   int max_iterations = SolverOptions{}.max_iterations;
 };
 
+// "column 'weight'" for a header name, "column 5" as the reader names a number.
+std::string quoted_column(const std::string& name) {
+  return name.rfind("column ", 0) == 0 ? name : "column '" + name + "'";
+}
+
 std::string method_help() {
   std::ostringstream out;
   out << "Methods (ids for --methods):\n";
@@ -33,8 +38,10 @@ std::string method_help() {
 }
 
 void print_table(const io::ReadResult& input, const std::vector<MethodResult>& results) {
+  const std::string weights =
+      input.set.weighted() ? ", weighted by " + quoted_column(input.weights_column) : "";
   std::printf("%s: %zu rotations, format %s%s\n\n", input.path.c_str(), input.set.size(),
-              input.format.c_str(), input.set.weighted() ? ", weighted" : "");
+              input.format.c_str(), weights.c_str());
   std::printf("%-7s %-13s %10s %10s  %-29s %9s %9s %5s %9s\n", "method", "status", "angle/rad",
               "angle/deg", "axis", "rms/deg", "max/deg", "iter", "time/ms");
   const double deg = 180.0 / kPi;
@@ -97,7 +104,7 @@ void add_average_command(CLI::App& app) {
     solver.max_iterations = opt->max_iterations;
     const std::vector<MethodResult> results = average_all(ids, input.set, solver);
     if (opt->json) {
-      const InputSummary summary{input.path, input.format, input.set.size(), input.set.weighted()};
+      const InputSummary summary = input_summary(input);
       // File names need not be UTF-8: replace invalid bytes rather than fail.
       std::cout << results_to_json(summary, results)
                        .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)

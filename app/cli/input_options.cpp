@@ -33,7 +33,8 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
   cmd.add_flag("--degrees", options.read.degrees,
                "Angles (euler-*, axis-angle, rotvec) are in degrees, not radians");
   cmd.add_option("--weights", options.read.weights_column,
-                 "Column of non-negative sample weights: a header name or a 1-based number")
+                 "Column of non-negative sample weights: a header name or a 1-based number "
+                 "(default: a column named weight or weights; none: unweighted)")
       ->type_name("COL");
   cmd.add_option("--label", options.read.label_column,
                  "Column of sample labels or times (default: a column named label or time)")

@@ -41,13 +41,19 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
   return j;
 }
 
+InputSummary input_summary(const io::ReadResult& input) {
+  return {input.path, input.format, input.set.size(), input.set.weighted(), input.weights_column};
+}
+
 nlohmann::json results_to_json(const InputSummary& input,
                                const std::vector<MethodResult>& results) {
   nlohmann::json j;
   j["input"] = {{"path", input.path},
                 {"format", input.format},
                 {"count", input.count},
-                {"weighted", input.weighted}};
+                {"weighted", input.weighted},
+                {"weights_column",
+                 input.weighted ? nlohmann::json(input.weights_column) : nlohmann::json(nullptr)}};
   j["methods"] = nlohmann::json::array();
   for (const MethodResult& r : results) j["methods"].push_back(method_result_to_json(r));
   return j;

@@ -119,9 +119,16 @@ TEST(CliAverage, WeightsColumnByNameAndNumber) {
     EXPECT_NEAR(angle_of(doc, "ri-rv"), weighted, 1e-12);
     EXPECT_NEAR(angle_of(doc, "rva"), weighted, 1e-12);
   }
-  const json unweighted = average_json({path, "--methods", "ri-rv"});
+  // The column named weight is used without --weights, and said so; `none` ignores it.
+  const json by_default = average_json({path, "--methods", "ri-rv"});
+  EXPECT_EQ(by_default.at("input").at("weights_column"), "weight");
+  EXPECT_NEAR(angle_of(by_default, "ri-rv"), weighted, 1e-12);
+  const json unweighted = average_json({path, "--weights", "none", "--methods", "ri-rv"});
   EXPECT_EQ(unweighted.at("input").at("weighted"), false);
+  EXPECT_TRUE(unweighted.at("input").at("weights_column").is_null());
   EXPECT_NEAR(angle_of(unweighted, "ri-rv"), plain, 1e-12);
+  const RunResult table = run_rotavg({"average", path, "--methods", "ri-rv"});
+  EXPECT_NE(table.out.find("weighted by column 'weight'"), std::string::npos) << table.out;
 }
 
 TEST(CliAverage, StandardInputGivesTheSameAnswer) {

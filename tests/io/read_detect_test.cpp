@@ -51,7 +51,8 @@ TEST(ReadDetect, ExtraAndUnknownColumnsWithAHeader) {
   EXPECT_EQ(r.format, "quat-wxyz");
   ASSERT_EQ(r.set.size(), 2u);
   EXPECT_NEAR(r.set.rotations[1].x(), 1.0, 1e-15);
-  EXPECT_FALSE(r.set.weighted());  // `weight` counts only with --weights
+  // A column named `weight` is the weights (ReadOptions::weights_column "none" ignores it).
+  EXPECT_EQ(r.set.weights, (std::vector<double>{2.0, 3.0}));
   // Unknown names: the remaining columns by position (weight/label/time aside).
   const auto pos = parse("time,a,b,c\n0.0,0.1,0.2,0.3\n");
   EXPECT_EQ(pos.format, "rotvec");

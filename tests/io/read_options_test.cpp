@@ -93,6 +93,29 @@ TEST(ReadOptions, WeightsByNameOrNumber) {
   EXPECT_EQ(headerless.set.weights, (std::vector<double>{3.0, 4.0}));
 }
 
+// A column named `weight` is used unless the options say "none": a file with
+// weights is not averaged as if it had none (the GUI and the CLI alike).
+TEST(ReadOptions, AColumnNamedWeightIsTheWeightsUnlessNone) {
+  const std::string text = "qw,qx,qy,qz,Weights\n1,0,0,0,2.5\n0,1,0,0,1\n";
+  const auto found = parse(text);
+  ASSERT_TRUE(found.set.weighted());
+  EXPECT_EQ(found.set.weights, (std::vector<double>{2.5, 1.0}));
+  EXPECT_EQ(found.weights_column, "Weights");
+  EXPECT_EQ(found.format, "quat-wxyz");
+  rotavg::io::ReadOptions o;
+  o.weights_column = "none";
+  const auto ignored = parse(text, o);
+  EXPECT_FALSE(ignored.set.weighted());
+  EXPECT_TRUE(ignored.weights_column.empty());
+  EXPECT_EQ(ignored.set.size(), 2u);
+  // Without a header nothing is guessed; a number names the column.
+  o.weights_column = "5";
+  o.format = "quat-wxyz";
+  const auto numbered = parse("1,0,0,0,2\n0,1,0,0,1\n", o);
+  EXPECT_EQ(numbered.weights_column, "column 5");
+  EXPECT_FALSE(parse("1,0,0,0\n0,1,0,0\n", "quat-wxyz").set.weighted());
+}
+
 TEST(ReadOptions, LabelsAndTimes) {
   const auto r = parse(
       "label,qw,qx,qy,qz\nfirst,1,0,0,0\n\"a, \"\"quoted\"\" one\",1,0,0,0\n"

@@ -29,12 +29,7 @@ std::string csv_quote(const std::string& s) {
 
 std::string results_json_text(const io::ReadResult& input,
                               const std::vector<MethodResult>& results) {
-  InputSummary summary;
-  summary.path = input.path;
-  summary.format = input.format;
-  summary.count = input.set.size();
-  summary.weighted = input.set.weighted();
-  return results_to_json(summary, results).dump(2) + "\n";
+  return results_to_json(input_summary(input), results).dump(2) + "\n";
 }
 
 std::string results_csv_text(const std::vector<MethodResult>& results) {

@@ -126,7 +126,12 @@ class LayoutBuilder {
       layout_.columns[i].name = header_ && !fields_[i].text.empty() ? fields_[i].text : "unused";
     }
 
-    weight_col_ = find_column(options_.weights_column, "--weights");
+    // A column named `weight` is the weights unless the options say otherwise:
+    // a file that holds weights is not averaged as if it did not.
+    const bool no_weights = lower(options_.weights_column) == "none";
+    if (!no_weights) weight_col_ = find_column(options_.weights_column, "--weights");
+    if (weight_col_ < 0 && !no_weights && header_)
+      weight_col_ = named_column({"weight", "weights"});
     label_col_ = find_column(options_.label_column, "--label");
     if (label_col_ < 0 && header_) label_col_ = named_column({"label", "time"});
     if (weight_col_ >= 0 && weight_col_ == label_col_) {
@@ -136,6 +141,8 @@ class LayoutBuilder {
       set_role(weight_col_, Column::Role::weight, 0, "weight");
       layout_.weight_line = where_;
       layout_.weight_field_column = fields_[static_cast<std::size_t>(weight_col_)].column;
+      layout_.weight_name = header_ ? fields_[static_cast<std::size_t>(weight_col_)].text
+                                    : "column " + std::to_string(weight_col_ + 1);
     }
     if (label_col_ >= 0) set_role(label_col_, Column::Role::label, 0, "label");
     layout_.weighted = weight_col_ >= 0;
@@ -169,7 +176,7 @@ class LayoutBuilder {
   // options name.
   bool known_name(const std::string& name) const {
     if (name.empty()) return false;
-    if (name == "weight" || name == "label" || name == "time") return true;
+    if (name == "weight" || name == "weights" || name == "label" || name == "time") return true;
     for (const std::string* spec : {&options_.weights_column, &options_.label_column}) {
       if (!all_digits(*spec) && name == lower(*spec)) return true;
     }

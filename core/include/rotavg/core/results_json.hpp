@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/methods.hpp"
 
 namespace rotavg {
@@ -15,7 +16,10 @@ struct InputSummary {
   std::string format;
   std::size_t count = 0;
   bool weighted = false;
+  std::string weights_column;  // the column the weights came from; empty: unweighted
 };
+// The summary of what was read (path, format, count, weights).
+InputSummary input_summary(const io::ReadResult& input);
 
 // {"input": {...}, "methods": [{"id", "status", "message", "warnings", "angle_rad", "axis",
 // "rotvec", "quat_wxyz", "matrix", "iterations", "time_ms", "residual_deg"}]}.

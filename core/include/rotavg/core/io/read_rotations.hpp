@@ -19,7 +19,9 @@ namespace rotavg::io {
 struct ReadOptions {
   std::string format = "auto";  // or one of supported_formats()
   bool degrees = false;         // angles of euler-*, axis-angle and rotvec in degrees
-  std::string weights_column;   // header name or 1-based column number; empty: unweighted
+  // Header name or 1-based column number; empty: a column named `weight` or
+  // `weights` if the header has one; "none": unweighted whatever the file holds.
+  std::string weights_column;
   std::string label_column;     // header name or 1-based number; empty: `label`/`time` if named
   bool orthonormalize = false;  // project non-orthonormal matrices onto the nearest rotation
 };
@@ -45,6 +47,7 @@ struct ReadResult {
   RotationSet set;
   std::string path;                   // as given ("-" for stdin)
   std::string format;                 // the format used, e.g. "quat-wxyz" (never "auto")
+  std::string weights_column;         // the weights' header name or "column N"; empty: unweighted
   std::vector<std::string> warnings;  // "FILE:LINE:COLUMN: ..."; many collapse into a count
 };
 
