@@ -101,6 +101,7 @@ TEST(ReadOptions, AColumnNamedWeightIsTheWeightsUnlessNone) {
   ASSERT_TRUE(found.set.weighted());
   EXPECT_EQ(found.set.weights, (std::vector<double>{2.5, 1.0}));
   EXPECT_EQ(found.weights_column, "Weights");
+  EXPECT_EQ(found.header, (std::vector<std::string>{"qw", "qx", "qy", "qz", "Weights"}));
   EXPECT_EQ(found.format, "quat-wxyz");
   rotavg::io::ReadOptions o;
   o.weights_column = "none";

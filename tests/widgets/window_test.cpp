@@ -305,7 +305,7 @@ TEST(Window, ExportResultsWritesTheJsonOfRotavgAverage) {
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
   const nlohmann::json got = nlohmann::json::parse(f.readAll().toStdString());
   const auto& d = *w->dataset();
-  InputSummary in{d.input.path, d.input.format, d.input.set.size(), d.input.set.weighted()};
+  const InputSummary in = input_summary(d.input);
   EXPECT_EQ(got, results_to_json(in, d.results));
   EXPECT_EQ(got["methods"].size(), method_catalog().size());
 

@@ -48,8 +48,12 @@ FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, 
   format_->setCurrentIndex(std::max(0, format_->findData(QString::fromStdString(options.format))));
   degrees_ = new QCheckBox(tr("angles in degrees (Euler, axis-angle, rotation vector)"), this);
   degrees_->setChecked(options.degrees);
+  weights_ = new QComboBox(this);
+  weights_->setObjectName("weights");
+  weights_->setToolTip(tr("The column of sample weights, as `rotavg average --weights`"));
   form->addRow(tr("Format"), format_);
   form->addRow(QString(), degrees_);
+  form->addRow(tr("Weights"), weights_);
   layout->addLayout(form);
 
   layout->addWidget(new QLabel(tr("First lines of the file:"), this));
@@ -76,15 +80,46 @@ FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, 
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   layout->addWidget(buttons);
 
+  fill_weights(options.weights_column);
   connect(format_, &QComboBox::currentIndexChanged, this, &FormatDialog::reparse);
   connect(degrees_, &QCheckBox::toggled, this, &FormatDialog::reparse);
+  connect(weights_, &QComboBox::currentIndexChanged, this, &FormatDialog::reparse);
   reparse();
+}
+
+void FormatDialog::fill_weights(const std::string& current) {
+  // The header's names come from a parse that uses no weights at all.
+  io::ReadOptions plain = base_;
+  plain.format = format_->currentData().toString().toStdString();
+  plain.weights_column = "none";
+  std::vector<std::string> header;
+  try {
+    std::string head;
+    for (const auto& l : read_head(path_.toStdString(), kPreviewLines)) head += l + "\n";
+    header = io::parse_rotations(head, path_.toStdString(), plain).header;
+  } catch (const io::InputError&) {
+    // The verdict below shows the error; only the two fixed choices are offered.
+  }
+  weights_->addItem(tr("automatic (a column named weight)"), QString());
+  weights_->addItem(tr("none (unweighted)"), QString("none"));
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    const QString name = QString::fromStdString(header[i]);
+    weights_->addItem(tr("column %1: %2").arg(i + 1).arg(name), name);
+  }
+  const int k = weights_->findData(QString::fromStdString(current));
+  if (k >= 0) {
+    weights_->setCurrentIndex(k);
+  } else if (!current.empty()) {  // a column number, or a name this head lacks
+    weights_->addItem(QString::fromStdString(current), QString::fromStdString(current));
+    weights_->setCurrentIndex(weights_->count() - 1);
+  }
 }
 
 io::ReadOptions FormatDialog::options() const {
   io::ReadOptions o = base_;
   o.format = format_->currentData().toString().toStdString();
   o.degrees = degrees_->isChecked();
+  o.weights_column = weights_->currentData().toString().toStdString();
   return o;
 }
 
@@ -99,6 +134,8 @@ void FormatDialog::reparse() {
     QString msg = tr("The first rows parse as %1: %2 rotation(s) in the preview.")
                       .arg(describe(r.format))
                       .arg(r.set.size());
+    msg += r.set.weighted() ? tr(" Weighted by %1.").arg(QString::fromStdString(r.weights_column))
+                            : tr(" Unweighted.");
     if (!r.warnings.empty()) msg += "\n" + QString::fromStdString(r.warnings.front());
     verdict_->setText(msg);
   } catch (const io::InputError& e) {

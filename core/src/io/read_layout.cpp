@@ -114,7 +114,10 @@ class LayoutBuilder {
       layout_.header_line = first->line;
       layout_.data_offset = std::min(first->end + 1, text.size());
       layout_.data_line = first->line + 1;
-      for (const LineField& f : fields_) names_.push_back(lower(f.text));
+      for (const LineField& f : fields_) {
+        names_.push_back(lower(f.text));
+        layout_.header.push_back(f.text);
+      }
       refuse_duplicate_names();
     } else {
       layout_.data_offset = first->begin;

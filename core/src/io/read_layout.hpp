@@ -35,6 +35,7 @@ struct Layout {
   long weight_line = 0;          // where the weight column is set (header or first row)
   long weight_field_column = 0;  // 1-based byte column of its field in that line
   std::string weight_name;       // its header name, else "column N"
+  std::vector<std::string> header;  // the header's names as written; empty: no header
 };
 
 // Whether `prefix` of a longer text is enough for make_layout: it holds the

@@ -311,6 +311,7 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
   }
   result.format = layout.format.name;
   result.weights_column = layout.weight_name;
+  result.header = layout.header;
   result.warnings = warnings.format(name);
   return result;
 }

@@ -1,4 +1,4 @@
-// Choose how a file is parsed: format and degrees, with a preview of the
+// Choose how a file is parsed: format, degrees and weights, with a preview of the
 // file's first lines and of what the parser makes of them (or its error).
 #pragma once
 
@@ -28,11 +28,13 @@ class FormatDialog : public QDialog {
 
  private:
   void reparse();
+  void fill_weights(const std::string& current);
 
   QString path_;
   io::ReadOptions base_;
   QComboBox* format_;
   QCheckBox* degrees_;
+  QComboBox* weights_;
   QPlainTextEdit* head_;
   QLabel* verdict_;
   QString error_;

@@ -48,6 +48,7 @@ struct ReadResult {
   std::string path;                   // as given ("-" for stdin)
   std::string format;                 // the format used, e.g. "quat-wxyz" (never "auto")
   std::string weights_column;         // the weights' header name or "column N"; empty: unweighted
+  std::vector<std::string> header;    // the header's column names as written; empty: none
   std::vector<std::string> warnings;  // "FILE:LINE:COLUMN: ..."; many collapse into a count
 };
 
