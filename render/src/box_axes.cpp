@@ -117,9 +117,15 @@ std::vector<vtkProp*> BoxAxes::props() const {
   return out;
 }
 
-void BoxAxes::set_lines_visible(bool on) {
+void BoxAxes::set_raster_visible(bool on) {
   axis_lines_->SetVisibility(on);
   grid_lines_->SetVisibility(on);
+}
+
+void BoxAxes::add_vector_geometry(VectorGeometry& out) const {
+  for (const auto& s : segments_)
+    out.axes.push_back(
+        {s.a, s.b, s.grid ? grid_color() : axis_color(), s.grid ? 1.0 : edge_px_, s.grid});
 }
 
 void BoxAxes::place_text(std::size_t index, const std::string& text, int font_px, double x,
@@ -132,7 +138,9 @@ void BoxAxes::place_text(std::size_t index, const std::string& text, int font_px
   t->VisibilityOn();
 }
 
-void BoxAxes::update(vtkRenderer* ren, int font_px, double line_width) {
+void BoxAxes::layout(vtkRenderer* ren, const FrameMetrics& metrics) {
+  const int font_px = metrics.font_px(0.019);
+  edge_px_ = std::max(1.0, 0.5 * metrics.line_px);
   segments_.clear();
   for (auto& t : texts_) t->VisibilityOff();
   auto* camera = ren->GetActiveCamera();
@@ -245,7 +253,7 @@ void BoxAxes::update(vtkRenderer* ren, int font_px, double line_width) {
 
   set_lines(axis_lines_, segments_, false);
   set_lines(grid_lines_, segments_, true);
-  axis_lines_->GetProperty()->SetLineWidth(float(std::max(1.0, 0.5 * line_width)));
+  axis_lines_->GetProperty()->SetLineWidth(float(edge_px_));
   grid_lines_->GetProperty()->SetLineWidth(1.0f);
 }
 

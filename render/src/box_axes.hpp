@@ -14,6 +14,7 @@
 
 #include "rotavg/core/rotation.hpp"
 #include "rotavg/render/scene.hpp"
+#include "scene_part.hpp"
 
 class vtkRenderer;
 
@@ -29,25 +30,25 @@ struct AxesSegment {
   bool grid;  // else an axis edge or tick
 };
 
-class BoxAxes {
+class BoxAxes : public ScenePart {
  public:
   // labels: edges, ticks and labels; grid: the far faces' grid.
   BoxAxes(double half, bool labels, bool grid);
 
-  // Every prop, to add to the renderer once.
-  std::vector<vtkProp*> props() const;
+  std::vector<vtkProp*> props() const override;
 
   // Lays the box out for the renderer's current camera and size: which edge
   // of each axis carries its labels (the lower one on screen, or the left one
   // for an axis that runs up the screen), the ticks, and the grid on the faces
-  // that turn away from the camera. font_px: label size in pixels.
-  void update(vtkRenderer* renderer, int font_px, double line_width);
+  // that turn away from the camera.
+  void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
 
-  // This frame's lines, for the vector overlay.
+  // The lines (the labels are text, which GL2PS exports itself).
+  void set_raster_visible(bool on) override;
+  void add_vector_geometry(VectorGeometry& out) const override;
+
+  // This frame's lines.
   const std::vector<AxesSegment>& segments() const { return segments_; }
-
-  // Shows or hides the raster lines (the vector overlay draws them in export).
-  void set_lines_visible(bool on);
 
   static Rgb axis_color() { return {0.35, 0.35, 0.35}; }
   static Rgb grid_color() { return {0.86, 0.86, 0.88}; }
@@ -61,6 +62,7 @@ class BoxAxes {
   std::vector<double> ticks_;
   double step_;
   std::vector<AxesSegment> segments_;
+  double edge_px_ = 1;  // the edges' and ticks' width; the grid's is 1
   vtkSmartPointer<vtkActor> axis_lines_, grid_lines_;
   std::vector<vtkSmartPointer<vtkTextActor>> texts_;  // tick labels, then titles
 };

@@ -70,6 +70,10 @@ void RectLayer::set(std::vector<ScreenRect> rects) {
   data->Modified();
 }
 
+void RectLayer::add_to(VectorGeometry& out) const {
+  out.rects.insert(out.rects.end(), rects_.begin(), rects_.end());
+}
+
 Legend::Legend(const std::vector<LegendEntry>& entries) : entries_(entries) {
   for (const auto& e : entries_) texts_.push_back(make_display_text(e.text, 0, false));
 }
@@ -80,9 +84,9 @@ std::vector<vtkProp*> Legend::props() const {
   return out;
 }
 
-void Legend::layout(vtkRenderer* renderer, int font_px) {
-  const int* size = renderer->GetSize();
-  const double w = size[0], h = size[1];
+void Legend::layout(vtkRenderer*, const FrameMetrics& metrics) {
+  const int font_px = metrics.font_px(0.02);
+  const double w = metrics.width, h = metrics.height;
   std::size_t longest = 1;
   for (const auto& e : entries_) longest = std::max(longest, e.text.size());
   // Box: at most 0.3 of the width, its right edge at 0.99 w, its top at
@@ -116,7 +120,7 @@ void Legend::layout(vtkRenderer* renderer, int font_px) {
 }
 
 ColorBar::ColorBar(vtkLookupTable* lut, const std::string& title, const char* label_format)
-    : lut_(lut), title_(std::make_unique<TextLines>(title, 0, 0, false, 1)) {
+    : lut_(lut), title_(std::make_unique<TextLines>(title, 0, 0, false, 0.022, 1)) {
   title_->set_bold();
   double range[2];
   lut->GetTableRange(range);
@@ -132,13 +136,18 @@ ColorBar::ColorBar(vtkLookupTable* lut, const std::string& title, const char* la
 std::vector<vtkProp*> ColorBar::props() const {
   std::vector<vtkProp*> out = {shapes_.actor()};
   for (const auto& l : labels_) out.push_back(l);
-  for (const auto& t : title_->actors()) out.push_back(t);
+  for (vtkProp* t : title_->props()) out.push_back(t);
   return out;
 }
 
-void ColorBar::layout(vtkRenderer* renderer, int title_px, int label_px, bool exporting) {
-  const int* size = renderer->GetSize();
-  const double w = size[0], h = size[1];
+void ColorBar::set_raster_visible(bool on) {
+  shapes_.actor()->SetVisibility(on);
+  title_->set_raster_visible(on);
+}
+
+void ColorBar::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
+  const int title_px = metrics.font_px(0.022), label_px = metrics.font_px(0.02);
+  const double w = metrics.width, h = metrics.height;
   // The bar: x from 0.945 w, 0.033 w wide; y from 0.08 h to 0.44 h.
   const double x1 = 0.978 * w, x0 = x1 - 0.033 * w;
   const double y0 = 0.08 * h, y1 = 0.44 * h;
@@ -159,7 +168,7 @@ void ColorBar::layout(vtkRenderer* renderer, int title_px, int label_px, bool ex
     labels_[k]->SetDisplayPosition(int(std::lround(x0 - 0.5 * label_px)), int(std::lround(y)));
   }
   title_->set_position(0.5 * (x0 + x1) / w - 0.03, (y1 + 0.8 * title_px) / h);
-  title_->layout(renderer, title_px, exporting);
+  title_->layout(renderer, metrics);
 }
 
 }  // namespace rotavg::render::detail

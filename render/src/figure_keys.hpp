@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "rotavg/render/scene.hpp"
+#include "scene_part.hpp"
 #include "text_lines.hpp"
 #include "vector_overlay.hpp"
 
@@ -31,6 +32,7 @@ class RectLayer {
   vtkActor2D* actor() const { return actor_; }
   void set(std::vector<ScreenRect> rects);
   const std::vector<ScreenRect>& rects() const { return rects_; }
+  void add_to(VectorGeometry& out) const;  // the same rectangles, for the overlay
 
  private:
   vtkSmartPointer<vtkActor2D> actor_;
@@ -43,15 +45,16 @@ struct LegendEntry {
 };
 
 // Methods and their colours in a box at the top right: a swatch, then the name.
-class Legend {
+class Legend : public ScenePart {
  public:
   explicit Legend(const std::vector<LegendEntry>& entries);
-  std::vector<vtkProp*> props() const;
-  // font_px: the wanted text size; smaller if the longest entry would not fit.
-  void layout(vtkRenderer* renderer, int font_px);
+  std::vector<vtkProp*> props() const override;
+  // The wanted text size, smaller if the longest entry would not fit.
+  void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
+  // The rectangles (the overlay draws them in export); the text stays.
+  void set_raster_visible(bool on) override { shapes_.actor()->SetVisibility(on); }
+  void add_vector_geometry(VectorGeometry& out) const override { shapes_.add_to(out); }
   const RectLayer& shapes() const { return shapes_; }
-  // Shows or hides the rectangles in the raster (the overlay draws them in export).
-  void set_shapes_visible(bool on) { shapes_.actor()->SetVisibility(on); }
 
  private:
   std::vector<LegendEntry> entries_;
@@ -61,13 +64,15 @@ class Legend {
 
 // A vertical colour bar at the bottom right: the lookup table's colours in
 // bands, five value labels to its left, the title above.
-class ColorBar {
+class ColorBar : public ScenePart {
  public:
   ColorBar(vtkLookupTable* lut, const std::string& title, const char* label_format);
-  std::vector<vtkProp*> props() const;
-  void layout(vtkRenderer* renderer, int title_px, int label_px, bool exporting);
+  std::vector<vtkProp*> props() const override;
+  void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
+  // The bands (the overlay draws them in export) and the title's backdrop.
+  void set_raster_visible(bool on) override;
+  void add_vector_geometry(VectorGeometry& out) const override { shapes_.add_to(out); }
   const RectLayer& shapes() const { return shapes_; }
-  void set_shapes_visible(bool on) { shapes_.actor()->SetVisibility(on); }
 
  private:
   vtkSmartPointer<vtkLookupTable> lut_;

@@ -1,18 +1,15 @@
-// Scene: holds the data and options, builds the actors lazily at the first
-// render after a change, and lays out text and the camera for the size of the
-// window it is rendered in.
+// Scene: holds the data and options, builds the figure's parts (scene_part.hpp)
+// lazily at the first render after a change, and before every frame places the
+// camera and has each part lay itself out for the size of the window it is
+// rendered in, and, in vector export, hand the overlay its shapes.
 #include "rotavg/render/scene.hpp"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
-#include <vtkCellArray.h>
 #include <vtkMapper.h>
 #include <vtkNew.h>
 #include <vtkPointPicker.h>
-#include <vtkPolyData.h>
-#include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <array>
@@ -25,9 +22,11 @@
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/text.hpp"
 #include "scene_actors.hpp"
+#include "scene_part.hpp"
 #include "text_lines.hpp"
 #include "vector_overlay.hpp"
 #include "views.hpp"
+#include "world_parts.hpp"
 
 namespace rotavg::render {
 
@@ -38,6 +37,22 @@ std::string fixed(double v, int digits) {
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
 }
+
+// No '|' here: VTK takes it for math text and GL2PS would get paths.
+constexpr const char* kNote =
+    "Points: rotation vectors phi = angle * axis, angle <= pi. Near angle pi (antipodal "
+    "shell),\nphi and -phi (2 pi - angle) / angle are the same rotation; points stay at "
+    "their phi.";
+
+// What the figure shows of the methods in SceneOptions::methods that have a
+// result: the averages drawn (not the failed ones), a legend entry and a line
+// of the results text each.
+struct MethodRows {
+  std::vector<detail::Average> drawn;
+  std::vector<detail::LegendEntry> legend;
+  std::string results;
+};
+
 }  // namespace
 
 struct Scene::Impl {
@@ -50,34 +65,23 @@ struct Scene::Impl {
   // when the GUI loads); every rebuild shares it.
   vtkSmartPointer<vtkPolyData> cloud_geometry = detail::make_cloud_geometry({});
   SceneOptions options;
-  // The cloud's colour values and map of the last rebuild; the overlay's dots
-  // for them are made at the first exporting frame (10^6 dots cost ~0.1 s).
-  std::vector<double> cloud_values;
-  vtkSmartPointer<vtkLookupTable> cloud_lut;
-  bool cloud_dots_built = false;
 
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkCallbackCommand> on_start;
   bool dirty = true;
   std::optional<std::string> pending_view = std::string("iso");
 
-  // Pieces whose size follows the window.
-  vtkSmartPointer<vtkActor> cloud;
-  std::vector<vtkSmartPointer<vtkActor>> lines;
-  vtkSmartPointer<vtkActor> ball;
-  std::unique_ptr<detail::TextLines> title, results_text, note;
-  std::unique_ptr<detail::Legend> legend;
-  std::unique_ptr<detail::ColorBar> bar;
-  std::unique_ptr<detail::BoxAxes> axes;
-  std::vector<vtkSmartPointer<vtkActor>> markers;
-  vtkNew<detail::VectorOverlay> vectors;
-  // Every prop the scene added, so a rebuild leaves props of others (the GUI's
-  // highlights, say) in the renderer.
-  std::vector<vtkSmartPointer<vtkProp>> owned;
+  // The figure's parts in drawing order, and two of them by name.
+  std::vector<std::unique_ptr<detail::ScenePart>> parts;
+  detail::Cloud* cloud = nullptr;             // picked
+  detail::TextLines* results_text = nullptr;  // the camera makes room for it
+  vtkNew<detail::VectorOverlay> vectors;      // the parts' shapes, in vector export
 
-  void add(vtkProp* prop) {
-    owned.emplace_back(prop);
-    renderer->AddViewProp(prop);
+  template <class Part>
+  Part* add(std::unique_ptr<Part> part) {
+    Part* raw = part.get();
+    parts.push_back(std::move(part));
+    return raw;
   }
 
   Impl() {
@@ -126,105 +130,14 @@ struct Scene::Impl {
   }
 
   void rebuild();
-  void add_cloud_dots();
   void prepare_frame();
+  void place_camera(const detail::FrameMetrics& metrics);
   void fit_camera(const std::string& view);
-  std::vector<double> scalars(std::string* bar_title) const;
+  MethodRows method_rows() const;
 };
 
-std::vector<double> Scene::Impl::scalars(std::string* bar_title) const {
-  const auto& s = *set;
-  std::vector<double> v;
-  switch (options.color_by) {
-    case ColorBy::angle:
-      *bar_title = "angle (rad)";
-      v.reserve(s.size());
-      for (const auto& p : *phi) v.push_back(p.norm());
-      break;
-    case ColorBy::index:
-      *bar_title = "sample index";
-      v.reserve(s.size());
-      for (std::size_t i = 0; i < s.size(); ++i) v.push_back(double(i));
-      break;
-    case ColorBy::residual: {
-      const auto* m = result(options.residual_method);
-      if (!m || m->status == Status::failed || s.size() == 0) break;
-      *bar_title = "residual to\n" + m->id + " (rad)";
-      v = residual_angles(s, m->rotation);
-      break;
-    }
-    case ColorBy::none:
-      break;
-  }
-  return v;
-}
-
-void Scene::Impl::rebuild() {
-  for (auto& prop : owned) renderer->RemoveViewProp(prop);
-  owned.clear();
-  lines.clear();
-  cloud = nullptr;
-  ball = nullptr;
-  title.reset();
-  results_text.reset();
-  note.reset();
-  legend.reset();
-  bar.reset();
-  axes.reset();
-  markers.clear();
-  vectors->geometry = {};
-
-  if (options.show_ball) {
-    ball = detail::make_ball(kPi);
-    add(ball);
-  }
-  if (options.show_axes || options.show_grid) {
-    axes = std::make_unique<detail::BoxAxes>(axes_half(), options.show_axes, options.show_grid);
-    for (vtkProp* p : axes->props()) add(p);
-  }
-
-  std::string bar_title;
-  const std::vector<double> values = scalars(&bar_title);
-  vtkSmartPointer<vtkLookupTable> lut;
-  if (!values.empty()) {
-    auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
-    double lo = *lo_it, hi = *hi_it;
-    if (hi - lo < 1e-9) {  // one value: centre it on a readable range
-      const double pad = options.color_by == ColorBy::index ? 0.5 : std::max(0.05, 0.05 * lo);
-      lo -= pad;
-      hi += pad;
-    }
-    lut = detail::make_colormap(lo, hi);
-  }
-  auto& vg = vectors->geometry;
-  if (options.show_ball) {  // the ball's circles as segments, for vector export
-    auto* data = vtkPolyData::SafeDownCast(ball->GetMapper()->GetInput());
-    auto* cells = data->GetLines();
-    const Rgb c{0.80, 0.82, 0.86};
-    vtkIdType n = 0;
-    const vtkIdType* ids = nullptr;
-    cells->InitTraversal();
-    while (cells->GetNextCell(n, ids))
-      for (vtkIdType k = 0; k + 1 < n; ++k) {
-        Vec3 a, b;
-        data->GetPoint(ids[k], a.data());
-        data->GetPoint(ids[k + 1], b.data());
-        vg.segments.push_back({a, b, c, false});
-      }
-  }
-  cloud_values = values;
-  cloud_lut = lut;
-  cloud_dots_built = false;  // the vector overlay's copy: only when exporting
-  if (set->size() > 0) {
-    cloud = detail::make_cloud(cloud_geometry, values, lut, options.point_size);
-    add(cloud);
-  }
-
-  // Methods: marker at the average rotation vector and its axis line (Figs. 1, 4).
-  std::vector<detail::LegendEntry> entries;  // figure_keys.hpp
-  std::string results_lines;
-  const double half = line_half_length();
-  const double marker = 0.045 * (bounds()[1] - bounds()[0]) / 2;
+MethodRows Scene::Impl::method_rows() const {
+  MethodRows rows;
   int layer = 0;
   for (const auto& id : options.methods) {
     const auto* m = result(id);
@@ -233,130 +146,89 @@ void Scene::Impl::rebuild() {
     const auto* info = find_method(id);
     const std::string eq = info ? " (" + info->equation + ")" : "";
     if (m->status == Status::failed) {
-      entries.push_back({id + eq + ": failed", method_color(id)});
-      results_lines += id + ": failed";
-      if (!m->message.empty()) results_lines += " (" + m->message + ")";
-      results_lines += "\n";
+      rows.legend.push_back({id + eq + ": failed", method_color(id)});
+      rows.results += id + ": failed";
+      if (!m->message.empty()) rows.results += " (" + m->message + ")";
+      rows.results += "\n";
       continue;
     }
+    rows.drawn.push_back({id, m->rotation, layer});
     const AxisAngle aa = axis_angle_from_quat(m->rotation);
-    const Vec3 v = rotvec_from_quat(m->rotation);
-    markers.push_back(detail::make_marker(id, v, marker, layer));
-    add(markers.back());
-    vg.dots.push_back({v, method_color(id), 0.0, true});
-    vg.marker_radius_world.push_back(0.5 * marker);
-    if (aa.angle > 1e-12) {
-      lines.push_back(detail::make_axis_line(aa.axis, half, method_color(id), layer));
-      add(lines.back());
-      constexpr int pieces = 24;  // short pieces sort well against the points
-      for (int k = 0; k < pieces; ++k) {
-        const Vec3 a = (-1 + 2.0 * k / pieces) * half * aa.axis;
-        const Vec3 b = (-1 + 2.0 * (k + 1) / pieces) * half * aa.axis;
-        vg.segments.push_back({a, b, method_color(id), true});
-      }
-    }
-    entries.push_back(
+    rows.legend.push_back(
         {id + eq + (m->status == Status::ok ? "" : ": not converged"), method_color(id)});
-    results_lines += id + ": " + fixed(aa.angle, 4) + " rad (" + fixed(aa.angle * 180 / kPi, 2) +
-                     " deg) about [" + fixed(aa.axis.x(), 4) + ", " + fixed(aa.axis.y(), 4) + ", " +
-                     fixed(aa.axis.z(), 4) + "]\n";
+    rows.results += id + ": " + fixed(aa.angle, 4) + " rad (" + fixed(aa.angle * 180 / kPi, 2) +
+                    " deg) about [" + fixed(aa.axis.x(), 4) + ", " + fixed(aa.axis.y(), 4) + ", " +
+                    fixed(aa.axis.z(), 4) + "]\n";
   }
-
-  if (options.show_legend && !entries.empty()) {
-    legend = std::make_unique<detail::Legend>(entries);
-    for (vtkProp* p : legend->props()) add(p);
-  }
-  if (options.show_legend && lut) {
-    bar = std::make_unique<detail::ColorBar>(lut, bar_title,
-                                             options.color_by == ColorBy::index ? "%.0f" : "%.3f");
-    for (vtkProp* p : bar->props()) add(p);
-  }
-  if (options.show_legend && set->size() > 0) {
-    note = std::make_unique<detail::TextLines>(
-        // No '|' here: VTK takes it for math text and GL2PS would get paths.
-        "Points: rotation vectors phi = angle * axis, angle <= pi. Near angle pi (antipodal "
-        "shell),\nphi and -phi (2 pi - angle) / angle are the same rotation; points stay at "
-        "their phi.",
-        0.01, 0.935, true);
-    for (const auto& a : note->actors()) add(a);
-  }
-  if (!options.title.empty()) {
-    title = std::make_unique<detail::TextLines>(options.title, 0.5, 0.985, true, 1);
-    title->set_bold();
-    for (const auto& a : title->actors()) add(a);
-  }
-  if (options.show_results_text && !results_lines.empty()) {
-    results_lines.pop_back();
-    results_text = std::make_unique<detail::TextLines>(results_lines, 0.01, 0.01, false);
-    results_text->set_courier();
-    for (const auto& a : results_text->actors()) add(a);
-  }
-  add(vectors);
-  dirty = false;
+  if (!rows.results.empty()) rows.results.pop_back();
+  return rows;
 }
 
-void Scene::Impl::add_cloud_dots() {
-  auto& vg = vectors->geometry;
-  std::vector<detail::VectorGeometry::Dot> dots;
-  dots.reserve(phi->size() + vg.dots.size());
-  for (std::size_t i = 0; i < phi->size(); ++i) {
-    Rgb c = cloud_color();
-    if (cloud_lut) cloud_lut->GetColor(cloud_values[i], &c.r);
-    dots.push_back({(*phi)[i], c, options.point_size / 2, false});
+void Scene::Impl::rebuild() {
+  // Only the scene's own props: others (the GUI's highlights, say) stay.
+  for (const auto& part : parts)
+    for (vtkProp* p : part->props()) renderer->RemoveViewProp(p);
+  renderer->RemoveViewProp(vectors);
+  parts.clear();
+  cloud = nullptr;
+  results_text = nullptr;
+
+  const MethodResult* residual_to =
+      options.color_by == ColorBy::residual ? result(options.residual_method) : nullptr;
+  const detail::CloudColours colours =
+      detail::cloud_colours(*set, *phi, options.color_by, residual_to);
+  const MethodRows rows = method_rows();
+  const bool legend = options.show_legend;
+  if (options.show_ball) add(std::make_unique<detail::Ball>(kPi));
+  if (options.show_axes || options.show_grid)
+    add(std::make_unique<detail::BoxAxes>(axes_half(), options.show_axes, options.show_grid));
+  if (set->size() > 0)
+    cloud = add(std::make_unique<detail::Cloud>(cloud_geometry, phi, colours.values, colours.lut,
+                                                options.point_size));
+  const double marker = 0.045 * (bounds()[1] - bounds()[0]) / 2;
+  add(std::make_unique<detail::Averages>(rows.drawn, line_half_length(), marker));
+  if (legend && !rows.legend.empty()) add(std::make_unique<detail::Legend>(rows.legend));
+  if (legend && colours.lut)
+    add(std::make_unique<detail::ColorBar>(colours.lut, colours.title, colours.label_format));
+  if (legend && set->size() > 0)
+    add(std::make_unique<detail::TextLines>(kNote, 0.01, 0.935, true, 0.016));
+  if (!options.title.empty())
+    add(std::make_unique<detail::TextLines>(options.title, 0.5, 0.985, true, 0.034, 1))->set_bold();
+  if (options.show_results_text && !rows.results.empty()) {
+    results_text = add(std::make_unique<detail::TextLines>(rows.results, 0.01, 0.01, false, 0.02));
+    results_text->set_courier();
   }
-  // The cloud first, under the markers where depths tie.
-  dots.insert(dots.end(), vg.dots.begin(), vg.dots.end());
-  vg.dots = std::move(dots);
-  vg.marker_radius_world.insert(vg.marker_radius_world.begin(), phi->size(), 0.0);
-  cloud_dots_built = true;
+  for (const auto& part : parts)
+    for (vtkProp* p : part->props()) renderer->AddViewProp(p);
+  renderer->AddViewProp(vectors);
+  dirty = false;
 }
 
 void Scene::Impl::prepare_frame() {
   if (dirty) rebuild();
-  const int* size = renderer->GetSize();
-  const double unit = std::max(1.0, std::min(size[0] / (4.0 / 3.0), double(size[1])));
-  auto font = [&](double f) { return std::max(9, int(std::lround(f * unit))); };
-  const bool exporting = detail::VectorOverlay::exporting();
-  if (exporting && !cloud_dots_built) add_cloud_dots();
-  if (results_text) results_text->layout(renderer, font(0.02), exporting);
-  if (note) note->layout(renderer, font(0.016), exporting);
-  if (title) title->layout(renderer, font(0.034), exporting);
-  vectors->geometry.keys.clear();
-  if (legend) {
-    legend->layout(renderer, font(0.02));
-    legend->set_shapes_visible(!exporting);
-    for (const auto& r : legend->shapes().rects()) vectors->geometry.keys.push_back(r);
+  const auto metrics = detail::FrameMetrics::of(renderer);
+  place_camera(metrics);
+  // While GL2PS exports, the vector overlay draws the parts' shapes; the
+  // raster under it (the exporter's background pass) must not have them too.
+  const bool raster = !detail::VectorOverlay::exporting();
+  for (const auto& part : parts) {
+    part->layout(renderer, metrics);
+    part->set_raster_visible(raster);
   }
-  if (bar) {
-    bar->layout(renderer, font(0.022), font(0.02), exporting);
-    bar->set_shapes_visible(!exporting);
-    for (const auto& r : bar->shapes().rects()) vectors->geometry.keys.push_back(r);
+  if (detail::VectorOverlay::capturing()) {
+    vectors->geometry = {};
+    for (const auto& part : parts) part->add_vector_geometry(vectors->geometry);
   }
-  const double line_width = std::max(2.0, std::round(unit / 400));
-  const double ball_width = std::max(1.0, std::round(unit / 1200));
-  for (auto& l : lines) l->GetProperty()->SetLineWidth(line_width);
-  if (ball) ball->GetProperty()->SetLineWidth(ball_width);
-  // Points keep their pixel size up to window-sized views and grow with
-  // larger exports, so a 4000-pixel figure looks like the screen, only finer.
-  const double point_scale = std::max(1.0, unit / 900);
-  if (cloud) cloud->GetProperty()->SetPointSize(options.point_size * point_scale);
-  vectors->geometry.point_scale = point_scale;
-  vectors->geometry.line_width_px = line_width;
-  vectors->geometry.ball_width_px = ball_width;
-  // While GL2PS exports, the vector overlay draws these; the raster under it
-  // (the exporter's background pass) must not have them too.
-  const bool show_raster = !exporting;
-  if (cloud) cloud->SetVisibility(show_raster);
-  if (ball) ball->SetVisibility(show_raster);
-  for (auto& l : lines) l->SetVisibility(show_raster);
-  for (auto& m : markers) m->SetVisibility(show_raster);
+  auto b = bounds();
+  renderer->ResetCameraClippingRange(b.data());
+}
+
+void Scene::Impl::place_camera(const detail::FrameMetrics& metrics) {
   // Shift the 3-D figure left and up, clear of the legend and the note, and
   // up again over the results text at the bottom.
   const bool overlays = options.show_legend;
   const double results_height =  // fraction of the window
-      results_text && size[1] > 0
-          ? 1.2 * font(0.02) * double(results_text->actors().size()) / size[1] + 0.02
-          : 0.0;
+      results_text && metrics.height > 0 ? results_text->height(metrics) + 0.02 : 0.0;
   renderer->GetActiveCamera()->SetWindowCenter(overlays ? 0.14 : 0.0,
                                                (overlays ? -0.1 : 0.0) - results_height);
   if (pending_view) {
@@ -364,18 +236,6 @@ void Scene::Impl::prepare_frame() {
     if (results_height > 0) renderer->GetActiveCamera()->Zoom(1.0 - results_height);
     pending_view.reset();
   }
-  if (axes) {  // after the camera: the box's layout depends on the view
-    axes->update(renderer, font(0.019), line_width);
-    axes->set_lines_visible(show_raster);
-    vectors->geometry.axes_width_px = std::max(1.0, 0.5 * line_width);
-    vectors->geometry.axes.clear();
-    for (const auto& seg : axes->segments())
-      vectors->geometry.axes.push_back(
-          {seg.a, seg.b, seg.grid ? detail::BoxAxes::grid_color() : detail::BoxAxes::axis_color(),
-           seg.grid});
-  }
-  auto b = bounds();
-  renderer->ResetCameraClippingRange(b.data());
 }
 
 void Scene::Impl::fit_camera(const std::string& view) {
@@ -492,7 +352,7 @@ std::optional<std::size_t> Scene::pick_sample(int x, int y) {
   vtkNew<vtkPointPicker> picker;
   picker->SetTolerance(0.01);
   picker->PickFromListOn();
-  picker->AddPickList(impl_->cloud);
+  picker->AddPickList(impl_->cloud->actor());
   if (!picker->Pick(x, y, 0, impl_->renderer)) return std::nullopt;
   const vtkIdType id = picker->GetPointId();
   if (id < 0 || std::size_t(id) >= impl_->set->size()) return std::nullopt;

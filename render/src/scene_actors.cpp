@@ -117,7 +117,7 @@ vtkSmartPointer<vtkActor> make_ball(double radius) {
   data->SetPoints(pts);
   data->SetLines(lines);
   auto actor = actor_for(data);
-  set_color(actor->GetProperty(), Rgb{0.80, 0.82, 0.86});
+  set_color(actor->GetProperty(), ball_color());
   actor->GetProperty()->LightingOff();
   actor->GetProperty()->SetLineWidth(1);
   actor->PickableOff();

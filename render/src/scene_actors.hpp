@@ -25,8 +25,9 @@ vtkSmartPointer<vtkPolyData> make_cloud_geometry(const std::vector<Vec3>& points
 vtkSmartPointer<vtkActor> make_cloud(vtkPolyData* geometry, const std::vector<double>& scalars,
                                      vtkLookupTable* lut, double point_size);
 
-// Faint wire sphere (meridians and parallels) of the given radius.
+// Faint wire sphere (meridians and parallels) of the given radius, in ball_color().
 vtkSmartPointer<vtkActor> make_ball(double radius);
+inline Rgb ball_color() { return {0.80, 0.82, 0.86}; }
 
 // A method's average: a solid marker (shape by method) at its rotation vector.
 // `layer` (0 = front) breaks depth ties between methods that coincide, so the

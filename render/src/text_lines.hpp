@@ -9,23 +9,30 @@
 #include <string>
 #include <vector>
 
+#include "scene_part.hpp"
+
 class vtkRenderer;
 
 namespace rotavg::render::detail {
 
-class TextLines {
+class TextLines : public ScenePart {
  public:
   // text: lines separated by '\n'. (x, y): normalized viewport position of
   // the block's top (top) or bottom (!top) edge, at its left (justify 0) or
-  // centre (justify 1).
-  TextLines(const std::string& text, double x, double y, bool top, int justify = 0);
+  // centre (justify 1). font: the text's size, a fraction of FrameMetrics::unit.
+  TextLines(const std::string& text, double x, double y, bool top, double font, int justify = 0);
 
-  const std::vector<vtkSmartPointer<vtkTextActor>>& actors() const { return lines_; }
+  std::vector<vtkProp*> props() const override;
+  // Font size and line positions for the frame's size.
+  void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
+  // The white backdrop (readable over the figure) is raster only: GL2PS would
+  // paint it over the text.
+  void set_raster_visible(bool on) override;
+  // Nothing: GL2PS exports the text as text.
+  void add_vector_geometry(VectorGeometry&) const override {}
 
-  // Font size and line positions for the renderer's size; the white backdrop
-  // (readable over the figure) is left out while `exporting`, where GL2PS
-  // would paint it over the text.
-  void layout(vtkRenderer* renderer, int font_px, bool exporting);
+  // The block's height, a fraction of the window's (> 0 height).
+  double height(const FrameMetrics& metrics) const;
 
   void set_courier();
   void set_bold();
@@ -35,6 +42,7 @@ class TextLines {
   std::vector<vtkSmartPointer<vtkTextActor>> lines_;
   double x_, y_;
   bool top_;
+  double font_;
 };
 
 }  // namespace rotavg::render::detail

@@ -57,13 +57,18 @@ bool VectorOverlay::exporting() {
   return gl2ps && gl2ps->GetActiveState() != vtkOpenGLGL2PSHelper::Inactive;
 }
 
+bool VectorOverlay::capturing() {
+  vtkOpenGLGL2PSHelper* gl2ps = vtkOpenGLGL2PSHelper::GetInstance();
+  return gl2ps && gl2ps->GetActiveState() == vtkOpenGLGL2PSHelper::Capture;
+}
+
 int VectorOverlay::RenderOverlay(vtkViewport* viewport) {
   vtkOpenGLGL2PSHelper* gl2ps = vtkOpenGLGL2PSHelper::GetInstance();
   auto* ren = vtkRenderer::SafeDownCast(viewport);
-  if (!gl2ps || gl2ps->GetActiveState() != vtkOpenGLGL2PSHelper::Capture || !ren) return 0;
+  if (!capturing() || !ren) return 0;
 
   // Every primitive with its depth; drawn far to near (painter's algorithm).
-  enum class Kind { dot, segment, axes };
+  enum class Kind { dot, line, axes };
   struct Item {
     double depth;
     Kind kind;
@@ -71,25 +76,22 @@ int VectorOverlay::RenderOverlay(vtkViewport* viewport) {
     Projected a, b;
   };
   std::vector<Item> items;
-  items.reserve(geometry.dots.size() + geometry.segments.size() + geometry.axes.size());
+  items.reserve(geometry.dots.size() + geometry.lines.size() + geometry.axes.size());
   double focal[3];
   ren->GetActiveCamera()->GetFocalPoint(focal);
   for (std::size_t i = 0; i < geometry.dots.size(); ++i) {
     const Projected p = project(ren, geometry.dots[i].at);
     items.push_back({p.depth, Kind::dot, i, p, p});
   }
-  for (std::size_t i = 0; i < geometry.segments.size(); ++i) {
-    const Projected a = project(ren, geometry.segments[i].a);
-    const Projected b = project(ren, geometry.segments[i].b);
-    items.push_back({0.5 * (a.depth + b.depth), Kind::segment, i, a, b});
-  }
-  for (std::size_t i = 0; i < geometry.axes.size(); ++i) {
-    const Projected a = project(ren, geometry.axes[i].a);
-    const Projected b = project(ren, geometry.axes[i].b);
-    // The grid lies on the far faces: behind everything else, whatever the midpoint depth says.
-    const double depth = geometry.axes[i].grid ? 2.0 : 0.5 * (a.depth + b.depth);
-    items.push_back({depth, Kind::axes, i, a, b});
-  }
+  auto add_lines = [&](const std::vector<VectorGeometry::Line>& lines, Kind kind) {
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const Projected a = project(ren, lines[i].a);
+      const Projected b = project(ren, lines[i].b);
+      items.push_back({lines[i].behind ? 2.0 : 0.5 * (a.depth + b.depth), kind, i, a, b});
+    }
+  };
+  add_lines(geometry.lines, Kind::line);
+  add_lines(geometry.axes, Kind::axes);
   std::stable_sort(items.begin(), items.end(),
                    [](const Item& l, const Item& r) { return l.depth > r.depth; });
 
@@ -100,10 +102,9 @@ int VectorOverlay::RenderOverlay(vtkViewport* viewport) {
     vtkNew<vtkPath> path;
     if (it.kind == Kind::dot) {
       const auto& d = geometry.dots[it.index];
-      double r = d.radius_px * geometry.point_scale;
-      const double world = geometry.marker_radius_world[it.index];
-      if (world > 0) {  // marker: its world radius seen at its depth
-        const Vec3 side = d.at + world * Vec3(ren->GetActiveCamera()->GetViewUp());
+      double r = d.radius_px;
+      if (d.radius_world > 0) {
+        const Vec3 side = d.at + d.radius_world * Vec3(ren->GetActiveCamera()->GetViewUp());
         const Projected s = project(ren, side);
         r = std::hypot(s.x - it.a.x, s.y - it.a.y);
       }
@@ -115,24 +116,18 @@ int VectorOverlay::RenderOverlay(vtkViewport* viewport) {
         gl2ps->DrawPath(path, raster, origin, const_cast<unsigned char*>(edge), nullptr, 0.0, 1.f,
                         "rotavg marker edge");
       }
-    } else if (it.kind == Kind::axes) {
-      const auto& s = geometry.axes[it.index];
-      path->InsertNextPoint(it.a.x, it.a.y, 0, vtkPath::MOVE_TO);
-      path->InsertNextPoint(it.b.x, it.b.y, 0, vtkPath::LINE_TO);
-      rgba(s.color, color);
-      const double width = s.grid ? 1.0 : geometry.axes_width_px;
-      gl2ps->DrawPath(path, raster, origin, color, nullptr, 0.0, float(width), "rotavg axes");
     } else {
-      const auto& s = geometry.segments[it.index];
+      const bool axes = it.kind == Kind::axes;
+      const auto& s = axes ? geometry.axes[it.index] : geometry.lines[it.index];
       path->InsertNextPoint(it.a.x, it.a.y, 0, vtkPath::MOVE_TO);
       path->InsertNextPoint(it.b.x, it.b.y, 0, vtkPath::LINE_TO);
       rgba(s.color, color);
-      const double width = s.method_line ? geometry.line_width_px : geometry.ball_width_px;
-      gl2ps->DrawPath(path, raster, origin, color, nullptr, 0.0, float(width), "rotavg line");
+      gl2ps->DrawPath(path, raster, origin, color, nullptr, 0.0, float(s.width_px),
+                      axes ? "rotavg axes" : "rotavg line");
     }
   }
   // The keys last: they sit over the figure.
-  for (const auto& k : geometry.keys) {
+  for (const auto& k : geometry.rects) {
     vtkNew<vtkPath> path;
     path->InsertNextPoint(k.x0, k.y0, 0, vtkPath::MOVE_TO);
     path->InsertNextPoint(k.x1, k.y0, 0, vtkPath::LINE_TO);

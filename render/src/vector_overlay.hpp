@@ -14,27 +14,21 @@
 
 namespace rotavg::render::detail {
 
+// What the figure's parts hand to the overlay (ScenePart::add_vector_geometry).
 struct VectorGeometry {
   struct Dot {
     Vec3 at;
     Rgb color;
-    double radius_px;  // on screen
+    double radius_px;     // on screen, unless radius_world > 0
+    double radius_world;  // > 0: a marker, its world radius seen at its depth
     bool outline;
   };
-  struct Segment {
+  struct Line {
     Vec3 a, b;
     Rgb color;
-    bool method_line;  // else a line of the pi ball
+    double width_px;
+    bool behind;  // drawn under all else whatever its depth (the grid on the far faces)
   };
-  std::vector<Dot> dots;
-  std::vector<double> marker_radius_world;  // per dot: > 0 means a world-size marker
-  std::vector<Segment> segments;
-  struct AxesLine {
-    Vec3 a, b;
-    Rgb color;
-    bool grid;  // else an axis edge or tick
-  };
-  std::vector<AxesLine> axes;  // the axes box, laid out again every frame
   // An axis-aligned rectangle in display pixels (origin bottom left).
   struct ScreenRect {
     double x0, y0, x1, y1;
@@ -43,10 +37,10 @@ struct VectorGeometry {
     Rgb edge;
     double edge_px;  // 0: no outline
   };
-  std::vector<ScreenRect> keys;  // legend and colour bar, drawn over the figure
-  double axes_width_px = 1;
-  double line_width_px = 3, ball_width_px = 1;  // set per frame by the scene
-  double point_scale = 1;                       // multiplies Dot::radius_px
+  std::vector<Dot> dots;
+  std::vector<Line> lines;        // the figure's: the pi ball, the method axes
+  std::vector<Line> axes;         // the axes box's, after `lines` where depths tie
+  std::vector<ScreenRect> rects;  // the keys (legend and colour bar), over the figure
 };
 
 class VectorOverlay : public vtkProp {
@@ -60,6 +54,8 @@ class VectorOverlay : public vtkProp {
 
   // True while the GL2PS exporter renders (background or capture pass).
   static bool exporting();
+  // True in the exporter's capture pass, the one this prop draws in.
+  static bool capturing();
 
  protected:
   VectorOverlay() = default;

@@ -70,7 +70,7 @@ TEST(BoxAxes, IsoViewLabelsTheLowerAndLeftOuterEdges) {
   const double h = kPi;
   BoxAxes axes(h, true, true);
   View view(Vec3(20, 20, 15), Vec3(0, 0, 1), false);
-  axes.update(view.renderer, 12, 2);
+  axes.layout(view.renderer, FrameMetrics::of(view.renderer));
   const auto edges = labelled_edges(axes, h);
   ASSERT_EQ(edges.size(), 3u);  // one per axis
   for (const auto& [axis, at] : edges) {
@@ -99,7 +99,7 @@ TEST(BoxAxes, AxisViewHidesTheAxisSeenEndOnAndGridsOnlyTheBackFace) {
   const double h = 1.0;
   BoxAxes axes(h, true, true);
   View view(Vec3(0, 0, 20), Vec3(0, 1, 0), true);  // +z view
-  axes.update(view.renderer, 12, 2);
+  axes.layout(view.renderer, FrameMetrics::of(view.renderer));
   for (const auto& [axis, at] : labelled_edges(axes, h)) EXPECT_NE(axis, 2);
   EXPECT_EQ(labelled_edges(axes, h).size(), 2u);
   for (const auto& s : axes.segments())
@@ -115,11 +115,11 @@ TEST(BoxAxes, AxisViewHidesTheAxisSeenEndOnAndGridsOnlyTheBackFace) {
 TEST(BoxAxes, GridOnlyAndLabelsOnly) {
   View view(Vec3(20, 20, 15), Vec3(0, 0, 1), false);
   BoxAxes grid_only(2.0, false, true);
-  grid_only.update(view.renderer, 12, 2);
+  grid_only.layout(view.renderer, FrameMetrics::of(view.renderer));
   for (const auto& s : grid_only.segments()) EXPECT_TRUE(s.grid);
   EXPECT_FALSE(grid_only.segments().empty());
   BoxAxes labels_only(2.0, true, false);
-  labels_only.update(view.renderer, 12, 2);
+  labels_only.layout(view.renderer, FrameMetrics::of(view.renderer));
   for (const auto& s : labels_only.segments()) EXPECT_FALSE(s.grid);
   EXPECT_EQ(labelled_edges(labels_only, 2.0).size(), 3u);
 }
@@ -128,7 +128,7 @@ TEST(BoxAxes, NoGridLineDoublesALabelledEdge) {
   const double h = 1.0;  // ticks reach +-1: grid lines at the face borders
   BoxAxes axes(h, true, true);
   View view(Vec3(20, 20, 15), Vec3(0, 0, 1), false);
-  axes.update(view.renderer, 12, 2);
+  axes.layout(view.renderer, FrameMetrics::of(view.renderer));
   for (const auto& e : axes.segments()) {
     if (e.grid) continue;
     for (const auto& g : axes.segments())

@@ -26,7 +26,9 @@ TEST(Legend, BoxAtTheTopRightWithOneSwatchPerMethod) {
                                             {"ri-l1 (Hartley et al. 2011)", {0, 0, 0}}};
   Legend legend(entries);
   Window win(800, 600);
-  legend.layout(win.renderer, 12);
+  FrameMetrics metrics = FrameMetrics::of(win.renderer);
+  ASSERT_EQ(metrics.font_px(0.02), 12);
+  legend.layout(win.renderer, metrics);
   const auto& r = legend.shapes().rects();
   ASSERT_EQ(r.size(), 3u);  // box, two swatches
   EXPECT_NEAR(r[0].x1, 0.99 * 800, 1e-9);
@@ -40,8 +42,9 @@ TEST(Legend, BoxAtTheTopRightWithOneSwatchPerMethod) {
     EXPECT_GT(s.y0, r[0].y0);
   }
   EXPECT_GT(r[1].y0, r[2].y1);  // first entry on top
-  // A narrow window: the text shrinks so the box still fits 0.3 of it.
-  legend.layout(win.renderer, 40);
+  // Text too large for the window: it shrinks so the box still fits 0.3 of it.
+  metrics.unit = 2000;  // 40 px wanted
+  legend.layout(win.renderer, metrics);
   EXPECT_LE(legend.shapes().rects()[0].x1 - legend.shapes().rects()[0].x0, 0.3 * 800 + 1e-9);
 }
 
@@ -49,7 +52,7 @@ TEST(ColorBar, BandsFollowTheColormapAndLabelsSpanItsRange) {
   auto lut = make_colormap(0.5, 2.5);
   ColorBar bar(lut, "angle (rad)", "%.3f");
   Window win(640, 480);
-  bar.layout(win.renderer, 13, 12, false);
+  bar.layout(win.renderer, FrameMetrics::of(win.renderer));
   const auto& bands = bar.shapes().rects();
   ASSERT_EQ(bands.size(), 64u);
   Rgb lo, hi;

@@ -1,0 +1,30 @@
+#include "scene_part.hpp"
+
+#include <vtkRenderer.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotavg::render::detail {
+
+int FrameMetrics::font_px(double fraction) const {
+  return std::max(9, int(std::lround(fraction * unit)));
+}
+
+FrameMetrics FrameMetrics::of_size(int width, int height) {
+  FrameMetrics m;
+  m.width = width;
+  m.height = height;
+  m.unit = std::max(1.0, std::min(width / (4.0 / 3.0), double(height)));
+  m.line_px = std::max(2.0, std::round(m.unit / 400));
+  // A 4000-pixel figure looks like the screen, only finer.
+  m.point_scale = std::max(1.0, m.unit / 900);
+  return m;
+}
+
+FrameMetrics FrameMetrics::of(vtkRenderer* renderer) {
+  const int* size = renderer->GetSize();
+  return of_size(size[0], size[1]);
+}
+
+}  // namespace rotavg::render::detail

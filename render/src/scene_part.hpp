@@ -1,0 +1,57 @@
+// One piece of the figure (the ball, the axes box, the cloud, the averages,
+// the legend, the colour bar, a block of text) and the life cycle that Scene
+// drives for every piece in one loop. A piece draws its raster props and, for
+// vector export, the same shapes as paths: both come from the one object, so
+// what a vector figure shows cannot drift from what the window shows. A new
+// piece of the figure is one more class of this kind. Internal to
+// rotavg::render.
+#pragma once
+
+#include <vector>
+
+#include "vector_overlay.hpp"
+
+class vtkProp;
+class vtkRenderer;
+
+namespace rotavg::render::detail {
+
+// The sizes of one frame, the same for every part.
+struct FrameMetrics {
+  int width = 0, height = 0;  // the renderer's size in pixels
+  double unit = 1;            // the figure's scale: min(width * 3 / 4, height), at least 1
+  double line_px = 2;         // width of the figure's lines (the method axes)
+  double point_scale = 1;     // points keep their size up to window-sized views, then grow
+
+  // Text of `fraction` of the unit, in pixels (at least 9).
+  int font_px(double fraction) const;
+
+  static FrameMetrics of_size(int width, int height);
+  static FrameMetrics of(vtkRenderer* renderer);  // its current size
+};
+
+class ScenePart {
+ public:
+  virtual ~ScenePart() = default;
+
+  // Every prop of the part, added to the renderer once, in this order.
+  virtual std::vector<vtkProp*> props() const = 0;
+
+  // Sizes and places the props for this frame: called before each render,
+  // after the camera is set (a part may lay itself out for the view).
+  virtual void layout(vtkRenderer* renderer, const FrameMetrics& metrics) = 0;
+
+  // Shows or hides what the part draws in the raster only: off while GL2PS
+  // exports, where add_vector_geometry's paths (or GL2PS's own text) stand for
+  // it and the raster under them must not have it too.
+  virtual void set_raster_visible(bool on) = 0;
+
+  // The part's shapes as of its last layout, for the vector overlay.
+  virtual void add_vector_geometry(VectorGeometry& out) const = 0;
+
+  ScenePart() = default;
+  ScenePart(const ScenePart&) = delete;
+  ScenePart& operator=(const ScenePart&) = delete;
+};
+
+}  // namespace rotavg::render::detail

@@ -1,0 +1,140 @@
+#include "world_parts.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkMapper.h>
+#include <vtkProperty.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene_actors.hpp"
+
+namespace rotavg::render::detail {
+
+Ball::Ball(double radius) : actor_(make_ball(radius)) {}
+
+void Ball::layout(vtkRenderer*, const FrameMetrics& metrics) {
+  width_px_ = std::max(1.0, std::round(metrics.unit / 1200));
+  actor_->GetProperty()->SetLineWidth(width_px_);
+}
+
+void Ball::add_vector_geometry(VectorGeometry& out) const {  // the circles as segments
+  auto* data = vtkPolyData::SafeDownCast(actor_->GetMapper()->GetInput());
+  auto* cells = data->GetLines();
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  cells->InitTraversal();
+  while (cells->GetNextCell(n, ids))
+    for (vtkIdType k = 0; k + 1 < n; ++k) {
+      Vec3 a, b;
+      data->GetPoint(ids[k], a.data());
+      data->GetPoint(ids[k + 1], b.data());
+      out.lines.push_back({a, b, ball_color(), width_px_, false});
+    }
+}
+
+CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi, ColorBy by,
+                           const MethodResult* residual_to) {
+  CloudColours c;
+  switch (by) {
+    case ColorBy::angle:
+      c.title = "angle (rad)";
+      c.values.reserve(set.size());
+      for (const auto& p : phi) c.values.push_back(p.norm());
+      break;
+    case ColorBy::index:
+      c.title = "sample index";
+      c.label_format = "%.0f";
+      c.values.reserve(set.size());
+      for (std::size_t i = 0; i < set.size(); ++i) c.values.push_back(double(i));
+      break;
+    case ColorBy::residual: {
+      const auto* m = residual_to;
+      if (!m || m->status == Status::failed || set.size() == 0) break;
+      c.title = "residual to\n" + m->id + " (rad)";
+      c.values = residual_angles(set, m->rotation);
+      break;
+    }
+    case ColorBy::none:
+      break;
+  }
+  if (c.values.empty()) return c;
+  auto [lo_it, hi_it] = std::minmax_element(c.values.begin(), c.values.end());
+  double lo = *lo_it, hi = *hi_it;
+  if (hi - lo < 1e-9) {  // one value: centre it on a readable range
+    const double pad = by == ColorBy::index ? 0.5 : std::max(0.05, 0.05 * lo);
+    lo -= pad;
+    hi += pad;
+  }
+  c.lut = make_colormap(lo, hi);
+  return c;
+}
+
+Cloud::Cloud(vtkPolyData* geometry, std::shared_ptr<const std::vector<Vec3>> points,
+             std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size)
+    : points_(std::move(points)),
+      values_(std::move(values)),
+      lut_(std::move(lut)),
+      point_size_(point_size),
+      actor_(make_cloud(geometry, values_, lut_, point_size)) {}
+
+void Cloud::layout(vtkRenderer*, const FrameMetrics& metrics) {
+  point_scale_ = metrics.point_scale;
+  actor_->GetProperty()->SetPointSize(point_size_ * point_scale_);
+}
+
+void Cloud::add_vector_geometry(VectorGeometry& out) const {
+  out.dots.reserve(out.dots.size() + points_->size());
+  for (std::size_t i = 0; i < points_->size(); ++i) {
+    Rgb c = cloud_color();
+    if (lut_) lut_->GetColor(values_[i], &c.r);
+    out.dots.push_back({(*points_)[i], c, point_size_ / 2 * point_scale_, 0.0, false});
+  }
+}
+
+Averages::Averages(const std::vector<Average>& averages, double half_length, double marker_size)
+    : half_length_(half_length), marker_size_(marker_size) {
+  for (const auto& a : averages) {
+    const AxisAngle aa = axis_angle_from_quat(a.rotation);
+    Drawn d{a.id, rotvec_from_quat(a.rotation), aa.axis, nullptr, nullptr};
+    d.marker = make_marker(a.id, d.position, marker_size, a.layer);
+    if (aa.angle > 1e-12)
+      d.line = make_axis_line(aa.axis, half_length, method_color(a.id), a.layer);
+    drawn_.push_back(std::move(d));
+  }
+}
+
+std::vector<vtkProp*> Averages::props() const {
+  std::vector<vtkProp*> out;
+  for (const auto& d : drawn_) {
+    out.push_back(d.marker);
+    if (d.line) out.push_back(d.line);
+  }
+  return out;
+}
+
+void Averages::layout(vtkRenderer*, const FrameMetrics& metrics) {
+  line_px_ = metrics.line_px;
+  for (const auto& d : drawn_)
+    if (d.line) d.line->GetProperty()->SetLineWidth(line_px_);
+}
+
+void Averages::set_raster_visible(bool on) {
+  for (vtkProp* p : props()) p->SetVisibility(on);
+}
+
+void Averages::add_vector_geometry(VectorGeometry& out) const {
+  for (const auto& d : drawn_) {
+    const Rgb color = method_color(d.id);
+    out.dots.push_back({d.position, color, 0.0, 0.5 * marker_size_, true});
+    if (!d.line) continue;
+    constexpr int pieces = 24;  // short pieces sort well against the points
+    for (int k = 0; k < pieces; ++k) {
+      const Vec3 a = (-1 + 2.0 * k / pieces) * half_length_ * d.axis;
+      const Vec3 b = (-1 + 2.0 * (k + 1) / pieces) * half_length_ * d.axis;
+      out.lines.push_back({a, b, color, line_px_, false});
+    }
+  }
+}
+
+}  // namespace rotavg::render::detail

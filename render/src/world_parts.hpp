@@ -1,0 +1,102 @@
+// The parts of the figure drawn in world coordinates: the ball of radius pi,
+// the cloud of rotation vectors, and each method's average (a marker and its
+// axis line). Internal to rotavg::render.
+#pragma once
+
+#include <vtkActor.h>
+#include <vtkLookupTable.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rotavg/core/methods.hpp"
+#include "rotavg/core/rotation.hpp"
+#include "rotavg/core/rotation_set.hpp"
+#include "rotavg/render/scene.hpp"
+#include "scene_part.hpp"
+
+namespace rotavg::render::detail {
+
+// A faint wire sphere: meridians and parallels.
+class Ball : public ScenePart {
+ public:
+  explicit Ball(double radius);
+  std::vector<vtkProp*> props() const override { return {actor_}; }
+  void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
+  void set_raster_visible(bool on) override { actor_->SetVisibility(on); }
+  void add_vector_geometry(VectorGeometry& out) const override;
+
+ private:
+  vtkSmartPointer<vtkActor> actor_;
+  double width_px_ = 1;
+};
+
+// The cloud's colours: one value a sample, their map, and the colour bar's
+// title and label format; no values and no map for a plain cloud.
+struct CloudColours {
+  std::vector<double> values;
+  vtkSmartPointer<vtkLookupTable> lut;
+  std::string title;
+  const char* label_format = "%.3f";
+};
+// phi: the samples' rotation vectors; residual_to: for ColorBy::residual (a
+// missing or failed result gives a plain cloud).
+CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi, ColorBy by,
+                           const MethodResult* residual_to);
+
+// One dot per rotation vector, coloured through `lut` by `values` (one per
+// point) when there is a lut, else plain cloud_color().
+class Cloud : public ScenePart {
+ public:
+  // `geometry` holds `points` as vertices (make_cloud_geometry); both are shared.
+  Cloud(vtkPolyData* geometry, std::shared_ptr<const std::vector<Vec3>> points,
+        std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size);
+  std::vector<vtkProp*> props() const override { return {actor_}; }
+  void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
+  void set_raster_visible(bool on) override { actor_->SetVisibility(on); }
+  // A dot a point (10^6 cost ~0.1 s): the scene asks only in the export's capture pass.
+  void add_vector_geometry(VectorGeometry& out) const override;
+  vtkActor* actor() const { return actor_; }  // for picking
+
+ private:
+  std::shared_ptr<const std::vector<Vec3>> points_;
+  std::vector<double> values_;
+  vtkSmartPointer<vtkLookupTable> lut_;
+  double point_size_;
+  double point_scale_ = 1;
+  vtkSmartPointer<vtkActor> actor_;
+};
+
+struct Average {
+  std::string id;
+  Quat rotation;
+  int layer;  // breaks depth ties between coinciding averages (make_marker)
+};
+
+// Each average's marker at its rotation vector and its axis as a line
+// through the origin (the paper's Figs. 1 and 4).
+class Averages : public ScenePart {
+ public:
+  // half_length: the lines'; marker_size: the markers' diameter (world).
+  Averages(const std::vector<Average>& averages, double half_length, double marker_size);
+  std::vector<vtkProp*> props() const override;
+  void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
+  void set_raster_visible(bool on) override;
+  void add_vector_geometry(VectorGeometry& out) const override;
+
+ private:
+  struct Drawn {
+    std::string id;
+    Vec3 position;                           // the rotation vector
+    Vec3 axis;                               // unit
+    vtkSmartPointer<vtkActor> marker, line;  // no line for the identity
+  };
+  std::vector<Drawn> drawn_;
+  double half_length_, marker_size_;
+  double line_px_ = 2;
+};
+
+}  // namespace rotavg::render::detail
