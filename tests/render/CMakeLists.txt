@@ -16,10 +16,11 @@ set(ROTAVG_RENDER_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR
 add_executable(rotavg_render_tests
     headless_main.cpp snapshot_cases.cpp snapshot_check.cpp
     image_compare_test.cpp scene_test.cpp snapshot_test.cpp export_test.cpp
-    box_axes_test.cpp vector_fixups_test.cpp figure_keys_test.cpp svg_check.cpp vtk_errors_test.cpp)
+    box_axes_test.cpp vector_fixups_test.cpp figure_keys_test.cpp scene_parts_test.cpp svg_check.cpp
+    vtk_errors_test.cpp)
 target_link_libraries(rotavg_render_tests PRIVATE rotavg::render_osmesa rotavg::render GTest::gtest
     EXPAT::EXPAT)
-# The render library's internals under test (box axes, vector repairs).
+# The render library's internals under test (box axes, keys, scene parts, vector repairs).
 target_include_directories(rotavg_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 target_compile_definitions(rotavg_render_tests PRIVATE
     ROTAVG_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"
