@@ -85,6 +85,26 @@ std::vector<double> axis_ticks(double half) {
   return ticks;
 }
 
+std::vector<double> range_ticks(double lo, double hi, std::size_t max_ticks, bool whole) {
+  const double span = std::max(hi - lo, 1e-300);
+  // step = m * 10^e; a tick k * m / 10^-e for e < 0 is the double nearest the decimal.
+  auto tick = [](long k, double m, int e) {
+    return e < 0 ? double(k) * m / std::pow(10.0, -e) : double(k) * m * std::pow(10.0, e);
+  };
+  for (int e = int(std::floor(std::log10(span))) - 1;; ++e) {
+    for (double m : {1.0, 2.0, 2.5, 5.0}) {
+      const double step = tick(1, m, e);
+      if (whole && step < 1) continue;
+      const long first = long(std::floor(lo / step + 1e-9));
+      const long last = long(std::ceil(hi / step - 1e-9));
+      if (last - first + 1 > long(max_ticks)) continue;
+      std::vector<double> ticks;
+      for (long k = first; k <= last; ++k) ticks.push_back(tick(k, m, e));
+      return ticks;
+    }
+  }
+}
+
 std::string tick_label(double value, double step) {
   int decimals = 0;
   while (decimals < 6 && std::abs(step * std::pow(10.0, decimals) -

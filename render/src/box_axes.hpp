@@ -22,6 +22,10 @@ namespace rotavg::render::detail {
 
 // Tick values for [-half, half]: multiples of a 1-2-2.5-5 step, at most seven.
 std::vector<double> axis_ticks(double half);
+// Round ticks that cover [lo, hi] (the colour bar's): at most `max_ticks`
+// multiples of a 1-2-2.5-5 step, the first at or below lo, the last at or
+// above hi; with `whole`, the step is at least 1 (sample indices).
+std::vector<double> range_ticks(double lo, double hi, std::size_t max_ticks, bool whole);
 // A tick value with as many decimals as the step needs ("-3", "0.5", "-0.25").
 std::string tick_label(double value, double step);
 

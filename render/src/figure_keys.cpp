@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "box_axes.hpp"
 #include "scene_actors.hpp"
 
 namespace rotavg::render::detail {
@@ -119,18 +120,11 @@ void Legend::layout(vtkRenderer*, const FrameMetrics& metrics) {
   shapes_.set(std::move(rects));
 }
 
-ColorBar::ColorBar(vtkLookupTable* lut, const std::string& title, const char* label_format)
+ColorBar::ColorBar(vtkLookupTable* lut, const std::string& title, const std::vector<double>& ticks)
     : lut_(lut), title_(std::make_unique<TextLines>(title, 0, 0, false, 0.022, 1)) {
   title_->set_bold();
-  double range[2];
-  lut->GetTableRange(range);
-  constexpr int kLabels = 5;
-  for (int k = 0; k < kLabels; ++k) {
-    const double v = range[0] + (range[1] - range[0]) * k / (kLabels - 1);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, label_format, v);
-    labels_.push_back(make_display_text(buf, 2, true));
-  }
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  for (double v : ticks) labels_.push_back(make_display_text(tick_label(v, step), 2, true));
 }
 
 std::vector<vtkProp*> ColorBar::props() const {

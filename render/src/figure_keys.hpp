@@ -63,10 +63,11 @@ class Legend : public ScenePart {
 };
 
 // A vertical colour bar at the bottom right: the lookup table's colours in
-// bands, five value labels to its left, the title above.
+// bands, a label at each round tick to its left, the title above. The lookup
+// table's range is the first to the last tick.
 class ColorBar : public ScenePart {
  public:
-  ColorBar(vtkLookupTable* lut, const std::string& title, const char* label_format);
+  ColorBar(vtkLookupTable* lut, const std::string& title, const std::vector<double>& ticks);
   std::vector<vtkProp*> props() const override;
   void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
   // The bands (the overlay draws them in export) and the title's backdrop.

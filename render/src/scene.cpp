@@ -189,7 +189,7 @@ void Scene::Impl::rebuild() {
   add(std::make_unique<detail::Averages>(rows.drawn, line_half_length(), marker));
   if (legend && !rows.legend.empty()) add(std::make_unique<detail::Legend>(rows.legend));
   if (legend && colours.lut)
-    add(std::make_unique<detail::ColorBar>(colours.lut, colours.title, colours.label_format));
+    add(std::make_unique<detail::ColorBar>(colours.lut, colours.title, colours.ticks));
   if (legend && set->size() > 0)
     add(std::make_unique<detail::TextLines>(kNote, 0.01, 0.935, true, 0.016));
   if (!options.title.empty())

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "box_axes.hpp"
+#include "rotavg/core/angles.hpp"
 #include "scene_actors.hpp"
 
 namespace rotavg::render::detail {
@@ -35,24 +37,25 @@ void Ball::add_vector_geometry(VectorGeometry& out) const {  // the circles as s
 
 CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi, ColorBy by,
                            const MethodResult* residual_to) {
+  // Angles in degrees, as the tables and the paper's figures give them.
   CloudColours c;
   switch (by) {
     case ColorBy::angle:
-      c.title = "angle (rad)";
+      c.title = "angle (°)";
       c.values.reserve(set.size());
-      for (const auto& p : phi) c.values.push_back(p.norm());
+      for (const auto& p : phi) c.values.push_back(to_degrees(p.norm()));
       break;
     case ColorBy::index:
       c.title = "sample index";
-      c.label_format = "%.0f";
       c.values.reserve(set.size());
       for (std::size_t i = 0; i < set.size(); ++i) c.values.push_back(double(i));
       break;
     case ColorBy::residual: {
       const auto* m = residual_to;
       if (!m || m->status == Status::failed || set.size() == 0) break;
-      c.title = "residual to\n" + m->id + " (rad)";
+      c.title = "residual to\n" + m->id + " (°)";
       c.values = residual_angles(set, m->rotation);
+      for (double& v : c.values) v = to_degrees(v);
       break;
     }
     case ColorBy::none:
@@ -66,7 +69,8 @@ CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi,
     lo -= pad;
     hi += pad;
   }
-  c.lut = make_colormap(lo, hi);
+  c.ticks = range_ticks(lo, hi, 6, by == ColorBy::index);
+  c.lut = make_colormap(c.ticks.front(), c.ticks.back());
   return c;
 }
 

@@ -40,7 +40,7 @@ struct CloudColours {
   std::vector<double> values;
   vtkSmartPointer<vtkLookupTable> lut;
   std::string title;
-  const char* label_format = "%.3f";
+  std::vector<double> ticks;  // round values; the colour map spans the first to the last
 };
 // phi: the samples' rotation vectors; residual_to: for ColorBy::residual (a
 // missing or failed result gives a plain cloud).

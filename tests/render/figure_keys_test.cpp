@@ -7,6 +7,7 @@
 #include <vtkRenderer.h>
 #include <vtkTextProperty.h>
 
+#include "box_axes.hpp"
 #include "scene_actors.hpp"
 
 namespace rotavg::render::detail {
@@ -48,16 +49,18 @@ TEST(Legend, BoxAtTheTopRightWithOneSwatchPerMethod) {
   EXPECT_LE(legend.shapes().rects()[0].x1 - legend.shapes().rects()[0].x0, 0.3 * 800 + 1e-9);
 }
 
-TEST(ColorBar, BandsFollowTheColormapAndLabelsSpanItsRange) {
-  auto lut = make_colormap(0.5, 2.5);
-  ColorBar bar(lut, "angle (rad)", "%.3f");
+TEST(ColorBar, BandsFollowTheColormapAndLabelsAreTheRoundTicks) {
+  const std::vector<double> ticks = range_ticks(4.9, 39.6, 6, false);
+  EXPECT_EQ(ticks, (std::vector<double>{0, 10, 20, 30, 40}));
+  auto lut = make_colormap(ticks.front(), ticks.back());
+  ColorBar bar(lut, "angle (°)", ticks);
   Window win(640, 480);
   bar.layout(win.renderer, FrameMetrics::of(win.renderer));
   const auto& bands = bar.shapes().rects();
   ASSERT_EQ(bands.size(), 64u);
   Rgb lo, hi;
-  lut->GetColor(0.5, &lo.r);
-  lut->GetColor(2.5, &hi.r);
+  lut->GetColor(0, &lo.r);
+  lut->GetColor(40, &hi.r);
   EXPECT_NEAR(bands.front().fill.g, lo.g, 0.05);  // bottom: the low end
   EXPECT_NEAR(bands.back().fill.g, hi.g, 0.05);
   EXPECT_LT(bands.front().y0, bands.back().y0);
@@ -65,10 +68,23 @@ TEST(ColorBar, BandsFollowTheColormapAndLabelsSpanItsRange) {
   for (vtkProp* p : bar.props())
     if (auto* t = vtkTextActor::SafeDownCast(p)) labels.push_back(t->GetInput());
   ASSERT_GE(labels.size(), 6u);  // five values and the title
-  EXPECT_EQ(labels[0], "0.500");
-  EXPECT_EQ(labels[2], "1.500");
-  EXPECT_EQ(labels[4], "2.500");
-  EXPECT_EQ(labels[5], "angle (rad)");
+  EXPECT_EQ(labels[0], "0");
+  EXPECT_EQ(labels[2], "20");
+  EXPECT_EQ(labels[4], "40");
+  EXPECT_EQ(labels[5], "angle (°)");
+}
+
+TEST(ColorBar, RangeTicksAreRoundAndCoverTheRange) {
+  EXPECT_EQ(range_ticks(0.085, 0.691, 6, false), (std::vector<double>{0, 0.2, 0.4, 0.6, 0.8}));
+  EXPECT_EQ(range_ticks(0, 2, 6, true), (std::vector<double>{0, 1, 2}));  // indices: whole steps
+  for (const auto& [lo, hi] : std::vector<std::pair<double, double>>{
+           {0.001, 36.3}, {17.2, 17.9}, {-3, 1e5}, {1e-7, 3e-7}, {0, 179.9}}) {
+    const auto t = range_ticks(lo, hi, 6, false);
+    ASSERT_GE(t.size(), 2u);
+    EXPECT_LE(t.size(), 6u);
+    EXPECT_LE(t.front(), lo + 1e-12 * std::abs(lo));
+    EXPECT_GE(t.back(), hi - 1e-12 * std::abs(hi));
+  }
 }
 
 }  // namespace

@@ -70,7 +70,10 @@ TEST(ScenePart, EveryPartHidesItsShapesButNotItsTextForExport) {
       [] {
         return std::make_unique<Legend>(std::vector<LegendEntry>{{"rva", {1, 0, 0}}});
       },
-      [] { return std::make_unique<ColorBar>(make_colormap(0, 1), "angle (rad)", "%.3f"); },
+      [] {
+        return std::make_unique<ColorBar>(make_colormap(0, 1), "angle (°)",
+                                          std::vector<double>{0, 0.5, 1});
+      },
       [] { return std::make_unique<TextLines>("two\nlines", 0.01, 0.9, true, 0.02); },
   };
   const auto metrics = FrameMetrics::of(view.renderer);
@@ -149,7 +152,7 @@ TEST(ScenePart, KeysAndAxesExportWhatTheyLaidOut) {
   const auto metrics = FrameMetrics::of(view.renderer);
   Legend legend({{"rva", {1, 0, 0}}, {"qaa", {0, 1, 0}}});
   legend.layout(view.renderer, metrics);
-  ColorBar bar(make_colormap(0, 1), "angle (rad)", "%.3f");
+  ColorBar bar(make_colormap(0, 1), "angle (°)", {0, 0.5, 1});
   bar.layout(view.renderer, metrics);
   VectorGeometry keys;
   legend.add_vector_geometry(keys);
