@@ -43,24 +43,24 @@ Backend parse_backend(std::string_view name) {
                               "' (expected osmesa or x11)");
 }
 
-Format parse_format(std::string_view name) {
-  if (name == "png") return Format::png;
-  if (name == "svg") return Format::svg;
-  if (name == "pdf") return Format::pdf;
-  if (name == "eps") return Format::eps;
+FigureFormat parse_figure_format(std::string_view name) {
+  if (name == "png") return FigureFormat::png;
+  if (name == "svg") return FigureFormat::svg;
+  if (name == "pdf") return FigureFormat::pdf;
+  if (name == "eps") return FigureFormat::eps;
   throw std::invalid_argument("unknown figure format '" + std::string(name) +
                               "' (expected png, svg, pdf or eps)");
 }
 
-const char* extension(Format format) {
+const char* extension(FigureFormat format) {
   switch (format) {
-    case Format::png:
+    case FigureFormat::png:
       return "png";
-    case Format::svg:
+    case FigureFormat::svg:
       return "svg";
-    case Format::pdf:
+    case FigureFormat::pdf:
       return "pdf";
-    case Format::eps:
+    case FigureFormat::eps:
       return "eps";
   }
   return "png";
@@ -280,9 +280,9 @@ void render_png(const Scene& scene, int width, int height, const std::string& pa
   commit(out);
 }
 
-void export_vector(const Scene& scene, Format format, int width, int height,
+void export_figure(const Scene& scene, FigureFormat format, int width, int height,
                    const std::string& path, Backend backend) {
-  if (format == Format::png) return render_png(scene, width, height, path, backend);
+  if (format == FigureFormat::png) return render_png(scene, width, height, path, backend);
   check_size(width, height);
   io::OutputFile out(path, std::string(".") + extension(format));
   const std::string& temp = out.temp_path();
@@ -293,16 +293,16 @@ void export_vector(const Scene& scene, Format format, int width, int height,
     Frame frame(scene, width, height, backend);
     auto exporter = vtkSmartPointer<vtkGL2PSExporter>::New();
     exporter->SetRenderWindow(frame.window());
-    if (format == Format::svg) exporter->SetFileFormatToSVG();
-    if (format == Format::pdf) exporter->SetFileFormatToPDF();
-    if (format == Format::eps) exporter->SetFileFormatToEPS();
+    if (format == FigureFormat::svg) exporter->SetFileFormatToSVG();
+    if (format == FigureFormat::pdf) exporter->SetFileFormatToPDF();
+    if (format == FigureFormat::eps) exporter->SetFileFormatToEPS();
     exporter->SetFilePrefix(prefix.c_str());
     exporter->CompressOff();
     exporter->DrawBackgroundOn();
     exporter->TextAsPathOff();
     exporter->Write3DPropsAsRasterImageOff();  // the vector overlay draws the 3-D figure
     exporter->SetSortToSimple();
-    if (format == Format::svg) {
+    if (format == FigureFormat::svg) {
       // GL2PS would warn on stderr that it cannot embed the background in
       // SVG; repair_svg does that below.
       StderrSilenced quiet;
@@ -310,7 +310,7 @@ void export_vector(const Scene& scene, Format format, int width, int height,
     } else {
       exporter->Write();
     }
-    if (format == Format::svg) {
+    if (format == FigureFormat::svg) {
       const auto background = frame.background_pixels();
       const auto* p = static_cast<const unsigned char*>(background->GetScalarPointer());
       const std::size_t n = std::size_t(width) * std::size_t(height) * 3;
@@ -319,7 +319,7 @@ void export_vector(const Scene& scene, Format format, int width, int height,
       });
       detail::repair_svg(temp, solid ? std::string() : png_bytes(background), p, width, height);
     }
-    if (format == Format::pdf) detail::repair_pdf(temp);
+    if (format == FigureFormat::pdf) detail::repair_pdf(temp);
     errors.check();
   }
   commit(out);

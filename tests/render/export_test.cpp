@@ -67,9 +67,11 @@ TEST(Export, UnwritableDirectoryLeavesNothing) {
   const std::string dir = fresh_dir("bad-size");
   EXPECT_THROW(render_png(scene, -1, 10, dir + "/fig.png"), std::invalid_argument);
   EXPECT_THROW(render_png(scene, 10, 10, dir + "/fig.png"), std::invalid_argument);
-  EXPECT_THROW(export_vector(scene, Format::svg, 15, 100, dir + "/fig.svg"), std::invalid_argument);
+  EXPECT_THROW(export_figure(scene, FigureFormat::svg, 15, 100, dir + "/fig.svg"),
+               std::invalid_argument);
   EXPECT_EQ(files_in(dir), 0u);
-  EXPECT_THROW(export_vector(scene, Format::svg, 20, 20, dir), io::OutputError);  // a directory
+  // A directory:
+  EXPECT_THROW(export_figure(scene, FigureFormat::svg, 20, 20, dir), io::OutputError);
   EXPECT_EQ(files_in(dir), 0u);
 }
 
@@ -89,10 +91,10 @@ TEST(Export, SymlinkIsWrittenThroughAndDevicesInPlace) {
   testing::snapshot_case("single-rotation").setup(scene);
   std::ofstream(dir + "/target.svg") << "old";
   fs::create_symlink("target.svg", dir + "/link.svg");
-  export_vector(scene, Format::svg, 160, 120, dir + "/link.svg");
+  export_figure(scene, FigureFormat::svg, 160, 120, dir + "/link.svg");
   EXPECT_TRUE(fs::is_symlink(dir + "/link.svg"));
   EXPECT_TRUE(render_test::well_formed_svg_file(dir + "/target.svg"));
-  export_vector(scene, Format::pdf, 160, 120, "/dev/null");
+  export_figure(scene, FigureFormat::pdf, 160, 120, "/dev/null");
   render_png(scene, 160, 120, "/dev/null");
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
   EXPECT_EQ(files_in(dir), 2u);
@@ -102,9 +104,9 @@ TEST(Export, VectorFiguresHaveTextAsText) {
   const std::string dir = fresh_dir("vector");
   Scene scene;
   testing::snapshot_case("case3-all-methods").setup(scene);
-  export_vector(scene, Format::svg, 640, 480, dir + "/fig.svg");
-  export_vector(scene, Format::pdf, 640, 480, dir + "/fig.pdf");
-  export_vector(scene, Format::eps, 640, 480, dir + "/fig.eps");
+  export_figure(scene, FigureFormat::svg, 640, 480, dir + "/fig.svg");
+  export_figure(scene, FigureFormat::pdf, 640, 480, dir + "/fig.pdf");
+  export_figure(scene, FigureFormat::eps, 640, 480, dir + "/fig.eps");
   const std::string svg = slurp(dir + "/fig.svg");
   EXPECT_TRUE(render_test::well_formed_xml(svg));
   EXPECT_NE(svg.find("<svg"), std::string::npos);
@@ -169,7 +171,7 @@ TEST(Export, SvgTitleWithMarkupCharactersIsValidXml) {
   SceneOptions o = scene.options();
   o.title = "a < b & c > d";
   scene.set_options(o);
-  export_vector(scene, Format::svg, 320, 240, dir + "/fig.svg");
+  export_figure(scene, FigureFormat::svg, 320, 240, dir + "/fig.svg");
   const std::string svg = slurp(dir + "/fig.svg");
   EXPECT_TRUE(render_test::well_formed_xml(svg));
   EXPECT_NE(svg.find(">a &lt; b &amp; c &gt; d</text>"), std::string::npos);
@@ -185,7 +187,7 @@ TEST(Export, SvgTitleThatIsNotTextIsRepaired) {
   o.title = "caf\xE9 \x01 \xC3";
   scene.set_options(o);
   EXPECT_EQ(scene.options().title, "caf\xEF\xBF\xBD \xEF\xBF\xBD \xEF\xBF\xBD");
-  export_vector(scene, Format::svg, 320, 240, dir + "/fig.svg");
+  export_figure(scene, FigureFormat::svg, 320, 240, dir + "/fig.svg");
   const std::string svg = slurp(dir + "/fig.svg");
   EXPECT_TRUE(render_test::well_formed_xml(svg));
   EXPECT_NE(svg.find(">caf\xEF\xBF\xBD \xEF\xBF\xBD \xEF\xBF\xBD</text>"), std::string::npos);

@@ -253,7 +253,7 @@ TEST(Backend, X11WithoutDisplayIsAClearError) {
   if (saved) setenv("DISPLAY", keep.c_str(), 1);
   EXPECT_EQ(parse_backend("x11"), Backend::x11);
   EXPECT_THROW(parse_backend("egl"), std::invalid_argument);
-  EXPECT_THROW(parse_format("jpg"), std::invalid_argument);
+  EXPECT_THROW(parse_figure_format("jpg"), std::invalid_argument);
 }
 
 }  // namespace

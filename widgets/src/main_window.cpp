@@ -641,8 +641,8 @@ void MainWindow::export_figure(const QString& path, int width, int height) {
   const std::string p = path.toStdString();
   const QString ext = QFileInfo(path).suffix().toLower();
   if (ext == "svg" || ext == "pdf" || ext == "eps") {
-    render::export_vector(view_->scene(), render::parse_format(ext.toStdString()), width, height, p,
-                          render::Backend::x11);
+    render::export_figure(view_->scene(), render::parse_figure_format(ext.toStdString()), width,
+                          height, p, render::Backend::x11);
   } else if (!ext.isEmpty() && ext != "png") {  // a PNG named .jpg would not be what it says
     throw std::invalid_argument(p + ": '." + ext.toStdString() +
                                 "' is not a figure format (png, svg, pdf, eps)");

@@ -52,7 +52,7 @@ Figure figure_format(const std::vector<std::string>& values, const std::string& 
   for (const auto& v : values) {
     if (is_figure_format(v)) {
       if (have_figure) throw std::invalid_argument("--format: two figure formats given");
-      figure.format = render::parse_format(v);
+      figure.format = render::parse_figure_format(v);
       have_figure = true;
     } else if (std::find(rotation_formats.begin(), rotation_formats.end(), v) !=
                rotation_formats.end()) {
@@ -68,7 +68,7 @@ Figure figure_format(const std::vector<std::string>& values, const std::string& 
   const std::string ext = extension_of(output);
   if (!have_figure) {
     if (is_figure_format(ext))
-      figure.format = render::parse_format(ext);
+      figure.format = render::parse_figure_format(ext);
     else if (!ext.empty())  // a PNG named .jpg would not be what it says
       throw std::invalid_argument("-o " + output + ": '." + ext +
                                   "' is not a figure format (png, svg, pdf, eps); give --format "

@@ -12,7 +12,7 @@
 namespace rotavg::cli::render_args {
 
 struct Figure {
-  render::Format format = render::Format::png;
+  render::FigureFormat format = render::FigureFormat::png;
   std::string rotation_format;  // empty: as --format was not given for it
 };
 // Sorts the --format values into a figure format and a rotation format;

@@ -124,7 +124,7 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
     scene.set_options(scene_options);
   }
   try {
-    render::export_vector(scene, figure.format, width, height, output, backend);
+    render::export_figure(scene, figure.format, width, height, output, backend);
   } catch (const render::RenderError&) {
     throw;  // VTK failed on valid options: an internal error, exit 1
   } catch (const std::runtime_error& e) {

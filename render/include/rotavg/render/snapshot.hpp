@@ -16,7 +16,7 @@ enum class Backend {
   osmesa,  // no display; the process must call install_osmesa_backend() (osmesa.hpp)
   x11,     // off screen through the normal VTK X window; needs DISPLAY
 };
-enum class Format { png, svg, pdf, eps };
+enum class FigureFormat { png, svg, pdf, eps };
 
 // VTK reported an error while rendering or exporting: no file was written.
 // (VTK's errors are not printed meanwhile; this carries the first.)
@@ -32,8 +32,8 @@ void check_backend(Backend backend);
 
 // Throw std::invalid_argument for an unknown name.
 Backend parse_backend(std::string_view name);
-Format parse_format(std::string_view name);
-const char* extension(Format format);  // "png", "svg", ...
+FigureFormat parse_figure_format(std::string_view name);
+const char* extension(FigureFormat format);  // "png", "svg", ...
 
 inline constexpr int min_snapshot_size = 16;    // pixels per side
 inline constexpr int max_snapshot_size = 8192;  // pixels per side
@@ -61,9 +61,10 @@ Image render_image(const Scene& scene, int width, int height, Backend backend = 
 // cannot be written, std::invalid_argument for a bad size.
 void render_png(const Scene& scene, int width, int height, const std::string& path,
                 Backend backend = Backend::osmesa);
-// Vector figure: points and lines as vectors, text as text. `width` x `height`
-// is the page in points (the view's aspect).
-void export_vector(const Scene& scene, Format format, int width, int height,
+// A figure in `format`: PNG as render_png; SVG, PDF and EPS with points and
+// lines as vectors, text as text, `width` x `height` the page in points (the
+// view's aspect).
+void export_figure(const Scene& scene, FigureFormat format, int width, int height,
                    const std::string& path, Backend backend = Backend::osmesa);
 
 }  // namespace rotavg::render
