@@ -16,7 +16,8 @@ endif()
 
 add_library(rotavg_render STATIC
     src/box_axes.cpp src/colors.cpp src/scene.cpp src/vector_fixups.cpp src/text_lines.cpp src/figure_keys.cpp src/scene_actors.cpp src/views.cpp src/snapshot.cpp
-    src/offscreen_context.cpp src/image_compare.cpp src/vector_overlay.cpp src/x11_probe.cpp src/vtk_errors.cpp)
+    src/offscreen_context.cpp src/image_compare.cpp src/vector_overlay.cpp src/x11_probe.cpp src/vtk_errors.cpp
+    src/display_options.cpp)
 add_library(rotavg::render ALIAS rotavg_render)
 target_include_directories(rotavg_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -34,8 +34,8 @@ inline constexpr double max_camera_coordinate = 1e6;
 struct SceneOptions {
   std::vector<std::string> methods;  // ids whose averages are drawn, in this order
   ColorBy color_by = ColorBy::angle;
-  std::string residual_method;  // for ColorBy::residual
-  double point_size = 4;        // pixels; grows in proportion in images over 900 px
+  std::string residual_method = "ri-rv";  // for ColorBy::residual
+  double point_size = 4;                  // pixels; grows in proportion in images over 900 px
   bool show_ball = true, show_axes = true, show_grid = true, show_legend = true;
   bool show_results_text = false;
   double axis_length = 1.3;  // method axis lines, as a multiple of the cloud radius
