@@ -28,9 +28,9 @@ target_compile_definitions(rotavg_render_tests PRIVATE
 gtest_discover_tests(rotavg_render_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
 
-# `rotavg render` end to end: exit codes, messages, no partial files.
+# `rotavg render` end to end: exit codes, messages, no partial files, --help.
 if(TARGET rotavg)
-  add_executable(rotavg_render_cli_tests render_cli_test.cpp svg_check.cpp)
+  add_executable(rotavg_render_cli_tests render_cli_test.cpp render_help_test.cpp svg_check.cpp)
   target_link_libraries(rotavg_render_cli_tests PRIVATE rotavg::render GTest::gtest GTest::gtest_main
       EXPAT::EXPAT)
   target_compile_definitions(rotavg_render_cli_tests PRIVATE

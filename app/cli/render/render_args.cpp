@@ -4,7 +4,6 @@
 #include <sys/stat.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -140,16 +139,6 @@ std::string check_title(const std::string& title) {
                                 std::to_string(fault->offset) +
                                 " (a title is UTF-8 text; line breaks and tabs are allowed)");
   return title;
-}
-
-double check_number(const std::string& option, double value, double max, const char* unit) {
-  if (!(value > 0 && value <= max)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%s %g: expected a number above 0 and at most %g (%s)",
-                  option.c_str(), value, max, unit);
-    throw std::invalid_argument(buf);
-  }
-  return value;
 }
 
 }  // namespace rotavg::cli::render_args

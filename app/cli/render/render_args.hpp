@@ -37,7 +37,4 @@ void check_not_input(const std::string& output, const std::string& input);
 // The --title text, unless it is not UTF-8 or holds a control character.
 std::string check_title(const std::string& title);
 
-// `value` if it lies in (0, max]; else names `option` and the range.
-double check_number(const std::string& option, double value, double max, const char* unit);
-
 }  // namespace rotavg::cli::render_args

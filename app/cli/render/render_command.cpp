@@ -15,6 +15,7 @@
 #include "cli/input_options.hpp"
 #include "cli/render/render_args.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/render/display_options.hpp"
 #include "rotavg/render/osmesa.hpp"
 #include "rotavg/render/scene.hpp"
 #include "rotavg/render/snapshot.hpp"
@@ -22,21 +23,23 @@
 namespace rotavg::cli {
 namespace {
 
+// The value given for one display option (render::display_options()).
+struct DisplayArg {
+  std::string value;           // a number, choice or auto flag: as given, else its default
+  CLI::Option* off = nullptr;  // a flag's switch; an auto flag's --no-<key>
+};
+
 struct RenderOptions {
   InputOptions input;
   std::string output;
   std::vector<std::string> formats;  // figure and/or rotation format, see --format
   std::string size = "1600x1200";
   std::string methods = "all";
-  std::string color_by = "angle";
   std::string view = "iso";
   std::string camera;
-  double point_size = 4;
-  double axis_length = 1.3;
   std::string title;
   std::string backend = "osmesa";
-  std::string ball = "auto";
-  bool results = false, no_ball = false, no_axes = false, no_grid = false, no_legend = false;
+  std::vector<DisplayArg> display;  // one per display option, in the table's order
 };
 
 std::string basename_of(const std::string& path) {
@@ -55,6 +58,30 @@ auto named(const char* option, const std::string& value, F&& parse) {
   }
 }
 
+// Puts the display flags in `options`; returns the options left to decide
+// from the data (auto).
+std::vector<const render::DisplayOption*> apply_display_args(const RenderOptions& opt,
+                                                             render::SceneOptions& options) {
+  std::vector<const render::DisplayOption*> automatic;
+  const auto& table = render::display_options();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const render::DisplayOption& d = table[i];
+    const DisplayArg& arg = opt.display[i];
+    const bool off = arg.off && arg.off->count() > 0;
+    if (d.cli.empty()) continue;
+    if (d.kind == render::OptionKind::flag && !d.auto_value) {  // a switch
+      if (off) d.set(options, d.default_text() == "true" ? "false" : "true");
+      continue;
+    }
+    const bool decided = d.set_cli(options, arg.value);  // checked even when --no-<key> is given
+    if (off)
+      d.set(options, "false");
+    else if (!decided)
+      automatic.push_back(&d);
+  }
+  return automatic;
+}
+
 void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   // Everything that can be checked without the data is checked first.
   const render_args::Figure figure = render_args::figure_format(opt.formats, opt.output);
@@ -63,22 +90,9 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   const auto [width, height] = render_args::parse_size(opt.size);
   render::SceneOptions scene_options;
   scene_options.methods = render_args::parse_methods(opt.methods);
-  scene_options.color_by = named("--color-by", opt.color_by, [&] {
-    return render::parse_color_by(opt.color_by, &scene_options.residual_method);
-  });
-  scene_options.point_size =
-      render_args::check_number("--point-size", opt.point_size, render::max_point_size, "pixels");
-  scene_options.axis_length = render_args::check_number(
-      "--axis-length", opt.axis_length, render::max_axis_length, "multiples of the cloud radius");
+  const std::vector<const render::DisplayOption*> automatic =
+      apply_display_args(opt, scene_options);
   if (title_given) render_args::check_title(opt.title);
-  if (opt.ball != "auto" && opt.ball != "show" && opt.ball != "hide")
-    throw UsageError("--ball " + opt.ball + ": expected auto, show or hide");
-  const std::string ball = opt.no_ball ? "hide" : opt.ball;
-  scene_options.show_ball = ball == "show";
-  scene_options.show_axes = !opt.no_axes;
-  scene_options.show_grid = !opt.no_grid;
-  scene_options.show_legend = !opt.no_legend;
-  scene_options.show_results_text = opt.results;
   const render::Backend backend =
       named("--backend", opt.backend, [&] { return render::parse_backend(opt.backend); });
   std::optional<render_args::Camera> camera;
@@ -119,8 +133,9 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   const std::vector<MethodResult> results =
       ids.empty() ? std::vector<MethodResult>{} : average_all(ids, data.set);
   scene.set_data(data.set, results);
-  if (ball == "auto" && render::ball_suits(scene.cloud_radius())) {
-    scene_options.show_ball = true;
+  if (!automatic.empty()) {
+    for (const render::DisplayOption* d : automatic)
+      d->set(scene_options, d->auto_value(scene.cloud_radius()) ? "true" : "false");
     scene.set_options(scene_options);
   }
   try {
@@ -129,6 +144,31 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
     throw;  // VTK failed on valid options: an internal error, exit 1
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());  // unwritable output or unavailable backend: exit 2
+  }
+}
+
+// One flag per display option with one, from the table: its help, default and
+// value syntax.
+void add_display_flags(CLI::App& cmd, std::vector<DisplayArg>& args) {
+  const auto& table = render::display_options();
+  args.resize(table.size());  // not resized again: the options below keep references
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const render::DisplayOption& d = table[i];
+    DisplayArg& arg = args[i];
+    if (d.cli.empty()) continue;
+    if (d.kind == render::OptionKind::flag && !d.auto_value) {
+      arg.off = cmd.add_flag(d.cli)->description(d.cli_help());
+      continue;
+    }
+    arg.value = d.auto_value ? "auto" : d.default_text();
+    CLI::Option* o = cmd.add_option(d.cli, arg.value, d.cli_help())->capture_default_str();
+    if (d.kind == render::OptionKind::number) o->type_name("FLOAT");
+    if (d.auto_value) {
+      o->type_name("auto|show|hide");
+      std::string off = "--no-" + d.key;
+      std::replace(off.begin(), off.end(), '_', '-');
+      arg.off = cmd.add_flag(off)->description("Same as " + d.cli + " hide");
+    }
   }
 }
 
@@ -164,8 +204,6 @@ void add_render_command(CLI::App& app) {
       ->type_name("WxH");
   cmd->add_option("--methods", opt->methods, "Comma-separated method ids, all, or none")
       ->capture_default_str();
-  cmd->add_option("--color-by", opt->color_by, "Point colours: angle, residual:ID, index, none")
-      ->capture_default_str();
   cmd->add_option("--view", opt->view, "Named view: iso, +x, -x, +y, -y, +z, -z")
       ->capture_default_str();
   auto* camera =
@@ -173,27 +211,12 @@ void add_render_command(CLI::App& app) {
                       "Explicit camera px,py,pz,fx,fy,fz,ux,uy,uz (position, focal point, up); "
                       "overrides --view")
           ->type_name("P,F,U");
-  cmd->add_option("--point-size", opt->point_size, "Point size in pixels (above 0, at most 100)")
-      ->capture_default_str();
-  cmd->add_option("--axis-length", opt->axis_length,
-                  "Method axis lines' half-length as a multiple of the cloud radius (above 0, at "
-                  "most 100)")
-      ->capture_default_str();
   auto* title = cmd->add_option("--title", opt->title,
                                 "Figure title, UTF-8 (default: the file name; '' for none)");
   cmd->add_option("--backend", opt->backend,
                   "osmesa (no display needed) or x11 (off-screen X window; needs DISPLAY)")
       ->capture_default_str();
-  cmd->add_flag("--results", opt->results, "Print each method's angle and axis in the figure");
-  cmd->add_option("--ball", opt->ball,
-                  "The ball of radius pi: show, hide, or auto (shown when the cloud reaches "
-                  "|phi| >= pi/2; else the view frames the data, as the paper's Fig. 4)")
-      ->type_name("auto|show|hide")
-      ->capture_default_str();
-  cmd->add_flag("--no-ball", opt->no_ball, "Same as --ball hide");
-  cmd->add_flag("--no-axes", opt->no_axes, "Hide the axes and their tick labels");
-  cmd->add_flag("--no-grid", opt->no_grid, "Hide the grid");
-  cmd->add_flag("--no-legend", opt->no_legend, "Hide the legend, colour bar and note");
+  add_display_flags(*cmd, opt->display);
   cmd->footer(
       "Points are rotation vectors phi = angle * axis (|phi| <= pi). Near |phi| = pi, phi and\n"
       "-phi (2 pi - |phi|)/|phi| are the same rotation: such samples sit on the antipodal\n"
