@@ -5,11 +5,26 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QSettings>
 #include <QVBoxLayout>
+#include <stdexcept>
 
-#include "rotavg/core/methods.hpp"
+#include "rotavg/render/display_options.hpp"
 
 namespace rotavg::widgets {
+
+namespace {
+
+using render::DisplayOption;
+using render::OptionKind;
+
+constexpr int kFlagsPerRow = 3;
+
+QString settings_key(const DisplayOption& d) { return "display/" + QString::fromStdString(d.key); }
+
+QString qstr(const std::string& s) { return QString::fromStdString(s); }
+
+}  // namespace
 
 DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   auto* outer = new QVBoxLayout(this);
@@ -19,106 +34,160 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   outer->addStretch(1);
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
 
-  point_size_ = new QDoubleSpinBox(this);
-  point_size_->setRange(1.0, 30.0);
-  point_size_->setSingleStep(1.0);
-  point_size_->setDecimals(0);
-  point_size_->setSuffix(tr(" px"));
-  form->addRow(tr("Point size"), point_size_);
-
-  color_by_ = new QComboBox(this);
-  color_by_->addItem(tr("rotation angle"), "angle");
-  color_by_->addItem(tr("residual to method"), "residual");
-  color_by_->addItem(tr("sample index"), "index");
-  color_by_->addItem(tr("none (one colour)"), "none");
-  form->addRow(tr("Colour by"), color_by_);
-
-  residual_method_ = new QComboBox(this);
-  for (const auto& m : method_catalog()) {
-    residual_method_->addItem(QString::fromStdString(m.id), QString::fromStdString(m.id));
-  }
-  form->addRow(tr("Residual to"), residual_method_);
-
-  ball_ = new QCheckBox(tr("π ball"), this);
-  ball_->setToolTip(
-      tr("The ball of radius π around the rotation vectors. Until you set it, it is shown for "
-         "a data set whose cloud reaches |φ| ≥ π/2 and left out for a smaller one, as "
-         "`rotavg render --ball auto` does."));
-  axes_ = new QCheckBox(tr("axes"), this);
-  grid_ = new QCheckBox(tr("grid"), this);
-  legend_ = new QCheckBox(tr("legend"), this);
-  results_text_ = new QCheckBox(tr("results text"), this);
-  auto* row1 = new QHBoxLayout;
-  row1->addWidget(ball_);
-  row1->addWidget(axes_);
-  row1->addWidget(grid_);
-  row1->addStretch();
-  auto* row2 = new QHBoxLayout;
-  row2->addWidget(legend_);
-  row2->addWidget(results_text_);
-  row2->addStretch();
-  form->addRow(tr("Show"), row1);
-  form->addRow(QString(), row2);
-
-  axis_length_ = new QDoubleSpinBox(this);
-  axis_length_->setRange(0.2, 5.0);
-  axis_length_->setSingleStep(0.1);
-  axis_length_->setDecimals(1);
-  axis_length_->setSuffix(tr(" × cloud radius"));
-  form->addRow(tr("Axis lines"), axis_length_);
-
-  set_from(render::SceneOptions{});
-
-  auto emit_changed = [this] {
-    residual_method_->setEnabled(color_by_->currentData().toString() == "residual");
+  const auto on_change = [this] {
+    update_enabled();
     if (!updating_) emit changed();
   };
-  connect(point_size_, &QDoubleSpinBox::valueChanged, this, emit_changed);
-  connect(axis_length_, &QDoubleSpinBox::valueChanged, this, emit_changed);
-  connect(color_by_, &QComboBox::currentIndexChanged, this, emit_changed);
-  connect(residual_method_, &QComboBox::currentIndexChanged, this, emit_changed);
-  for (QCheckBox* b : {ball_, axes_, grid_, legend_, results_text_}) {
-    connect(b, &QCheckBox::toggled, this, emit_changed);
+  QHBoxLayout* flag_row = nullptr;  // consecutive flags share rows, the first labelled "Show"
+  int flags_in_row = 0;
+  bool first_flag_row = true;
+  for (const DisplayOption& d : render::display_options()) {
+    QWidget* w = nullptr;
+    if (d.kind != OptionKind::flag) flag_row = nullptr;
+    switch (d.kind) {
+      case OptionKind::flag: {
+        auto* box = new QCheckBox(qstr(d.label), this);
+        connect(box, &QCheckBox::toggled, this, on_change);
+        if (d.auto_value) connect(box, &QCheckBox::clicked, this, &DisplayPanel::ball_chosen);
+        if (!flag_row || flags_in_row == kFlagsPerRow) {
+          if (flag_row) flag_row->addStretch();
+          flag_row = new QHBoxLayout;
+          flags_in_row = 0;
+          form->addRow(first_flag_row ? tr("Show") : QString(), flag_row);
+          first_flag_row = false;
+        }
+        flag_row->addWidget(box);
+        ++flags_in_row;
+        w = box;
+        break;
+      }
+      case OptionKind::number: {
+        auto* spin = new QDoubleSpinBox(this);
+        spin->setRange(d.number.panel_min, d.number.panel_max);
+        spin->setSingleStep(d.number.step);
+        spin->setDecimals(d.number.decimals);
+        spin->setSuffix(QString::fromUtf8(d.number.suffix));
+        connect(spin, &QDoubleSpinBox::valueChanged, this, on_change);
+        w = spin;
+        break;
+      }
+      case OptionKind::choice: {
+        auto* combo = new QComboBox(this);
+        for (const auto& c : d.choices) combo->addItem(qstr(c.label), qstr(c.value));
+        connect(combo, &QComboBox::currentIndexChanged, this, on_change);
+        w = combo;
+        break;
+      }
+    }
+    if (d.kind != OptionKind::flag) form->addRow(qstr(d.label), w);
+    w->setObjectName(qstr(d.key));
+    w->setToolTip(qstr(d.tooltip()));
+    controls_.push_back(w);
   }
-  connect(ball_, &QCheckBox::clicked, this, &DisplayPanel::ball_chosen);  // clicks only
+  if (flag_row) flag_row->addStretch();
+
+  set_from(render::SceneOptions{});
 }
 
-void DisplayPanel::set_ball(bool on) { ball_->setChecked(on); }
+QWidget* DisplayPanel::control(std::string_view key) const {
+  const auto& table = render::display_options();
+  for (std::size_t i = 0; i < table.size(); ++i)
+    if (table[i].key == key) return controls_[i];
+  return nullptr;
+}
+
+std::string DisplayPanel::text_of(std::size_t i) const {
+  QWidget* w = controls_[i];
+  switch (render::display_options()[i].kind) {
+    case OptionKind::flag:
+      return static_cast<QCheckBox*>(w)->isChecked() ? "true" : "false";
+    case OptionKind::number:
+      return render::format_number(static_cast<QDoubleSpinBox*>(w)->value());
+    case OptionKind::choice:
+      break;
+  }
+  return static_cast<QComboBox*>(w)->currentData().toString().toStdString();
+}
+
+void DisplayPanel::show_text(std::size_t i, const std::string& text) {
+  const DisplayOption& d = render::display_options()[i];
+  QWidget* w = controls_[i];
+  switch (d.kind) {
+    case OptionKind::flag:
+      static_cast<QCheckBox*>(w)->setChecked(text == "true");
+      break;
+    case OptionKind::number:
+      static_cast<QDoubleSpinBox*>(w)->setValue(qstr(text).toDouble());
+      break;
+    case OptionKind::choice: {
+      auto* combo = static_cast<QComboBox*>(w);
+      const int at = combo->findData(qstr(text));
+      combo->setCurrentIndex(at >= 0 ? at : combo->findData(qstr(d.default_text())));
+      break;
+    }
+  }
+}
+
+void DisplayPanel::update_enabled() {
+  const auto& table = render::display_options();
+  if (controls_.size() < table.size()) return;  // still being built
+  render::SceneOptions o;
+  apply_to(o);
+  for (std::size_t i = 0; i < table.size(); ++i)
+    if (table[i].enabled) controls_[i]->setEnabled(table[i].enabled(o));
+}
+
+void DisplayPanel::set_ball(bool on) { static_cast<QCheckBox*>(control("ball"))->setChecked(on); }
 
 void DisplayPanel::apply_to(render::SceneOptions& o) const {
-  o.point_size = point_size_->value();
-  const QString by = color_by_->currentData().toString();
-  o.color_by = by == "residual" ? render::ColorBy::residual
-               : by == "index"  ? render::ColorBy::index
-               : by == "none"   ? render::ColorBy::none
-                                : render::ColorBy::angle;
-  o.residual_method = residual_method_->currentData().toString().toStdString();
-  o.show_ball = ball_->isChecked();
-  o.show_axes = axes_->isChecked();
-  o.show_grid = grid_->isChecked();
-  o.show_legend = legend_->isChecked();
-  o.show_results_text = results_text_->isChecked();
-  o.axis_length = axis_length_->value();
+  const auto& table = render::display_options();
+  for (std::size_t i = 0; i < table.size(); ++i) table[i].set(o, text_of(i));
 }
 
 void DisplayPanel::set_from(const render::SceneOptions& o) {
   updating_ = true;
-  point_size_->setValue(o.point_size);
-  const char* by = o.color_by == render::ColorBy::residual ? "residual"
-                   : o.color_by == render::ColorBy::index  ? "index"
-                   : o.color_by == render::ColorBy::none   ? "none"
-                                                           : "angle";
-  color_by_->setCurrentIndex(color_by_->findData(QString(by)));
-  const int m = residual_method_->findData(QString::fromStdString(o.residual_method));
-  residual_method_->setCurrentIndex(m >= 0 ? m : residual_method_->findData("ri-rv"));
-  residual_method_->setEnabled(o.color_by == render::ColorBy::residual);
-  ball_->setChecked(o.show_ball);
-  axes_->setChecked(o.show_axes);
-  grid_->setChecked(o.show_grid);
-  legend_->setChecked(o.show_legend);
-  results_text_->setChecked(o.show_results_text);
-  axis_length_->setValue(o.axis_length);
+  const auto& table = render::display_options();
+  for (std::size_t i = 0; i < table.size(); ++i) show_text(i, table[i].get(o));
+  update_enabled();
   updating_ = false;
+}
+
+void DisplayPanel::save_settings(QSettings& s) const {
+  render::SceneOptions o;
+  apply_to(o);
+  for (const DisplayOption& d : render::display_options()) {
+    const std::string text = d.get(o);
+    switch (d.kind) {  // typed, as the settings were before the table
+      case OptionKind::flag:
+        s.setValue(settings_key(d), text == "true");
+        break;
+      case OptionKind::number:
+        s.setValue(settings_key(d), qstr(text).toDouble());
+        break;
+      case OptionKind::choice:
+        s.setValue(settings_key(d), qstr(text));
+        break;
+    }
+  }
+}
+
+void DisplayPanel::restore_settings(const QSettings& s) {
+  render::SceneOptions o;
+  apply_to(o);
+  for (const DisplayOption& d : render::display_options()) {
+    if (!s.contains(settings_key(d))) continue;
+    const QVariant v = s.value(settings_key(d));
+    try {
+      d.set(o, v.toString().toStdString());
+    } catch (const std::invalid_argument&) {
+      // Before the table, display/color_by held the choice's index.
+      bool is_int = false;
+      const int i = v.toInt(&is_int);
+      if (d.kind == OptionKind::choice && is_int && i >= 0 && i < int(d.choices.size()))
+        d.set(o, d.choices[std::size_t(i)].value);
+    }
+  }
+  set_from(o);
 }
 
 }  // namespace rotavg::widgets

@@ -539,18 +539,8 @@ void MainWindow::load_settings() {
   QSettings s;
   restoreGeometry(s.value("window/geometry").toByteArray());
   restoreState(s.value("window/state").toByteArray());
-  render::SceneOptions o;
-  o.point_size = s.value("display/point_size", o.point_size).toDouble();
-  o.color_by = render::ColorBy(s.value("display/color_by", int(o.color_by)).toInt());
-  o.residual_method = s.value("display/residual_method", "ri-rv").toString().toStdString();
-  o.show_ball = s.value("display/ball", o.show_ball).toBool();
+  display_->restore_settings(s);
   ball_auto_ = s.value("display/ball_auto", true).toBool();
-  o.show_axes = s.value("display/axes", o.show_axes).toBool();
-  o.show_grid = s.value("display/grid", o.show_grid).toBool();
-  o.show_legend = s.value("display/legend", o.show_legend).toBool();
-  o.show_results_text = s.value("display/results_text", o.show_results_text).toBool();
-  o.axis_length = s.value("display/axis_length", o.axis_length).toDouble();
-  display_->set_from(o);
   if (s.contains("methods/shown")) {
     std::vector<std::string> ids;
     for (const QString& id : s.value("methods/shown").toStringList())
@@ -564,18 +554,8 @@ void MainWindow::save_settings() const {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
-  render::SceneOptions o;
-  display_->apply_to(o);
-  s.setValue("display/point_size", o.point_size);
-  s.setValue("display/color_by", int(o.color_by));
-  s.setValue("display/residual_method", QString::fromStdString(o.residual_method));
-  s.setValue("display/ball", o.show_ball);
+  display_->save_settings(s);
   s.setValue("display/ball_auto", ball_auto_);
-  s.setValue("display/axes", o.show_axes);
-  s.setValue("display/grid", o.show_grid);
-  s.setValue("display/legend", o.show_legend);
-  s.setValue("display/results_text", o.show_results_text);
-  s.setValue("display/axis_length", o.axis_length);
   QStringList shown;
   for (const auto& id : methods_->shown()) shown << QString::fromStdString(id);
   s.setValue("methods/shown", shown);

@@ -1,15 +1,17 @@
-// Display options of the view: point size, colour by (angle, residual to a
-// method, index, none), the pi ball, axes, grid, legend, results text and the
-// length of the method axis lines.
+// Display options of the view, one control per entry of
+// render::display_options() (point size, colour by, residual method, the pi
+// ball, axes, grid, legend, results text, axis lines): a check box for a
+// flag, a spin box for a number, a combo box for a choice. The settings
+// ("display/<key>") are written and read through the same table.
 #pragma once
 
 #include <QWidget>
+#include <string_view>
+#include <vector>
 
 #include "rotavg/render/scene.hpp"
 
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
+class QSettings;
 
 namespace rotavg::widgets {
 
@@ -18,11 +20,19 @@ class DisplayPanel : public QWidget {
  public:
   explicit DisplayPanel(QWidget* parent = nullptr);
 
-  // Fills everything but SceneOptions::methods and title.
+  // Fills every display option: everything but SceneOptions::methods and title.
   void apply_to(render::SceneOptions& options) const;
   void set_from(const render::SceneOptions& options);
   // Ticks or clears the pi ball as the program's choice (emits changed, not ball_chosen).
   void set_ball(bool on);
+
+  // "display/<key>" of every option. Restoring keeps what is shown for a key
+  // that is missing or holds a bad value, and emits nothing.
+  void save_settings(QSettings& settings) const;
+  void restore_settings(const QSettings& settings);
+
+  // The control of display option `key` (its object name is the key), or null.
+  QWidget* control(std::string_view key) const;
 
  signals:
   void changed();
@@ -30,11 +40,11 @@ class DisplayPanel : public QWidget {
   void ball_chosen();
 
  private:
-  QDoubleSpinBox* point_size_;
-  QComboBox* color_by_;
-  QComboBox* residual_method_;
-  QCheckBox *ball_, *axes_, *grid_, *legend_, *results_text_;
-  QDoubleSpinBox* axis_length_;
+  std::string text_of(std::size_t option) const;
+  void show_text(std::size_t option, const std::string& text);
+  void update_enabled();
+
+  std::vector<QWidget*> controls_;  // one per display option, in the table's order
   bool updating_ = false;
 };
 
