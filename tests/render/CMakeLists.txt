@@ -16,8 +16,13 @@ set(ROTAVG_RENDER_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR
 add_executable(rotavg_render_tests
     headless_main.cpp snapshot_cases.cpp snapshot_check.cpp
     image_compare_test.cpp scene_test.cpp snapshot_test.cpp export_test.cpp
+<<<<<<< HEAD
     box_axes_test.cpp vector_fixups_test.cpp figure_keys_test.cpp scene_parts_test.cpp svg_check.cpp
     vtk_errors_test.cpp)
+=======
+    box_axes_test.cpp vector_fixups_test.cpp figure_keys_test.cpp svg_check.cpp vtk_errors_test.cpp
+    display_options_test.cpp)
+>>>>>>> options
 target_link_libraries(rotavg_render_tests PRIVATE rotavg::render_osmesa rotavg::render GTest::gtest
     EXPAT::EXPAT)
 # The render library's internals under test (box axes, keys, scene parts, vector repairs).
@@ -28,9 +33,9 @@ target_compile_definitions(rotavg_render_tests PRIVATE
 gtest_discover_tests(rotavg_render_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
 
-# `rotavg render` end to end: exit codes, messages, no partial files.
+# `rotavg render` end to end: exit codes, messages, no partial files, --help.
 if(TARGET rotavg)
-  add_executable(rotavg_render_cli_tests render_cli_test.cpp svg_check.cpp)
+  add_executable(rotavg_render_cli_tests render_cli_test.cpp render_help_test.cpp svg_check.cpp)
   target_link_libraries(rotavg_render_cli_tests PRIVATE rotavg::render GTest::gtest GTest::gtest_main
       EXPAT::EXPAT)
   target_compile_definitions(rotavg_render_cli_tests PRIVATE

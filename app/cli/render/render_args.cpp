@@ -4,7 +4,6 @@
 #include <sys/stat.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -52,7 +51,7 @@ Figure figure_format(const std::vector<std::string>& values, const std::string& 
   for (const auto& v : values) {
     if (is_figure_format(v)) {
       if (have_figure) throw std::invalid_argument("--format: two figure formats given");
-      figure.format = render::parse_format(v);
+      figure.format = render::parse_figure_format(v);
       have_figure = true;
     } else if (std::find(rotation_formats.begin(), rotation_formats.end(), v) !=
                rotation_formats.end()) {
@@ -68,7 +67,7 @@ Figure figure_format(const std::vector<std::string>& values, const std::string& 
   const std::string ext = extension_of(output);
   if (!have_figure) {
     if (is_figure_format(ext))
-      figure.format = render::parse_format(ext);
+      figure.format = render::parse_figure_format(ext);
     else if (!ext.empty())  // a PNG named .jpg would not be what it says
       throw std::invalid_argument("-o " + output + ": '." + ext +
                                   "' is not a figure format (png, svg, pdf, eps); give --format "
@@ -140,16 +139,6 @@ std::string check_title(const std::string& title) {
                                 std::to_string(fault->offset) +
                                 " (a title is UTF-8 text; line breaks and tabs are allowed)");
   return title;
-}
-
-double check_number(const std::string& option, double value, double max, const char* unit) {
-  if (!(value > 0 && value <= max)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%s %g: expected a number above 0 and at most %g (%s)",
-                  option.c_str(), value, max, unit);
-    throw std::invalid_argument(buf);
-  }
-  return value;
 }
 
 }  // namespace rotavg::cli::render_args
