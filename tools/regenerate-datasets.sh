@@ -18,7 +18,7 @@ rotavg=$build/app/rotavg
 
 mkdir -p "$out"
 "$rotavg" generate case1 -o "$out/case1.csv"              # N = 50, theta = pi/4, alpha = pi/3
-"$rotavg" generate case2 --seed 1 -o "$out/case2.csv"     # N = 100, sigma = 0.2
+"$rotavg" generate case2 -o "$out/case2.csv"              # defaults: Case2Options (generators.hpp)
 "$rotavg" generate case3 -o "$out/case3.csv"
 "$rotavg" generate pendulum --seed 1 -o "$out/pendulum.csv"  # ~2090 of 4000 frames, time labels
 for f in case1 case2 case3 pendulum; do

@@ -1,5 +1,6 @@
 // Sub-commands of `rotavg`. Each registers itself on the CLI11 app; its
-// callback throws UsageError or io::InputError for exit code 2.
+// callback throws UsageError, io::InputError or std::invalid_argument (a
+// generator's bad parameter) for exit code 2.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -117,16 +117,6 @@ void write_output(const OutputOptions& out, const RotationSet& set, const std::s
   }
 }
 
-// Generator parameters are checked by the library; report them as bad usage.
-template <typename F>
-RotationSet generate(F&& make) {
-  try {
-    return make();
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-}
-
 void add_case1(CLI::App& generate_cmd) {
   struct Options {
     OutputOptions out;
@@ -155,7 +145,7 @@ void add_case1(CLI::App& generate_cmd) {
     check_format(o->out);
     const double theta = parse_angle(o->theta, "--theta");
     const double alpha = parse_angle(o->alpha, "--alpha");
-    const RotationSet set = generate([&] { return generate_case1(o->n, theta, alpha); });
+    const RotationSet set = generate_case1(o->n, theta, alpha);
     write_output(o->out, set,
                  "generate case1 --count " + std::to_string(o->n) + " --theta " + num(theta) +
                      " --alpha " + num(alpha) + " (Sharf, Wolf & Rubin 2010, test case 1)");
@@ -165,17 +155,17 @@ void add_case1(CLI::App& generate_cmd) {
 void add_case2(CLI::App& generate_cmd) {
   struct Options {
     OutputOptions out;
-    int n = 100;
-    std::string sigma = "0.2", mean;
-    std::uint64_t seed = 1;
+    Case2Options p;  // defaults: the paper's
+    std::string sigma, mean;
   };
   auto o = std::make_shared<Options>();
+  o->sigma = num(o->p.sigma);
   CLI::App* cmd = generate_cmd.add_subcommand(
       "case2", "Test case 2 (Section 4.3): random rotations scattered about a mean");
   cmd->footer(
       "N rotations R_i = Rbar exp(phi_i x) with Rbar = exp(MEAN x) and phi_i ~ N(0, SIGMA^2 I).\n"
       "The same seed gives the same data on every platform.");
-  cmd->add_option("-n,--count", o->n, "Number of rotations N")
+  cmd->add_option("-n,--count", o->p.count, "Number of rotations N")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--sigma", o->sigma, "Standard deviation of each component of phi_i, radians")
@@ -185,16 +175,17 @@ void add_case2(CLI::App& generate_cmd) {
                   "Mean rotation vector X,Y,Z, radians (default: pi/5 [1,1,1]/sqrt(3), the "
                   "paper's)")
       ->type_name("X,Y,Z");
-  cmd->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--seed", o->p.seed, "Random seed")->capture_default_str();
   add_output_options(cmd, o->out);
   cmd->callback([o]() {
     check_format(o->out);
-    const double sigma = parse_angle(o->sigma, "--sigma");
-    const Vec3 mean = o->mean.empty() ? case2_default_mean() : parse_vec3(o->mean, "--mean");
-    const RotationSet set = generate([&] { return generate_case2(o->n, sigma, mean, o->seed); });
+    Case2Options p = o->p;
+    p.sigma = parse_angle(o->sigma, "--sigma");
+    if (!o->mean.empty()) p.mean_rotvec = parse_vec3(o->mean, "--mean");
+    const RotationSet set = generate_case2(p);
     write_output(o->out, set,
-                 "generate case2 --count " + std::to_string(o->n) + " --sigma " + num(sigma) +
-                     " --mean " + vec(mean) + " --seed " + std::to_string(o->seed) +
+                 "generate case2 --count " + std::to_string(p.count) + " --sigma " + num(p.sigma) +
+                     " --mean " + vec(p.mean_rotvec) + " --seed " + std::to_string(p.seed) +
                      " (Sharf, Wolf & Rubin 2010, test case 2)");
   });
 }
@@ -273,7 +264,7 @@ void add_pendulum(CLI::App& generate_cmd) {
     p.offset_rad = parse_angle(o->offset, "--offset");
     p.phase_rad = parse_angle(o->phase, "--phase");
     p.positive_only = !o->all;
-    const RotationSet set = generate([&] { return generate_pendulum(p); });
+    const RotationSet set = generate_pendulum(p);
     std::ostringstream c;
     c << "generate pendulum --seed " << p.seed << " --frames " << p.frames << " --rate "
       << num(p.rate_hz) << " --axis " << vec(p.hinge_axis) << " --amplitude "

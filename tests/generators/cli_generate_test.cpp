@@ -64,8 +64,13 @@ TEST_F(GenerateCli, WritesTheLibrarysSets) {
 
   ASSERT_EQ(run("generate case2 --seed 5 -n 30 --mean 0.1,-0.2,pi/4 -o '" + file("c2.csv") + "'"),
             0);
-  expect_same(io::read_rotations(file("c2.csv")).set,
-              generate_case2(30, 0.2, Vec3(0.1, -0.2, kPi / 4), 5), 1e-15);
+  Case2Options c2;  // sigma: the default, the same in the CLI and the library
+  c2.count = 30;
+  c2.mean_rotvec = Vec3(0.1, -0.2, kPi / 4);
+  c2.seed = 5;
+  expect_same(io::read_rotations(file("c2.csv")).set, generate_case2(c2), 1e-15);
+  ASSERT_EQ(run("generate case2 -o '" + file("c2d.csv") + "'"), 0);
+  expect_same(io::read_rotations(file("c2d.csv")).set, generate_case2(), 1e-15);
 
   ASSERT_EQ(run("generate case3 --format rotvec"), 0);  // to standard output
   expect_same(io::read_rotations(file("out.txt")).set, generate_case3(), 1e-15);

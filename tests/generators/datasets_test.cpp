@@ -25,7 +25,7 @@ void expect_bundled(const char* name, const RotationSet& want, const char* forma
 
 TEST(BundledDatasets, MatchTheGenerators) {
   expect_bundled("case1.csv", generate_case1(), "quat-wxyz");
-  expect_bundled("case2.csv", generate_case2(100, 0.2, case2_default_mean(), 1), "quat-wxyz");
+  expect_bundled("case2.csv", generate_case2(), "quat-wxyz");
   expect_bundled("case3.csv", generate_case3(), "quat-wxyz");
   expect_bundled("pendulum.csv", generate_pendulum(), "quat-wxyz");
 }

@@ -9,6 +9,10 @@ namespace rotavg {
 
 Vec3 case2_default_mean() { return Vec3::Constant(kPi / 5.0 / std::sqrt(3.0)); }
 
+RotationSet generate_case2(const Case2Options& o) {
+  return generate_case2(o.count, o.sigma, o.mean_rotvec, o.seed);
+}
+
 RotationSet generate_case2(int n, double sigma, const Vec3& mean_rotvec, std::uint64_t seed) {
   if (n < 1) throw std::invalid_argument("case2: N must be at least 1");
   if (!std::isfinite(sigma) || sigma < 0.0)

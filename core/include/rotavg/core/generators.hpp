@@ -36,9 +36,16 @@ class NormalSampler {
 RotationSet generate_case1(int n = 50, double theta = kPi / 4.0, double alpha = kPi / 3.0);
 
 // Test case 2 (Section 4.3): R_i = Rbar exp(phi_i x), phi_i ~ N(0, sigma^2 I),
-// Rbar = exp(mean_rotvec x). The paper: n = 100, sigma = 0.2,
-// mean = pi/5 [1, 1, 1] / sqrt(3).
-Vec3 case2_default_mean();
+// Rbar = exp(mean_rotvec x). The defaults are the paper's (and the bundled
+// case2.csv, `rotavg generate case2`, the GUI's sample).
+Vec3 case2_default_mean();  // pi/5 [1, 1, 1] / sqrt(3)
+struct Case2Options {
+  int count = 100;
+  double sigma = 0.2;
+  Vec3 mean_rotvec = case2_default_mean();
+  std::uint64_t seed = 1;
+};
+RotationSet generate_case2(const Case2Options& options = {});
 RotationSet generate_case2(int n, double sigma, const Vec3& mean_rotvec, std::uint64_t seed);
 
 // Test case 3 (Section 4.4): pi/3 about x, pi/2 about y, pi about z.
