@@ -59,14 +59,6 @@ SceneView::~SceneView() {
   marker_->Delete();
 }
 
-void SceneView::set_data(const RotationSet& set, const std::vector<MethodResult>& results) {
-  scene_->set_data(set, results);
-  set_ = std::make_shared<RotationSet>(set);
-  selected_.reset();
-  update_highlight();
-  request_render();
-}
-
 void SceneView::adopt_scene(std::shared_ptr<render::Scene> scene,
                             std::shared_ptr<const RotationSet> set) {
   // Releasing the old scene's GL resources needs our context.
@@ -143,8 +135,6 @@ void SceneView::on_clicked(QPoint display) {
   if (const auto hit = pick(display)) {
     set_selected(hit);
     emit sample_picked(*hit);
-  } else {
-    emit pick_missed();
   }
 }
 

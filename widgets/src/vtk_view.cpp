@@ -82,7 +82,6 @@ VtkView::~VtkView() {
 }
 
 vtkGenericOpenGLRenderWindow* VtkView::render_window() const { return window_; }
-vtkGenericRenderWindowInteractor* VtkView::interactor() const { return interactor_; }
 
 void VtkView::add_renderer(vtkRenderer* renderer) {
   window_->AddRenderer(renderer);
@@ -178,7 +177,6 @@ void VtkView::paintGL() {
   }
   blit_to_widget();
   end_gl();
-  ++frames_;
   if (render) emit frame_rendered();
 }
 

@@ -24,8 +24,7 @@ class SceneView : public VtkView {
   render::Scene& scene() { return *scene_; }
   const render::Scene& scene() const { return *scene_; }
 
-  void set_data(const RotationSet& set, const std::vector<MethodResult>& results);
-  // Shows a scene whose data was set elsewhere (e.g. on a worker thread, where
+  // Shows a scene whose data was set elsewhere (on a worker thread, where
   // Scene::set_data of 10^6 samples does not stall the window). `set` is the
   // data it was given, kept for the highlight and screen positions.
   void adopt_scene(std::shared_ptr<render::Scene> scene, std::shared_ptr<const RotationSet> set);
@@ -45,7 +44,6 @@ class SceneView : public VtkView {
 
  signals:
   void sample_picked(std::size_t index);
-  void pick_missed();
 
  private:
   void on_clicked(QPoint display);

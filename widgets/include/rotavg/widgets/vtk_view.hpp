@@ -30,13 +30,10 @@ class VtkView : public QOpenGLWidget {
   static QSurfaceFormat default_format();
 
   vtkGenericOpenGLRenderWindow* render_window() const;
-  vtkGenericRenderWindowInteractor* interactor() const;
   void add_renderer(vtkRenderer* renderer);
 
   // Marks the VTK image stale; the next paint renders it.
   void request_render();
-  // Number of complete frames painted so far (tests wait on it).
-  int frames_painted() const { return frames_; }
 
   // Runs `f` with the context current and VTK's GL state tracking reset, for
   // work that may draw (hardware picking). Returns false before initializeGL.
@@ -86,7 +83,6 @@ class VtkView : public QOpenGLWidget {
   bool gl_ready_ = false;
   bool dirty_ = true;
   bool in_paint_ = false;
-  int frames_ = 0;
   QMetaObject::Connection context_connection_;
   QPointF press_pos_;
   bool press_moved_ = false;
