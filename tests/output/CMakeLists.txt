@@ -1,5 +1,5 @@
 # io::OutputFile, the one output-file writer (files, links, FIFOs, devices),
-# and the text checks of figure titles.
-add_executable(rotavg_output_tests output_file_test.cpp text_test.cpp)
+# the text checks of figure titles, and the results CSV of Export Results.
+add_executable(rotavg_output_tests output_file_test.cpp text_test.cpp results_csv_test.cpp)
 target_link_libraries(rotavg_output_tests PRIVATE rotavg::core GTest::gtest_main)
 gtest_discover_tests(rotavg_output_tests PROPERTIES LABELS core)

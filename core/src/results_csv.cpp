@@ -1,7 +1,6 @@
-#include "rotavg/widgets/results_export.hpp"
+#include "rotavg/core/results_csv.hpp"
 
-#include <QFileInfo>
-#include <cmath>
+#include <cctype>
 #include <cstdio>
 
 #include "rotavg/core/angles.hpp"
@@ -9,7 +8,7 @@
 #include "rotavg/core/results_json.hpp"
 #include "rotavg/core/rotation.hpp"
 
-namespace rotavg::widgets {
+namespace rotavg {
 
 namespace {
 
@@ -25,17 +24,18 @@ std::string csv_quote(const std::string& s) {
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
-}  // namespace
 
-std::string results_json_text(const io::ReadResult& input,
-                              const std::vector<MethodResult>& results) {
-  InputSummary summary;
-  summary.path = input.path;
-  summary.format = input.format;
-  summary.count = input.set.size();
-  summary.weighted = input.set.weighted();
-  return results_to_json(summary, results).dump(2) + "\n";
+// The part of the file name after its last '.', lower case ("" for none).
+std::string lower_suffix(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.find_last_of('.');
+  if (dot == std::string::npos) return {};
+  std::string s = name.substr(dot + 1);
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
+}  // namespace
 
 std::string results_csv_text(const std::vector<MethodResult>& results) {
   std::string out =
@@ -66,10 +66,14 @@ std::string results_csv_text(const std::vector<MethodResult>& results) {
 
 void write_results_file(const std::string& path, const io::ReadResult& input,
                         const std::vector<MethodResult>& results) {
-  const QString qpath = QString::fromStdString(path);
-  const bool csv = QFileInfo(qpath).suffix().compare("csv", Qt::CaseInsensitive) == 0;
-  const std::string text = csv ? results_csv_text(results) : results_json_text(input, results);
+  std::string text;
+  if (lower_suffix(path) == "csv") {
+    text = results_csv_text(results);
+  } else {
+    const InputSummary summary{input.path, input.format, input.set.size(), input.set.weighted()};
+    text = results_to_json(summary, results).dump(2) + "\n";
+  }
   io::write_output_file(path, text);
 }
 
-}  // namespace rotavg::widgets
+}  // namespace rotavg
