@@ -4,10 +4,22 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent)
 find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 RenderingUI InteractionStyle)
 
-file(GLOB ROTAVG_WIDGETS_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/include/rotavg/widgets/*.hpp)
-add_library(rotavg_widgets STATIC ${ROTAVG_WIDGETS_SOURCES}
+# The window (main_window) lays out and wires the pieces; each piece owns its
+# actions and state. The headers are listed too: AUTOMOC finds their Q_OBJECTs
+# only among the target's sources (they are not next to the .cpp files).
+set(ROTAVG_WIDGETS_SOURCES
+    src/data_panel.cpp src/dataset.cpp src/display_panel.cpp src/export_action.cpp src/figure_export.cpp
+    src/format_dialog.cpp src/help_menu.cpp src/help_text.cpp src/load_job.cpp src/loader.cpp
+    src/main_window.cpp src/methods_panel.cpp src/recent_files_menu.cpp src/results_export.cpp
+    src/sample_model.cpp src/samples.cpp src/scene_view.cpp
+    src/selection_sync.cpp src/vtk_view.cpp)
+set(ROTAVG_WIDGETS_HEADERS
+    data_panel.hpp dataset.hpp display_panel.hpp export_action.hpp figure_export.hpp format_dialog.hpp
+    help_menu.hpp help_text.hpp load_job.hpp loader.hpp main_window.hpp methods_panel.hpp
+    recent_files_menu.hpp results_export.hpp sample_model.hpp samples.hpp
+    scene_view.hpp selection_sync.hpp vtk_view.hpp)
+list(TRANSFORM ROTAVG_WIDGETS_HEADERS PREPEND include/rotavg/widgets/)
+add_library(rotavg_widgets STATIC ${ROTAVG_WIDGETS_SOURCES} ${ROTAVG_WIDGETS_HEADERS}
             ${PROJECT_SOURCE_DIR}/resources/rotavg.qrc)
 add_library(rotavg::widgets ALIAS rotavg_widgets)
 set_target_properties(rotavg_widgets PROPERTIES AUTOMOC ON AUTORCC ON)

@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     }
   }
   QObject::connect(&window, &rotavg::widgets::MainWindow::dataset_loaded, &window, [&] {
-    if (cli.isSet(view)) window.view()->apply_view(cli.value(view).toStdString());
+    if (cli.isSet(view)) window.apply_view(cli.value(view).toStdString());
     if (cli.isSet(select)) window.select_sample(cli.value(select).toULongLong());
   });
   int exit_code = 0;

@@ -52,10 +52,10 @@ void expect_same_as_cli(widgets::MainWindow& w, const QString& path, const io::R
   QSignalSpy failed(&w, &widgets::MainWindow::load_failed);
   w.open_file(path, o);
   ASSERT_TRUE(QTest::qWaitFor([&] { return loaded.count() + failed.count() > 0; }, 60000));
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.busy(); }, 60000));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !test::load_job(w)->busy(); }, 60000));
   const CliRun cli = run_cli(path, o);
   if (failed.count() > 0) {
-    const std::string gui_error = w.last_error().toStdString();
+    const std::string gui_error = failed.first().first().toString().toStdString();
     EXPECT_EQ(cli.exit_code, 2) << cli.err;
     EXPECT_TRUE(cli.out.empty()) << cli.out;
     EXPECT_EQ(cli.err, "rotavg: " + gui_error + "\n");
@@ -64,7 +64,7 @@ void expect_same_as_cli(widgets::MainWindow& w, const QString& path, const io::R
     return;
   }
   ASSERT_EQ(cli.exit_code, 0) << "the GUI loaded what the CLI refused: " << cli.err;
-  const auto data = w.dataset();
+  const auto data = test::dataset(w);
   ASSERT_TRUE(data);
   const RotationSet& set = data->input.set;
   const QJsonObject json = QJsonDocument::fromJson(QByteArray::fromStdString(cli.out)).object();

@@ -91,10 +91,12 @@ TEST(Dialogs, FileOpenLoadsTheChosenFile) {
   const QString path = test::data_file("case3.csv");
   on_modal_dialogs({choose_file(path)});
   open->trigger();  // returns once the dialog is closed; the load runs on
-  for (int i = 0; i < 600 && (w->busy() || !w->dataset()); ++i) QTest::qWait(50);
-  ASSERT_NE(w->dataset(), nullptr);
-  EXPECT_EQ(w->dataset()->input.set.size(), 3u);
-  EXPECT_EQ(QFileInfo(QString::fromStdString(w->dataset()->input.path)).fileName(), "case3.csv");
+  for (int i = 0; i < 600 && (test::load_job(*w)->busy() || !test::dataset(*w)); ++i)
+    QTest::qWait(50);
+  ASSERT_NE(test::dataset(*w), nullptr);
+  EXPECT_EQ(test::dataset(*w)->input.set.size(), 3u);
+  EXPECT_EQ(QFileInfo(QString::fromStdString(test::dataset(*w)->input.path)).fileName(),
+            "case3.csv");
   // The folder is remembered for the next Open.
   EXPECT_EQ(QSettings().value("last_dir").toString(), QFileInfo(path).path());
 }
@@ -102,12 +104,12 @@ TEST(Dialogs, FileOpenLoadsTheChosenFile) {
 TEST(Dialogs, CancelledOpenChangesNothing) {
   auto w = test::make_window();
   ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
-  const auto before = w->dataset();
+  const auto before = test::dataset(*w);
   on_modal_dialogs({reject()});
   action(*w, "&Open…")->trigger();
   QTest::qWait(200);
-  EXPECT_FALSE(w->busy());
-  EXPECT_EQ(w->dataset(), before);
+  EXPECT_FALSE(test::load_job(*w)->busy());
+  EXPECT_EQ(test::dataset(*w), before);
 }
 
 TEST(Dialogs, ExportFigureAsksForFileThenSize) {

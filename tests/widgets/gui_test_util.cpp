@@ -4,13 +4,50 @@
 #include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
+#include <cstdio>
 #include <cstdlib>
 
-#include "rotavg/widgets/scene_view.hpp"
-
 namespace rotavg::test {
+
+namespace {
+QString last_error;
+
+template <class T>
+T* piece(widgets::MainWindow& w, const QString& name = {}) {
+  T* p = w.findChild<T*>(name);
+  if (!p) {  // a broken test set-up, not a failure to report
+    std::fprintf(stderr, "the window has no %s\n", T::staticMetaObject.className());
+    std::abort();
+  }
+  return p;
+}
+}  // namespace
+
+widgets::SceneView* view(widgets::MainWindow& w) { return piece<widgets::SceneView>(w); }
+widgets::MethodsPanel* methods_panel(widgets::MainWindow& w) {
+  return piece<widgets::MethodsPanel>(w);
+}
+widgets::DisplayPanel* display_panel(widgets::MainWindow& w) {
+  return piece<widgets::DisplayPanel>(w);
+}
+QTableView* sample_table(widgets::MainWindow& w) { return piece<QTableView>(w, "samples"); }
+widgets::SampleModel* sample_model(widgets::MainWindow& w) {
+  return piece<widgets::SampleModel>(w);
+}
+widgets::LoadJob* load_job(widgets::MainWindow& w) { return piece<widgets::LoadJob>(w); }
+widgets::FigureExport* figure_export(widgets::MainWindow& w) {
+  return piece<widgets::FigureExport>(w);
+}
+widgets::ResultsExport* results_export(widgets::MainWindow& w) {
+  return piece<widgets::ResultsExport>(w);
+}
+std::shared_ptr<const widgets::Dataset> dataset(widgets::MainWindow& w) {
+  return sample_model(w)->dataset();
+}
+QString last_load_error() { return last_error; }
 
 std::unique_ptr<widgets::MainWindow> make_window() {
   QSettings().clear();
@@ -28,11 +65,12 @@ bool open_and_wait(widgets::MainWindow& w, const QString& path, const io::ReadOp
   w.open_file(path, o);
   const bool ok =
       QTest::qWaitFor([&] { return frame.count() > 0 || failed.count() > 0; }, timeout_ms);
+  last_error = failed.isEmpty() ? QString() : failed.first().first().toString();
   return ok && failed.count() == 0;
 }
 
 bool frame_after(widgets::MainWindow& w, const std::function<void()>& action, int timeout_ms) {
-  QSignalSpy spy(w.view(), &widgets::VtkView::frame_rendered);
+  QSignalSpy spy(test::view(w), &widgets::VtkView::frame_rendered);
   action();
   return spy.count() > 0 || spy.wait(timeout_ms);
 }

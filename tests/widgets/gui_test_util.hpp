@@ -8,9 +8,32 @@
 #include <memory>
 
 #include "rotavg/render/scene.hpp"
+#include "rotavg/widgets/display_panel.hpp"
+#include "rotavg/widgets/figure_export.hpp"
+#include "rotavg/widgets/load_job.hpp"
 #include "rotavg/widgets/main_window.hpp"
+#include "rotavg/widgets/methods_panel.hpp"
+#include "rotavg/widgets/results_export.hpp"
+#include "rotavg/widgets/sample_model.hpp"
+#include "rotavg/widgets/samples.hpp"
+#include "rotavg/widgets/scene_view.hpp"
+
+class QTableView;
 
 namespace rotavg::test {
+
+// The window's pieces, found as a user's code would: by type (findChild),
+// the sample table by its objectName "samples".
+widgets::SceneView* view(widgets::MainWindow& w);
+widgets::MethodsPanel* methods_panel(widgets::MainWindow& w);
+widgets::DisplayPanel* display_panel(widgets::MainWindow& w);
+QTableView* sample_table(widgets::MainWindow& w);
+widgets::SampleModel* sample_model(widgets::MainWindow& w);
+widgets::LoadJob* load_job(widgets::MainWindow& w);
+widgets::FigureExport* figure_export(widgets::MainWindow& w);
+widgets::ResultsExport* results_export(widgets::MainWindow& w);
+// The data set the window shows (the sample model's).
+std::shared_ptr<const widgets::Dataset> dataset(widgets::MainWindow& w);
 
 // A shown main window with fresh settings.
 std::unique_ptr<widgets::MainWindow> make_window();
@@ -18,6 +41,8 @@ std::unique_ptr<widgets::MainWindow> make_window();
 // the load to end and a frame of it to be drawn; false on timeout/failure.
 bool open_and_wait(widgets::MainWindow& w, const QString& path, const io::ReadOptions& o = {},
                    int timeout_ms = 60000);
+// The message of the last load_failed seen by open_and_wait ("" if none).
+QString last_load_error();
 // Runs `action`, then waits for the view to render a new frame.
 bool frame_after(widgets::MainWindow& w, const std::function<void()>& action,
                  int timeout_ms = 20000);

@@ -19,7 +19,7 @@ double expected_dpr() {
 }
 
 void check_frame(widgets::MainWindow& w, const char* when) {
-  widgets::SceneView* view = w.view();
+  widgets::SceneView* view = test::view(w);
   const QImage img = view->grabFramebuffer();
   const double dpr = expected_dpr();
   EXPECT_EQ(img.width(), int(std::lround(view->width() * dpr))) << when;
@@ -32,23 +32,23 @@ void check_frame(widgets::MainWindow& w, const char* when) {
 
 TEST(View, NotBlankAndShowsTheCloud) {
   auto w = test::make_window();
-  EXPECT_DOUBLE_EQ(w->view()->devicePixelRatioF(), expected_dpr());
+  EXPECT_DOUBLE_EQ(test::view(*w)->devicePixelRatioF(), expected_dpr());
   ASSERT_TRUE(test::open_and_wait(*w, test::data_file("pendulum.csv")));
   render::SceneOptions o;
-  w->display_panel()->apply_to(o);
+  test::display_panel(*w)->apply_to(o);
   o.color_by = render::ColorBy::none;  // the cloud in its one colour
   o.point_size = 6;
-  w->display_panel()->set_from(o);
-  ASSERT_TRUE(test::frame_after(*w, [&] { emit w->display_panel()->changed(); }));
+  test::display_panel(*w)->set_from(o);
+  ASSERT_TRUE(test::frame_after(*w, [&] { emit test::display_panel(*w)->changed(); }));
   check_frame(*w, "first show");
 
-  const QSize before = w->view()->size();
+  const QSize before = test::view(*w)->size();
   ASSERT_TRUE(test::frame_after(*w, [&] { w->resize(w->width() - 150, w->height() - 120); }));
-  ASSERT_NE(w->view()->size(), before);
+  ASSERT_NE(test::view(*w)->size(), before);
   check_frame(*w, "after resize");
 
-  w->view()->hide();
+  test::view(*w)->hide();
   QTest::qWait(50);
-  ASSERT_TRUE(test::frame_after(*w, [&] { w->view()->show(); }));
+  ASSERT_TRUE(test::frame_after(*w, [&] { test::view(*w)->show(); }));
   check_frame(*w, "after hide and show");
 }

@@ -55,45 +55,50 @@ QString cell(const MethodsPanel& p, const std::string& id, int column) {
 // Changes display options as the panel does and waits for the new frame.
 bool set_display(widgets::MainWindow& w, const std::function<void(render::SceneOptions&)>& f) {
   render::SceneOptions o;
-  w.display_panel()->apply_to(o);
+  test::display_panel(w)->apply_to(o);
   f(o);
-  w.display_panel()->set_from(o);
-  return test::frame_after(w, [&] { emit w.display_panel()->changed(); });
+  test::display_panel(w)->set_from(o);
+  return test::frame_after(w, [&] { emit test::display_panel(w)->changed(); });
 }
 }  // namespace
 
 TEST(Window, SamplesShowTheCoreLibrarysNumbers) {
   auto w = test::make_window();
   for (const char* name : {"case1", "case2", "case3", "pendulum"}) {
-    const QString path = widgets::MainWindow::sample_path(name);
+    const QString path = widgets::sample_path(name);
     ASSERT_TRUE(QFileInfo::exists(path)) << name;
-    ASSERT_TRUE(test::open_and_wait(*w, path)) << name << ": " << w->last_error().toStdString();
+    ASSERT_TRUE(test::open_and_wait(*w, path))
+        << name << ": " << test::last_load_error().toStdString();
     // Independently: the core library on the same file.
     const io::ReadResult in = io::read_rotations(path.toStdString());
-    ASSERT_EQ(w->dataset()->input.set.size(), in.set.size());
+    ASSERT_EQ(test::dataset(*w)->input.set.size(), in.set.size());
     for (const MethodInfo& m : method_catalog()) {
       const MethodResult r = average(m.id, in.set);
       // "ok, caveat" where the CLI says ok*, and each caveat in plain sight
       // under the table, in the CLI's words.
       const QString status = QString(to_string(r.status)) +
                              (r.warnings.empty() || r.status == Status::failed ? "" : ", caveat");
-      EXPECT_EQ(cell(*w->methods_panel(), m.id, MethodsPanel::Status), status)
+      EXPECT_EQ(cell(*test::methods_panel(*w), m.id, MethodsPanel::Status), status)
           << name << " " << m.id;
       for (const std::string& caveat : r.warnings) {
-        EXPECT_TRUE(w->methods_panel()->caveats_text().contains(QString::fromStdString(caveat)))
+        EXPECT_TRUE(
+            test::methods_panel(*w)->caveats_text().contains(QString::fromStdString(caveat)))
             << name << " " << m.id << ": " << caveat;
-        EXPECT_TRUE(w->methods_panel()->findChild<QLabel*>("caveats")->isVisible()) << name;
+        EXPECT_TRUE(test::methods_panel(*w)->findChild<QLabel*>("caveats")->isVisible()) << name;
       }
       if (r.status == Status::failed) {
-        EXPECT_EQ(cell(*w->methods_panel(), m.id, MethodsPanel::AngleDeg).toStdString(), r.message);
+        EXPECT_EQ(cell(*test::methods_panel(*w), m.id, MethodsPanel::AngleDeg).toStdString(),
+                  r.message);
         continue;
       }
       const AxisAngle aa = axis_angle_from_quat(r.rotation);
-      const double shown_deg = cell(*w->methods_panel(), m.id, MethodsPanel::AngleDeg).toDouble();
-      const double shown_rad = cell(*w->methods_panel(), m.id, MethodsPanel::AngleRad).toDouble();
+      const double shown_deg =
+          cell(*test::methods_panel(*w), m.id, MethodsPanel::AngleDeg).toDouble();
+      const double shown_rad =
+          cell(*test::methods_panel(*w), m.id, MethodsPanel::AngleRad).toDouble();
       EXPECT_NEAR(shown_deg, aa.angle * kDegPerRad, 0.6e-4) << name << " " << m.id;
       EXPECT_NEAR(shown_rad, aa.angle, 0.6e-6) << name << " " << m.id;
-      const double rms = cell(*w->methods_panel(), m.id, MethodsPanel::RmsDeg).toDouble();
+      const double rms = cell(*test::methods_panel(*w), m.id, MethodsPanel::RmsDeg).toDouble();
       EXPECT_NEAR(rms, r.residual.rms * kDegPerRad, 0.6e-3) << name << " " << m.id;
     }
   }
@@ -103,16 +108,16 @@ TEST(Window, SamplesShowTheCoreLibrarysNumbers) {
 // must show them without hovering; the pendulum carries none.
 TEST(Window, CaveatsAreShownUnderTheMethodsTable) {
   auto w = test::make_window();
-  ASSERT_TRUE(test::open_and_wait(*w, widgets::MainWindow::sample_path("case3")));
-  const QString caveats = w->methods_panel()->caveats_text();
+  ASSERT_TRUE(test::open_and_wait(*w, widgets::sample_path("case3")));
+  const QString caveats = test::methods_panel(*w)->caveats_text();
   EXPECT_TRUE(caveats.contains("qaa: ")) << caveats.toStdString();
   EXPECT_TRUE(caveats.contains("ambiguous")) << caveats.toStdString();
   EXPECT_TRUE(caveats.contains("not certified")) << caveats.toStdString();
-  EXPECT_TRUE(w->methods_panel()->findChild<QLabel*>("caveats")->isVisible());
-  ASSERT_TRUE(test::open_and_wait(*w, widgets::MainWindow::sample_path("pendulum")));
-  EXPECT_TRUE(w->methods_panel()->caveats_text().isEmpty())
-      << w->methods_panel()->caveats_text().toStdString();
-  EXPECT_FALSE(w->methods_panel()->findChild<QLabel*>("caveats")->isVisible());
+  EXPECT_TRUE(test::methods_panel(*w)->findChild<QLabel*>("caveats")->isVisible());
+  ASSERT_TRUE(test::open_and_wait(*w, widgets::sample_path("pendulum")));
+  EXPECT_TRUE(test::methods_panel(*w)->caveats_text().isEmpty())
+      << test::methods_panel(*w)->caveats_text().toStdString();
+  EXPECT_FALSE(test::methods_panel(*w)->findChild<QLabel*>("caveats")->isVisible());
 }
 
 TEST(Window, TogglingAMethodAddsAndRemovesItsColour) {
@@ -124,15 +129,15 @@ TEST(Window, TogglingAMethodAddsAndRemovesItsColour) {
     o.color_by = render::ColorBy::none;
   }));
   const render::Rgb rva = render::method_color("rva");
-  const int before = test::count_color(w->view()->grabFramebuffer(), rva);
+  const int before = test::count_color(test::view(*w)->grabFramebuffer(), rva);
   EXPECT_GT(before, 30);
 
-  auto* item = w->methods_panel()->table()->item(MethodsPanel::row_of("rva"), 0);
+  auto* item = test::methods_panel(*w)->table()->item(MethodsPanel::row_of("rva"), 0);
   ASSERT_TRUE(test::frame_after(*w, [&] { item->setCheckState(Qt::Unchecked); }));
-  EXPECT_LT(test::count_color(w->view()->grabFramebuffer(), rva), before / 20);
+  EXPECT_LT(test::count_color(test::view(*w)->grabFramebuffer(), rva), before / 20);
 
   ASSERT_TRUE(test::frame_after(*w, [&] { item->setCheckState(Qt::Checked); }));
-  EXPECT_GT(test::count_color(w->view()->grabFramebuffer(), rva), before * 9 / 10);
+  EXPECT_GT(test::count_color(test::view(*w)->grabFramebuffer(), rva), before * 9 / 10);
 }
 
 TEST(Window, ExportedFigureMatchesTheHeadlessRender) {
@@ -141,7 +146,7 @@ TEST(Window, ExportedFigureMatchesTheHeadlessRender) {
   ASSERT_TRUE(test::open_and_wait(*w, data));
   const QString gui_png = test::temp_path("gui-export.png");
   const QString ref_png = test::temp_path("headless.png");
-  w->export_figure(gui_png, 640, 480);
+  test::figure_export(*w)->export_to(gui_png, 640, 480);
   ASSERT_TRUE(QFileInfo::exists(gui_png));
   // The headless path: `rotavg render` through OSMesa in its own process.
   QProcess cli;
@@ -166,14 +171,14 @@ TEST(Window, ExportedFigureMatchesTheHeadlessRender) {
   // And a different figure is told apart (the comparison can fail).
   ASSERT_TRUE(set_display(*w, [](render::SceneOptions& o) { o.show_ball = true; }));
   const QString other = test::temp_path("gui-export-noball.png");
-  w->export_figure(other, 640, 480);
+  test::figure_export(*w)->export_to(other, 640, 480);
   EXPECT_FALSE(render::compare_images(expected, render::read_png(other.toStdString())).passed);
 }
 
 TEST(Window, MalformedFileShowsAnErrorAndKeepsThePreviousDataSet) {
   auto w = test::make_window();
   ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case1.csv")));
-  const auto before = w->dataset();
+  const auto before = test::dataset(*w);
   const QString bad = test::temp_path("bad.csv");
   {
     QFile f(bad);
@@ -183,9 +188,10 @@ TEST(Window, MalformedFileShowsAnErrorAndKeepsThePreviousDataSet) {
   QSignalSpy failed(w.get(), &widgets::MainWindow::load_failed);
   w->open_file(bad);
   ASSERT_TRUE(failed.wait(20000));
-  EXPECT_TRUE(w->last_error().startsWith(bad + ":3:")) << w->last_error().toStdString();
-  EXPECT_EQ(w->dataset(), before);
-  EXPECT_EQ(w->sample_model()->rowCount(), 50);
+  const QString error = failed.first().first().toString();
+  EXPECT_TRUE(error.startsWith(bad + ":3:")) << error.toStdString();
+  EXPECT_EQ(test::dataset(*w), before);
+  EXPECT_EQ(test::sample_model(*w)->rowCount(), 50);
   test::screenshot("gui-error.png");
   bool dialog = false;
   for (auto* box : w->findChildren<QMessageBox*>()) {
@@ -196,15 +202,15 @@ TEST(Window, MalformedFileShowsAnErrorAndKeepsThePreviousDataSet) {
   }
   EXPECT_TRUE(dialog);
   // The view still draws the old set.
-  ASSERT_TRUE(test::frame_after(*w, [&] { w->view()->request_render(); }));
-  EXPECT_GT(test::count_non_background(w->view()->grabFramebuffer()), 1000);
+  ASSERT_TRUE(test::frame_after(*w, [&] { test::view(*w)->request_render(); }));
+  EXPECT_GT(test::count_non_background(test::view(*w)->grabFramebuffer()), 1000);
 }
 
 TEST(Window, ClickingAPointSelectsThatSample) {
   auto w = test::make_window();
   // Test case 3: three samples far apart, so a click has one answer.
   ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
-  widgets::SceneView* view = w->view();
+  widgets::SceneView* view = test::view(*w);
   const render::Rgb marker{0.85, 0.0, 0.85};
   EXPECT_EQ(test::count_color(view->grabFramebuffer(), marker, 40), 0);
   for (std::size_t k : {std::size_t(2), std::size_t(0), std::size_t(1)}) {
@@ -217,7 +223,7 @@ TEST(Window, ClickingAPointSelectsThatSample) {
     QTest::mouseClick(view, Qt::LeftButton, {}, logical);
     ASSERT_TRUE(view->selected()) << k;
     EXPECT_EQ(*view->selected(), k);
-    EXPECT_EQ(w->sample_table()->currentIndex().row(), int(k));
+    EXPECT_EQ(test::sample_table(*w)->currentIndex().row(), int(k));
   }
   // The selection marker is drawn (magenta, a colour no method uses).
   ASSERT_TRUE(test::frame_after(*w, [&] { view->request_render(); }));
@@ -226,15 +232,18 @@ TEST(Window, ClickingAPointSelectsThatSample) {
   QTest::mouseClick(view, Qt::LeftButton, {}, QPoint(5, view->height() - 5));
   EXPECT_EQ(*view->selected(), 1u);
   // And the other way: choosing a table row highlights the sample.
-  w->sample_table()->selectRow(0);
+  test::sample_table(*w)->selectRow(0);
   ASSERT_TRUE(view->selected());
   EXPECT_EQ(*view->selected(), 0u);
 }
 
 TEST(Window, MillionRowsLoadWithProgressAndAResponsiveWindow) {
   const QString big = test::temp_path("million.csv");
-  io::write_rotations_file(big.toStdString(), generate_case2(1000000, 0.2, case2_default_mean(), 5),
-                           "quat-wxyz", "10^6 rows for the GUI test");
+  Case2Options million;  // the paper's spread, 10^6 rows
+  million.count = 1000000;
+  million.seed = 5;
+  io::write_rotations_file(big.toStdString(), generate_case2(million), "quat-wxyz",
+                           "10^6 rows for the GUI test");
   auto w = test::make_window();
   ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
 
@@ -254,11 +263,11 @@ TEST(Window, MillionRowsLoadWithProgressAndAResponsiveWindow) {
   QSignalSpy loaded(w.get(), &widgets::MainWindow::dataset_loaded);
   const auto start = clock::now();
   w->open_file(big);
-  ASSERT_TRUE(w->busy());
+  ASSERT_TRUE(test::load_job(*w)->busy());
   ASSERT_TRUE(QTest::qWaitFor([&] { return loaded.count() > 0; }, 180000));
   const auto end = clock::now();
   timer.stop();
-  ASSERT_EQ(w->dataset()->input.set.size(), 1000000u);
+  ASSERT_EQ(test::dataset(*w)->input.set.size(), 1000000u);
   ASSERT_FALSE(progress.empty());
   EXPECT_EQ(progress.back(), 100);
   EXPECT_TRUE(
@@ -283,16 +292,18 @@ TEST(Window, MillionRowsLoadWithProgressAndAResponsiveWindow) {
 
 TEST(Window, CancelKeepsThePreviousDataSet) {
   const QString big = test::temp_path("cancel-big.csv");
-  io::write_rotations_file(big.toStdString(), generate_case2(300000, 0.2, case2_default_mean(), 9),
-                           "quat-wxyz", "");
+  Case2Options many;
+  many.count = 300000;
+  many.seed = 9;
+  io::write_rotations_file(big.toStdString(), generate_case2(many), "quat-wxyz", "");
   auto w = test::make_window();
   ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case1.csv")));
-  const auto before = w->dataset();
+  const auto before = test::dataset(*w);
   w->open_file(big);
-  ASSERT_TRUE(w->busy());
-  w->cancel();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !w->busy(); }, 60000));
-  EXPECT_EQ(w->dataset(), before);
+  ASSERT_TRUE(test::load_job(*w)->busy());
+  test::load_job(*w)->cancel();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !test::load_job(*w)->busy(); }, 60000));
+  EXPECT_EQ(test::dataset(*w), before);
 }
 
 TEST(Window, ExportResultsWritesTheJsonOfRotavgAverage) {
@@ -300,17 +311,17 @@ TEST(Window, ExportResultsWritesTheJsonOfRotavgAverage) {
   const QString data = test::data_file("case3.csv");
   ASSERT_TRUE(test::open_and_wait(*w, data));
   const QString json_path = test::temp_path("results.json");
-  w->export_results(json_path);
+  test::results_export(*w)->export_to(json_path);
   QFile f(json_path);
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
   const nlohmann::json got = nlohmann::json::parse(f.readAll().toStdString());
-  const auto& d = *w->dataset();
+  const auto& d = *test::dataset(*w);
   InputSummary in{d.input.path, d.input.format, d.input.set.size(), d.input.set.weighted()};
   EXPECT_EQ(got, results_to_json(in, d.results));
   EXPECT_EQ(got["methods"].size(), method_catalog().size());
 
   const QString csv_path = test::temp_path("results.csv");
-  w->export_results(csv_path);
+  test::results_export(*w)->export_to(csv_path);
   QFile c(csv_path);
   ASSERT_TRUE(c.open(QIODevice::ReadOnly));
   const QStringList lines = QString::fromUtf8(c.readAll()).trimmed().split('\n');
@@ -337,7 +348,7 @@ TEST(Window, ExportsWriteThroughLinksAndRefuseWhatIsNotAFile) {
   const QString link = test::temp_path("results-link.json");
   write(target, "old");
   ASSERT_TRUE(QFile::link(target, link));
-  w->export_results(link);
+  test::results_export(*w)->export_to(link);
   EXPECT_TRUE(QFileInfo(link).isSymLink());
   EXPECT_TRUE(QJsonDocument::fromJson(read(target)).isObject());
 
@@ -345,12 +356,12 @@ TEST(Window, ExportsWriteThroughLinksAndRefuseWhatIsNotAFile) {
   const QString fig_link = test::temp_path("figure-link.svg");
   write(fig_target, "old");
   ASSERT_TRUE(QFile::link(fig_target, fig_link));
-  w->export_figure(fig_link, 320, 240);
+  test::figure_export(*w)->export_to(fig_link, 320, 240);
   EXPECT_TRUE(QFileInfo(fig_link).isSymLink());
   EXPECT_TRUE(render_test::well_formed_svg_file(fig_target.toStdString()));
 
-  w->export_results("/dev/null");
-  w->export_figure("/dev/null", 320, 240);
+  test::results_export(*w)->export_to("/dev/null");
+  test::figure_export(*w)->export_to("/dev/null", 320, 240);
   EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
 
   const QString dir = QFileInfo(target).absolutePath();
@@ -358,10 +369,12 @@ TEST(Window, ExportsWriteThroughLinksAndRefuseWhatIsNotAFile) {
     return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot).size();
   };
   const auto before = entries();
-  EXPECT_THROW(w->export_results(dir), io::OutputError);
-  EXPECT_THROW(w->export_figure(dir, 320, 240), io::OutputError);
-  EXPECT_THROW(w->export_figure(test::temp_path("figure.jpg"), 320, 240), std::invalid_argument);
-  EXPECT_THROW(w->export_results(test::temp_path("missing/results.json")), io::OutputError);
+  EXPECT_THROW(test::results_export(*w)->export_to(dir), io::OutputError);
+  EXPECT_THROW(test::figure_export(*w)->export_to(dir, 320, 240), io::OutputError);
+  EXPECT_THROW(test::figure_export(*w)->export_to(test::temp_path("figure.jpg"), 320, 240),
+               std::invalid_argument);
+  EXPECT_THROW(test::results_export(*w)->export_to(test::temp_path("missing/results.json")),
+               io::OutputError);
   EXPECT_EQ(entries(), before);  // nothing written, no temporary file left
 }
 
@@ -374,7 +387,7 @@ TEST(Window, DisplayOptionsMethodsAndRecentFilesPersist) {
       o.point_size = 9;
       o.show_grid = false;
     }));
-    w->methods_panel()
+    test::methods_panel(*w)
         ->table()
         ->item(MethodsPanel::row_of("ri-l1"), 0)
         ->setCheckState(Qt::Unchecked);
@@ -382,10 +395,10 @@ TEST(Window, DisplayOptionsMethodsAndRecentFilesPersist) {
   }
   widgets::MainWindow again;  // settings not cleared this time
   render::SceneOptions o;
-  again.display_panel()->apply_to(o);
+  test::display_panel(again)->apply_to(o);
   EXPECT_EQ(o.point_size, 9);
   EXPECT_FALSE(o.show_grid);
-  const auto shown = again.methods_panel()->shown();
+  const auto shown = test::methods_panel(again)->shown();
   EXPECT_EQ(std::count(shown.begin(), shown.end(), "ri-l1"), 0);
   EXPECT_EQ(shown.size(), method_catalog().size() - 1);
   const QStringList recent = QSettings().value("recent").toStringList();
@@ -405,7 +418,7 @@ TEST(Window, DroppingAFileOpensIt) {
   QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(w.get(), &drop);
   ASSERT_TRUE(loaded.wait(30000));
-  EXPECT_EQ(w->dataset()->input.set.size(), 3u);
+  EXPECT_EQ(test::dataset(*w)->input.set.size(), 3u);
 }
 
 TEST(FormatDialog, PreviewShowsTheParsersVerdict) {
@@ -438,7 +451,7 @@ TEST(FormatDialog, PreviewShowsTheParsersVerdict) {
 TEST(Window, BallFollowsTheDataSetUntilTheUserSetsIt) {
   auto w = test::make_window();
   QCheckBox* ball = nullptr;
-  for (QCheckBox* b : w->display_panel()->findChildren<QCheckBox*>())
+  for (QCheckBox* b : test::display_panel(*w)->findChildren<QCheckBox*>())
     if (b->text() == QString::fromUtf8("π ball")) ball = b;
   ASSERT_NE(ball, nullptr);
   ASSERT_TRUE(test::open_and_wait(*w, test::data_file("pendulum.csv")));  // |phi| < 0.7
@@ -454,7 +467,7 @@ TEST(Window, BallFollowsTheDataSetUntilTheUserSetsIt) {
   again->resize(1400, 900);
   again->show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(again.get(), 10000));
-  for (QCheckBox* b : again->display_panel()->findChildren<QCheckBox*>())
+  for (QCheckBox* b : test::display_panel(*again)->findChildren<QCheckBox*>())
     if (b->text() == QString::fromUtf8("π ball")) ball = b;
   ASSERT_TRUE(test::open_and_wait(*again, test::data_file("case3.csv")));
   EXPECT_FALSE(ball->isChecked());

@@ -5,6 +5,7 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QSettings>
 #include <QVBoxLayout>
 
 #include "rotavg/core/methods.hpp"
@@ -119,6 +120,34 @@ void DisplayPanel::set_from(const render::SceneOptions& o) {
   results_text_->setChecked(o.show_results_text);
   axis_length_->setValue(o.axis_length);
   updating_ = false;
+}
+
+void DisplayPanel::save_settings(QSettings& s) const {
+  render::SceneOptions o;
+  apply_to(o);
+  s.setValue("display/point_size", o.point_size);
+  s.setValue("display/color_by", int(o.color_by));
+  s.setValue("display/residual_method", QString::fromStdString(o.residual_method));
+  s.setValue("display/ball", o.show_ball);
+  s.setValue("display/axes", o.show_axes);
+  s.setValue("display/grid", o.show_grid);
+  s.setValue("display/legend", o.show_legend);
+  s.setValue("display/results_text", o.show_results_text);
+  s.setValue("display/axis_length", o.axis_length);
+}
+
+void DisplayPanel::restore_settings(const QSettings& s) {
+  render::SceneOptions o;
+  o.point_size = s.value("display/point_size", o.point_size).toDouble();
+  o.color_by = render::ColorBy(s.value("display/color_by", int(o.color_by)).toInt());
+  o.residual_method = s.value("display/residual_method", "ri-rv").toString().toStdString();
+  o.show_ball = s.value("display/ball", o.show_ball).toBool();
+  o.show_axes = s.value("display/axes", o.show_axes).toBool();
+  o.show_grid = s.value("display/grid", o.show_grid).toBool();
+  o.show_legend = s.value("display/legend", o.show_legend).toBool();
+  o.show_results_text = s.value("display/results_text", o.show_results_text).toBool();
+  o.axis_length = s.value("display/axis_length", o.axis_length).toDouble();
+  set_from(o);
 }
 
 }  // namespace rotavg::widgets

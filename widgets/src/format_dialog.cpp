@@ -3,11 +3,15 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFontDatabase>
 #include <QFormLayout>
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSettings>
 #include <QVBoxLayout>
 
 #include "rotavg/widgets/loader.hpp"
@@ -34,6 +38,26 @@ QString FormatDialog::describe(const std::string& f) {
              intrinsic ? QObject::tr("intrinsic") : QObject::tr("extrinsic"));
   }
   return QString::fromStdString(f);
+}
+
+std::optional<std::pair<QString, io::ReadOptions>> FormatDialog::ask_open_file(QWidget* parent) {
+  QStringList filters;
+  const std::vector<std::string> formats = io::supported_formats();
+  for (const std::string& f : formats) {
+    filters << describe(f) + " [" + QString::fromStdString(f) + "] (*.csv *.tsv *.txt *.dat)";
+  }
+  filters << tr("All files (*)");
+  QSettings s;
+  QString selected = filters.first();
+  const QString path = QFileDialog::getOpenFileName(
+      parent, tr("Open rotations"), s.value("last_dir", QDir::homePath()).toString(),
+      filters.join(";;"), &selected);
+  if (path.isEmpty()) return std::nullopt;
+  s.setValue("last_dir", QFileInfo(path).path());
+  io::ReadOptions o;
+  const int k = int(filters.indexOf(selected));
+  if (k >= 0 && k < int(formats.size())) o.format = formats[std::size_t(k)];
+  return std::make_pair(path, o);
 }
 
 FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, QWidget* parent)

@@ -10,6 +10,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QSettings;
 
 namespace rotavg::widgets {
 
@@ -23,6 +24,10 @@ class DisplayPanel : public QWidget {
   void set_from(const render::SceneOptions& options);
   // Ticks or clears the pi ball as the program's choice (emits changed, not ball_chosen).
   void set_ball(bool on);
+  // The options under "display/..." (point_size, color_by, residual_method,
+  // ball, axes, grid, legend, results_text, axis_length).
+  void save_settings(QSettings& settings) const;
+  void restore_settings(const QSettings& settings);
 
  signals:
   void changed();

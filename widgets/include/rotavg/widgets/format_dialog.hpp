@@ -3,7 +3,9 @@
 #pragma once
 
 #include <QDialog>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "rotavg/core/io/read_rotations.hpp"
 
@@ -25,6 +27,10 @@ class FormatDialog : public QDialog {
 
   // Human-readable name of a format id (e.g. "quaternion (w, x, y, z)").
   static QString describe(const std::string& format);
+  // File > Open: a file dialog whose filters are the formats of `rotavg
+  // average --format`, starting in the last folder opened ("last_dir").
+  // The path and the format of the chosen filter; nothing when cancelled.
+  static std::optional<std::pair<QString, io::ReadOptions>> ask_open_file(QWidget* parent);
 
  private:
   void reparse();

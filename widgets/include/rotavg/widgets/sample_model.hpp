@@ -21,6 +21,7 @@ class SampleModel : public QAbstractTableModel {
   explicit SampleModel(QObject* parent = nullptr);
 
   void set_dataset(std::shared_ptr<const Dataset> data);
+  std::shared_ptr<const Dataset> dataset() const { return data_; }
   // The method whose residuals fill the last column ("" for none).
   void set_residual_method(const std::string& id);
   const std::string& residual_method() const { return residual_method_; }

@@ -1,0 +1,37 @@
+// The Data dock: a line about the data set (file, count, format, weights,
+// reader warnings), the Format… button and the table of samples.
+#pragma once
+
+#include <QWidget>
+#include <memory>
+
+#include "rotavg/widgets/dataset.hpp"
+
+class QLabel;
+class QTableView;
+
+namespace rotavg::widgets {
+
+class SampleModel;
+
+class DataPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit DataPanel(QWidget* parent = nullptr);
+
+  SampleModel* model() const { return model_; }
+  QTableView* table() const { return table_; }  // objectName "samples"
+  // Shows `data` (keeps the model's residual method).
+  void set_dataset(std::shared_ptr<const Dataset> data);
+
+ signals:
+  // Format… was clicked: re-parse the file in another format.
+  void format_requested();
+
+ private:
+  SampleModel* model_;
+  QTableView* table_;
+  QLabel* summary_;
+};
+
+}  // namespace rotavg::widgets

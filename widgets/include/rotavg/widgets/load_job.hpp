@@ -1,0 +1,60 @@
+// Opening a data set off the GUI thread: the core reader (io::read_rotations,
+// as `rotavg average` reads), every averaging method, and the scene built
+// from them, with progress and Cancel. One job at a time: a request made while
+// one runs cancels it and waits its turn (only the latest request is kept).
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <optional>
+#include <utility>
+
+#include "rotavg/core/io/read_rotations.hpp"
+#include "rotavg/render/scene.hpp"
+#include "rotavg/widgets/dataset.hpp"
+
+class QTimer;
+
+namespace rotavg::widgets {
+
+class LoadJob : public QObject {
+  Q_OBJECT
+ public:
+  explicit LoadJob(QObject* parent = nullptr);
+  ~LoadJob() override;  // cancels a running job and waits for it
+
+  void run(const QString& path, const io::ReadOptions& options = {});
+  bool busy() const { return job_ != nullptr; }
+  // Asks the running job to stop (reading and the iterations of every method).
+  void cancel();
+  // Cancels and waits until the worker has stopped (closing the window).
+  void cancel_and_wait();
+
+ signals:
+  void started(const QString& path);
+  void progress_changed(int percent);
+  // "Loading FILE…", "Computing the averages…", "Cancelling…".
+  void status_changed(const QString& text);
+  void cancelling();
+  // The job is over (emitted before loaded, failed or cancelled).
+  void finished();
+  // `scene` already holds the data (built off the GUI thread).
+  void loaded(const std::shared_ptr<rotavg::widgets::Dataset>& data,
+              const std::shared_ptr<rotavg::render::Scene>& scene, const QString& path,
+              const rotavg::io::ReadOptions& options);
+  void failed(const QString& path, const QString& message);
+  void cancelled();
+
+ private:
+  struct Job;
+  void poll();
+  void on_finished();
+
+  std::unique_ptr<Job> job_;
+  std::optional<std::pair<QString, io::ReadOptions>> queued_;
+  QTimer* poll_timer_ = nullptr;
+  int percent_ = 0;
+};
+
+}  // namespace rotavg::widgets

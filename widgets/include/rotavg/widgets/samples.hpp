@@ -1,0 +1,35 @@
+// The bundled sample data sets (the paper's four test cases): names, menu
+// texts, where to find them, and File > Open Sample.
+#pragma once
+
+#include <QMenu>
+#include <QString>
+#include <vector>
+
+#include "rotavg/core/rotation_set.hpp"
+
+namespace rotavg::widgets {
+
+struct BundledSample {
+  QString name;       // "case1", "case2", "case3", "pendulum": resources/datasets/NAME.csv
+  QString menu_text;  // e.g. "Test case 3: π/3 about x, π/2 about y, π about z (Table 2)"
+  RotationSet (*generate)();  // the same data from the generators, at their defaults
+};
+
+const std::vector<BundledSample>& bundled_samples();
+
+// Path of a bundled sample: from ROTAVG_DATA_DIR, the installed share folder
+// or the source tree; else generated into the cache directory.
+QString sample_path(const QString& name);
+
+// File > Open Sample: one entry per bundled sample.
+class SamplesMenu : public QMenu {
+  Q_OBJECT
+ public:
+  explicit SamplesMenu(QWidget* parent = nullptr);
+
+ signals:
+  void open_requested(const QString& path);
+};
+
+}  // namespace rotavg::widgets

@@ -1,0 +1,65 @@
+#include "rotavg/widgets/data_panel.hpp"
+
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableView>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "rotavg/widgets/sample_model.hpp"
+
+namespace rotavg::widgets {
+
+DataPanel::DataPanel(QWidget* parent) : QWidget(parent), model_(new SampleModel(this)) {
+  auto* v = new QVBoxLayout(this);
+  v->setContentsMargins(4, 4, 4, 4);
+  auto* top = new QHBoxLayout;
+  summary_ = new QLabel(tr("No data set."), this);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  auto* format_button = new QPushButton(tr("Format…"), this);
+  format_button->setToolTip(tr("Re-parse the file in another format, with a preview"));
+  connect(format_button, &QPushButton::clicked, this, &DataPanel::format_requested);
+  top->addWidget(summary_, 1);
+  top->addWidget(format_button);
+  v->addLayout(top);
+  table_ = new QTableView(this);
+  table_->setObjectName("samples");
+  table_->setModel(model_);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setAlternatingRowColors(true);
+  table_->setWordWrap(false);
+  table_->verticalHeader()->hide();
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
+  table_->horizontalHeader()->setStretchLastSection(false);
+  v->addWidget(table_);
+}
+
+void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
+  model_->set_dataset(data);
+  const auto& in = data->input;
+  table_->setColumnHidden(SampleModel::Label, in.set.labels.empty());
+  table_->setColumnHidden(SampleModel::Weight, !in.set.weighted());
+  table_->resizeColumnsToContents();
+  // The input column can be long (9 matrix entries): cap it, the tooltip has it all.
+  table_->setColumnWidth(SampleModel::Input,
+                         std::min(table_->columnWidth(SampleModel::Input),
+                                  table_->fontMetrics().horizontalAdvance(QString(28, '0'))));
+
+  QString summary = tr("<b>%1</b> — %2 rotations, format %3%4")
+                        .arg(QFileInfo(QString::fromStdString(in.path)).fileName().toHtmlEscaped())
+                        .arg(in.set.size())
+                        .arg(QString::fromStdString(in.format))
+                        .arg(in.set.weighted() ? tr(", weighted") : QString());
+  if (!in.warnings.empty()) {
+    summary += tr(" — <span style='color:#9a6700'>%1 warning(s): %2</span>")
+                   .arg(in.warnings.size())
+                   .arg(QString::fromStdString(in.warnings.front()).toHtmlEscaped());
+  }
+  summary_->setText(summary);
+}
+
+}  // namespace rotavg::widgets

@@ -1,0 +1,34 @@
+#include "rotavg/widgets/results_export.hpp"
+
+#include <QAction>
+#include <stdexcept>
+
+#include "rotavg/core/results_csv.hpp"
+
+namespace rotavg::widgets {
+
+ResultsExport::ResultsExport(QWidget* window) : ExportAction(tr("Export Results"), window) {
+  setObjectName("results_export");
+  action()->setText(tr("Export &Results…"));
+  action()->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+}
+
+void ResultsExport::export_to(const QString& path) {
+  if (!data_) throw std::runtime_error("no data set loaded");
+  write_results_file(path.toStdString(), data_->input, data_->results);
+}
+
+void ResultsExport::run() {
+  const QString path =
+      ask_save_path(tr("Export results"), data_base_name() + "-averages.json",
+                    {{tr("JSON, as rotavg average --json"), "json"}, {tr("CSV table"), "csv"}});
+  if (path.isEmpty()) return;
+  try {
+    export_to(path);
+    emit done(tr("Results written to %1.").arg(path));
+  } catch (const std::exception& e) {
+    emit failed(title(), QString::fromStdString(e.what()));
+  }
+}
+
+}  // namespace rotavg::widgets

@@ -1,0 +1,65 @@
+#include "rotavg/widgets/selection_sync.hpp"
+
+#include <QItemSelectionModel>
+#include <QTableView>
+
+#include "rotavg/core/angles.hpp"
+#include "rotavg/core/rotation.hpp"
+#include "rotavg/widgets/sample_model.hpp"
+#include "rotavg/widgets/scene_view.hpp"
+
+namespace rotavg::widgets {
+
+SelectionSync::SelectionSync(SceneView* view, QTableView* table, SampleModel* model,
+                             QObject* parent)
+    : QObject(parent), view_(view), table_(table), model_(model) {
+  setObjectName("selection_sync");
+  connect(view_, &SceneView::sample_picked, this, [this](std::size_t i) { select(i); });
+  connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+          [this](const QModelIndex& cur) {
+            if (syncing_) return;
+            if (cur.isValid()) select(std::size_t(cur.row()));
+          });
+}
+
+void SelectionSync::select(std::optional<std::size_t> index) {
+  const auto data = model_->dataset();
+  if (!data || (index && *index >= data->input.set.size())) index.reset();
+  view_->set_selected(index);
+  syncing_ = true;
+  if (index) {
+    const QModelIndex mi = model_->index(int(*index), 0);
+    table_->selectionModel()->setCurrentIndex(
+        mi, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    table_->scrollTo(mi);
+  } else {
+    table_->clearSelection();
+  }
+  syncing_ = false;
+  update_status();
+}
+
+void SelectionSync::update_status() {
+  const auto data = model_->dataset();
+  const auto sel = view_->selected();
+  if (!data || !sel) return;
+  const auto& set = data->input.set;
+  const std::size_t i = *sel;
+  const AxisAngle aa = axis_angle_from_quat(set.rotations[i]);
+  QString text = tr("Sample %1").arg(i);
+  if (i < set.labels.size()) text += tr(" (%1)").arg(QString::fromStdString(set.labels[i]));
+  text += tr(" · angle %1° · axis [%2, %3, %4] · residual:")
+              .arg(aa.angle * kDegPerRad, 0, 'f', 3)
+              .arg(aa.axis.x(), 0, 'f', 4)
+              .arg(aa.axis.y(), 0, 'f', 4)
+              .arg(aa.axis.z(), 0, 'f', 4);
+  for (const MethodResult& m : data->results) {
+    if (m.status == rotavg::Status::failed) continue;
+    text += QString(" %1 %2°")
+                .arg(QString::fromStdString(m.id))
+                .arg(geodesic_distance(m.rotation, set.rotations[i]) * kDegPerRad, 0, 'f', 3);
+  }
+  emit status_changed(text);
+}
+
+}  // namespace rotavg::widgets
