@@ -55,18 +55,22 @@ TEST(FormatDialog, TheWindowAveragesWithTheWeightsAsTheCommandLineDoes) {
   const QString path = write_weighted_file();
   auto w = test::make_window();
   ASSERT_TRUE(test::open_and_wait(*w, path));
-  const auto& set = w->dataset()->input.set;
+  const auto& set = test::dataset(*w)->input.set;
   ASSERT_TRUE(set.weighted());
   EXPECT_EQ(set.weights, (std::vector<double>{1.0, 3.0}));
+  // The data summary says so, in plain sight.
+  QString summaries;
+  for (const QLabel* l : w->findChildren<QLabel*>()) summaries += l->text();
+  EXPECT_TRUE(summaries.contains("<b>weighted</b> by weight")) << summaries.toStdString();
   // Weights 1 and 3 on identity and a quarter turn: the geodesic mean is 3/4 of it.
-  const MethodResult* rv = find_result(w->dataset()->results, "ri-rv");
+  const MethodResult* rv = find_result(test::dataset(*w)->results, "ri-rv");
   ASSERT_NE(rv, nullptr);
   EXPECT_NEAR(rotation_angle(rv->rotation), 0.75 * 1.5707963267948966, 1e-12);
 
   io::ReadOptions none;
   none.weights_column = "none";
   ASSERT_TRUE(test::open_and_wait(*w, path, none));
-  EXPECT_FALSE(w->dataset()->input.set.weighted());
+  EXPECT_FALSE(test::dataset(*w)->input.set.weighted());
 }
 
 }  // namespace

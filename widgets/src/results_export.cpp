@@ -1,70 +1,34 @@
 #include "rotavg/widgets/results_export.hpp"
 
-#include <QFileInfo>
-#include <cmath>
-#include <cstdio>
+#include <QAction>
+#include <stdexcept>
 
-#include "rotavg/core/angles.hpp"
-#include "rotavg/core/io/output_file.hpp"
-#include "rotavg/core/results_json.hpp"
-#include "rotavg/core/rotation.hpp"
+#include "rotavg/core/results_csv.hpp"
 
 namespace rotavg::widgets {
 
-namespace {
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+ResultsExport::ResultsExport(QWidget* window) : ExportAction(tr("Export Results"), window) {
+  setObjectName("results_export");
+  action()->setText(tr("Export &Results…"));
+  action()->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
 }
 
-std::string csv_quote(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-}  // namespace
-
-std::string results_json_text(const io::ReadResult& input,
-                              const std::vector<MethodResult>& results) {
-  return results_to_json(input_summary(input), results).dump(2) + "\n";
+void ResultsExport::export_to(const QString& path) {
+  if (!data_) throw std::runtime_error("no data set loaded");
+  write_results_file(path.toStdString(), data_->input, data_->results);
 }
 
-std::string results_csv_text(const std::vector<MethodResult>& results) {
-  std::string out =
-      "id,status,message,angle_rad,angle_deg,axis_x,axis_y,axis_z,rotvec_x,rotvec_y,rotvec_z,"
-      "quat_w,quat_x,quat_y,quat_z,iterations,time_ms,residual_rms_deg,residual_median_deg,"
-      "residual_max_deg\n";
-  for (const MethodResult& m : results) {
-    out += m.id + "," + to_string(m.status) + "," + csv_quote(m.message);
-    if (m.status == Status::failed) {
-      // No number dressed as a result (as in the JSON).
-      out += ",,,,,,,,,,,,," + std::to_string(m.iterations) + "," + num(m.time_ms) + ",,,\n";
-      continue;
-    }
-    const AxisAngle aa = axis_angle_from_quat(m.rotation);
-    const Vec3 v = rotvec_from_quat(m.rotation);
-    const Quat q = canonical(m.rotation);
-    for (double x : {aa.angle, aa.angle * kDegPerRad, aa.axis.x(), aa.axis.y(), aa.axis.z(), v.x(),
-                     v.y(), v.z(), q.w(), q.x(), q.y(), q.z()}) {
-      out += "," + num(x);
-    }
-    out += "," + std::to_string(m.iterations) + "," + num(m.time_ms);
-    for (double x : {m.residual.rms, m.residual.median, m.residual.max})
-      out += "," + num(x * kDegPerRad);
-    out += "\n";
+void ResultsExport::run() {
+  const QString path =
+      ask_save_path(tr("Export results"), data_base_name() + "-averages.json",
+                    {{tr("JSON, as rotavg average --json"), "json"}, {tr("CSV table"), "csv"}});
+  if (path.isEmpty()) return;
+  try {
+    export_to(path);
+    emit done(tr("Results written to %1.").arg(path));
+  } catch (const std::exception& e) {
+    emit failed(title(), QString::fromStdString(e.what()));
   }
-  return out;
-}
-
-void write_results_file(const std::string& path, const io::ReadResult& input,
-                        const std::vector<MethodResult>& results) {
-  const QString qpath = QString::fromStdString(path);
-  const bool csv = QFileInfo(qpath).suffix().compare("csv", Qt::CaseInsensitive) == 0;
-  const std::string text = csv ? results_csv_text(results) : results_json_text(input, results);
-  io::write_output_file(path, text);
 }
 
 }  // namespace rotavg::widgets

@@ -1,0 +1,78 @@
+#include "rotavg/core/results_csv.hpp"
+
+#include <cctype>
+#include <cstdio>
+
+#include "rotavg/core/angles.hpp"
+#include "rotavg/core/io/output_file.hpp"
+#include "rotavg/core/results_json.hpp"
+#include "rotavg/core/rotation.hpp"
+
+namespace rotavg {
+
+namespace {
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string csv_quote(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+// The part of the file name after its last '.', lower case ("" for none).
+std::string lower_suffix(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.find_last_of('.');
+  if (dot == std::string::npos) return {};
+  std::string s = name.substr(dot + 1);
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+}  // namespace
+
+std::string results_csv_text(const std::vector<MethodResult>& results) {
+  std::string out =
+      "id,status,message,angle_rad,angle_deg,axis_x,axis_y,axis_z,rotvec_x,rotvec_y,rotvec_z,"
+      "quat_w,quat_x,quat_y,quat_z,iterations,time_ms,residual_rms_deg,residual_median_deg,"
+      "residual_max_deg\n";
+  for (const MethodResult& m : results) {
+    out += m.id + "," + to_string(m.status) + "," + csv_quote(m.message);
+    if (m.status == Status::failed) {
+      // No number dressed as a result (as in the JSON).
+      out += ",,,,,,,,,,,,," + std::to_string(m.iterations) + "," + num(m.time_ms) + ",,,\n";
+      continue;
+    }
+    const AxisAngle aa = axis_angle_from_quat(m.rotation);
+    const Vec3 v = rotvec_from_quat(m.rotation);
+    const Quat q = canonical(m.rotation);
+    for (double x : {aa.angle, aa.angle * kDegPerRad, aa.axis.x(), aa.axis.y(), aa.axis.z(), v.x(),
+                     v.y(), v.z(), q.w(), q.x(), q.y(), q.z()}) {
+      out += "," + num(x);
+    }
+    out += "," + std::to_string(m.iterations) + "," + num(m.time_ms);
+    for (double x : {m.residual.rms, m.residual.median, m.residual.max})
+      out += "," + num(x * kDegPerRad);
+    out += "\n";
+  }
+  return out;
+}
+
+void write_results_file(const std::string& path, const io::ReadResult& input,
+                        const std::vector<MethodResult>& results) {
+  std::string text;
+  if (lower_suffix(path) == "csv") {
+    text = results_csv_text(results);
+  } else {
+    text = results_to_json(input_summary(input), results).dump(2) + "\n";
+  }
+  io::write_output_file(path, text);
+}
+
+}  // namespace rotavg
