@@ -157,7 +157,7 @@ TEST(ResultsCsv, WriteResultsFileChoosesByExtension) {
   write_results_file((dir / "r.CSV").string(), input, results);
   EXPECT_EQ(slurp(dir / "r.CSV"), results_csv_text(results));
   write_results_file((dir / "r.json").string(), input, results);
-  const InputSummary summary{input.path, input.format, input.set.size(), false};
+  const InputSummary summary = input_summary(input);
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "r.json")), results_to_json(summary, results));
   write_results_file((dir / "csv").string(), input, results);  // no extension: JSON
   EXPECT_TRUE(nlohmann::json::parse(slurp(dir / "csv")).is_object());
