@@ -26,10 +26,6 @@
 namespace rotavg::render::detail {
 
 namespace {
-// Depth offset of the average markers (units of depth resolution): drawn over
-// the points of a dense cloud, not buried in it. (On axis lines VTK 9.1 has
-// no visible effect against the sphere-impostor points; they stay buried.)
-constexpr double kInFront = -60000;
 const Rgb kText{0.15, 0.15, 0.15};
 
 void set_color(vtkProperty* p, Rgb c) { p->SetColor(c.r, c.g, c.b); }
@@ -164,8 +160,7 @@ vtkSmartPointer<vtkActor> make_marker(std::string_view id, const Vec3& position,
   auto data = vtkSmartPointer<vtkPolyData>::New();
   data->DeepCopy(place->GetOutput());
   auto actor = actor_for(data);
-  actor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(0,
-                                                                           kInFront + 4.0 * layer);
+  actor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(0, 4.0 * layer);
   set_color(actor->GetProperty(), method_color(id));
   actor->GetProperty()->SetAmbient(0.35);
   actor->GetProperty()->SetDiffuse(0.75);
@@ -188,7 +183,7 @@ vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, R
   data->SetPoints(pts);
   data->SetLines(lines);
   auto actor = actor_for(data);
-  actor->GetMapper()->SetRelativeCoincidentTopologyLineOffsetParameters(0, kInFront + 4.0 * layer);
+  actor->GetMapper()->SetRelativeCoincidentTopologyLineOffsetParameters(0, 4.0 * layer);
   set_color(actor->GetProperty(), color);
   actor->GetProperty()->LightingOff();
   actor->GetProperty()->SetLineWidth(3);
