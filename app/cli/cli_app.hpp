@@ -1,0 +1,15 @@
+// The top level of `rotavg`: its help, version, messages and exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace rotavg::cli {
+
+// rotavg's description, --version and footer; at most one command.
+void describe_app(CLI::App& app);
+
+// Parses the command line and runs the command. Returns the exit code: 0 done,
+// 2 bad usage or bad input (with a message on stderr), 1 internal error.
+int run_app(CLI::App& app, int argc, char** argv);
+
+}  // namespace rotavg::cli
