@@ -1,4 +1,7 @@
-# rotavg_cli: the command line's top level and input options.
+# The command line is two executables, so that only rendering loads VTK:
+# `rotavg` (average, generate; core only) and `rotavg-render` (the render
+# command: VTK, GL, OSMesa), which `rotavg render` execs from rotavg's own
+# folder (or ../libexec/rotavg). rotavg_cli holds what both share.
 add_library(rotavg_cli STATIC cli/cli_app.cpp cli/input_options.cpp)
 target_include_directories(rotavg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
@@ -7,12 +10,16 @@ target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 add_executable(rotavg cli/main.cpp cli/average_command.cpp cli/generate_command.cpp)
 target_link_libraries(rotavg PRIVATE rotavg_cli)
 if(ROTAVG_RENDER)
-  # `rotavg render` lives in cli/render/ and links rotavg::render (OSMesa path).
-  target_sources(rotavg PRIVATE cli/render/render_command.cpp cli/render/render_args.cpp)
-  # The OSMesa glX* redirection first, before VTK and libGL on the link line;
-  # only this headless process links it, never the GUI.
-  target_link_libraries(rotavg PRIVATE rotavg::render_osmesa rotavg::render)
+  target_sources(rotavg PRIVATE cli/render_launcher.cpp)
   target_compile_definitions(rotavg PRIVATE ROTAVG_HAVE_RENDER=1)
+
+  # `rotavg-render`: `rotavg render` in a process of its own, next to rotavg.
+  # The OSMesa glX* redirection first, before VTK and libGL on the link line
+  # (install_osmesa_backend() checks it at run time); only this headless
+  # process links it, never the GUI.
+  add_executable(rotavg-render cli/render/main.cpp cli/render/render_command.cpp
+                               cli/render/render_args.cpp)
+  target_link_libraries(rotavg-render PRIVATE rotavg::render_osmesa rotavg::render rotavg_cli)
 endif()
 if(ROTAVG_RENDER AND ROTAVG_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)

@@ -25,21 +25,8 @@ set_target_properties(rotavg_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 vtk_module_autoinit(TARGETS rotavg_render MODULES ${VTK_LIBRARIES})
 
 # Shared, so its glX* definitions come before libGL's in the process's lookup
-# order when it is linked before VTK.
+# order when it is linked before VTK: a headless executable (rotavg-render, the
+# render tests) lists rotavg::render_osmesa first on its own link line.
 add_library(rotavg_render_osmesa SHARED osmesa/osmesa_backend.cpp)
 add_library(rotavg::render_osmesa ALIAS rotavg_render_osmesa)
 target_link_libraries(rotavg_render_osmesa PUBLIC rotavg_render PRIVATE ${ROTAVG_OSMESA_LIBRARY} ${CMAKE_DL_LIBS})
-
-# `rotavg` is headless: give it the OSMesa backend. app/ is configured after
-# render/, hence the deferred call. rotavg_render_osmesa must precede VTK on
-# the link line (install_osmesa_backend() checks it at run time).
-function(rotavg_link_osmesa_into_cli)
-  if(TARGET rotavg)
-    get_target_property(libs rotavg LINK_LIBRARIES)
-    if(NOT "rotavg::render_osmesa" IN_LIST libs AND NOT "rotavg_render_osmesa" IN_LIST libs)
-      list(PREPEND libs rotavg::render_osmesa)
-      set_target_properties(rotavg PROPERTIES LINK_LIBRARIES "${libs}")
-    endif()
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL rotavg_link_osmesa_into_cli)

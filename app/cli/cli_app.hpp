@@ -1,4 +1,7 @@
-// The top level of `rotavg`: its help, version, messages and exit codes.
+// The top level of `rotavg`, shared by the two executables that make it up:
+// `rotavg` (average, generate; no VTK) and `rotavg-render` (the render
+// command, which `rotavg render` execs). Both print the same help, version
+// and messages, with the same exit codes.
 #pragma once
 
 #include <CLI/CLI.hpp>

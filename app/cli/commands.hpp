@@ -14,8 +14,10 @@ struct UsageError : std::runtime_error {
 
 void add_average_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
-#ifdef ROTAVG_HAVE_RENDER
+// The render command itself (links VTK): only in the `rotavg-render` executable.
 void add_render_command(CLI::App& app);
-#endif
+// `render` in `rotavg`'s help; running it execs `rotavg-render` with the same
+// arguments (render_launcher.cpp), so `rotavg` itself never loads VTK or GL.
+void add_render_launcher(CLI::App& app, char** argv);
 
 }  // namespace rotavg::cli

@@ -1,4 +1,5 @@
-// `rotavg`: average 3D rotations from the command line, headless.
+// `rotavg`: average 3D rotations from the command line, headless. `render`
+// runs in its own executable, `rotavg-render` (render/main.cpp).
 #include "cli/cli_app.hpp"
 #include "cli/commands.hpp"
 
@@ -8,7 +9,7 @@ int main(int argc, char** argv) {
   rotavg::cli::add_average_command(app);
   rotavg::cli::add_generate_command(app);
 #ifdef ROTAVG_HAVE_RENDER
-  rotavg::cli::add_render_command(app);
+  rotavg::cli::add_render_launcher(app, argv);
 #endif
   return rotavg::cli::run_app(app, argc, argv);
 }

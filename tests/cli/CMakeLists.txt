@@ -1,9 +1,10 @@
 # End-to-end tests of the built `rotavg` binary: help, averaging the bundled data sets,
-# JSON shape and numbers, bad input, generate round trips and a large file.
+# JSON shape and numbers, bad input, generate round trips, a large file, and how
+# `rotavg render` reaches rotavg-render.
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(rotavg_cli_tests run_rotavg.cpp help_test.cpp average_test.cpp json_test.cpp
                                 bad_input_test.cpp generate_roundtrip_test.cpp large_input_test.cpp
-                                output_failure_test.cpp)
+                                output_failure_test.cpp render_launch_test.cpp)
 # angles.hpp only (header constants); the tests exercise the binary, not the library.
 target_include_directories(rotavg_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
 target_link_libraries(rotavg_cli_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json
@@ -12,4 +13,8 @@ target_compile_definitions(rotavg_cli_tests PRIVATE ROTAVG_EXE="$<TARGET_FILE:ro
                            ROTAVG_DATASETS="${PROJECT_SOURCE_DIR}/resources/datasets"
                            ROTAVG_EXPECTED_VERSION="${PROJECT_VERSION}")
 add_dependencies(rotavg_cli_tests rotavg)
+if(TARGET rotavg-render)
+  target_compile_definitions(rotavg_cli_tests PRIVATE ROTAVG_HAVE_RENDER=1)
+  add_dependencies(rotavg_cli_tests rotavg-render)
+endif()
 gtest_discover_tests(rotavg_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

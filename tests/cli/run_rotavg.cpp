@@ -47,6 +47,12 @@ std::string TempDir::write(const std::string& name, const std::string& bytes) co
 
 RunResult run_rotavg(const std::vector<std::string>& args, const std::string& stdin_path,
                      const std::string& stdout_path) {
+  return run_program(ROTAVG_EXE, args, {}, stdin_path, stdout_path);
+}
+
+RunResult run_program(const std::string& exe, const std::vector<std::string>& args,
+                      const std::vector<std::string>& env, const std::string& stdin_path,
+                      const std::string& stdout_path) {
   // Output goes to files, not pipes: no deadlock however much the child writes.
   TempDir io;
   const std::string out_path = stdout_path.empty() ? (io.path() / "stdout").string() : stdout_path;
@@ -60,16 +66,21 @@ RunResult run_rotavg(const std::vector<std::string>& args, const std::string& st
                                    0644);
   posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
                                    0644);
-  std::vector<std::string> argv_storage{ROTAVG_EXE};
+  std::vector<std::string> argv_storage{exe};
   argv_storage.insert(argv_storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& a : argv_storage) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<std::string> env_storage(env);
+  for (char** e = environ; *e; ++e) env_storage.emplace_back(*e);
+  std::vector<char*> envp;
+  for (std::string& e : env_storage) envp.push_back(e.data());
+  envp.push_back(nullptr);
 
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, ROTAVG_EXE, &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error(std::string("cannot run ") + ROTAVG_EXE);
+  if (rc != 0) throw std::runtime_error("cannot run " + exe);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw std::runtime_error("waitpid failed");

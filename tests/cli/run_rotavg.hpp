@@ -19,6 +19,10 @@ struct RunResult {
 // Standard output goes to `stdout_path` when given (then RunResult::out stays empty).
 RunResult run_rotavg(const std::vector<std::string>& args, const std::string& stdin_path = "",
                      const std::string& stdout_path = "");
+// The same for any program `exe`, with `env` (NAME=VALUE) before the inherited environment.
+RunResult run_program(const std::string& exe, const std::vector<std::string>& args,
+                      const std::vector<std::string>& env = {}, const std::string& stdin_path = "",
+                      const std::string& stdout_path = "");
 
 // A fresh directory under the system temp dir, removed with the object.
 class TempDir {

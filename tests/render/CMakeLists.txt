@@ -35,7 +35,7 @@ if(TARGET rotavg)
   target_compile_definitions(rotavg_render_cli_tests PRIVATE
       ROTAVG_EXE="$<TARGET_FILE:rotavg>"
       ROTAVG_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli-tmp")
-  add_dependencies(rotavg_render_cli_tests rotavg)
+  add_dependencies(rotavg_render_cli_tests rotavg rotavg-render)  # `rotavg render` execs rotavg-render
   gtest_discover_tests(rotavg_render_cli_tests DISCOVERY_TIMEOUT 60
       PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
 endif()
@@ -51,7 +51,7 @@ target_compile_definitions(rotavg_render_x11_tests PRIVATE
     ROTAVG_SNAPSHOT_OUTPUT_DIR="${ROTAVG_SNAPSHOT_OUTPUT_DIR}-x11"
     $<$<TARGET_EXISTS:rotavg>:ROTAVG_EXE="$<TARGET_FILE:rotavg>">)
 if(TARGET rotavg)
-  add_dependencies(rotavg_render_x11_tests rotavg)
+  add_dependencies(rotavg_render_x11_tests rotavg rotavg-render)
 endif()
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/x11_tests.cmake CONTENT
 "if(DEFINED ENV{DISPLAY} AND NOT \"\$ENV{DISPLAY}\" STREQUAL \"\")

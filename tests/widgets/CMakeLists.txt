@@ -19,7 +19,7 @@ target_compile_definitions(rotavg_widgets_tests PRIVATE
     ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets"
     ROTAVG_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
 target_include_directories(rotavg_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
-add_dependencies(rotavg_widgets_tests rotavg)
+add_dependencies(rotavg_widgets_tests rotavg rotavg-render)  # `rotavg render` execs rotavg-render
 # Every test (and the discovery run) goes through the display wrapper.
 set_target_properties(rotavg_widgets_tests PROPERTIES
     CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh)

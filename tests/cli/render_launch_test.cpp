@@ -1,0 +1,81 @@
+// `rotavg` loads no VTK, GL or OSMesa: `rotavg render` execs rotavg-render, found next to
+// rotavg (or in ../libexec/rotavg), with the same arguments. Its help is as before.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "run_rotavg.hpp"
+
+namespace rotavg::cli_test {
+namespace {
+
+// The libraries the dynamic loader maps for `rotavg` (what ldd prints).
+TEST(RenderLaunch, RotavgLoadsNoVtkGlOrX11) {
+  const RunResult r = run_program(ROTAVG_EXE, {}, {"LD_TRACE_LOADED_OBJECTS=1"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("libstdc++"), std::string::npos) << r.out;  // it did list them
+  for (const char* lib : {"vtk", "libGL", "OSMesa", "libX11", "libQt", "rotavg_render"})
+    EXPECT_EQ(r.out.find(lib), std::string::npos) << lib << " in\n" << r.out;
+}
+
+#ifdef ROTAVG_HAVE_RENDER
+// The text after `name` on its line of `text` (CLI11's subcommand list).
+std::string listed_description(const std::string& text, const std::string& name) {
+  const std::string key = "\n  " + name + " ";
+  const auto at = text.find(key);
+  if (at == std::string::npos) return "";
+  const auto end = text.find('\n', at + 1);
+  const std::string line = text.substr(at + key.size(), end - at - key.size());
+  return line.substr(line.find_first_not_of(' '));
+}
+
+TEST(RenderLaunch, HelpListsRenderInTheWordsOfItsOwnHelp) {
+  const RunResult top = run_rotavg({"--help"});
+  const RunResult render = run_rotavg({"render", "--help"});
+  ASSERT_EQ(top.exit_code, 0) << top.err;
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  const std::string listed = listed_description(top.out, "render");
+  EXPECT_NE(listed.find("Render FILE"), std::string::npos) << top.out;
+  EXPECT_EQ(listed, render.out.substr(0, render.out.find('\n')));
+}
+
+TEST(RenderLaunch, RenderHelpIsTheWholeHelp) {
+  const RunResult r = run_rotavg({"render", "--help"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find(" render [OPTIONS] FILE"), std::string::npos) << r.out;
+  for (const char* opt : {"--output", "--size", "--camera", "--backend", "--format", "--weights"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+  for (const char* other : {"-h", "--help"}) {  // before `render`: still its help
+    const RunResult before = run_rotavg({other, "render"});
+    EXPECT_EQ(before.exit_code, 0) << other << ": " << before.err;
+    EXPECT_EQ(before.out, r.out) << other;
+  }
+}
+
+TEST(RenderLaunch, RendersUsageErrorsAreItsOwn) {
+  const RunResult r = run_rotavg({"render", dataset("case1.csv")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(r.err, "rotavg: --output is required\nRun `rotavg --help` for usage.\n");
+}
+
+// A rotavg without rotavg-render beside it averages, and says what render lacks.
+TEST(RenderLaunch, WithoutTheRenderProgramRenderSaysSoAndExits2) {
+  const TempDir dir;
+  const std::filesystem::path lone = dir.path() / "rotavg";
+  std::filesystem::copy_file(ROTAVG_EXE, lone);
+  const RunResult r = run_program(lone.string(), {"render", dataset("case1.csv"), "-o", "x.png"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("rotavg-render is not installed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find((dir.path() / "rotavg-render").string()), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.png"));
+  const RunResult average = run_program(lone.string(), {"average", dataset("case1.csv")});
+  EXPECT_EQ(average.exit_code, 0) << average.err;
+  EXPECT_NE(average.out.find("eu-svd"), std::string::npos) << average.out;
+}
+#endif
+
+}  // namespace
+}  // namespace rotavg::cli_test
