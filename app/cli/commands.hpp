@@ -17,6 +17,11 @@ void add_average_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 // The render command itself (links VTK): only in the `rotavg-render` executable.
 void add_render_command(CLI::App& app);
+// `render`'s one-line description: `rotavg --help` (the launcher) and
+// `rotavg render --help` (rotavg-render) show the same words.
+inline constexpr const char* kRenderDescription =
+    "Render FILE (or - for stdin) and its averages to a figure: the rotation-vector cloud in "
+    "the ball of radius pi, each method's average and axis, legend and colour bar.";
 // `render` in `rotavg`'s help; running it execs `rotavg-render` with the same
 // arguments (render_launcher.cpp), so `rotavg` itself never loads VTK or GL.
 void add_render_launcher(CLI::App& app, char** argv);

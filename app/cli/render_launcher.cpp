@@ -16,9 +16,6 @@ namespace {
 constexpr const char* kRenderProgram = "rotavg-render";
 
 // The same words as render_command.cpp's (tests/cli/help_test.cpp compares them).
-constexpr const char* kRenderDescription =
-    "Render FILE (or - for stdin) and its averages to a figure: the rotation-vector cloud in "
-    "the ball of radius pi, each method's average and axis, legend and colour bar.";
 
 // The folder of this executable: /proc/self/exe, else argv[0]'s folder.
 std::string own_directory(const char* argv0) {

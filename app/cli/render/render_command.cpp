@@ -176,10 +176,7 @@ void add_display_flags(CLI::App& cmd, std::vector<DisplayArg>& args) {
 
 void add_render_command(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "render",
-      "Render FILE (or - for stdin) and its averages to a figure: the rotation-vector cloud in "
-      "the ball of radius pi, each method's average and axis, legend and colour bar.");
+  CLI::App* cmd = app.add_subcommand("render", kRenderDescription);
   add_input_options(*cmd, opt->input);
   // --format names the figure format, the rotation format, or both (given twice).
   cmd->remove_option(cmd->get_option("--format"));
