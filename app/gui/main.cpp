@@ -1,6 +1,7 @@
-// `rotavg-gui [FILE] [--format F] [--degrees] [--screenshot PNG]`: the desktop
-// application. With --screenshot it opens FILE, waits for the first complete
-// frame, saves the whole window and exits 0 (README pictures and CI).
+// `rotavg-gui [FILE] [--format F] [--degrees] [--weights COL] [--screenshot PNG]
+// [--export-results OUT]`: the desktop application. With --screenshot it opens
+// FILE, waits for the first complete frame, saves the whole window and exits 0
+// (README pictures and CI); with --export-results it writes the results file.
 #include <QApplication>
 #include <QBuffer>
 #include <QCommandLineParser>
@@ -19,6 +20,7 @@
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/render/scene.hpp"
 #include "rotavg/widgets/main_window.hpp"
+#include "rotavg/widgets/results_export.hpp"
 #include "rotavg/widgets/scene_view.hpp"
 #include "rotavg/widgets/vtk_view.hpp"
 
@@ -34,6 +36,63 @@ bool have_display() {
   return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY") ||
          qEnvironmentVariableIsSet("QT_QPA_PLATFORM");
 }
+
+// The command line's options: one definition for the display-less --help and
+// --version and for the real run.
+struct GuiOptions {
+  QCommandLineOption format{
+      {"f", "format"}, "Input format (as `rotavg average --format`).", "F", "auto"};
+  QCommandLineOption degrees{"degrees", "Angles in the file are in degrees."};
+  QCommandLineOption weights{"weights",
+                             "Column of sample weights (as `rotavg average --weights`; default: a "
+                             "column named weight; none: unweighted).",
+                             "COL"};
+  QCommandLineOption screenshot{"screenshot",
+                                "Open FILE, wait for the first complete frame, save a PNG of "
+                                "the whole window to PNG and exit.",
+                                "PNG"};
+  QCommandLineOption export_results{
+      "export-results",
+      "Open FILE, average it and write the results as File > Export Results does (JSON, or CSV "
+      "for a .csv name), then exit: 0 written, 2 bad input, 1 not written.",
+      "OUT"};
+  QCommandLineOption size{"size", "Window size (default 1500x950).", "WxH"};
+  QCommandLineOption timing{"timing", "Print the time from start to the first frame."};
+  QCommandLineOption view{"view", "Named view to start with: iso, +x, -x, +y, -y, +z, -z.", "NAME"};
+  QCommandLineOption select{"select", "Select sample INDEX (0-based) once loaded.", "INDEX"};
+  QCommandLineOption no_settings{"no-settings",
+                                 "Start with default layout and options; save nothing."};
+
+  void add_to(QCommandLineParser& cli) const {
+    cli.setApplicationDescription(
+        "Explore a set of 3D rotations and its averages by every method of Sharf, Wolf & Rubin "
+        "(2010) in an interactive VTK view. Needs a display (X11); headless, use `rotavg "
+        "average` and `rotavg render`.");
+    cli.addHelpOption();
+    cli.addVersionOption();
+    cli.addPositionalArgument("FILE", "Rotations to open (CSV/TSV/text, as `rotavg average`).");
+    cli.addOptions({format, degrees, weights, screenshot, export_results, size, view, select,
+                    timing, no_settings});
+  }
+};
+
+// --export-results: File > Export Results without its dialog; the exit code.
+int write_results(rotavg::widgets::MainWindow& window, const QString& path) {
+  try {
+    window.findChild<rotavg::widgets::ResultsExport*>()->export_to(path);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotavg-gui: %s\n", e.what());
+    return 1;
+  }
+}
+
+void name_application() {
+  QCoreApplication::setOrganizationName("rotavg");
+  QCoreApplication::setApplicationName("rotavg-gui");
+  QCoreApplication::setApplicationVersion(ROTAVG_VERSION);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -41,7 +100,14 @@ int main(int argc, char** argv) {
   if (qEnvironmentVariableIsEmpty("QT_XCB_GL_INTEGRATION")) {
     qputenv("QT_XCB_GL_INTEGRATION", "xcb_glx");
   }
+  QCommandLineParser cli;
+  const GuiOptions opt;
+  opt.add_to(cli);
   if (!have_display()) {
+    // --help and --version need no window: answer them, then refuse the rest.
+    QCoreApplication core(argc, argv);
+    name_application();
+    cli.process(core);  // exits for --help, --version and unknown options
     std::fprintf(stderr,
                  "rotavg-gui: no display (DISPLAY is not set). Run it under `xvfb-run -a "
                  "rotavg-gui ...`, or make the figure headless with `rotavg render FILE -o "
@@ -50,32 +116,16 @@ int main(int argc, char** argv) {
   }
   QSurfaceFormat::setDefaultFormat(rotavg::widgets::VtkView::default_format());
   QApplication app(argc, argv);
-  QApplication::setOrganizationName("rotavg");
-  QApplication::setApplicationName("rotavg-gui");
-  QApplication::setApplicationVersion(ROTAVG_VERSION);
-
-  QCommandLineParser cli;
-  cli.setApplicationDescription(
-      "Explore a set of 3D rotations and its averages by every method of Sharf, Wolf & Rubin "
-      "(2010) in an interactive VTK view.");
-  cli.addHelpOption();
-  cli.addVersionOption();
-  cli.addPositionalArgument("FILE", "Rotations to open (CSV/TSV/text, as `rotavg average`).");
-  QCommandLineOption format({"f", "format"}, "Input format (as `rotavg average --format`).", "F",
-                            "auto");
-  QCommandLineOption degrees("degrees", "Angles in the file are in degrees.");
-  QCommandLineOption screenshot("screenshot",
-                                "Open FILE, wait for the first complete frame, save a PNG of "
-                                "the whole window to PNG and exit.",
-                                "PNG");
-  QCommandLineOption size("size", "Window size for --screenshot (default 1500x950).", "WxH");
-  QCommandLineOption timing("timing", "Print the time from start to the first frame.");
-  QCommandLineOption view("view", "Named view to start with: iso, +x, -x, +y, -y, +z, -z.", "NAME");
-  QCommandLineOption select("select", "Select sample INDEX (0-based) once loaded.", "INDEX");
-  QCommandLineOption no_settings("no-settings",
-                                 "Start with default layout and options; save nothing.");
-  cli.addOptions({format, degrees, screenshot, size, view, select, timing, no_settings});
+  name_application();
   cli.process(app);
+  const auto& format = opt.format;
+  const auto& degrees = opt.degrees;
+  const auto& screenshot = opt.screenshot;
+  const auto& size = opt.size;
+  const auto& timing = opt.timing;
+  const auto& view = opt.view;
+  const auto& select = opt.select;
+  const auto& no_settings = opt.no_settings;
 
   const QStringList files = cli.positionalArguments();
   if (files.size() > 1) {
@@ -85,6 +135,7 @@ int main(int argc, char** argv) {
   rotavg::io::ReadOptions options;
   options.format = cli.value(format).toStdString();
   options.degrees = cli.isSet(degrees);
+  options.weights_column = cli.value(opt.weights).toStdString();
   bool known = false;
   for (const auto& f : rotavg::io::supported_formats()) known = known || f == options.format;
   if (!known) {
@@ -105,9 +156,23 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rotavg-gui: --screenshot needs a FILE\n");
     return 2;
   }
+  const QString results_out = cli.value(opt.export_results);
+  if (!results_out.isEmpty()) {
+    if (files.isEmpty()) {
+      std::fprintf(stderr, "rotavg-gui: --export-results needs a FILE\n");
+      return 2;
+    }
+    try {
+      rotavg::io::check_output_path(results_out.toStdString());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rotavg-gui: --export-results %s\n", e.what());
+      return 2;
+    }
+  }
+  const bool batch = !shot.isEmpty() || !results_out.isEmpty();
 
   QTemporaryDir fresh_settings;
-  if (!shot.isEmpty() || cli.isSet(no_settings)) {
+  if (batch || cli.isSet(no_settings)) {
     // Pictures for the README and CI must not depend on this user's layout.
     QSettings::setDefaultFormat(QSettings::IniFormat);
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, fresh_settings.path());
@@ -129,6 +194,11 @@ int main(int argc, char** argv) {
   QObject::connect(&window, &rotavg::widgets::MainWindow::dataset_loaded, &window, [&] {
     if (cli.isSet(view)) window.apply_view(cli.value(view).toStdString());
     if (cli.isSet(select)) window.select_sample(cli.value(select).toULongLong());
+    if (results_out.isEmpty() || !shot.isEmpty()) return;  // with --screenshot: after the frame
+    QTimer::singleShot(0, &window, [&] {
+      app.exit(write_results(window, results_out));
+      window.close();
+    });
   });
   int exit_code = 0;
   bool first = true;
@@ -156,11 +226,12 @@ int main(int argc, char** argv) {
           exit_code = 1;
         }
       }
+      if (exit_code == 0 && !results_out.isEmpty()) exit_code = write_results(window, results_out);
       window.close();
       app.exit(exit_code);
     });
   });
-  if (!shot.isEmpty()) {
+  if (batch) {
     QObject::connect(&window, &rotavg::widgets::MainWindow::load_failed, &window,
                      [&](const QString& message) {
                        std::fprintf(stderr, "rotavg-gui: %s\n", qPrintable(message));

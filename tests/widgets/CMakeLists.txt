@@ -17,6 +17,7 @@ target_link_libraries(rotavg_widgets_tests PRIVATE rotavg::widgets Qt6::Test GTe
 set_target_properties(rotavg_widgets_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(rotavg_widgets_tests PRIVATE
     ROTAVG_CLI="$<TARGET_FILE:rotavg>"
+    ROTAVG_GUI_EXE="$<TARGET_FILE:rotavg-gui>"
     ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets"
     ROTAVG_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
 target_include_directories(rotavg_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
@@ -40,3 +41,20 @@ foreach(dpr 2 1.5)
       ENVIRONMENT "QT_SCALE_FACTOR=${dpr};ROTAVG_EXPECT_DPR=${dpr};QT_XCB_GL_INTEGRATION=xcb_glx"
       TIMEOUT 300 LABELS gui)
 endforeach()
+
+# `rotavg-gui --help` and `--version` answer without a display (headless).
+foreach(flag help version)
+  add_test(NAME gui_cli.${flag}_without_display
+           COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM
+                   $<TARGET_FILE:rotavg-gui> --${flag})
+  set_tests_properties(gui_cli.${flag}_without_display PROPERTIES LABELS headless)
+endforeach()
+set_tests_properties(gui_cli.help_without_display PROPERTIES
+    PASS_REGULAR_EXPRESSION "--export-results <OUT>.*--no-settings")
+set_tests_properties(gui_cli.version_without_display PROPERTIES
+    PASS_REGULAR_EXPRESSION "^rotavg-gui ${PROJECT_VERSION}")
+# Without a display and without --help, it refuses with exit code 2.
+add_test(NAME gui_cli.no_display_is_refused
+         COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM
+                 $<TARGET_FILE:rotavg-gui> ${PROJECT_SOURCE_DIR}/resources/datasets/case1.csv)
+set_tests_properties(gui_cli.no_display_is_refused PROPERTIES LABELS headless WILL_FAIL TRUE)

@@ -8,6 +8,8 @@
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
+#include <QProcess>
+#include <nlohmann/json.hpp>
 
 #include "gui_test_util.hpp"
 #include "rotavg/core/methods.hpp"
@@ -71,6 +73,37 @@ TEST(FormatDialog, TheWindowAveragesWithTheWeightsAsTheCommandLineDoes) {
   none.weights_column = "none";
   ASSERT_TRUE(test::open_and_wait(*w, path, none));
   EXPECT_FALSE(test::dataset(*w)->input.set.weighted());
+}
+
+// `rotavg-gui FILE --export-results OUT` writes what `rotavg average --json`
+// prints, weights included; a file it cannot read exits 2.
+TEST(GuiBatch, ExportResultsMatchesTheCommandLine) {
+  const QString path = write_weighted_file();
+  const QString out = test::temp_path("batch-results.json");
+  QProcess gui;
+  gui.start(ROTAVG_GUI_EXE, {path, "--export-results", out});
+  ASSERT_TRUE(gui.waitForFinished(120000));
+  ASSERT_EQ(gui.exitCode(), 0) << gui.readAllStandardError().toStdString();
+  QProcess cli;
+  cli.start(ROTAVG_CLI, {"average", path, "--json"});
+  ASSERT_TRUE(cli.waitForFinished(60000));
+  QFile f(out);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  nlohmann::json from_gui = nlohmann::json::parse(f.readAll().toStdString());
+  nlohmann::json from_cli = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+  EXPECT_EQ(from_gui["input"], from_cli["input"]);
+  EXPECT_EQ(from_gui["input"]["weights_column"], "weight");
+  ASSERT_EQ(from_gui["methods"].size(), from_cli["methods"].size());
+  for (std::size_t i = 0; i < from_gui["methods"].size(); ++i) {
+    auto a = from_gui["methods"][i], b = from_cli["methods"][i];
+    a.erase("time_ms");  // the only field that may differ run to run
+    b.erase("time_ms");
+    EXPECT_EQ(a, b) << i;
+  }
+  QProcess bad;
+  bad.start(ROTAVG_GUI_EXE, {test::temp_path("no-such-file.csv"), "--export-results", out});
+  ASSERT_TRUE(bad.waitForFinished(60000));
+  EXPECT_EQ(bad.exitCode(), 2);
 }
 
 }  // namespace
