@@ -235,6 +235,18 @@ TEST(Window, ClickingAPointSelectsThatSample) {
   test::sample_table(*w)->selectRow(0);
   ASSERT_TRUE(view->selected());
   EXPECT_EQ(*view->selected(), 0u);
+  // Escape, in the view or in the table, clears the selection everywhere.
+  view->setFocus();
+  QTest::keyClick(view, Qt::Key_Escape);
+  EXPECT_FALSE(view->selected());
+  EXPECT_TRUE(test::sample_table(*w)->selectionModel()->selectedRows().isEmpty());
+  test::sample_table(*w)->selectRow(2);
+  ASSERT_TRUE(view->selected());
+  test::sample_table(*w)->setFocus();
+  QTest::keyClick(test::sample_table(*w), Qt::Key_Escape);
+  EXPECT_FALSE(view->selected());
+  ASSERT_TRUE(test::frame_after(*w, [&] { view->request_render(); }));
+  EXPECT_EQ(test::count_color(view->grabFramebuffer(), marker, 40), 0);
 }
 
 TEST(Window, MillionRowsLoadWithProgressAndAResponsiveWindow) {

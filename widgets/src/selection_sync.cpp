@@ -1,6 +1,7 @@
 #include "rotavg/widgets/selection_sync.hpp"
 
 #include <QItemSelectionModel>
+#include <QKeyEvent>
 #include <QTableView>
 
 #include "rotavg/core/angles.hpp"
@@ -20,6 +21,18 @@ SelectionSync::SelectionSync(SceneView* view, QTableView* table, SampleModel* mo
             if (syncing_) return;
             if (cur.isValid()) select(std::size_t(cur.row()));
           });
+  // Escape in the view or the table clears the selection.
+  view_->installEventFilter(this);
+  table_->installEventFilter(this);
+}
+
+bool SelectionSync::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::KeyPress &&
+      static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape && view_->selected()) {
+    select(std::nullopt);
+    return true;
+  }
+  return QObject::eventFilter(watched, event);
 }
 
 void SelectionSync::select(std::optional<std::size_t> index) {
@@ -42,7 +55,11 @@ void SelectionSync::select(std::optional<std::size_t> index) {
 void SelectionSync::update_status() {
   const auto data = model_->dataset();
   const auto sel = view_->selected();
-  if (!data || !sel) return;
+  if (!data) return;
+  if (!sel) {
+    emit status_changed(tr("No sample selected: click a point or a row (Escape clears)."));
+    return;
+  }
   const auto& set = data->input.set;
   const std::size_t i = *sel;
   const AxisAngle aa = axis_angle_from_quat(set.rotations[i]);

@@ -28,6 +28,9 @@ class SelectionSync : public QObject {
  signals:
   void status_changed(const QString& text);
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;  // Escape clears
+
  private:
   SceneView* view_;
   QTableView* table_;
