@@ -120,7 +120,8 @@ TEST(SharedStarts, CancelStopsEveryIterativeMethod) {
 // every pass over the data (each iteration and each line-search trial), so the
 // solve returns within about one pass (~10 ms here; sanitizer builds are
 // several times slower, hence their wider bound). On a loaded machine a pass
-// itself takes longer, so the bound is also at least a few passes as timed here.
+// itself takes longer, so the bound is also at least one whole iteration (with
+// its starts) as timed here.
 TEST(SharedStarts, CancelDuringTheMedianOfAMillionSamplesReturnsQuickly) {
 #if defined(__SANITIZE_ADDRESS__)
   constexpr double kBoundMs = 1000;
@@ -128,10 +129,14 @@ TEST(SharedStarts, CancelDuringTheMedianOfAMillionSamplesReturnsQuickly) {
   constexpr double kBoundMs = 100;
 #endif
   const RotationSet set = generate_case2(1000000, 2.0, case2_default_mean(), 12);  // not certified
+  // One iteration of the median (with its starts) as this machine runs it now:
+  // a loaded or sanitized build slows the passes, not the cancel check.
+  SolverOptions one;
+  one.max_iterations = 1;
   const auto t0 = std::chrono::steady_clock::now();
-  average("rva", set);  // about two passes over the data
+  average("ri-l1", set, one);
   const double pass_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 2;
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::atomic<bool> stop{false};
   SolverOptions o;
   o.cancel = &stop;
@@ -147,7 +152,7 @@ TEST(SharedStarts, CancelDuringTheMedianOfAMillionSamplesReturnsQuickly) {
   ASSERT_EQ(r.status, Status::failed) << "finished before the cancel: " << r.message;
   EXPECT_EQ(r.message, "cancelled");
   const double ms = std::chrono::duration<double, std::milli>(returned - stopped).count();
-  EXPECT_LT(ms, std::max(kBoundMs, 4 * pass_ms)) << "one pass takes " << pass_ms << " ms";
+  EXPECT_LT(ms, std::max(kBoundMs, pass_ms)) << "one iteration takes " << pass_ms << " ms";
 }
 
 // A toy method for the driver alone: cost d(q, target)^2, whose exact
