@@ -8,7 +8,10 @@
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
+#include <QMessageBox>
 #include <QProcess>
+#include <QSignalSpy>
+#include <QTest>
 #include <nlohmann/json.hpp>
 
 #include "gui_test_util.hpp"
@@ -73,6 +76,36 @@ TEST(FormatDialog, TheWindowAveragesWithTheWeightsAsTheCommandLineDoes) {
   none.weights_column = "none";
   ASSERT_TRUE(test::open_and_wait(*w, path, none));
   EXPECT_FALSE(test::dataset(*w)->input.set.weighted());
+}
+
+// A file whose format cannot be told (4 columns, no header) opens the format
+// dialog, not an error box; choosing the format there loads it.
+TEST(FormatDialog, AnAmbiguousFileAsksForItsFormat) {
+  const QString path = test::temp_path("four-columns.csv");
+  {
+    QFile f(path);
+    f.open(QIODevice::WriteOnly);
+    f.write("1,0,0,0\n0.70710678118654757,0,0,0.70710678118654757\n");
+  }
+  auto w = test::make_window();
+  EXPECT_FALSE(test::open_and_wait(*w, path));
+  EXPECT_TRUE(test::last_load_error().contains("Give --format"))
+      << test::last_load_error().toStdString();
+  widgets::FormatDialog* dlg = nullptr;
+  ASSERT_TRUE(QTest::qWaitFor([&] { return (dlg = w->findChild<widgets::FormatDialog*>()); }));
+  EXPECT_TRUE(dlg->isVisible());
+  EXPECT_TRUE(w->findChildren<QMessageBox*>().isEmpty());  // asked, not failed
+  QComboBox* format = nullptr;
+  for (QComboBox* box : dlg->findChildren<QComboBox*>())
+    if (box->findData(QString("quat-wxyz")) >= 0) format = box;
+  ASSERT_NE(format, nullptr);
+  format->setCurrentIndex(format->findData(QString("quat-wxyz")));
+  EXPECT_TRUE(dlg->preview_error().isEmpty()) << dlg->preview_error().toStdString();
+  QSignalSpy loaded(w.get(), &widgets::MainWindow::dataset_loaded);
+  dlg->accept();
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(60000));
+  EXPECT_EQ(test::dataset(*w)->input.set.size(), 2u);
+  EXPECT_EQ(test::dataset(*w)->input.format, "quat-wxyz");
 }
 
 // `rotavg-gui FILE --export-results OUT` writes what `rotavg average --json`

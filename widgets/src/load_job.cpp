@@ -16,6 +16,7 @@ struct Outcome {
   std::shared_ptr<Dataset> data;
   std::shared_ptr<render::Scene> scene;  // data already set, built off the GUI thread
   QString error;
+  bool format_needed = false;  // io::FormatNeeded: the user chooses the format
   bool cancelled = false;
 };
 
@@ -49,6 +50,9 @@ Outcome load(const std::string& path, const io::ReadOptions& options,
     out.cancelled = true;
   } catch (const io::ReadCancelled&) {
     out.cancelled = true;
+  } catch (const io::FormatNeeded& e) {
+    out.error = QString::fromStdString(e.what());
+    out.format_needed = true;
   } catch (const std::exception& e) {
     out.error = QString::fromStdString(e.what());
   }
@@ -134,6 +138,8 @@ void LoadJob::on_finished() {
   emit finished();
   if (out.cancelled) {
     emit cancelled();
+  } else if (out.format_needed) {
+    emit format_needed(path, options, out.error);
   } else if (!out.error.isEmpty()) {
     emit failed(path, out.error);
   } else {

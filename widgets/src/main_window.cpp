@@ -198,6 +198,13 @@ void MainWindow::wire_load_job() {
     show_error(tr("Cannot open %1").arg(name), message);
     emit load_failed(message);
   });
+  connect(job_, &LoadJob::format_needed, this,
+          [this](const QString& path, const io::ReadOptions& options, const QString& message) {
+            status_text_->setText(
+                tr("Choose the format of %1: %2").arg(QFileInfo(path).fileName(), message));
+            ask_format(path, options);
+            emit load_failed(message);
+          });
   connect(job_, &LoadJob::loaded, this,
           [this](const std::shared_ptr<Dataset>& data, const std::shared_ptr<render::Scene>& scene,
                  const QString& path, const io::ReadOptions& options) {
@@ -320,9 +327,15 @@ void MainWindow::on_change_format() {
     on_open();
     return;
   }
-  const QString path = QString::fromStdString(data_->input.path);
-  FormatDialog dlg(path, data_->options, this);
-  if (dlg.exec() == QDialog::Accepted) open_file(path, dlg.options());
+  ask_format(QString::fromStdString(data_->input.path), data_->options);
+}
+
+void MainWindow::ask_format(const QString& path, const io::ReadOptions& options) {
+  // Window-modal and not blocking: Load opens the file with the chosen options.
+  auto* dlg = new FormatDialog(path, options, this);
+  dlg->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dlg, &QDialog::accepted, this, [this, dlg, path] { open_file(path, dlg->options()); });
+  dlg->open();
 }
 
 }  // namespace rotavg::widgets

@@ -341,10 +341,10 @@ class LayoutBuilder {
         break;
       }
       if (!cols && columns_named(Kind::euler)) {
-        throw InputError(file_, where_, 0,
-                         "columns a1, a2, a3 hold Euler angles: give --format euler-<seq> "
-                         "(e.g. euler-ZYX intrinsic, euler-zyx extrinsic) and --degrees if "
-                         "they are in degrees");
+        throw FormatNeeded(file_, where_, 0,
+                           "columns a1, a2, a3 hold Euler angles: give --format euler-<seq> "
+                           "(e.g. euler-ZYX intrinsic, euler-zyx extrinsic) and --degrees if "
+                           "they are in degrees");
       }
     }
     if (!cols) return false;
@@ -388,14 +388,14 @@ class LayoutBuilder {
                           "they are something else (e.g. euler-ZYX --degrees)");
       }
     } else if (m == 4) {
-      throw InputError(file_, where_, 0,
-                       "4" + what +
-                           ": quat-wxyz, quat-xyzw or axis-angle? Give --format (or a header "
-                           "such as qw,qx,qy,qz)");
+      throw FormatNeeded(file_, where_, 0,
+                         "4" + what +
+                             ": quat-wxyz, quat-xyzw or axis-angle? Give --format (or a header "
+                             "such as qw,qx,qy,qz)");
     } else {
-      throw InputError(file_, where_, 0,
-                       "cannot tell the format from " + std::to_string(m) + what +
-                           " (9: matrix, 3: rotvec); give --format");
+      throw FormatNeeded(file_, where_, 0,
+                         "cannot tell the format from " + std::to_string(m) + what +
+                             " (9: matrix, 3: rotvec); give --format");
     }
     layout_.format = format;
     const std::vector<std::vector<std::string>>& names = component_names(format.kind);

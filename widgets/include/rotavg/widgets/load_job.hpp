@@ -44,6 +44,9 @@ class LoadJob : public QObject {
               const std::shared_ptr<rotavg::render::Scene>& scene, const QString& path,
               const rotavg::io::ReadOptions& options);
   void failed(const QString& path, const QString& message);
+  // The file fits more than one format (io::FormatNeeded): ask, don't fail.
+  void format_needed(const QString& path, const rotavg::io::ReadOptions& options,
+                     const QString& message);
   void cancelled();
 
  private:

@@ -73,6 +73,7 @@ class MainWindow : public QMainWindow {
   void save_settings() const;
   void on_open();
   void on_change_format();
+  void ask_format(const QString& path, const io::ReadOptions& options);
   std::vector<ExportAction*> exports() const;
 
   SceneView* view_ = nullptr;

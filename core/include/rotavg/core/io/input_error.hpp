@@ -17,4 +17,11 @@ struct InputError : std::runtime_error {
   std::string message;  // what() without the "FILE:LINE:COLUMN: " prefix
 };
 
+// The file's columns fit more than one format (4 columns without a header,
+// Euler angles without their sequence): the user has to choose one. The GUI
+// answers it with its format dialog.
+struct FormatNeeded : InputError {
+  using InputError::InputError;
+};
+
 }  // namespace rotavg::io
