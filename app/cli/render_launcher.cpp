@@ -15,8 +15,6 @@ namespace {
 
 constexpr const char* kRenderProgram = "rotavg-render";
 
-// The same words as render_command.cpp's (tests/cli/help_test.cpp compares them).
-
 // The folder of this executable: /proc/self/exe, else argv[0]'s folder.
 std::string own_directory(const char* argv0) {
   std::string path(4096, '\0');

@@ -85,9 +85,12 @@ FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, 
   head_->setReadOnly(true);
   head_->setLineWrapMode(QPlainTextEdit::NoWrap);
   head_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  // The head is read once: the preview shows its first lines, every verdict parses all of it.
+  const std::vector<std::string> lines = read_head(path.toStdString(), kPreviewLines);
   QString text;
-  for (const auto& l : read_head(path.toStdString(), kShownLines)) {
-    text += QString::fromUtf8(l.c_str()) + "\n";
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i < std::size_t(kShownLines)) text += QString::fromUtf8(lines[i].c_str()) + "\n";
+    head_text_ += lines[i] + "\n";
   }
   head_->setPlainText(text);
   head_->setMinimumSize(640, 220);
@@ -118,9 +121,7 @@ void FormatDialog::fill_weights(const std::string& current) {
   plain.weights_column = "none";
   std::vector<std::string> header;
   try {
-    std::string head;
-    for (const auto& l : read_head(path_.toStdString(), kPreviewLines)) head += l + "\n";
-    header = io::parse_rotations(head, path_.toStdString(), plain).header;
+    header = io::parse_rotations(head_text_, path_.toStdString(), plain).header;
   } catch (const io::InputError&) {
     // The verdict below shows the error; only the two fixed choices are offered.
   }
@@ -149,10 +150,8 @@ io::ReadOptions FormatDialog::options() const {
 
 void FormatDialog::reparse() {
   // Parse only the head: the verdict is instant even for huge files.
-  std::string head;
-  for (const auto& l : read_head(path_.toStdString(), kPreviewLines)) head += l + "\n";
   try {
-    const io::ReadResult r = io::parse_rotations(head, path_.toStdString(), options());
+    const io::ReadResult r = io::parse_rotations(head_text_, path_.toStdString(), options());
     error_.clear();
     verdict_->setStyleSheet("color: #1a7f37;");
     QString msg = tr("The first rows parse as %1: %2 rotation(s) in the preview.")

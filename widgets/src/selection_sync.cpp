@@ -49,17 +49,16 @@ void SelectionSync::select(std::optional<std::size_t> index) {
     table_->clearSelection();
   }
   syncing_ = false;
-  update_status();
+  if (index)
+    update_status();
+  else if (data)  // said once, when it is cleared; other status text stays
+    emit status_changed(tr("No sample selected: click a point or a row (Escape clears)."));
 }
 
 void SelectionSync::update_status() {
   const auto data = model_->dataset();
   const auto sel = view_->selected();
-  if (!data) return;
-  if (!sel) {
-    emit status_changed(tr("No sample selected: click a point or a row (Escape clears)."));
-    return;
-  }
+  if (!data || !sel) return;
   const auto& set = data->input.set;
   const std::size_t i = *sel;
   const AxisAngle aa = axis_angle_from_quat(set.rotations[i]);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "rotavg/core/io/read_rotations.hpp"
 
@@ -38,6 +39,7 @@ class FormatDialog : public QDialog {
 
   QString path_;
   io::ReadOptions base_;
+  std::string head_text_;  // the file's first lines, read once
   QComboBox* format_;
   QCheckBox* degrees_;
   QComboBox* weights_;
