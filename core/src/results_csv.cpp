@@ -1,6 +1,5 @@
 #include "rotavg/core/results_csv.hpp"
 
-#include <cctype>
 #include <cstdio>
 
 #include "rotavg/core/angles.hpp"
@@ -25,16 +24,6 @@ std::string csv_quote(const std::string& s) {
   return out + "\"";
 }
 
-// The part of the file name after its last '.', lower case ("" for none).
-std::string lower_suffix(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::size_t dot = name.find_last_of('.');
-  if (dot == std::string::npos) return {};
-  std::string s = name.substr(dot + 1);
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 }  // namespace
 
 std::string results_csv_text(const std::vector<MethodResult>& results) {
@@ -67,7 +56,7 @@ std::string results_csv_text(const std::vector<MethodResult>& results) {
 void write_results_file(const std::string& path, const io::ReadResult& input,
                         const std::vector<MethodResult>& results) {
   std::string text;
-  if (lower_suffix(path) == "csv") {
+  if (io::file_extension(path) == "csv") {
     text = results_csv_text(results);
   } else {
     text = results_to_json(input_summary(input), results).dump(2) + "\n";

@@ -20,15 +20,6 @@ bool is_figure_format(const std::string& s) {
   return s == "png" || s == "svg" || s == "pdf" || s == "eps";
 }
 
-std::string extension_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
-  std::string ext = path.substr(dot + 1);
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 // Whole-string integer in [min_snapshot_size, max_snapshot_size].
 int parse_dimension(const std::string& text, const std::string& whole) {
   // Digits only (strtol would take blanks, a sign and overflow quietly).
@@ -64,7 +55,7 @@ Figure figure_format(const std::vector<std::string>& values, const std::string& 
                                   "rotation format (see `rotavg average --help`)");
     }
   }
-  const std::string ext = extension_of(output);
+  const std::string ext = io::file_extension(output);
   if (!have_figure) {
     if (is_figure_format(ext))
       figure.format = render::parse_figure_format(ext);

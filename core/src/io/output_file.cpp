@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
@@ -307,6 +308,15 @@ void OutputFile::commit() {
     ::unlink(temp_.c_str());
     fail(path_, "cannot write: " + error_text(err));
   }
+}
+
+std::string file_extension(const std::string& path) {
+  const std::string name = base_of(path);
+  const std::size_t dot = name.find_last_of('.');
+  if (dot == std::string::npos) return {};
+  std::string ext = name.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 void write_output_file(const std::string& path, std::string_view bytes) {

@@ -68,6 +68,10 @@ class OutputFile {
   bool done_ = false;
 };
 
+// The part of the file name after its last '.', in lower case ("" for none):
+// how the writers choose a format from an output path.
+std::string file_extension(const std::string& path);
+
 // Writes `bytes` to `path` through an OutputFile.
 void write_output_file(const std::string& path, std::string_view bytes);
 
