@@ -2,10 +2,12 @@
 // --orthonormalize, weights and label columns by name or number) chosen by
 // the first two bytes (corpus_options.hpp), must give unit rotations or an
 // InputError, nothing else.
+#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <string_view>
 
 #include "corpus_options.hpp"
@@ -20,7 +22,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& q : r.set.rotations) {
       if (!(std::abs(q.norm() - 1.0) < 1e-9)) std::abort();
     }
-    if (r.set.weighted() != !c.options.weights_column.empty()) std::abort();
+    // Weighted exactly when a column is named, or (by default) the header has
+    // a column called weight or weights; "none" never; and it says which.
+    const std::string& spec = c.options.weights_column;
+    bool expect_weights = !spec.empty() && spec != "none";
+    if (spec.empty()) {
+      for (std::string name : r.header) {
+        for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        expect_weights = expect_weights || name == "weight" || name == "weights";
+      }
+    }
+    if (r.set.weighted() != expect_weights) std::abort();
+    if (r.set.weighted() == r.weights_column.empty()) std::abort();
     if (r.set.weighted() && r.set.weights.size() != r.set.size()) std::abort();
     bool some_weight = false;
     for (double w : r.set.weights) {

@@ -114,6 +114,12 @@ TEST(ReadOptions, AColumnNamedWeightIsTheWeightsUnlessNone) {
   o.format = "quat-wxyz";
   const auto numbered = parse("1,0,0,0,2\n0,1,0,0,1\n", o);
   EXPECT_EQ(numbered.weights_column, "column 5");
+  // A column the options name as the labels is not also taken as the weights.
+  rotavg::io::ReadOptions labelled;
+  labelled.label_column = "weights";
+  const auto labels = parse(text, labelled);
+  EXPECT_FALSE(labels.set.weighted());
+  EXPECT_EQ(labels.set.labels, (std::vector<std::string>{"2.5", "1"}));
   EXPECT_FALSE(parse("1,0,0,0\n0,1,0,0\n", "quat-wxyz").set.weighted());
 }
 

@@ -131,11 +131,12 @@ class LayoutBuilder {
 
     // A column named `weight` is the weights unless the options say otherwise:
     // a file that holds weights is not averaged as if it did not.
+    // Columns the options name come first; the names rotavg knows take what is left.
     const bool no_weights = lower(options_.weights_column) == "none";
     if (!no_weights) weight_col_ = find_column(options_.weights_column, "--weights");
+    label_col_ = find_column(options_.label_column, "--label");
     if (weight_col_ < 0 && !no_weights && header_)
       weight_col_ = named_column({"weight", "weights"});
-    label_col_ = find_column(options_.label_column, "--label");
     if (label_col_ < 0 && header_) label_col_ = named_column({"label", "time"});
     if (weight_col_ >= 0 && weight_col_ == label_col_) {
       throw InputError(file_, where_, 0, "the weight and the label column are the same");
@@ -285,7 +286,7 @@ class LayoutBuilder {
 
   int named_column(const std::vector<std::string>& wanted) const {
     for (std::size_t i = 0; i < names_.size(); ++i) {
-      if (static_cast<int>(i) == weight_col_) continue;
+      if (static_cast<int>(i) == weight_col_ || static_cast<int>(i) == label_col_) continue;
       for (const std::string& w : wanted) {
         if (names_[i] == w) return static_cast<int>(i);
       }
