@@ -9,6 +9,14 @@ target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 # `rotavg`: the headless command line.
 add_executable(rotavg cli/main.cpp cli/average_command.cpp cli/generate_command.cpp)
 target_link_libraries(rotavg PRIVATE rotavg_cli)
+# The C++ runtime linked in: rotavg loads no other C++ library, and resolving
+# libstdc++'s symbols and faulting in its pages was a third of `rotavg
+# --version` (issue 9; tests/bench_cli). Not for rotavg-render or the GUI, which
+# share the runtime with VTK and Qt.
+option(ROTAVG_STATIC_CXX_RUNTIME "Link libstdc++ and libgcc statically into rotavg" ON)
+if(ROTAVG_STATIC_CXX_RUNTIME AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ROTAVG_SANITIZE)
+  target_link_options(rotavg PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 if(ROTAVG_RENDER)
   target_sources(rotavg PRIVATE cli/render_launcher.cpp)
   target_compile_definitions(rotavg PRIVATE ROTAVG_HAVE_RENDER=1)

@@ -9,11 +9,13 @@
 
 namespace rotavg::cli {
 
+std::string version_text() { return std::string("rotavg ") + ROTAVG_VERSION; }
+
 void describe_app(CLI::App& app) {
   app.description(
       "rotavg: the average of a set of 3D rotations by every method of Sharf, Wolf & Rubin,\n"
       "\"Arithmetic and geometric solutions for average rigid-body rotation\" (2010).");
-  app.set_version_flag("--version", std::string("rotavg ") + ROTAVG_VERSION);
+  app.set_version_flag("--version", version_text());
   app.require_subcommand(0, 1);
   app.footer(
       "Exit codes: 0 done (a method that failed says so in its status), 2 bad usage or\n"

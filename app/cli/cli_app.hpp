@@ -9,6 +9,9 @@
 namespace rotavg::cli {
 
 // rotavg's description, --version and footer; at most one command.
+// "rotavg X.Y.Z", what `rotavg --version` prints.
+std::string version_text();
+
 void describe_app(CLI::App& app);
 
 // Parses the command line and runs the command. Returns the exit code: 0 done,

@@ -1,9 +1,17 @@
 // `rotavg`: average 3D rotations from the command line, headless. `render`
 // runs in its own executable, `rotavg-render` (render/main.cpp).
+#include <cstdio>
+#include <cstring>
+
 #include "cli/cli_app.hpp"
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
+  // `--version` alone is answered before the command tree is built: building
+  // it touches most of the program's pages, which is most of the start-up
+  // time (issue 9: under 5 ms). The text is the one describe_app() gives CLI11.
+  if (argc == 2 && std::strcmp(argv[1], "--version") == 0)
+    return std::puts(rotavg::cli::version_text().c_str()) >= 0 ? 0 : 1;
   CLI::App app;
   rotavg::cli::describe_app(app);
   rotavg::cli::add_average_command(app);

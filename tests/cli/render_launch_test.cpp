@@ -13,7 +13,7 @@ namespace {
 TEST(RenderLaunch, RotavgLoadsNoVtkGlOrX11) {
   const RunResult r = run_program(ROTAVG_EXE, {}, {"LD_TRACE_LOADED_OBJECTS=1"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("libstdc++"), std::string::npos) << r.out;  // it did list them
+  EXPECT_NE(r.out.find("libc.so"), std::string::npos) << r.out;  // it did list them
   for (const char* lib : {"vtk", "libGL", "OSMesa", "libX11", "libQt", "rotavg_render"})
     EXPECT_EQ(r.out.find(lib), std::string::npos) << lib << " in\n" << r.out;
 }
