@@ -9,6 +9,7 @@ add_library(rotavg_core STATIC
     src/io/write_rotations.cpp
     src/methods/arithmetic_means.cpp src/methods/average.cpp src/methods/catalog.cpp
     src/methods/damped_newton.cpp src/methods/euclidean.cpp src/methods/geodesic_median.cpp
+    src/methods/kernel_choice.cpp
     src/methods/median_exact.cpp src/methods/moments.cpp src/methods/riemannian_common.cpp
     src/methods/riemannian_log.cpp src/methods/riemannian_rotvec.cpp src/methods/rotvec_sum.cpp
     src/methods/shared_work.cpp src/methods/spread.cpp)
@@ -19,3 +20,7 @@ target_link_libraries(rotavg_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_j
                                   PRIVATE OpenMP::OpenMP_CXX FastFloat::fast_float)
 target_compile_definitions(rotavg_core PUBLIC ROTAVG_VERSION="${PROJECT_VERSION}")
 set_target_properties(rotavg_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# No fused multiply-add unless the source asks for one: the AVX2 and baseline
+# builds of the kernels (methods/kernel_choice.hpp) then give the same bits,
+# and so do compilers that contract differently.
+target_compile_options(rotavg_core PRIVATE -ffp-contract=off)

@@ -27,6 +27,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "creation_date.hpp"
 #include "export_internals.hpp"
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/render/offscreen_context.hpp"
@@ -320,6 +321,7 @@ void export_figure(const Scene& scene, FigureFormat format, int width, int heigh
       detail::repair_svg(temp, solid ? std::string() : png_bytes(background), p, width, height);
     }
     if (format == FigureFormat::pdf) detail::repair_pdf(temp);
+    if (const auto epoch = detail::source_date_epoch()) detail::stamp_creation_date(temp, *epoch);
     errors.check();
   }
   commit(out);

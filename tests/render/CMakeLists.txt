@@ -7,6 +7,10 @@ endif()
 find_package(EXPAT REQUIRED)
 
 set(ROTAVG_SNAPSHOT_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/snapshot-output)
+# The Mesa that renders here: with the one the baselines were made with
+# (tests/baselines/MESA_VERSION) the snapshots must match to the pixel.
+execute_process(COMMAND dpkg-query -W -f=\${Version} libosmesa6
+                OUTPUT_VARIABLE ROTAVG_MESA_VERSION ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
 # Sanitizer builds: Mesa's own leaks are suppressed (the rotavg children of
 # the CLI tests inherit this).
 set(ROTAVG_RENDER_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
@@ -24,18 +28,21 @@ target_link_libraries(rotavg_render_tests PRIVATE rotavg::render_osmesa rotavg::
 target_include_directories(rotavg_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 target_compile_definitions(rotavg_render_tests PRIVATE
     ROTAVG_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"
-    ROTAVG_SNAPSHOT_OUTPUT_DIR="${ROTAVG_SNAPSHOT_OUTPUT_DIR}")
+    ROTAVG_SNAPSHOT_OUTPUT_DIR="${ROTAVG_SNAPSHOT_OUTPUT_DIR}"
+    ROTAVG_MESA_VERSION="${ROTAVG_MESA_VERSION}")
 gtest_discover_tests(rotavg_render_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
 
 # `rotavg render` end to end: exit codes, messages, no partial files, --help.
 if(TARGET rotavg)
-  add_executable(rotavg_render_cli_tests render_cli_test.cpp render_help_test.cpp svg_check.cpp)
+  add_executable(rotavg_render_cli_tests render_cli_test.cpp render_help_test.cpp
+      render_reproducible_test.cpp svg_check.cpp)
   target_link_libraries(rotavg_render_cli_tests PRIVATE rotavg::render GTest::gtest GTest::gtest_main
       EXPAT::EXPAT)
   target_compile_definitions(rotavg_render_cli_tests PRIVATE
       ROTAVG_EXE="$<TARGET_FILE:rotavg>"
-      ROTAVG_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli-tmp")
+      ROTAVG_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli-tmp"
+      ROTAVG_PENDULUM="${PROJECT_SOURCE_DIR}/resources/datasets/pendulum.csv")
   add_dependencies(rotavg_render_cli_tests rotavg rotavg-render)  # `rotavg render` execs rotavg-render
   gtest_discover_tests(rotavg_render_cli_tests DISCOVERY_TIMEOUT 60
       PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")

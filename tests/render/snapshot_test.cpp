@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+
 #include "snapshot_cases.hpp"
 #include "snapshot_check.hpp"
 
@@ -17,6 +20,34 @@ TEST_P(Snapshot, MatchesBaseline) {
   c.setup(scene);
   const Image image = render_image(scene, kSnapshotWidth, kSnapshotHeight);
   EXPECT_TRUE(matches_baseline(c.name, image, ROTAVG_BASELINE_DIR, ROTAVG_SNAPSHOT_OUTPUT_DIR));
+}
+
+// The Mesa the baselines were rendered with (tools/refresh-baselines.sh writes it).
+std::string baseline_mesa() {
+  std::ifstream in(std::string(ROTAVG_BASELINE_DIR) + "/MESA_VERSION");
+  std::string version;
+  std::getline(in, version);
+  return version;
+}
+
+// llvmpipe draws the same pixels every time: with the Mesa the baselines were
+// made with, not one pixel may differ (issue 14). The tolerant check above is
+// for other Mesa versions.
+TEST_P(Snapshot, IsPixelIdenticalToItsBaselineWithTheSameMesa) {
+  const std::string mesa = ROTAVG_MESA_VERSION;
+  if (mesa.empty() || mesa != baseline_mesa())
+    GTEST_SKIP() << "baselines made with Mesa '" << baseline_mesa() << "', this is '" << mesa
+                 << "': only the tolerant comparison applies";
+  const SnapshotCase& c = snapshot_case(GetParam());
+  Scene scene;
+  c.setup(scene);
+  const Image image = render_image(scene, kSnapshotWidth, kSnapshotHeight);
+  CompareOptions exact;
+  exact.threshold = 0;
+  exact.radius = 0;
+  exact.max_differing = 0;
+  EXPECT_TRUE(matches_baseline(c.name, image, ROTAVG_BASELINE_DIR,
+                               std::string(ROTAVG_SNAPSHOT_OUTPUT_DIR) + "-exact", exact));
 }
 
 std::vector<std::string> names() {

@@ -4,14 +4,6 @@
 #include <cstddef>
 #include <limits>
 
-// For the entry point of a per-sample kernel: a clone for x86-64-v3 (AVX2 +
-// FMA) beside the baseline one, chosen at load time.
-#if defined(__x86_64__) && defined(__GNUC__)
-#define ROTAVG_CLONE_FOR_AVX2 __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define ROTAVG_CLONE_FOR_AVX2
-#endif
-
 namespace rotavg::detail {
 
 // The rounding error of a unit vector v / |v| built from a relative

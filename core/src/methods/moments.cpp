@@ -3,7 +3,7 @@
 // fixed order (parallel_sum.hpp).
 #include "methods/moments.hpp"
 
-#include "methods/fast_math.hpp"
+#include "methods/kernel_choice.hpp"
 #include "methods/parallel_sum.hpp"
 
 namespace rotavg::detail {
@@ -41,10 +41,22 @@ __attribute__((always_inline)) inline QuatMoments moments_of(const Quat* q, cons
   return m;
 }
 
-ROTAVG_CLONE_FOR_AVX2 QuatMoments moments_block(const Quat* q, const double* weights,
-                                                std::size_t begin, std::size_t end) {
-  return weights ? moments_of<true>(q, weights, begin, end)
-                 : moments_of<false>(q, weights, begin, end);
+QuatMoments moments_block_baseline(const Quat* q, const double* w, std::size_t b, std::size_t e) {
+  return w ? moments_of<true>(q, w, b, e) : moments_of<false>(q, w, b, e);
+}
+
+#if ROTAVG_HAVE_AVX2_KERNELS
+ROTAVG_TARGET_AVX2 QuatMoments moments_block_avx2(const Quat* q, const double* w, std::size_t b,
+                                                  std::size_t e) {
+  return w ? moments_of<true>(q, w, b, e) : moments_of<false>(q, w, b, e);
+}
+#endif
+
+QuatMoments moments_block(const Quat* q, const double* w, std::size_t b, std::size_t e) {
+#if ROTAVG_HAVE_AVX2_KERNELS
+  if (active_kernels() == Kernels::avx2) return moments_block_avx2(q, w, b, e);
+#endif
+  return moments_block_baseline(q, w, b, e);
 }
 
 }  // namespace

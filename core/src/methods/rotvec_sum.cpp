@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "methods/fast_math.hpp"
+#include "methods/kernel_choice.hpp"
 
 namespace rotavg::detail {
 namespace {
@@ -55,14 +56,31 @@ __attribute__((always_inline)) inline RotvecSum rotvec_sum(const Quat* q, const 
   return out;
 }
 
+template <bool kWeighted>
+RotvecSum rotvec_sum_baseline(const Quat* q, const double* w, std::size_t b, std::size_t e) {
+  return rotvec_sum<kWeighted>(q, w, b, e);
+}
+
+#if ROTAVG_HAVE_AVX2_KERNELS
+// 4-wide division and loads make this build about twice as fast (bench_methods).
+template <bool kWeighted>
+ROTAVG_TARGET_AVX2 RotvecSum rotvec_sum_avx2(const Quat* q, const double* w, std::size_t b,
+                                             std::size_t e) {
+  return rotvec_sum<kWeighted>(q, w, b, e);
+}
+#endif
+
 }  // namespace
 
-// Cloned for x86-64-v3 (fast_math.hpp): FMA and 4-wide division make the
-// kernel about three times faster.
-ROTAVG_CLONE_FOR_AVX2 RotvecSum weighted_rotvec_sum(const Quat* q, const double* weights,
-                                                    std::size_t begin, std::size_t end) {
-  return weights ? rotvec_sum<true>(q, weights, begin, end)
-                 : rotvec_sum<false>(q, weights, begin, end);
+RotvecSum weighted_rotvec_sum(const Quat* q, const double* weights, std::size_t begin,
+                              std::size_t end) {
+#if ROTAVG_HAVE_AVX2_KERNELS
+  if (active_kernels() == Kernels::avx2)
+    return weights ? rotvec_sum_avx2<true>(q, weights, begin, end)
+                   : rotvec_sum_avx2<false>(q, weights, begin, end);
+#endif
+  return weights ? rotvec_sum_baseline<true>(q, weights, begin, end)
+                 : rotvec_sum_baseline<false>(q, weights, begin, end);
 }
 
 }  // namespace rotavg::detail

@@ -1,0 +1,117 @@
+// The AVX2 and baseline builds of the per-sample kernels give the same bits
+// (issue 14: the same answer on every machine): each kernel, and every
+// method's result, compared bit for bit over seeded sets from 1e-9 rad to
+// beyond pi/2, weighted and not, for every tail length.
+#include "methods/kernel_choice.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "methods/moments.hpp"
+#include "methods/rotvec_sum.hpp"
+#include "rotavg/core/methods.hpp"
+#include "test_sets.hpp"
+
+namespace rotavg {
+namespace {
+
+using detail::Kernels;
+
+// Restores the build in use when a test ends.
+struct KernelScope {
+  Kernels saved = detail::active_kernels();
+  ~KernelScope() { detail::set_active_kernels(saved); }
+};
+
+struct Case {
+  RotationSet set;
+  std::string what;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  std::mt19937_64 rng(14);
+  for (double sigma : {1e-9, 1e-4, 0.05, 0.5, 1.6, 3.0}) {
+    for (int n : {1, 5, 8, 13, 2048 + 3, 40000}) {
+      Case c{test::clustered(rng, test::random_rotation(rng), n, sigma), ""};
+      const bool weighted = (n % 2) == 1;
+      std::uniform_real_distribution<double> u(0.0, 4.0);
+      if (weighted)
+        for (int i = 0; i < n; ++i) c.set.weights.push_back(u(rng));
+      c.what = "sigma " + std::to_string(sigma) + ", n " + std::to_string(n) +
+               (weighted ? ", weighted" : "");
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+std::vector<std::uint64_t> bits(const std::vector<double>& values) {
+  std::vector<std::uint64_t> out;
+  for (double v : values) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    out.push_back(b);
+  }
+  return out;
+}
+
+std::vector<double> kernel_outputs(const RotationSet& set) {
+  const detail::RotvecSum r = detail::weighted_rotvec_sum(
+      set.rotations.data(), set.weighted() ? set.weights.data() : nullptr, 0, set.size());
+  const detail::QuatMoments m = detail::quaternion_moments(set);
+  return {r.sum.x(), r.sum.y(), r.sum.z(), r.near_pi, m.ww, m.wx, m.wy,    m.wz,
+          m.xx,      m.xy,      m.xz,      m.yy,      m.yz, m.zz, m.sum_w, m.sum_w2};
+}
+
+std::vector<double> method_outputs(const RotationSet& set) {
+  std::vector<std::string> ids;
+  for (const MethodInfo& m : method_catalog()) ids.push_back(m.id);
+  std::vector<double> out;
+  for (const MethodResult& r : average_all(ids, set)) {
+    out.push_back(static_cast<double>(r.status));
+    for (int k = 0; k < 4; ++k) out.push_back(r.rotation.coeffs()[k]);
+    out.push_back(r.residual.rms);
+    out.push_back(static_cast<double>(r.iterations));
+  }
+  return out;
+}
+
+TEST(KernelChoice, BaselineCanAlwaysBeChosen) {
+  KernelScope scope;
+  EXPECT_TRUE(detail::set_active_kernels(Kernels::baseline));
+  EXPECT_EQ(detail::active_kernels(), Kernels::baseline);
+  EXPECT_EQ(detail::set_active_kernels(Kernels::avx2), detail::avx2_kernels_available());
+}
+
+TEST(KernelChoice, Avx2AndBaselineKernelsGiveTheSameBits) {
+  if (!detail::avx2_kernels_available()) GTEST_SKIP() << "this processor has no AVX2 build to run";
+  KernelScope scope;
+  for (const Case& c : cases()) {
+    detail::set_active_kernels(Kernels::baseline);
+    const std::vector<double> baseline = kernel_outputs(c.set);
+    detail::set_active_kernels(Kernels::avx2);
+    const std::vector<double> avx2 = kernel_outputs(c.set);
+    EXPECT_EQ(bits(avx2), bits(baseline)) << c.what;
+  }
+}
+
+TEST(KernelChoice, EveryMethodGivesTheSameBitsWithEitherBuild) {
+  if (!detail::avx2_kernels_available()) GTEST_SKIP() << "this processor has no AVX2 build to run";
+  KernelScope scope;
+  for (const Case& c : cases()) {
+    if (c.set.size() > 5000) continue;  // the kernels are checked at that size above
+    detail::set_active_kernels(Kernels::baseline);
+    const std::vector<double> baseline = method_outputs(c.set);
+    detail::set_active_kernels(Kernels::avx2);
+    const std::vector<double> avx2 = method_outputs(c.set);
+    EXPECT_EQ(bits(avx2), bits(baseline)) << c.what;
+  }
+}
+
+}  // namespace
+}  // namespace rotavg
