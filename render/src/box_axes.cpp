@@ -158,6 +158,16 @@ void BoxAxes::place_text(std::size_t index, const std::string& text, int font_px
   t->VisibilityOn();
 }
 
+void BoxAxes::keep_clear(vtkRenderer* renderer, const std::vector<ScreenBox>& keys) {
+  for (auto& t : texts_) {
+    if (!t->GetVisibility()) continue;
+    const ScreenBox label = text_box(t, renderer);
+    if (std::any_of(keys.begin(), keys.end(),
+                    [&](const ScreenBox& k) { return k.overlaps(label); }))
+      t->VisibilityOff();
+  }
+}
+
 void BoxAxes::layout(vtkRenderer* ren, const FrameMetrics& metrics) {
   const int font_px = metrics.font_px(0.019);
   edge_px_ = std::max(1.0, 0.5 * metrics.line_px);

@@ -50,6 +50,8 @@ class BoxAxes : public ScenePart {
   // The lines (the labels are text, which GL2PS exports itself).
   void set_raster_visible(bool on) override;
   void add_vector_geometry(VectorGeometry& out) const override;
+  // A tick label or title that would fall under a key or the note is hidden.
+  void keep_clear(vtkRenderer* renderer, const std::vector<ScreenBox>& keys) override;
 
   // This frame's lines.
   const std::vector<AxesSegment>& segments() const { return segments_; }

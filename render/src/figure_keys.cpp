@@ -75,7 +75,50 @@ void RectLayer::add_to(VectorGeometry& out) const {
   out.rects.insert(out.rects.end(), rects_.begin(), rects_.end());
 }
 
-Legend::Legend(const std::vector<LegendEntry>& entries) : entries_(entries) {
+namespace {
+
+// Characters of UTF-8 text (continuation bytes do not count).
+std::size_t glyphs(const std::string& text) {
+  return std::size_t(std::count_if(text.begin(), text.end(), [](char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  }));
+}
+
+// `text` cut at spaces into lines of at most `width` characters (a longer
+// word stays whole).
+std::vector<std::string> wrap(const std::string& text, std::size_t width) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    if (!line.empty() && glyphs(line) + 1 + glyphs(word) > width) {
+      lines.push_back(line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+Legend::Legend(const std::vector<LegendEntry>& entries) {
+  // Notes wrap to the width of the widest method entry (its swatch counted).
+  std::size_t width = 32;
+  for (const auto& e : entries)
+    if (e.swatch) width = std::max(width, glyphs(e.text) + 6);
+  for (const auto& e : entries) {
+    if (e.swatch) {
+      entries_.push_back(e);
+      continue;
+    }
+    for (const std::string& line : wrap(e.text, width)) entries_.push_back({line, e.color, false});
+  }
   for (const auto& e : entries_) texts_.push_back(make_display_text(e.text, 0, false));
 }
 
@@ -88,23 +131,36 @@ std::vector<vtkProp*> Legend::props() const {
 void Legend::layout(vtkRenderer*, const FrameMetrics& metrics) {
   const int font_px = metrics.font_px(0.02);
   const double w = metrics.width, h = metrics.height;
-  std::size_t longest = 1;
-  for (const auto& e : entries_) longest = std::max(longest, e.text.size());
+  double longest = 1;  // in characters, a note's counting the swatch's room too
+  for (const auto& e : entries_)
+    longest = std::max(longest, double(glyphs(e.text)) - (e.swatch ? 0.0 : 2 * 2.8));
   // Box: at most 0.3 of the width, its right edge at 0.99 w, its top at
   // 0.92 h; the text shrinks to fit and the box to the text.
   const double swatch_em = 2.2, gap_em = 0.6, pad_em = 0.8;
-  const double em_per_char = 0.5;  // Arial's mean advance, in ems (a little generous)
-  const double box_ems = 2 * pad_em + swatch_em + gap_em + em_per_char * double(longest);
+  const double em_per_char = 0.55;  // DejaVu Sans's mean advance, in ems (a little generous)
+  const double box_ems = 2 * pad_em + swatch_em + gap_em + em_per_char * longest;
   const int font = std::max(6, std::min(font_px, int(std::floor(0.3 * w / box_ems))));
   const double box_w = box_ems * font;
-  const double line = 1.9 * font, pad = pad_em * font;
+  // A method's line is taller than a note's: its swatch needs air.
+  const double line = 1.9 * font, note_line = 1.35 * font, pad = pad_em * font;
   const double x0 = 0.99 * w - box_w, top = 0.92 * h;
-  const double box_h = 2 * pad + line * double(entries_.size());
+  double box_h = 2 * pad;
+  for (const auto& e : entries_) box_h += e.swatch ? line : note_line;
+  bottom_px_ = top - box_h;
+  box_ = {x0, top - box_h, x0 + box_w, top};
   std::vector<ScreenRect> rects;
   rects.push_back({x0, top - box_h, x0 + box_w, top, {1, 1, 1}, 0.0, {0.6, 0.6, 0.6}, 1});
+  double y = top - pad;  // the top of the next entry's line
   for (std::size_t i = 0; i < entries_.size(); ++i) {
-    const double cy = top - pad - line * (double(i) + 0.5);
+    const double step = entries_[i].swatch ? line : note_line;
+    const double cy = y - 0.5 * step;
+    y -= step;
     const double sx = x0 + pad;
+    texts_[i]->GetTextProperty()->SetFontSize(font);
+    if (!entries_[i].swatch) {
+      texts_[i]->SetDisplayPosition(int(std::lround(sx)), int(std::lround(cy)));
+      continue;
+    }
     rects.push_back({sx,
                      cy - 0.2 * font,
                      sx + swatch_em * font,
@@ -113,15 +169,15 @@ void Legend::layout(vtkRenderer*, const FrameMetrics& metrics) {
                      1.0,
                      {},
                      0});
-    texts_[i]->GetTextProperty()->SetFontSize(font);
     texts_[i]->SetDisplayPosition(int(std::lround(sx + (swatch_em + gap_em) * font)),
                                   int(std::lround(cy)));
   }
   shapes_.set(std::move(rects));
 }
 
-ColorBar::ColorBar(vtkLookupTable* lut, const std::string& title, const std::vector<double>& ticks)
-    : lut_(lut), title_(std::make_unique<TextLines>(title, 0, 0, false, 0.022, 1)) {
+ColorBar::ColorBar(vtkLookupTable* lut, const std::string& title, const std::vector<double>& ticks,
+                   const Legend* above)
+    : lut_(lut), title_(std::make_unique<TextLines>(title, 0, 0, false, 0.022, 1)), above_(above) {
   title_->set_bold();
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
   for (double v : ticks) labels_.push_back(make_display_text(tick_label(v, step), 2, true));
@@ -144,7 +200,12 @@ void ColorBar::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
   const double w = metrics.width, h = metrics.height;
   // The bar: x from 0.945 w, 0.033 w wide; y from 0.08 h to 0.44 h.
   const double x1 = 0.978 * w, x0 = x1 - 0.033 * w;
-  const double y0 = 0.08 * h, y1 = 0.44 * h;
+  // Under the legend when that reaches down (notes, many methods): the title
+  // and a gap below its box, the bar no shorter than 0.15 h.
+  const double y0 = 0.08 * h;
+  double y1 = 0.44 * h;
+  if (above_) y1 = std::min(y1, above_->bottom_px() - title_->height(metrics) * h - title_px);
+  y1 = std::max(y1, y0 + 0.15 * h);
   constexpr int kBands = 64;  // smooth to the eye, few paths
   double range[2];
   lut_->GetTableRange(range);
@@ -161,8 +222,14 @@ void ColorBar::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
     const double y = y0 + (y1 - y0) * double(k) / double(labels_.size() - 1);
     labels_[k]->SetDisplayPosition(int(std::lround(x0 - 0.5 * label_px)), int(std::lround(y)));
   }
+  bar_ = {x0 - 0.5 * label_px - 3.0 * label_px, y0 - label_px, x1, y1 + label_px};
   title_->set_position(0.5 * (x0 + x1) / w - 0.03, (y1 + 0.8 * title_px) / h);
   title_->layout(renderer, metrics);
+}
+
+void ColorBar::add_footprint(vtkRenderer* renderer, std::vector<ScreenBox>& out) const {
+  out.push_back(bar_);
+  title_->add_footprint(renderer, out);
 }
 
 }  // namespace rotavg::render::detail

@@ -42,9 +42,11 @@ class RectLayer {
 struct LegendEntry {
   std::string text;
   Rgb color;
+  bool swatch = true;  // false: a note under the methods, wrapped to the box
 };
 
-// Methods and their colours in a box at the top right: a swatch, then the name.
+// Methods and their colours in a box at the top right: a swatch, then the
+// name; notes (swatch false) below them, in lines no wider than the entries.
 class Legend : public ScenePart {
  public:
   explicit Legend(const std::vector<LegendEntry>& entries);
@@ -55,11 +57,18 @@ class Legend : public ScenePart {
   void set_raster_visible(bool on) override { shapes_.actor()->SetVisibility(on); }
   void add_vector_geometry(VectorGeometry& out) const override { shapes_.add_to(out); }
   const RectLayer& shapes() const { return shapes_; }
+  // The box's lower edge as of the last layout, display pixels.
+  double bottom_px() const { return bottom_px_; }
+  void add_footprint(vtkRenderer*, std::vector<ScreenBox>& out) const override {
+    out.push_back(box_);
+  }
 
  private:
   std::vector<LegendEntry> entries_;
   std::vector<vtkSmartPointer<vtkTextActor>> texts_;
   RectLayer shapes_;
+  double bottom_px_ = 0;
+  ScreenBox box_{0, 0, 0, 0};
 };
 
 // A vertical colour bar at the bottom right: the lookup table's colours in
@@ -67,19 +76,24 @@ class Legend : public ScenePart {
 // table's range is the first to the last tick.
 class ColorBar : public ScenePart {
  public:
-  ColorBar(vtkLookupTable* lut, const std::string& title, const std::vector<double>& ticks);
+  // `above`: the legend, laid out first, whose box the bar stays under (or null).
+  ColorBar(vtkLookupTable* lut, const std::string& title, const std::vector<double>& ticks,
+           const Legend* above = nullptr);
   std::vector<vtkProp*> props() const override;
   void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
   // The bands (the overlay draws them in export) and the title's backdrop.
   void set_raster_visible(bool on) override;
   void add_vector_geometry(VectorGeometry& out) const override { shapes_.add_to(out); }
   const RectLayer& shapes() const { return shapes_; }
+  void add_footprint(vtkRenderer* renderer, std::vector<ScreenBox>& out) const override;
 
  private:
   vtkSmartPointer<vtkLookupTable> lut_;
   std::vector<vtkSmartPointer<vtkTextActor>> labels_;
   std::unique_ptr<TextLines> title_;
+  const Legend* above_;
   RectLayer shapes_;
+  ScreenBox bar_{0, 0, 0, 0};  // the bands and their labels
 };
 
 }  // namespace rotavg::render::detail

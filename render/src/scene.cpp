@@ -9,12 +9,15 @@
 #include <vtkMapper.h>
 #include <vtkNew.h>
 #include <vtkPointPicker.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 #include "box_axes.hpp"
@@ -25,6 +28,7 @@
 #include "scene_part.hpp"
 #include "text_lines.hpp"
 #include "vector_overlay.hpp"
+#include "vector_text.hpp"
 #include "views.hpp"
 #include "world_parts.hpp"
 
@@ -40,9 +44,9 @@ std::string fixed(double v, int digits) {
 
 // No '|' here: VTK takes it for math text and GL2PS would get paths.
 constexpr const char* kNote =
-    "Points: rotation vectors phi = angle * axis, angle <= pi. Near angle pi (antipodal "
-    "shell),\nphi and -phi (2 pi - angle) / angle are the same rotation; points stay at "
-    "their phi.";
+    "Points: rotation vectors \u03c6 = \u03b8\u00b7axis, \u03b8 \u2264 \u03c0. Near \u03b8 = "
+    "\u03c0 (the antipodal shell),\n\u03c6 and \u2212\u03c6(2\u03c0 \u2212 \u03b8)/\u03b8 are "
+    "the same rotation; points stay at their \u03c6.";
 
 // What the figure shows of the methods in SceneOptions::methods that have a
 // result: the averages drawn (not the failed ones), a legend entry and a line
@@ -67,6 +71,9 @@ struct Scene::Impl {
   SceneOptions options;
 
   vtkNew<vtkRenderer> renderer;
+  // Layer 1, the same camera, its own depth buffer: the parts drawn over the
+  // rest (ScenePart::in_front).
+  vtkNew<vtkRenderer> front;
   vtkNew<vtkCallbackCommand> on_start;
   bool dirty = true;
   std::optional<std::string> pending_view = std::string("iso");
@@ -94,6 +101,9 @@ struct Scene::Impl {
       static_cast<Impl*>(self)->prepare_frame();
     });
     renderer->AddObserver(vtkCommand::StartEvent, on_start);
+    front->SetLayer(1);
+    front->InteractiveOff();
+    front->SetActiveCamera(renderer->GetActiveCamera());
   }
   // A window may still hold the renderer: it must not call back into us.
   ~Impl() { renderer->RemoveObserver(on_start); }
@@ -131,9 +141,14 @@ struct Scene::Impl {
 
   void rebuild();
   void prepare_frame();
+  // Text re-encoded while a PDF or EPS is written, and restored after.
+  void encode_texts(detail::TextEncoding encoding);
+  std::map<vtkTextActor*, std::pair<std::string, std::string>> encoded;  // original, encoded
   void place_camera(const detail::FrameMetrics& metrics);
   void fit_camera(const std::string& view);
   MethodRows method_rows() const;
+  // Lines and markers that lie on one another: dashes in turn, a legend note.
+  static void share_coinciding(MethodRows& rows);
 };
 
 MethodRows Scene::Impl::method_rows() const {
@@ -161,14 +176,61 @@ MethodRows Scene::Impl::method_rows() const {
                     fixed(aa.axis.z(), 4) + "]\n";
   }
   if (!rows.results.empty()) rows.results.pop_back();
+  share_coinciding(rows);
   return rows;
+}
+
+void Scene::Impl::share_coinciding(MethodRows& rows) {
+  auto& drawn = rows.drawn;
+  const std::size_t n = drawn.size();
+  std::vector<Vec3> axis;
+  for (const auto& a : drawn) axis.push_back(axis_angle_from_quat(a.rotation).axis);
+  // The members of group g: their ids, or "all N" (and "" for one alone).
+  auto names = [&](const std::vector<int>& group, int g) {
+    std::string out;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (group[i] == g) out += (count++ ? ", " : "") + drawn[i].id;
+    if (count < 2) return std::string();
+    return count == n && n > 2 ? "all " + std::to_string(n) : out;
+  };
+  // Lines through the origin: +axis and -axis are one line.
+  const std::vector<int> lines =
+      detail::groups_within(n, detail::kSameAxisDeg, [&](auto i, auto j) {
+        return to_degrees(std::acos(std::min(1.0, std::abs(axis[i].dot(axis[j])))));
+      });
+  std::vector<std::string> notes;
+  for (int g = 0; g < int(n); ++g) {
+    int share = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (lines[i] == g) ++share;
+    if (share < 2) continue;
+    int slot = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (lines[i] == g) drawn[i].slot = slot++, drawn[i].share = share;
+    notes.push_back("Axes within " + fixed(detail::kSameAxisDeg, 1) +
+                    "°, dashed in turn: " + names(lines, g));
+  }
+  const std::vector<int> same =
+      detail::groups_within(n, detail::kSameAverageDeg, [&](auto i, auto j) {
+        return to_degrees(geodesic_distance(drawn[i].rotation, drawn[j].rotation));
+      });
+  std::string groups;
+  for (int g = 0; g < int(n); ++g) {
+    const std::string members = names(same, g);
+    if (!members.empty()) groups += (groups.empty() ? "" : "; ") + members;
+  }
+  if (!groups.empty())
+    notes.push_back("Same average within " + fixed(detail::kSameAverageDeg, 2) + "°: " + groups);
+  for (const auto& note : notes) rows.legend.push_back({note, {}, false});
 }
 
 void Scene::Impl::rebuild() {
   // Only the scene's own props: others (the GUI's highlights, say) stay.
   for (const auto& part : parts)
-    for (vtkProp* p : part->props()) renderer->RemoveViewProp(p);
+    for (vtkProp* p : part->props()) (part->in_front() ? front : renderer)->RemoveViewProp(p);
   renderer->RemoveViewProp(vectors);
+  encoded.clear();
   parts.clear();
   cloud = nullptr;
   results_text = nullptr;
@@ -187,10 +249,11 @@ void Scene::Impl::rebuild() {
                                                 options.point_size));
   const double marker = 0.045 * (bounds()[1] - bounds()[0]) / 2;
   add(std::make_unique<detail::Averages>(rows.drawn, line_half_length(), marker));
-  if (legend && !rows.legend.empty()) add(std::make_unique<detail::Legend>(rows.legend));
+  const detail::Legend* key = nullptr;
+  if (legend && !rows.legend.empty()) key = add(std::make_unique<detail::Legend>(rows.legend));
   if (legend && colours.lut)
-    add(std::make_unique<detail::ColorBar>(colours.lut, colours.title, colours.ticks));
-  if (legend && set->size() > 0)
+    add(std::make_unique<detail::ColorBar>(colours.lut, colours.title, colours.ticks, key));
+  if (options.show_note && set->size() > 0)
     add(std::make_unique<detail::TextLines>(kNote, 0.01, 0.935, true, 0.016));
   if (!options.title.empty())
     add(std::make_unique<detail::TextLines>(options.title, 0.5, 0.985, true, 0.034, 1))->set_bold();
@@ -199,7 +262,7 @@ void Scene::Impl::rebuild() {
     results_text->set_courier();
   }
   for (const auto& part : parts)
-    for (vtkProp* p : part->props()) renderer->AddViewProp(p);
+    for (vtkProp* p : part->props()) (part->in_front() ? front : renderer)->AddViewProp(p);
   renderer->AddViewProp(vectors);
   dirty = false;
 }
@@ -215,6 +278,10 @@ void Scene::Impl::prepare_frame() {
     part->layout(renderer, metrics);
     part->set_raster_visible(raster);
   }
+  std::vector<detail::ScreenBox> keys;
+  for (const auto& part : parts) part->add_footprint(renderer, keys);
+  for (const auto& part : parts) part->keep_clear(renderer, keys);
+  encode_texts(raster ? detail::TextEncoding::utf8 : detail::vector_text_encoding());
   if (detail::VectorOverlay::capturing()) {
     vectors->geometry = {};
     for (const auto& part : parts) part->add_vector_geometry(vectors->geometry);
@@ -223,14 +290,35 @@ void Scene::Impl::prepare_frame() {
   renderer->ResetCameraClippingRange(b.data());
 }
 
+void Scene::Impl::encode_texts(detail::TextEncoding encoding) {
+  if (encoding == detail::TextEncoding::utf8) {
+    for (const auto& [actor, text] : encoded)
+      if (text.second == actor->GetInput()) actor->SetInput(text.first.c_str());
+    encoded.clear();
+    return;
+  }
+  for (const auto& part : parts)
+    for (vtkProp* p : part->props()) {
+      auto* actor = vtkTextActor::SafeDownCast(p);
+      if (!actor || !actor->GetInput()) continue;
+      const std::string now = actor->GetInput();
+      const auto it = encoded.find(actor);
+      if (it != encoded.end() && it->second.second == now) continue;  // done this export
+      const std::string out = detail::encode_text(now, encoding);
+      encoded[actor] = {now, out};
+      actor->SetInput(out.c_str());
+    }
+}
+
 void Scene::Impl::place_camera(const detail::FrameMetrics& metrics) {
   // Shift the 3-D figure left and up, clear of the legend and the note, and
   // up again over the results text at the bottom.
-  const bool overlays = options.show_legend;
+  const bool keys = options.show_legend;  // at the right
+  const bool top_text = options.show_note || !options.title.empty();
   const double results_height =  // fraction of the window
       results_text && metrics.height > 0 ? results_text->height(metrics) + 0.02 : 0.0;
-  renderer->GetActiveCamera()->SetWindowCenter(overlays ? 0.14 : 0.0,
-                                               (overlays ? -0.1 : 0.0) - results_height);
+  renderer->GetActiveCamera()->SetWindowCenter(keys ? 0.14 : 0.0,
+                                               (top_text ? -0.1 : 0.0) - results_height);
   if (pending_view) {
     fit_camera(*pending_view);
     if (results_height > 0) renderer->GetActiveCamera()->Zoom(1.0 - results_height);
@@ -313,6 +401,17 @@ void Scene::set_options(const SceneOptions& options) {
 
 const SceneOptions& Scene::options() const { return impl_->options; }
 vtkRenderer* Scene::renderer() const { return impl_->renderer; }
+
+void Scene::add_to(vtkRenderWindow* window) const {
+  window->SetNumberOfLayers(std::max(window->GetNumberOfLayers(), 2));
+  window->AddRenderer(impl_->renderer);
+  window->AddRenderer(impl_->front);
+}
+
+void Scene::remove_from(vtkRenderWindow* window) const {
+  window->RemoveRenderer(impl_->front);
+  window->RemoveRenderer(impl_->renderer);
+}
 double Scene::cloud_radius() const { return impl_->radius; }
 
 void Scene::reset_camera() { impl_->pending_view = std::string("iso"); }

@@ -20,10 +20,15 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "rotavg/core/angles.hpp"
 
 namespace rotavg::render::detail {
+
+namespace {
+constexpr const char* kFontDir = "/usr/share/fonts/truetype/dejavu/";
+}  // namespace
 
 namespace {
 const Rgb kText{0.15, 0.15, 0.15};
@@ -170,15 +175,15 @@ vtkSmartPointer<vtkActor> make_marker(std::string_view id, const Vec3& position,
   return actor;
 }
 
-vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, Rgb color,
-                                         int layer) {
+vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, Rgb color, int layer,
+                                         const std::vector<std::pair<double, double>>& pieces) {
   auto pts = vtkSmartPointer<vtkPoints>::New();
-  const Vec3 a = -half_length * axis, b = half_length * axis;
-  pts->InsertNextPoint(a.data());
-  pts->InsertNextPoint(b.data());
   auto lines = vtkSmartPointer<vtkCellArray>::New();
-  const vtkIdType ids[2] = {0, 1};
-  lines->InsertNextCell(2, ids);
+  for (const auto& [t0, t1] : pieces) {
+    const Vec3 a = t0 * half_length * axis, b = t1 * half_length * axis;
+    const vtkIdType ids[2] = {pts->InsertNextPoint(a.data()), pts->InsertNextPoint(b.data())};
+    lines->InsertNextCell(2, ids);
+  }
   auto data = vtkSmartPointer<vtkPolyData>::New();
   data->SetPoints(pts);
   data->SetLines(lines);
@@ -191,6 +196,30 @@ vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, R
   return actor;
 }
 
+void set_face(vtkTextProperty* p, Face face) {
+  static const char* const kFiles[] = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf",
+                                       "DejaVuSansMono.ttf"};
+  static const bool installed = [] {
+    for (const char* f : kFiles)
+      if (!std::filesystem::exists(std::string(kFontDir) + f)) return false;
+    return true;
+  }();
+  const int k = static_cast<int>(face);
+  if (installed) {
+    p->SetFontFamily(VTK_FONT_FILE);
+    p->SetFontFile((std::string(kFontDir) + kFiles[k]).c_str());
+    // The file is the face; the flag still tells GL2PS which Helvetica to
+    // name in vector figures.
+    p->SetBold(face == Face::bold);
+    return;
+  }
+  if (face == Face::mono)
+    p->SetFontFamilyToCourier();
+  else
+    p->SetFontFamilyToArial();
+  p->SetBold(face == Face::bold);
+}
+
 vtkSmartPointer<vtkTextActor> make_text(const std::string& text, double x, double y, int justify,
                                         int vjustify, bool bold) {
   auto actor = vtkSmartPointer<vtkTextActor>::New();
@@ -199,8 +228,7 @@ vtkSmartPointer<vtkTextActor> make_text(const std::string& text, double x, doubl
   actor->SetPosition(x, y);
   auto* p = actor->GetTextProperty();
   set_color(p, kText);
-  p->SetFontFamilyToArial();
-  p->SetBold(bold);
+  set_face(p, bold ? Face::bold : Face::regular);
   p->SetBackgroundColor(1, 1, 1);  // readable where it overlaps the figure
   p->SetBackgroundOpacity(0.8);
   p->SetJustification(justify);
@@ -215,8 +243,7 @@ vtkSmartPointer<vtkTextActor> make_display_text(const std::string& text, int jus
   actor->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
   auto* p = actor->GetTextProperty();
   set_color(p, kText);
-  p->SetFontFamilyToArial();
-  p->SetBold(bold);
+  set_face(p, bold ? Face::bold : Face::regular);
   p->SetJustification(justify);
   p->SetVerticalJustificationToCentered();
   actor->PickableOff();

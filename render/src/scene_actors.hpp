@@ -6,8 +6,10 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rotavg/core/rotation.hpp"
@@ -34,10 +36,16 @@ inline Rgb ball_color() { return {0.80, 0.82, 0.86}; }
 // same one is on top in every rendering path.
 vtkSmartPointer<vtkActor> make_marker(std::string_view id, const Vec3& position, double size,
                                       int layer);
-// The average's axis as a line through the origin, from -half_length to
-// +half_length along `axis` (unit).
-vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, Rgb color,
-                                         int layer);
+// The average's axis as a line through the origin along `axis` (unit): the
+// pieces [t0, t1] of [-1, 1] given, times half_length (one piece, or dashes).
+vtkSmartPointer<vtkActor> make_axis_line(const Vec3& axis, double half_length, Rgb color, int layer,
+                                         const std::vector<std::pair<double, double>>& pieces);
+
+// The figure's typeface, DejaVu Sans (its Greek and maths signs: φ, π, ≤),
+// from Debian's fonts-dejavu-core; VTK's built-in Arial and Courier, which
+// have Latin-1 only, where that is not installed.
+enum class Face { regular, bold, mono };
+void set_face(vtkTextProperty* p, Face face);
 
 // Text placed in display pixels (SetDisplayPosition), vertically centred;
 // justification 0 left, 1 centre, 2 right.

@@ -1,11 +1,20 @@
 #include "scene_part.hpp"
 
+#include <vtkCoordinate.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
 
 #include <algorithm>
 #include <cmath>
 
 namespace rotavg::render::detail {
+
+ScreenBox text_box(vtkTextActor* t, vtkRenderer* renderer) {
+  double b[4];  // xmin, xmax, ymin, ymax, from the actor's anchor
+  t->GetBoundingBox(renderer, b);
+  const int* at = t->GetPositionCoordinate()->GetComputedDisplayValue(renderer);
+  return {at[0] + b[0], at[1] + b[2], at[0] + b[1], at[1] + b[3]};
+}
 
 int FrameMetrics::font_px(double fraction) const {
   return std::max(9, int(std::lround(fraction * unit)));

@@ -13,6 +13,7 @@
 
 class vtkProp;
 class vtkRenderer;
+class vtkTextActor;
 
 namespace rotavg::render::detail {
 
@@ -29,6 +30,17 @@ struct FrameMetrics {
   static FrameMetrics of_size(int width, int height);
   static FrameMetrics of(vtkRenderer* renderer);  // its current size
 };
+
+// A rectangle on screen, display pixels (origin bottom left).
+struct ScreenBox {
+  double x0, y0, x1, y1;
+  bool overlaps(const ScreenBox& o) const {
+    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
+};
+
+// Where text actor `t` covers the screen (its bounding box is relative to its position).
+ScreenBox text_box(vtkTextActor* t, vtkRenderer* renderer);
 
 class ScenePart {
  public:
@@ -48,6 +60,16 @@ class ScenePart {
 
   // The part's shapes as of its last layout, for the vector overlay.
   virtual void add_vector_geometry(VectorGeometry& out) const = 0;
+
+  // Drawn over the rest of the figure whatever its depth (the scene's front
+  // layer): the averages, which a dense cloud would bury.
+  virtual bool in_front() const { return false; }
+
+  // Where the part's keys and text sit after its layout, for others to leave
+  // clear (the title, the note, the legend, the colour bar).
+  virtual void add_footprint(vtkRenderer*, std::vector<ScreenBox>&) const {}
+  // Hides what of the part would cover those (the axes' labels, as the view turns).
+  virtual void keep_clear(vtkRenderer*, const std::vector<ScreenBox>&) {}
 
   ScenePart() = default;
   ScenePart(const ScenePart&) = delete;

@@ -32,6 +32,7 @@
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/render/offscreen_context.hpp"
 #include "vector_fixups.hpp"
+#include "vector_text.hpp"
 #include "vtk_errors.hpp"
 #include "x11_probe.hpp"
 
@@ -153,11 +154,11 @@ class Frame {
       window_->SetSize(width, height);
     }
     window_->SetAlphaBitPlanes(0);
-    window_->AddRenderer(scene_->renderer());
+    scene_->add_to(window_);
     window_->Render();
   }
   ~Frame() {
-    window_->RemoveRenderer(scene_->renderer());
+    scene_->remove_from(window_);
     window_->Finalize();
     window_ = nullptr;
   }
@@ -303,6 +304,10 @@ void export_figure(const Scene& scene, FigureFormat format, int width, int heigh
     exporter->TextAsPathOff();
     exporter->Write3DPropsAsRasterImageOff();  // the vector overlay draws the 3-D figure
     exporter->SetSortToSimple();
+    const detail::VectorTextScope text(format == FigureFormat::pdf ? detail::TextEncoding::mac_roman
+                                       : format == FigureFormat::eps
+                                           ? detail::TextEncoding::standard
+                                           : detail::TextEncoding::utf8);
     if (format == FigureFormat::svg) {
       // GL2PS would warn on stderr that it cannot embed the background in
       // SVG; repair_svg does that below.

@@ -25,7 +25,7 @@ void TextLines::set_position(double x, double y) {
 }
 
 void TextLines::set_bold() {
-  for (auto& l : lines_) l->GetTextProperty()->BoldOn();
+  for (auto& l : lines_) set_face(l->GetTextProperty(), Face::bold);
 }
 
 double TextLines::height(const FrameMetrics& metrics) const {
@@ -49,7 +49,14 @@ void TextLines::set_raster_visible(bool on) {
 }
 
 void TextLines::set_courier() {
-  for (auto& l : lines_) l->GetTextProperty()->SetFontFamilyToCourier();
+  for (auto& l : lines_) set_face(l->GetTextProperty(), Face::mono);
+}
+
+void TextLines::add_footprint(vtkRenderer* renderer, std::vector<ScreenBox>& out) const {
+  for (const auto& l : lines_) {
+    const ScreenBox b = text_box(l, renderer);
+    if (b.x1 > b.x0) out.push_back(b);
+  }
 }
 
 }  // namespace rotavg::render::detail

@@ -30,6 +30,7 @@ class TextLines : public ScenePart {
   void set_raster_visible(bool on) override;
   // Nothing: GL2PS exports the text as text.
   void add_vector_geometry(VectorGeometry&) const override {}
+  void add_footprint(vtkRenderer* renderer, std::vector<ScreenBox>& out) const override;
 
   // The block's height, a fraction of the window's (> 0 height).
   double height(const FrameMetrics& metrics) const;

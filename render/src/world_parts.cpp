@@ -96,14 +96,45 @@ void Cloud::add_vector_geometry(VectorGeometry& out) const {
   }
 }
 
+std::vector<int> groups_within(std::size_t n, double within,
+                               const std::function<double(std::size_t, std::size_t)>& distance) {
+  std::vector<std::size_t> root(n);
+  for (std::size_t i = 0; i < n; ++i) root[i] = i;
+  auto find = [&](std::size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (distance(i, j) <= within) root[std::max(find(i), find(j))] = std::min(find(i), find(j));
+  std::vector<int> group(n, -1), number(n, -1);
+  int next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t r = find(i);
+    if (number[r] < 0) number[r] = next++;
+    group[i] = number[r];
+  }
+  return group;
+}
+
+std::vector<std::pair<double, double>> line_pieces(int slot, int share) {
+  if (share <= 1) return {{-1.0, 1.0}};
+  constexpr int kDashCycles = 10;  // per half line
+  const int n = 2 * kDashCycles * share;
+  std::vector<std::pair<double, double>> out;
+  for (int i = slot; i < n; i += share) out.push_back({-1 + 2.0 * i / n, -1 + 2.0 * (i + 1) / n});
+  return out;
+}
+
 Averages::Averages(const std::vector<Average>& averages, double half_length, double marker_size)
     : half_length_(half_length), marker_size_(marker_size) {
   for (const auto& a : averages) {
     const AxisAngle aa = axis_angle_from_quat(a.rotation);
-    Drawn d{a.id, rotvec_from_quat(a.rotation), aa.axis, nullptr, nullptr};
+    Drawn d{a.id,   rotvec_from_quat(a.rotation), aa.axis, line_pieces(a.slot, a.share), nullptr,
+            nullptr};
     d.marker = make_marker(a.id, d.position, marker_size, a.layer);
     if (aa.angle > 1e-12)
-      d.line = make_axis_line(aa.axis, half_length, method_color(a.id), a.layer);
+      d.line = make_axis_line(aa.axis, half_length, method_color(a.id), a.layer, d.pieces);
     drawn_.push_back(std::move(d));
   }
 }
@@ -132,11 +163,15 @@ void Averages::add_vector_geometry(VectorGeometry& out) const {
     const Rgb color = method_color(d.id);
     out.dots.push_back({d.position, color, 0.0, 0.5 * marker_size_, true});
     if (!d.line) continue;
-    constexpr int pieces = 24;  // short pieces sort well against the points
-    for (int k = 0; k < pieces; ++k) {
-      const Vec3 a = (-1 + 2.0 * k / pieces) * half_length_ * d.axis;
-      const Vec3 b = (-1 + 2.0 * (k + 1) / pieces) * half_length_ * d.axis;
-      out.lines.push_back({a, b, color, line_px_, false});
+    // Short pieces sort well against the points: a whole line in 24.
+    constexpr int kSplit = 12;
+    for (const auto& [t0, t1] : d.pieces) {
+      const int split = d.pieces.size() == 1 ? 2 * kSplit : 1;
+      for (int k = 0; k < split; ++k) {
+        const Vec3 a = (t0 + (t1 - t0) * k / split) * half_length_ * d.axis;
+        const Vec3 b = (t0 + (t1 - t0) * (k + 1) / split) * half_length_ * d.axis;
+        out.lines.push_back({a, b, color, line_px_, false});
+      }
     }
   }
 }

@@ -8,8 +8,10 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rotavg/core/methods.hpp"
@@ -74,7 +76,27 @@ struct Average {
   std::string id;
   Quat rotation;
   int layer;  // breaks depth ties between coinciding averages (make_marker)
+  // Lines that lie on one another (axes within kSameAxisDeg) are drawn as
+  // dashes in turn: this one is dash `slot` of every `share`.
+  int slot = 0, share = 1;
 };
+
+// Axes closer than this are one line on screen at any figure size (0.5 deg
+// at the line's end is about one line width at 1600 px).
+constexpr double kSameAxisDeg = 0.5;
+// Averages closer than this are one marker.
+constexpr double kSameAverageDeg = 0.01;
+
+// Groups of items at most `within` apart, transitively (single link):
+// group[i] is the index of i's group, numbered in order of first members.
+// `distance(i, j)` for i < j.
+std::vector<int> groups_within(std::size_t n, double within,
+                               const std::function<double(std::size_t, std::size_t)>& distance);
+
+// The pieces of [-1, 1] that a line of `share` coinciding ones draws: the
+// whole, or its dashes in turn (kDashCycles each, so every colour shows along
+// the length).
+std::vector<std::pair<double, double>> line_pieces(int slot, int share);
 
 // Each average's marker at its rotation vector and its axis as a line
 // through the origin (the paper's Figs. 1 and 4).
@@ -86,13 +108,15 @@ class Averages : public ScenePart {
   void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
   void set_raster_visible(bool on) override;
   void add_vector_geometry(VectorGeometry& out) const override;
+  bool in_front() const override { return true; }
 
  private:
   struct Drawn {
     std::string id;
-    Vec3 position;                           // the rotation vector
-    Vec3 axis;                               // unit
-    vtkSmartPointer<vtkActor> marker, line;  // no line for the identity
+    Vec3 position;                                  // the rotation vector
+    Vec3 axis;                                      // unit
+    std::vector<std::pair<double, double>> pieces;  // of the line (line_pieces)
+    vtkSmartPointer<vtkActor> marker, line;         // no line for the identity
   };
   std::vector<Drawn> drawn_;
   double half_length_, marker_size_;

@@ -14,6 +14,7 @@
 #include "rotavg/render/snapshot.hpp"
 #include "snapshot_cases.hpp"
 #include "svg_check.hpp"
+#include "vector_text.hpp"
 
 namespace rotavg::render {
 namespace {
@@ -118,7 +119,8 @@ TEST(Export, VectorFiguresHaveTextAsText) {
   EXPECT_NE(svg.find("<!--  rotavg axes -->"), std::string::npos);
   // The note, two lines, as text too (GL2PS turns multi-line or '|' text into paths).
   EXPECT_EQ(svg.find("Pathified"), std::string::npos);
-  EXPECT_NE(svg.find("are the same rotation; points stay at their phi.</text>"), std::string::npos);
+  EXPECT_NE(svg.find("are the same rotation; points stay at their \u03c6.</text>"),
+            std::string::npos);  // typeset, UTF-8
   // The legend's swatches and the colour bar as paths: no image at all, and
   // a white rectangle (not transparency) under the figure.
   EXPECT_NE(svg.find("<!--  rotavg key -->"), std::string::npos);
@@ -145,6 +147,36 @@ TEST(Export, VectorFiguresHaveTextAsText) {
   EXPECT_NE(eps.find("rotavg line"), std::string::npos);                 // lines as paths
   EXPECT_NE(eps.find("(x (rad)) "), std::string::npos);                  // axis title as text
   EXPECT_EQ(files_in(dir), 3u);
+  // Helvetica (PDF, EPS) has no Greek: spelt out, the degree sign in the
+  // PDF's MacRoman (octal 241), and no UTF-8 byte left in either.
+  EXPECT_NE(pdf.find("(Points: rotation vectors phi = theta\\341axis, theta <= pi."),
+            std::string::npos);
+  EXPECT_NE(pdf.find("(angle (\\241)) Tj"), std::string::npos);
+  EXPECT_NE(eps.find("(angle (deg)) "), std::string::npos);
+  for (const std::string* text : {&pdf, &eps})
+    EXPECT_EQ(text->find("\xCF\x86"), std::string::npos);  // no raw UTF-8 phi
+}
+
+// Text for Helvetica's encodings (vector_text.hpp), one character at a time.
+TEST(Export, TextIsEncodedForTheStandardFonts) {
+  using detail::TextEncoding;
+  EXPECT_EQ(detail::encode_text("\u03c6 \u2264 \u03c0", TextEncoding::mac_roman), "phi <= pi");
+  EXPECT_EQ(detail::encode_text("angle (\u00b0)", TextEncoding::mac_roman), "angle (\\241)");
+  EXPECT_EQ(detail::encode_text("angle (\u00b0)", TextEncoding::standard), "angle (deg)");
+  EXPECT_EQ(detail::encode_text("0.5\u00b0", TextEncoding::standard), "0.5 deg");
+  EXPECT_EQ(detail::encode_text("\u00e9t\u00e9", TextEncoding::standard), "?t?");
+  EXPECT_EQ(detail::encode_text("a\xFF"
+                                "b",
+                                TextEncoding::standard),
+            "a?b");  // not UTF-8
+  EXPECT_EQ(detail::encode_text("\u03c6", TextEncoding::utf8), "\u03c6");
+  // A scene's text is its own again once the export is over.
+  Scene scene;
+  testing::snapshot_case("case3-all-methods").setup(scene);
+  const std::string dir = fresh_dir("encode-restore");
+  export_figure(scene, FigureFormat::pdf, 320, 240, dir + "/fig.pdf");
+  export_figure(scene, FigureFormat::svg, 320, 240, dir + "/fig.svg");
+  EXPECT_NE(slurp(dir + "/fig.svg").find("\u03c6.</text>"), std::string::npos);
 }
 
 // Everything is a vector: the raster under the vectors (GL2PS's background

@@ -70,7 +70,7 @@ Scene& bare(Scene& scene, const std::vector<Vec3>& points) {
   SceneOptions o;
   o.color_by = ColorBy::none;
   o.point_size = 12;
-  o.show_ball = o.show_axes = o.show_grid = o.show_legend = false;
+  o.show_ball = o.show_axes = o.show_grid = o.show_legend = o.show_note = false;
   scene.set_data(set, {});
   scene.set_options(o);
   return scene;
@@ -125,7 +125,7 @@ TEST(Scene, AutomaticCameraKeepsFarAxisLinesInView) {
   SceneOptions o;
   o.methods = {"rva"};
   o.axis_length = 3;
-  o.show_ball = o.show_axes = o.show_grid = o.show_legend = false;
+  o.show_ball = o.show_axes = o.show_grid = o.show_legend = o.show_note = false;
   Scene scene;
   scene.set_data(set, results);
   scene.set_options(o);
@@ -164,7 +164,7 @@ TEST(Scene, PickSampleFindsThePointUnderTheCursor) {
   window->SetReadyForRendering(true);
   window->SetSize(300, 200);
   ASSERT_TRUE(window->InitializeFromCurrentContext());
-  window->AddRenderer(scene.renderer());
+  scene.add_to(window);
   window->Render();
   for (std::size_t i = 0; i < 3; ++i) {
     const Vec3 p = i == 0 ? Vec3(2, 0, 0) : i == 1 ? Vec3(-2, 0, 0) : Vec3(0, 2, 0);
@@ -176,7 +176,7 @@ TEST(Scene, PickSampleFindsThePointUnderTheCursor) {
     EXPECT_EQ(*picked, i);
   }
   EXPECT_FALSE(scene.pick_sample(3, 3).has_value());  // a corner: nothing there
-  window->RemoveRenderer(scene.renderer());
+  scene.remove_from(window);
   window->Finalize();
 }
 
@@ -190,7 +190,7 @@ TEST(Scene, RebuildKeepsPropsAddedByOthers) {
   window->SetReadyForRendering(true);
   window->SetSize(64, 48);
   ASSERT_TRUE(window->InitializeFromCurrentContext());
-  window->AddRenderer(scene.renderer());
+  scene.add_to(window);
   vtkNew<vtkActor> highlight;  // as the GUI might add for a picked sample
   scene.renderer()->AddActor(highlight);
   window->Render();
@@ -202,7 +202,7 @@ TEST(Scene, RebuildKeepsPropsAddedByOthers) {
   window->Render();  // rebuilds
   EXPECT_TRUE(scene.renderer()->GetViewProps()->IsItemPresent(highlight));
   EXPECT_EQ(scene.renderer()->GetViewProps()->GetNumberOfItems(), built);
-  window->RemoveRenderer(scene.renderer());
+  scene.remove_from(window);
   window->Finalize();
 }
 
@@ -217,11 +217,11 @@ TEST(Scene, WindowMayOutliveTheScene) {
   {
     Scene scene;
     bare(scene, {Vec3(1, 0, 0)});
-    window->AddRenderer(scene.renderer());
+    scene.add_to(window);
     window->Render();
   }
   window->Render();  // the renderer lives on in the window; no callback into the dead scene
-  EXPECT_EQ(window->GetRenderers()->GetNumberOfItems(), 1);
+  EXPECT_EQ(window->GetRenderers()->GetNumberOfItems(), 2);  // the scene and its front layer
   window->Finalize();
 }
 

@@ -17,7 +17,7 @@
 namespace rotavg::widgets {
 
 SceneView::SceneView(QWidget* parent) : VtkView(parent), scene_(std::make_shared<render::Scene>()) {
-  add_renderer(scene_->renderer());
+  scene_->add_to(render_window());
 
   // The selection marker: a big magenta dot (no method uses magenta) at the
   // selected point, a fixed size on screen whatever the zoom.
@@ -37,14 +37,15 @@ SceneView::SceneView(QWidget* parent) : VtkView(parent), scene_(std::make_shared
   highlight_->GetProperty()->SetRenderPointsAsSpheres(true);
   highlight_->PickableOff();
   highlight_->VisibilityOff();
-  // On an overlay layer with the scene's camera: the scene clears its own
-  // renderer's props when it rebuilds, and the marker must stay on top.
+  // On an overlay layer with the scene's camera, over the scene's two: the
+  // scene clears its own renderers' props when it rebuilds, and the marker
+  // must stay on top.
   overlay_ = vtkRenderer::New();
-  overlay_->SetLayer(1);
+  overlay_->SetLayer(2);
   overlay_->InteractiveOff();
   overlay_->AddActor(highlight_);
   overlay_->SetActiveCamera(scene_->renderer()->GetActiveCamera());
-  render_window()->SetNumberOfLayers(2);
+  render_window()->SetNumberOfLayers(3);
   render_window()->AddRenderer(overlay_);
 
   connect(this, &VtkView::clicked, this, &SceneView::on_clicked);
@@ -63,11 +64,12 @@ void SceneView::adopt_scene(std::shared_ptr<render::Scene> scene,
                             std::shared_ptr<const RotationSet> set) {
   // Releasing the old scene's GL resources needs our context.
   auto swap = [&] {
-    render_window()->RemoveRenderer(scene_->renderer());
+    scene_->remove_from(render_window());
     scene_ = std::move(scene);
   };
   if (!with_context(swap)) swap();
-  add_renderer(scene_->renderer());
+  scene_->add_to(render_window());
+  request_render();
   overlay_->SetActiveCamera(scene_->renderer()->GetActiveCamera());
   set_ = std::move(set);
   selected_.reset();

@@ -83,11 +83,6 @@ VtkView::~VtkView() {
 
 vtkGenericOpenGLRenderWindow* VtkView::render_window() const { return window_; }
 
-void VtkView::add_renderer(vtkRenderer* renderer) {
-  window_->AddRenderer(renderer);
-  request_render();
-}
-
 void VtkView::request_render() {
   dirty_ = true;
   update();

@@ -14,6 +14,7 @@
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/rotation_set.hpp"
 
+class vtkRenderWindow;
 class vtkRenderer;
 
 namespace rotavg::render {
@@ -37,6 +38,7 @@ struct SceneOptions {
   std::string residual_method = "ri-rv";  // for ColorBy::residual
   double point_size = 4;                  // pixels; grows in proportion in images over 900 px
   bool show_ball = true, show_axes = true, show_grid = true, show_legend = true;
+  bool show_note = true;  // what the points are, at the top left
   bool show_results_text = false;
   double axis_length = 1.3;  // method axis lines, as a multiple of the cloud radius
   std::string title;         // invalid UTF-8 and XML-forbidden controls become U+FFFD
@@ -77,7 +79,12 @@ class Scene {
   void set_options(const SceneOptions& options);
   const SceneOptions& options() const;
 
-  vtkRenderer* renderer() const;  // add to any vtkRenderWindow
+  // The figure's renderer (layer 0: its camera, picking, display coordinates).
+  vtkRenderer* renderer() const;
+  // Puts the scene's renderers into `window` (layer 0 and the front layer 1,
+  // which draws the averages over the cloud), or takes them out.
+  void add_to(vtkRenderWindow* window) const;
+  void remove_from(vtkRenderWindow* window) const;
 
   // Automatic camera: iso direction, the cloud, the pi ball and every axis
   // line in view.

@@ -30,7 +30,6 @@ class VtkView : public QOpenGLWidget {
   static QSurfaceFormat default_format();
 
   vtkGenericOpenGLRenderWindow* render_window() const;
-  void add_renderer(vtkRenderer* renderer);
 
   // Marks the VTK image stale; the next paint renders it.
   void request_render();
