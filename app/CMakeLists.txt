@@ -28,7 +28,16 @@ if(ROTAVG_RENDER)
   add_executable(rotavg-render cli/render/main.cpp cli/render/render_command.cpp
                                cli/render/render_args.cpp)
   target_link_libraries(rotavg-render PRIVATE rotavg::render_osmesa rotavg::render rotavg_cli)
+
+  # Installed off PATH, in ../libexec/rotavg (render_launcher.cpp looks there),
+  # beside its private shared library, which it finds through $ORIGIN.
+  set(ROTAVG_LIBEXEC_DIR ${CMAKE_INSTALL_LIBEXECDIR}/rotavg)
+  set_target_properties(rotavg-render PROPERTIES INSTALL_RPATH "$ORIGIN")
+  install(TARGETS rotavg-render rotavg_render_osmesa
+          RUNTIME DESTINATION ${ROTAVG_LIBEXEC_DIR} COMPONENT Runtime
+          LIBRARY DESTINATION ${ROTAVG_LIBEXEC_DIR} COMPONENT Runtime NAMELINK_SKIP)
 endif()
+install(TARGETS rotavg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
 if(ROTAVG_RENDER AND ROTAVG_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
 endif()

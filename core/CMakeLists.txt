@@ -14,13 +14,24 @@ add_library(rotavg_core STATIC
     src/methods/riemannian_log.cpp src/methods/riemannian_rotvec.cpp src/methods/rotvec_sum.cpp
     src/methods/shared_work.cpp src/methods/spread.cpp)
 add_library(rotavg::core ALIAS rotavg_core)
-target_include_directories(rotavg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(rotavg_core
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# fast_float is header-only and used in src/ alone: an installed static library
+# needs nothing of it, so its users need not find it.
 target_link_libraries(rotavg_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                                  PRIVATE OpenMP::OpenMP_CXX FastFloat::fast_float)
+                                  PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:FastFloat::fast_float>)
 target_compile_definitions(rotavg_core PUBLIC ROTAVG_VERSION="${PROJECT_VERSION}")
-set_target_properties(rotavg_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(rotavg_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
 # No fused multiply-add unless the source asks for one: the AVX2 and baseline
 # builds of the kernels (methods/kernel_choice.hpp) then give the same bits,
 # and so do compilers that contract differently.
 target_compile_options(rotavg_core PRIVATE -ffp-contract=off)
+
+# Installed as rotavg::core (packaging/ writes the package files around the
+# export): the library and its headers, the Development component.
+install(TARGETS rotavg_core EXPORT rotavgTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/rotavg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT Development)

@@ -28,8 +28,5 @@ target_link_libraries(rotavg_widgets
     PUBLIC rotavg::core rotavg::render Qt6::Widgets Qt6::OpenGLWidgets
            VTK::RenderingOpenGL2 VTK::RenderingUI VTK::InteractionStyle
     PRIVATE Qt6::Concurrent)
-# Sample data sets are read from the source tree (or ROTAVG_DATA_DIR at run time).
-target_compile_definitions(rotavg_widgets PRIVATE
-    ROTAVG_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets")
 vtk_module_autoinit(TARGETS rotavg_widgets
     MODULES VTK::RenderingOpenGL2 VTK::RenderingUI VTK::InteractionStyle)

@@ -1,7 +1,8 @@
-// `rotavg-gui [FILE] [--format F] [--degrees] [--weights COL] [--screenshot PNG]
-// [--export-results OUT]`: the desktop application. With --screenshot it opens
-// FILE, waits for the first complete frame, saves the whole window and exits 0
-// (README pictures and CI); with --export-results it writes the results file.
+// `rotavg-gui [FILE | --sample NAME] [--format F] [--degrees] [--weights COL]
+// [--screenshot PNG] [--export-results OUT]`: the desktop application. With
+// --screenshot it opens FILE, waits for the first complete frame, saves the
+// whole window and exits 0 (README pictures and CI); with --export-results it
+// writes the results file.
 #include <QApplication>
 #include <QBuffer>
 #include <QCommandLineParser>
@@ -21,6 +22,7 @@
 #include "rotavg/render/scene.hpp"
 #include "rotavg/widgets/main_window.hpp"
 #include "rotavg/widgets/results_export.hpp"
+#include "rotavg/widgets/samples.hpp"
 #include "rotavg/widgets/scene_view.hpp"
 #include "rotavg/widgets/vtk_view.hpp"
 
@@ -35,6 +37,12 @@ double ms_since_start() {
 bool have_display() {
   return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY") ||
          qEnvironmentVariableIsSet("QT_QPA_PLATFORM");
+}
+
+QString sample_names() {
+  QStringList names;
+  for (const auto& s : rotavg::widgets::bundled_samples()) names << s.name;
+  return names.join(", ");
 }
 
 // The command line's options: one definition for the display-less --help and
@@ -62,6 +70,10 @@ struct GuiOptions {
   QCommandLineOption select{"select", "Select sample INDEX (0-based) once loaded.", "INDEX"};
   QCommandLineOption no_settings{"no-settings",
                                  "Start with default layout and options; save nothing."};
+  QCommandLineOption sample{"sample",
+                            "Open the bundled sample NAME (" + sample_names() +
+                                ") instead of a FILE, as File > Open Sample does.",
+                            "NAME"};
 
   void add_to(QCommandLineParser& cli) const {
     cli.setApplicationDescription(
@@ -71,8 +83,8 @@ struct GuiOptions {
     cli.addHelpOption();
     cli.addVersionOption();
     cli.addPositionalArgument("FILE", "Rotations to open (CSV/TSV/text, as `rotavg average`).");
-    cli.addOptions({format, degrees, weights, screenshot, export_results, size, view, select,
-                    timing, no_settings});
+    cli.addOptions({format, degrees, weights, sample, screenshot, export_results, size, view,
+                    select, timing, no_settings});
   }
 };
 
@@ -127,10 +139,22 @@ int main(int argc, char** argv) {
   const auto& select = opt.select;
   const auto& no_settings = opt.no_settings;
 
-  const QStringList files = cli.positionalArguments();
+  QStringList files = cli.positionalArguments();
   if (files.size() > 1) {
     std::fprintf(stderr, "rotavg-gui: give at most one FILE\n");
     return 2;
+  }
+  if (cli.isSet(opt.sample)) {
+    const QString name = cli.value(opt.sample);
+    const auto& samples = rotavg::widgets::bundled_samples();
+    const bool known_sample =
+        std::any_of(samples.begin(), samples.end(), [&](const auto& s) { return s.name == name; });
+    if (!files.isEmpty() || !known_sample) {
+      std::fprintf(stderr, "rotavg-gui: --sample takes one of %s, and no FILE\n",
+                   qPrintable(sample_names()));
+      return 2;
+    }
+    files << rotavg::widgets::sample_path(name);
   }
   rotavg::io::ReadOptions options;
   options.format = cli.value(format).toStdString();

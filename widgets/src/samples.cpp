@@ -24,10 +24,11 @@ const std::vector<BundledSample>& bundled_samples() {
 }
 
 QString sample_path(const QString& name) {
+  // Relative to the executable only, so that an installed copy depends on no
+  // build or source tree (the tests point ROTAVG_DATA_DIR at resources/).
   QStringList dirs;
   if (qEnvironmentVariableIsSet("ROTAVG_DATA_DIR")) dirs << qEnvironmentVariable("ROTAVG_DATA_DIR");
-  const QString app_dir = QCoreApplication::applicationDirPath();
-  dirs << app_dir + "/../share/rotavg/datasets" << QStringLiteral(ROTAVG_SOURCE_DATA_DIR);
+  dirs << QCoreApplication::applicationDirPath() + "/../share/rotavg/datasets";
   for (const QString& d : dirs) {
     const QString p = QDir(d).filePath(name + ".csv");
     if (QFileInfo::exists(p)) return QDir::cleanPath(p);

@@ -18,8 +18,9 @@ struct BundledSample {
 
 const std::vector<BundledSample>& bundled_samples();
 
-// Path of a bundled sample: from ROTAVG_DATA_DIR, the installed share folder
-// or the source tree; else generated into the cache directory.
+// Path of a bundled sample: from ROTAVG_DATA_DIR or the installed share folder
+// (../share/rotavg/datasets from the executable); else generated into the
+// cache directory.
 QString sample_path(const QString& name);
 
 // File > Open Sample: one entry per bundled sample.

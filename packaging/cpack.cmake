@@ -1,0 +1,35 @@
+# `cpack -G DEB` in the build folder: rotavg_VERSION_ARCH.deb (the programs,
+# data, menu entry, man pages, completion) and rotavg-dev_VERSION_ARCH.deb
+# (rotavg::core for find_package). Install with `apt install ./rotavg_*.deb`.
+set(CPACK_PACKAGE_NAME rotavg)
+set(CPACK_PACKAGE_VENDOR "rotavg")
+set(CPACK_PACKAGE_CONTACT "rotavg maintainers <maintainers@rotavg.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "average of a set of 3D rotations, by every method")
+set(CPACK_PACKAGE_DESCRIPTION
+    "rotavg computes the average of a set of 3D rotations by every method of Sharf, Wolf and "
+    "Rubin (2010) and shows the data and the averages in an interactive 3D view.")
+string(JOIN "" CPACK_PACKAGE_DESCRIPTION ${CPACK_PACKAGE_DESCRIPTION})
+set(CPACK_GENERATOR DEB)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_COMPONENTS_ALL Runtime Development)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME rotavg)
+# The shared libraries the programs link, as Debian packages (dpkg-shlibdeps),
+# and what they load at run time, which no link line shows: Qt's X11 platform
+# plugin, Mesa's GL drivers, and a font for the window's text.
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "qt6-qpa-plugins, libgl1-mesa-dri, fonts-dejavu-core")
+
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME rotavg-dev)
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
+# rotavg::core's headers use Eigen and nlohmann-json; its archive needs OpenMP
+# (the compiler's libgomp).
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3)")
+set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
+set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
+    "The averaging library rotavg::core (static, Eigen only) for find_package(rotavg).")
+
+include(CPack)
