@@ -10,6 +10,7 @@ packages=(
   xvfb xauth
   clang libclang-rt-14-dev ccache
   python3-numpy python3-scipy
+  dpkg-dev file man-db desktop-file-utils  # cpack -G DEB and tools/check-install.sh
 )
 missing=()
 for p in "${packages[@]}"; do

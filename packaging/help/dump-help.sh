@@ -8,9 +8,11 @@ program=$1
 name=$2
 
 # Without a display: rotavg-gui answers --help without one, and a display
-# from the build's environment must not start a window.
+# from the build's environment must not start a window. In a sanitized build,
+# no leak report at exit.
 help_of() {
-  env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$program" "$@" --help
+  env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=0}" \
+    "$program" "$@" --help
 }
 
 # The names listed under "Subcommands:" (CLI11's heading).

@@ -22,17 +22,13 @@ target_compile_definitions(rotavg_widgets_tests PRIVATE
     ROTAVG_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
 target_include_directories(rotavg_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
 add_dependencies(rotavg_widgets_tests rotavg rotavg-render)  # `rotavg render` execs rotavg-render
-# The bundled samples (File > Open Sample) from the source tree: the library
-# itself looks for them only where an install puts them.
-set(ROTAVG_TEST_SAMPLES ${PROJECT_SOURCE_DIR}/resources/datasets)
 # Every test (and the discovery run) goes through the display wrapper.
 set_target_properties(rotavg_widgets_tests PROPERTIES
     CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh)
 gtest_discover_tests(rotavg_widgets_tests
     TEST_PREFIX "widgets."
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx;ROTAVG_DATA_DIR=${ROTAVG_TEST_SAMPLES}"
-               TIMEOUT 300 LABELS gui)
+    PROPERTIES ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx" TIMEOUT 300 LABELS gui)
 # The view and picking tests again at device pixel ratios 2 and 1.5 (a
 # fractional ratio rounds framebuffer sizes and click positions).
 foreach(dpr 2 1.5)
@@ -42,7 +38,7 @@ foreach(dpr 2 1.5)
                    $<TARGET_FILE:rotavg_widgets_tests>
                    --gtest_filter=View.*:Window.ClickingAPointSelectsThatSample)
   set_tests_properties(widgets.Dpr${tag}.ViewAndPicking PROPERTIES
-      ENVIRONMENT "QT_SCALE_FACTOR=${dpr};ROTAVG_EXPECT_DPR=${dpr};QT_XCB_GL_INTEGRATION=xcb_glx;ROTAVG_DATA_DIR=${ROTAVG_TEST_SAMPLES}"
+      ENVIRONMENT "QT_SCALE_FACTOR=${dpr};ROTAVG_EXPECT_DPR=${dpr};QT_XCB_GL_INTEGRATION=xcb_glx"
       TIMEOUT 300 LABELS gui)
 endforeach()
 

@@ -19,6 +19,11 @@ class QtEnvironment : public ::testing::Environment {
     if (qEnvironmentVariableIsEmpty("QT_XCB_GL_INTEGRATION")) {
       qputenv("QT_XCB_GL_INTEGRATION", "xcb_glx");
     }
+    // File > Open Sample's files from the source tree: the library looks for
+    // them only where an install puts them (../share/rotavg/datasets).
+    if (!qEnvironmentVariableIsSet("ROTAVG_DATA_DIR")) {
+      qputenv("ROTAVG_DATA_DIR", ROTAVG_TEST_DATA_DIR);
+    }
     QSurfaceFormat::setDefaultFormat(rotavg::widgets::VtkView::default_format());
     // Settings and caches of the tests stay out of the user's.
     QStandardPaths::setTestModeEnabled(true);
