@@ -59,8 +59,10 @@ if(TARGET rotavg-gui)
   set(pngs ${sizes})
   list(TRANSFORM pngs REPLACE "(.+)" "${icons}/\\1x\\1/apps/rotavg.png")
   add_custom_command(OUTPUT ${pngs}
-      COMMAND rotavg_scale_icon ${PROJECT_SOURCE_DIR}/resources/icons/rotavg.png ${icons} rotavg
-              ${sizes}
+      # (In a sanitized build, Qt's allocations left at exit are no error.)
+      COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+              $<TARGET_FILE:rotavg_scale_icon> ${PROJECT_SOURCE_DIR}/resources/icons/rotavg.png
+              ${icons} rotavg ${sizes}
       DEPENDS rotavg_scale_icon ${PROJECT_SOURCE_DIR}/resources/icons/rotavg.png
       COMMENT "rotavg's icon at ${sizes} pixels" VERBATIM)
   add_custom_target(rotavg_icons ALL DEPENDS ${pngs})

@@ -9,28 +9,34 @@ docs=$1
 failures=0
 fail() { echo "check-docs: $*" >&2; failures=$((failures + 1)); }
 
-# Offers of the completion for the words "$@" (the last one being completed).
+# Whether the completion offers $1 for the words "${@:2}" (the last one being
+# completed). Builtins only, here and below: a fork per option adds up.
 offers() {
+  local want=$1 w
+  shift
   COMP_WORDS=("$@")
   COMP_CWORD=$(($# - 1))
   COMPREPLY=()
   "$fn"
-  printf '%s\n' "${COMPREPLY[@]}"
+  for w in "${COMPREPLY[@]}"; do [[ $w == "$want" ]] && return 0; done
+  return 1
 }
 
 checked=0
+warnings=$(mktemp)
+trap 'rm -f "$warnings"' EXIT
 for help in "$docs"/*.help; do
   name=$(basename "$help" .help)
   fn=_${name//[^A-Za-z0-9_]/_}
-  page=$(LC_ALL=C.UTF-8 MANWIDTH=200 man --warnings -l "$docs/$name.1" 2>"$docs/$name.man-warnings" | col -b)
-  [ -s "$docs/$name.man-warnings" ] && fail "$name.1: $(cat "$docs/$name.man-warnings")"
+  page=$(LC_ALL=C.UTF-8 MANWIDTH=200 man --warnings -l "$docs/$name.1" 2>"$warnings" | col -b)
+  if [ -s "$warnings" ]; then fail "$name.1: $(cat "$warnings")"; fi
   # shellcheck disable=SC1090
   source "$docs/$name.bash"
   cmd=()
   while IFS= read -r line; do
     if [[ $line == "@@ "* ]]; then
       read -ra cmd <<<"${line#@@ }"
-      grep -F -- "${cmd[*]}" <<<"$page" >/dev/null || fail "$name.1 lacks '${cmd[*]}'"
+      [[ $page == *"${cmd[*]}"* ]] || fail "$name.1 lacks '${cmd[*]}'"
       section=
       continue
     fi
@@ -39,16 +45,18 @@ for help in "$docs"/*.help; do
     if [[ $line =~ ^\ \ -[^\ ] ]]; then
       spellings=${line#  }
       spellings=${spellings%%  *}
-      for flag in $(grep -oE '(^|[ ,])--?[A-Za-z0-9][-A-Za-z0-9]*' <<<"$spellings" | tr -d ' ,'); do
+      read -ra words <<<"${spellings//,/ }"
+      for flag in "${words[@]}"; do
+        [[ $flag =~ ^--?[A-Za-z0-9][-A-Za-z0-9]*$ ]] || continue
         checked=$((checked + 1))
-        grep -F -- "$flag" <<<"$page" >/dev/null || fail "$name.1 lacks ${cmd[*]} $flag"
-        offers "${cmd[@]}" "${flag:0:2}" | grep -xF -- "$flag" >/dev/null ||
+        [[ $page == *"$flag"* ]] || fail "$name.1 lacks ${cmd[*]} $flag"
+        offers "$flag" "${cmd[@]}" "${flag:0:2}" ||
           fail "completion of '${cmd[*]} ${flag:0:2}' lacks $flag"
       done
     elif [[ $section == Subcommands: && $line =~ ^\ \ ([a-z][-a-z0-9]*) ]]; then
       sub=${BASH_REMATCH[1]}
       checked=$((checked + 1))
-      offers "${cmd[@]}" "" | grep -xF -- "$sub" >/dev/null || fail "completion of '${cmd[*]}' lacks $sub"
+      offers "$sub" "${cmd[@]}" "" || fail "completion of '${cmd[*]}' lacks $sub"
     fi
   done <"$help"
 done
