@@ -64,7 +64,7 @@ if(TARGET rotavg-gui)
               $<TARGET_FILE:rotavg_scale_icon> ${PROJECT_SOURCE_DIR}/resources/icons/rotavg.png
               ${icons} rotavg ${sizes}
       DEPENDS rotavg_scale_icon ${PROJECT_SOURCE_DIR}/resources/icons/rotavg.png
-      COMMENT "rotavg's icon at ${sizes} pixels" VERBATIM)
+      COMMENT "rotavg's icon at the sizes menus use" VERBATIM)
   add_custom_target(rotavg_icons ALL DEPENDS ${pngs})
   install(DIRECTORY ${icons}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor COMPONENT Runtime)
   install(FILES rotavg.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications
