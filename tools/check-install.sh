@@ -42,6 +42,8 @@ if found=$(grep -rlF -e "$build" -e "$root" "$scratch/root" "$scratch/prefix"); 
   fail "these name $root: $found"
 fi
 
+[ ! -e "$build.check-install-aside" ] ||
+  fail "$build.check-install-aside is left from an interrupted run: move it back to $build"
 aside=$build.check-install-aside
 mv "$build" "$aside"
 step "installed programs, with $build moved aside"
