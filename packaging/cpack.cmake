@@ -21,12 +21,14 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME rotavg)
 # and what they load at run time, which no link line shows: Qt's X11 platform
 # plugin, Mesa's GL drivers, and a font for the window's text.
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "qt6-qpa-plugins, libgl1-mesa-dri, fonts-dejavu-core")
+if(TARGET rotavg-gui)
+  set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "qt6-qpa-plugins, libgl1-mesa-dri, fonts-dejavu-core")
+endif()
 
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME rotavg-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
-# rotavg::core's headers use Eigen and nlohmann-json; its archive needs OpenMP
-# (the compiler's libgomp).
+# rotavg::core's headers use Eigen and nlohmann-json; its archive needs OpenMP,
+# which the compiler brings (libgomp).
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3)")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
