@@ -16,73 +16,18 @@
 #include <QTimer>
 #include <functional>
 
+#include "dialog_driver.hpp"
 #include "gui_test_util.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/render/image_compare.hpp"
 
 using namespace rotavg;
+using test::action;
+using test::choose_file;
+using test::on_modal_dialogs;
+using test::reject;
 
 namespace {
-
-QAction* action(widgets::MainWindow& w, const QString& text) {
-  for (QAction* a : w.findChildren<QAction*>())
-    if (a->text() == text) return a;
-  return nullptr;
-}
-
-// Runs `steps` one after the other, each on the next modal dialog that
-// appears (not the one the previous step handled), polling every 20 ms.
-void on_modal_dialogs(std::vector<std::function<void(QWidget*)>> steps) {
-  auto remaining = std::make_shared<std::vector<std::function<void(QWidget*)>>>(std::move(steps));
-  auto last = std::make_shared<QWidget*>(nullptr);
-  auto* timer = new QTimer(qApp);
-  QObject::connect(timer, &QTimer::timeout, [timer, remaining, last] {
-    QWidget* modal = QApplication::activeModalWidget();
-    if (!modal || modal == *last || !modal->isVisible()) return;
-    *last = modal;
-    auto step = remaining->front();
-    remaining->erase(remaining->begin());
-    if (remaining->empty()) {
-      timer->stop();
-      timer->deleteLater();
-    }
-    step(modal);
-  });
-  timer->start(20);
-}
-
-// Types `path` into the file dialog's name field and accepts, as a user
-// would. The dialog applies its own initial selection a moment after it
-// appears (later on a bigger screen), which can swallow an early choice: so
-// this waits a little, and tries again while the dialog stays open.
-void type_and_accept(QFileDialog* dlg, const QString& path, int tries_left) {
-  if (!dlg->isVisible()) return;
-  if (auto* name = dlg->findChild<QLineEdit*>("fileNameEdit"))
-    name->setText(path);
-  else
-    dlg->selectFile(path);
-  static_cast<QDialog*>(dlg)->accept();  // public in QDialog, virtual
-  if (tries_left > 0)
-    QTimer::singleShot(100, dlg, [=] { type_and_accept(dlg, path, tries_left - 1); });
-}
-
-std::function<void(QWidget*)> choose_file(const QString& path) {
-  return [path](QWidget* modal) {
-    auto* dlg = qobject_cast<QFileDialog*>(modal);
-    if (!dlg) {  // close it anyway: a dialog left open would hang the test
-      ADD_FAILURE() << "expected a file dialog, got " << modal->metaObject()->className();
-      if (auto* other = qobject_cast<QDialog*>(modal)) other->reject();
-      return;
-    }
-    QTimer::singleShot(150, dlg, [=] { type_and_accept(dlg, path, 30); });
-  };
-}
-
-std::function<void(QWidget*)> reject() {
-  return [](QWidget* modal) {
-    if (auto* dlg = qobject_cast<QDialog*>(modal)) dlg->reject();
-  };
-}
 
 TEST(Dialogs, FileOpenLoadsTheChosenFile) {
   auto w = test::make_window();
@@ -126,7 +71,8 @@ TEST(Dialogs, ExportFigureAsksForFileThenSize) {
                       }
                       qobject_cast<QDialog*>(modal)->accept();
                     }});
-  action(*w, "Export &Figure…")->trigger();
+  action(*w, "Export &Figure…")->trigger();  // returns once drawing has started
+  ASSERT_TRUE(test::wait_for_figure_export(*w));
   ASSERT_TRUE(QFileInfo::exists(path + ".png"));
   const render::Image im = render::read_png((path + ".png").toStdString());
   EXPECT_EQ(im.width, 320);

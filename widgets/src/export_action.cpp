@@ -5,6 +5,9 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QSettings>
+#include <memory>
+
+#include "rotavg/widgets/file_dialogs.hpp"
 
 namespace rotavg::widgets {
 
@@ -14,7 +17,7 @@ ExportAction::ExportAction(const QString& title, QWidget* window)
     if (data_)
       run();
     else
-      emit failed(title_, tr("Open a data set first."));
+      emit failed(title_, tr("Open a data set first."), QString());
   });
 }
 
@@ -23,11 +26,14 @@ QString ExportAction::ask_save_path(const QString& dialog_title, const QString& 
   QStringList texts;
   for (const SaveFilter& f : filters) texts << f.description + " (*." + f.suffix + ")";
   QSettings s;
-  QString selected;
-  QString path = QFileDialog::getSaveFileName(
-      window_, dialog_title,
-      QDir(s.value("last_export_dir", QDir::homePath()).toString()).filePath(file_name),
-      texts.join(";;"), &selected);
+  std::unique_ptr<QFileDialog> dlg(make_file_dialog(
+      window_, dialog_title, s.value("last_export_dir", QDir::homePath()).toString()));
+  dlg->setAcceptMode(QFileDialog::AcceptSave);
+  dlg->setNameFilters(texts);
+  dlg->selectFile(file_name);
+  if (dlg->exec() != QDialog::Accepted || dlg->selectedFiles().isEmpty()) return {};
+  QString path = dlg->selectedFiles().first();
+  const QString selected = dlg->selectedNameFilter();
   if (path.isEmpty()) return {};
   s.setValue("last_export_dir", QFileInfo(path).path());
   if (QFileInfo(path).suffix().isEmpty() && !filters.empty()) {
@@ -35,6 +41,11 @@ QString ExportAction::ask_save_path(const QString& dialog_title, const QString& 
     path += "." + filters[std::size_t(k >= 0 ? k : 0)].suffix;
   }
   return path;
+}
+
+void ExportAction::report_failure(const QString& path, QString reason) {
+  if (reason.startsWith(path + ": ")) reason = reason.mid(path.size() + 2);
+  emit failed(title_, tr("Could not write %1.").arg(path), reason);
 }
 
 QString ExportAction::data_base_name() const {

@@ -13,7 +13,9 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QVBoxLayout>
+#include <memory>
 
+#include "rotavg/widgets/file_dialogs.hpp"
 #include "rotavg/widgets/loader.hpp"
 
 namespace rotavg::widgets {
@@ -48,10 +50,13 @@ std::optional<std::pair<QString, io::ReadOptions>> FormatDialog::ask_open_file(Q
   }
   filters << tr("All files (*)");
   QSettings s;
-  QString selected = filters.first();
-  const QString path = QFileDialog::getOpenFileName(
-      parent, tr("Open rotations"), s.value("last_dir", QDir::homePath()).toString(),
-      filters.join(";;"), &selected);
+  std::unique_ptr<QFileDialog> dlg(make_file_dialog(
+      parent, tr("Open rotations"), s.value("last_dir", QDir::homePath()).toString()));
+  dlg->setFileMode(QFileDialog::ExistingFile);
+  dlg->setNameFilters(filters);
+  if (dlg->exec() != QDialog::Accepted || dlg->selectedFiles().isEmpty()) return std::nullopt;
+  const QString path = dlg->selectedFiles().first();
+  const QString selected = dlg->selectedNameFilter();
   if (path.isEmpty()) return std::nullopt;
   s.setValue("last_dir", QFileInfo(path).path());
   io::ReadOptions o;

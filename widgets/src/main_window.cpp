@@ -71,7 +71,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(data_panel_, &DataPanel::format_requested, this, &MainWindow::on_change_format);
   for (ExportAction* e : exports()) {
     connect(e, &ExportAction::done, status_text_, &QLabel::setText);
-    connect(e, &ExportAction::failed, this, &MainWindow::show_error);
+    // An export's failure replaces any older status; the data set is not its concern.
+    connect(e, &ExportAction::failed, this,
+            [this](const QString& title, const QString& message, const QString& reason) {
+              status_text_->setText(message);
+              show_error(title, message, reason);
+            });
   }
 
   resize(1500, 950);
@@ -195,7 +200,8 @@ void MainWindow::wire_load_job() {
     status_text_->setText(
         data_ ? tr("Could not open %1; the previous data set is still loaded.").arg(name)
               : tr("Could not open %1.").arg(name));
-    show_error(tr("Cannot open %1").arg(name), message);
+    show_error(tr("Cannot open %1").arg(name), message,
+               data_ ? tr("The previous data set is still loaded.") : QString());
     emit load_failed(message);
   });
   connect(job_, &LoadJob::format_needed, this,
@@ -266,10 +272,11 @@ void MainWindow::update_scene_options() {
   }
 }
 
-void MainWindow::show_error(const QString& title, const QString& message) {
+void MainWindow::show_error(const QString& title, const QString& message,
+                            const QString& informative) {
   if (error_box_) error_box_->close();
   error_box_ = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, this);
-  error_box_->setInformativeText(data_ ? tr("The previous data set is still loaded.") : QString());
+  error_box_->setInformativeText(informative);
   error_box_->setAttribute(Qt::WA_DeleteOnClose);
   error_box_->open();  // window-modal, does not block the event loop
 }

@@ -27,7 +27,7 @@ void ResultsExport::run() {
     export_to(path);
     emit done(tr("Results written to %1.").arg(path));
   } catch (const std::exception& e) {
-    emit failed(title(), QString::fromStdString(e.what()));
+    report_failure(path, QString::fromStdString(e.what()));
   }
 }
 

@@ -107,6 +107,24 @@ Camera parse_camera(const std::string& text) {
   return {Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5]), Vec3(v[6], v[7], v[8])};
 }
 
+Lens parse_lens(const std::string& text) {
+  const auto colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  Lens lens;
+  lens.parallel = kind == "parallel";
+  char* end = nullptr;
+  const char* number = colon == std::string::npos ? "" : text.c_str() + colon + 1;
+  lens.value = std::strtod(number, &end);
+  const bool read = end != number && *end == '\0' && std::isfinite(lens.value);
+  const bool valid =
+      lens.parallel ? lens.value > 0 && lens.value <= 1e6 : lens.value > 0 && lens.value < 180;
+  if ((kind != "perspective" && !lens.parallel) || !read || !valid)
+    throw std::invalid_argument(
+        "--lens " + text +
+        ": expected perspective:DEG (0 < DEG < 180) or parallel:H (0 < H <= 1e6)");
+  return lens;
+}
+
 void check_output(const std::string& path) {
   try {
     io::check_output_path(path);

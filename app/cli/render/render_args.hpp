@@ -27,6 +27,15 @@ struct Camera {
 };
 Camera parse_camera(const std::string& text);  // nine comma-separated numbers
 
+// --lens, how --camera projects: perspective:DEG (the vertical view angle,
+// above 0 and below 180) or parallel:H (the half-height of the view, in the
+// figure's units, above 0 and at most 1e6).
+struct Lens {
+  bool parallel = false;
+  double value = 30;
+};
+Lens parse_lens(const std::string& text);
+
 // OUT must be something io::OutputFile writes: a file in an existing,
 // writable directory, a link to one, a FIFO or a character device.
 void check_output(const std::string& path);

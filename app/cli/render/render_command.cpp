@@ -1,6 +1,8 @@
 // `rotavg render`: the figure of a data set and its averages, headless
 // (OSMesa) or through an off-screen X window, as PNG, SVG, PDF or EPS.
 #include <unistd.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -37,6 +39,7 @@ struct RenderOptions {
   std::string methods = "all";
   std::string view = "iso";
   std::string camera;
+  std::string lens;
   std::string title;
   std::string backend = "osmesa";
   std::vector<DisplayArg> display;  // one per display option, in the table's order
@@ -82,7 +85,7 @@ std::vector<const render::DisplayOption*> apply_display_args(const RenderOptions
   return automatic;
 }
 
-void run(const RenderOptions& opt, bool title_given, bool camera_given) {
+void run(const RenderOptions& opt, bool title_given, bool camera_given, bool lens_given) {
   // Everything that can be checked without the data is checked first.
   const render_args::Figure figure = render_args::figure_format(opt.formats, opt.output);
   InputOptions input = opt.input;
@@ -97,6 +100,11 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
       named("--backend", opt.backend, [&] { return render::parse_backend(opt.backend); });
   std::optional<render_args::Camera> camera;
   if (camera_given) camera = render_args::parse_camera(opt.camera);
+  std::optional<render_args::Lens> lens;
+  if (lens_given) {
+    if (!camera) throw UsageError("--lens " + opt.lens + ": needs --camera");
+    lens = render_args::parse_lens(opt.lens);
+  }
   render::Scene scene;
   scene.set_options(scene_options);  // validates point size and axis length
   try {
@@ -106,6 +114,14 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
       scene.apply_view(opt.view);
   } catch (const std::invalid_argument& e) {
     throw UsageError((camera ? "--camera " + opt.camera : "--view " + opt.view) + ": " + e.what());
+  }
+  if (lens) {  // after set_camera, which makes the camera a perspective one
+    vtkCamera* c = scene.renderer()->GetActiveCamera();
+    c->SetParallelProjection(lens->parallel);
+    if (lens->parallel)
+      c->SetParallelScale(lens->value);
+    else
+      c->SetViewAngle(lens->value);
   }
   // "-": standard output, written in place like any FIFO or device.
   const std::string output = opt.output == "-" ? std::string("/dev/stdout") : opt.output;
@@ -208,6 +224,11 @@ void add_render_command(CLI::App& app) {
                       "Explicit camera px,py,pz,fx,fy,fz,ux,uy,uz (position, focal point, up); "
                       "overrides --view")
           ->type_name("P,F,U");
+  auto* lens = cmd->add_option("--lens", opt->lens,
+                               "With --camera: perspective:DEG, the vertical view angle "
+                               "(default 30), or parallel:H, a parallel projection H high "
+                               "from the centre (the GUI's exports give it)")
+                   ->type_name("KIND:N");
   auto* title = cmd->add_option("--title", opt->title,
                                 "Figure title, UTF-8 (default: the file name; '' for none)");
   cmd->add_option("--backend", opt->backend,
@@ -218,9 +239,9 @@ void add_render_command(CLI::App& app) {
       "Points are rotation vectors phi = angle * axis (|phi| <= pi). Near |phi| = pi, phi and\n"
       "-phi (2 pi - |phi|)/|phi| are the same rotation: such samples sit on the antipodal\n"
       "shell and are drawn where their phi is. Bad input or options: exit 2, no file written.");
-  cmd->callback([opt, title, camera]() {
+  cmd->callback([opt, title, camera, lens]() {
     try {
-      run(*opt, title->count() > 0, camera->count() > 0);
+      run(*opt, title->count() > 0, camera->count() > 0, lens->count() > 0);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

@@ -28,7 +28,8 @@ class ExportAction : public QObject {
 
  signals:
   void done(const QString& status);
-  void failed(const QString& title, const QString& message);
+  // `message` says what failed ("Could not write PATH."), `reason` why.
+  void failed(const QString& title, const QString& message, const QString& reason);
 
  protected:
   // `title` names the errors (e.g. "Export Figure"); `window` parents the dialogs.
@@ -42,6 +43,9 @@ class ExportAction : public QObject {
   // The base name of the data set's file (for the suggested file name).
   QString data_base_name() const;
   const QString& title() const { return title_; }
+  // Emits failed() for `path`, with `reason` (an exception's text; the path
+  // it starts with is not repeated).
+  void report_failure(const QString& path, QString reason);
   // Triggered with a data set loaded: ask, write, emit done or failed.
   virtual void run() = 0;
 

@@ -1,0 +1,226 @@
+// Export Figure and Export Results as a user meets them: a failure says what
+// failed and why (and nothing about the data set), a vector figure of very
+// many points is questioned first, and a running export leaves the window
+// responsive and can be cancelled, leaving no file behind.
+#include <gtest/gtest.h>
+
+#include <QAbstractButton>
+#include <QAction>
+#include <QApplication>
+#include <QDialog>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTest>
+#include <QTimer>
+#include <algorithm>
+
+#include "dialog_driver.hpp"
+#include "gui_test_util.hpp"
+#include "rotavg/core/generators.hpp"
+#include "rotavg/core/io/write_rotations.hpp"
+#include "rotavg/widgets/figure_job.hpp"
+
+using namespace rotavg;
+using test::action;
+using test::choose_file;
+using test::on_modal_dialogs;
+
+namespace {
+
+QString status_text(widgets::MainWindow& w) {
+  QStringList texts;
+  for (QLabel* l : w.statusBar()->findChildren<QLabel*>()) texts << l->text();
+  return texts.join(" | ");
+}
+
+// A step: the next modal dialog must be the window's error box (shown
+// window-modal, not blocking); keeps its text and closes it.
+std::function<void(QWidget*)> take_error(QString* text) {
+  return [text](QWidget* modal) {
+    auto* box = qobject_cast<QMessageBox*>(modal);
+    if (box && box->icon() == QMessageBox::Critical) {
+      *text = box->text() + "\n" + box->informativeText();
+      box->close();
+      return;
+    }
+    ADD_FAILURE() << "expected the error box, got " << modal->metaObject()->className();
+    if (auto* dlg = qobject_cast<QDialog*>(modal)) dlg->reject();
+  };
+}
+
+// Lets the event loop run until `text` is set (or 5 s).
+void wait_for(const QString& text) {
+  for (int i = 0; i < 250 && text.isEmpty(); ++i) QTest::qWait(20);
+}
+
+std::function<void(QWidget*)> accept_size(int width, int height) {
+  return [=](QWidget* modal) {
+    const auto spins = modal->findChildren<QSpinBox*>();
+    if (spins.size() == 2) {
+      spins[0]->setValue(width);
+      spins[1]->setValue(height);
+    } else {
+      ADD_FAILURE() << "expected the figure size dialog, got " << modal->metaObject()->className();
+    }
+    if (auto* dlg = qobject_cast<QDialog*>(modal)) dlg->accept();
+  };
+}
+
+// A step on the large-vector warning: clicks the button with this text.
+std::function<void(QWidget*)> answer_warning(const QString& button, bool* seen) {
+  return [=](QWidget* modal) {
+    auto* box = qobject_cast<QMessageBox*>(modal);
+    if (!box || box->objectName() != "large_vector_warning") {
+      ADD_FAILURE() << "expected the large-vector warning, got "
+                    << modal->metaObject()->className();
+      if (auto* dlg = qobject_cast<QDialog*>(modal)) dlg->reject();
+      return;
+    }
+    *seen = true;
+    for (QAbstractButton* b : box->buttons())
+      if (b->text() == button) return b->click();
+    ADD_FAILURE() << "no button " << button.toStdString();
+    box->reject();
+  };
+}
+
+// 2·10^5 samples of the paper's case 2, written once for the test program.
+QString large_set() {
+  const QString path = test::temp_path("case2-200k.csv");
+  if (!QFileInfo::exists(path)) {
+    Case2Options o;
+    o.count = 200000;
+    io::write_rotations_file(path.toStdString(), generate_case2(o), "quat-wxyz", "");
+  }
+  return path;
+}
+
+// The entries of `dir` whose names contain `part`.
+QStringList entries_with(const QString& dir, const QString& part) {
+  return QDir(dir)
+      .entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot)
+      .filter(part);
+}
+
+TEST(Export, FailedFigureExportNamesTheFileAndTheReasonOnly) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+  // First a figure that is written: its status line must not outlive a failure.
+  const QString good = test::temp_path("export-good.png");
+  QFile::remove(good);
+  on_modal_dialogs({choose_file(good), accept_size(320, 240)});
+  action(*w, "Export &Figure…")->trigger();
+  ASSERT_TRUE(test::wait_for_figure_export(*w));
+  ASSERT_TRUE(QFileInfo::exists(good));
+  ASSERT_TRUE(status_text(*w).contains("export-good.png")) << status_text(*w).toStdString();
+
+  // A path under a regular file: no permission bits involved (tests run as root).
+  const QString bad = good + "/figure.png";
+  QString error;
+  // No size dialog: the path is refused at once.
+  on_modal_dialogs({choose_file(bad), take_error(&error)});
+  action(*w, "Export &Figure…")->trigger();
+  wait_for(error);
+  EXPECT_TRUE(error.contains(bad)) << error.toStdString();
+  EXPECT_TRUE(error.contains("not a directory", Qt::CaseInsensitive)) << error.toStdString();
+  EXPECT_FALSE(error.contains("data set")) << error.toStdString();
+  const QString status = status_text(*w);
+  EXPECT_TRUE(status.contains(bad)) << status.toStdString();
+  EXPECT_FALSE(status.contains("written")) << status.toStdString();
+  EXPECT_FALSE(status.contains("data set")) << status.toStdString();
+}
+
+TEST(Export, FailedResultsExportNamesTheFileAndTheReasonOnly) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
+  const QString good = test::temp_path("export-good.json");
+  QFile::remove(good);
+  on_modal_dialogs({choose_file(good)});
+  action(*w, "Export &Results…")->trigger();
+  ASSERT_TRUE(QFileInfo::exists(good));
+  const QString bad = good + "/results.json";
+  QString error;
+  on_modal_dialogs({choose_file(bad), take_error(&error)});
+  action(*w, "Export &Results…")->trigger();
+  wait_for(error);
+  EXPECT_TRUE(error.contains(bad)) << error.toStdString();
+  EXPECT_TRUE(error.contains("not a directory", Qt::CaseInsensitive)) << error.toStdString();
+  EXPECT_FALSE(error.contains("data set")) << error.toStdString();
+  const QString status = status_text(*w);
+  EXPECT_TRUE(status.contains(bad)) << status.toStdString();
+  EXPECT_FALSE(status.contains("written")) << status.toStdString();
+}
+
+TEST(Export, LargeVectorFigureIsQuestionedAndCanBeCancelled) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, large_set(), {}, 120000));
+  const QString path = test::temp_path("large-cancelled.svg");
+  QFile::remove(path);
+  bool warned = false;
+  on_modal_dialogs({choose_file(path), answer_warning("Cancel", &warned)});
+  action(*w, "Export &Figure…")->trigger();
+  EXPECT_TRUE(warned);
+  EXPECT_TRUE(test::wait_for_figure_export(*w));
+  EXPECT_FALSE(QFileInfo::exists(path));
+  EXPECT_TRUE(entries_with(QFileInfo(path).path(), "large-cancelled").isEmpty());
+}
+
+TEST(Export, RunningExportKeepsTheWindowAnsweringAndCancelLeavesNoFile) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, large_set(), {}, 120000));
+  const QString path = test::temp_path("large-running.svg");
+  QFile::remove(path);
+  const QStringList temp_before = entries_with(QDir::tempPath(), "rotavg-figure-");
+
+  // The longest pause of the event loop from the click on Export All on.
+  QElapsedTimer beat;
+  qint64 longest_gap = 0;
+  QTimer heartbeat;
+  QObject::connect(&heartbeat, &QTimer::timeout,
+                   [&] { longest_gap = std::max(longest_gap, beat.restart()); });
+  bool warned = false;
+  on_modal_dialogs({choose_file(path), answer_warning("Export All", &warned), [&](QWidget* modal) {
+                      accept_size(800, 600)(modal);
+                      beat.start();
+                      heartbeat.start(20);
+                    }});
+  action(*w, "Export &Figure…")->trigger();  // returns once drawing has started
+  ASSERT_TRUE(warned);
+  auto* job = w->findChild<widgets::FigureJob*>();
+  ASSERT_NE(job, nullptr);
+  ASSERT_TRUE(job->busy()) << "the export ran inside the click";
+
+  // The progress dialog, once the renderer is at work, then its Cancel.
+  QProgressDialog* progress = nullptr;
+  for (int i = 0; i < 3000 && job->busy(); ++i) {
+    progress = w->findChild<QProgressDialog*>("figure_progress");
+    if (progress && progress->isVisible() && progress->labelText().contains("Drawing")) break;
+    QTest::qWait(10);
+  }
+  ASSERT_TRUE(progress && progress->isVisible());
+  QTest::qWait(500);
+  ASSERT_TRUE(job->busy()) << "the export ended before it could be cancelled";
+  auto* cancel = progress->findChild<QPushButton*>();
+  ASSERT_NE(cancel, nullptr);
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  ASSERT_TRUE(test::wait_for_figure_export(*w, 10000));
+  heartbeat.stop();
+
+  EXPECT_LT(longest_gap, 500) << "the window stopped answering for " << longest_gap << " ms";
+  EXPECT_FALSE(QFileInfo::exists(path));
+  EXPECT_TRUE(entries_with(QFileInfo(path).path(), "large-running").isEmpty());
+  EXPECT_EQ(entries_with(QDir::tempPath(), "rotavg-figure-"), temp_before);
+  EXPECT_TRUE(status_text(*w).contains("cancelled", Qt::CaseInsensitive))
+      << status_text(*w).toStdString();
+  EXPECT_TRUE(action(*w, "Export &Figure…")->isEnabled());
+}
+
+}  // namespace
