@@ -201,6 +201,21 @@ TEST_F(RenderCli, HostileNumbersAreRefused) {
   expect_usage_error(data_ + out + " --camera 10,0,0,0,0,0,1,0,0", "parallel");
 }
 
+// --lens (what the GUI's exports give with --camera): a number in range, and
+// only with --camera.
+TEST_F(RenderCli, BadLensesAreRefused) {
+  const std::string out = " -o " + dir_ + "/fig.png --camera 10,0,0,0,0,0,0,0,1";
+  for (const char* lens :
+       {"perspective:0", "perspective:180", "perspective:nan", "parallel:0", "parallel:-1",
+        "parallel:1e7", "parallel:", "fisheye:30", "30", "perspective:30x", "''"})
+    expect_usage_error(data_ + out + " --lens " + lens, "--lens");
+  expect_usage_error(data_ + " -o " + dir_ + "/fig.png --lens parallel:1", "needs --camera");
+  for (const char* lens : {"perspective:35.3", "parallel:0.8"}) {
+    const Outcome r = run("render " + data_ + out + " --size 200x150 --lens " + lens);
+    EXPECT_EQ(r.code, 0) << lens << "\n" << r.output;
+  }
+}
+
 TEST_F(RenderCli, FarCameraAndTinyUpVectorRender) {
   for (const char* camera : {"1e5,1e5,1e5,0,0,0,0,0,1", "1e6,0,0,0,0,0,0,0,1",
                              "10,0,0,0,0,0,0,0,1e-200", "10,0,0,0,0,0,0,1e300,1e300"}) {

@@ -14,6 +14,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
+#include <QProcess>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSpinBox>
@@ -26,6 +27,7 @@
 #include "gui_test_util.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
+#include "rotavg/render/image_compare.hpp"
 #include "rotavg/widgets/figure_job.hpp"
 
 using namespace rotavg;
@@ -138,6 +140,25 @@ TEST(Export, FailedFigureExportNamesTheFileAndTheReasonOnly) {
   EXPECT_FALSE(status.contains("data set")) << status.toStdString();
 }
 
+// The exported figure is drawn from the view's camera, lens included: a
+// parallel view (+z) exports as `rotavg render --view +z` draws it.
+TEST(Export, ExportedFigureKeepsTheViewsParallelCamera) {
+  auto w = test::make_window();
+  const QString data = test::data_file("case1.csv");
+  ASSERT_TRUE(test::open_and_wait(*w, data));
+  ASSERT_TRUE(test::frame_after(*w, [&] { w->apply_view("+z"); }));
+  const QString gui_png = test::temp_path("export-plus-z.png");
+  const QString ref_png = test::temp_path("cli-plus-z.png");
+  test::figure_export(*w)->export_to(gui_png, 640, 480);
+  QProcess cli;
+  cli.start(ROTAVG_CLI, {"render", data, "-o", ref_png, "--size", "640x480", "--view", "+z"});
+  ASSERT_TRUE(cli.waitForFinished(120000));
+  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+  const render::CompareResult c = render::compare_images(render::read_png(ref_png.toStdString()),
+                                                         render::read_png(gui_png.toStdString()));
+  EXPECT_TRUE(c.passed) << c.differing << " differing pixels";
+}
+
 TEST(Export, FailedResultsExportNamesTheFileAndTheReasonOnly) {
   auto w = test::make_window();
   ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case3.csv")));
@@ -171,6 +192,19 @@ TEST(Export, LargeVectorFigureIsQuestionedAndCanBeCancelled) {
   EXPECT_TRUE(test::wait_for_figure_export(*w));
   EXPECT_FALSE(QFileInfo::exists(path));
   EXPECT_TRUE(entries_with(QFileInfo(path).path(), "large-cancelled").isEmpty());
+
+  // "Export as PNG": the same name as .png, and no SVG.
+  warned = false;
+  on_modal_dialogs(
+      {choose_file(path), answer_warning("Export as PNG", &warned), accept_size(400, 300)});
+  action(*w, "Export &Figure…")->trigger();
+  EXPECT_TRUE(warned);
+  ASSERT_TRUE(test::wait_for_figure_export(*w));
+  const QString png = test::temp_path("large-cancelled.png");
+  ASSERT_TRUE(QFileInfo::exists(png));
+  EXPECT_EQ(render::read_png(png.toStdString()).width, 400);
+  EXPECT_FALSE(QFileInfo::exists(path));
+  QFile::remove(png);
 }
 
 TEST(Export, RunningExportKeepsTheWindowAnsweringAndCancelLeavesNoFile) {
@@ -206,6 +240,8 @@ TEST(Export, RunningExportKeepsTheWindowAnsweringAndCancelLeavesNoFile) {
     QTest::qWait(10);
   }
   ASSERT_TRUE(progress && progress->isVisible());
+  test::screenshot("gui-export-progress.png");
+  beat.restart();  // the screenshot's own time is not the export's
   QTest::qWait(500);
   ASSERT_TRUE(job->busy()) << "the export ended before it could be cancelled";
   auto* cancel = progress->findChild<QPushButton*>();
