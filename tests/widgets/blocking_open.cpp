@@ -30,17 +30,19 @@ bool wait_if_blocked(const char* path) {
   return true;
 }
 
-using OpenFn = int (*)(const char*, int, ...);
-OpenFn next(const char* name) { return reinterpret_cast<OpenFn>(dlsym(RTLD_NEXT, name)); }
+// The mode argument open() takes with O_CREAT or O_TMPFILE.
+mode_t mode_of(int flags, va_list args) {
+  return (flags & (O_CREAT | O_TMPFILE)) ? mode_t(va_arg(args, int)) : 0;
+}
 
-int forward(OpenFn real, const char* path, int flags, va_list args) {
-  mode_t mode = 0;
-  if (flags & (O_CREAT | O_TMPFILE)) mode = va_arg(args, mode_t);
+// libc's `name` (open or open64) on `path`, unless the path is blocked.
+int open_or_block(const char* name, const char* path, int flags, mode_t mode) {
   if (wait_if_blocked(path)) {
     errno = EACCES;  // not EINTR: Qt retries an open that was interrupted
     return -1;
   }
-  return real(path, flags, mode);
+  using OpenFn = int (*)(const char*, int, ...);
+  return reinterpret_cast<OpenFn>(dlsym(RTLD_NEXT, name))(path, flags, mode);
 }
 }  // namespace
 
@@ -68,19 +70,17 @@ int blocked_open_count() {
 }  // namespace rotavg::test
 
 extern "C" int open(const char* path, int flags, ...) {
-  static const auto real = rotavg::test::next("open");
   va_list args;
   va_start(args, flags);
-  const int fd = rotavg::test::forward(real, path, flags, args);
+  const mode_t mode = rotavg::test::mode_of(flags, args);
   va_end(args);
-  return fd;
+  return rotavg::test::open_or_block("open", path, flags, mode);
 }
 
 extern "C" int open64(const char* path, int flags, ...) {
-  static const auto real = rotavg::test::next("open64");
   va_list args;
   va_start(args, flags);
-  const int fd = rotavg::test::forward(real, path, flags, args);
+  const mode_t mode = rotavg::test::mode_of(flags, args);
   va_end(args);
-  return fd;
+  return rotavg::test::open_or_block("open64", path, flags, mode);
 }

@@ -63,6 +63,24 @@ void wait_for(const QString& text) {
   for (int i = 0; i < 250 && text.isEmpty(); ++i) QTest::qWait(20);
 }
 
+// Exports through `action` to `bad`, a path under a regular file (no
+// permission bits involved: tests run as root): the error box and the status
+// line name the file and the reason, and nothing else.
+void expect_refused_with_its_reason(widgets::MainWindow& w, const QString& action_text,
+                                    const QString& bad) {
+  QString error;
+  on_modal_dialogs({choose_file(bad), take_error(&error)});
+  action(w, action_text)->trigger();
+  wait_for(error);
+  EXPECT_TRUE(error.contains(bad)) << error.toStdString();
+  EXPECT_TRUE(error.contains("not a directory", Qt::CaseInsensitive)) << error.toStdString();
+  EXPECT_FALSE(error.contains("data set")) << error.toStdString();
+  const QString status = status_text(w);
+  EXPECT_TRUE(status.contains(bad)) << status.toStdString();
+  EXPECT_FALSE(status.contains("written")) << status.toStdString();
+  EXPECT_FALSE(status.contains("data set")) << status.toStdString();
+}
+
 std::function<void(QWidget*)> accept_size(int width, int height) {
   return [=](QWidget* modal) {
     const auto spins = modal->findChildren<QSpinBox*>();
@@ -124,20 +142,8 @@ TEST(Export, FailedFigureExportNamesTheFileAndTheReasonOnly) {
   ASSERT_TRUE(QFileInfo::exists(good));
   ASSERT_TRUE(status_text(*w).contains("export-good.png")) << status_text(*w).toStdString();
 
-  // A path under a regular file: no permission bits involved (tests run as root).
-  const QString bad = good + "/figure.png";
-  QString error;
   // No size dialog: the path is refused at once.
-  on_modal_dialogs({choose_file(bad), take_error(&error)});
-  action(*w, "Export &Figure…")->trigger();
-  wait_for(error);
-  EXPECT_TRUE(error.contains(bad)) << error.toStdString();
-  EXPECT_TRUE(error.contains("not a directory", Qt::CaseInsensitive)) << error.toStdString();
-  EXPECT_FALSE(error.contains("data set")) << error.toStdString();
-  const QString status = status_text(*w);
-  EXPECT_TRUE(status.contains(bad)) << status.toStdString();
-  EXPECT_FALSE(status.contains("written")) << status.toStdString();
-  EXPECT_FALSE(status.contains("data set")) << status.toStdString();
+  expect_refused_with_its_reason(*w, "Export &Figure…", good + "/figure.png");
 }
 
 // The exported figure is drawn from the view's camera, lens included: a
@@ -167,17 +173,8 @@ TEST(Export, FailedResultsExportNamesTheFileAndTheReasonOnly) {
   on_modal_dialogs({choose_file(good)});
   action(*w, "Export &Results…")->trigger();
   ASSERT_TRUE(QFileInfo::exists(good));
-  const QString bad = good + "/results.json";
-  QString error;
-  on_modal_dialogs({choose_file(bad), take_error(&error)});
-  action(*w, "Export &Results…")->trigger();
-  wait_for(error);
-  EXPECT_TRUE(error.contains(bad)) << error.toStdString();
-  EXPECT_TRUE(error.contains("not a directory", Qt::CaseInsensitive)) << error.toStdString();
-  EXPECT_FALSE(error.contains("data set")) << error.toStdString();
-  const QString status = status_text(*w);
-  EXPECT_TRUE(status.contains(bad)) << status.toStdString();
-  EXPECT_FALSE(status.contains("written")) << status.toStdString();
+  ASSERT_TRUE(status_text(*w).contains("export-good.json")) << status_text(*w).toStdString();
+  expect_refused_with_its_reason(*w, "Export &Results…", good + "/results.json");
 }
 
 TEST(Export, LargeVectorFigureIsQuestionedAndCanBeCancelled) {
