@@ -31,9 +31,8 @@ target_link_libraries(rotavg_widgets
     PRIVATE Qt6::Concurrent)
 vtk_module_autoinit(TARGETS rotavg_widgets
     MODULES VTK::RenderingOpenGL2 VTK::RenderingUI VTK::InteractionStyle)
-# Export Figure runs rotavg-render (FigureJob); in the build tree it is found here.
+# Export Figure runs rotavg-render (FigureJob), found next to the executable,
+# as installed (render_command_line.cpp): no build-tree path is compiled in.
 if(ROTAVG_RENDER)
-  target_compile_definitions(rotavg_widgets PRIVATE
-      ROTAVG_RENDER_BUILD_PATH="$<TARGET_FILE:rotavg-render>")
   add_dependencies(rotavg_widgets rotavg-render)
 endif()

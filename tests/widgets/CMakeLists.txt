@@ -20,6 +20,7 @@ target_compile_definitions(rotavg_widgets_tests PRIVATE
     ROTAVG_CLI="$<TARGET_FILE:rotavg>"
     ROTAVG_GUI_EXE="$<TARGET_FILE:rotavg-gui>"
     ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets"
+    ROTAVG_TEST_RENDER_PROGRAM="$<TARGET_FILE:rotavg-render>"
     ROTAVG_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
 target_include_directories(rotavg_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
 add_dependencies(rotavg_widgets_tests rotavg rotavg-render)  # `rotavg render` execs rotavg-render

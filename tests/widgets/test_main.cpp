@@ -24,6 +24,10 @@ class QtEnvironment : public ::testing::Environment {
     if (!qEnvironmentVariableIsSet("ROTAVG_DATA_DIR")) {
       qputenv("ROTAVG_DATA_DIR", ROTAVG_TEST_DATA_DIR);
     }
+    // Export Figure's renderer, which an install keeps next to rotavg-gui.
+    if (!qEnvironmentVariableIsSet("ROTAVG_RENDER_PROGRAM")) {
+      qputenv("ROTAVG_RENDER_PROGRAM", ROTAVG_TEST_RENDER_PROGRAM);
+    }
     QSurfaceFormat::setDefaultFormat(rotavg::widgets::VtkView::default_format());
     // Settings and caches of the tests stay out of the user's.
     QStandardPaths::setTestModeEnabled(true);

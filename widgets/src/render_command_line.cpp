@@ -84,11 +84,12 @@ QStringList render_arguments(const QString& data, const QString& output, const F
 }
 
 QString render_program() {
+  // ROTAVG_RENDER_PROGRAM first (the tests, whose executables live elsewhere);
+  // then the build tree's app/ (next to app/gui/) and an install's libexec.
   const QString dir = QCoreApplication::applicationDirPath();
-  for (const QString& p :
-       {dir + "/rotavg-render", dir + "/../rotavg-render", dir + "/../libexec/rotavg/rotavg-render",
-        QString(ROTAVG_RENDER_BUILD_PATH)}) {
-    if (QFileInfo(p).isExecutable()) return QFileInfo(p).canonicalFilePath();
+  for (const QString& p : {qEnvironmentVariable("ROTAVG_RENDER_PROGRAM"), dir + "/rotavg-render",
+                           dir + "/../rotavg-render", dir + "/../libexec/rotavg/rotavg-render"}) {
+    if (!p.isEmpty() && QFileInfo(p).isExecutable()) return QFileInfo(p).canonicalFilePath();
   }
   throw std::runtime_error("rotavg-render, which draws the figures, is not installed next to " +
                            QCoreApplication::applicationFilePath().toStdString());
