@@ -1,7 +1,8 @@
 # The command line is two executables, so that only rendering loads VTK:
-# `rotavg` (average, generate; core only) and `rotavg-render` (the render
-# command: VTK, GL, OSMesa), which `rotavg render` execs from rotavg's own
-# folder (or ../libexec/rotavg). rotavg_cli holds what both share.
+# `rotavg` (average, generate; core only) and `rotavg-render` (the render and
+# compare commands: VTK, GL, OSMesa), which `rotavg render` and `rotavg
+# compare` exec from rotavg's own folder (or ../libexec/rotavg). rotavg_cli
+# holds what both share.
 add_library(rotavg_cli STATIC cli/cli_app.cpp cli/input_options.cpp)
 target_include_directories(rotavg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
@@ -26,7 +27,8 @@ if(ROTAVG_RENDER)
   # (install_osmesa_backend() checks it at run time); only this headless
   # process links it, never the GUI.
   add_executable(rotavg-render cli/render/main.cpp cli/render/render_command.cpp
-                               cli/render/render_args.cpp)
+                               cli/render/render_args.cpp cli/render/image_check.cpp
+                               cli/render/compare_command.cpp)
   target_link_libraries(rotavg-render PRIVATE rotavg::render_osmesa rotavg::render rotavg_cli)
 endif()
 if(ROTAVG_RENDER AND ROTAVG_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)

@@ -1,6 +1,7 @@
 # rotavg::core — Eigen and small packaged libraries only. No VTK, no Qt.
 add_library(rotavg_core STATIC
-    src/euler.cpp src/results_csv.cpp src/results_json.cpp src/rotation.cpp src/text.cpp
+    src/euler.cpp src/results_csv.cpp src/results_expect.cpp src/results_json.cpp
+    src/results_record.cpp src/rotation.cpp src/text.cpp
     src/generators/case1.cpp src/generators/case2.cpp src/generators/case3.cpp
     src/generators/normal_sampler.cpp src/generators/pendulum.cpp src/generators/rigid_fit.cpp
     src/io/input_error.cpp src/io/output_file.cpp src/io/read_convert.cpp

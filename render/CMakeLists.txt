@@ -7,6 +7,7 @@ set(ROTAVG_VTK_COMPONENTS
     IOImage IOExportGL2PS ImagingCore)
 find_package(VTK REQUIRED COMPONENTS ${ROTAVG_VTK_COMPONENTS})
 find_package(X11 REQUIRED)  # the x11 backend checks the display before VTK aborts on it
+find_package(PNG REQUIRED)  # reading images to compare (VTK's reader crashes on bad files)
 find_package(OSMesa QUIET)  # VTK's FindOSMesa.cmake; else the plain library name
 if(TARGET OSMesa::OSMesa)
   set(ROTAVG_OSMESA_LIBRARY OSMesa::OSMesa)
@@ -15,15 +16,15 @@ else()
 endif()
 
 add_library(rotavg_render STATIC
-    src/box_axes.cpp src/colors.cpp src/display_options.cpp src/figure_keys.cpp
-    src/image_compare.cpp src/offscreen_context.cpp src/scene.cpp src/scene_actors.cpp
-    src/creation_date.cpp src/scene_part.cpp src/snapshot.cpp src/text_lines.cpp
-    src/vector_fixups.cpp
-    src/vector_overlay.cpp src/views.cpp src/vtk_errors.cpp src/world_parts.cpp src/x11_probe.cpp)
+    src/box_axes.cpp src/colors.cpp src/creation_date.cpp src/display_options.cpp
+    src/figure_keys.cpp src/image_compare.cpp src/offscreen_context.cpp src/png_read.cpp
+    src/scene.cpp src/scene_actors.cpp src/scene_part.cpp src/snapshot.cpp src/text_lines.cpp
+    src/vector_fixups.cpp src/vector_overlay.cpp src/views.cpp src/vtk_errors.cpp
+    src/world_parts.cpp src/x11_probe.cpp)
 add_library(rotavg::render ALIAS rotavg_render)
 target_include_directories(rotavg_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rotavg_render PUBLIC rotavg::core ${VTK_LIBRARIES} PRIVATE X11::X11)
+target_link_libraries(rotavg_render PUBLIC rotavg::core ${VTK_LIBRARIES} PRIVATE X11::X11 PNG::PNG)
 set_target_properties(rotavg_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 vtk_module_autoinit(TARGETS rotavg_render MODULES ${VTK_LIBRARIES})
 

@@ -8,6 +8,7 @@
 #include "cli/input_options.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/results_expect.hpp"
 #include "rotavg/core/results_json.hpp"
 
 namespace rotavg::cli {
@@ -18,6 +19,8 @@ struct AverageOptions {
   std::string methods = "all";
   bool json = false;
   int max_iterations = SolverOptions{}.max_iterations;
+  std::string expect;  // a stored --json output to check the results against
+  double tolerance_deg = 1e-9;
 };
 
 // "column 'weight'" for a header name, "column 5" as the reader names a number.
@@ -75,6 +78,23 @@ void print_table(const io::ReadResult& input, const std::vector<MethodResult>& r
   }
 }
 
+// --expect: after the results are printed (stdout stays the results), the
+// verdict on stderr; a difference is exit code 1.
+void check_expected(const AverageOptions& opt, const ResultsRecord& expected,
+                    const ResultsRecord& got) {
+  const std::vector<ResultDifference> found = differences(expected, got, opt.tolerance_deg);
+  if (found.empty()) {
+    std::fprintf(stderr, "rotavg: the results match %s (%zu methods; rotations within %g°)\n",
+                 opt.expect.c_str(), got.methods.size(), opt.tolerance_deg);
+    return;
+  }
+  std::string text = std::to_string(found.size()) +
+                     (found.size() == 1 ? " difference" : " differences") + " from " + opt.expect +
+                     ":";
+  for (const ResultDifference& d : found) text += "\n  " + describe(d);
+  throw CheckFailed(text);
+}
+
 }  // namespace
 
 void add_average_command(CLI::App& app) {
@@ -87,6 +107,17 @@ void add_average_command(CLI::App& app) {
   cmd->add_option("--max-iterations", opt->max_iterations,
                   "Iteration limit of the iterative methods (default 100)")
       ->check(CLI::Range(1, 100000));
+  CLI::Option* expect =
+      cmd->add_option(
+             "--expect", opt->expect,
+             "Check the results against EXPECTED.json, a stored --json output: the input "
+             "count and weighting, each method's status and rotation; exit 1 on a difference")
+          ->type_name("EXPECTED.json");
+  cmd->add_option("--tolerance-deg", opt->tolerance_deg,
+                  "With --expect: the geodesic angle in degrees by which rotations may differ")
+      ->capture_default_str()
+      ->type_name("T")
+      ->needs(expect);
   cmd->footer(method_help() +
               "\nA method that fails or does not converge says so in its status; the exit code "
               "is still 0.\nResiduals are geodesic angles from the average to each sample.");
@@ -98,13 +129,18 @@ void add_average_command(CLI::App& app) {
       throw UsageError(e.what());
     }
     if (ids.empty()) throw UsageError("--methods selects no method");
+    if (!(opt->tolerance_deg >= 0))
+      throw UsageError("--tolerance-deg: must be a non-negative number of degrees");
+    // Read first: a malformed expected file fails before any work.
+    const ResultsRecord expected =
+        opt->expect.empty() ? ResultsRecord{} : read_results_record(opt->expect);
     const io::ReadResult input = load_input(opt->input);
     if (input.set.size() == 0) throw UsageError(input.path + ": no rotations");
     SolverOptions solver;
     solver.max_iterations = opt->max_iterations;
     const std::vector<MethodResult> results = average_all(ids, input.set, solver);
+    const InputSummary summary = input_summary(input);
     if (opt->json) {
-      const InputSummary summary = input_summary(input);
       // File names need not be UTF-8: replace invalid bytes rather than fail.
       std::cout << results_to_json(summary, results)
                        .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
@@ -116,6 +152,7 @@ void add_average_command(CLI::App& app) {
     if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
       throw std::runtime_error("writing the results to standard output failed");
     }
+    if (!opt->expect.empty()) check_expected(*opt, expected, record_of(summary, results));
   });
 }
 

@@ -19,7 +19,8 @@ void describe_app(CLI::App& app) {
   app.require_subcommand(0, 1);
   app.footer(
       "Exit codes: 0 done (a method that failed says so in its status), 2 bad usage or\n"
-      "bad input, 1 internal error. Run `rotavg COMMAND --help` for a command's options.");
+      "bad input, 1 a reference check found a difference (or an internal error).\n"
+      "Run `rotavg COMMAND --help` for a command's options.");
 }
 
 int run_app(CLI::App& app, int argc, char** argv) {
@@ -37,6 +38,9 @@ int run_app(CLI::App& app, int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "rotavg: " << e.what() << "\n";
     return 2;
+  } catch (const CheckFailed& e) {
+    std::cerr << "rotavg: " << e.what() << "\n";
+    return 1;
   } catch (const io::OutputError& e) {  // an output path that cannot be written
     std::cerr << "rotavg: " << e.what() << "\n";
     return 2;

@@ -13,6 +13,12 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A reference check (render --reference, compare, average --expect) found a
+// difference: exit code 1 with the message, which says what differs.
+struct CheckFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 void add_average_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 // The render command itself (links VTK): only in the `rotavg-render` executable.
@@ -22,8 +28,14 @@ void add_render_command(CLI::App& app);
 inline constexpr const char* kRenderDescription =
     "Render FILE (or - for stdin) and its averages to a figure: the rotation-vector cloud in "
     "the ball of radius pi, each method's average and axis, legend and colour bar.";
-// `render` in `rotavg`'s help; running it execs `rotavg-render` with the same
-// arguments (render_launcher.cpp), so `rotavg` itself never loads VTK or GL.
+// The compare command (reads PNG through VTK): also only in `rotavg-render`.
+void add_compare_command(CLI::App& app);
+inline constexpr const char* kCompareDescription =
+    "Compare two PNG images with the perceptual metric of render --reference: exit 0 when they "
+    "match, 1 when they differ.";
+// `render` and `compare` in `rotavg`'s help; running either execs
+// `rotavg-render` with the same arguments (render_launcher.cpp), so `rotavg`
+// itself never loads VTK or GL.
 void add_render_launcher(CLI::App& app, char** argv);
 
 }  // namespace rotavg::cli

@@ -1,6 +1,7 @@
-// `rotavg render`: listed in rotavg's help, run by `rotavg-render`. VTK, GL and
-// OSMesa are some 80 shared libraries; loading them is most of the start-up
-// time of a process, so only the render executable links them.
+// `rotavg render` and `rotavg compare`: listed in rotavg's help, run by
+// `rotavg-render`. VTK, GL and OSMesa are some 80 shared libraries; loading
+// them is most of the start-up time of a process, so only the render
+// executable links them.
 #include <unistd.h>
 
 #include <cerrno>
@@ -36,27 +37,32 @@ std::vector<std::string> render_program_candidates(const char* argv0) {
 
 // Replaces this process with rotavg-render and the same argv; returns only
 // when no candidate could be run.
-[[noreturn]] void exec_render(char** argv) {
+[[noreturn]] void exec_render(const std::string& command, char** argv) {
   const std::vector<std::string> candidates = render_program_candidates(argv[0]);
   for (const std::string& path : candidates) {
     ::execv(path.c_str(), argv);
     if (errno != ENOENT && errno != ENOTDIR)
-      throw UsageError("render: cannot run " + path + ": " + std::strerror(errno));
+      throw UsageError(command + ": cannot run " + path + ": " + std::strerror(errno));
   }
-  throw UsageError(std::string("render: this rotavg has no renderer: ") + kRenderProgram +
+  throw UsageError(command + ": this rotavg has no renderer: " + kRenderProgram +
                    " is not installed (looked for " + candidates[0] + " and " + candidates[1] +
                    ")");
+}
+
+void add_launcher(CLI::App& app, const std::string& command, const char* description, char** argv) {
+  CLI::App* cmd = app.add_subcommand(command, description);
+  cmd->set_help_flag();   // `COMMAND --help` is rotavg-render's to print
+  cmd->prefix_command();  // every argument after the command goes to it unparsed
+  // As soon as the command is parsed, before rotavg's own --help or --version
+  // (`rotavg --help render` is render's help, as rotavg-render prints it).
+  cmd->parse_complete_callback([command, argv] { exec_render(command, argv); });
 }
 
 }  // namespace
 
 void add_render_launcher(CLI::App& app, char** argv) {
-  CLI::App* cmd = app.add_subcommand("render", kRenderDescription);
-  cmd->set_help_flag();   // `render --help` is rotavg-render's to print
-  cmd->prefix_command();  // every argument after `render` goes to it unparsed
-  // As soon as `render` is parsed, before rotavg's own --help or --version
-  // (`rotavg --help render` is render's help, as rotavg-render prints it).
-  cmd->parse_complete_callback([argv] { exec_render(argv); });
+  add_launcher(app, "render", kRenderDescription, argv);
+  add_launcher(app, "compare", kCompareDescription, argv);  // reads PNG through VTK
 }
 
 }  // namespace rotavg::cli

@@ -1,9 +1,9 @@
-// Thresholded per-pixel comparison with a shift tolerance, and PNG I/O for it.
+// Thresholded per-pixel comparison with a shift tolerance, and writing the
+// PNG of its difference image (reading: png_read.cpp).
 #include "rotavg/render/image_compare.hpp"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -71,30 +71,6 @@ CompareResult compare_images(const Image& expected, const Image& actual,
   }
   result.passed = result.differing <= options.max_differing;
   return result;
-}
-
-Image read_png(const std::string& path) {
-  if (!std::ifstream(path)) throw std::runtime_error("cannot read '" + path + "'");
-  vtkNew<vtkPNGReader> reader;
-  if (!reader->CanReadFile(path.c_str()))
-    throw std::runtime_error("not a PNG file: '" + path + "'");
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkImageData* data = reader->GetOutput();
-  const int* dims = data->GetDimensions();
-  const int comps = data->GetNumberOfScalarComponents();
-  if (data->GetScalarType() != VTK_UNSIGNED_CHAR || comps < 3)
-    throw std::runtime_error("unsupported PNG (need 8-bit RGB or RGBA): '" + path + "'");
-  Image image;
-  image.width = dims[0];
-  image.height = dims[1];
-  image.rgb.resize(std::size_t(image.width) * image.height * 3);
-  const auto* src = static_cast<const unsigned char*>(data->GetScalarPointer());
-  for (int y = 0; y < image.height; ++y)  // VTK rows bottom to top
-    for (int x = 0; x < image.width; ++x)
-      std::memcpy(&image.rgb[(std::size_t(y) * image.width + x) * 3],
-                  src + (std::size_t(image.height - 1 - y) * image.width + x) * comps, 3);
-  return image;
 }
 
 void write_png(const Image& image, const std::string& path) {

@@ -1,5 +1,6 @@
-// `rotavg` loads no VTK, GL or OSMesa: `rotavg render` execs rotavg-render, found next to
-// rotavg (or in ../libexec/rotavg), with the same arguments. Its help is as before.
+// `rotavg` loads no VTK, GL or OSMesa: `rotavg render` and `rotavg compare` exec
+// rotavg-render, found next to rotavg (or in ../libexec/rotavg), with the same arguments.
+// Their help is their own, and rotavg's lists them in the same words.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -39,6 +40,19 @@ TEST(RenderLaunch, HelpListsRenderInTheWordsOfItsOwnHelp) {
   EXPECT_EQ(listed, render.out.substr(0, render.out.find('\n')));
 }
 
+TEST(RenderLaunch, HelpListsCompareInTheWordsOfItsOwnHelp) {
+  const RunResult top = run_rotavg({"--help"});
+  const RunResult compare = run_rotavg({"compare", "--help"});
+  ASSERT_EQ(top.exit_code, 0) << top.err;
+  ASSERT_EQ(compare.exit_code, 0) << compare.err;
+  const std::string listed = listed_description(top.out, "compare");
+  EXPECT_NE(listed.find("Compare two PNG images"), std::string::npos) << top.out;
+  EXPECT_EQ(listed, compare.out.substr(0, compare.out.find('\n')));
+  EXPECT_NE(compare.out.find(" compare [OPTIONS] A B"), std::string::npos) << compare.out;
+  for (const char* opt : {"--diff", "--threshold", "--radius", "--max-differing"})
+    EXPECT_NE(compare.out.find(opt), std::string::npos) << opt;
+}
+
 TEST(RenderLaunch, RenderHelpIsTheWholeHelp) {
   const RunResult r = run_rotavg({"render", "--help"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -71,6 +85,10 @@ TEST(RenderLaunch, WithoutTheRenderProgramRenderSaysSoAndExits2) {
   EXPECT_NE(r.err.find("rotavg-render is not installed"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find((dir.path() / "rotavg-render").string()), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.png"));
+  const RunResult compare = run_program(lone.string(), {"compare", "a.png", "b.png"});
+  EXPECT_EQ(compare.exit_code, 2);
+  EXPECT_NE(compare.err.find("compare: this rotavg has no renderer"), std::string::npos)
+      << compare.err;
   const RunResult average = run_program(lone.string(), {"average", dataset("case1.csv")});
   EXPECT_EQ(average.exit_code, 0) << average.err;
   EXPECT_NE(average.out.find("eu-svd"), std::string::npos) << average.out;

@@ -33,14 +33,17 @@ target_compile_definitions(rotavg_render_tests PRIVATE
 gtest_discover_tests(rotavg_render_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
 
-# `rotavg render` end to end: exit codes, messages, no partial files, --help.
+# `rotavg render` end to end: exit codes, messages, no partial files, --help;
+# render --reference and compare (with tests/cli's runner).
 if(TARGET rotavg)
   add_executable(rotavg_render_cli_tests render_cli_test.cpp render_help_test.cpp
-      render_reproducible_test.cpp svg_check.cpp)
+      render_reproducible_test.cpp svg_check.cpp reference_cli_test.cpp
+      ${PROJECT_SOURCE_DIR}/tests/cli/run_rotavg.cpp)
   target_link_libraries(rotavg_render_cli_tests PRIVATE rotavg::render GTest::gtest GTest::gtest_main
       EXPAT::EXPAT)
   target_compile_definitions(rotavg_render_cli_tests PRIVATE
       ROTAVG_EXE="$<TARGET_FILE:rotavg>"
+      ROTAVG_DATASETS="${PROJECT_SOURCE_DIR}/resources/datasets"
       ROTAVG_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli-tmp"
       ROTAVG_PENDULUM="${PROJECT_SOURCE_DIR}/resources/datasets/pendulum.csv")
   add_dependencies(rotavg_render_cli_tests rotavg rotavg-render)  # `rotavg render` execs rotavg-render

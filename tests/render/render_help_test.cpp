@@ -33,8 +33,9 @@ TEST(RenderHelp, ListsEveryDisplayOptionsFlag) {
   }
   EXPECT_GE(flags, 8);
   // The flags that are not display options are still there.
-  for (const char* flag : {"--size", "--camera", "--view", "--format", "--output", "--methods",
-                           "--title", "--backend", "--no-ball"})
+  for (const char* flag :
+       {"--size", "--camera", "--view", "--format", "--output", "--methods", "--title", "--backend",
+        "--no-ball", "--reference", "--threshold", "--radius", "--max-differing"})
     EXPECT_NE(help.find(flag), std::string::npos) << flag;
 }
 

@@ -1,7 +1,7 @@
-// `rotavg-render`: `rotavg render` in a process of its own, the only one of the
-// command line's that loads VTK, GL and OSMesa. `rotavg render ARGS` execs it
-// with its own argv (`rotavg render ARGS`), so the help, messages and exit
-// codes are those of `rotavg` with the render command.
+// `rotavg-render`: `rotavg render` and `rotavg compare` in a process of their
+// own, the only one of the command line's that loads VTK, GL and OSMesa.
+// `rotavg render ARGS` execs it with its own argv (`rotavg render ARGS`), so
+// the help, messages and exit codes are those of `rotavg` with the command.
 #include "cli/cli_app.hpp"
 #include "cli/commands.hpp"
 
@@ -9,5 +9,6 @@ int main(int argc, char** argv) {
   CLI::App app;
   rotavg::cli::describe_app(app);
   rotavg::cli::add_render_command(app);
+  rotavg::cli::add_compare_command(app);
   return rotavg::cli::run_app(app, argc, argv);
 }

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "cli/render/image_check.hpp"
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/methods.hpp"
@@ -122,6 +123,17 @@ void check_not_input(const std::string& output, const std::string& input) {
   if (S_ISREG(out.st_mode) && out.st_dev == in.st_dev && out.st_ino == in.st_ino)
     throw std::invalid_argument("-o " + output + ": is the input file " + input +
                                 " (the figure would replace the data)");
+}
+
+void check_reference_output(const std::string& output, render::FigureFormat format) {
+  if (format != render::FigureFormat::png)
+    throw std::invalid_argument(std::string("--reference compares PNG figures, not ") +
+                                render::extension(format));
+  struct stat st {};
+  if (output == "-" || (::stat(output.c_str(), &st) == 0 && !S_ISREG(st.st_mode)))
+    throw std::invalid_argument("--reference: -o " + output +
+                                " is not a file the figure can be read back from");
+  check_output(image_check::diff_path_for(output));
 }
 
 std::string check_title(const std::string& title) {

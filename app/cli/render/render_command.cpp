@@ -13,6 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
+#include "cli/render/image_check.hpp"
 #include "cli/render/render_args.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/render/display_options.hpp"
@@ -40,6 +41,8 @@ struct RenderOptions {
   std::string title;
   std::string backend = "osmesa";
   std::vector<DisplayArg> display;  // one per display option, in the table's order
+  std::string reference;            // --reference REF.png: compare the figure with it
+  render::CompareOptions compare;
 };
 
 std::string basename_of(const std::string& path) {
@@ -85,6 +88,11 @@ std::vector<const render::DisplayOption*> apply_display_args(const RenderOptions
 void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   // Everything that can be checked without the data is checked first.
   const render_args::Figure figure = render_args::figure_format(opt.formats, opt.output);
+  std::optional<render::Image> reference;
+  if (!opt.reference.empty()) {
+    render_args::check_reference_output(opt.output, figure.format);
+    reference = image_check::read_image(opt.reference, "--reference");
+  }
   InputOptions input = opt.input;
   if (!figure.rotation_format.empty()) input.read.format = figure.rotation_format;
   const auto [width, height] = render_args::parse_size(opt.size);
@@ -145,6 +153,10 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());  // unwritable output or unavailable backend: exit 2
   }
+  // The file as written, read back: what is checked is what is kept.
+  if (reference)
+    image_check::check(*reference, opt.reference, image_check::read_image(opt.output, "-o"),
+                       opt.output, image_check::diff_path_for(opt.output), opt.compare);
 }
 
 // One flag per display option with one, from the table: its help, default and
@@ -214,10 +226,18 @@ void add_render_command(CLI::App& app) {
                   "osmesa (no display needed) or x11 (off-screen X window; needs DISPLAY)")
       ->capture_default_str();
   add_display_flags(*cmd, opt->display);
+  CLI::Option* reference =
+      cmd->add_option("--reference", opt->reference,
+                      "Compare the PNG figure with REF.png (the perceptual metric of the test "
+                      "suite): on a difference write OUT.diff.png and exit 1")
+          ->type_name("REF.png");
+  image_check::add_threshold_options(*cmd, opt->compare, reference);
   cmd->footer(
       "Points are rotation vectors phi = angle * axis (|phi| <= pi). Near |phi| = pi, phi and\n"
       "-phi (2 pi - |phi|)/|phi| are the same rotation: such samples sit on the antipodal\n"
-      "shell and are drawn where their phi is. Bad input or options: exit 2, no file written.");
+      "shell and are drawn where their phi is. Bad input or options: exit 2, no file written.\n"
+      "With --reference: 0 the figure matches, 1 it differs (OUT is kept, OUT.diff.png shows\n"
+      "where), 2 bad input, options or reference file.");
   cmd->callback([opt, title, camera]() {
     try {
       run(*opt, title->count() > 0, camera->count() > 0);

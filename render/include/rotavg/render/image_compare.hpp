@@ -27,8 +27,10 @@ struct CompareResult {
 CompareResult compare_images(const Image& expected, const Image& actual,
                              const CompareOptions& options = {});
 
-// Throw std::runtime_error when the file cannot be read or written
-// (write_png writes through io::write_output_file).
+// Throw std::runtime_error naming the file when it cannot be read or written:
+// missing, a directory, not a PNG, truncated or corrupt. Any PNG is read
+// (grey, palette, 16-bit; alpha is dropped). write_png writes through
+// io::write_output_file.
 Image read_png(const std::string& path);
 void write_png(const Image& image, const std::string& path);
 
