@@ -49,6 +49,13 @@ if(TARGET rotavg)
   add_dependencies(rotavg_render_cli_tests rotavg rotavg-render)  # `rotavg render` execs rotavg-render
   gtest_discover_tests(rotavg_render_cli_tests DISCOVERY_TIMEOUT 60
       PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
+
+  # The README's CI example job against this build: its references
+  # (examples/ci/) must stay those of the figure and numbers rotavg makes.
+  add_test(NAME ci_example COMMAND ${PROJECT_SOURCE_DIR}/tools/ci-example.sh
+      $<TARGET_FILE:rotavg> ${CMAKE_CURRENT_BINARY_DIR}/ci-example)
+  set_tests_properties(ci_example PROPERTIES LABELS "render"
+      ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
 endif()
 
 # The x11 backend, cross-checked against the OSMesa baselines. Registered at
