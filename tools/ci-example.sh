@@ -33,6 +33,7 @@ if [ "$refresh" = 1 ]; then
 fi
 
 mkdir -p "$out"
+rm -f "$out/pendulum.diff.png"  # from an earlier failure: the artifacts are this run's
 status=0
 "$rotavg" render "$data" -o "$out/pendulum.png" "${figure[@]}" \
   --reference examples/ci/pendulum.png || status=$?

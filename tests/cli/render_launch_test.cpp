@@ -30,27 +30,28 @@ std::string listed_description(const std::string& text, const std::string& name)
   return line.substr(line.find_first_not_of(' '));
 }
 
-TEST(RenderLaunch, HelpListsRenderInTheWordsOfItsOwnHelp) {
+// `rotavg --help` lists `command` with the first line of `rotavg COMMAND --help`
+// (rotavg-render's), which holds `words`; returns that help.
+std::string expect_listed_in_its_own_words(const std::string& command, const std::string& words) {
   const RunResult top = run_rotavg({"--help"});
-  const RunResult render = run_rotavg({"render", "--help"});
-  ASSERT_EQ(top.exit_code, 0) << top.err;
-  ASSERT_EQ(render.exit_code, 0) << render.err;
-  const std::string listed = listed_description(top.out, "render");
-  EXPECT_NE(listed.find("Render FILE"), std::string::npos) << top.out;
-  EXPECT_EQ(listed, render.out.substr(0, render.out.find('\n')));
+  const RunResult own = run_rotavg({command, "--help"});
+  EXPECT_EQ(top.exit_code, 0) << top.err;
+  EXPECT_EQ(own.exit_code, 0) << own.err;
+  const std::string listed = listed_description(top.out, command);
+  EXPECT_NE(listed.find(words), std::string::npos) << top.out;
+  EXPECT_EQ(listed, own.out.substr(0, own.out.find('\n')));
+  return own.out;
+}
+
+TEST(RenderLaunch, HelpListsRenderInTheWordsOfItsOwnHelp) {
+  expect_listed_in_its_own_words("render", "Render FILE");
 }
 
 TEST(RenderLaunch, HelpListsCompareInTheWordsOfItsOwnHelp) {
-  const RunResult top = run_rotavg({"--help"});
-  const RunResult compare = run_rotavg({"compare", "--help"});
-  ASSERT_EQ(top.exit_code, 0) << top.err;
-  ASSERT_EQ(compare.exit_code, 0) << compare.err;
-  const std::string listed = listed_description(top.out, "compare");
-  EXPECT_NE(listed.find("Compare two PNG images"), std::string::npos) << top.out;
-  EXPECT_EQ(listed, compare.out.substr(0, compare.out.find('\n')));
-  EXPECT_NE(compare.out.find(" compare [OPTIONS] A B"), std::string::npos) << compare.out;
+  const std::string help = expect_listed_in_its_own_words("compare", "Compare two PNG images");
+  EXPECT_NE(help.find(" compare [OPTIONS] A B"), std::string::npos) << help;
   for (const char* opt : {"--diff", "--threshold", "--radius", "--max-differing"})
-    EXPECT_NE(compare.out.find(opt), std::string::npos) << opt;
+    EXPECT_NE(help.find(opt), std::string::npos) << opt;
 }
 
 TEST(RenderLaunch, RenderHelpIsTheWholeHelp) {
