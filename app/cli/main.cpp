@@ -1,5 +1,5 @@
 // `rotavg`: average 3D rotations from the command line, headless. `render`
-// runs in its own executable, `rotavg-render` (render/main.cpp).
+// and `compare` run in their own executable, `rotavg-render` (render/main.cpp).
 #include <cstdio>
 #include <cstring>
 

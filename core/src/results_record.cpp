@@ -57,7 +57,7 @@ std::optional<Quat> rotation_of(const json& value, const std::string& status,
   const Quat q(v[0], v[1], v[2], v[3]);
   if (!(std::abs(q.norm() - 1.0) <= 1e-6))
     malformed(where, "\"quat_wxyz\" is not a unit quaternion (norm " + json(q.norm()).dump() + ")");
-  return q.normalized();
+  return q;  // as stored: the angle between two does not depend on their norms
 }
 
 // "line L, column C" of the byte nlohmann stopped at (1-based, as it counts).

@@ -59,6 +59,15 @@ TEST(ResultsExpect, ADocumentMatchesTheRunThatWroteIt) {
   EXPECT_TRUE(diff(document(run), run, 0.0).empty()) << described(diff(document(run), run, 0.0));
 }
 
+// A result's quaternion is unit to rounding only: read back, it is the same
+// rotation to the last bit, not a normalised neighbour 1e-16 degrees away.
+TEST(ResultsExpect, ANearlyUnitQuaternionMatchesAtToleranceZero) {
+  Outcome run = case3_run();
+  for (MethodResult& m : run.results) m.rotation.coeffs() *= 1.0 + 3e-13;
+  const auto found = diff(document(run), run, 0.0);
+  EXPECT_TRUE(found.empty()) << described(found);
+}
+
 TEST(ResultsExpect, QuaternionSignDoesNotMatter) {
   const Outcome run = case3_run();
   json doc = document(run);
