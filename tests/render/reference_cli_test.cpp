@@ -109,6 +109,19 @@ TEST_F(ReferenceCli, BadReferencesAndOptionsExit2AndRenderNothing) {
     EXPECT_NE(r.err.find(message), std::string::npos) << message << "\n" << r.err;
     EXPECT_FALSE(fs::exists(path("out.png"))) << args[1];
   }
+  // The check must not overwrite what it checks against, also through a link.
+  fs::create_symlink(ref, path("link.png"));
+  const RunResult self = render("link.png", {"--reference", ref});
+  EXPECT_EQ(self.exit_code, 2);
+  EXPECT_NE(self.err.find("-o " + path("link.png") + ": is the reference " + ref),
+            std::string::npos)
+      << self.err;
+  fs::copy_file(ref, path("out.diff.png"));
+  const RunResult diff = render("out.png", {"--reference", path("out.diff.png")});
+  EXPECT_EQ(diff.exit_code, 2);
+  EXPECT_NE(diff.err.find("where a difference image would be written"), std::string::npos)
+      << diff.err;
+  EXPECT_EQ(render::read_png(ref).rgb, square_at(0, 0, 320, 240).rgb);
   const RunResult svg = render("out.svg", {"--reference", ref});
   EXPECT_EQ(svg.exit_code, 2);
   EXPECT_NE(svg.err.find("--reference compares PNG figures, not svg"), std::string::npos)
@@ -161,12 +174,14 @@ TEST_F(ReferenceCli, CompareOfDifferentImagesExits1) {
 TEST_F(ReferenceCli, CompareOfUnreadableFilesExits2NamingThem) {
   const std::string a = png("a.png", square_at(10, 10));
   const std::string text = dir_.write("b.txt", "hello\n");
+  png("b.png", square_at(20, 10));
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{a, path("none.png")}, "rotavg: cannot read '" + path("none.png") + "'"},
       {{text, a}, "rotavg: not a PNG file: '" + text + "'"},
       {{a}, "B is required"},
       {{a, a, "--diff", path("no/dir/d.png")}, "--diff " + path("no/dir/d.png")},
       {{a, a, "--radius", "11"}, "--radius"},
+      {{a, path("b.png"), "--diff", a}, "--diff " + a + ": is the image " + a},
   };
   for (const auto& [args, message] : cases) {
     std::vector<std::string> all{"compare"};
@@ -175,6 +190,7 @@ TEST_F(ReferenceCli, CompareOfUnreadableFilesExits2NamingThem) {
     EXPECT_EQ(r.exit_code, 2) << message << "\n" << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << message << "\n" << r.err;
   }
+  EXPECT_EQ(render::read_png(a).rgb, square_at(10, 10).rgb);  // --diff a.png left it alone
 }
 
 }  // namespace

@@ -35,6 +35,10 @@ void add_compare_command(CLI::App& app) {
       } catch (const io::OutputError& e) {
         throw UsageError(std::string("--diff ") + e.what());
       }
+      for (const std::string& input : {opt->expected, opt->actual})
+        if (image_check::same_file(opt->diff, input))
+          throw UsageError("--diff " + opt->diff + ": is the image " + input +
+                           " (the difference would replace it)");
     }
     const render::Image expected = image_check::read_image(opt->expected, "");
     const render::Image actual = image_check::read_image(opt->actual, "");

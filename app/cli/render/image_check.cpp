@@ -1,6 +1,8 @@
 // The thresholds, image reading and verdict of render --reference and compare.
 #include "cli/render/image_check.hpp"
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <stdexcept>
 
@@ -57,6 +59,13 @@ render::Image read_image(const std::string& path, const std::string& option) {
   } catch (const std::runtime_error& e) {
     throw UsageError(option.empty() ? std::string(e.what()) : option + ": " + e.what());
   }
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  struct stat sa {
+  }, sb{};
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && S_ISREG(sa.st_mode) &&
+         sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
 std::string diff_path_for(const std::string& output) {

@@ -19,6 +19,9 @@ void add_threshold_options(CLI::App& cmd, render::CompareOptions& options,
 // after `option` unless it is empty.
 render::Image read_image(const std::string& path, const std::string& option);
 
+// Do the names reach one existing regular file (maybe through a link)?
+bool same_file(const std::string& a, const std::string& b);
+
 // OUT.png -> OUT.diff.png (OUT -> OUT.diff.png without an extension).
 std::string diff_path_for(const std::string& output);
 

@@ -117,15 +117,13 @@ void check_output(const std::string& path) {
 }
 
 void check_not_input(const std::string& output, const std::string& input) {
-  struct stat out {
-  }, in{};
-  if (input == "-" || ::stat(output.c_str(), &out) != 0 || ::stat(input.c_str(), &in) != 0) return;
-  if (S_ISREG(out.st_mode) && out.st_dev == in.st_dev && out.st_ino == in.st_ino)
+  if (input != "-" && image_check::same_file(output, input))
     throw std::invalid_argument("-o " + output + ": is the input file " + input +
                                 " (the figure would replace the data)");
 }
 
-void check_reference_output(const std::string& output, render::FigureFormat format) {
+void check_reference_output(const std::string& output, render::FigureFormat format,
+                            const std::string& reference) {
   if (format != render::FigureFormat::png)
     throw std::invalid_argument(std::string("--reference compares PNG figures, not ") +
                                 render::extension(format));
@@ -133,7 +131,14 @@ void check_reference_output(const std::string& output, render::FigureFormat form
   if (output == "-" || (::stat(output.c_str(), &st) == 0 && !S_ISREG(st.st_mode)))
     throw std::invalid_argument("--reference: -o " + output +
                                 " is not a file the figure can be read back from");
-  check_output(image_check::diff_path_for(output));
+  const std::string diff = image_check::diff_path_for(output);
+  check_output(diff);
+  if (image_check::same_file(output, reference))
+    throw std::invalid_argument("-o " + output + ": is the reference " + reference +
+                                " (the figure would replace it)");
+  if (image_check::same_file(diff, reference))
+    throw std::invalid_argument("--reference " + reference + ": is " + diff +
+                                ", where a difference image would be written");
 }
 
 std::string check_title(const std::string& title) {

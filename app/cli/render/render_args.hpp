@@ -35,8 +35,10 @@ void check_output(const std::string& path);
 void check_not_input(const std::string& output, const std::string& input);
 
 // With --reference: OUT must be a PNG file that can be read back (not
-// standard output, a FIFO or a device), with OUT.diff.png writable next to it.
-void check_reference_output(const std::string& output, render::FigureFormat format);
+// standard output, a FIFO or a device), with OUT.diff.png writable next to it,
+// and neither of them the reference.
+void check_reference_output(const std::string& output, render::FigureFormat format,
+                            const std::string& reference);
 
 // The --title text, unless it is not UTF-8 or holds a control character.
 std::string check_title(const std::string& title);

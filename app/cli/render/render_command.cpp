@@ -90,7 +90,7 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given) {
   const render_args::Figure figure = render_args::figure_format(opt.formats, opt.output);
   std::optional<render::Image> reference;
   if (!opt.reference.empty()) {
-    render_args::check_reference_output(opt.output, figure.format);
+    render_args::check_reference_output(opt.output, figure.format, opt.reference);
     reference = image_check::read_image(opt.reference, "--reference");
   }
   InputOptions input = opt.input;
