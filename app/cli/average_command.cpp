@@ -120,7 +120,9 @@ void add_average_command(CLI::App& app) {
       ->needs(expect);
   cmd->footer(method_help() +
               "\nA method that fails or does not converge says so in its status; the exit code "
-              "is still 0.\nResiduals are geodesic angles from the average to each sample.");
+              "is still 0\n(with --expect: 1 when the results differ from the expected ones, 2 "
+              "when that file is\nmissing or malformed).\nResiduals are geodesic angles from "
+              "the average to each sample.");
   cmd->callback([opt]() {
     std::vector<std::string> ids;
     try {
