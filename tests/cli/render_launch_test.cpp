@@ -1,5 +1,6 @@
-// `rotavg` loads no VTK, GL or OSMesa: `rotavg render` execs rotavg-render, found next to
-// rotavg (or in ../libexec/rotavg), with the same arguments. Its help is as before.
+// `rotavg` loads no VTK, GL or OSMesa: `rotavg render` and `rotavg compare` exec
+// rotavg-render, found next to rotavg (or in ../libexec/rotavg), with the same arguments.
+// Their help is their own, and rotavg's lists them in the same words.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -29,14 +30,28 @@ std::string listed_description(const std::string& text, const std::string& name)
   return line.substr(line.find_first_not_of(' '));
 }
 
-TEST(RenderLaunch, HelpListsRenderInTheWordsOfItsOwnHelp) {
+// `rotavg --help` lists `command` with the first line of `rotavg COMMAND --help`
+// (rotavg-render's), which holds `words`; returns that help.
+std::string expect_listed_in_its_own_words(const std::string& command, const std::string& words) {
   const RunResult top = run_rotavg({"--help"});
-  const RunResult render = run_rotavg({"render", "--help"});
-  ASSERT_EQ(top.exit_code, 0) << top.err;
-  ASSERT_EQ(render.exit_code, 0) << render.err;
-  const std::string listed = listed_description(top.out, "render");
-  EXPECT_NE(listed.find("Render FILE"), std::string::npos) << top.out;
-  EXPECT_EQ(listed, render.out.substr(0, render.out.find('\n')));
+  const RunResult own = run_rotavg({command, "--help"});
+  EXPECT_EQ(top.exit_code, 0) << top.err;
+  EXPECT_EQ(own.exit_code, 0) << own.err;
+  const std::string listed = listed_description(top.out, command);
+  EXPECT_NE(listed.find(words), std::string::npos) << top.out;
+  EXPECT_EQ(listed, own.out.substr(0, own.out.find('\n')));
+  return own.out;
+}
+
+TEST(RenderLaunch, HelpListsRenderInTheWordsOfItsOwnHelp) {
+  expect_listed_in_its_own_words("render", "Render FILE");
+}
+
+TEST(RenderLaunch, HelpListsCompareInTheWordsOfItsOwnHelp) {
+  const std::string help = expect_listed_in_its_own_words("compare", "Compare two PNG images");
+  EXPECT_NE(help.find(" compare [OPTIONS] A B"), std::string::npos) << help;
+  for (const char* opt : {"--diff", "--threshold", "--radius", "--max-differing"})
+    EXPECT_NE(help.find(opt), std::string::npos) << opt;
 }
 
 TEST(RenderLaunch, RenderHelpIsTheWholeHelp) {
@@ -71,6 +86,10 @@ TEST(RenderLaunch, WithoutTheRenderProgramRenderSaysSoAndExits2) {
   EXPECT_NE(r.err.find("rotavg-render is not installed"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find((dir.path() / "rotavg-render").string()), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.png"));
+  const RunResult compare = run_program(lone.string(), {"compare", "a.png", "b.png"});
+  EXPECT_EQ(compare.exit_code, 2);
+  EXPECT_NE(compare.err.find("compare: this rotavg has no renderer"), std::string::npos)
+      << compare.err;
   const RunResult average = run_program(lone.string(), {"average", dataset("case1.csv")});
   EXPECT_EQ(average.exit_code, 0) << average.err;
   EXPECT_NE(average.out.find("eu-svd"), std::string::npos) << average.out;
