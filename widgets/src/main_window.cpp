@@ -62,11 +62,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(selection_, &SelectionSync::status_changed, status_text_, &QLabel::setText);
   connect(methods_, &MethodsPanel::shown_changed, this, &MainWindow::update_scene_options);
+  // One reference for residuals (issue 10): the highlighted methods row, which
+  // the data table's residual column, the colour bar and Display > Residual
+  // to all follow; choosing in Display > Residual to highlights that row.
   connect(methods_, &MethodsPanel::current_changed, this, [this](const std::string& id) {
     data_panel_->model()->set_residual_method(id);
     selection_->update_status();
+    render::SceneOptions o;
+    display_->apply_to(o);
+    if (!id.empty() && o.residual_method != id) {
+      o.residual_method = id;
+      display_->set_from(o);
+      update_scene_options();
+    }
   });
-  connect(display_, &DisplayPanel::changed, this, &MainWindow::update_scene_options);
+  connect(display_, &DisplayPanel::changed, this, [this] {
+    render::SceneOptions o;
+    display_->apply_to(o);
+    if (o.residual_method != methods_->current()) methods_->set_current(o.residual_method);
+    update_scene_options();
+  });
   connect(display_, &DisplayPanel::ball_chosen, this, [this] { ball_auto_ = false; });
   connect(data_panel_, &DataPanel::format_requested, this, &MainWindow::on_change_format);
   for (ExportAction* e : exports()) {
