@@ -206,6 +206,7 @@ int main(int argc, char** argv) {
     const QStringList wh = cli.value(size).split('x');
     if (wh.size() == 2 && wh[0].toInt() > 0 && wh[1].toInt() > 0) {
       window.resize(wh[0].toInt(), wh[1].toInt());
+      window.reset_layout();  // the default layout for that size
     }
   }
   if (cli.isSet(view)) {

@@ -139,7 +139,12 @@ void Legend::layout(vtkRenderer*, const FrameMetrics& metrics) {
   const double swatch_em = 2.2, gap_em = 0.6, pad_em = 0.8;
   const double em_per_char = 0.55;  // DejaVu Sans's mean advance, in ems (a little generous)
   const double box_ems = 2 * pad_em + swatch_em + gap_em + em_per_char * longest;
-  const int font = std::max(6, std::min(font_px, int(std::floor(0.3 * w / box_ems))));
+  double box_h_ems = 2 * pad_em;  // as box_h below, in ems
+  for (const auto& e : entries_) box_h_ems += e.swatch ? 1.9 : 1.35;
+  // At most 0.3 of the width and 0.55 of the height (a short view keeps room
+  // for the colour bar under the box).
+  const int font = std::max(6, std::min({font_px, int(std::floor(0.3 * w / box_ems)),
+                                         int(std::floor(0.55 * h / box_h_ems))}));
   const double box_w = box_ems * font;
   // A method's line is taller than a note's: its swatch needs air.
   const double line = 1.9 * font, note_line = 1.35 * font, pad = pad_em * font;

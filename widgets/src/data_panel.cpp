@@ -44,6 +44,13 @@ void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
   table_->setColumnHidden(SampleModel::Label, in.set.labels.empty());
   table_->setColumnHidden(SampleModel::Weight, !in.set.weighted());
   table_->resizeColumnsToContents();
+  // Qt sizes columns from the first 1000 rows: "#" must fit the last index too.
+  const int digits = int(QString::number(std::max<std::size_t>(in.set.size(), 1) - 1).size());
+  table_->setColumnWidth(
+      SampleModel::Index,
+      std::max(table_->columnWidth(SampleModel::Index),
+               table_->fontMetrics().horizontalAdvance(QString(digits, '0')) +
+                   table_->fontMetrics().horizontalAdvance(QString(2, ' ')) + 12));
   // The input column can be long (9 matrix entries): cap it, the tooltip has it all.
   table_->setColumnWidth(SampleModel::Input,
                          std::min(table_->columnWidth(SampleModel::Input),

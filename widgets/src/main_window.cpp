@@ -21,6 +21,7 @@
 
 #include "rotavg/widgets/data_panel.hpp"
 #include "rotavg/widgets/display_panel.hpp"
+#include "rotavg/widgets/dock_layout.hpp"
 #include "rotavg/widgets/figure_export.hpp"
 #include "rotavg/widgets/format_dialog.hpp"
 #include "rotavg/widgets/help_menu.hpp"
@@ -102,28 +103,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() { job_->cancel_and_wait(); }
 
 void MainWindow::build_docks() {
-  // Methods (bottom left, under the view), Data (bottom right), Display (right).
   methods_ = new MethodsPanel(this);
-  auto* methods_dock = new QDockWidget(tr("Methods"), this);
-  methods_dock->setObjectName("methods_dock");
-  methods_dock->setWidget(methods_);
-  addDockWidget(Qt::BottomDockWidgetArea, methods_dock);
-
   display_ = new DisplayPanel(this);
-  auto* display_dock = new QDockWidget(tr("Display"), this);
-  display_dock->setObjectName("display_dock");
-  display_dock->setWidget(display_);
-  addDockWidget(Qt::RightDockWidgetArea, display_dock);
-
   data_panel_ = new DataPanel(this);
-  auto* data_dock = new QDockWidget(tr("Data"), this);
-  data_dock->setObjectName("data_dock");
-  data_dock->setWidget(data_panel_);
-  splitDockWidget(methods_dock, data_dock, Qt::Horizontal);
-  resizeDocks({methods_dock, data_dock}, {680, 560}, Qt::Horizontal);
-  resizeDocks({methods_dock}, {300}, Qt::Vertical);
-  resizeDocks({display_dock}, {270}, Qt::Horizontal);
+  docks_ = new DockLayout(this, methods_, data_panel_, display_);
 }
+
+void MainWindow::reset_layout() { docks_->apply_default(); }
 
 void MainWindow::build_menus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -167,7 +153,9 @@ void MainWindow::build_menus() {
     bar->addAction(a);
   }
   viewm->addSeparator();
-  for (QDockWidget* d : findChildren<QDockWidget*>()) viewm->addAction(d->toggleViewAction());
+  for (QDockWidget* d : {docks_->methods(), docks_->data(), docks_->display()})
+    viewm->addAction(d->toggleViewAction());
+  viewm->addAction(docks_->reset_action());
 
   menuBar()->addMenu(new HelpMenu(this));
 }
@@ -299,7 +287,10 @@ void MainWindow::show_error(const QString& title, const QString& message,
 void MainWindow::load_settings() {
   QSettings s;
   restoreGeometry(s.value("window/geometry").toByteArray());
-  restoreState(s.value("window/state").toByteArray());
+  // A saved layout that would squeeze the view (saved on a bigger screen, or
+  // docks dragged too far) is never worse than the default: it is replaced.
+  if (!restoreState(s.value("window/state").toByteArray()) || docks_->squeezed())
+    docks_->apply_default();
   display_->restore_settings(s);
   ball_auto_ = s.value("display/ball_auto", true).toBool();
   if (s.contains("methods/shown")) {

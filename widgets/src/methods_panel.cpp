@@ -66,7 +66,7 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
   table_->horizontalHeaderItem(TimeMs)->setToolTip(
       tr("Time of the algorithm proper, milliseconds"));
   table_->verticalHeader()->hide();
-  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 8);
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 5);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -87,7 +87,7 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
   // Every method's row stays in view; the caveats scroll below it.
   const int rows_height = table_->horizontalHeader()->sizeHint().height() +
                           table_->rowCount() * table_->verticalHeader()->defaultSectionSize() +
-                          2 * table_->frameWidth();
+                          2 * table_->frameWidth() + 4;
   table_->setMinimumHeight(rows_height);
   layout->addWidget(table_, 1);
   caveats_ = new QLabel;
@@ -101,7 +101,7 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
   caveat_area_->setWidgetResizable(true);
   caveat_area_->setFrameShape(QFrame::NoFrame);
   caveat_area_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  caveat_area_->setMaximumHeight(caveats_->fontMetrics().lineSpacing() * 5 + 4);
+  caveat_area_->setMaximumHeight(caveats_->fontMetrics().lineSpacing() * 3 + 4);  // it scrolls
   caveat_area_->hide();
   layout->addWidget(caveat_area_);
   note_ = new QLabel(this);

@@ -25,6 +25,7 @@ namespace rotavg::widgets {
 
 class DataPanel;
 class DisplayPanel;
+class DockLayout;
 class ExportAction;
 class FigureExport;
 class LoadJob;
@@ -48,6 +49,8 @@ class MainWindow : public QMainWindow {
   void select_sample(std::optional<std::size_t> index);
   // Looks from a named view (render::view_names(); --view).
   void apply_view(const std::string& name);
+  // The panels where a new window of this size has them (View > Reset Layout).
+  void reset_layout();
 
  signals:
   void dataset_loaded();
@@ -80,6 +83,7 @@ class MainWindow : public QMainWindow {
   MethodsPanel* methods_ = nullptr;
   DisplayPanel* display_ = nullptr;
   DataPanel* data_panel_ = nullptr;
+  DockLayout* docks_ = nullptr;
   LoadJob* job_ = nullptr;
   SelectionSync* selection_ = nullptr;
   FigureExport* figure_export_ = nullptr;

@@ -1,0 +1,74 @@
+#include "rotavg/widgets/dock_layout.hpp"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QLayout>
+#include <QMainWindow>
+#include <algorithm>
+
+namespace rotavg::widgets {
+namespace {
+
+QDockWidget* dock(QMainWindow* window, const QString& title, const char* name, QWidget* panel) {
+  auto* d = new QDockWidget(title, window);
+  d->setObjectName(name);
+  d->setWidget(panel);
+  return d;
+}
+
+}  // namespace
+
+DockLayout::DockLayout(QMainWindow* window, QWidget* methods, QWidget* data, QWidget* display)
+    : QObject(window),
+      window_(window),
+      methods_(dock(window, tr("Methods"), "methods_dock", methods)),
+      data_(dock(window, tr("Data"), "data_dock", data)),
+      display_(dock(window, tr("Display"), "display_dock", display)),
+      reset_(new QAction(tr("Reset &Layout"), this)) {
+  reset_->setToolTip(tr("The panels where a new window has them, for its size"));
+  connect(reset_, &QAction::triggered, this, &DockLayout::apply_default);
+  window_->addDockWidget(Qt::BottomDockWidgetArea, methods_);
+  window_->addDockWidget(Qt::BottomDockWidgetArea, data_);
+  window_->addDockWidget(Qt::RightDockWidgetArea, display_);
+  apply_default();
+}
+
+void DockLayout::apply_default() {
+  const QSize size = window_->size();
+  for (QDockWidget* d : {methods_, data_, display_}) {
+    d->setFloating(false);
+    d->show();
+  }
+  window_->addDockWidget(Qt::BottomDockWidgetArea, methods_);
+  const int bottom = std::max(220, size.height() * 3 / 10);
+  if (size.width() < kNarrow) {
+    window_->tabifyDockWidget(methods_, data_);
+    window_->tabifyDockWidget(data_, display_);
+    methods_->raise();
+    window_->resizeDocks({methods_}, {bottom}, Qt::Vertical);
+  } else {
+    window_->splitDockWidget(methods_, data_, Qt::Horizontal);
+    window_->addDockWidget(Qt::RightDockWidgetArea, display_);
+    // Methods wider: its nine columns fit in 60% of a 1500 px window.
+    const int side = 270, rest = std::max(400, size.width() - side);
+    const int left = rest * 3 / 5;
+    window_->resizeDocks({methods_, data_}, {left, rest - left}, Qt::Horizontal);
+    window_->resizeDocks({methods_}, {bottom}, Qt::Vertical);
+    window_->resizeDocks({display_}, {side}, Qt::Horizontal);
+  }
+}
+
+bool DockLayout::squeezed() const {
+  if (window_->layout()) window_->layout()->activate();
+  const QWidget* view = window_->centralWidget();
+  if (!view) return false;
+  if (view->width() < window_->width() / 2 || view->height() < window_->height() / 3) return true;
+  for (const QDockWidget* d : {methods_, data_, display_}) {
+    if (d->isFloating() || !d->isVisible()) continue;
+    const QSize min = d->minimumSizeHint();
+    if (d->width() < min.width() || d->height() < min.height()) return true;
+  }
+  return false;
+}
+
+}  // namespace rotavg::widgets
