@@ -2,7 +2,7 @@
 # Screenshots of rotavg-gui in its main states and the headless pendulum figure,
 # for the README (docs/screenshots/) and for review:
 #   tools/gui-screenshots.sh [BUILD_DIR] [OUT_DIR]
-# Runs under a private Xvfb (1600x1000x24) when there is no display. Each
+# Runs under a private Xvfb (2600x1500x24) when there is no display. Each
 # picture is the whole window after the first complete frame of the data set.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,7 +19,7 @@ run() {
   if [ -n "${DISPLAY:-}" ]; then
     "$@"
   else
-    xvfb-run -a -s "-screen 0 1600x1000x24" "$@"
+    xvfb-run -a -s "-screen 0 2600x1500x24" "$@"
   fi
 }
 export QT_XCB_GL_INTEGRATION=xcb_glx
@@ -29,10 +29,13 @@ run "$gui" "$data/pendulum.csv" --size 1500x950 --timing --screenshot "$out/gui-
 run "$gui" "$data/case3.csv" --size 1500x950 --select 2 --screenshot "$out/gui-case3-selected.png"
 run "$gui" "$data/case1.csv" --size 1500x950 --view +z --screenshot "$out/gui-case1-top.png"
 run "$gui" "$data/case2.csv" --size 1500x950 --screenshot "$out/gui-case2.png"
+# The smallest and a large window: the layout must hold at both.
+run "$gui" "$data/case3.csv" --size 800x600 --screenshot "$out/gui-case3-800x600.png"
+run "$gui" "$data/pendulum.csv" --size 2560x1440 --screenshot "$out/gui-pendulum-2560x1440.png"
 # States only a driven window reaches: an error dialog, a 10^6-row load in progress.
 tests=$build/tests/widgets/rotavg_widgets_tests
 if [ -x "$tests" ]; then
   ROTAVG_SCREENSHOT_DIR=$out run "$tests" \
     --gtest_filter='Window.MalformedFile*:Window.MillionRows*' >/dev/null
 fi
-echo "gui-screenshots: wrote $out/figure-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,error,loading}.png"
+echo "gui-screenshots: wrote $out/figure-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,pendulum-2560x1440,error,loading}.png"
