@@ -81,6 +81,7 @@ struct Scene::Impl {
   // The figure's parts in drawing order, and two of them by name.
   std::vector<std::unique_ptr<detail::ScenePart>> parts;
   detail::Cloud* cloud = nullptr;             // picked
+  bool moving = false;                        // the camera moves (set_moving)
   detail::TextLines* results_text = nullptr;  // the camera makes room for it
   vtkNew<detail::VectorOverlay> vectors;      // the parts' shapes, in vector export
 
@@ -247,6 +248,7 @@ void Scene::Impl::rebuild() {
   if (set->size() > 0)
     cloud = add(std::make_unique<detail::Cloud>(cloud_geometry, phi, colours.values, colours.lut,
                                                 options.point_size));
+  if (cloud) cloud->set_moving(moving);
   const double marker = 0.045 * (bounds()[1] - bounds()[0]) / 2;
   add(std::make_unique<detail::Averages>(rows.drawn, line_half_length(), marker));
   const detail::Legend* key = nullptr;
@@ -413,6 +415,11 @@ void Scene::remove_from(vtkRenderWindow* window) const {
   window->RemoveRenderer(impl_->renderer);
 }
 double Scene::cloud_radius() const { return impl_->radius; }
+
+void Scene::set_moving(bool moving) {
+  impl_->moving = moving;
+  if (impl_->cloud) impl_->cloud->set_moving(moving);
+}
 
 void Scene::reset_camera() { impl_->pending_view = std::string("iso"); }
 

@@ -80,11 +80,45 @@ Cloud::Cloud(vtkPolyData* geometry, std::shared_ptr<const std::vector<Vec3>> poi
       values_(std::move(values)),
       lut_(std::move(lut)),
       point_size_(point_size),
-      actor_(make_cloud(geometry, values_, lut_, point_size)) {}
+      actor_(make_cloud(geometry, values_, lut_, point_size)) {
+  const std::size_t n = points_->size();
+  if (n <= 2 * kPreviewPoints) return;
+  const std::size_t step = (n + kPreviewPoints - 1) / kPreviewPoints;
+  std::vector<Vec3> some;
+  std::vector<double> some_values;
+  for (std::size_t i = 0; i < n; i += step) {
+    some.push_back((*points_)[i]);
+    if (!values_.empty()) some_values.push_back(values_[i]);
+  }
+  preview_ = make_cloud(make_cloud_geometry(some), some_values, lut_, point_size);
+  preview_->PickableOff();
+  show();
+}
+
+std::vector<vtkProp*> Cloud::props() const {
+  if (preview_) return {actor_, preview_};
+  return {actor_};
+}
+
+void Cloud::show() {
+  actor_->SetVisibility(raster_ && !(moving_ && preview_));
+  if (preview_) preview_->SetVisibility(raster_ && moving_);
+}
+
+void Cloud::set_raster_visible(bool on) {
+  raster_ = on;
+  show();
+}
+
+void Cloud::set_moving(bool moving) {
+  moving_ = moving;
+  show();
+}
 
 void Cloud::layout(vtkRenderer*, const FrameMetrics& metrics) {
   point_scale_ = metrics.point_scale;
   actor_->GetProperty()->SetPointSize(point_size_ * point_scale_);
+  if (preview_) preview_->GetProperty()->SetPointSize(point_size_ * point_scale_);
 }
 
 void Cloud::add_vector_geometry(VectorGeometry& out) const {

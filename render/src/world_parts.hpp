@@ -56,9 +56,14 @@ class Cloud : public ScenePart {
   // `geometry` holds `points` as vertices (make_cloud_geometry); both are shared.
   Cloud(vtkPolyData* geometry, std::shared_ptr<const std::vector<Vec3>> points,
         std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size);
-  std::vector<vtkProp*> props() const override { return {actor_}; }
+  std::vector<vtkProp*> props() const override;
   void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
-  void set_raster_visible(bool on) override { actor_->SetVisibility(on); }
+  void set_raster_visible(bool on) override;
+  // While the camera moves, a cloud of more than 2 kPreviewPoints samples
+  // draws every k-th of them (at most kPreviewPoints), so that turning a 10^6
+  // cloud stays fluid; the whole cloud again once it stops.
+  void set_moving(bool moving);
+  static constexpr std::size_t kPreviewPoints = 100000;
   // A dot a point (10^6 cost ~0.1 s): the scene asks only in the export's capture pass.
   void add_vector_geometry(VectorGeometry& out) const override;
   vtkActor* actor() const { return actor_; }  // for picking
@@ -70,6 +75,9 @@ class Cloud : public ScenePart {
   double point_size_;
   double point_scale_ = 1;
   vtkSmartPointer<vtkActor> actor_;
+  vtkSmartPointer<vtkActor> preview_;  // null for a small cloud
+  bool raster_ = true, moving_ = false;
+  void show();
 };
 
 struct Average {

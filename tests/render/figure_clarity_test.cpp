@@ -2,6 +2,9 @@
 // cloud; coinciding lines share their length in dashes and the legend says so;
 // axis labels leave the keys and the note clear; the note can be hidden.
 #include <gtest/gtest.h>
+#include <vtkActor.h>
+#include <vtkMapper.h>
+#include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
@@ -15,6 +18,7 @@
 #include "box_axes.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/render/snapshot.hpp"
+#include "scene_actors.hpp"
 #include "world_parts.hpp"
 
 namespace rotavg::render {
@@ -153,6 +157,35 @@ TEST(FigureClarity, AxisLabelsLeaveTheKeysClear) {
   EXPECT_GT(visible(), 0u);
   axes.keep_clear(renderer, {{0, 0, 800, 600}});
   EXPECT_EQ(visible(), 0u);
+}
+
+// While the camera moves, a large cloud is drawn thinned (every k-th sample,
+// at most 10^5), and whole again when it stops; a small one always whole.
+TEST(FigureClarity, ALargeCloudIsThinnedWhileTheCameraMoves) {
+  auto many = std::make_shared<std::vector<Vec3>>();
+  for (int i = 0; i < 300000; ++i) many->push_back(Vec3(1e-6 * i, 0.1, 0.2));
+  detail::Cloud cloud(detail::make_cloud_geometry(*many), many, {}, nullptr, 4);
+  const auto props = cloud.props();
+  ASSERT_EQ(props.size(), 2u);
+  auto* whole = vtkActor::SafeDownCast(props[0]);
+  auto* thin = vtkActor::SafeDownCast(props[1]);
+  ASSERT_NE(thin, nullptr);
+  EXPECT_LE(vtkPolyData::SafeDownCast(thin->GetMapper()->GetInput())->GetNumberOfPoints(),
+            vtkIdType(detail::Cloud::kPreviewPoints));
+  EXPECT_TRUE(whole->GetVisibility() && !thin->GetVisibility());
+  cloud.set_moving(true);
+  EXPECT_TRUE(!whole->GetVisibility() && thin->GetVisibility());
+  cloud.set_raster_visible(false);  // an export in the middle of a drag: nothing raster
+  EXPECT_TRUE(!whole->GetVisibility() && !thin->GetVisibility());
+  cloud.set_raster_visible(true);
+  cloud.set_moving(false);
+  EXPECT_TRUE(whole->GetVisibility() && !thin->GetVisibility());
+
+  auto few = std::make_shared<std::vector<Vec3>>(many->begin(), many->begin() + 1000);
+  detail::Cloud small(detail::make_cloud_geometry(*few), few, {}, nullptr, 4);
+  small.set_moving(true);
+  ASSERT_EQ(small.props().size(), 1u);
+  EXPECT_TRUE(small.props()[0]->GetVisibility());
 }
 
 }  // namespace

@@ -49,6 +49,8 @@ SceneView::SceneView(QWidget* parent) : VtkView(parent), scene_(std::make_shared
   render_window()->AddRenderer(overlay_);
 
   connect(this, &VtkView::clicked, this, &SceneView::on_clicked);
+  connect(this, &VtkView::moving_changed, this,
+          [this](bool moving) { scene_->set_moving(moving); });
   connect(this, &VtkView::key_pressed, this, [this](int key) {
     if (key == Qt::Key_R) reset_camera();
   });

@@ -64,6 +64,16 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
   // Renders only happen in paintGL: the interactor's requests become update().
   interactor_->EnableRenderOff();
   interactor_->AddObserver(vtkCommand::RenderEvent, this, &VtkView::on_render_request);
+  // VTK's style says when a drag moves the camera (rotate, pan, dolly, spin).
+  for (unsigned long id : {vtkCommand::StartInteractionEvent, vtkCommand::EndInteractionEvent})
+    interactor_->AddObserver(id, this, &VtkView::on_interaction);
+  wheel_rest_ = new QTimer(this);
+  wheel_rest_->setSingleShot(true);
+  wheel_rest_->setInterval(250);
+  connect(wheel_rest_, &QTimer::timeout, this, [this] {
+    emit moving_changed(false);
+    request_render();
+  });
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   interactor_->SetInteractorStyle(style);
   interactor_->Initialize();  // enables it; its render request waits for paintGL
@@ -260,9 +270,25 @@ void VtkView::mouseMoveEvent(QMouseEvent* e) {
   interactor_->InvokeEvent(vtkCommand::MouseMoveEvent, e);
 }
 
+void VtkView::on_interaction(vtkObject*, unsigned long id, void*) {
+  // A drag's start and end; the wheel's zoom starts and ends at once, and
+  // wheel_rest_ ends a run of those instead.
+  if (id == vtkCommand::StartInteractionEvent) {
+    if (wheel_rest_->isActive() || dragging_) return;
+    dragging_ = true;
+    emit moving_changed(true);
+  } else if (dragging_ && !wheel_rest_->isActive()) {
+    dragging_ = false;
+    emit moving_changed(false);
+    request_render();
+  }
+}
+
 void VtkView::wheelEvent(QWheelEvent* e) {
   set_event_position(e->position(), e->modifiers());
   const int dy = e->angleDelta().y();
+  if (dy != 0 && !wheel_rest_->isActive()) emit moving_changed(true);
+  if (dy != 0) wheel_rest_->start();
   if (dy > 0) {
     interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent, e);
   } else if (dy < 0) {

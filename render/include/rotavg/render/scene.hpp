@@ -97,6 +97,11 @@ class Scene {
   // of the window the renderer is in, if any.
   std::optional<std::size_t> pick_sample(int x, int y);
 
+  // While the camera moves (a drag in the window), a large cloud is drawn
+  // thinned, every k-th sample up to 10^5; whole again when it stops.
+  // Figures and snapshots (clone()) are always of the whole cloud.
+  void set_moving(bool moving);
+
   // Radius of the cloud (max |phi| over the samples; 0 for no data), radians.
   double cloud_radius() const;
 

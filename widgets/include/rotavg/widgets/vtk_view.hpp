@@ -11,6 +11,7 @@
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <QSurfaceFormat>
+#include <QTimer>
 
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
@@ -55,6 +56,9 @@ class VtkView : public QOpenGLWidget {
   void frame_rendered();
   // Keys the view does not consume itself (e.g. 'r' reset).
   void key_pressed(int key);
+  // The camera starts or stops moving under the mouse (a drag, or wheel
+  // turns until 250 ms pass without one): a scene may draw less meanwhile.
+  void moving_changed(bool moving);
 
  protected:
   void initializeGL() override;
@@ -71,6 +75,7 @@ class VtkView : public QOpenGLWidget {
  private:
   void on_window_event(vtkObject* caller, unsigned long id, void* data);
   void on_render_request(vtkObject* caller, unsigned long id, void* data);
+  void on_interaction(vtkObject* caller, unsigned long id, void* data);
   void set_event_position(QPointF logical, Qt::KeyboardModifiers mods, int repeat = 0);
   void update_size();
   void blit_to_widget();
@@ -85,6 +90,8 @@ class VtkView : public QOpenGLWidget {
   QMetaObject::Connection context_connection_;
   QPointF press_pos_;
   bool press_moved_ = false;
+  bool dragging_ = false;
+  QTimer* wheel_rest_ = nullptr;  // ends a run of wheel turns
 };
 
 }  // namespace rotavg::widgets
