@@ -252,11 +252,13 @@ TEST(PropertySuite, RotationVectorMeanIsConjugationInvariantOnly) {
 // the thread count must not change a single bit of any result.
 TEST(PropertySuite, ResultsAreTheSameBitsForAnyThreadCount) {
   const int saved = omp_get_max_threads();
-  for (std::uint64_t seed : {1u, 2u}) {
+  // 10^3 (below the parallel threshold: one block), 10^5, 2*10^5 weighted, 10^6.
+  const int sizes[] = {0, 1000, 100000, 200000, 1000000};
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
     std::mt19937_64 rng(seed);
-    RotationSet set = test::clustered(rng, test::random_rotation(rng), seed == 1 ? 100000 : 200000,
-                                      seed == 1 ? 0.2 : 0.3);
-    if (seed == 2) {
+    RotationSet set =
+        test::clustered(rng, test::random_rotation(rng), sizes[seed], seed == 4 ? 0.1 : 0.25);
+    if (seed == 3) {
       std::uniform_real_distribution<double> u(0.1, 3.0);
       for (std::size_t i = 0; i < set.size(); ++i) set.weights.push_back(u(rng));
     }
