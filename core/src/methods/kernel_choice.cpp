@@ -22,7 +22,13 @@ std::atomic<Kernels>& choice() {
 
 bool avx2_kernels_available() {
 #if ROTAVG_HAVE_AVX2_KERNELS
+#if defined(__clang__)
+  // Clang (14) knows no ISA levels here: x86-64-v3's defining features.
+  static const bool available = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                                __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
+#else
   static const bool available = __builtin_cpu_supports("x86-64-v3");
+#endif
   return available;
 #else
   return false;
