@@ -33,6 +33,13 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# FindOpenMP names libgomp.so by its path, which the static link of `rotavg`
+# (app/CMakeLists.txt) cannot take; GCC's driver flag links libgomp.so, or
+# libgomp.a under -static.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_property(TARGET OpenMP::OpenMP_CXX PROPERTY INTERFACE_LINK_LIBRARIES "")
+  set_property(TARGET OpenMP::OpenMP_CXX PROPERTY INTERFACE_LINK_OPTIONS -fopenmp)
+endif()
 find_package(nlohmann_json 3 REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -10,13 +10,16 @@ target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 # `rotavg`: the headless command line.
 add_executable(rotavg cli/main.cpp cli/average_command.cpp cli/generate_command.cpp)
 target_link_libraries(rotavg PRIVATE rotavg_cli)
-# The C++ runtime linked in: rotavg loads no other C++ library, and resolving
-# libstdc++'s symbols and faulting in its pages was a third of `rotavg
-# --version` (issue 9; tests/bench_cli). Not for rotavg-render or the GUI, which
-# share the runtime with VTK and Qt.
-option(ROTAVG_STATIC_CXX_RUNTIME "Link libstdc++ and libgcc statically into rotavg" ON)
-if(ROTAVG_STATIC_CXX_RUNTIME AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ROTAVG_SANITIZE)
-  target_link_options(rotavg PRIVATE -static-libstdc++ -static-libgcc)
+# Linked statically (C and C++ runtimes, OpenMP): resolving shared libraries'
+# symbols and faulting in their pages was most of `rotavg --version` (issue 9;
+# tests/bench_cli). Not for rotavg-render or the GUI, which share the runtime
+# with VTK and Qt. rotavg calls nothing of glibc that needs its shared parts
+# (NSS, iconv, dlopen; see cli/no_offload.cpp for libgomp's dlopen).
+option(ROTAVG_STATIC_CLI "Link rotavg statically" ON)
+if(ROTAVG_STATIC_CLI AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ROTAVG_SANITIZE)
+  target_sources(rotavg PRIVATE cli/no_offload.cpp)
+  target_link_options(rotavg PRIVATE -static -Wl,--wrap=dlopen)
+  set_target_properties(rotavg PROPERTIES ROTAVG_STATIC ON)  # tests/cli/render_launch_test.cpp
 endif()
 if(ROTAVG_RENDER)
   target_sources(rotavg PRIVATE cli/render_launcher.cpp)

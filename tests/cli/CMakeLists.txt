@@ -13,7 +13,8 @@ target_link_libraries(rotavg_cli_tests PRIVATE Eigen3::Eigen nlohmann_json::nloh
                                                GTest::gtest_main)
 target_compile_definitions(rotavg_cli_tests PRIVATE ROTAVG_EXE="$<TARGET_FILE:rotavg>"
                            ROTAVG_DATASETS="${PROJECT_SOURCE_DIR}/resources/datasets"
-                           ROTAVG_EXPECTED_VERSION="${PROJECT_VERSION}")
+                           ROTAVG_EXPECTED_VERSION="${PROJECT_VERSION}"
+                           ROTAVG_STATIC=$<BOOL:$<TARGET_PROPERTY:rotavg,ROTAVG_STATIC>>)
 add_dependencies(rotavg_cli_tests rotavg)
 if(TARGET rotavg-render)
   target_compile_definitions(rotavg_cli_tests PRIVATE ROTAVG_HAVE_RENDER=1)

@@ -1,17 +1,40 @@
 // `rotavg` loads no VTK, GL or OSMesa: `rotavg render` and `rotavg compare` exec
 // rotavg-render, found next to rotavg (or in ../libexec/rotavg), with the same arguments.
 // Their help is their own, and rotavg's lists them in the same words.
+#include <elf.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "run_rotavg.hpp"
 
 namespace rotavg::cli_test {
 namespace {
 
-// The libraries the dynamic loader maps for `rotavg` (what ldd prints).
+// Whether the ELF file at `path` names a program interpreter (the dynamic
+// loader): a statically linked program has none and maps no library at all.
+bool has_interpreter(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  Elf64_Ehdr header{};
+  in.read(reinterpret_cast<char*>(&header), sizeof header);
+  EXPECT_TRUE(in && std::memcmp(header.e_ident, ELFMAG, SELFMAG) == 0) << path;
+  for (int k = 0; k < header.e_phnum; ++k) {
+    Elf64_Phdr segment{};
+    in.seekg(static_cast<std::streamoff>(header.e_phoff + k * header.e_phentsize));
+    in.read(reinterpret_cast<char*>(&segment), sizeof segment);
+    if (in && segment.p_type == PT_INTERP) return true;
+  }
+  return false;
+}
+
+// rotavg is linked statically (ROTAVG_STATIC_CLI, for its start-up time) or,
+// when not, the libraries the dynamic loader maps for it (what ldd prints)
+// hold no VTK, GL, X11 or Qt.
 TEST(RenderLaunch, RotavgLoadsNoVtkGlOrX11) {
+  EXPECT_EQ(has_interpreter(ROTAVG_EXE), !ROTAVG_STATIC);
+  if (!has_interpreter(ROTAVG_EXE)) return;
   const RunResult r = run_program(ROTAVG_EXE, {}, {"LD_TRACE_LOADED_OBJECTS=1"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("libc.so"), std::string::npos) << r.out;  // it did list them
