@@ -2,7 +2,8 @@
 // panels are tabs under a view of the window's width; at 1500x950 Methods and
 // Data share the bottom and Display is at the right; a saved layout that would
 // squeeze the view is replaced by the default; View > Reset Layout restores
-// it; the "#" column fits six-digit indices.
+// it; the "#" column fits six-digit indices; the data table's columns stay in
+// view, the input column taking the width they leave.
 #include <gtest/gtest.h>
 
 #include <QAction>
@@ -11,10 +12,12 @@
 #include <QSettings>
 #include <QTableView>
 #include <QTest>
+#include <algorithm>
 #include <fstream>
 
 #include "gui_test_util.hpp"
 #include "rotavg/widgets/dock_layout.hpp"
+#include "rotavg/widgets/sample_model.hpp"
 
 namespace rotavg::test {
 namespace {
@@ -94,6 +97,34 @@ TEST(Layout, IndexColumnFitsSixDigitIndices) {
   QTableView* t = sample_table(*w);
   const int needed = t->fontMetrics().horizontalAdvance("199999");
   EXPECT_GT(t->columnWidth(widgets::SampleModel::Index), needed);
+}
+
+// The right edge of column `c` in the table's viewport coordinates.
+int right_edge(const QTableView& t, int c) {
+  return t.horizontalHeader()->sectionViewportPosition(c) + t.columnWidth(c);
+}
+
+TEST(Layout, DataColumnsStayInViewAndTheInputTakesTheFreeWidth) {
+  using widgets::SampleModel;
+  auto w = make_window();
+  ASSERT_TRUE(open_and_wait(*w, data_file("case2.csv")));
+  QTableView* t = sample_table(*w);
+  int input_needs = 0;  // the widest input text of the first rows
+  for (int r = 0; r < 10; ++r)
+    input_needs =
+        std::max(input_needs, t->fontMetrics().horizontalAdvance(
+                                  t->model()->index(r, SampleModel::Input).data().toString()));
+  for (const QSize size : {QSize(800, 600), QSize(1500, 950), QSize(2560, 1440)}) {
+    settle(*w, size.width(), size.height());
+    docks(*w)->data()->raise();  // a tab at 800x600
+    QTest::qWait(100);
+    // Every derived column is whole, the residual last; the input (a
+    // quaternion here) is not elided either.
+    EXPECT_LE(right_edge(*t, SampleModel::ResidualDeg), t->viewport()->width())
+        << size.width() << "x" << size.height();
+    EXPECT_GE(t->columnWidth(SampleModel::Input), input_needs)
+        << size.width() << "x" << size.height();
+  }
 }
 
 }  // namespace

@@ -51,10 +51,9 @@ void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
       std::max(table_->columnWidth(SampleModel::Index),
                table_->fontMetrics().horizontalAdvance(QString(digits, '0')) +
                    table_->fontMetrics().horizontalAdvance(QString(2, ' ')) + 12));
-  // The input column can be long (9 matrix entries): cap it, the tooltip has it all.
-  table_->setColumnWidth(SampleModel::Input,
-                         std::min(table_->columnWidth(SampleModel::Input),
-                                  table_->fontMetrics().horizontalAdvance(QString(28, '0'))));
+  // The input column can be long (9 matrix entries): it takes the width the
+  // other columns leave (elided, the tooltip has it all), so they stay in view.
+  table_->horizontalHeader()->setSectionResizeMode(SampleModel::Input, QHeaderView::Stretch);
 
   QString summary =
       tr("<b>%1</b> — %2 rotations, format %3%4")

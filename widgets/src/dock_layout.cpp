@@ -27,6 +27,9 @@ DockLayout::DockLayout(QMainWindow* window, QWidget* methods, QWidget* data, QWi
       reset_(new QAction(tr("Reset &Layout"), this)) {
   reset_->setToolTip(tr("The panels where a new window has them, for its size"));
   connect(reset_, &QAction::triggered, this, &DockLayout::apply_default);
+  // The bottom row runs under Display too: Data's columns get that width, and
+  // Display, a short panel, is only as tall as the view.
+  window_->setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
   window_->addDockWidget(Qt::BottomDockWidgetArea, methods_);
   window_->addDockWidget(Qt::BottomDockWidgetArea, data_);
   window_->addDockWidget(Qt::RightDockWidgetArea, display_);
@@ -49,10 +52,9 @@ void DockLayout::apply_default() {
   } else {
     window_->splitDockWidget(methods_, data_, Qt::Horizontal);
     window_->addDockWidget(Qt::RightDockWidgetArea, display_);
-    // Methods wider: its nine columns fit in 60% of a 1500 px window.
-    const int side = 270, rest = std::max(400, size.width() - side);
-    const int left = rest * 3 / 5;
-    window_->resizeDocks({methods_, data_}, {left, rest - left}, Qt::Horizontal);
+    // Methods as wide as its nine columns need (about 640 px), Data the rest.
+    const int side = 270, left = std::min(660, size.width() * 3 / 5);
+    window_->resizeDocks({methods_, data_}, {left, size.width() - left}, Qt::Horizontal);
     window_->resizeDocks({methods_}, {bottom}, Qt::Vertical);
     window_->resizeDocks({display_}, {side}, Qt::Horizontal);
   }

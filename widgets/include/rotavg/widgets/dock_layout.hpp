@@ -1,6 +1,6 @@
 // The window's three panels (Methods, Data, Display) as docks, and the
 // layout a new user gets: Methods and Data side by side under the view and
-// Display at the right on a wide window; all three as tabs under the view on
+// Display at the right of the view on a wide window; all three as tabs under the view on
 // a narrow one (below 1100 px), so the view keeps the window's width. View >
 // Reset Layout returns to it, and a restored layout whose view would be
 // squeezed (a layout saved on a bigger screen, say) is replaced by it.
