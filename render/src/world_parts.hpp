@@ -61,9 +61,11 @@ class Cloud : public ScenePart {
   void set_raster_visible(bool on) override;
   // While the camera moves, a cloud of more than 2 kPreviewPoints samples
   // draws every k-th of them (at most kPreviewPoints), so that turning a 10^6
-  // cloud stays fluid; the whole cloud again once it stops.
+  // cloud stays fluid; the whole cloud again once it stops. llvmpipe draws
+  // about 10^6 points a second (tests/bench_gui): 3*10^4 leave a drag of a
+  // 10^6 cloud above 10 frames a second.
   void set_moving(bool moving);
-  static constexpr std::size_t kPreviewPoints = 100000;
+  static constexpr std::size_t kPreviewPoints = 30000;
   // A dot a point (10^6 cost ~0.1 s): the scene asks only in the export's capture pass.
   void add_vector_geometry(VectorGeometry& out) const override;
   vtkActor* actor() const { return actor_; }  // for picking

@@ -160,7 +160,7 @@ TEST(FigureClarity, AxisLabelsLeaveTheKeysClear) {
 }
 
 // While the camera moves, a large cloud is drawn thinned (every k-th sample,
-// at most 10^5), and whole again when it stops; a small one always whole.
+// at most kPreviewPoints), and whole again when it stops; a small one always whole.
 TEST(FigureClarity, ALargeCloudIsThinnedWhileTheCameraMoves) {
   auto many = std::make_shared<std::vector<Vec3>>();
   for (int i = 0; i < 300000; ++i) many->push_back(Vec3(1e-6 * i, 0.1, 0.2));

@@ -98,7 +98,7 @@ class Scene {
   std::optional<std::size_t> pick_sample(int x, int y);
 
   // While the camera moves (a drag in the window), a large cloud is drawn
-  // thinned, every k-th sample up to 10^5; whole again when it stops.
+  // thinned, every k-th sample up to 3*10^4; whole again when it stops.
   // Figures and snapshots (clone()) are always of the whole cloud.
   void set_moving(bool moving);
 

@@ -1,0 +1,13 @@
+# The desktop app's speed goals (issue 10), as a Google Benchmark program that
+# drives the real window on an X display (run it under xvfb-run, as the GUI
+# tests: run-with-display.sh). Not a ctest: timings are read, not asserted.
+if(NOT ROTAVG_BENCHMARKS OR NOT TARGET rotavg_widgets)
+  return()
+endif()
+find_package(benchmark REQUIRED)
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(bench_gui_view bench_gui_view.cpp ../widgets/gui_test_util.cpp)
+target_include_directories(bench_gui_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../widgets)
+target_link_libraries(bench_gui_view PRIVATE rotavg::widgets Qt6::Test benchmark::benchmark)
+target_compile_definitions(bench_gui_view PRIVATE
+    ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets")
