@@ -1,5 +1,6 @@
 // The desktop app with 10^6 samples, as a user meets it (issue 10 goals, on
-// this machine): from File > Open to the drawn cloud under 1.5 s; turning the
+// this machine): from File > Open to the drawn cloud under 1.5 s (the points
+// are drawn while the averages are computed); turning the
 // view at 10 frames per second or more (a drag draws the cloud thinned, the
 // whole cloud when it stops). The real window, real mouse events:
 //   xvfb-run -a -s "-screen 0 1920x1200x24" build/tests/bench_gui/bench_gui_view
@@ -35,7 +36,7 @@ const QString& million_file() {
   return path;
 }
 
-// File > Open of the 10^6-row file until its cloud is drawn.
+// File > Open of the 10^6-row file until it is drawn with its averages.
 void BM_OpenToDrawnCloud(benchmark::State& state) {
   const QString path = million_file();
   for (auto _ : state) {
@@ -45,6 +46,26 @@ void BM_OpenToDrawnCloud(benchmark::State& state) {
     clock.start();
     if (!open_and_wait(*w, path)) state.SkipWithError("the file did not load");
     state.SetIterationTime(clock.nsecsElapsed() * 1e-9);
+  }
+}
+
+// File > Open of the 10^6-row file until its points are drawn (the averages
+// follow: LoadJob::points_ready).
+void BM_OpenToDrawnPoints(benchmark::State& state) {
+  const QString path = million_file();
+  for (auto _ : state) {
+    auto w = make_window();
+    QTest::qWait(200);
+    QSignalSpy points(rotavg::test::load_job(*w), &rotavg::widgets::LoadJob::points_ready);
+    QSignalSpy frame(rotavg::test::view(*w), &rotavg::widgets::VtkView::frame_rendered);
+    QElapsedTimer clock;
+    clock.start();
+    w->open_file(path);
+    if (!points.wait(60000)) state.SkipWithError("no points_ready");
+    frame.clear();
+    if (!frame.wait(20000)) state.SkipWithError("no frame drawn");
+    state.SetIterationTime(clock.nsecsElapsed() * 1e-9);
+    if (!open_and_wait(*w, path)) state.SkipWithError("the file did not load");
   }
 }
 
@@ -94,6 +115,7 @@ void BM_StillFrame(benchmark::State& state) {
 }
 
 BENCHMARK(BM_OpenToDrawnCloud)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OpenToDrawnPoints)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DragFrame)->UseManualTime()->Iterations(60)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DragFrame100)->UseManualTime()->Iterations(60)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StillFrame)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);

@@ -6,6 +6,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 
 #include "rotavg/widgets/loader.hpp"
 
@@ -26,8 +27,16 @@ std::vector<std::string> all_method_ids() {
   return ids;
 }
 
+// A large set's points, handed from the worker to the GUI thread (poll).
+struct PointsFirst {
+  std::mutex mutex;
+  std::shared_ptr<render::Scene> scene;  // taken by poll()
+  std::shared_ptr<const RotationSet> set;
+};
+
 Outcome load(const std::string& path, const io::ReadOptions& options,
-             const std::atomic<bool>* cancel, std::atomic<int>* permille, std::atomic<int>* stage) {
+             const std::atomic<bool>* cancel, std::atomic<int>* permille, std::atomic<int>* stage,
+             PointsFirst* points) {
   Outcome out;
   try {
     auto data = std::make_shared<Dataset>();
@@ -38,6 +47,14 @@ Outcome load(const std::string& path, const io::ReadOptions& options,
     control.progress = [&](double f) { permille->store(int(std::lround(700 * f))); };
     data->input = io::read_rotations(path, options, control);
     stage->store(1);
+    if (data->input.set.size() >= LoadJob::kPointsFirst) {
+      // The data set is not changed from here on: its set can be shown meanwhile.
+      auto scene = std::make_shared<render::Scene>();
+      scene->set_data(data->input.set, {});
+      const std::lock_guard<std::mutex> lock(points->mutex);
+      points->scene = std::move(scene);
+      points->set = std::shared_ptr<const RotationSet>(data, &data->input.set);
+    }
     data->results = compute_methods(all_method_ids(), data->input.set, cancel, [&](double f) {
       permille->store(700 + int(std::lround(280 * f)));
     });
@@ -66,6 +83,7 @@ struct LoadJob::Job {
   std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
   std::shared_ptr<std::atomic<int>> permille = std::make_shared<std::atomic<int>>(0);
   std::shared_ptr<std::atomic<int>> stage = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<PointsFirst> points = std::make_shared<PointsFirst>();
   // Deleted later: it is the sender of the finished() being handled.
   QFutureWatcher<Outcome>* watcher = new QFutureWatcher<Outcome>;
   ~Job() { watcher->deleteLater(); }
@@ -93,8 +111,8 @@ void LoadJob::run(const QString& path, const io::ReadOptions& options) {
   connect(job_->watcher, &QFutureWatcher<Outcome>::finished, this, &LoadJob::on_finished);
   job_->watcher->setFuture(
       QtConcurrent::run([p = path.toStdString(), options, cancel = job_->cancel,
-                         permille = job_->permille, stage = job_->stage] {
-        return load(p, options, cancel.get(), permille.get(), stage.get());
+                         permille = job_->permille, stage = job_->stage, points = job_->points] {
+        return load(p, options, cancel.get(), permille.get(), stage.get(), points.get());
       }));
   percent_ = 0;
   emit started(path);
@@ -127,6 +145,14 @@ void LoadJob::poll() {
                             ? tr("Loading %1…").arg(QFileInfo(job_->path).fileName())
                             : tr("Computing the averages…"));
   }
+  std::shared_ptr<render::Scene> scene;
+  std::shared_ptr<const RotationSet> set;
+  {
+    const std::lock_guard<std::mutex> lock(job_->points->mutex);
+    scene = std::move(job_->points->scene);
+    set = job_->points->set;
+  }
+  if (scene && !job_->cancel->load()) emit points_ready(scene, set, job_->path);
 }
 
 void LoadJob::on_finished() {

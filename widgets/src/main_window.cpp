@@ -194,6 +194,20 @@ void MainWindow::wire_load_job() {
     progress_->hide();
     cancel_button_->hide();
   });
+  connect(job_, &LoadJob::points_ready, this,
+          [this](const std::shared_ptr<render::Scene>& scene,
+                 const std::shared_ptr<const RotationSet>& set, const QString& path) {
+            render::SceneOptions o = view_->scene().options();
+            o.title =
+                tr("%1 (%2 rotations; a sample of them drawn while the averages are computed)")
+                    .arg(QFileInfo(path).fileName())
+                    .arg(set->size())
+                    .toStdString();
+            view_->show_points_first(scene, set, o);
+          });
+  connect(job_, &LoadJob::cancelled, view_, &SceneView::drop_points_first);
+  connect(job_, &LoadJob::failed, view_, &SceneView::drop_points_first);
+  connect(job_, &LoadJob::format_needed, view_, &SceneView::drop_points_first);
   connect(job_, &LoadJob::cancelled, this, [this] {
     status_text_->setText(data_ ? tr("Cancelled; the previous data set is still loaded.")
                                 : tr("Cancelled."));

@@ -62,8 +62,8 @@ SceneView::~SceneView() {
   marker_->Delete();
 }
 
-void SceneView::adopt_scene(std::shared_ptr<render::Scene> scene,
-                            std::shared_ptr<const RotationSet> set) {
+void SceneView::swap_scene(std::shared_ptr<render::Scene> scene,
+                           std::shared_ptr<const RotationSet> set) {
   // Releasing the old scene's GL resources needs our context.
   auto swap = [&] {
     scene_->remove_from(render_window());
@@ -71,10 +71,39 @@ void SceneView::adopt_scene(std::shared_ptr<render::Scene> scene,
   };
   if (!with_context(swap)) swap();
   scene_->add_to(render_window());
-  request_render();
   overlay_->SetActiveCamera(scene_->renderer()->GetActiveCamera());
   set_ = std::move(set);
+}
+
+void SceneView::adopt_scene(std::shared_ptr<render::Scene> scene,
+                            std::shared_ptr<const RotationSet> set) {
+  held_.reset();
+  swap_scene(std::move(scene), std::move(set));
   selected_.reset();
+  update_highlight();
+  request_render();
+}
+
+void SceneView::show_points_first(std::shared_ptr<render::Scene> scene,
+                                  std::shared_ptr<const RotationSet> set,
+                                  const render::SceneOptions& options) {
+  if (!held_) held_.reset(new Held{scene_, set_, selected_});
+  swap_scene(std::move(scene), std::move(set));
+  scene_->set_options(options);
+  scene_->reset_camera();
+  // Thinned, as while the camera moves: the whole cloud of 10^6 points would
+  // hold the window for most of a second, and it comes with the averages.
+  scene_->set_moving(true);
+  selected_.reset();
+  update_highlight();
+  request_render();
+}
+
+void SceneView::drop_points_first() {
+  if (!held_) return;
+  const std::unique_ptr<Held> back = std::move(held_);
+  swap_scene(back->scene, back->set);
+  selected_ = back->selected;
   update_highlight();
   request_render();
 }
@@ -96,6 +125,10 @@ void SceneView::apply_view(const std::string& name) {
 }
 
 void SceneView::set_selected(std::optional<std::size_t> index) {
+  if (held_) {  // a selection in the tables, which show the held data set
+    held_->selected = index;
+    return;
+  }
   if (index && *index >= set_->size()) index.reset();
   selected_ = index;
   update_highlight();
@@ -136,6 +169,7 @@ std::optional<QPoint> SceneView::display_position(std::size_t index) {
 }
 
 void SceneView::on_clicked(QPoint display) {
+  if (held_) return;  // the tables still show the previous data set
   if (const auto hit = pick(display)) {
     set_selected(hit);
     emit sample_picked(*hit);

@@ -25,6 +25,8 @@ class LoadJob : public QObject {
   ~LoadJob() override;  // cancels a running job and waits for it
 
   void run(const QString& path, const io::ReadOptions& options = {});
+  // Sets of at least this many samples have their points drawn first (points_ready).
+  static constexpr std::size_t kPointsFirst = 50000;
   bool busy() const { return job_ != nullptr; }
   // Asks the running job to stop (reading and the iterations of every method).
   void cancel();
@@ -48,6 +50,10 @@ class LoadJob : public QObject {
   void format_needed(const QString& path, const rotavg::io::ReadOptions& options,
                      const QString& message);
   void cancelled();
+  // A large set's points, read and in `scene` (no averages), while the
+  // averages are computed: loaded, cancelled or failed follows.
+  void points_ready(const std::shared_ptr<rotavg::render::Scene>& scene,
+                    const std::shared_ptr<const rotavg::RotationSet>& set, const QString& path);
 
  private:
   struct Job;

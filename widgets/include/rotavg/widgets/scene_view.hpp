@@ -28,6 +28,17 @@ class SceneView : public VtkView {
   // Scene::set_data of 10^6 samples does not stall the window). `set` is the
   // data it was given, kept for the highlight and screen positions.
   void adopt_scene(std::shared_ptr<render::Scene> scene, std::shared_ptr<const RotationSet> set);
+  // The points of a large data set being opened, drawn while its averages
+  // are computed: the view shows `scene` (no averages yet, `options`, the
+  // automatic camera, the cloud thinned as while the camera moves: at most
+  // 3*10^4 points) and picks nothing, until adopt_scene shows the whole
+  // data set or drop_points_first goes back to the scene shown before (the
+  // open was cancelled or failed), with its camera and selection.
+  void show_points_first(std::shared_ptr<render::Scene> scene,
+                         std::shared_ptr<const RotationSet> set,
+                         const render::SceneOptions& options);
+  void drop_points_first();
+  bool showing_points_first() const { return held_ != nullptr; }
   // Throws std::invalid_argument as render::Scene::set_options does.
   void set_options(const render::SceneOptions& options);
   void reset_camera();
@@ -48,6 +59,13 @@ class SceneView : public VtkView {
  private:
   void on_clicked(QPoint display);
   void update_highlight();
+  void swap_scene(std::shared_ptr<render::Scene> scene, std::shared_ptr<const RotationSet> set);
+  struct Held {  // what show_points_first replaced
+    std::shared_ptr<render::Scene> scene;
+    std::shared_ptr<const RotationSet> set;
+    std::optional<std::size_t> selected;
+  };
+  std::unique_ptr<Held> held_;
 
   std::shared_ptr<render::Scene> scene_;
   std::shared_ptr<const RotationSet> set_ = std::make_shared<RotationSet>();
