@@ -10,8 +10,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QProgressBar>
-#include <QPushButton>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStatusBar>
@@ -26,6 +24,7 @@
 #include "rotavg/widgets/format_dialog.hpp"
 #include "rotavg/widgets/help_menu.hpp"
 #include "rotavg/widgets/load_job.hpp"
+#include "rotavg/widgets/load_progress.hpp"
 #include "rotavg/widgets/methods_panel.hpp"
 #include "rotavg/widgets/recent_files_menu.hpp"
 #include "rotavg/widgets/results_export.hpp"
@@ -41,7 +40,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowIcon(QIcon(":/icons/rotavg.png"));
   setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
-  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
 
   view_ = new SceneView(this);
@@ -164,36 +162,13 @@ void MainWindow::build_status_bar() {
   status_text_ = new QLabel(tr("Open a file of rotations (File ▸ Open, or drop it here)."), this);
   status_text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   statusBar()->addWidget(status_text_, 1);
-  progress_ = new QProgressBar(this);
-  progress_->setRange(0, 100);
-  progress_->setFixedWidth(220);
-  progress_->setFormat(tr("%p %"));
-  progress_->hide();
-  cancel_button_ = new QPushButton(tr("Cancel"), this);
-  cancel_button_->hide();
-  statusBar()->addPermanentWidget(progress_);
-  statusBar()->addPermanentWidget(cancel_button_);
+  statusBar()->addPermanentWidget(new LoadProgress(job_, this));
 }
 
-// The job's progress and Cancel in the status bar; its outcome in the window.
+// The job's status and its outcome in the window.
 void MainWindow::wire_load_job() {
-  connect(cancel_button_, &QPushButton::clicked, job_, &LoadJob::cancel);
-  connect(job_, &LoadJob::started, this, [this] {
-    progress_->setValue(0);
-    progress_->show();
-    cancel_button_->show();
-    cancel_button_->setEnabled(true);
-  });
-  connect(job_, &LoadJob::progress_changed, this, [this](int percent) {
-    progress_->setValue(percent);
-    emit progress_changed(percent);
-  });
+  connect(job_, &LoadJob::progress_changed, this, &MainWindow::progress_changed);
   connect(job_, &LoadJob::status_changed, status_text_, &QLabel::setText);
-  connect(job_, &LoadJob::cancelling, this, [this] { cancel_button_->setEnabled(false); });
-  connect(job_, &LoadJob::finished, this, [this] {
-    progress_->hide();
-    cancel_button_->hide();
-  });
   connect(job_, &LoadJob::points_ready, this,
           [this](const std::shared_ptr<render::Scene>& scene,
                  const std::shared_ptr<const RotationSet>& set, const QString& path) {

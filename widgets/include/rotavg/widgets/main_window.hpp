@@ -18,8 +18,6 @@
 
 class QLabel;
 class QMessageBox;
-class QProgressBar;
-class QPushButton;
 
 namespace rotavg::widgets {
 
@@ -90,8 +88,6 @@ class MainWindow : public QMainWindow {
   ResultsExport* results_export_ = nullptr;
   RecentFilesMenu* recent_ = nullptr;
   QLabel* status_text_ = nullptr;
-  QProgressBar* progress_ = nullptr;
-  QPushButton* cancel_button_ = nullptr;
   QPointer<QMessageBox> error_box_;
 
   std::shared_ptr<const Dataset> data_;
