@@ -1,5 +1,7 @@
 # rotavg::core — Eigen and small packaged libraries only. No VTK, no Qt.
 add_library(rotavg_core STATIC
+    src/confidence/asymptotic.cpp src/confidence/bootstrap.cpp src/confidence/confidence.cpp
+    src/confidence/dispersion.cpp src/confidence/quantiles.cpp src/confidence/region_geometry.cpp
     src/euler.cpp src/results_csv.cpp src/results_expect.cpp src/results_json.cpp
     src/results_record.cpp src/rotation.cpp src/text.cpp
     src/generators/case1.cpp src/generators/case2.cpp src/generators/case3.cpp

@@ -4,10 +4,12 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "rotavg/core/confidence_region.hpp"
 #include "rotavg/core/rotation_set.hpp"
 
 namespace rotavg {
@@ -34,6 +36,8 @@ struct MethodResult {
   int iterations = 0;
   double time_ms = 0.0;  // the algorithm proper, without residuals
   Residuals residual;
+  // The region of the error of `rotation`, when asked (confidence.hpp) and available.
+  std::optional<Confidence> confidence;
 };
 
 struct MethodInfo {
