@@ -8,7 +8,8 @@ target_include_directories(rotavg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 
 # `rotavg`: the headless command line.
-add_executable(rotavg cli/main.cpp cli/average_command.cpp cli/generate_command.cpp)
+add_executable(rotavg cli/main.cpp cli/average_command.cpp cli/confidence_output.cpp
+                      cli/generate_command.cpp)
 target_link_libraries(rotavg PRIVATE rotavg_cli)
 # The C++ runtime linked in: rotavg loads no other C++ library, and resolving
 # libstdc++'s symbols and faulting in its pages was a third of `rotavg

@@ -5,6 +5,45 @@
 #include "rotavg/core/angles.hpp"
 
 namespace rotavg {
+namespace {
+
+nlohmann::json vec_deg(const Vec3& v) {
+  return {to_degrees(v.x()), to_degrees(v.y()), to_degrees(v.z())};
+}
+
+// Rows: the columns of `m`, each a unit vector.
+nlohmann::json unit_rows(const Mat3& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int k = 0; k < 3; ++k) rows.push_back({m(0, k), m(1, k), m(2, k)});
+  return rows;
+}
+
+}  // namespace
+
+nlohmann::json confidence_to_json(const std::optional<Confidence>& c) {
+  using nlohmann::json;
+  if (!c) return nullptr;
+  const bool boot = c->kind == ConfidenceKind::bootstrap;
+  json cov = json::array();
+  const double deg2 = kDegPerRad * kDegPerRad;
+  for (int i = 0; i < 3; ++i)
+    cov.push_back(
+        {c->covariance(i, 0) * deg2, c->covariance(i, 1) * deg2, c->covariance(i, 2) * deg2});
+  return {{"level", c->level},
+          {"kind", to_string(c->kind)},
+          {"replicates", boot ? json(c->replicates) : json(nullptr)},
+          {"seed", boot ? json(c->seed) : json(nullptr)},
+          {"effective_n", c->effective_n},
+          {"covariance_deg2", cov},
+          {"semi_axes_deg", vec_deg(c->semi_axes)},
+          {"directions", unit_rows(c->directions)},
+          {"axis_cone_deg", to_degrees(c->axis_cone)},
+          {"angle_interval_deg", {to_degrees(c->angle_low), to_degrees(c->angle_high)}}};
+}
+
+nlohmann::json dispersion_to_json(const std::string& about, const Dispersion& d) {
+  return {{"about", about}, {"std_deg", vec_deg(d.std_dev)}, {"axes", unit_rows(d.axes)}};
+}
 
 nlohmann::json method_result_to_json(const MethodResult& r) {
   using nlohmann::json;
@@ -36,6 +75,7 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
                          {"median", r.residual.median * deg},
                          {"max", r.residual.max * deg}};
   }
+  j["confidence"] = confidence_to_json(r.confidence);
   j["iterations"] = r.iterations;
   j["time_ms"] = r.time_ms;
   return j;
@@ -45,8 +85,8 @@ InputSummary input_summary(const io::ReadResult& input) {
   return {input.path, input.format, input.set.size(), input.set.weighted(), input.weights_column};
 }
 
-nlohmann::json results_to_json(const InputSummary& input,
-                               const std::vector<MethodResult>& results) {
+nlohmann::json results_to_json(const InputSummary& input, const std::vector<MethodResult>& results,
+                               const SetDispersion* dispersion) {
   nlohmann::json j;
   j["input"] = {{"path", input.path},
                 {"format", input.format},
@@ -56,6 +96,10 @@ nlohmann::json results_to_json(const InputSummary& input,
                  input.weighted ? nlohmann::json(input.weights_column) : nlohmann::json(nullptr)}};
   j["methods"] = nlohmann::json::array();
   for (const MethodResult& r : results) j["methods"].push_back(method_result_to_json(r));
+  if (dispersion)
+    j["dispersion"] = dispersion->about.empty()
+                          ? nlohmann::json(nullptr)
+                          : dispersion_to_json(dispersion->about, dispersion->value);
   return j;
 }
 

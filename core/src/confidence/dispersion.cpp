@@ -29,4 +29,15 @@ Dispersion dispersion(const RotationSet& set, const Quat& mean) {
   return out;
 }
 
+SetDispersion set_dispersion(const RotationSet& set, const std::vector<MethodResult>& results) {
+  const MethodResult* about = find_result(results, "ri-rv");
+  if (!about || about->status == Status::failed) {
+    about = nullptr;
+    for (const MethodResult& r : results)
+      if (r.status != Status::failed && !about) about = &r;
+  }
+  if (!about) return {};
+  return {about->id, dispersion(set, about->rotation)};
+}
+
 }  // namespace rotavg

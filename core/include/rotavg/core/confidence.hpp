@@ -40,4 +40,12 @@ struct Dispersion {
 };
 Dispersion dispersion(const RotationSet& set, const Quat& mean);
 
+// The dispersion about the average of method `about` (empty: no method gave one).
+struct SetDispersion {
+  std::string about;
+  Dispersion value;
+};
+// About ri-rv's average, else about the first result that is not failed.
+SetDispersion set_dispersion(const RotationSet& set, const std::vector<MethodResult>& results);
+
 }  // namespace rotavg

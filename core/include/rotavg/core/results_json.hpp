@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "rotavg/core/confidence.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/methods.hpp"
 
@@ -22,9 +23,15 @@ struct InputSummary {
 InputSummary input_summary(const io::ReadResult& input);
 
 // {"input": {...}, "methods": [{"id", "status", "message", "warnings", "angle_rad", "axis",
-// "rotvec", "quat_wxyz", "matrix", "iterations", "time_ms", "residual_deg"}]}.
+// "rotvec", "quat_wxyz", "matrix", "confidence", "iterations", "time_ms", "residual_deg"}]}
+// and, when `dispersion` is given, "dispersion": {"about", "std_deg", "axes"} (or null).
 // A failed method has null rotation fields: no number is dressed as a result.
-nlohmann::json results_to_json(const InputSummary& input, const std::vector<MethodResult>& results);
+nlohmann::json results_to_json(const InputSummary& input, const std::vector<MethodResult>& results,
+                               const SetDispersion* dispersion = nullptr);
 nlohmann::json method_result_to_json(const MethodResult& result);
+// null, or {"level", "kind", "replicates", "seed" (null when asymptotic), "effective_n",
+// "covariance_deg2" [[3],[3],[3]], "semi_axes_deg" [3], "directions" (one unit vector per
+// semi-axis), "axis_cone_deg", "angle_interval_deg" [2]}.
+nlohmann::json confidence_to_json(const std::optional<Confidence>& confidence);
 
 }  // namespace rotavg
