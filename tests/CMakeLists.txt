@@ -2,6 +2,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 foreach(area bench bench_cli bench_io cli conversions core fuzz generators install io output render
-     widgets)
+     validation widgets)
   add_subdirectory(${area})
 endforeach()

@@ -33,6 +33,10 @@ TEST(Quantiles, KnownValues) {
   EXPECT_NEAR(detail::chi_square3_quantile(0.5), 2.365973884375338, 1e-9);
   EXPECT_NEAR(detail::chi_square2_quantile(0.95), 5.991464547107979, 1e-12);
   EXPECT_NEAR(detail::normal_quantile(0.975), 1.959963984540054, 1e-9);
+  // Hotelling: 3 * 9 / 7 * F(3, 7; 0.95) = 3.857 * 4.3468; t(0.975, 29)^2; chi-square limit.
+  EXPECT_NEAR(detail::hotelling_quantile(0.95, 3, 10), 27.0 / 7.0 * 4.346831, 1e-4);
+  EXPECT_NEAR(detail::hotelling_quantile(0.95, 1, 30), 2.045229642 * 2.045229642, 1e-6);
+  EXPECT_NEAR(detail::hotelling_quantile(0.95, 2, 1e7), detail::chi_square2_quantile(0.95), 1e-4);
 }
 
 // Isotropic noise of sigma: every mean's covariance is sigma^2 / n I (the

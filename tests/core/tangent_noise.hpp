@@ -23,7 +23,10 @@ class NoiseSource {
   // variance (dof > 2).
   double student(int dof) {
     double chi2 = 0;
-    for (int k = 0; k < dof; ++k) chi2 += normal() * normal();
+    for (int k = 0; k < dof; ++k) {
+      const double z = normal();
+      chi2 += z * z;
+    }
     return normal() / std::sqrt(chi2 / dof) * std::sqrt((dof - 2.0) / dof);
   }
   Vec3 normal3() { return Vec3(normal(), normal(), normal()); }

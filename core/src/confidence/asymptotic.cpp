@@ -132,7 +132,8 @@ ConfidenceOutcome asymptotic_region(std::string_view id, const RotationSet& set,
   region.kind = ConfidenceKind::asymptotic;
   region.effective_n = n_eff;
   region.covariance = cov;
-  fill_ellipsoid(cov, chi_square3_quantile(options.level), region);
+  // Radius^2: Hotelling's T^2 quantile for n_eff, chi-square(3) as n_eff grows.
+  fill_ellipsoid(cov, hotelling_quantile(options.level, 3, n_eff), region);
   fill_axis_and_angle(cov, estimate, region);
   return {region, ""};
 }

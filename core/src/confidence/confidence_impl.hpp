@@ -16,6 +16,9 @@ Mat3 left_jacobian_inverse(const Vec3& v);
 double chi_square3_quantile(double p);
 double chi_square2_quantile(double p);
 double normal_quantile(double p);
+// The p-quantile of Hotelling's T^2 in `dim` dimensions from n samples: the
+// finite-sample radius^2 of a mean's region; chi-square with `dim` dof as n grows.
+double hotelling_quantile(double p, int dim, double n);
 
 // Effective number of samples (sum w)^2 / sum w^2 (Kish 1965).
 double effective_sample_count(const RotationSet& set);
@@ -24,7 +27,8 @@ double effective_sample_count(const RotationSet& set);
 void fill_ellipsoid(const Mat3& covariance, double radius2, Confidence& region);
 
 // Axis cone and angle interval of a normal error of covariance C at `estimate`
-// (delta method through the rotation vector of the estimate).
+// (delta method through the rotation vector of the estimate), calibrated by
+// Hotelling's T^2 for region.effective_n samples.
 void fill_axis_and_angle(const Mat3& covariance, const Quat& estimate, Confidence& region);
 
 ConfidenceOutcome asymptotic_region(std::string_view id, const RotationSet& set,

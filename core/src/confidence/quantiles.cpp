@@ -19,7 +19,48 @@ double invert(Cdf cdf, double p, double lo, double hi) {
   return 0.5 * (lo + hi);
 }
 
+// Regularized incomplete beta I_x(a, b) by its continued fraction (DLMF 8.17.22),
+// evaluated by the modified Lentz method; the symmetry I_x(a,b) = 1 - I_1-x(b,a)
+// where the fraction converges slowly.
+double incomplete_beta(double x, double a, double b) {
+  if (x <= 0) return 0;
+  if (x >= 1) return 1;
+  if (x > (a + 1) / (a + b + 2)) return 1 - incomplete_beta(1 - x, b, a);
+  const double log_front =
+      a * std::log(x) + b * std::log1p(-x) - std::lgamma(a) - std::lgamma(b) + std::lgamma(a + b);
+  constexpr double tiny = 1e-300;
+  double f = tiny, c = f, d = 0;
+  for (int j = 0; j <= 400; ++j) {
+    double term;  // d_0 = 1, d_2m+1 and d_2m of DLMF 8.17.22
+    const int m = j / 2;
+    if (j == 0) {
+      term = 1;
+    } else if (j % 2 == 1) {
+      term = -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1));
+    } else {
+      term = m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m));
+    }
+    d = 1 + term * d;
+    d = std::abs(d) < tiny ? 1 / tiny : 1 / d;
+    c = 1 + term / c;
+    if (std::abs(c) < tiny) c = tiny;
+    f *= c * d;
+    if (j > 0 && std::abs(c * d - 1) < 1e-15) break;
+  }
+  return std::exp(log_front) / a * f;
+}
+
 }  // namespace
+
+double hotelling_quantile(double p, int dim, double n) {
+  // T^2 = dim (n - 1) / (n - dim) F(dim, n - dim) (Hotelling 1931); P(F <= f) = I_x(d1/2, d2/2)
+  // with x = d1 f / (d1 f + d2) (Abramowitz & Stegun 26.6.2).
+  const double d1 = dim, d2 = n - dim;
+  const auto cdf = [&](double f) {
+    return incomplete_beta(d1 * f / (d1 * f + d2), d1 / 2, d2 / 2);
+  };
+  return d1 * (n - 1) / d2 * invert(cdf, p, 0.0, 1e7);
+}
 
 double chi_square3_quantile(double p) {
   // P(chi2_3 <= x) = erf(sqrt(x/2)) - sqrt(2x/pi) exp(-x/2) (Abramowitz & Stegun 26.4.4).

@@ -42,20 +42,21 @@ void fill_axis_and_angle(const Mat3& covariance, const Quat& estimate, Confidenc
   const Vec3 axis = angle > 0 ? Vec3(phi / angle) : Vec3::UnitX();
   // Angle: d|phi| = axis . dphi; a normal interval at the level.
   const double sd_angle = std::sqrt(std::max(0.0, axis.dot(cov_phi * axis)));
-  const double z = normal_quantile(0.5 * (1 + level));
+  const double n = region.effective_n;
+  const double z = std::sqrt(hotelling_quantile(level, 1, n));  // Student t, n - 1 dof
   region.angle_low = std::max(0.0, angle - z * sd_angle);
   region.angle_high = std::min(kPi, angle + z * sd_angle);
   // Axis: d axis = (I - a a^T) dphi / |phi|; the region holds the identity -> any axis.
   const Eigen::LDLT<Mat3> ldlt(cov_phi);
   const double to_identity = phi.dot(ldlt.solve(phi));
-  if (!(angle > 0) || !(to_identity > chi_square3_quantile(level))) {
+  if (!(angle > 0) || !(to_identity > hotelling_quantile(level, 3, n))) {
     region.axis_cone = kPi;
     return;
   }
   const Mat3 across = Mat3::Identity() - axis * axis.transpose();
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(across * cov_phi * across);
   const double spread =
-      std::sqrt(std::max(0.0, chi_square2_quantile(level) * eig.eigenvalues()(2)));
+      std::sqrt(std::max(0.0, hotelling_quantile(level, 2, n) * eig.eigenvalues()(2)));
   region.axis_cone = std::atan2(spread, angle);
 }
 

@@ -1,0 +1,10 @@
+# Coverage of the confidence regions (issue 11): the program prints the table of
+# the README's "How far to trust each average"; a reduced run is a test.
+add_executable(coverage coverage.cpp)
+target_link_libraries(coverage PRIVATE rotavg::core OpenMP::OpenMP_CXX)
+target_include_directories(coverage PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+add_test(NAME coverage_reduced
+         COMMAND coverage --trials 300 --bootstrap-trials 50 --replicates 100 --ns 30,100
+                 --bootstrap-ns 100 --spreads 1,10 --noises iso,aniso --check 88 99
+                 --check-bootstrap 78 100)
+set_tests_properties(coverage_reduced PROPERTIES LABELS core)
