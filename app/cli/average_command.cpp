@@ -148,11 +148,11 @@ void add_average_command(CLI::App& app) {
               "\nA method that fails or does not converge says so in its status; the exit code "
               "is still 0\n(with --expect: 1 when the results differ from the expected ones, 2 "
               "when that file is\nmissing or malformed).\nResiduals are geodesic angles from "
-              "the average to each sample; the dispersion is the spread of the samples\nabout "
+              "the average to each sample; the dispersion is the spread\nof the samples about "
               "the ri-rv average (standard deviations along principal axes).\n--confidence: "
               "the region of the error e of each average (truth = average * exp(e)):\n"
-              "asymptotic, the M-estimator sandwich per method; bootstrap, the percentile "
-              "region of the\nresampled averages. A method without a region says why in its "
+              "asymptotic, the M-estimator sandwich of each method; bootstrap, the percentile "
+              "region\nof the resampled averages. A method without a region says why in its "
               "message.");
   cmd->callback([opt]() {
     std::vector<std::string> ids;

@@ -18,14 +18,15 @@
 namespace rotavg::detail {
 namespace {
 
-enum class Score { geodesic_mean, geodesic_median, chordal, quaternion, rotvec };
+enum class Score { geodesic_mean, geodesic_median, chordal, quaternion, rotvec, none };
 
 Score score_of(std::string_view id) {
   if (id == "ri-m" || id == "ri-rv") return Score::geodesic_mean;
   if (id == "ri-l1") return Score::geodesic_median;
   if (id == "eu-svd" || id == "eu-pd") return Score::chordal;
   if (id == "qaa") return Score::quaternion;
-  return Score::rotvec;
+  if (id == "rva") return Score::rotvec;
+  return Score::none;  // a method without a formula here gets no asymptotic region
 }
 
 struct Sandwich {
@@ -62,6 +63,7 @@ void add_sample(Score score, const Relative& r, double w, Sandwich& s) {
       h = 0.5 * r.w * Mat3::Identity();
       break;
     case Score::rotvec:
+    case Score::none:
       return;
   }
   s.bread += w * h;
@@ -103,6 +105,7 @@ ConfidenceOutcome asymptotic_region(std::string_view id, const RotationSet& set,
   double scale = 0;  // weights divided by the largest: the sums cannot overflow
   for (std::size_t i = 0; i < set.size(); ++i) scale = std::max(scale, set.weight(i));
   const Score score = score_of(id);
+  if (score == Score::none) return none("no asymptotic formula for this method (use --bootstrap)");
   Mat3 cov;
   if (score == Score::rotvec) {
     cov = rotvec_mean_covariance(set, scale);
