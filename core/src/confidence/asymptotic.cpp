@@ -40,8 +40,8 @@ void add_sample(Score score, const Relative& r, double w, Sandwich& s) {
   const double t = r.angle;
   const Vec3 u = r.norm > 0 ? Vec3(r.vec / r.norm) : Vec3::Zero();
   const Mat3 along = u * u.transpose(), across = Mat3::Identity() - along;
-  Vec3 psi;
-  Mat3 h;
+  Vec3 psi = Vec3::Zero();
+  Mat3 h = Mat3::Zero();
   switch (score) {
     case Score::geodesic_mean:  // psi = v (Eq. 16-18): H_i = u u^T + (t/2) cot(t/2) (I - u u^T)
       if (r.w < kCutLocusW) ++s.at_cut_locus;
