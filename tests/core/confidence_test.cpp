@@ -158,6 +158,23 @@ TEST(Bootstrap, SameBitsForASeedOnAnyThreadCount) {
   omp_set_num_threads(saved);
 }
 
+// The bootstrap draws samples, not weights: scaled weights give the same region.
+TEST(Bootstrap, InvariantToWeightScale) {
+  test::NoiseSource src(19);
+  RotationSet set =
+      test::tangent_noise(src, src.rotation(), 120, to_radians(15.0) * Mat3::Identity());
+  for (std::size_t i = 0; i < set.size(); ++i) set.weights.push_back(0.2 + src.uniform());
+  RotationSet scaled = set;
+  for (double& w : scaled.weights) w *= 1e6;
+  ConfidenceOptions boot;
+  boot.kind = ConfidenceKind::bootstrap;
+  boot.replicates = 100;
+  for (const char* id : kMethods) {
+    const Confidence a = region_of(id, set, boot), b = region_of(id, scaled, boot);
+    EXPECT_LT(relative_difference(b.covariance, a.covariance), 1e-8) << id;
+  }
+}
+
 TEST(Confidence, RejectsBadOptions) {
   test::NoiseSource src(1);
   const RotationSet set = test::tangent_noise(src, Quat::Identity(), 10, Mat3::Identity() * 0.1);
