@@ -8,7 +8,8 @@ target_include_directories(rotavg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 
 # `rotavg`: the headless command line.
-add_executable(rotavg cli/main.cpp cli/average_command.cpp cli/generate_command.cpp)
+add_executable(rotavg cli/main.cpp cli/average_command.cpp cli/confidence_output.cpp
+                      cli/generate_command.cpp)
 target_link_libraries(rotavg PRIVATE rotavg_cli)
 # Linked statically (C and C++ runtimes, OpenMP): resolving shared libraries'
 # symbols and faulting in their pages was most of `rotavg --version` (issue 9;
