@@ -36,6 +36,10 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(CLI11 REQUIRED)
+# MAT-files (v5 and the HDF5-based v7.3) through libmatio; it has no CMake package.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+find_package(ZLIB REQUIRED)  # deflated .npz entries
 include(GNUInstallDirs)
 
 add_subdirectory(core)

@@ -9,7 +9,8 @@ namespace rotavg::cli {
 void add_input_options(CLI::App& cmd, InputOptions& options) {
   cmd.add_option("FILE", options.path,
                  "Data set: CSV, TSV or whitespace-separated text, `#` comments, optional "
-                 "header; `-` reads standard input")
+                 "header; `-` reads standard input; or a NumPy .npy/.npz or MATLAB .mat "
+                 "(v5, v7.3) array of rotations")
       ->required();
   const std::vector<std::string> formats = io::supported_formats();
   cmd.add_option("--format", options.read.format,
@@ -34,11 +35,16 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
                "Angles (euler-*, axis-angle, rotvec) are in degrees, not radians");
   cmd.add_option("--weights", options.read.weights_column,
                  "Column of non-negative sample weights: a header name or a 1-based number "
-                 "(default: a column named weight or weights; none: unweighted)")
+                 "(default: a column named weight or weights; none: unweighted); in a .mat "
+                 "or .npz the name of a weight vector")
       ->type_name("COL");
   cmd.add_option("--label", options.read.label_column,
                  "Column of sample labels or times (default: a column named label or time)")
       ->type_name("COL");
+  cmd.add_option("--variable", options.read.variable,
+                 "The .mat variable or .npz entry that holds the rotations (default: the only "
+                 "one shaped 3x3xN, Nx3x3, Nx4, Nx3 or Nx9)")
+      ->type_name("NAME");
   cmd.add_flag("--orthonormalize", options.read.orthonormalize,
                "Project matrices that are not orthonormal (beyond 1e-6) onto the nearest "
                "rotation instead of rejecting them");

@@ -1,5 +1,5 @@
 # The data set reader: formats, detection, error positions, robustness, large
-# inputs, standard input, and the command line's input options.
+# inputs, standard input, NumPy and MAT-files, and the command line's input options.
 if(ROTAVG_TESTS)
   add_executable(rotavg_io_tests
     read_formats_test.cpp
@@ -15,8 +15,16 @@ if(ROTAVG_TESTS)
     read_stream_test.cpp
     read_control_test.cpp
     input_options_test.cpp
+    read_npy_test.cpp
+    read_npy_errors_test.cpp
+    read_numpy_files_test.cpp
+    read_mat_test.cpp
     ${PROJECT_SOURCE_DIR}/app/cli/input_options.cpp)
   target_include_directories(rotavg_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
-  target_link_libraries(rotavg_io_tests PRIVATE rotavg::core CLI11::CLI11 GTest::gtest_main)
+  # matio writes the MAT-files of read_mat_test, zlib the deflated .npz of npy_writer.hpp.
+  target_link_libraries(rotavg_io_tests PRIVATE rotavg::core CLI11::CLI11 GTest::gtest_main
+                                                PkgConfig::MATIO ZLIB::ZLIB)
+  target_compile_definitions(rotavg_io_tests PRIVATE
+                             ROTAVG_NUMPY_FILES="${CMAKE_CURRENT_SOURCE_DIR}/numpy_files")
   gtest_discover_tests(rotavg_io_tests)
 endif()

@@ -46,7 +46,8 @@ std::optional<std::pair<QString, io::ReadOptions>> FormatDialog::ask_open_file(Q
   QStringList filters;
   const std::vector<std::string> formats = io::supported_formats();
   for (const std::string& f : formats) {
-    filters << describe(f) + " [" + QString::fromStdString(f) + "] (*.csv *.tsv *.txt *.dat)";
+    filters << describe(f) + " [" + QString::fromStdString(f) +
+                   "] (*.csv *.tsv *.txt *.dat *.npy *.npz *.mat)";
   }
   filters << tr("All files (*)");
   QSettings s;

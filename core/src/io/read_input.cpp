@@ -128,6 +128,10 @@ std::unique_ptr<Input> memory_input(std::string_view text) {
   return std::make_unique<MemoryInput>(text);
 }
 
+std::unique_ptr<Input> owned_memory_input(std::string&& bytes) {
+  return std::make_unique<MemoryInput>(std::move(bytes));
+}
+
 OpenedInput open_input(const std::string& path, const std::string& name, const Monitor* monitor) {
   const bool std_in = path == "-";
   const int fd = std_in ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);

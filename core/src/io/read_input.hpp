@@ -30,6 +30,8 @@ class Input {
 };
 
 std::unique_ptr<Input> memory_input(std::string_view text);
+// The same, holding its bytes (an inflated .npz entry).
+std::unique_ptr<Input> owned_memory_input(std::string&& bytes);
 
 struct OpenedInput {
   std::unique_ptr<Input> input;

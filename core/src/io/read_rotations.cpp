@@ -12,6 +12,8 @@
 #include <cstring>
 #include <deque>
 #include <exception>
+#include <memory>
+#include <optional>
 #include <system_error>
 #include <thread>
 
@@ -19,7 +21,9 @@
 #include "read_format.hpp"
 #include "read_input.hpp"
 #include "read_layout.hpp"
+#include "read_mat.hpp"
 #include "read_monitor.hpp"
+#include "read_npy.hpp"
 #include "read_rows.hpp"
 #include "read_text.hpp"
 
@@ -316,11 +320,39 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
   return result;
 }
 
+// A NumPy or MAT-file by its first bytes, whatever its name; nullopt for text.
+// MAT-files are read by libmatio from `path` (empty: the bytes are in memory).
+std::optional<ReadResult> read_array_input(const detail::Input& input, const std::string& path,
+                                           const std::string& name, const ReadOptions& options,
+                                           detail::Monitor* monitor) {
+  std::string scratch;
+  const std::string_view head = input.peek(0, 128, scratch);
+  if (detail::is_npy(head)) return detail::read_npy(input, name, options, monitor);
+  if (detail::is_npz(head)) return detail::read_npz(input, name, options, monitor);
+  if (detail::is_mat(head)) {
+    if (path.empty() || path == "-") {
+      throw InputError(name, 0, 0, "a MAT-file is read from a file, not from memory or a pipe");
+    }
+    return detail::read_mat(path, name, options, monitor);
+  }
+  if (!options.variable.empty()) {
+    throw InputError(name, 0, 0,
+                     "--variable " + options.variable +
+                         ": a text file has no variables (it names an array of a .mat or .npz)");
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 ReadResult parse_rotations(std::string_view text, const std::string& name,
                            const ReadOptions& options) {
-  ReadResult r = read_input(*detail::memory_input(text), name, options, nullptr);
+  const std::unique_ptr<detail::Input> input = detail::memory_input(text);
+  if (std::optional<ReadResult> arrays = read_array_input(*input, "", name, options, nullptr)) {
+    arrays->path = name;
+    return std::move(*arrays);
+  }
+  ReadResult r = read_input(*input, name, options, nullptr);
   r.path = name;
   return r;
 }
@@ -341,7 +373,8 @@ ReadResult read_rotations(const std::string& path, const ReadOptions& options,
     }
     throw InputError(name, p.line, p.column, p.message);
   }
-  ReadResult r = read_input(*opened.input, name, options, &monitor);
+  std::optional<ReadResult> arrays = read_array_input(*opened.input, path, name, options, &monitor);
+  ReadResult r = arrays ? std::move(*arrays) : read_input(*opened.input, name, options, &monitor);
   monitor.finish();
   r.path = path;
   return r;

@@ -1,7 +1,9 @@
 // Reading rotation data sets: CSV, TSV or whitespace-separated text with `#`
-// comments and an optional header (see the README's "File formats").
+// comments and an optional header; NumPy .npy/.npz and MATLAB .mat (v5, v7.3)
+// arrays, told apart by their first bytes (see the README's "File formats").
 // Formats: matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle, euler-<seq>.
-// Every problem with the input is an InputError naming file, line and column.
+// Every problem with the input is an InputError naming file, line and column
+// (arrays: the array, the element and its byte offset).
 #pragma once
 
 #include <atomic>
@@ -21,8 +23,12 @@ struct ReadOptions {
   bool degrees = false;         // angles of euler-*, axis-angle and rotvec in degrees
   // Header name or 1-based column number; empty: a column named `weight` or
   // `weights` if the header has one; "none": unweighted whatever the file holds.
+  // In a MAT-file or an .npz: the name of a vector of weights (default `weight`/`weights`).
   std::string weights_column;
-  std::string label_column;     // header name or 1-based number; empty: `label`/`time` if named
+  std::string label_column;  // header name or 1-based number; empty: `label`/`time` if named
+  // The MAT-file variable or .npz entry of the rotations; empty: the only one
+  // of a rotation shape (3x3xN, Nx3x3, Nx4, Nx3, Nx9).
+  std::string variable;
   bool orthonormalize = false;  // project non-orthonormal matrices onto the nearest rotation
 };
 
@@ -45,8 +51,10 @@ struct ReadCancelled : std::runtime_error {
 
 struct ReadResult {
   RotationSet set;
-  std::string path;                   // as given ("-" for stdin)
-  std::string format;                 // the format used, e.g. "quat-wxyz" (never "auto")
+  std::string path;  // as given ("-" for stdin)
+  // The format used, e.g. "quat-wxyz" (never "auto"); for arrays the container
+  // first, e.g. "npy matrix", "mat v7.3 quat-wxyz (variable q)".
+  std::string format;
   std::string weights_column;         // the weights' header name or "column N"; empty: unweighted
   std::vector<std::string> header;    // the header's column names as written; empty: none
   std::vector<std::string> warnings;  // "FILE:LINE:COLUMN: ..."; many collapse into a count

@@ -1,0 +1,24 @@
+// NumPy files: one .npy array, or an .npz archive of them (savez, stored, or
+// savez_compressed, deflated), read as a data set (array_rotations.hpp).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "read_input.hpp"
+#include "read_monitor.hpp"
+#include "rotavg/core/io/read_rotations.hpp"
+
+namespace rotavg::io::detail {
+
+// Whether the first bytes of a file are those of a .npy or of a ZIP archive.
+bool is_npy(std::string_view head);
+bool is_npz(std::string_view head);
+
+// Throw InputError naming `file`.
+ReadResult read_npy(const Input& input, const std::string& file, const ReadOptions& options,
+                    Monitor* monitor);
+ReadResult read_npz(const Input& input, const std::string& file, const ReadOptions& options,
+                    Monitor* monitor);
+
+}  // namespace rotavg::io::detail
