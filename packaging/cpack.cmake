@@ -28,10 +28,11 @@ endif()
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME rotavg-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # rotavg::core's headers use Eigen and nlohmann-json; its archive needs OpenMP,
-# which the compiler brings (libgomp).
-set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3)")
+# which the compiler brings (libgomp), libmatio (found with pkg-config) and zlib.
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
+    "libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3), libmatio-dev, zlib1g-dev, pkg-config")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
-    "The averaging library rotavg::core (static, Eigen only) for find_package(rotavg).")
+    "The averaging library rotavg::core (static; Eigen, libmatio, zlib) for find_package(rotavg).")
 
 include(CPack)

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
-  libeigen3-dev libcli11-dev nlohmann-json3-dev libfast-float-dev
+  libeigen3-dev libcli11-dev nlohmann-json3-dev libfast-float-dev libmatio-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev libexpat1-dev libpng-dev
   libvtk9-dev libosmesa6-dev libgl1-mesa-dri
   qt6-base-dev libqt6opengl6-dev fonts-dejavu-core

@@ -1,16 +1,18 @@
 # End-to-end tests of the built `rotavg` binary: help, averaging the bundled data sets,
 # JSON shape and numbers, checks against an expected JSON (--expect), bad input,
-# generate round trips, a large file, and how `rotavg render` and `rotavg compare`
+# generate round trips, NumPy and MAT-files, a large file, and how `rotavg render` and `rotavg compare`
 # reach rotavg-render.
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(rotavg_cli_tests run_rotavg.cpp help_test.cpp average_test.cpp json_test.cpp
                                 bad_input_test.cpp generate_roundtrip_test.cpp large_input_test.cpp
                                 output_failure_test.cpp render_launch_test.cpp
-                                reproducible_output_test.cpp expect_test.cpp)
+                                reproducible_output_test.cpp expect_test.cpp array_input_test.cpp)
 # angles.hpp only (header constants); the tests exercise the binary, not the library.
-target_include_directories(rotavg_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
+# tests/io's NumPy writer and matio write the array files of array_input_test.
+target_include_directories(rotavg_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/include
+                                                    ${PROJECT_SOURCE_DIR}/tests/io)
 target_link_libraries(rotavg_cli_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json
-                                               GTest::gtest_main)
+                                               GTest::gtest_main PkgConfig::MATIO ZLIB::ZLIB)
 target_compile_definitions(rotavg_cli_tests PRIVATE ROTAVG_EXE="$<TARGET_FILE:rotavg>"
                            ROTAVG_DATASETS="${PROJECT_SOURCE_DIR}/resources/datasets"
                            ROTAVG_EXPECTED_VERSION="${PROJECT_VERSION}")

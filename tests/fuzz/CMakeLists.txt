@@ -1,4 +1,4 @@
-# libFuzzer target on the data set parser; only with -DROTAVG_FUZZ=ON and clang:
+# libFuzzer target on the data set parser (text, .npy and .npz in memory); only with -DROTAVG_FUZZ=ON and clang:
 #   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
 #         -DROTAVG_FUZZ=ON -DROTAVG_RENDER=OFF -DROTAVG_GUI=OFF
 #   cmake --build build-fuzz --target fuzz_parse_rotations -j2
@@ -9,6 +9,14 @@ if(ROTAVG_FUZZ)
   endif()
   # The reader's own sources, instrumented; the rest comes from rotavg::core.
   set(ROTAVG_READER_SOURCES
+    ${PROJECT_SOURCE_DIR}/core/src/io/array_blocks.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/array_choice.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/array_file.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/array_rotations.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/array_shape.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/npy_header.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_npy.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/zip_directory.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/input_error.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/read_convert.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/read_diagnostics.cpp
@@ -23,5 +31,5 @@ if(ROTAVG_FUZZ)
   target_compile_options(fuzz_parse_rotations PRIVATE -fsanitize=fuzzer,address,undefined
                                                       -fno-sanitize-recover=undefined -g)
   target_link_options(fuzz_parse_rotations PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_parse_rotations PRIVATE rotavg::core FastFloat::fast_float)
+  target_link_libraries(fuzz_parse_rotations PRIVATE rotavg::core FastFloat::fast_float ZLIB::ZLIB)
 endif()

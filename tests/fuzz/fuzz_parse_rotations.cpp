@@ -1,7 +1,8 @@
 // libFuzzer entry: any bytes, with reading options (format, --degrees,
 // --orthonormalize, weights and label columns by name or number) chosen by
 // the first two bytes (corpus_options.hpp), must give unit rotations or an
-// InputError, nothing else.
+// InputError, nothing else. Text, and NumPy .npy/.npz (known by their magic
+// bytes; corpus/array_* from make-array-corpus.py).
 #include <cctype>
 #include <cmath>
 #include <cstddef>
@@ -23,10 +24,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!(std::abs(q.norm() - 1.0) < 1e-9)) std::abort();
     }
     // Weighted exactly when a column is named, or (by default) the header has
-    // a column called weight or weights; "none" never; and it says which.
+    // a column called weight or weights (an .npz: an entry named so, if usable);
+    // "none" never; and it says which.
     const std::string& spec = c.options.weights_column;
+    const bool npz = r.format.rfind("npz ", 0) == 0;
     bool expect_weights = !spec.empty() && spec != "none";
-    if (spec.empty()) {
+    if (npz && spec.empty()) expect_weights = r.set.weighted();
+    if (spec.empty() && !npz) {
       for (std::string name : r.header) {
         for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
         expect_weights = expect_weights || name == "weight" || name == "weights";
