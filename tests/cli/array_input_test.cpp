@@ -45,17 +45,21 @@ TEST(CliArrays, BadValuesAndHeadersExit2) {
   m[9] = 0.5;
   const std::string bad = dir.write("bad.npy", iotest::npy_bytes({2, 3, 3}, m));
   expect_rejected(run_rotavg({"average", bad}),
-                  bad + ": array rotation 1 (element [1, :, :], byte offset 200): matrix is not "
-                        "orthonormal");
-  const std::string cut = dir.write("cut.npy", iotest::npy_bytes({2, 3, 3}, kTwoMatrices).substr(0, 200));
+                  bad +
+                      ": array rotation 1 (element [1, :, :], byte offset 200): matrix is not "
+                      "orthonormal");
+  const std::string cut =
+      dir.write("cut.npy", iotest::npy_bytes({2, 3, 3}, kTwoMatrices).substr(0, 200));
   expect_rejected(run_rotavg({"average", cut}),
-                  cut + ": truncated: array 2x3x3 needs 144 bytes of data from byte offset 128, "
-                        "the file has 72");
+                  cut +
+                      ": truncated: array 2x3x3 needs 144 bytes of data from byte offset 128, "
+                      "the file has 72");
   const std::string int_file = dir.write(
-      "i.npy", iotest::npy_header("{'descr': '<i8', 'fortran_order': False, 'shape': (1, 9), }", 1) +
-                   std::string(72, '\0'));
+      "i.npy",
+      iotest::npy_header("{'descr': '<i8', 'fortran_order': False, 'shape': (1, 9), }", 1) +
+          std::string(72, '\0'));
   expect_rejected(run_rotavg({"average", int_file}),
-                  int_file + ": byte offset 20: dtype '<i8': rotations need float64 or float32");
+                  int_file + ": byte offset 20: dtype '<i8': rotavg reads float64 or float32");
   expect_rejected(run_rotavg({"average", bad, "--weights", "w"}),
                   bad + ": --weights w: a .npy file holds one array");
 }
@@ -75,8 +79,9 @@ TEST(CliArrays, MatFileVariables) {
   }
   Mat_Close(mat);
   expect_rejected(run_rotavg({"average", path}),
-                  path + ": several variables could hold the rotations: 'A' (3x3x2), 'B' (3x3x2); "
-                         "choose one with --variable NAME");
+                  path +
+                      ": several variables could hold the rotations: 'A' (3x3x2), 'B' (3x3x2); "
+                      "choose one with --variable NAME");
   const RunResult r = run_rotavg({"average", path, "--variable", "B"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("2 rotations, format mat v7.3 matrix (variable B)"), std::string::npos)

@@ -6,16 +6,12 @@ import io
 import zipfile
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 rng = np.random.default_rng(5)
 q = rng.normal(size=(3, 4))
 q /= np.linalg.norm(q, axis=1, keepdims=True)
-w, x, y, z = q.T
-R = np.stack([
-    np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
-    np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
-    np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
-], 1)
+R = Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_matrix()  # SciPy's quaternions are x,y,z,w
 
 AUTO, QUAT_WXYZ, QUAT_XYZW, ROTVEC = 0, 2, 3, 4
 DEGREES, ORTHONORMALIZE = 32, 64

@@ -66,6 +66,18 @@ ReadOptions with_format(const std::string& format) {
   return o;
 }
 
+// The message of the InputError that reading `path` throws (naming `path`).
+std::string message_of(const std::string& path, const ReadOptions& o = {}) {
+  try {
+    rotavg::io::read_rotations(path, o);
+  } catch (const rotavg::io::InputError& e) {
+    EXPECT_EQ(e.file, path);
+    return e.message;
+  }
+  ADD_FAILURE() << "no InputError for " << path;
+  return "";
+}
+
 struct Version {
   mat_ft ft;
   matio_compression compression;
@@ -147,26 +159,19 @@ TEST(ReadMat, SeveralCandidatesNeedTheVariableOption) {
     SCOPED_TRACE(v.container);
     const std::string path =
         write_mat(dir, "two.mat", v.ft, {{"Rm", m.shape, m.c_values}, {"q", q.shape, q.c_values}});
-    try {
-      rotavg::io::read_rotations(path);
-      FAIL() << "no error";
-    } catch (const rotavg::io::InputError& e) {
-      EXPECT_EQ(e.message,
-                "several variables could hold the rotations: 'Rm' (5x3x3), 'q' (5x4); choose one "
-                "with --variable NAME");
-    }
+    EXPECT_EQ(message_of(path),
+
+              "several variables could hold the rotations: 'Rm' (5x3x3), 'q' (5x4); choose one "
+              "with --variable NAME");
     ReadOptions o;
     o.variable = "q";
     o.format = "quat-wxyz";
     iotest::expect_same_rotations(rotavg::io::read_rotations(path, o),
                                   iotest::parse(q.table, "quat-wxyz"));
     o.variable = "x";
-    try {
-      rotavg::io::read_rotations(path, o);
-      FAIL() << "no error";
-    } catch (const rotavg::io::InputError& e) {
-      EXPECT_EQ(e.message, "--variable x: no such variable (variables: 'Rm' (5x3x3), 'q' (5x4))");
-    }
+    EXPECT_EQ(message_of(path, o),
+
+              "--variable x: no such variable (variables: 'Rm' (5x3x3), 'q' (5x4))");
   }
 }
 
@@ -195,24 +200,16 @@ TEST(ReadMat, ComplexIntegerCellAndTextAreRefused) {
   Mat_VarWrite(mat, cell, MAT_COMPRESSION_NONE);
   Mat_VarFree(cell);
   Mat_Close(mat);
-  try {
-    rotavg::io::read_rotations(path);
-    FAIL() << "no error";
-  } catch (const rotavg::io::InputError& e) {
-    EXPECT_EQ(e.message,
-              "no variable holds rotations (3x3xN, Nx3x3, Nx4, Nx3 or Nx9 real double or single); "
-              "variables: 'zq' (complex), 'iq' (integer), 'tq' (text (char)), 'cq' (a cell array)");
-  }
+  EXPECT_EQ(message_of(path),
+
+            "no variable holds rotations (3x3xN, Nx3x3, Nx4, Nx3 or Nx9 real double or single); "
+            "variables: 'zq' (complex), 'iq' (integer), 'tq' (text (char)), 'cq' (a cell array)");
   ReadOptions o;
   o.variable = "iq";
-  try {
-    rotavg::io::read_rotations(path, o);
-    FAIL() << "no error";
-  } catch (const rotavg::io::InputError& e) {
-    EXPECT_EQ(e.message,
-              "--variable iq: variable 'iq' is integer; rotavg reads real double or single "
-              "arrays");
-  }
+  EXPECT_EQ(message_of(path, o),
+
+            "--variable iq: variable 'iq' is integer; rotavg reads real double or single "
+            "arrays");
 }
 
 TEST(ReadMat, BadValuesNameTheVariableAndElement) {
@@ -222,17 +219,11 @@ TEST(ReadMat, BadValuesNameTheVariableAndElement) {
   for (const Version& v : kVersions) {
     SCOPED_TRACE(v.container);
     const std::string path = write_mat(dir, "bad.mat", v.ft, {{"R", {2, 3, 3}, m}});
-    try {
-      rotavg::io::read_rotations(path);
-      FAIL() << "no error";
-    } catch (const rotavg::io::InputError& e) {
-      EXPECT_EQ(e.file, path);
-      EXPECT_EQ(e.message.rfind("variable 'R' rotation 1 (element [1, :, :]): "
-                                "matrix is not orthonormal",
-                                0),
-                0u)
-          << e.message;
-    }
+    const std::string message = message_of(path);
+    EXPECT_EQ(
+        message.rfind("variable 'R' rotation 1 (element [1, :, :]): matrix is not orthonormal", 0),
+        0u)
+        << message;
   }
 }
 

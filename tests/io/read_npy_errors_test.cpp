@@ -75,13 +75,13 @@ TEST(ReadNpyErrors, DtypesOtherThanFloat64AndFloat32) {
         std::string("{'descr': '") + d + "', 'fortran_order': False, 'shape': (2, 9), }";
     EXPECT_EQ(message_of(header(dict) + identity_rows(2)),
               std::string("byte offset 20: dtype '") + d +
-                  "': rotations need float64 or float32 ('<f8', '>f8', '<f4', '>f4')");
+                  "': rotavg reads float64 or float32 ('<f8', '>f8', '<f4', '>f4')");
   }
   EXPECT_EQ(
       message_of(header("{'descr': [('x', '<f8')], 'fortran_order': False, 'shape': (2,), }") +
                  identity_rows(2)),
-      "byte offset 20: 'descr' is not a simple dtype string (a structured dtype?): rotations "
-      "need float64 or float32");
+      "byte offset 20: 'descr' is not a simple dtype string (a structured dtype?): rotavg "
+      "reads float64 or float32");
 }
 
 TEST(ReadNpyErrors, TheDataDoesNotMatchTheHeader) {
@@ -197,14 +197,15 @@ TEST(ReadNpzErrors, BrokenArchives) {
   std::string corrupt = iotest::zip_bytes({{"R.npy", entry}}, true);
   corrupt[30 + 5 + 2] ^= 0x55;
   corrupt[30 + 5 + 3] ^= 0x55;
-  EXPECT_NE(message_of(corrupt).find("entry 'R'"), std::string::npos) << message_of(corrupt);
+  EXPECT_NE(message_of(corrupt).find("'R' (unreadable (deflated data: "), std::string::npos)
+      << message_of(corrupt);
   EXPECT_EQ(message_of(iotest::zip_bytes({{"notes.txt", "hello"}})),
             "no entry holds rotations (3x3xN, Nx3x3, Nx4, Nx3 or Nx9 real double or single); "
             "entries: 'notes.txt' (not a .npy entry)");
   EXPECT_EQ(message_of(iotest::zip_bytes({{"R.npy", entry.substr(0, 20)}})),
             "no entry holds rotations (3x3xN, Nx3x3, Nx4, Nx3 or Nx9 real double or single); "
-            "entries: 'R' (entry 'R': byte offset 20: truncated: the header says it is 118 bytes "
-            "long, the file ends first)");
+            "entries: 'R' (unreadable (byte offset 20: truncated: the header says it is 118 "
+            "bytes long, the file ends first))");
   ReadOptions o;
   o.weights_column = "w";
   const std::string bad_weights =
@@ -213,6 +214,15 @@ TEST(ReadNpzErrors, BrokenArchives) {
   const std::string zero_weights =
       iotest::zip_bytes({{"R.npy", entry}, {"weight.npy", iotest::npy_bytes({1}, {0.0})}});
   EXPECT_EQ(message_of(zero_weights), "every weight in entry 'weight' is zero: nothing to average");
+  const std::string int_weights = iotest::zip_bytes(
+      {{"R.npy", entry},
+       {"weights.npy",
+        iotest::npy_header("{'descr': '<i8', 'fortran_order': False, 'shape': (1,), }", 1) +
+            std::string(8, '\0')}});
+  EXPECT_EQ(message_of(int_weights),
+            "entry 'weights' is unreadable (byte offset 20: dtype '<i8': rotavg reads float64 "
+            "or float32 ('<f8', '>f8', '<f4', '>f4')): its weights cannot be read (--weights "
+            "none ignores it)");
   const std::string short_weights =
       iotest::zip_bytes({{"R.npy", entry}, {"weight.npy", iotest::npy_bytes({2}, {1.0, 1.0})}});
   EXPECT_EQ(message_of(short_weights),

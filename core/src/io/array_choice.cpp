@@ -46,12 +46,21 @@ std::size_t named(const std::vector<ArrayEntry>& entries, const std::string& spe
   return *i;
 }
 
+// The first array called one of `names` (not `except`). One that cannot be
+// read is an error when `required` (weights are not dropped silently), else skipped.
 std::optional<std::size_t> by_default_name(const std::vector<ArrayEntry>& entries,
                                            std::initializer_list<const char*> names,
-                                           std::size_t except) {
+                                           std::size_t except, bool required,
+                                           const std::string& file, const std::string& kind) {
   for (const char* n : names) {
     const std::optional<std::size_t> i = find(entries, n);
-    if (i && *i != except && entries[*i].refusal.empty()) return i;
+    if (!i || *i == except) continue;
+    if (entries[*i].refusal.empty()) return i;
+    if (required) {
+      throw InputError(file, 0, 0,
+                       kind + " '" + entries[*i].name + "' is " + entries[*i].refusal +
+                           ": its weights cannot be read (--weights none ignores it)");
+    }
   }
   return std::nullopt;
 }
@@ -88,12 +97,14 @@ ArrayChoice choose_arrays(const std::vector<ArrayEntry>& entries, const ReadOpti
   }
   const std::string& w = options.weights_column;
   if (lower(w) != "none") {
-    choice.weights = w.empty() ? by_default_name(entries, {"weight", "weights"}, choice.rotations)
+    choice.weights = w.empty() ? by_default_name(entries, {"weight", "weights"}, choice.rotations,
+                                                 true, file, kind)
                                : named(entries, w, "--weights", file, kind);
   }
   const std::string& l = options.label_column;
   if (l.empty()) {
-    choice.labels = by_default_name(entries, {"label", "time"}, choice.rotations);
+    choice.labels =
+        by_default_name(entries, {"label", "time"}, choice.rotations, false, file, kind);
     choice.default_labels = true;
   } else {
     choice.labels = named(entries, l, "--label", file, kind);

@@ -40,7 +40,7 @@ class DictParser {
       if (key == "descr") {
         if (peek() != '\'' && peek() != '"') {
           fail(pos_,
-               "'descr' is not a simple dtype string (a structured dtype?): rotations need "
+               "'descr' is not a simple dtype string (a structured dtype?): rotavg reads "
                "float64 or float32");
         }
         descr_at_ = pos_;
@@ -158,7 +158,7 @@ class DictParser {
     const std::string_view type = known_order ? std::string_view(d).substr(1) : d;
     if (!known_order || (type != "f8" && type != "f4")) {
       fail(descr_at_, "dtype " + quoted_snippet(d) +
-                          ": rotations need float64 or float32 ('<f8', '>f8', '<f4', '>f4')");
+                          ": rotavg reads float64 or float32 ('<f8', '>f8', '<f4', '>f4')");
     }
     header_.item_size = type == "f8" ? 8 : 4;
     const bool little = d[0] == '<' || (d[0] == '=' && little_endian_host());

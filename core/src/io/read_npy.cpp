@@ -7,8 +7,8 @@
 namespace rotavg::io::detail {
 namespace {
 
-constexpr std::size_t kHeaderPeek = 4096;  // NumPy's headers are a few hundred bytes
-constexpr std::size_t kMaxEntryHeader = (1 << 20) + 16;
+constexpr std::size_t kHeaderPeek = 4096;                // NumPy's headers are a few hundred bytes
+constexpr std::size_t kMaxEntryHeader = (1 << 16) + 16;  // what NumPy's version 1.0 allows
 
 NpyHeader header_of(const Input& input, const std::string& file, const std::string& what) {
   std::string scratch;
@@ -68,7 +68,10 @@ class NpzFile final : public ArrayFile {
               open_zip_entry(zip_, e, file_, what(a.name), kMaxEntryHeader);
           a.shape = header_of(*head, file_, what(a.name)).shape;
         } catch (const InputError& err) {
-          a.refusal = err.message;
+          const std::string own = what(a.name) + ": ";  // said once, by the caller
+          a.refusal =
+              "unreadable (" +
+              (err.message.rfind(own, 0) == 0 ? err.message.substr(own.size()) : err.message) + ")";
         }
       }
       entries_.push_back(std::move(a));

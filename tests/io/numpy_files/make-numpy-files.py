@@ -1,20 +1,16 @@
 #!/usr/bin/python3
 """Writes the NumPy fixtures of read_numpy_files_test.cpp with NumPy itself
-(np.save, np.savez, np.savez_compressed): five fixed rotations as matrices,
+(np.save, np.savez, np.savez_compressed; SciPy for the matrices): five fixed rotations as matrices,
 quaternions and rotation vectors in several dtypes and memory orders, and
 matrices.csv, the same matrices as text (17 digits) for the text reader.
 Run from this folder; the output is byte-identical on re-run."""
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 rng = np.random.default_rng(13)
 q = rng.normal(size=(5, 4))
 q /= np.linalg.norm(q, axis=1, keepdims=True)
-w, x, y, z = q.T
-R = np.stack([
-    np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
-    np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
-    np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
-], 1)  # 5x3x3
+R = Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_matrix()  # SciPy's quaternions are x,y,z,w
 angle = 2 * np.arctan2(np.linalg.norm(q[:, 1:], axis=1), q[:, 0])
 rotvec = q[:, 1:] / np.linalg.norm(q[:, 1:], axis=1, keepdims=True) * angle[:, None]
 
