@@ -6,7 +6,7 @@ add_library(rotavg_core STATIC
     src/generators/normal_sampler.cpp src/generators/pendulum.cpp src/generators/rigid_fit.cpp
     src/io/array_blocks.cpp src/io/array_choice.cpp src/io/array_file.cpp
     src/io/array_rotations.cpp src/io/array_shape.cpp
-    src/io/npy_header.cpp src/io/read_mat.cpp src/io/read_npy.cpp src/io/zip_directory.cpp
+    src/io/matio_library.cpp src/io/npy_header.cpp src/io/read_mat.cpp src/io/read_npy.cpp src/io/zip_directory.cpp
     src/io/input_error.cpp src/io/output_file.cpp src/io/read_convert.cpp
     src/io/read_diagnostics.cpp src/io/read_format.cpp src/io/read_input.cpp src/io/read_layout.cpp
     src/io/read_rotations.cpp src/io/read_rows.cpp src/io/read_stream.cpp src/io/read_text.cpp
@@ -23,11 +23,15 @@ target_include_directories(rotavg_core
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # fast_float is header-only and used in src/ alone: an installed static library
-# needs nothing of it, so its users need not find it. libmatio (MAT-files) and
-# zlib (.npz) are linked by the archive's users: rotavgConfig.cmake finds them.
+# needs nothing of it, so its users need not find it. libmatio (MAT-files) is
+# loaded with dlopen on first use (matio_library.hpp): only its header at build
+# time. zlib (.npz) is linked by the archive's users: rotavgConfig.cmake finds it.
 target_link_libraries(rotavg_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                                   PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:FastFloat::fast_float>
-                                          PkgConfig::MATIO ZLIB::ZLIB)
+                                          ZLIB::ZLIB ${CMAKE_DL_LIBS})
+target_include_directories(rotavg_core PRIVATE ${MATIO_INCLUDE_DIRS})
+set_property(SOURCE src/io/matio_library.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             ROTAVG_MATIO_SONAME="${ROTAVG_MATIO_SONAME}")
 target_compile_definitions(rotavg_core PUBLIC ROTAVG_VERSION="${PROJECT_VERSION}")
 set_target_properties(rotavg_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
 # No fused multiply-add unless the source asks for one: the AVX2 and baseline

@@ -21,18 +21,22 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME rotavg)
 # and what they load at run time, which no link line shows: Qt's X11 platform
 # plugin, Mesa's GL drivers, and a font for the window's text.
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+# libmatio is dlopened for MAT-files (core/src/io/matio_library.hpp).
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "libmatio11")
 if(TARGET rotavg-gui)
-  set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "qt6-qpa-plugins, libgl1-mesa-dri, fonts-dejavu-core")
+  string(APPEND CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS
+         ", qt6-qpa-plugins, libgl1-mesa-dri, fonts-dejavu-core")
 endif()
 
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME rotavg-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # rotavg::core's headers use Eigen and nlohmann-json; its archive needs OpenMP,
-# which the compiler brings (libgomp), libmatio (found with pkg-config) and zlib.
+# which the compiler brings (libgomp), and zlib; it loads libmatio at run time
+# for MAT-files.
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-    "libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3), libmatio-dev, zlib1g-dev, pkg-config")
+    "libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3), zlib1g-dev, libmatio11")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
-    "The averaging library rotavg::core (static; Eigen, libmatio, zlib) for find_package(rotavg).")
+    "The averaging library rotavg::core (static; Eigen, zlib) for find_package(rotavg).")
 
 include(CPack)

@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "array_file.hpp"
+#include "matio_library.hpp"
 #include "read_input.hpp"
 
 namespace rotavg::io::detail {
@@ -16,9 +17,9 @@ namespace {
 thread_local std::string matio_said;
 void keep_message(int, char* message) { matio_said = message != nullptr ? message : ""; }
 
-void quiet_matio() {
+void quiet_matio(const MatioLibrary& matio) {
   static std::once_flag once;
-  std::call_once(once, [] { Mat_LogInitFunc("rotavg", keep_message); });
+  std::call_once(once, [&] { matio.log_init_func("rotavg", keep_message); });
 }
 
 std::string refusal(const matvar_t& v) {
@@ -48,10 +49,12 @@ std::string refusal(const matvar_t& v) {
 }
 
 struct MatCloser {
-  void operator()(mat_t* m) const { Mat_Close(m); }
+  const MatioLibrary* matio;
+  void operator()(mat_t* m) const { matio->close(m); }
 };
 struct VarFreer {
-  void operator()(matvar_t* v) const { Mat_VarFree(v); }
+  const MatioLibrary* matio;
+  void operator()(matvar_t* v) const { matio->free(v); }
 };
 
 // A variable read whole, and its values as bytes.
@@ -62,14 +65,15 @@ struct LoadedVariable {
 
 class MatFile final : public ArrayFile {
  public:
-  MatFile(const std::string& path, const std::string& file) : file_(file) {
-    quiet_matio();
+  MatFile(const std::string& path, const std::string& file)
+      : file_(file), matio_(matio_library(file)), mat_(nullptr, MatCloser{&matio_}) {
+    quiet_matio(matio_);
     matio_said.clear();
-    mat_.reset(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
+    mat_.reset(matio_.open(path.c_str(), MAT_ACC_RDONLY));
     if (!mat_) throw InputError(file_, 0, 0, "not a readable MAT-file" + said());
-    version_ = Mat_GetVersion(mat_.get()) == MAT_FT_MAT73 ? "mat v7.3" : "mat v5";
-    while (matvar_t* raw = Mat_VarReadNextInfo(mat_.get())) {
-      const std::unique_ptr<matvar_t, VarFreer> v(raw);
+    version_ = matio_.get_version(mat_.get()) == MAT_FT_MAT73 ? "mat v7.3" : "mat v5";
+    while (matvar_t* raw = matio_.read_next_info(mat_.get())) {
+      const std::unique_ptr<matvar_t, VarFreer> v(raw, VarFreer{&matio_});
       ArrayEntry e;
       e.name = v->name != nullptr ? v->name : "";
       e.shape.assign(v->dims, v->dims + v->rank);
@@ -83,9 +87,10 @@ class MatFile final : public ArrayFile {
 
   OpenedArray open(std::size_t i) const override {
     const ArrayEntry& e = entries_[i];
-    auto loaded = std::make_shared<LoadedVariable>();
+    auto loaded = std::make_shared<LoadedVariable>(
+        LoadedVariable{std::unique_ptr<matvar_t, VarFreer>(nullptr, VarFreer{&matio_}), nullptr});
     matio_said.clear();
-    loaded->var.reset(Mat_VarRead(mat_.get(), e.name.c_str()));
+    loaded->var.reset(matio_.read(mat_.get(), e.name.c_str()));
     const matvar_t* v = loaded->var.get();
     if (v == nullptr || v->data == nullptr) {
       throw InputError(file_, 0, 0, "cannot read variable '" + e.name + "'" + said());
@@ -115,6 +120,7 @@ class MatFile final : public ArrayFile {
   static std::string said() { return matio_said.empty() ? "" : " (matio: " + matio_said + ")"; }
 
   const std::string& file_;
+  const MatioLibrary& matio_;
   std::unique_ptr<mat_t, MatCloser> mat_;
   std::string version_;
   std::vector<ArrayEntry> entries_;
