@@ -28,6 +28,14 @@ std::string quoted_column(const std::string& name) {
   return name.rfind("column ", 0) == 0 ? name : "column '" + name + "'";
 }
 
+// Where the weights came from: a column, or an array of a MAT-file or an .npz.
+std::string weights_source(const io::ReadResult& input) {
+  const std::string& f = input.format;
+  if (f.rfind("mat ", 0) == 0) return "variable '" + input.weights_column + "'";
+  if (f.rfind("npz ", 0) == 0) return "entry '" + input.weights_column + "'";
+  return quoted_column(input.weights_column);
+}
+
 std::string method_help() {
   std::ostringstream out;
   out << "Methods (ids for --methods):\n";
@@ -41,8 +49,7 @@ std::string method_help() {
 }
 
 void print_table(const io::ReadResult& input, const std::vector<MethodResult>& results) {
-  const std::string weights =
-      input.set.weighted() ? ", weighted by " + quoted_column(input.weights_column) : "";
+  const std::string weights = input.set.weighted() ? ", weighted by " + weights_source(input) : "";
   std::printf("%s: %zu rotations, format %s%s\n\n", input.path.c_str(), input.set.size(),
               input.format.c_str(), weights.c_str());
   std::printf("%-7s %-13s %10s %10s  %-29s %9s %9s %5s %9s\n", "method", "status", "angle/rad",

@@ -29,6 +29,19 @@ TEST(CliArrays, AveragesANpyWhateverItsName) {
   EXPECT_NE(r.out.find(path + ": 2 rotations, format npy matrix"), std::string::npos) << r.out;
 }
 
+TEST(CliArrays, AnNpzSaysWhichEntryWeighs) {
+  TempDir dir;
+  const std::string path =
+      dir.write("w.npz", iotest::zip_bytes({{"R.npy", iotest::npy_bytes({2, 3, 3}, kTwoMatrices)},
+                                            {"weights.npy", iotest::npy_bytes({2}, {1.0, 3.0})}},
+                                           true));
+  const RunResult r = run_rotavg({"average", path});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(": 2 rotations, format npz matrix (entry R), weighted by entry 'weights'"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(CliArrays, QuaternionsWantTheirOrder) {
   TempDir dir;
   const std::string path = dir.write("q.npy", iotest::npy_bytes({2, 4}, {1, 0, 0, 0, 0, 0, 0, 1}));
