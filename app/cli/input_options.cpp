@@ -39,7 +39,8 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
                  "or .npz the name of a weight vector")
       ->type_name("COL");
   cmd.add_option("--label", options.read.label_column,
-                 "Column of sample labels or times (default: a column named label or time)")
+                 "Column of sample labels or times (default: a column named label or time); in a "
+                 ".mat or .npz the name of a vector of times")
       ->type_name("COL");
   cmd.add_option("--variable", options.read.variable,
                  "The .mat variable or .npz entry that holds the rotations (default: the only "

@@ -330,10 +330,11 @@ std::optional<ReadResult> read_array_input(const detail::Input& input, const std
   if (detail::is_npy(head)) return detail::read_npy(input, name, options, monitor);
   if (detail::is_npz(head)) return detail::read_npz(input, name, options, monitor);
   if (detail::is_mat(head)) {
-    if (path.empty() || path == "-") {
+    if (path.empty()) {
       throw InputError(name, 0, 0, "a MAT-file is read from a file, not from memory or a pipe");
     }
-    return detail::read_mat(path, name, options, monitor);
+    // Standard input here is a regular file (a pipe is read as text): libmatio opens it anew.
+    return detail::read_mat(path == "-" ? "/dev/stdin" : path, name, options, monitor);
   }
   if (!options.variable.empty()) {
     throw InputError(name, 0, 0,
