@@ -42,6 +42,14 @@ TEST(CliArrays, AnNpzSaysWhichEntryWeighs) {
       << r.out;
 }
 
+TEST(CliArrays, StandardInputRedirectedFromAnArrayFile) {
+  TempDir dir;
+  const std::string path = dir.write("two.npy", iotest::npy_bytes({2, 3, 3}, kTwoMatrices));
+  const RunResult r = run_rotavg({"average", "-"}, path);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("-: 2 rotations, format npy matrix"), std::string::npos) << r.out;
+}
+
 TEST(CliArrays, QuaternionsWantTheirOrder) {
   TempDir dir;
   const std::string path = dir.write("q.npy", iotest::npy_bytes({2, 4}, {1, 0, 0, 0, 0, 0, 0, 1}));

@@ -191,6 +191,25 @@ TEST(ReadNpz, StoredAndDeflatedEntriesWithWeightsAndTimes) {
   }
 }
 
+TEST(ReadNpz, ATimeEntryOfAnotherLengthIsNotTakenForLabels) {
+  const std::string zip =
+      iotest::zip_bytes({{"q.npy", quat_entry(iotest::random_rotations(4, 3))},
+                         {"time.npy", iotest::npy_bytes({3}, {0.0, 1.0, 2.0})}});
+  const ReadResult r = rotavg::io::parse_rotations(zip, "a.npz", with_format("quat-wxyz"));
+  EXPECT_TRUE(r.set.labels.empty());
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0],
+            "a.npz: entry 'time' (3) is not one value per rotation: not used as labels");
+  ReadOptions asked = with_format("quat-wxyz");
+  asked.label_column = "time";
+  try {
+    rotavg::io::parse_rotations(zip, "a.npz", asked);
+    FAIL() << "no error";
+  } catch (const rotavg::io::InputError& e) {
+    EXPECT_EQ(e.message, "labels entry 'time' has shape 3: it needs one value per rotation (4)");
+  }
+}
+
 TEST(ReadNpz, TheVariableOptionChoosesAmongSeveral) {
   const std::vector<iotest::Quat> a = iotest::random_rotations(4, 1),
                                   b = iotest::random_rotations(6, 2);
