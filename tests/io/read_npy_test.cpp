@@ -164,6 +164,17 @@ std::string quat_entry(const std::vector<iotest::Quat>& qs) {
   return iotest::npy_bytes(c.shape, c.c_values);
 }
 
+// The message of the InputError that reading `zip` as "a.npz" throws.
+std::string npz_error(const std::string& zip, const ReadOptions& o) {
+  try {
+    rotavg::io::parse_rotations(zip, "a.npz", o);
+  } catch (const rotavg::io::InputError& e) {
+    return e.message;
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
+
 TEST(ReadNpz, StoredAndDeflatedEntriesWithWeightsAndTimes) {
   const std::vector<iotest::Quat> qs = iotest::random_rotations(50, 8);
   const iotest::ArrayCase c = iotest::array_case(ArrayShape::n33, qs, iotest::keep);
@@ -202,12 +213,8 @@ TEST(ReadNpz, ATimeEntryOfAnotherLengthIsNotTakenForLabels) {
             "a.npz: entry 'time' (3) is not one value per rotation: not used as labels");
   ReadOptions asked = with_format("quat-wxyz");
   asked.label_column = "time";
-  try {
-    rotavg::io::parse_rotations(zip, "a.npz", asked);
-    FAIL() << "no error";
-  } catch (const rotavg::io::InputError& e) {
-    EXPECT_EQ(e.message, "labels entry 'time' has shape 3: it needs one value per rotation (4)");
-  }
+  EXPECT_EQ(npz_error(zip, asked),
+            "labels entry 'time' has shape 3: it needs one value per rotation (4)");
 }
 
 TEST(ReadNpz, TheVariableOptionChoosesAmongSeveral) {
@@ -215,25 +222,15 @@ TEST(ReadNpz, TheVariableOptionChoosesAmongSeveral) {
                                   b = iotest::random_rotations(6, 2);
   const std::string zip = iotest::zip_bytes({{"a.npy", quat_entry(a)}, {"b.npy", quat_entry(b)}});
   ReadOptions o = with_format("quat-wxyz");
-  try {
-    rotavg::io::parse_rotations(zip, "a.npz", o);
-    FAIL() << "no error";
-  } catch (const rotavg::io::InputError& e) {
-    EXPECT_EQ(e.message,
-              "several entries could hold the rotations: 'a' (4x4), 'b' (6x4); choose one with "
-              "--variable NAME");
-  }
+  EXPECT_EQ(npz_error(zip, o),
+            "several entries could hold the rotations: 'a' (4x4), 'b' (6x4); choose one with "
+            "--variable NAME");
   o.variable = "b";
   EXPECT_EQ(rotavg::io::parse_rotations(zip, "a.npz", o).set.size(), 6u);
   o.variable = "b.npy";
   EXPECT_EQ(rotavg::io::parse_rotations(zip, "a.npz", o).set.size(), 6u);
   o.variable = "c";
-  try {
-    rotavg::io::parse_rotations(zip, "a.npz", o);
-    FAIL() << "no error";
-  } catch (const rotavg::io::InputError& e) {
-    EXPECT_EQ(e.message, "--variable c: no such entry (entries: 'a' (4x4), 'b' (6x4))");
-  }
+  EXPECT_EQ(npz_error(zip, o), "--variable c: no such entry (entries: 'a' (4x4), 'b' (6x4))");
 }
 
 }  // namespace
