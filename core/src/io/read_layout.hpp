@@ -29,12 +29,12 @@ struct Layout {
   bool orthonormalize = false;
   bool weighted = false;
   bool labelled = false;
-  long header_line = 0;             // 0: no header
-  std::size_t data_offset = 0;      // byte offset in the text of the first line after the header
-  long data_line = 1;               // line number at data_offset
-  long weight_line = 0;             // where the weight column is set (header or first row)
-  long weight_field_column = 0;     // 1-based byte column of its field in that line
-  std::string weight_name;          // its header name, else "column N"
+  long header_line = 0;          // 0: no header
+  std::size_t data_offset = 0;   // byte offset in the text of the first line after the header
+  long data_line = 1;            // line number at data_offset
+  long weight_line = 0;          // where the weight column is set (header or first row)
+  long weight_field_column = 0;  // 1-based byte column of its field in that line
+  std::string weight_name;       // its header name, else "column N"
   std::vector<std::string> header;  // the header's names as written; empty: no header
 };
 
