@@ -3,13 +3,14 @@
 # compare commands: VTK, GL, OSMesa), which `rotavg render` and `rotavg
 # compare` exec from rotavg's own folder (or ../libexec/rotavg). rotavg_cli
 # holds what both share.
-add_library(rotavg_cli STATIC cli/cli_app.cpp cli/input_options.cpp)
+add_library(rotavg_cli STATIC cli/cli_app.cpp cli/input_options.cpp cli/sibling_program.cpp)
 target_include_directories(rotavg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 
 # `rotavg`: the headless command line.
-add_executable(rotavg cli/main.cpp cli/average_command.cpp cli/confidence_output.cpp
-                      cli/generate_command.cpp)
+set(ROTAVG_CLI_SOURCES cli/main.cpp cli/average_command.cpp cli/confidence_output.cpp
+                       cli/generate_command.cpp)
+add_executable(rotavg ${ROTAVG_CLI_SOURCES})
 target_link_libraries(rotavg PRIVATE rotavg_cli)
 # Linked statically (C and C++ runtimes, OpenMP): resolving shared libraries'
 # symbols and faulting in their pages was most of `rotavg --version` (issue 9;
@@ -18,13 +19,25 @@ target_link_libraries(rotavg PRIVATE rotavg_cli)
 # (NSS, iconv, dlopen; see cli/no_offload.cpp for libgomp's dlopen).
 option(ROTAVG_STATIC_CLI "Link rotavg statically" ON)
 if(ROTAVG_STATIC_CLI AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ROTAVG_SANITIZE)
-  target_sources(rotavg PRIVATE cli/no_offload.cpp)
+  target_sources(rotavg PRIVATE cli/no_offload.cpp cli/mat_twin.cpp)
   target_link_options(rotavg PRIVATE -static -Wl,--wrap=dlopen)
+  target_compile_definitions(rotavg PRIVATE ROTAVG_STATIC=1)
   set_target_properties(rotavg PROPERTIES ROTAVG_STATIC ON)  # tests/cli/render_launch_test.cpp
+  # `rotavg-dynamic`: the same program, for MAT-files (cli/mat_twin.hpp).
+  add_executable(rotavg-dynamic ${ROTAVG_CLI_SOURCES})
+  target_link_libraries(rotavg-dynamic PRIVATE rotavg_cli)
+  target_link_options(rotavg-dynamic PRIVATE -static-libstdc++ -static-libgcc)
+  add_dependencies(rotavg rotavg-dynamic)  # built together: rotavg runs it
+  install(TARGETS rotavg-dynamic RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/rotavg
+          COMPONENT Runtime)
 endif()
 if(ROTAVG_RENDER)
-  target_sources(rotavg PRIVATE cli/render_launcher.cpp)
-  target_compile_definitions(rotavg PRIVATE ROTAVG_HAVE_RENDER=1)
+  foreach(program rotavg rotavg-dynamic)
+    if(TARGET ${program})
+      target_sources(${program} PRIVATE cli/render_launcher.cpp)
+      target_compile_definitions(${program} PRIVATE ROTAVG_HAVE_RENDER=1)
+    endif()
+  endforeach()
 
   # `rotavg-render`: `rotavg render` in a process of its own, next to rotavg.
   # The OSMesa glX* redirection first, before VTK and libGL on the link line

@@ -27,10 +27,11 @@ target_include_directories(rotavg_core
 # fast_float is header-only and used in src/ alone: an installed static library
 # needs nothing of it, so its users need not find it. libmatio (MAT-files) is
 # loaded with dlopen on first use (matio_library.hpp): only its header at build
-# time. zlib (.npz) is linked by the archive's users: rotavgConfig.cmake finds it.
+# time. zlib (.npz) is linked by the archive's users: rotavgConfig.cmake finds it;
+# by name (-lz), so that the static link of `rotavg` takes libz.a.
 target_link_libraries(rotavg_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                                   PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:FastFloat::fast_float>
-                                          ZLIB::ZLIB ${CMAKE_DL_LIBS})
+                                          z ${CMAKE_DL_LIBS})
 target_include_directories(rotavg_core PRIVATE ${MATIO_INCLUDE_DIRS})
 set_property(SOURCE src/io/matio_library.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              ROTAVG_MATIO_SONAME="${ROTAVG_MATIO_SONAME}")

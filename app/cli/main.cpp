@@ -5,6 +5,7 @@
 
 #include "cli/cli_app.hpp"
 #include "cli/commands.hpp"
+#include "cli/mat_twin.hpp"
 
 int main(int argc, char** argv) {
   // `--version` alone is answered before the command tree is built: building
@@ -12,6 +13,9 @@ int main(int argc, char** argv) {
   // time (issue 9: under 5 ms). The text is the one describe_app() gives CLI11.
   if (argc == 2 && std::strcmp(argv[1], "--version") == 0)
     return std::puts(rotavg::cli::version_text().c_str()) >= 0 ? 0 : 1;
+#ifdef ROTAVG_STATIC
+  rotavg::cli::run_twin_for_mat_files(argc, argv);  // it needs the dynamic loader
+#endif
   CLI::App app;
   rotavg::cli::describe_app(app);
   rotavg::cli::add_average_command(app);

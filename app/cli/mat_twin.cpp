@@ -1,0 +1,49 @@
+#include "cli/mat_twin.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+
+#include "cli/sibling_program.hpp"
+
+namespace rotavg::cli {
+namespace {
+
+// The MAT-file header's text: both versions begin with it (v7.3 in the HDF5
+// user block). An argument that is not a file, or not this one, costs one
+// failed fopen or a 19-byte read.
+bool is_mat_header(const char* head) {
+  return std::memcmp(head, "MATLAB ", 7) == 0 && std::memcmp(head + 10, " MAT-file", 9) == 0;
+}
+
+bool starts_as_mat_file(const char* path) {
+  std::FILE* f = std::fopen(path, "rb");
+  if (!f) return false;
+  char head[19] = {};
+  const bool read = std::fread(head, 1, sizeof head, f) == sizeof head;
+  std::fclose(f);
+  return read && is_mat_header(head);
+}
+
+// Standard input redirected from a MAT-file (`rotavg average - < x.mat`):
+// pread leaves its offset where it is; a pipe fails it and is read as text.
+bool stdin_is_mat_file() {
+  char head[19] = {};
+  return ::pread(0, head, sizeof head, 0) == ssize_t(sizeof head) && is_mat_header(head);
+}
+
+}  // namespace
+
+void run_twin_for_mat_files(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const bool mat = std::strcmp(argv[i], "-") == 0 ? stdin_is_mat_file()
+                     : argv[i][0] == '-'            ? false
+                                                    : starts_as_mat_file(argv[i]);
+    if (!mat) continue;
+    exec_sibling(kDynamicTwin, argv);
+    return;
+  }
+}
+
+}  // namespace rotavg::cli
