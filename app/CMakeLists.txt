@@ -1,5 +1,5 @@
 # The command line is two executables, so that only rendering loads VTK:
-# `rotavg` (average, generate; core only) and `rotavg-render` (the render and
+# `rotavg` (average, generate, markers; core only) and `rotavg-render` (the render and
 # compare commands: VTK, GL, OSMesa), which `rotavg render` and `rotavg
 # compare` exec from rotavg's own folder (or ../libexec/rotavg). rotavg_cli
 # holds what both share.
@@ -8,7 +8,8 @@ target_include_directories(rotavg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 
 # `rotavg`: the headless command line.
-add_executable(rotavg cli/main.cpp cli/average_command.cpp cli/generate_command.cpp)
+add_executable(rotavg cli/main.cpp cli/average_command.cpp cli/generate_command.cpp
+                      cli/markers_command.cpp)
 target_link_libraries(rotavg PRIVATE rotavg_cli)
 # The C++ runtime linked in: rotavg loads no other C++ library, and resolving
 # libstdc++'s symbols and faulting in its pages was a third of `rotavg

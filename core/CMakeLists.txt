@@ -3,11 +3,16 @@ add_library(rotavg_core STATIC
     src/euler.cpp src/results_csv.cpp src/results_expect.cpp src/results_json.cpp
     src/results_record.cpp src/rotation.cpp src/text.cpp
     src/generators/case1.cpp src/generators/case2.cpp src/generators/case3.cpp
-    src/generators/normal_sampler.cpp src/generators/pendulum.cpp src/generators/rigid_fit.cpp
+    src/generators/normal_sampler.cpp src/generators/pendulum.cpp
+    src/generators/pendulum_markers.cpp src/generators/rigid_fit.cpp
     src/io/input_error.cpp src/io/output_file.cpp src/io/read_convert.cpp
     src/io/read_diagnostics.cpp src/io/read_format.cpp src/io/read_input.cpp src/io/read_layout.cpp
     src/io/read_rotations.cpp src/io/read_rows.cpp src/io/read_stream.cpp src/io/read_text.cpp
     src/io/write_rotations.cpp
+    src/io/c3d_parameters.cpp src/io/marker_columns.cpp src/io/marker_text.cpp
+    src/io/markers_c3d.cpp src/io/markers_csv.cpp src/io/markers_trc.cpp
+    src/io/read_marker_set.cpp src/io/read_markers.cpp src/io/write_c3d.cpp src/io/write_trc.cpp
+    src/markers/fit_frame.cpp src/markers/fit_markers.cpp src/markers/select_markers.cpp
     src/methods/arithmetic_means.cpp src/methods/average.cpp src/methods/catalog.cpp
     src/methods/damped_newton.cpp src/methods/euclidean.cpp src/methods/geodesic_median.cpp
     src/methods/kernel_choice.cpp

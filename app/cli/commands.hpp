@@ -21,6 +21,7 @@ struct CheckFailed : std::runtime_error {
 
 void add_average_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
+void add_markers_command(CLI::App& app);
 // The render command itself (links VTK): only in the `rotavg-render` executable.
 void add_render_command(CLI::App& app);
 // `render`'s one-line description: `rotavg --help` (the launcher) and

@@ -1,5 +1,6 @@
-// `rotavg generate case1|case2|case3|pendulum`: the paper's test data sets
-// (Sharf, Wolf & Rubin 2010, Section 4) as CSV on stdout or in a file.
+// `rotavg generate case1|case2|case3|pendulum|pendulum-markers`: the paper's
+// test data sets (Sharf, Wolf & Rubin 2010, Section 4) as CSV on stdout or in a
+// file, and test case 4's marker capture as C3D or TRC.
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/output_file.hpp"
+#include "rotavg/core/io/write_markers.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
 
 namespace rotavg::cli {
@@ -204,18 +206,76 @@ void add_case3(CLI::App& generate_cmd) {
   });
 }
 
+// The pendulum's parameters, shared by `pendulum` and `pendulum-markers`.
+struct PendulumArgs {
+  PendulumOptions p;
+  std::string axis, amplitude, offset, phase;
+
+  explicit PendulumArgs(const PendulumOptions& d)
+      : p(d), amplitude(num(d.amplitude_rad)), offset(num(d.offset_rad)), phase(num(d.phase_rad)) {}
+
+  void add_to(CLI::App* cmd) {
+    cmd->add_option("--seed", p.seed, "Random seed of the marker noise")->capture_default_str();
+    cmd->add_option("--frames", p.frames, "Number of frames simulated")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--rate", p.rate_hz, "Frame rate, Hz")->capture_default_str();
+    cmd->add_option("--axis", axis,
+                    "Hinge axis X,Y,Z, normalised (default: the paper's [0.06137,-0.99338,"
+                    "-0.09713])")
+        ->type_name("X,Y,Z");
+    cmd->add_option("--amplitude", amplitude, "Initial swing amplitude, radians")
+        ->type_name("ANGLE")
+        ->capture_default_str();
+    cmd->add_option("--offset", offset, "Centre of the swing, radians")
+        ->type_name("ANGLE")
+        ->capture_default_str();
+    cmd->add_option("--frequency", p.frequency_hz, "Swing frequency, Hz")->capture_default_str();
+    cmd->add_option("--phase", phase, "Swing phase at t = 0, radians")
+        ->type_name("ANGLE")
+        ->capture_default_str();
+    cmd->add_option("--decay", p.decay_time_s, "Amplitude decay time, s")->capture_default_str();
+    cmd->add_option("--rod-length", p.rod_length_m, "Hinge to mass at rest, m")
+        ->capture_default_str();
+    cmd->add_option("--spring-amplitude", p.spring_amplitude_m,
+                    "Oscillation of the mass along the rod, m")
+        ->capture_default_str();
+    cmd->add_option("--spring-frequency", p.spring_frequency_hz,
+                    "Frequency of that oscillation, Hz")
+        ->capture_default_str();
+    cmd->add_option("--noise", p.marker_noise_m, "Standard deviation of each marker coordinate, m")
+        ->capture_default_str();
+  }
+
+  PendulumOptions resolve() const {
+    PendulumOptions r = p;
+    if (!axis.empty()) r.hinge_axis = parse_vec3(axis, "--axis");
+    r.amplitude_rad = parse_angle(amplitude, "--amplitude");
+    r.offset_rad = parse_angle(offset, "--offset");
+    r.phase_rad = parse_angle(phase, "--phase");
+    return r;
+  }
+
+  static std::string describe(const PendulumOptions& p) {
+    std::ostringstream c;
+    c << " --seed " << p.seed << " --frames " << p.frames << " --rate " << num(p.rate_hz)
+      << " --axis " << vec(p.hinge_axis) << " --amplitude " << num(p.amplitude_rad) << " --offset "
+      << num(p.offset_rad) << " --frequency " << num(p.frequency_hz) << " --phase "
+      << num(p.phase_rad) << " --decay " << num(p.decay_time_s) << " --rod-length "
+      << num(p.rod_length_m) << " --spring-amplitude " << num(p.spring_amplitude_m)
+      << " --spring-frequency " << num(p.spring_frequency_hz) << " --noise "
+      << num(p.marker_noise_m);
+    return c.str();
+  }
+};
+
 void add_pendulum(CLI::App& generate_cmd) {
   struct Options {
     OutputOptions out;
-    PendulumOptions p;
-    std::string axis, amplitude, offset, phase;
+    PendulumArgs args{PendulumOptions{}};
     bool all = false;
   };
   auto o = std::make_shared<Options>();
-  const PendulumOptions d;
-  o->amplitude = num(d.amplitude_rad);
-  o->offset = num(d.offset_rad);
-  o->phase = num(d.phase_rad);
   CLI::App* cmd = generate_cmd.add_subcommand(
       "pendulum", "Test case 4 (Section 4.5) simulated: marker-based pendulum rotations");
   cmd->footer(
@@ -224,58 +284,72 @@ void add_pendulum(CLI::App& generate_cmd) {
       "least-squares rigid fit of the markers. Swing angle: OFFSET + AMPLITUDE exp(-t/DECAY)\n"
       "cos(2 pi FREQUENCY t + PHASE). Only frames with a positive angle are kept (the paper's\n"
       "right half: about 2090 of 4000). The label column is the frame time in seconds.");
-  cmd->add_option("--seed", o->p.seed, "Random seed of the marker noise")->capture_default_str();
-  cmd->add_option("--frames", o->p.frames, "Number of frames simulated")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--rate", o->p.rate_hz, "Frame rate, Hz")->capture_default_str();
-  cmd->add_option("--axis", o->axis,
-                  "Hinge axis X,Y,Z, normalised (default: the paper's [0.06137,-0.99338,"
-                  "-0.09713])")
-      ->type_name("X,Y,Z");
-  cmd->add_option("--amplitude", o->amplitude, "Initial swing amplitude, radians")
-      ->type_name("ANGLE")
-      ->capture_default_str();
-  cmd->add_option("--offset", o->offset, "Centre of the swing, radians")
-      ->type_name("ANGLE")
-      ->capture_default_str();
-  cmd->add_option("--frequency", o->p.frequency_hz, "Swing frequency, Hz")->capture_default_str();
-  cmd->add_option("--phase", o->phase, "Swing phase at t = 0, radians")
-      ->type_name("ANGLE")
-      ->capture_default_str();
-  cmd->add_option("--decay", o->p.decay_time_s, "Amplitude decay time, s")->capture_default_str();
-  cmd->add_option("--rod-length", o->p.rod_length_m, "Hinge to mass at rest, m")
-      ->capture_default_str();
-  cmd->add_option("--spring-amplitude", o->p.spring_amplitude_m,
-                  "Oscillation of the mass along the rod, m")
-      ->capture_default_str();
-  cmd->add_option("--spring-frequency", o->p.spring_frequency_hz,
-                  "Frequency of that oscillation, Hz")
-      ->capture_default_str();
-  cmd->add_option("--noise", o->p.marker_noise_m, "Standard deviation of each marker coordinate, m")
-      ->capture_default_str();
+  o->args.add_to(cmd);
   cmd->add_flag("--all-frames", o->all, "Keep the frames with negative angle too");
   add_output_options(cmd, o->out);
   cmd->callback([o]() {
     check_format(o->out);
-    PendulumOptions p = o->p;
-    if (!o->axis.empty()) p.hinge_axis = parse_vec3(o->axis, "--axis");
-    p.amplitude_rad = parse_angle(o->amplitude, "--amplitude");
-    p.offset_rad = parse_angle(o->offset, "--offset");
-    p.phase_rad = parse_angle(o->phase, "--phase");
+    PendulumOptions p = o->args.resolve();
     p.positive_only = !o->all;
     const RotationSet set = generate_pendulum(p);
     std::ostringstream c;
-    c << "generate pendulum --seed " << p.seed << " --frames " << p.frames << " --rate "
-      << num(p.rate_hz) << " --axis " << vec(p.hinge_axis) << " --amplitude "
-      << num(p.amplitude_rad) << " --offset " << num(p.offset_rad) << " --frequency "
-      << num(p.frequency_hz) << " --phase " << num(p.phase_rad) << " --decay "
-      << num(p.decay_time_s) << " --rod-length " << num(p.rod_length_m) << " --spring-amplitude "
-      << num(p.spring_amplitude_m) << " --spring-frequency " << num(p.spring_frequency_hz)
-      << " --noise " << num(p.marker_noise_m) << (o->all ? " --all-frames" : "") << "\n"
+    c << "generate pendulum" << PendulumArgs::describe(p) << (o->all ? " --all-frames" : "") << "\n"
       << set.size() << " of " << p.frames
       << " frames (simulated Sharf, Wolf & Rubin 2010 test case 4); label = time in s";
     write_output(o->out, set, c.str());
+  });
+}
+
+void add_pendulum_markers(CLI::App& generate_cmd) {
+  struct Options {
+    PendulumMarkerOptions m;
+    PendulumArgs args{PendulumMarkerOptions{}.pendulum};
+    std::string format, path;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = generate_cmd.add_subcommand(
+      "pendulum-markers",
+      "Test case 4 (Section 4.5) simulated as the capture: the pendulum's five marker "
+      "trajectories as a C3D or TRC file");
+  cmd->footer(
+      "The pendulum of `generate pendulum`, written as the marker file a capture system would\n"
+      "give: markers M1..M5 in mm at RATE Hz with Gaussian noise, one marker missing in about\n"
+      "GAPS of the frames, the swing starting through its centre (phase -pi/2). `rotavg\n"
+      "markers FILE` turns it into rotations relative to the first frame.");
+  o->args.add_to(cmd);
+  cmd->add_option("--gaps", o->m.gap_fraction, "Fraction of frames with one marker missing")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--format", o->format,
+                  "c3d (Intel, float) or trc (default: from the -o extension, else trc)")
+      ->type_name("c3d|trc")
+      ->check(CLI::IsMember({"c3d", "trc"}));
+  cmd->add_option("-o,--output", o->path,
+                  "Write to FILE instead of standard output (replaced atomically)")
+      ->type_name("FILE");
+  cmd->callback([o]() {
+    std::string format = o->format;
+    if (format.empty()) format = io::file_extension(o->path) == "c3d" ? "c3d" : "trc";
+    const bool to_stdout = o->path.empty() || o->path == "-";
+    if (!to_stdout) {
+      try {
+        io::check_output_path(o->path);
+      } catch (const io::OutputError& e) {
+        throw UsageError(std::string("-o ") + e.what());
+      }
+    }
+    PendulumMarkerOptions m = o->m;
+    m.pendulum = o->args.resolve();
+    const MarkerTrajectories data = generate_pendulum_markers(m);
+    const std::string name = to_stdout ? "pendulum-markers.trc" : o->path;
+    const std::string bytes = format == "c3d"
+                                  ? io::c3d_bytes(data)
+                                  : io::trc_text(data, name.substr(name.rfind('/') + 1));
+    if (to_stdout) {
+      std::cout << bytes << std::flush;
+    } else {
+      io::write_output_file(o->path, bytes);
+    }
   });
 }
 
@@ -293,6 +367,7 @@ void add_generate_command(CLI::App& app) {
   add_case2(*cmd);
   add_case3(*cmd);
   add_pendulum(*cmd);
+  add_pendulum_markers(*cmd);
 }
 
 }  // namespace rotavg::cli

@@ -9,7 +9,8 @@ namespace rotavg::cli {
 void add_input_options(CLI::App& cmd, InputOptions& options) {
   cmd.add_option("FILE", options.path,
                  "Data set: CSV, TSV or whitespace-separated text, `#` comments, optional "
-                 "header; `-` reads standard input")
+                 "header; `-` reads standard input. Marker trajectories (.c3d, .trc, CSV of "
+                 "NAME_x,NAME_y,NAME_z columns) are fitted into one rotation per frame")
       ->required();
   const std::vector<std::string> formats = io::supported_formats();
   cmd.add_option("--format", options.read.format,
@@ -34,7 +35,8 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
                "Angles (euler-*, axis-angle, rotvec) are in degrees, not radians");
   cmd.add_option("--weights", options.read.weights_column,
                  "Column of non-negative sample weights: a header name or a 1-based number "
-                 "(default: a column named weight or weights; none: unweighted)")
+                 "(default: a column named weight or weights; none: unweighted); of a marker "
+                 "file: fit (1/RMS^2 of each frame's rigid fit) or none")
       ->type_name("COL");
   cmd.add_option("--label", options.read.label_column,
                  "Column of sample labels or times (default: a column named label or time)")
@@ -42,6 +44,21 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
   cmd.add_flag("--orthonormalize", options.read.orthonormalize,
                "Project matrices that are not orthonormal (beyond 1e-6) onto the nearest "
                "rotation instead of rejecting them");
+  add_marker_options(cmd, options.read);
+}
+
+void add_marker_options(CLI::App& cmd, io::ReadOptions& read) {
+  cmd.add_option("--markers", read.markers,
+                 "Marker files: the markers of the rigid cluster, M1,M2,... (at least 3; "
+                 "default: every marker of the file)")
+      ->type_name("M1,M2,...");
+  cmd.add_option("--reference", read.reference,
+                 "Marker files: the reference shape of the fit, mean (generalised Procrustes) "
+                 "or first (the first frame that sees every marker); rotations are relative to "
+                 "the pose of that first complete frame")
+      ->type_name("SHAPE")
+      ->check(CLI::IsMember({"mean", "first"}))
+      ->capture_default_str();
 }
 
 io::ReadResult load_input(const InputOptions& options) {

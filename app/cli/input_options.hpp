@@ -1,5 +1,5 @@
 // The input options every command that reads a data set shares: FILE|-,
-// --format, --degrees, --weights, --label, --orthonormalize.
+// --format, --degrees, --weights, --label, --orthonormalize, --markers, --reference.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,6 +16,10 @@ struct InputOptions {
 
 // Adds the positional FILE|- (required) and the reading options to `cmd`.
 void add_input_options(CLI::App& cmd, InputOptions& options);
+
+// Adds --markers and --reference (marker files' rigid fit) to `cmd`; part of
+// add_input_options.
+void add_marker_options(CLI::App& cmd, io::ReadOptions& read);
 
 // Reads the data set; prints its warnings to stderr as "rotavg: warning: ...".
 // Throws io::InputError.

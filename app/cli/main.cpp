@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   rotavg::cli::describe_app(app);
   rotavg::cli::add_average_command(app);
   rotavg::cli::add_generate_command(app);
+  rotavg::cli::add_markers_command(app);
 #ifdef ROTAVG_HAVE_RENDER
   rotavg::cli::add_render_launcher(app, argv);
 #endif

@@ -19,6 +19,7 @@
 #include "read_format.hpp"
 #include "read_input.hpp"
 #include "read_layout.hpp"
+#include "read_marker_set.hpp"
 #include "read_monitor.hpp"
 #include "read_rows.hpp"
 #include "read_text.hpp"
@@ -320,7 +321,9 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
 
 ReadResult parse_rotations(std::string_view text, const std::string& name,
                            const ReadOptions& options) {
-  ReadResult r = read_input(*detail::memory_input(text), name, options, nullptr);
+  const std::unique_ptr<detail::Input> input = detail::memory_input(text);
+  std::optional<ReadResult> markers = detail::read_marker_set(*input, name, name, options, nullptr);
+  ReadResult r = markers ? std::move(*markers) : read_input(*input, name, options, nullptr);
   r.path = name;
   return r;
 }
@@ -341,7 +344,10 @@ ReadResult read_rotations(const std::string& path, const ReadOptions& options,
     }
     throw InputError(name, p.line, p.column, p.message);
   }
-  ReadResult r = read_input(*opened.input, name, options, &monitor);
+  // Marker trajectories (C3D, TRC, marker CSV) are fitted into rotations.
+  std::optional<ReadResult> markers =
+      detail::read_marker_set(*opened.input, path, name, options, &monitor);
+  ReadResult r = markers ? std::move(*markers) : read_input(*opened.input, name, options, &monitor);
   monitor.finish();
   r.path = path;
   return r;

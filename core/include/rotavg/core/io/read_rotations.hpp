@@ -1,11 +1,13 @@
 // Reading rotation data sets: CSV, TSV or whitespace-separated text with `#`
-// comments and an optional header (see the README's "File formats").
+// comments and an optional header (see the README's "File formats"), and
+// marker trajectories (C3D, TRC, marker CSV), fitted frame by frame.
 // Formats: matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle, euler-<seq>.
 // Every problem with the input is an InputError naming file, line and column.
 #pragma once
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -24,6 +26,11 @@ struct ReadOptions {
   std::string weights_column;
   std::string label_column;     // header name or 1-based number; empty: `label`/`time` if named
   bool orthonormalize = false;  // project non-orthonormal matrices onto the nearest rotation
+  // Marker files (C3D, TRC, marker CSV: read_markers.hpp) become one rotation
+  // per frame by a rigid fit (markers.hpp); `weights_column` is then "fit"
+  // (1 / RMS^2 of each frame's fit), "none" or empty (unweighted).
+  std::string markers;             // the cluster, "M1,M2,..."; empty: every marker
+  std::string reference = "mean";  // "mean" (generalised Procrustes) or "first"
 };
 
 // Watching a read from another thread (the GUI's loading thread and its
@@ -50,6 +57,15 @@ struct ReadResult {
   std::string weights_column;         // the weights' header name or "column N"; empty: unweighted
   std::vector<std::string> header;    // the header's column names as written; empty: none
   std::vector<std::string> warnings;  // "FILE:LINE:COLUMN: ..."; many collapse into a count
+  // Of a marker file only (format "markers-c3d", "markers-trc" or "markers-csv"):
+  struct MarkerSummary {
+    std::vector<std::string> markers;  // the cluster fitted
+    std::size_t frames = 0;            // frames in the file
+    std::size_t dropped = 0;           // frames with < 3 seen, non-collinear markers
+    std::vector<double> rms_mm;        // each kept frame's fit RMS, mm
+    std::vector<double> time;          // each kept frame's time, s
+  };
+  std::optional<MarkerSummary> markers;
 };
 
 // Reads a file; "-" reads standard input. Throws InputError (ReadCancelled

@@ -1,0 +1,104 @@
+// `rotavg markers FILE -o rotations.csv`: a marker capture (C3D, TRC, marker
+// CSV) as the rotation set of its rigid cluster, one rotation per frame with
+// its time and the fit's RMS residual.
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/input_options.hpp"
+#include "rotavg/core/io/output_file.hpp"
+
+namespace rotavg::cli {
+namespace {
+
+struct MarkersOptions {
+  std::string path;
+  io::ReadOptions read;
+  std::string output;  // empty or "-": standard output
+};
+
+std::string number(double v, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+std::string rotations_csv(const io::ReadResult& r) {
+  const io::ReadResult::MarkerSummary& m = *r.markers;
+  std::string markers;
+  for (const std::string& name : m.markers) markers += (markers.empty() ? "" : ",") + name;
+  std::ostringstream out;
+  out << "# rotavg " << ROTAVG_VERSION << " markers " << r.path << " --markers " << markers << '\n'
+      << "# " << r.set.size() << " of " << m.frames << " frames fitted, " << m.dropped
+      << " dropped; rotation of the cluster relative to its first complete frame; time in s, "
+         "rms_mm = the fit's RMS residual\n";
+  out << "time,qw,qx,qy,qz,rms_mm" << (r.set.weighted() ? ",weight" : "") << '\n';
+  for (std::size_t i = 0; i < r.set.size(); ++i) {
+    const Quat& q = r.set.rotations[i];
+    out << number(m.time[i], 10) << ',' << number(q.w(), 17) << ',' << number(q.x(), 17) << ','
+        << number(q.y(), 17) << ',' << number(q.z(), 17) << ',' << number(m.rms_mm[i], 6);
+    if (r.set.weighted()) out << ',' << number(r.set.weights[i], 6);
+    out << '\n';
+  }
+  return out.str();
+}
+
+}  // namespace
+
+void add_markers_command(CLI::App& app) {
+  auto o = std::make_shared<MarkersOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "markers",
+      "Turn marker trajectories (C3D, TRC, CSV of marker columns) into the rotation set of a "
+      "rigid marker cluster: one least-squares rigid fit per frame.");
+  cmd->footer(
+      "Each frame's seen markers are fitted to the reference shape (Kabsch/Horn, det = +1);\n"
+      "frames with fewer than 3 seen, non-collinear markers are dropped and counted. The\n"
+      "output (CSV: time, qw, qx, qy, qz, rms_mm) reads back with `rotavg average`; `rotavg\n"
+      "average FILE.c3d` does the same fit on the fly. Coordinates are taken in mm (the\n"
+      "file's POINT:UNITS, TRC Units or a `# units: m` CSV comment are honoured).");
+  cmd->add_option("FILE", o->path,
+                  "Marker file: .c3d, .trc or CSV with NAME_x,NAME_y,NAME_z columns")
+      ->required();
+  add_marker_options(*cmd, o->read);
+  cmd->add_option("--weights", o->read.weights_column,
+                  "fit: add a weight column 1/RMS^2 (inverse variance of each frame's fit)")
+      ->type_name("fit|none")
+      ->check(CLI::IsMember({"fit", "none"}));
+  cmd->add_option("-o,--output", o->output,
+                  "Write to FILE instead of standard output (through rotavg's atomic output "
+                  "file)")
+      ->type_name("FILE");
+  cmd->callback([o]() {
+    if (!o->output.empty() && o->output != "-") {
+      try {
+        io::check_output_path(o->output);
+      } catch (const io::OutputError& e) {
+        throw UsageError(std::string("-o ") + e.what());
+      }
+    }
+    const io::ReadResult r = io::read_rotations(o->path, o->read);
+    if (!r.markers)
+      throw UsageError(o->path +
+                       ": not a marker file (C3D, TRC or CSV of NAME_x,NAME_y,NAME_z "
+                       "columns)");
+    for (const std::string& w : r.warnings) std::cerr << "rotavg: warning: " << w << '\n';
+    const std::string csv = rotations_csv(r);
+    if (o->output.empty() || o->output == "-") {
+      std::cout << csv;
+    } else {
+      io::write_output_file(o->output, csv);
+    }
+    std::vector<double> rms = r.markers->rms_mm;
+    std::nth_element(rms.begin(), rms.begin() + static_cast<std::ptrdiff_t>(rms.size() / 2),
+                     rms.end());
+    std::cerr << "rotavg: " << r.set.size() << " of " << r.markers->frames << " frames fitted ("
+              << r.markers->dropped << " dropped), " << r.markers->markers.size()
+              << " markers, median RMS " << number(rms[rms.size() / 2], 3) << " mm\n";
+  });
+}
+
+}  // namespace rotavg::cli

@@ -1,0 +1,87 @@
+#include "read_marker_set.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "rotavg/core/io/read_markers.hpp"
+
+namespace rotavg::io::detail {
+namespace {
+
+constexpr std::size_t kDetectBytes = 256 * 512 + 4;  // the header and any parameter pointer
+constexpr double kRmsFloorMm = 1e-6;                 // an exact fit weighs as one of 1 nm RMS
+
+const char* format_name(MarkerFormat f) {
+  switch (f) {
+    case MarkerFormat::c3d:
+      return "markers-c3d";
+    case MarkerFormat::trc:
+      return "markers-trc";
+    default:
+      return "markers-csv";
+  }
+}
+
+}  // namespace
+
+std::optional<ReadResult> read_marker_set(const Input& input, const std::string& path,
+                                          const std::string& name, const ReadOptions& options,
+                                          const Monitor* monitor) {
+  std::string scratch;
+  const MarkerFormat format =
+      detect_marker_format(path, input.peek(0, std::min(input.size(), kDetectBytes), scratch));
+  if (format == MarkerFormat::none) return std::nullopt;
+  if (monitor != nullptr) monitor->check();
+  const std::string& w = options.weights_column;
+  if (!w.empty() && w != "none" && w != "fit")
+    throw InputError(name, 0, 0,
+                     "--weights " + w +
+                         ": a marker file's weights are 'fit' (1 / RMS^2 of each "
+                         "frame's rigid fit) or none");
+  if (options.reference != "mean" && options.reference != "first")
+    throw InputError(name, 0, 0, "--reference " + options.reference + ": mean or first");
+
+  const std::string_view bytes = input.peek(0, input.size(), scratch);
+  const MarkerTrajectories data = parse_markers(bytes, name, format);
+  if (monitor != nullptr) monitor->check();
+  MarkerFitOptions fit_options;
+  fit_options.markers = options.markers;
+  fit_options.reference =
+      options.reference == "first" ? ReferenceShape::first : ReferenceShape::mean;
+  MarkerFit fit;
+  try {
+    fit = fit_markers(data, fit_options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(name, 0, 0, e.what());
+  }
+  if (monitor != nullptr) monitor->check();
+
+  ReadResult r;
+  r.format = format_name(format);
+  r.set = std::move(fit.set);
+  if (w == "fit") {
+    r.weights_column = "fit";
+    r.set.weights.reserve(fit.rms_mm.size());
+    for (double rms : fit.rms_mm) {
+      const double e = std::max(rms, kRmsFloorMm);
+      r.set.weights.push_back(1.0 / (e * e));  // inverse variance of the fit
+    }
+  }
+  if (fit.dropped > 0) {
+    r.warnings.push_back(name + ": " + std::to_string(fit.dropped) + " of " +
+                         std::to_string(data.frames) +
+                         " frames dropped (fewer than 3 seen, non-collinear markers)");
+  }
+  if (options.format != "auto")
+    r.warnings.push_back(name + ": --format " + options.format + " has no effect on a marker file");
+  ReadResult::MarkerSummary summary;
+  summary.markers = std::move(fit.markers);
+  summary.frames = data.frames;
+  summary.dropped = fit.dropped;
+  summary.rms_mm = std::move(fit.rms_mm);
+  summary.time = std::move(fit.time);
+  r.markers = std::move(summary);
+  return r;
+}
+
+}  // namespace rotavg::io::detail
