@@ -1,7 +1,8 @@
 # Each test area is a folder with its own CMakeLists.txt, listed here.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-foreach(area bench bench_cli bench_io cli conversions core fuzz generators install io output render
+foreach(area bench bench_cli bench_io cli conversions core fuzz generators install io markers output
+     render
      widgets)
   add_subdirectory(${area})
 endforeach()

@@ -314,8 +314,8 @@ void add_pendulum_markers(CLI::App& generate_cmd) {
   cmd->footer(
       "The pendulum of `generate pendulum`, written as the marker file a capture system would\n"
       "give: markers M1..M5 in mm at RATE Hz with Gaussian noise, one marker missing in about\n"
-      "GAPS of the frames, the swing starting through its centre (phase -pi/2). `rotavg\n"
-      "markers FILE` turns it into rotations relative to the first frame.");
+      "GAPS of the frames. `rotavg markers FILE` turns it into rotations relative to the\n"
+      "capture's mean pose.");
   o->args.add_to(cmd);
   cmd->add_option("--gaps", o->m.gap_fraction, "Fraction of frames with one marker missing")
       ->capture_default_str()

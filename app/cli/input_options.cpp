@@ -53,9 +53,9 @@ void add_marker_options(CLI::App& cmd, io::ReadOptions& read) {
                  "default: every marker of the file)")
       ->type_name("M1,M2,...");
   cmd.add_option("--reference", read.reference,
-                 "Marker files: the reference shape of the fit, mean (generalised Procrustes) "
-                 "or first (the first frame that sees every marker); rotations are relative to "
-                 "the pose of that first complete frame")
+                 "Marker files: the reference shape of the fit, mean (generalised Procrustes: "
+                 "the mean shape in the mean pose, so rotations are relative to the capture's "
+                 "mean pose) or first (the first frame that sees every marker, in its pose)")
       ->type_name("SHAPE")
       ->check(CLI::IsMember({"mean", "first"}))
       ->capture_default_str();

@@ -33,8 +33,9 @@ std::string rotations_csv(const io::ReadResult& r) {
   std::ostringstream out;
   out << "# rotavg " << ROTAVG_VERSION << " markers " << r.path << " --markers " << markers << '\n'
       << "# " << r.set.size() << " of " << m.frames << " frames fitted, " << m.dropped
-      << " dropped; rotation of the cluster relative to its first complete frame; time in s, "
-         "rms_mm = the fit's RMS residual\n";
+      << " dropped; rotation of the cluster relative to "
+      << (r.markers->reference_first ? "its first complete frame" : "its mean pose")
+      << "; time in s, rms_mm = the fit's RMS residual\n";
   out << "time,qw,qx,qy,qz,rms_mm" << (r.set.weighted() ? ",weight" : "") << '\n';
   for (std::size_t i = 0; i < r.set.size(); ++i) {
     const Quat& q = r.set.rotations[i];

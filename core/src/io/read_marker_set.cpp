@@ -80,6 +80,7 @@ std::optional<ReadResult> read_marker_set(const Input& input, const std::string&
   summary.dropped = fit.dropped;
   summary.rms_mm = std::move(fit.rms_mm);
   summary.time = std::move(fit.time);
+  summary.reference_first = fit_options.reference == ReferenceShape::first;
   r.markers = std::move(summary);
   return r;
 }

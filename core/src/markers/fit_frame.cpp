@@ -99,8 +99,14 @@ bool fit_frame(const Vec3* reference, const Vec3* measured, const std::uint8_t* 
   const Vec4 q = top_eigenvector(nm, lambda);
   rotation = Quat(q[0], q[1], q[2], q[3]);
   if (rotation.w() < 0.0) rotation.coeffs() = -rotation.coeffs();
-  // Residual sum: sum |p|^2 + sum |y|^2 - 2 lambda_max.
-  rms = std::sqrt(std::max(gp + gy - 2.0 * lambda, 0.0) / static_cast<double>(count));
+  // The residual summed directly (sum |p|^2 + sum |y|^2 - 2 lambda_max would
+  // cancel to noise for exact fits).
+  const Mat3 r = rotation.toRotationMatrix();
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (seen[k]) sum += (r * (reference[k] - pbar) - (measured[k] - ybar)).squaredNorm();
+  }
+  rms = std::sqrt(sum / static_cast<double>(count));
   return std::isfinite(rms) && rotation.coeffs().allFinite();
 }
 

@@ -1,6 +1,7 @@
 // Every frame's rotation of the marker cluster: the reference shape (the
-// first complete frame, or the mean shape by generalised Procrustes analysis,
-// Gower 1975, Psychometrika 40:33), then one rigid fit per frame.
+// first complete frame, or the mean shape in the mean pose by generalised
+// Procrustes analysis, Gower 1975, Psychometrika 40:33), then one rigid fit
+// per frame.
 #include <omp.h>
 
 #include <algorithm>
@@ -39,12 +40,16 @@ std::vector<Vec3> centred(std::vector<Vec3> shape) {
 }
 
 // One Procrustes round: each frame fitted to `reference` and moved back into
-// its pose; the new shape is each marker's mean over the frames seeing it.
+// its pose; the new shape is each marker's mean over the frames seeing it,
+// turned into the frames' mean pose (the normalised sum of their quaternions,
+// the chordal L2 mean of the paper's Section 3.1), so that the next round's
+// rotations average to the identity.
 std::vector<Vec3> mean_shape(const Cluster& cluster, const std::vector<Vec3>& reference) {
   const std::size_t n = cluster.size(), frames = cluster.data.frames;
   const std::size_t blocks = (frames + kBlock - 1) / kBlock;
   std::vector<Vec3> block_sum(blocks * n, Vec3::Zero());
   std::vector<double> block_count(blocks * n, 0.0);
+  std::vector<Eigen::Vector4d> block_quat(blocks, Eigen::Vector4d::Zero());
 #pragma omp parallel
   {
     std::vector<Vec3> pos(n);
@@ -59,6 +64,7 @@ std::vector<Vec3> mean_shape(const Cluster& cluster, const std::vector<Vec3>& re
         Quat r;
         double rms = 0.0;
         if (!fit_frame(reference.data(), pos.data(), seen.data(), n, r, rms)) continue;
+        block_quat[static_cast<std::size_t>(b)] += r.coeffs();
         Vec3 pbar = Vec3::Zero(), ybar = Vec3::Zero();
         double m = 0.0;
         for (std::size_t k = 0; k < n; ++k) {
@@ -80,25 +86,22 @@ std::vector<Vec3> mean_shape(const Cluster& cluster, const std::vector<Vec3>& re
   }
   std::vector<Vec3> shape(n, Vec3::Zero());
   std::vector<double> count(n, 0.0);
+  Eigen::Vector4d quat_sum = Eigen::Vector4d::Zero();
   for (std::size_t b = 0; b < blocks; ++b) {
+    quat_sum += block_quat[b];
     for (std::size_t k = 0; k < n; ++k) {
       shape[k] += block_sum[b * n + k];
       count[k] += block_count[b * n + k];
     }
   }
   for (std::size_t k = 0; k < n; ++k) shape[k] /= count[k];  // every marker is seen in frame 1
-  return centred(shape);
-}
-
-// `shape` turned into the pose of the complete frame `pose` (centred).
-std::vector<Vec3> in_pose(const std::vector<Vec3>& shape, const std::vector<Vec3>& pose) {
-  const std::vector<std::uint8_t> all(shape.size(), 1);
-  Quat r;
-  double rms = 0.0;
-  if (!fit_frame(shape.data(), pose.data(), all.data(), shape.size(), r, rms)) return shape;
-  std::vector<Vec3> turned(shape.size());
-  for (std::size_t k = 0; k < shape.size(); ++k) turned[k] = r * shape[k];
-  return turned;
+  shape = centred(shape);
+  if (quat_sum.norm() > 0.0) {
+    Quat mean_pose;
+    mean_pose.coeffs() = quat_sum.normalized();
+    for (Vec3& p : shape) p = mean_pose * p;
+  }
+  return shape;
 }
 
 }  // namespace
@@ -122,7 +125,7 @@ MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& op
   std::vector<Vec3> reference = first;
   if (options.reference == ReferenceShape::mean) {
     for (int it = 0; it < options.max_iterations; ++it) {
-      const std::vector<Vec3> next = in_pose(mean_shape(cluster, reference), first);
+      const std::vector<Vec3> next = mean_shape(cluster, reference);
       double moved = 0.0;
       for (std::size_t k = 0; k < n; ++k) moved = std::max(moved, (next[k] - reference[k]).norm());
       reference = next;

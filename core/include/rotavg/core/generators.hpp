@@ -77,18 +77,10 @@ RotationSet generate_pendulum(const PendulumOptions& options = {});
 
 // Test case 4's capture itself: the five markers of the pendulum above as a
 // marker file would hold them (mm, `rate_hz`, Gaussian noise), with one
-// marker missing in about `gap_fraction` of the frames. The swing starts
-// through its centre (phase -pi/2), so the rotations relative to the first
-// frame (markers.hpp) split into the paper's two halves. Labels M1..M5.
+// marker missing in about `gap_fraction` of the frames. Labels M1..M5.
 struct PendulumMarkerOptions {
-  PendulumOptions pendulum = starting_mid_swing();
+  PendulumOptions pendulum;
   double gap_fraction = 0.03;
-
-  static PendulumOptions starting_mid_swing() {
-    PendulumOptions p;
-    p.phase_rad = -kPi / 2.0;
-    return p;
-  }
 };
 MarkerTrajectories generate_pendulum_markers(const PendulumMarkerOptions& options = {});
 

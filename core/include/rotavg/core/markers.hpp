@@ -43,8 +43,8 @@ double millimetres_per_unit(const std::string& unit);
 std::vector<std::size_t> select_markers(const MarkerTrajectories& data, const std::string& list);
 
 enum class ReferenceShape {
-  mean,   // the mean shape by generalised Procrustes analysis (Gower 1975)
-  first,  // the first frame in which every marker of the cluster is seen
+  mean,   // the mean shape in the mean pose, by generalised Procrustes analysis (Gower 1975)
+  first,  // the first frame in which every marker of the cluster is seen, in its pose
 };
 
 struct MarkerFitOptions {
@@ -60,15 +60,17 @@ struct MarkerFit {
   std::vector<double> rms_mm;        // the fit's RMS residual per kept frame, mm
   std::vector<std::size_t> frame;    // 0-based index of each kept frame in the file
   std::vector<std::string> markers;  // the cluster's labels
-  std::vector<Vec3> reference;       // the reference shape, mm, centred
+  std::vector<Vec3> reference;       // the reference shape, mm, centred, in its pose
   std::size_t dropped = 0;           // frames with fewer than 3 seen, non-collinear markers
   int iterations = 0;                // Procrustes rounds used (0 for ReferenceShape::first)
 };
 
 // The rotation R of each frame with y_k ~ R p_k + t over the seen markers k
 // (Kabsch 1976 / Horn 1987 with det R = +1; gaps weigh 0), p the reference
-// shape. The mean shape is expressed in the pose of the first complete frame,
-// so both references give rotations relative to that pose. Throws
+// shape. The mean shape is put in the frames' mean pose, so its rotations
+// average (chordal L2) to the identity: they are relative to the capture's
+// mean pose, which no single frame's noise tilts. With the first complete
+// frame as reference they are relative to that frame's pose. Throws
 // std::invalid_argument when no frame sees the whole cluster (or no frame can
 // be fitted).
 MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& options = {});

@@ -64,6 +64,7 @@ struct ReadResult {
     std::size_t dropped = 0;           // frames with < 3 seen, non-collinear markers
     std::vector<double> rms_mm;        // each kept frame's fit RMS, mm
     std::vector<double> time;          // each kept frame's time, s
+    bool reference_first = false;      // relative to the first complete frame, not the mean pose
   };
   std::optional<MarkerSummary> markers;
 };
