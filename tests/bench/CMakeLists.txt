@@ -4,3 +4,8 @@ if(ROTAVG_BENCHMARKS)
   add_executable(bench_methods bench_methods.cpp)
   target_link_libraries(bench_methods PRIVATE rotavg::core benchmark::benchmark)
 endif()
+if(ROTAVG_BENCHMARKS)
+  # Marker captures: rigid fits and the C3D reader (issue 13).
+  add_executable(bench_markers bench_markers.cpp)
+  target_link_libraries(bench_markers PRIVATE rotavg::core benchmark::benchmark)
+endif()

@@ -79,7 +79,9 @@ template <C3dProcessor P, bool Float>
 void read_points(const unsigned char* data, std::size_t frames, std::size_t points,
                  std::size_t frame_bytes, double scale, double to_mm, MarkerTrajectories& out) {
   constexpr std::size_t word = Float ? 4 : 2;
-  for (std::size_t f = 0; f < frames; ++f) {
+#pragma omp parallel for schedule(static) if (frames * points >= 65536)
+  for (std::ptrdiff_t fi = 0; fi < static_cast<std::ptrdiff_t>(frames); ++fi) {
+    const auto f = static_cast<std::size_t>(fi);
     const unsigned char* p = data + f * frame_bytes;
     Vec3* pos = out.positions.data() + f * points;
     std::uint8_t* seen = out.visible.data() + f * points;

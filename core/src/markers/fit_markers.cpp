@@ -5,8 +5,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "rotavg/core/markers.hpp"
@@ -150,19 +150,33 @@ MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& op
       ok[i] = fit_frame(reference.data(), pos.data(), vis.data(), n, rotation[i], rms[i]) ? 1 : 0;
     }
   }
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < data.frames; ++i) {
     if (!ok[i]) {
       ++out.dropped;
       continue;
     }
-    out.set.rotations.push_back(rotation[i]);
-    out.rms_mm.push_back(rms[i]);
+    rotation[kept] = rotation[i];
+    rms[kept] = rms[i];
     out.frame.push_back(i);
-    const double t = i < data.time.size() ? data.time[i] : static_cast<double>(i);
-    out.time.push_back(t);
-    char label[32];
-    std::snprintf(label, sizeof label, "%.9g", t);
-    out.set.labels.emplace_back(label);
+    ++kept;
+  }
+  rotation.resize(kept);
+  rms.resize(kept);
+  out.set.rotations = std::move(rotation);
+  out.rms_mm = std::move(rms);
+  out.time.resize(kept);
+  out.set.labels.resize(kept);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(kept); ++j) {
+    const auto i = static_cast<std::size_t>(j);
+    const std::size_t f = out.frame[i];
+    const double t = f < data.time.size() ? data.time[f] : static_cast<double>(f);
+    out.time[i] = t;
+    char label[32];  // as printf's %.9g
+    const std::to_chars_result r =
+        std::to_chars(label, label + sizeof label, t, std::chars_format::general, 9);
+    out.set.labels[i].assign(label, r.ptr);
   }
   if (out.set.rotations.empty())
     throw std::invalid_argument("no frame has 3 seen, non-collinear markers of the cluster");
