@@ -1,4 +1,5 @@
-# libFuzzer target on the data set parser; only with -DROTAVG_FUZZ=ON and clang:
+# libFuzzer target on the data set parser (text rotations and, detected by their
+# bytes, C3D/TRC/marker-CSV files fitted into rotations); only with -DROTAVG_FUZZ=ON and clang:
 #   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
 #         -DROTAVG_FUZZ=ON -DROTAVG_RENDER=OFF -DROTAVG_GUI=OFF
 #   cmake --build build-fuzz --target fuzz_parse_rotations -j2
@@ -18,7 +19,19 @@ if(ROTAVG_FUZZ)
     ${PROJECT_SOURCE_DIR}/core/src/io/read_rotations.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/read_rows.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/read_stream.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_text.cpp)
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_text.cpp
+    # Marker files (C3D, TRC, marker CSV), which parse_rotations detects and fits.
+    ${PROJECT_SOURCE_DIR}/core/src/io/c3d_parameters.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/marker_columns.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/marker_text.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers_c3d.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers_csv.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers_trc.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_marker_set.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/read_markers.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/markers/fit_frame.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/markers/fit_markers.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/markers/select_markers.cpp)
   add_executable(fuzz_parse_rotations fuzz_parse_rotations.cpp ${ROTAVG_READER_SOURCES})
   target_compile_options(fuzz_parse_rotations PRIVATE -fsanitize=fuzzer,address,undefined
                                                       -fno-sanitize-recover=undefined -g)

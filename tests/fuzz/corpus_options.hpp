@@ -2,7 +2,8 @@
 // options: the first two bytes, the text after them. Shared by the fuzz target
 // and the test that the GUI and `rotavg average` load the same sets.
 //   byte 0: bits 0-4 the format (kFormats), bit 5 --degrees, bit 6 --orthonormalize
-//   byte 1: low nibble the weights column (kWeights), high nibble the label column (kLabels)
+//   byte 1: low nibble the weights column (kWeights; "fit": a marker file's fit weights),
+//           high nibble the label column (kLabels)
 #pragma once
 
 #include <cstddef>
@@ -24,7 +25,7 @@ inline constexpr const char* kFormats[32] = {
     "euler-zxz", "euler-zyz", "auto",      "quat-wxyz"};
 inline constexpr const char* kWeights[16] = {"",       "weight", "1",     "2",     "4", "5",
                                              "w",      "time",   "label", "10",    "0", "qw",
-                                             "WEIGHT", "3",      "",      "weight"};
+                                             "WEIGHT", "3",      "fit",   "weight"};
 inline constexpr const char* kLabels[16] = {"",       "label", "time",  "1",   "2", "5",
                                             "weight", "",      "Label", "4",   "0", "x",
                                             "",       "label", "time",  "TIME"};

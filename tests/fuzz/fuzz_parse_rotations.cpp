@@ -1,7 +1,7 @@
-// libFuzzer entry: any bytes, with reading options (format, --degrees,
-// --orthonormalize, weights and label columns by name or number) chosen by
-// the first two bytes (corpus_options.hpp), must give unit rotations or an
-// InputError, nothing else.
+// libFuzzer entry: any bytes (text rotations, or C3D/TRC/marker CSV), with
+// reading options (format, --degrees, --orthonormalize, weights and label
+// columns by name or number) chosen by the first two bytes
+// (corpus_options.hpp), must give unit rotations or an InputError, nothing else.
 #include <cctype>
 #include <cmath>
 #include <cstddef>
@@ -43,6 +43,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (r.set.weighted() && !some_weight) std::abort();  // all zero is an error
     if (!r.set.labels.empty() && r.set.labels.size() != r.set.size()) std::abort();
     if (!c.options.label_column.empty() && r.set.labels.size() != r.set.size()) std::abort();
+    // A marker file: one fit RMS and time per rotation, frames kept + dropped = frames.
+    if (r.markers && (r.markers->rms_mm.size() != r.set.size() ||
+                      r.markers->time.size() != r.set.size() ||
+                      r.markers->frames != r.set.size() + r.markers->dropped))
+      std::abort();
   } catch (const rotavg::io::InputError& e) {
     // Bad input, reported: fine, if it says where.
     if (e.file != "fuzz" || std::string_view(e.what()).substr(0, 5) != "fuzz:") std::abort();

@@ -50,7 +50,7 @@ std::vector<Vec3> mean_shape(const Cluster& cluster, const std::vector<Vec3>& re
   std::vector<Vec3> block_sum(blocks * n, Vec3::Zero());
   std::vector<double> block_count(blocks * n, 0.0);
   std::vector<Eigen::Vector4d> block_quat(blocks, Eigen::Vector4d::Zero());
-#pragma omp parallel
+#pragma omp parallel if (frames >= kBlock)
   {
     std::vector<Vec3> pos(n);
     std::vector<std::uint8_t> seen(n);
@@ -108,7 +108,7 @@ std::vector<Vec3> mean_shape(const Cluster& cluster, const std::vector<Vec3>& re
 
 MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& options) {
   const Cluster cluster{data, select_markers(data, options.markers)};
-  const std::size_t n = cluster.size();
+  const std::size_t n = cluster.size(), frames = data.frames;
   MarkerFit out;
   for (std::size_t i : cluster.index) out.markers.push_back(data.labels[i]);
 
@@ -139,7 +139,7 @@ MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& op
   std::vector<Quat> rotation(data.frames);
   std::vector<double> rms(data.frames);
   std::vector<std::uint8_t> ok(data.frames);
-#pragma omp parallel
+#pragma omp parallel if (frames >= kBlock)
   {
     std::vector<Vec3> pos(n);
     std::vector<std::uint8_t> vis(n);
@@ -167,7 +167,7 @@ MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& op
   out.rms_mm = std::move(rms);
   out.time.resize(kept);
   out.set.labels.resize(kept);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (kept >= kBlock)
   for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(kept); ++j) {
     const auto i = static_cast<std::size_t>(j);
     const std::size_t f = out.frame[i];
