@@ -20,7 +20,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotavgConfig.cmake
 # The sample data sets, where rotavg-gui looks (../share/rotavg/datasets).
 set(ROTAVG_DATASETS_DIR ${CMAKE_INSTALL_DATADIR}/rotavg/datasets)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/datasets/ DESTINATION ${ROTAVG_DATASETS_DIR}
-        COMPONENT Runtime FILES_MATCHING PATTERN "*.csv")
+        COMPONENT Runtime FILES_MATCHING PATTERN "*.csv" PATTERN "*.c3d" PATTERN "*.trc")
 
 # Man pages and bash completion, made from each program's --help at build time.
 function(rotavg_help_docs target name see_also)

@@ -1,6 +1,7 @@
 #!/bin/sh
 # Regenerates the bundled data sets resources/datasets/{case1,case2,case3,pendulum}.csv
-# with `rotavg generate` at the paper's defaults (seeded, so the files are reproducible).
+# and the simulated marker capture pendulum-markers.{c3d,trc} with `rotavg generate` at
+# the paper's defaults (seeded, so the files are reproducible).
 # Builds the headless `rotavg` first if it is missing or out of date.
 #   tools/regenerate-datasets.sh [BUILD_DIR]    (default: build/datasets)
 set -eu
@@ -21,6 +22,12 @@ mkdir -p "$out"
 "$rotavg" generate case2 -o "$out/case2.csv"              # defaults: Case2Options (generators.hpp)
 "$rotavg" generate case3 -o "$out/case3.csv"
 "$rotavg" generate pendulum --seed 1 -o "$out/pendulum.csv"  # ~2090 of 4000 frames, time labels
+# Test case 4's capture: 5 markers, 4000 frames at 500 Hz, 0.5 mm noise, ~3 % frames with a gap.
+"$rotavg" generate pendulum-markers --seed 1 --format c3d -o "$out/pendulum-markers.c3d"
+"$rotavg" generate pendulum-markers --seed 1 --format trc -o "$out/pendulum-markers.trc"
 for f in case1 case2 case3 pendulum; do
   echo "$out/$f.csv: $(($(grep -vc '^#' "$out/$f.csv") - 1)) rotations"
+done
+for f in pendulum-markers.c3d pendulum-markers.trc; do
+  echo "$out/$f: $(wc -c < "$out/$f") bytes"
 done

@@ -30,5 +30,21 @@ TEST(BundledDatasets, MatchTheGenerators) {
   expect_bundled("pendulum.csv", generate_pendulum(), "quat-wxyz");
 }
 
+// The bundled capture holds what generate_pendulum_markers makes: the same
+// rotations come out of it as out of the generator's trajectories fitted.
+TEST(BundledDatasets, MarkerCaptureMatchesTheGenerator) {
+  const MarkerFit want = fit_markers(generate_pendulum_markers());
+  for (const char* name : {"pendulum-markers.c3d", "pendulum-markers.trc"}) {
+    const io::ReadResult r = io::read_rotations(std::string(ROTAVG_DATASETS) + "/" + name);
+    ASSERT_TRUE(r.markers) << name;
+    ASSERT_EQ(r.set.size(), want.set.size()) << name << ": run tools/regenerate-datasets.sh";
+    EXPECT_EQ(r.markers->markers, (std::vector<std::string>{"M1", "M2", "M3", "M4", "M5"}));
+    for (std::size_t i = 0; i < want.set.size(); ++i) {
+      const Quat d = r.set.rotations[i].conjugate() * want.set.rotations[i];
+      ASSERT_LT(d.vec().norm(), 1e-5) << name << " frame " << i;  // float / 6-decimal files
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rotavg
