@@ -6,7 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(rotavg_cli_tests run_rotavg.cpp help_test.cpp average_test.cpp json_test.cpp
                                 bad_input_test.cpp generate_roundtrip_test.cpp large_input_test.cpp
                                 output_failure_test.cpp render_launch_test.cpp
-                                reproducible_output_test.cpp expect_test.cpp)
+                                reproducible_output_test.cpp expect_test.cpp markers_test.cpp)
 # angles.hpp only (header constants); the tests exercise the binary, not the library.
 target_include_directories(rotavg_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
 target_link_libraries(rotavg_cli_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json

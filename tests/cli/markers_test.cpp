@@ -1,0 +1,92 @@
+// `rotavg markers` and marker files read directly by `rotavg average`: the
+// bundled capture end to end, cluster choice, fit weights, and bad input
+// (exit code 2, the file named, nothing on stdout).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <sstream>
+
+#include "run_rotavg.hpp"
+
+namespace rotavg::cli_test {
+namespace {
+
+TEST(MarkersCommand, WritesRotationsWithTimeAndRms) {
+  TempDir dir;
+  const std::string out = (dir.path() / "rot.csv").string();
+  const RunResult r = run_rotavg({"markers", dataset("pendulum-markers.c3d"), "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("of 4000 frames fitted"), std::string::npos) << r.err;
+  const std::string csv = read_file(out);
+  EXPECT_NE(csv.find("\ntime,qw,qx,qy,qz,rms_mm\n0,"), std::string::npos);
+  // It reads back as a rotation set, time as labels.
+  const RunResult a = run_rotavg({"average", out, "--methods", "qaa"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_NE(a.out.find("4000 rotations, format quat-wxyz"), std::string::npos) << a.out;
+}
+
+TEST(MarkersCommand, AverageReadsC3dAndTrcAlike) {
+  const RunResult c = run_rotavg({"average", dataset("pendulum-markers.c3d"), "--json"});
+  const RunResult t = run_rotavg({"average", dataset("pendulum-markers.trc"), "--json"});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(c.out.find("\"format\": \"markers-c3d\""), std::string::npos) << c.out.substr(0, 300);
+  EXPECT_NE(t.out.find("\"format\": \"markers-trc\""), std::string::npos);
+}
+
+TEST(MarkersCommand, ClusterReferenceAndFitWeights) {
+  TempDir dir;
+  const RunResult r = run_rotavg({"markers", dataset("pendulum-markers.trc"), "--markers",
+                                  "M1,M3,M5", "--reference", "first", "--weights", "fit"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("--markers M1,M3,M5"), std::string::npos);
+  EXPECT_NE(r.out.find("relative to its first complete frame"), std::string::npos);
+  EXPECT_NE(r.out.find("time,qw,qx,qy,qz,rms_mm,weight\n0,1,"), std::string::npos);
+  EXPECT_NE(r.err.find("dropped"), std::string::npos);  // 3 markers: a gap drops the frame
+  const RunResult w = run_rotavg(
+      {"average", dataset("pendulum-markers.c3d"), "--weights", "fit", "--methods", "qaa"});
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  EXPECT_NE(w.out.find("weighted by column 'fit'"), std::string::npos) << w.out;
+}
+
+TEST(MarkersCommand, BadInputIsExitTwo) {
+  TempDir dir;
+  const std::string two = dir.write("two.csv", "time,A_x,A_y,A_z,B_x,B_y,B_z\n0,1,0,0,0,1,0\n");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"markers", dataset("pendulum-markers.c3d"), "--markers", "M1,M2,X9"}, "no marker 'X9'"},
+      {{"markers", dataset("pendulum-markers.c3d"), "--markers", "M1,M2"}, "at least 3 markers"},
+      {{"average", dataset("pendulum-markers.c3d"), "--weights", "weight"}, "'fit'"},
+      {{"markers", dataset("case1.csv")}, "not a marker file"},
+      {{"markers", two}, two + ": a rigid fit needs at least 3 markers, the cluster has 2"},
+      {{"markers", dataset("pendulum-markers.c3d"), "--reference", "median"}, "--reference"},
+      {{"average",
+        dir.write("cut.c3d", read_file(dataset("pendulum-markers.c3d")).substr(0, 5000))},
+       "cut.c3d: byte offset"},
+  };
+  for (const Case& c : cases) {
+    const RunResult r = run_rotavg(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args[1] << " " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+}
+
+TEST(MarkersCommand, GenerateWritesBothFormats) {
+  TempDir dir;
+  for (const char* ext : {"c3d", "trc"}) {
+    const std::string path = (dir.path() / (std::string("p.") + ext)).string();
+    const RunResult g = run_rotavg(
+        {"generate", "pendulum-markers", "--frames", "200", "--gaps", "0.1", "-o", path});
+    ASSERT_EQ(g.exit_code, 0) << g.err;
+    const RunResult m = run_rotavg({"markers", path});
+    ASSERT_EQ(m.exit_code, 0) << m.err;
+    EXPECT_NE(m.err.find("200 of 200 frames fitted"), std::string::npos) << m.err;
+  }
+}
+
+}  // namespace
+}  // namespace rotavg::cli_test
