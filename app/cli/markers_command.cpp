@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
 #include "rotavg/core/io/output_file.hpp"
+#include "rotavg/core/rotation.hpp"
 
 namespace rotavg::cli {
 namespace {
@@ -18,7 +19,41 @@ struct MarkersOptions {
   std::string path;
   io::ReadOptions read;
   std::string output;  // empty or "-": standard output
+  std::string half;    // "X,Y,Z": keep the rotations whose rotation vector points along it
 };
+
+// "X,Y,Z" as a non-zero direction.
+Vec3 parse_direction(const std::string& text) {
+  std::istringstream in(text);
+  Vec3 v;
+  char c1 = 0, c2 = 0;
+  if (!(in >> v.x() >> c1 >> v.y() >> c2 >> v.z()) || c1 != ',' || c2 != ',' || !in.eof() ||
+      !v.allFinite() || v.norm() == 0.0)
+    throw UsageError("--half-along: expected a non-zero direction X,Y,Z, got '" + text + "'");
+  return v;
+}
+
+// The paper's half of the swing (Section 4.5): rotations with a positive
+// angle about `direction`.
+void keep_half(io::ReadResult& r, const Vec3& direction) {
+  io::ReadResult::MarkerSummary& m = *r.markers;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < r.set.size(); ++i) {
+    if (rotvec_from_quat(r.set.rotations[i]).dot(direction) <= 0.0) continue;
+    r.set.rotations[kept] = r.set.rotations[i];
+    r.set.labels[kept] = r.set.labels[i];
+    if (r.set.weighted()) r.set.weights[kept] = r.set.weights[i];
+    m.rms_mm[kept] = m.rms_mm[i];
+    m.time[kept] = m.time[i];
+    ++kept;
+  }
+  if (kept == 0) throw UsageError("--half-along: no rotation has a positive angle about it");
+  r.set.rotations.resize(kept);
+  r.set.labels.resize(kept);
+  if (r.set.weighted()) r.set.weights.resize(kept);
+  m.rms_mm.resize(kept);
+  m.time.resize(kept);
+}
 
 std::string number(double v, int digits) {
   char buf[40];
@@ -26,14 +61,15 @@ std::string number(double v, int digits) {
   return buf;
 }
 
-std::string rotations_csv(const io::ReadResult& r) {
+std::string rotations_csv(const io::ReadResult& r, const std::string& half) {
   const io::ReadResult::MarkerSummary& m = *r.markers;
   std::string markers;
   for (const std::string& name : m.markers) markers += (markers.empty() ? "" : ",") + name;
   std::ostringstream out;
-  out << "# rotavg " << ROTAVG_VERSION << " markers " << r.path << " --markers " << markers << '\n'
-      << "# " << r.set.size() << " of " << m.frames << " frames fitted, " << m.dropped
-      << " dropped; rotation of the cluster relative to "
+  out << "# rotavg " << ROTAVG_VERSION << " markers " << r.path << " --markers " << markers
+      << (half.empty() ? "" : " --half-along " + half) << '\n'
+      << "# " << r.set.size() << " of " << m.frames << " frames kept, " << m.dropped
+      << " dropped by the fit; rotation of the cluster relative to "
       << (r.markers->reference_first ? "its first complete frame" : "its mean pose")
       << "; time in s, rms_mm = the fit's RMS residual\n";
   out << "time,qw,qx,qy,qz,rms_mm" << (r.set.weighted() ? ",weight" : "") << '\n';
@@ -69,6 +105,10 @@ void add_markers_command(CLI::App& app) {
                   "fit: add a weight column 1/RMS^2 (inverse variance of each frame's fit)")
       ->type_name("fit|none")
       ->check(CLI::IsMember({"fit", "none"}));
+  cmd->add_option("--half-along", o->half,
+                  "Keep only the rotations with a positive angle about the direction X,Y,Z (the "
+                  "paper's half of a swing, Section 4.5)")
+      ->type_name("X,Y,Z");
   cmd->add_option("-o,--output", o->output,
                   "Write to FILE instead of standard output (through rotavg's atomic output "
                   "file)")
@@ -81,24 +121,31 @@ void add_markers_command(CLI::App& app) {
         throw UsageError(std::string("-o ") + e.what());
       }
     }
-    const io::ReadResult r = io::read_rotations(o->path, o->read);
+    const bool half = !o->half.empty();
+    const Vec3 direction = half ? parse_direction(o->half) : Vec3(Vec3::Zero());
+    io::ReadResult r = io::read_rotations(o->path, o->read);
     if (!r.markers)
       throw UsageError(o->path +
                        ": not a marker file (C3D, TRC or CSV of NAME_x,NAME_y,NAME_z "
                        "columns)");
     for (const std::string& w : r.warnings) std::cerr << "rotavg: warning: " << w << '\n';
-    const std::string csv = rotations_csv(r);
+    const std::size_t fitted = r.set.size();
+    std::vector<double> rms = r.markers->rms_mm;
+    std::nth_element(rms.begin(), rms.begin() + static_cast<std::ptrdiff_t>(rms.size() / 2),
+                     rms.end());
+    const double median_rms = rms[rms.size() / 2];
+    if (half) keep_half(r, direction);
+    const std::string csv = rotations_csv(r, o->half);
     if (o->output.empty() || o->output == "-") {
       std::cout << csv;
     } else {
       io::write_output_file(o->output, csv);
     }
-    std::vector<double> rms = r.markers->rms_mm;
-    std::nth_element(rms.begin(), rms.begin() + static_cast<std::ptrdiff_t>(rms.size() / 2),
-                     rms.end());
-    std::cerr << "rotavg: " << r.set.size() << " of " << r.markers->frames << " frames fitted ("
+    std::cerr << "rotavg: " << fitted << " of " << r.markers->frames << " frames fitted ("
               << r.markers->dropped << " dropped), " << r.markers->markers.size()
-              << " markers, median RMS " << number(rms[rms.size() / 2], 3) << " mm\n";
+              << " markers, median RMS " << number(median_rms, 3) << " mm";
+    if (half) std::cerr << "; " << r.set.size() << " in the half along " << o->half;
+    std::cerr << '\n';
   });
 }
 

@@ -48,6 +48,8 @@ std::optional<std::pair<QString, io::ReadOptions>> FormatDialog::ask_open_file(Q
   for (const std::string& f : formats) {
     filters << describe(f) + " [" + QString::fromStdString(f) + "] (*.csv *.tsv *.txt *.dat)";
   }
+  // Marker files are detected and fitted by io::read_rotations (format auto).
+  filters << tr("Marker trajectories (*.c3d *.trc *.csv)");
   filters << tr("All files (*)");
   QSettings s;
   std::unique_ptr<QFileDialog> dlg(make_file_dialog(
