@@ -7,6 +7,7 @@
 #include <string>
 
 #include "c3d_parameters.hpp"
+#include "huge_pages.hpp"
 #include "rotavg/core/io/read_markers.hpp"
 
 namespace rotavg::io {
@@ -181,7 +182,8 @@ MarkerTrajectories parse_c3d(std::string_view bytes, const std::string& name) {
              std::to_string(frames) + " (" + std::to_string(frame_bytes) + " bytes per frame)");
 
   out.frames = frames;
-  out.positions.resize(frames * points);
+  out.positions.resize(frames * points);  // Eigen's constructor leaves the memory untouched
+  prefer_huge_pages(out.positions.data(), out.positions.size() * sizeof(Vec3));
   out.visible.resize(frames * points);
   out.time.resize(frames);
   for (std::size_t f = 0; f < frames; ++f) out.time[f] = static_cast<double>(f) / rate;

@@ -3,8 +3,6 @@
 // result's arrays.
 #include "rotavg/core/io/read_rotations.hpp"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -15,6 +13,7 @@
 #include <system_error>
 #include <thread>
 
+#include "huge_pages.hpp"
 #include "read_diagnostics.hpp"
 #include "read_format.hpp"
 #include "read_input.hpp"
@@ -33,20 +32,6 @@ using detail::Layout;
 constexpr std::size_t kParallelBytes = 1 << 20;   // below this a second thread does not pay
 constexpr std::size_t kPrefixBytes = 256 * 1024;  // read first for the header and the checks
 constexpr std::size_t kSampleBytes = 64 * 1024;   // to estimate the rows of a range
-
-// Asks for huge pages for a large output array not yet touched: far fewer
-// page faults, which are dear on virtual machines.
-void prefer_huge_pages(void* data, std::size_t bytes) {
-#ifdef MADV_HUGEPAGE
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
 
 // Rows parsed into one output area: the result's arrays for the first piece
 // of a range, arrays of its own for the rest of a range that outgrew its estimate.

@@ -28,17 +28,24 @@ double minor3(const Mat4& a, int skip_row, int skip_col) {
          m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
 }
 
-// The eigenvector of N's largest eigenvalue lambda, unit length.
+// The eigenvector of N's largest eigenvalue lambda, unit length. Column j of
+// adj(N - lambda I) is v v_j times a constant, so the column of the largest
+// diagonal cofactor (v_j^2) is the best conditioned: 7 minors, not 16.
 Vec4 top_eigenvector(const Mat4& n, double lambda) {
   const Mat4 a = n - lambda * Mat4::Identity();
-  Vec4 best = Vec4::Zero();
-  for (int col = 0; col < 4; ++col) {  // column `col` of adj(a): cofactors of row `col`
-    Vec4 v;
-    for (int i = 0; i < 4; ++i) v[i] = ((i + col) % 2 ? -1.0 : 1.0) * minor3(a, col, i);
-    if (v.squaredNorm() > best.squaredNorm()) best = v;
+  int col = 0;
+  double diagonal = -1.0;
+  for (int j = 0; j < 4; ++j) {
+    const double d = std::abs(minor3(a, j, j));
+    if (d > diagonal) {
+      diagonal = d;
+      col = j;
+    }
   }
-  const double scale = std::max(std::abs(lambda), 1e-300);
-  if (best.squaredNorm() > 1e-16 * std::pow(scale, 6)) return best.normalized();
+  Vec4 v;
+  for (int i = 0; i < 4; ++i) v[i] = ((i + col) % 2 ? -1.0 : 1.0) * minor3(a, col, i);
+  const double scale2 = std::max(lambda * lambda, 1e-300);
+  if (v.squaredNorm() > 1e-16 * scale2 * scale2 * scale2) return v.normalized();
   // A (nearly) repeated eigenvalue: the adjugate vanishes; ask Eigen.
   const Eigen::SelfAdjointEigenSolver<Mat4> solver(n);
   return solver.eigenvectors().col(3);
@@ -59,16 +66,27 @@ bool fit_frame(const Vec3* reference, const Vec3* measured, const std::uint8_t* 
   if (count < 3) return false;
   pbar /= static_cast<double>(count);
   ybar /= static_cast<double>(count);
-  Mat3 s = Mat3::Zero(), scatter = Mat3::Zero();
+  // Plain scalar sums: Eigen's outer-product updates of stack matrices stall
+  // on store forwarding here.
+  double sxx = 0, sxy = 0, sxz = 0, syx = 0, syy = 0, syz = 0, szx = 0, szy = 0, szz = 0;
+  double cxx = 0, cxy = 0, cxz = 0, cyy = 0, cyz = 0, czz = 0;
   double gp = 0.0, gy = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     if (!seen[k]) continue;
-    const Vec3 p = reference[k] - pbar, y = measured[k] - ybar;
-    s += p * y.transpose();  // S_ab = sum p_a y_b
-    scatter += p * p.transpose();
-    gp += p.squaredNorm();
-    gy += y.squaredNorm();
+    const double px = reference[k].x() - pbar.x(), py = reference[k].y() - pbar.y(),
+                 pz = reference[k].z() - pbar.z();
+    const double yx = measured[k].x() - ybar.x(), yy = measured[k].y() - ybar.y(),
+                 yz = measured[k].z() - ybar.z();
+    sxx += px * yx, sxy += px * yy, sxz += px * yz;  // S_ab = sum p_a y_b
+    syx += py * yx, syy += py * yy, syz += py * yz;
+    szx += pz * yx, szy += pz * yy, szz += pz * yz;
+    cxx += px * px, cxy += px * py, cxz += px * pz, cyy += py * py, cyz += py * pz, czz += pz * pz;
+    gp += px * px + py * py + pz * pz;
+    gy += yx * yx + yy * yy + yz * yz;
   }
+  Mat3 s, scatter;
+  s << sxx, sxy, sxz, syx, syy, syz, szx, szy, szz;
+  scatter << cxx, cxy, cxz, cxy, cyy, cyz, cxz, cyz, czz;
   // Collinear reference points leave the turn about their line open: the
   // scatter's second eigenvalue (its 2x2 principal minors) must not vanish.
   const double m2 = scatter(0, 0) * scatter(1, 1) - scatter(0, 1) * scatter(1, 0) +

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "io/huge_pages.hpp"
 #include "rotavg/core/markers.hpp"
 
 namespace rotavg {
@@ -136,7 +137,8 @@ MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& op
   out.reference = reference;
 
   // The fits, in parallel into per-frame slots, then the kept frames in order.
-  std::vector<Quat> rotation(data.frames);
+  std::vector<Quat> rotation(data.frames);  // Eigen's constructor leaves the memory untouched
+  io::prefer_huge_pages(rotation.data(), rotation.size() * sizeof(Quat));
   std::vector<double> rms(data.frames);
   std::vector<std::uint8_t> ok(data.frames);
 #pragma omp parallel if (frames >= kBlock)
