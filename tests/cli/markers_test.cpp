@@ -75,6 +75,18 @@ TEST(MarkersCommand, BadInputIsExitTwo) {
   }
 }
 
+TEST(MarkersCommand, HalfAlongKeepsThePositiveSwing) {
+  const RunResult r =
+      run_rotavg({"markers", dataset("pendulum-markers.c3d"), "--half-along", "0,-1,0"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("; 2000 in the half along 0,-1,0"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("--half-along 0,-1,0\n# 2000 of 4000 frames kept"), std::string::npos);
+  const RunResult bad =
+      run_rotavg({"markers", dataset("pendulum-markers.c3d"), "--half-along", "0,0"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--half-along: expected a non-zero direction"), std::string::npos);
+}
+
 TEST(MarkersCommand, GenerateWritesBothFormats) {
   TempDir dir;
   for (const char* ext : {"c3d", "trc"}) {
