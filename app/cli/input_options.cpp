@@ -44,15 +44,16 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
   cmd.add_flag("--orthonormalize", options.read.orthonormalize,
                "Project matrices that are not orthonormal (beyond 1e-6) onto the nearest "
                "rotation instead of rejecting them");
-  add_marker_options(cmd, options.read);
+  // `render` has a --reference of its own (the reference figure).
+  add_marker_options(cmd, options.read, "--marker-reference");
 }
 
-void add_marker_options(CLI::App& cmd, io::ReadOptions& read) {
+void add_marker_options(CLI::App& cmd, io::ReadOptions& read, const std::string& reference_flag) {
   cmd.add_option("--markers", read.markers,
                  "Marker files: the markers of the rigid cluster, M1,M2,... (at least 3; "
                  "default: every marker of the file)")
       ->type_name("M1,M2,...");
-  cmd.add_option("--reference", read.reference,
+  cmd.add_option(reference_flag, read.reference,
                  "Marker files: the reference shape of the fit, mean (generalised Procrustes: "
                  "the mean shape in the mean pose, so rotations are relative to the capture's "
                  "mean pose) or first (the first frame that sees every marker, in its pose)")

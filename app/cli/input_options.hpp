@@ -1,5 +1,5 @@
 // The input options every command that reads a data set shares: FILE|-,
-// --format, --degrees, --weights, --label, --orthonormalize, --markers, --reference.
+// --format, --degrees, --weights, --label, --orthonormalize, --markers, --marker-reference.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -17,9 +17,10 @@ struct InputOptions {
 // Adds the positional FILE|- (required) and the reading options to `cmd`.
 void add_input_options(CLI::App& cmd, InputOptions& options);
 
-// Adds --markers and --reference (marker files' rigid fit) to `cmd`; part of
-// add_input_options.
-void add_marker_options(CLI::App& cmd, io::ReadOptions& read);
+// Adds --markers and the reference-shape flag (marker files' rigid fit) to
+// `cmd`: `rotavg markers` calls it --reference, add_input_options (average,
+// render, which has a --reference of its own) --marker-reference.
+void add_marker_options(CLI::App& cmd, io::ReadOptions& read, const std::string& reference_flag);
 
 // Reads the data set; prints its warnings to stderr as "rotavg: warning: ...".
 // Throws io::InputError.

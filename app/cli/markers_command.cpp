@@ -100,7 +100,7 @@ void add_markers_command(CLI::App& app) {
   cmd->add_option("FILE", o->path,
                   "Marker file: .c3d, .trc or CSV with NAME_x,NAME_y,NAME_z columns")
       ->required();
-  add_marker_options(*cmd, o->read);
+  add_marker_options(*cmd, o->read, "--reference");
   cmd->add_option("--weights", o->read.weights_column,
                   "fit: add a weight column 1/RMS^2 (inverse variance of each frame's fit)")
       ->type_name("fit|none")
