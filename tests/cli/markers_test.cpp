@@ -102,3 +102,22 @@ TEST(MarkersCommand, GenerateWritesBothFormats) {
 
 }  // namespace
 }  // namespace rotavg::cli_test
+
+#ifdef ROTAVG_HAVE_RENDER
+namespace rotavg::cli_test {
+namespace {
+
+// render reads marker files too, and its own --reference (the reference
+// figure) lives beside --marker-reference.
+TEST(MarkersCommand, RenderDrawsAMarkerFile) {
+  TempDir dir;
+  const std::string png = (dir.path() / "m.png").string();
+  const RunResult r = run_rotavg({"render", dataset("pendulum-markers.trc"), "-o", png, "--size",
+                                  "200x150", "--marker-reference", "first"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(read_file(png).size(), 1000u);
+}
+
+}  // namespace
+}  // namespace rotavg::cli_test
+#endif
