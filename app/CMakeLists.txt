@@ -1,5 +1,5 @@
 # The command line is two executables, so that only rendering loads VTK:
-# `rotavg` (average, generate; core only) and `rotavg-render` (the render and
+# `rotavg` (average, generate, markers; core only) and `rotavg-render` (the render and
 # compare commands: VTK, GL, OSMesa), which `rotavg render` and `rotavg
 # compare` exec from rotavg's own folder (or ../libexec/rotavg). rotavg_cli
 # holds what both share.
@@ -9,7 +9,7 @@ target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 
 # `rotavg`: the headless command line.
 set(ROTAVG_CLI_SOURCES cli/main.cpp cli/average_command.cpp cli/confidence_output.cpp
-                       cli/generate_command.cpp)
+                       cli/generate_command.cpp cli/markers_command.cpp)
 add_executable(rotavg ${ROTAVG_CLI_SOURCES})
 target_link_libraries(rotavg PRIVATE rotavg_cli)
 # Linked statically (C and C++ runtimes, OpenMP): resolving shared libraries'

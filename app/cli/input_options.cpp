@@ -9,8 +9,9 @@ namespace rotavg::cli {
 void add_input_options(CLI::App& cmd, InputOptions& options) {
   cmd.add_option("FILE", options.path,
                  "Data set: CSV, TSV or whitespace-separated text, `#` comments, optional "
-                 "header; `-` reads standard input; or a NumPy .npy/.npz or MATLAB .mat "
-                 "(v5, v7.3) array of rotations")
+                 "header; `-` reads standard input; a NumPy .npy/.npz or MATLAB .mat (v5, "
+                 "v7.3) array of rotations; or marker trajectories (.c3d, .trc, CSV of "
+                 "NAME_x,NAME_y,NAME_z columns), fitted into one rotation per frame")
       ->required();
   const std::vector<std::string> formats = io::supported_formats();
   cmd.add_option("--format", options.read.format,
@@ -36,7 +37,8 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
   cmd.add_option("--weights", options.read.weights_column,
                  "Column of non-negative sample weights: a header name or a 1-based number "
                  "(default: a column named weight or weights; none: unweighted); in a .mat "
-                 "or .npz the name of a weight vector")
+                 "or .npz the name of a weight vector; of a marker file: fit (1/RMS^2 of each "
+                 "frame's rigid fit) or none")
       ->type_name("COL");
   cmd.add_option("--label", options.read.label_column,
                  "Column of sample labels or times (default: a column named label or time); in a "
@@ -49,6 +51,22 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
   cmd.add_flag("--orthonormalize", options.read.orthonormalize,
                "Project matrices that are not orthonormal (beyond 1e-6) onto the nearest "
                "rotation instead of rejecting them");
+  // `render` has a --reference of its own (the reference figure).
+  add_marker_options(cmd, options.read, "--marker-reference");
+}
+
+void add_marker_options(CLI::App& cmd, io::ReadOptions& read, const std::string& reference_flag) {
+  cmd.add_option("--markers", read.markers,
+                 "Marker files: the markers of the rigid cluster, M1,M2,... (at least 3; "
+                 "default: every marker of the file)")
+      ->type_name("M1,M2,...");
+  cmd.add_option(reference_flag, read.reference,
+                 "Marker files: the reference shape of the fit, mean (generalised Procrustes: "
+                 "the mean shape in the mean pose, so rotations are relative to the capture's "
+                 "mean pose) or first (the first frame that sees every marker, in its pose)")
+      ->type_name("SHAPE")
+      ->check(CLI::IsMember({"mean", "first"}))
+      ->capture_default_str();
 }
 
 io::ReadResult load_input(const InputOptions& options) {

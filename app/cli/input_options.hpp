@@ -1,5 +1,5 @@
 // The input options every command that reads a data set shares: FILE|-,
-// --format, --degrees, --weights, --label, --orthonormalize.
+// --format, --degrees, --weights, --label, --orthonormalize, --markers, --marker-reference.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,6 +16,11 @@ struct InputOptions {
 
 // Adds the positional FILE|- (required) and the reading options to `cmd`.
 void add_input_options(CLI::App& cmd, InputOptions& options);
+
+// Adds --markers and the reference-shape flag (marker files' rigid fit) to
+// `cmd`: `rotavg markers` calls it --reference, add_input_options (average,
+// render, which has a --reference of its own) --marker-reference.
+void add_marker_options(CLI::App& cmd, io::ReadOptions& read, const std::string& reference_flag);
 
 // Reads the data set; prints its warnings to stderr as "rotavg: warning: ...".
 // Throws io::InputError.

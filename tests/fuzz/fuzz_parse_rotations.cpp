@@ -1,8 +1,9 @@
 // libFuzzer entry: any bytes, with reading options (format, --degrees,
 // --orthonormalize, weights and label columns by name or number) chosen by
 // the first two bytes (corpus_options.hpp), must give unit rotations or an
-// InputError, nothing else. Text, and NumPy .npy/.npz (known by their magic
-// bytes; corpus/array_* from make-array-corpus.py).
+// InputError, nothing else. Text, NumPy .npy/.npz (known by their magic
+// bytes; corpus/array_* from make-array-corpus.py) and marker trajectories
+// (C3D, TRC, marker CSV).
 #include <cctype>
 #include <cmath>
 #include <cstddef>
@@ -47,6 +48,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (r.set.weighted() && !some_weight) std::abort();  // all zero is an error
     if (!r.set.labels.empty() && r.set.labels.size() != r.set.size()) std::abort();
     if (!c.options.label_column.empty() && r.set.labels.size() != r.set.size()) std::abort();
+    // A marker file: one fit RMS and time per rotation, frames kept + dropped = frames.
+    if (r.markers && (r.markers->rms_mm.size() != r.set.size() ||
+                      r.markers->time.size() != r.set.size() ||
+                      r.markers->frames != r.set.size() + r.markers->dropped))
+      std::abort();
   } catch (const rotavg::io::InputError& e) {
     // Bad input, reported: fine, if it says where.
     if (e.file != "fuzz" || std::string_view(e.what()).substr(0, 5) != "fuzz:") std::abort();

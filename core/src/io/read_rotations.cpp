@@ -3,8 +3,6 @@
 // result's arrays.
 #include "rotavg/core/io/read_rotations.hpp"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -17,11 +15,13 @@
 #include <system_error>
 #include <thread>
 
+#include "huge_pages.hpp"
 #include "read_diagnostics.hpp"
 #include "read_format.hpp"
 #include "read_input.hpp"
 #include "read_layout.hpp"
 #include "read_mat.hpp"
+#include "read_marker_set.hpp"
 #include "read_monitor.hpp"
 #include "read_npy.hpp"
 #include "read_rows.hpp"
@@ -36,20 +36,6 @@ using detail::Layout;
 constexpr std::size_t kParallelBytes = 1 << 20;   // below this a second thread does not pay
 constexpr std::size_t kPrefixBytes = 256 * 1024;  // read first for the header and the checks
 constexpr std::size_t kSampleBytes = 64 * 1024;   // to estimate the rows of a range
-
-// Asks for huge pages for a large output array not yet touched: far fewer
-// page faults, which are dear on virtual machines.
-void prefer_huge_pages(void* data, std::size_t bytes) {
-#ifdef MADV_HUGEPAGE
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
 
 // Rows parsed into one output area: the result's arrays for the first piece
 // of a range, arrays of its own for the rest of a range that outgrew its estimate.
@@ -344,16 +330,25 @@ std::optional<ReadResult> read_array_input(const detail::Input& input, const std
   return std::nullopt;
 }
 
+// Arrays (.npy, .npz, .mat: their first bytes), then marker trajectories
+// (C3D, TRC, marker CSV, fitted into rotations), then text. `path` is empty
+// for text in memory.
+ReadResult read_any(detail::Input& input, const std::string& path, const std::string& name,
+                    const ReadOptions& options, detail::Monitor* monitor) {
+  if (std::optional<ReadResult> arrays = read_array_input(input, path, name, options, monitor))
+    return std::move(*arrays);
+  if (std::optional<ReadResult> markers =
+          detail::read_marker_set(input, path.empty() ? name : path, name, options, monitor))
+    return std::move(*markers);
+  return read_input(input, name, options, monitor);
+}
+
 }  // namespace
 
 ReadResult parse_rotations(std::string_view text, const std::string& name,
                            const ReadOptions& options) {
   const std::unique_ptr<detail::Input> input = detail::memory_input(text);
-  if (std::optional<ReadResult> arrays = read_array_input(*input, "", name, options, nullptr)) {
-    arrays->path = name;
-    return std::move(*arrays);
-  }
-  ReadResult r = read_input(*input, name, options, nullptr);
+  ReadResult r = read_any(*input, "", name, options, nullptr);
   r.path = name;
   return r;
 }
@@ -374,8 +369,7 @@ ReadResult read_rotations(const std::string& path, const ReadOptions& options,
     }
     throw InputError(name, p.line, p.column, p.message);
   }
-  std::optional<ReadResult> arrays = read_array_input(*opened.input, path, name, options, &monitor);
-  ReadResult r = arrays ? std::move(*arrays) : read_input(*opened.input, name, options, &monitor);
+  ReadResult r = read_any(*opened.input, path, name, options, &monitor);
   monitor.finish();
   r.path = path;
   return r;

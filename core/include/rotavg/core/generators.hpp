@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rotavg/core/angles.hpp"
+#include "rotavg/core/markers.hpp"
 #include "rotavg/core/rotation_set.hpp"
 
 namespace rotavg {
@@ -73,6 +74,15 @@ struct PendulumOptions {
   bool positive_only = true;       // keep frames with positive angle (the paper's half)
 };
 RotationSet generate_pendulum(const PendulumOptions& options = {});
+
+// Test case 4's capture itself: the five markers of the pendulum above as a
+// marker file would hold them (mm, `rate_hz`, Gaussian noise), with one
+// marker missing in about `gap_fraction` of the frames. Labels M1..M5.
+struct PendulumMarkerOptions {
+  PendulumOptions pendulum;
+  double gap_fraction = 0.03;
+};
+MarkerTrajectories generate_pendulum_markers(const PendulumMarkerOptions& options = {});
 
 // Least-squares proper rotation R minimising sum |R (p_k - pbar) - (y_k - ybar)|^2
 // (Kabsch / Horn, by SVD with the det = +1 correction). Needs >= 3 points.

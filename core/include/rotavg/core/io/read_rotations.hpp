@@ -1,6 +1,7 @@
 // Reading rotation data sets: CSV, TSV or whitespace-separated text with `#`
 // comments and an optional header; NumPy .npy/.npz and MATLAB .mat (v5, v7.3)
-// arrays, told apart by their first bytes (see the README's "File formats").
+// arrays, told apart by their first bytes; and marker trajectories (C3D, TRC,
+// marker CSV), fitted frame by frame (see the README's "File formats").
 // Formats: matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle, euler-<seq>.
 // Every problem with the input is an InputError naming file, line and column
 // (arrays: the array, the element and its byte offset).
@@ -8,6 +9,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -30,6 +32,11 @@ struct ReadOptions {
   // of a rotation shape (3x3xN, Nx3x3, Nx4, Nx3, Nx9).
   std::string variable;
   bool orthonormalize = false;  // project non-orthonormal matrices onto the nearest rotation
+  // Marker files (C3D, TRC, marker CSV: read_markers.hpp) become one rotation
+  // per frame by a rigid fit (markers.hpp); `weights_column` is then "fit"
+  // (1 / RMS^2 of each frame's fit), "none" or empty (unweighted).
+  std::string markers;             // the cluster, "M1,M2,..."; empty: every marker
+  std::string reference = "mean";  // "mean" (generalised Procrustes) or "first"
 };
 
 // Watching a read from another thread (the GUI's loading thread and its
@@ -58,6 +65,16 @@ struct ReadResult {
   std::string weights_column;         // the weights' header name or "column N"; empty: unweighted
   std::vector<std::string> header;    // the header's column names as written; empty: none
   std::vector<std::string> warnings;  // "FILE:LINE:COLUMN: ..."; many collapse into a count
+  // Of a marker file only (format "markers-c3d", "markers-trc" or "markers-csv"):
+  struct MarkerSummary {
+    std::vector<std::string> markers;  // the cluster fitted
+    std::size_t frames = 0;            // frames in the file
+    std::size_t dropped = 0;           // frames with < 3 seen, non-collinear markers
+    std::vector<double> rms_mm;        // each kept frame's fit RMS, mm
+    std::vector<double> time;          // each kept frame's time, s
+    bool reference_first = false;      // relative to the first complete frame, not the mean pose
+  };
+  std::optional<MarkerSummary> markers;
 };
 
 // Reads a file; "-" reads standard input. Throws InputError (ReadCancelled
