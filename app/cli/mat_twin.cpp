@@ -1,5 +1,6 @@
 #include "cli/mat_twin.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,13 +12,17 @@ namespace rotavg::cli {
 namespace {
 
 // The MAT-file header's text: both versions begin with it (v7.3 in the HDF5
-// user block). An argument that is not a file, or not this one, costs one
-// failed fopen or a 19-byte read.
+// user block). An argument that is not a regular file costs a stat, one that
+// is a 19-byte read.
 bool is_mat_header(const char* head) {
   return std::memcmp(head, "MATLAB ", 7) == 0 && std::memcmp(head + 10, " MAT-file", 9) == 0;
 }
 
 bool starts_as_mat_file(const char* path) {
+  // Regular files only: opening a FIFO, a terminal or /dev/stdout to read
+  // would wait for, or take, bytes that are not ours.
+  struct stat st {};
+  if (::stat(path, &st) != 0 || !S_ISREG(st.st_mode)) return false;
   std::FILE* f = std::fopen(path, "rb");
   if (!f) return false;
   char head[19] = {};
@@ -29,6 +34,8 @@ bool starts_as_mat_file(const char* path) {
 // Standard input redirected from a MAT-file (`rotavg average - < x.mat`):
 // pread leaves its offset where it is; a pipe fails it and is read as text.
 bool stdin_is_mat_file() {
+  struct stat st {};
+  if (::fstat(0, &st) != 0 || !S_ISREG(st.st_mode)) return false;
   char head[19] = {};
   return ::pread(0, head, sizeof head, 0) == ssize_t(sizeof head) && is_mat_header(head);
 }

@@ -100,6 +100,14 @@ FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, 
     if (i < std::size_t(kShownLines)) text += QString::fromUtf8(lines[i].c_str()) + "\n";
     head_text_ += lines[i] + "\n";
   }
+  // NumPy, MATLAB and C3D files are binary: nothing to show as lines, and a
+  // verdict needs the whole file (the array's shape, the parameter section).
+  binary_ = head_text_.find('\0') != std::string::npos;
+  if (binary_) {
+    text =
+        tr("A binary file (NumPy, MATLAB or C3D): no lines to show.\n"
+           "Each choice above reads the whole file; the verdict below says what it holds.");
+  }
   head_->setPlainText(text);
   head_->setMinimumSize(640, 220);
   layout->addWidget(head_);
@@ -129,7 +137,7 @@ void FormatDialog::fill_weights(const std::string& current) {
   plain.weights_column = "none";
   std::vector<std::string> header;
   try {
-    header = io::parse_rotations(head_text_, path_.toStdString(), plain).header;
+    header = parse_preview(plain).header;
   } catch (const io::InputError&) {
     // The verdict below shows the error; only the two fixed choices are offered.
   }
@@ -156,13 +164,19 @@ io::ReadOptions FormatDialog::options() const {
   return o;
 }
 
+io::ReadResult FormatDialog::parse_preview(const io::ReadOptions& o) const {
+  // Text: only the head, so the verdict is instant even for huge files.
+  return binary_ ? io::read_rotations(path_.toStdString(), o)
+                 : io::parse_rotations(head_text_, path_.toStdString(), o);
+}
+
 void FormatDialog::reparse() {
-  // Parse only the head: the verdict is instant even for huge files.
   try {
-    const io::ReadResult r = io::parse_rotations(head_text_, path_.toStdString(), options());
+    const io::ReadResult r = parse_preview(options());
     error_.clear();
     verdict_->setStyleSheet("color: #1a7f37;");
-    QString msg = tr("The first rows parse as %1: %2 rotation(s) in the preview.")
+    QString msg = (binary_ ? tr("The file reads as %1: %2 rotation(s).")
+                           : tr("The first rows parse as %1: %2 rotation(s) in the preview."))
                       .arg(describe(r.format))
                       .arg(r.set.size());
     msg += r.set.weighted() ? tr(" Weighted by %1.").arg(QString::fromStdString(r.weights_column))

@@ -35,11 +35,14 @@ class FormatDialog : public QDialog {
 
  private:
   void reparse();
+  // What `o` makes of the file: its head for text, the whole file for binary ones.
+  io::ReadResult parse_preview(const io::ReadOptions& o) const;
   void fill_weights(const std::string& current);
 
   QString path_;
   io::ReadOptions base_;
   std::string head_text_;  // the file's first lines, read once
+  bool binary_ = false;    // a NUL in them: an array or C3D file
   QComboBox* format_;
   QCheckBox* degrees_;
   QComboBox* weights_;

@@ -1,19 +1,21 @@
-// The bundled sample data sets (the paper's four test cases): names, menu
+// The bundled sample data sets (the paper's four test cases, and test case
+// 4's marker capture): names, menu
 // texts, where to find them, and File > Open Sample.
 #pragma once
 
 #include <QMenu>
 #include <QString>
+#include <string>
 #include <vector>
-
-#include "rotavg/core/rotation_set.hpp"
 
 namespace rotavg::widgets {
 
 struct BundledSample {
-  QString name;       // "case1", "case2", "case3", "pendulum": resources/datasets/NAME.csv
+  QString name;       // "case1", …, "pendulum", "pendulum-markers"
+  QString file;       // in resources/datasets: "case1.csv", …, "pendulum-markers.c3d"
   QString menu_text;  // e.g. "Test case 3: π/3 about x, π/2 about y, π about z (Table 2)"
-  RotationSet (*generate)();  // the same data from the generators, at their defaults
+  // The file's bytes from the generators, at their defaults (when not installed).
+  std::string (*generate)();
 };
 
 const std::vector<BundledSample>& bundled_samples();
