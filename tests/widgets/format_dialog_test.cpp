@@ -9,10 +9,12 @@
 #include <QFile>
 #include <QLabel>
 #include <QMessageBox>
+#include <QPlainTextEdit>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTest>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "gui_test_util.hpp"
 #include "rotavg/core/methods.hpp"
@@ -106,6 +108,52 @@ TEST(FormatDialog, AnAmbiguousFileAsksForItsFormat) {
   ASSERT_TRUE(loaded.count() > 0 || loaded.wait(60000));
   EXPECT_EQ(test::dataset(*w)->input.set.size(), 2u);
   EXPECT_EQ(test::dataset(*w)->input.format, "quat-wxyz");
+}
+
+// A NumPy file of two quaternions (N x 4): written by hand from the format's
+// description (magic, version 1.0, the header dict padded to 64 bytes, data).
+QString write_quaternion_npy() {
+  const QString path = test::temp_path("quaternions.npy");
+  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (2, 4), }";
+  header.append((64 - (10 + header.size() + 1) % 64) % 64, ' ').push_back('\n');
+  const double xyzw[8] = {0, 0, 0, 1, 0, 0, 0.70710678118654757, 0.70710678118654757};
+  QFile f(path);
+  f.open(QIODevice::WriteOnly);
+  f.write("\x93NUMPY\x01\x00", 8);
+  const char len[2] = {char(header.size() & 0xff), char(header.size() >> 8)};
+  f.write(len, 2);
+  f.write(header.data(), qint64(header.size()));
+  f.write(reinterpret_cast<const char*>(xyzw), sizeof xyzw);  // little-endian, as this machine
+  return path;
+}
+
+// A binary file (an N x 4 NumPy array) asks for its format as a text file
+// does; the dialog shows no bytes as lines and its verdict reads the file.
+TEST(FormatDialog, ABinaryArrayAsksForItsFormatAndIsReadWhole) {
+  const QString path = write_quaternion_npy();
+  auto w = test::make_window();
+  EXPECT_FALSE(test::open_and_wait(*w, path));
+  EXPECT_TRUE(test::last_load_error().contains("Give --format"))
+      << test::last_load_error().toStdString();
+  widgets::FormatDialog* dlg = nullptr;
+  ASSERT_TRUE(QTest::qWaitFor([&] { return (dlg = w->findChild<widgets::FormatDialog*>()); }));
+  const QPlainTextEdit* head = dlg->findChild<QPlainTextEdit*>();
+  ASSERT_NE(head, nullptr);
+  EXPECT_TRUE(head->toPlainText().startsWith("A binary file")) << head->toPlainText().toStdString();
+  EXPECT_FALSE(head->toPlainText().contains("NUMPY"));
+  QComboBox* format = nullptr;
+  for (QComboBox* box : dlg->findChildren<QComboBox*>())
+    if (box->findData(QString("quat-xyzw")) >= 0) format = box;
+  ASSERT_NE(format, nullptr);
+  format->setCurrentIndex(format->findData(QString("quat-xyzw")));
+  EXPECT_TRUE(dlg->preview_error().isEmpty()) << dlg->preview_error().toStdString();
+  EXPECT_TRUE(verdict_of(*dlg).contains("The file reads as")) << verdict_of(*dlg).toStdString();
+  EXPECT_TRUE(verdict_of(*dlg).contains("2 rotation(s)"));
+  QSignalSpy loaded(w.get(), &widgets::MainWindow::dataset_loaded);
+  dlg->accept();
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(60000));
+  EXPECT_EQ(test::dataset(*w)->input.set.size(), 2u);
+  EXPECT_EQ(test::dataset(*w)->input.format, "npy quat-xyzw");
 }
 
 // `rotavg-gui FILE --export-results OUT` writes what `rotavg average --json`
