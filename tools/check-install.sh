@@ -45,6 +45,7 @@ fi
 [ ! -e "$build.check-install-aside" ] ||
   fail "$build.check-install-aside is left from an interrupted run: move it back to $build"
 aside=$build.check-install-aside
+python3 "$root/tools/write-tiny-mat.py" "$scratch/tiny.mat"
 mv "$build" "$aside"
 step "installed programs, with $build moved aside"
 for usr in "$scratch/root/usr" "$scratch/prefix"; do
@@ -55,13 +56,21 @@ for usr in "$scratch/root/usr" "$scratch/prefix"; do
   for id in eu-svd eu-pd ri-m ri-rv qaa rva ri-l1; do
     grep -q "$id" "$scratch/average.txt" || fail "rotavg average printed no $id"
   done
+  # A MAT-file: the static rotavg hands it to libexec/rotavg/rotavg-dynamic,
+  # which loads the package's libmatio.
+  "$usr/bin/rotavg" average "$scratch/tiny.mat" --methods ri-rv >"$scratch/mat.txt" ||
+    fail "rotavg average of a MAT-file failed: $(cat "$scratch/mat.txt")"
+  grep -q "2 rotations, format mat v5 rotvec" "$scratch/mat.txt" ||
+    fail "rotavg average read the MAT-file as: $(head -1 "$scratch/mat.txt")"
+  "$usr/bin/rotavg" average "$samples/pendulum-markers.c3d" --methods ri-rv >"$scratch/c3d.txt" ||
+    fail "rotavg average of the bundled C3D capture failed"
   env -u DISPLAY -u WAYLAND_DISPLAY "$usr/bin/rotavg" render "$samples/case1.csv" \
     -o "$scratch/figure.png" --size 320x240
   [ "$(head -c 8 "$scratch/figure.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] ||
     fail "rotavg render wrote no PNG"
   gui_version=$(env -u DISPLAY -u WAYLAND_DISPLAY "$usr/bin/rotavg-gui" --version)
   [ "$gui_version" = "rotavg-gui ${version#rotavg }" ] || fail "rotavg-gui --version said '$gui_version'"
-  echo "  $usr: $version, average, render, $gui_version"
+  echo "  $usr: $version, average (CSV, MAT, C3D), render, $gui_version"
 done
 usr=$scratch/root/usr
 if command -v xvfb-run >/dev/null; then
