@@ -82,6 +82,28 @@ TEST(FormatDialog, TheWindowAveragesWithTheWeightsAsTheCommandLineDoes) {
 
 // A file whose format cannot be told (4 columns, no header) opens the format
 // dialog, not an error box; choosing the format there loads it.
+// Opens `path` in `w`, which cannot tell its format: the load fails asking
+// for it and the format dialog opens (nullptr when it does not).
+widgets::FormatDialog* dialog_after_open(widgets::MainWindow& w, const QString& path) {
+  EXPECT_FALSE(test::open_and_wait(w, path));
+  EXPECT_TRUE(test::last_load_error().contains("Give --format"))
+      << test::last_load_error().toStdString();
+  widgets::FormatDialog* dlg = nullptr;
+  return QTest::qWaitFor([&] { return (dlg = w.findChild<widgets::FormatDialog*>()); }) ? dlg
+                                                                                        : nullptr;
+}
+
+// Picks format `id` in the dialog's format chooser; false when it offers none.
+bool choose_format(widgets::FormatDialog& dlg, const char* id) {
+  for (QComboBox* box : dlg.findChildren<QComboBox*>()) {
+    const int k = box->findData(QString(id));
+    if (k < 0) continue;
+    box->setCurrentIndex(k);
+    return true;
+  }
+  return false;
+}
+
 TEST(FormatDialog, AnAmbiguousFileAsksForItsFormat) {
   const QString path = test::temp_path("four-columns.csv");
   {
@@ -90,18 +112,11 @@ TEST(FormatDialog, AnAmbiguousFileAsksForItsFormat) {
     f.write("1,0,0,0\n0.70710678118654757,0,0,0.70710678118654757\n");
   }
   auto w = test::make_window();
-  EXPECT_FALSE(test::open_and_wait(*w, path));
-  EXPECT_TRUE(test::last_load_error().contains("Give --format"))
-      << test::last_load_error().toStdString();
-  widgets::FormatDialog* dlg = nullptr;
-  ASSERT_TRUE(QTest::qWaitFor([&] { return (dlg = w->findChild<widgets::FormatDialog*>()); }));
+  widgets::FormatDialog* dlg = dialog_after_open(*w, path);
+  ASSERT_NE(dlg, nullptr);
   EXPECT_TRUE(dlg->isVisible());
   EXPECT_TRUE(w->findChildren<QMessageBox*>().isEmpty());  // asked, not failed
-  QComboBox* format = nullptr;
-  for (QComboBox* box : dlg->findChildren<QComboBox*>())
-    if (box->findData(QString("quat-wxyz")) >= 0) format = box;
-  ASSERT_NE(format, nullptr);
-  format->setCurrentIndex(format->findData(QString("quat-wxyz")));
+  ASSERT_TRUE(choose_format(*dlg, "quat-wxyz"));
   EXPECT_TRUE(dlg->preview_error().isEmpty()) << dlg->preview_error().toStdString();
   QSignalSpy loaded(w.get(), &widgets::MainWindow::dataset_loaded);
   dlg->accept();
@@ -132,20 +147,13 @@ QString write_quaternion_npy() {
 TEST(FormatDialog, ABinaryArrayAsksForItsFormatAndIsReadWhole) {
   const QString path = write_quaternion_npy();
   auto w = test::make_window();
-  EXPECT_FALSE(test::open_and_wait(*w, path));
-  EXPECT_TRUE(test::last_load_error().contains("Give --format"))
-      << test::last_load_error().toStdString();
-  widgets::FormatDialog* dlg = nullptr;
-  ASSERT_TRUE(QTest::qWaitFor([&] { return (dlg = w->findChild<widgets::FormatDialog*>()); }));
+  widgets::FormatDialog* dlg = dialog_after_open(*w, path);
+  ASSERT_NE(dlg, nullptr);
   const QPlainTextEdit* head = dlg->findChild<QPlainTextEdit*>();
   ASSERT_NE(head, nullptr);
   EXPECT_TRUE(head->toPlainText().startsWith("A binary file")) << head->toPlainText().toStdString();
   EXPECT_FALSE(head->toPlainText().contains("NUMPY"));
-  QComboBox* format = nullptr;
-  for (QComboBox* box : dlg->findChildren<QComboBox*>())
-    if (box->findData(QString("quat-xyzw")) >= 0) format = box;
-  ASSERT_NE(format, nullptr);
-  format->setCurrentIndex(format->findData(QString("quat-xyzw")));
+  ASSERT_TRUE(choose_format(*dlg, "quat-xyzw"));
   EXPECT_TRUE(dlg->preview_error().isEmpty()) << dlg->preview_error().toStdString();
   EXPECT_TRUE(verdict_of(*dlg).contains("The file reads as")) << verdict_of(*dlg).toStdString();
   EXPECT_TRUE(verdict_of(*dlg).contains("2 rotation(s)"));
