@@ -45,4 +45,6 @@ if(ROTAVG_FUZZ)
                                                       -fno-sanitize-recover=undefined -g)
   target_link_options(fuzz_parse_rotations PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_parse_rotations PRIVATE rotavg::core FastFloat::fast_float ZLIB::ZLIB)
+  # The reader's sources include their private headers by paths under core/src.
+  target_include_directories(fuzz_parse_rotations PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 endif()

@@ -109,7 +109,7 @@ std::vector<Vec3> mean_shape(const Cluster& cluster, const std::vector<Vec3>& re
 
 MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& options) {
   const Cluster cluster{data, select_markers(data, options.markers)};
-  const std::size_t n = cluster.size(), frames = data.frames;
+  const std::size_t n = cluster.size();
   MarkerFit out;
   for (std::size_t i : cluster.index) out.markers.push_back(data.labels[i]);
 
@@ -141,7 +141,7 @@ MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& op
   io::prefer_huge_pages(rotation.data(), rotation.size() * sizeof(Quat));
   std::vector<double> rms(data.frames);
   std::vector<std::uint8_t> ok(data.frames);
-#pragma omp parallel if (frames >= kBlock)
+#pragma omp parallel if (data.frames >= kBlock)
   {
     std::vector<Vec3> pos(n);
     std::vector<std::uint8_t> vis(n);
