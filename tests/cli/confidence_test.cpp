@@ -59,8 +59,8 @@ TEST(ConfidenceCli, JsonRegionOfEveryMethod) {
 }
 
 TEST(ConfidenceCli, NullWhenNotAskedOrNotAvailable) {
-  for (const json& m : average_json({dataset("case2.csv")}).at("methods"))
-    EXPECT_TRUE(m.at("confidence").is_null());
+  const json plain = average_json({dataset("case2.csv")});  // kept: the loop refers into it
+  for (const json& m : plain.at("methods")) EXPECT_TRUE(m.at("confidence").is_null());
   // Three samples: fewer than four effective samples, said in the message.
   const json doc = average_json({dataset("case3.csv"), "--confidence", "0.95"});
   for (const json& m : doc.at("methods")) {

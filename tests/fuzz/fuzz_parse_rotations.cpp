@@ -49,9 +49,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!r.set.labels.empty() && r.set.labels.size() != r.set.size()) std::abort();
     if (!c.options.label_column.empty() && r.set.labels.size() != r.set.size()) std::abort();
     // A marker file: one fit RMS and time per rotation, frames kept + dropped = frames.
-    if (r.markers && (r.markers->rms_mm.size() != r.set.size() ||
-                      r.markers->time.size() != r.set.size() ||
-                      r.markers->frames != r.set.size() + r.markers->dropped))
+    if (r.markers &&
+        (r.markers->rms_mm.size() != r.set.size() || r.markers->time.size() != r.set.size() ||
+         r.markers->frames != r.set.size() + r.markers->dropped))
       std::abort();
   } catch (const rotavg::io::InputError& e) {
     // Bad input, reported: fine, if it says where.
