@@ -125,7 +125,10 @@ bool fit_frame(const Vec3* reference, const Vec3* measured, const std::uint8_t* 
     if (seen[k]) sum += (r * (reference[k] - pbar) - (measured[k] - ybar)).squaredNorm();
   }
   rms = std::sqrt(sum / static_cast<double>(count));
-  return std::isfinite(rms) && rotation.coeffs().allFinite();
+  // Coordinates so large that N's minors overflow give no unit quaternion:
+  // such a frame cannot be fitted, and is dropped as the collinear ones are.
+  return std::isfinite(rms) && rotation.coeffs().allFinite() &&
+         std::abs(rotation.squaredNorm() - 1.0) < 1e-12;
 }
 
 }  // namespace rotavg
