@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rotavg/core/angles.hpp"
+
 namespace rotavg {
 
 double sinc(double x) {
@@ -73,6 +75,18 @@ Quat quat_from_axis_angle(const Vec3& axis, double angle) {
     throw std::invalid_argument("rotation axis has zero or non-finite length");
   }
   return quat_from_rotvec(axis / n * angle);
+}
+
+double twist_angle(const Quat& q, const Vec3& axis) {
+  // Projecting q's vector part on the axis gives the twist quaternion
+  // (w, (v.a) a) up to its norm; its angle is 2 atan2(v.a, w).
+  const double s = q.vec().dot(axis);
+  const double w = q.w();
+  if (s == 0.0 && w == 0.0) return 0.0;
+  double angle = 2.0 * std::atan2(s, w);  // in (-2pi, 2pi]
+  if (angle > kPi) angle -= 2.0 * kPi;
+  if (angle <= -kPi) angle += 2.0 * kPi;
+  return angle;
 }
 
 double rotation_angle(const Quat& q) { return 2.0 * std::atan2(q.vec().norm(), std::abs(q.w())); }

@@ -40,6 +40,13 @@ double rotation_angle(const Quat& q);
 // Geodesic (Riemannian) distance: angle of a^-1 b, Eq. 12-13.
 double geodesic_distance(const Quat& a, const Quat& b);
 
+// Signed angle of the twist of q about the unit `axis` in the swing-twist
+// decomposition q = swing * twist (twist about `axis`, swing about an axis
+// perpendicular to it), in (-pi, pi]; the same for q and -q. For a rotation
+// about `axis` it is the signed rotation angle (the pendulum angle of the
+// paper's test case 4). 0 when q turns `axis` by exactly pi (no twist defined).
+double twist_angle(const Quat& q, const Vec3& axis);
+
 // sin(x)/x and friends, evaluated by series near 0 so they are exact there.
 double sinc(double x);
 
