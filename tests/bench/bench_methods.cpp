@@ -47,6 +47,38 @@ void run_method(benchmark::State& state, const std::string& id) {
   state.counters["N"] = static_cast<double>(set.size());
 }
 
+// Issue 11's global check: 10^6 samples of case 2 (sigma 0.2, every sample
+// within 90 deg: certified at once), then with a fraction of them replaced by
+// rotations uniform over SO(3) (0.1%: a handful beyond 90 deg; 50%: outliers).
+const RotationSet& with_far_samples(int per_mille) {
+  static std::map<int, RotationSet> cache;
+  auto it = cache.find(per_mille);
+  if (it != cache.end()) return it->second;
+  RotationSet set = data(1000000);
+  rotavg::NormalSampler normal(7);
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (normal.uniform() * 1000 >= per_mille) continue;
+    const double w = normal(), x = normal(), y = normal(), z = normal();
+    set.rotations[i] = rotavg::Quat(w, x, y, z).normalized();  // uniform on S^3
+  }
+  return cache.emplace(per_mille, std::move(set)).first->second;
+}
+
+void global_check(benchmark::State& state, const std::string& id) {
+  const RotationSet& set = with_far_samples(static_cast<int>(state.range(0)));
+  rotavg::SolverOptions options;
+  options.residuals = false;
+  for (auto _ : state) {
+    const rotavg::MethodResult r = rotavg::average(id, set, options);
+    benchmark::DoNotOptimize(r.rotation);
+    if (r.status != rotavg::Status::ok) state.SkipWithError(("status: " + r.message).c_str());
+  }
+  state.counters["far_per_mille"] = static_cast<double>(state.range(0));
+  const rotavg::MethodResult r = rotavg::average(id, set, options);
+  state.counters["iterations"] = r.iterations;
+  state.SetLabel(r.warnings.empty() ? r.message : r.warnings.front());
+}
+
 void all_methods(benchmark::State& state) {
   const RotationSet& set = data(static_cast<std::size_t>(state.range(0)));
   rotavg::SolverOptions options;
@@ -84,6 +116,13 @@ int main(int argc, char** argv) {
         ->Arg(10000)
         ->Arg(1000000)
         ->Unit(benchmark::kMicrosecond);
+  }
+  for (const char* id : {"ri-m", "ri-rv", "ri-l1"}) {
+    benchmark::RegisterBenchmark((std::string("global_check/") + id).c_str(), global_check, id)
+        ->Arg(0)
+        ->Arg(1)
+        ->Arg(500)
+        ->Unit(benchmark::kMillisecond);
   }
   benchmark::RegisterBenchmark("all_methods_together", all_methods)
       ->Arg(2090)

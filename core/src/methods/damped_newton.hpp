@@ -4,10 +4,12 @@
 // supplies only its math: what it sums at a point and its step rule.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
 #include "methods/riemannian_common.hpp"
+#include "rotavg/core/angles.hpp"
 
 namespace rotavg::detail {
 
@@ -79,6 +81,39 @@ struct QuatCoordinates {
   static Quat rotation(const Quat& q) { return q; }
 };
 
+// The model's curvature misses the negative curvature a sample's distance
+// has where it crosses the cut locus (angle pi): with many samples far away
+// (outliers) each full step then covers only a fraction of the way and the
+// iteration converges linearly. The gradient after the step measures the
+// true curvature along it (a secant test, as quasi-Newton methods do); where
+// it is far below the model's, the next step is lengthened by their ratio.
+// Where the model is right (every sample within pi/2) nothing changes.
+class StepStretch {
+ public:
+  static constexpr double kLocalStep = 0.1;  // rad
+
+  // The factor for the step proposed with `descent` (= -grad / scale) now.
+  double factor(const Vec3& descent) const {
+    // Far from a minimum the cost is not quadratic and no secant says much.
+    const double length = last_step_.norm();
+    if (length == 0.0 || length > kLocalStep) return 1.0;
+    const double model = last_step_.dot(last_descent_) * last_factor_;  // s.H s, H s = f g
+    const double seen = last_step_.dot(last_descent_ - descent);
+    if (!(model > 0) || !(seen > 0)) return 1.0;
+    const double ratio = model / seen;  // model curvature / secant curvature
+    return ratio > 1.5 ? std::min(ratio, 8.0) : 1.0;
+  }
+  // A step taken whole (zero: none, or shortened) from where -grad / scale was `descent`.
+  void remember(const Vec3& step, const Vec3& descent, double factor) {
+    last_step_ = step, last_descent_ = descent, last_factor_ = factor;
+  }
+
+ private:
+  Vec3 last_step_ = Vec3::Zero();
+  Vec3 last_descent_ = Vec3::Zero();
+  double last_factor_ = 1.0;
+};
+
 // Minimises a method's cost from `start`. `Method` provides (see
 // riemannian_log.cpp for the plainest one):
 //   Point, from_rotation, trial, settle, rotation: its coordinates (QuatCoordinates)
@@ -92,6 +127,7 @@ LocalSolution damped_newton(const Method& m, const Quat& start, const SolverOpti
   auto s = m.evaluate(x);
   LoopEnd end = LoopEnd::iteration_limit;
   int iterations = 0;
+  StepStretch stretch;
   for (int it = 0;; ++it) {
     iterations = it;
     if (cancelled(opt)) return failed_solution("cancelled", it);
@@ -106,7 +142,9 @@ LocalSolution damped_newton(const Method& m, const Quat& start, const SolverOpti
       end = LoopEnd::stalled;
       break;
     }
-    Vec3 step = p.step;
+    // Only samples beyond pi/2 can cross the cut locus within a step.
+    const double longer = s.max_angle > 0.5 * kPi ? stretch.factor(p.descent) : 1.0;
+    Vec3 step = longer * p.step;
     double t = 1.0;
     typename Method::Point xn = x;
     decltype(s) sn = s;
@@ -131,6 +169,7 @@ LocalSolution damped_newton(const Method& m, const Quat& start, const SolverOpti
       end = LoopEnd::stalled;
       break;
     }
+    stretch.remember(t == 1.0 && accepted ? step : Vec3::Zero(), p.descent, longer);
     x = m.settle(xn);
     s = sn;
     if (t * step.norm() <= opt.tolerance) {
@@ -146,15 +185,6 @@ LocalSolution damped_newton(const Method& m, const Quat& start, const SolverOpti
   out.max_angle = s.max_angle;
   apply_verdict(m.verdict(s, end), out);
   return out;
-}
-
-// minimize_globally (riemannian_common.hpp) with damped_newton as the local solver.
-template <class Method>
-RawResult minimize_globally(const Method& m, const RotationSet& set, const SolverOptions& opt,
-                            SharedWork& starts, bool primary_failure_is_final) {
-  return minimize_globally(
-      set, opt, starts, [&](const Quat& start) { return damped_newton(m, start, opt); },
-      primary_failure_is_final);
 }
 
 }  // namespace rotavg::detail

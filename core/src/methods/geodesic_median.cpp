@@ -108,15 +108,15 @@ struct WeiszfeldNewton : QuatCoordinates {
 }  // namespace
 
 RawResult ri_l1(const RotationSet& set, const SolverOptions& options, SharedWork& starts) {
-  const WeiszfeldNewton method{{}, set};
   // Each start's iteration, finished off exactly where the median is a sample.
-  const auto local = [&](const Quat& start) {
+  const auto local = [&](const RotationSet& on, const Quat& start) {
+    const WeiszfeldNewton method{{}, on};
     LocalSolution s = damped_newton(method, start, options);
     if (s.status == Status::failed) return s;
     const double mean_distance = s.status == Status::ok ? s.objective / method.total : kPi;
     if (const std::optional<Quat> vertex =
-            median_at_nearest_sample(set, s.rotation, mean_distance)) {
-      const L1Stats at = l1_stats(set, *vertex);
+            median_at_nearest_sample(on, s.rotation, mean_distance)) {
+      const L1Stats at = l1_stats(on, *vertex);
       s.status = Status::ok;
       s.message.clear();
       s.rotation = *vertex;

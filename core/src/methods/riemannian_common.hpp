@@ -46,14 +46,19 @@ inline LocalSolution failed_solution(std::string message, int iterations) {
   return s;
 }
 
+// A method's local solver: minimises its cost over `on` (the set, or a
+// subsample of it) from `start`.
+using LocalSolver = std::function<LocalSolution(const RotationSet& on, const Quat& start)>;
+
 // Runs `local` from the paper's start (rva, taken from `starts`). Where the
 // solution is not certified as the global minimum (some sample pi/2 or more
 // away; Afsari's bound for SO(3)) it also starts from the other estimates and
-// samples and keeps the lowest cost. `primary_failure_is_final`: a failure from the first
-// start is the answer (ri-m reports that its principal log broke down).
+// samples and keeps the lowest cost; on large sets those starts are screened
+// on a strided subsample and only the distinct, competitive basins refined on
+// all samples (global_minimum.cpp). `primary_failure_is_final`: a failure
+// from the first start is the answer (ri-m reports that its principal log broke down).
 RawResult minimize_globally(const RotationSet& set, const SolverOptions& options,
-                            SharedWork& starts,
-                            const std::function<LocalSolution(const Quat&)>& local,
+                            SharedWork& starts, const LocalSolver& local,
                             bool primary_failure_is_final);
 
 }  // namespace rotavg::detail

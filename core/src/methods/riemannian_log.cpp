@@ -76,7 +76,10 @@ struct LogNewton : QuatCoordinates {
 
 RawResult ri_m(const RotationSet& set, const SolverOptions& options, SharedWork& starts) {
   // A failure from rva is final: the principal log broke down on the paper's path.
-  return minimize_globally(LogNewton{{}, set, options}, set, options, starts, true);
+  const auto local = [&](const RotationSet& on, const Quat& start) {
+    return damped_newton(LogNewton{{}, on, options}, start, options);
+  };
+  return minimize_globally(set, options, starts, local, true);
 }
 
 }  // namespace rotavg::detail

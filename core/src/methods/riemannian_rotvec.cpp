@@ -147,7 +147,10 @@ struct RotvecNewton {
 }  // namespace
 
 RawResult ri_rv(const RotationSet& set, const SolverOptions& options, SharedWork& starts) {
-  return minimize_globally(RotvecNewton{set, options}, set, options, starts, false);
+  const auto local = [&](const RotationSet& on, const Quat& start) {
+    return damped_newton(RotvecNewton{on, options}, start, options);
+  };
+  return minimize_globally(set, options, starts, local, false);
 }
 
 }  // namespace detail
