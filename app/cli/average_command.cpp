@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/confidence_options.hpp"
 #include "cli/confidence_output.hpp"
 #include "cli/input_options.hpp"
 #include "rotavg/core/angles.hpp"
@@ -23,11 +24,7 @@ struct AverageOptions {
   int max_iterations = SolverOptions{}.max_iterations;
   std::string expect;  // a stored --json output to check the results against
   double tolerance_deg = 1e-9;
-  double confidence = 0;  // with --confidence only
-  int bootstrap = 0;      // replicates, with --bootstrap only
-  const CLI::Option* confidence_given = nullptr;
-  const CLI::Option* bootstrap_given = nullptr;
-  std::uint64_t seed = ConfidenceOptions{}.seed;
+  ConfidenceFlags confidence;
 };
 
 // "column 'weight'" for a header name, "column 5" as the reader names a number.
@@ -132,25 +129,7 @@ void add_average_command(CLI::App& app) {
       ->capture_default_str()
       ->type_name("T")
       ->needs(expect);
-  CLI::Option* confidence =
-      cmd->add_option("--confidence", opt->confidence,
-                      "Add to each method a confidence region of its average at LEVEL, in (0, "
-                      "1), e.g. 0.95: asymptotic unless --bootstrap")
-          ->type_name("LEVEL");
-  CLI::Option* bootstrap =
-      cmd->add_option("--bootstrap", opt->bootstrap,
-                      "With --confidence: bootstrap regions from N resamples of the samples "
-                      "(with their weights), e.g. 1000")
-          ->type_name("N")
-          ->needs(confidence);
-  cmd->add_option("--seed", opt->seed,
-                  "With --bootstrap: the seed of the resampling; the same seed gives the same "
-                  "region, bit for bit")
-      ->capture_default_str()
-      ->type_name("S")
-      ->needs(bootstrap);
-  opt->confidence_given = confidence;
-  opt->bootstrap_given = bootstrap;
+  add_confidence_options(*cmd, opt->confidence);
   cmd->footer(method_help() +
               "\nA method that fails or does not converge says so in its status; the exit code "
               "is still 0\n(with --expect: 1 when the results differ from the expected ones, 2 "
@@ -171,17 +150,7 @@ void add_average_command(CLI::App& app) {
     if (ids.empty()) throw UsageError("--methods selects no method");
     if (!(opt->tolerance_deg >= 0))
       throw UsageError("--tolerance-deg: must be a non-negative number of degrees");
-    const bool want_confidence = opt->confidence_given->count() > 0;
-    ConfidenceOptions conf;
-    conf.level = opt->confidence;
-    if (opt->bootstrap_given->count() > 0) {
-      conf.kind = ConfidenceKind::bootstrap;
-      conf.replicates = opt->bootstrap;
-      if (opt->bootstrap < 1) throw UsageError("--bootstrap: N must be at least 1 replicate");
-    }
-    conf.seed = opt->seed;
-    if (want_confidence && !(conf.level > 0 && conf.level < 1))
-      throw UsageError("--confidence: the level must be between 0 and 1 (exclusive), e.g. 0.95");
+    const std::optional<ConfidenceOptions> conf = confidence_options(opt->confidence);
     // Read first: a malformed expected file fails before any work.
     const ResultsRecord expected =
         opt->expect.empty() ? ResultsRecord{} : read_results_record(opt->expect);
@@ -190,7 +159,7 @@ void add_average_command(CLI::App& app) {
     SolverOptions solver;
     solver.max_iterations = opt->max_iterations;
     std::vector<MethodResult> results = average_all(ids, input.set, solver);
-    if (want_confidence) add_confidence(results, input.set, conf, solver);
+    if (conf) add_confidence(results, input.set, *conf, solver);
     const SetDispersion spread = set_dispersion(input.set, results);
     const InputSummary summary = input_summary(input);
     if (opt->json) {
@@ -201,7 +170,7 @@ void add_average_command(CLI::App& app) {
     } else {
       print_table(input, results);
       print_dispersion(spread);
-      if (want_confidence) print_confidence(results, conf);
+      if (conf) print_confidence(results, *conf);
     }
     std::cout.flush();
     if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {

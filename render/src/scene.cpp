@@ -21,6 +21,7 @@
 #include <stdexcept>
 
 #include "box_axes.hpp"
+#include "confidence_part.hpp"
 #include "figure_keys.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/text.hpp"
@@ -39,6 +40,13 @@ namespace {
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// Two significant digits, as the legend quotes a size: 4.5, 0.012.
+std::string significant(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
 
@@ -148,9 +156,38 @@ struct Scene::Impl {
   void place_camera(const detail::FrameMetrics& metrics);
   void fit_camera(const std::string& view);
   MethodRows method_rows() const;
+  std::string confidence_note(const MethodRows& rows) const;
   // Lines and markers that lie on one another: dashes in turn, a legend note.
   static void share_coinciding(MethodRows& rows);
 };
+
+// The legend's word on the regions drawn: their level and kind, and which
+// average has none.
+std::string Scene::Impl::confidence_note(const MethodRows& rows) const {
+  const Confidence* any = nullptr;
+  std::string without, wide, largest_id;
+  double largest = 0;
+  for (const detail::Average& a : rows.drawn) {
+    const MethodResult* m = result(a.id);
+    if (m && m->confidence) {
+      any = &*m->confidence;
+      if (any->semi_axes(0) >= largest) largest = any->semi_axes(0), largest_id = a.id;
+      if (to_degrees(any->axis_cone) > detail::kWidestConeDeg)
+        wide += (wide.empty() ? "" : ", ") + a.id;
+    } else {
+      without += (without.empty() ? "" : ", ") + a.id;
+    }
+  }
+  if (!any) return {};
+  std::string note = "Shaded: " + fixed(100 * any->level, 0) + "% " + to_string(any->kind) +
+                     " confidence regions of the averages (largest semi-axis " +
+                     significant(to_degrees(largest), 2) + "°, " + largest_id +
+                     "); thin lines: the cones of their axes";
+  if (!without.empty()) note += "; none for " + without;
+  if (!wide.empty())
+    note += "; axis cone > " + fixed(detail::kWidestConeDeg, 0) + "° not drawn: " + wide;
+  return note;
+}
 
 MethodRows Scene::Impl::method_rows() const {
   MethodRows rows;
@@ -178,6 +215,8 @@ MethodRows Scene::Impl::method_rows() const {
   }
   if (!rows.results.empty()) rows.results.pop_back();
   share_coinciding(rows);
+  if (const std::string note = confidence_note(rows); !note.empty())
+    rows.legend.push_back({note, {}, false});
   return rows;
 }
 
@@ -249,7 +288,18 @@ void Scene::Impl::rebuild() {
     cloud = add(std::make_unique<detail::Cloud>(cloud_geometry, phi, colours.values, colours.lut,
                                                 options.point_size));
   if (cloud) cloud->set_moving(moving);
-  const double marker = 0.045 * (bounds()[1] - bounds()[0]) / 2;
+  std::vector<detail::RegionToDraw> regions;
+  for (const detail::Average& a : rows.drawn)
+    if (const MethodResult* m = result(a.id); m && m->confidence)
+      regions.push_back({a.id, a.rotation, *m->confidence});
+  const double width = bounds()[1] - bounds()[0];
+  double marker = 0.045 * width / 2;
+  // Where regions are drawn the markers fit inside the smallest (down to a
+  // dot), so that zooming in shows each region around its average.
+  for (const detail::RegionToDraw& r : regions)
+    marker = std::min(marker, std::max(0.002 * width, 0.4 * r.region.semi_axes(2)));
+  if (!regions.empty())
+    add(std::make_unique<detail::ConfidenceRegions>(regions, line_half_length()));
   add(std::make_unique<detail::Averages>(rows.drawn, line_half_length(), marker));
   const detail::Legend* key = nullptr;
   if (legend && !rows.legend.empty()) key = add(std::make_unique<detail::Legend>(rows.legend));

@@ -95,6 +95,31 @@ TEST_F(RenderCli, EmptyMethodSelectionAndExplicitCamera) {
   EXPECT_EQ(files(), 3u);
 }
 
+// --confidence draws each average's region: the SVG carries more paths (the
+// regions' sections, the cones' lines) and the legend names level and kind.
+TEST_F(RenderCli, ConfidenceRegionsAreDrawnAndNamed) {
+  const std::string big = dir_ + "/case2.csv";
+  ASSERT_EQ(run("generate case2 -n 60 --seed 3 -o " + big).code, 0);
+  const std::string common = " --size 640x480 --methods ri-rv,ri-l1";
+  ASSERT_EQ(run("render " + big + " -o " + dir_ + "/plain.svg" + common).code, 0);
+  const Outcome r = run("render " + big + " -o " + dir_ + "/regions.svg" + common +
+                        " --confidence 0.9 --bootstrap 50 --seed 4");
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string plain = slurp(dir_ + "/plain.svg"), regions = slurp(dir_ + "/regions.svg");
+  auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_GT(count(regions, "<path"), count(plain, "<path") + 100);
+  EXPECT_NE(regions.find("Shaded: 90% bootstrap confidence"), std::string::npos);
+  EXPECT_EQ(plain.find("confidence"), std::string::npos);
+}
+
 // --ball auto (the default) draws the pi ball for a cloud reaching pi/2 and
 // frames a smaller cloud without it: the same pixels as --ball show / hide.
 TEST_F(RenderCli, BallAutoFollowsTheCloudRadius) {
@@ -139,6 +164,9 @@ TEST_F(RenderCli, BadOptionsExit2AndWriteNothing) {
   expect_usage_error(data_ + out + " --format svg", "does not match");
   expect_usage_error(data_ + out + " --point-size 0", "--point-size 0: expected a number above 0");
   expect_usage_error(data_ + out + " --ball maybe", "--ball maybe: expected auto, show or hide");
+  expect_usage_error(data_ + out + " --confidence 1.5", "--confidence: the level must be");
+  expect_usage_error(data_ + out + " --bootstrap 10", "--bootstrap");
+  expect_usage_error(data_ + out + " --confidence 0.9 --bootstrap 0", "at least 1 replicate");
   expect_usage_error(data_ + " -o /nonexistent-dir/fig.png", "does not exist");
   expect_usage_error(data_ + " -o " + dir_, "is a directory");
 }

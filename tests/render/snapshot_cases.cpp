@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "rotavg/core/confidence.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/methods.hpp"
 
@@ -60,6 +61,16 @@ const std::vector<SnapshotCase>& snapshot_cases() {
                    auto o = with(all_ids(), "One rotation", 10);
                    o.show_results_text = true;
                    show(s, one, o);
+                 }});
+    c.push_back({"case2-confidence", [](Scene& s) {
+                   const RotationSet set = case2();
+                   const std::vector<std::string> ids = {"eu-svd", "ri-rv", "ri-l1", "rva"};
+                   std::vector<MethodResult> results = average_all(ids, set);
+                   add_confidence(results, set, ConfidenceOptions{});
+                   s.set_data(set, results);
+                   s.set_options(with(ids, "Test case 2, 95% confidence regions", 6));
+                   // Close to the averages: the regions span a few degrees.
+                   s.set_camera(Vec3(0.75, 0.55, 0.75), Vec3(0.37, 0.37, 0.37), Vec3(0, 0, 1));
                  }});
     c.push_back({"no-methods", [](Scene& s) {
                    show(s, case2(), with({}, "Test case 2, no methods selected", 6));

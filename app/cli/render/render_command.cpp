@@ -14,9 +14,11 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/confidence_options.hpp"
 #include "cli/input_options.hpp"
 #include "cli/render/image_check.hpp"
 #include "cli/render/render_args.hpp"
+#include "rotavg/core/confidence.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/render/display_options.hpp"
 #include "rotavg/render/osmesa.hpp"
@@ -38,6 +40,7 @@ struct RenderOptions {
   std::vector<std::string> formats;  // figure and/or rotation format, see --format
   std::string size = "1600x1200";
   std::string methods = "all";
+  ConfidenceFlags confidence;  // regions drawn around the averages
   std::string view = "iso";
   std::string camera;
   std::string lens;
@@ -99,6 +102,7 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   InputOptions input = opt.input;
   if (!figure.rotation_format.empty()) input.read.format = figure.rotation_format;
   const auto [width, height] = render_args::parse_size(opt.size);
+  const std::optional<ConfidenceOptions> confidence = confidence_options(opt.confidence);
   render::SceneOptions scene_options;
   scene_options.methods = render_args::parse_methods(opt.methods);
   const std::vector<const render::DisplayOption*> automatic =
@@ -154,8 +158,9 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   if (scene_options.color_by == render::ColorBy::residual &&
       std::find(ids.begin(), ids.end(), scene_options.residual_method) == ids.end())
     ids.push_back(scene_options.residual_method);
-  const std::vector<MethodResult> results =
+  std::vector<MethodResult> results =
       ids.empty() ? std::vector<MethodResult>{} : average_all(ids, data.set);
+  if (confidence) add_confidence(results, data.set, *confidence);
   scene.set_data(data.set, results);
   if (!automatic.empty()) {
     for (const render::DisplayOption* d : automatic)
@@ -246,6 +251,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--backend", opt->backend,
                   "osmesa (no display needed) or x11 (off-screen X window; needs DISPLAY)")
       ->capture_default_str();
+  add_confidence_options(*cmd, opt->confidence);
   add_display_flags(*cmd, opt->display);
   CLI::Option* reference =
       cmd->add_option("--reference", opt->reference,
