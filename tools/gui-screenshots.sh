@@ -25,6 +25,9 @@ run() {
 export QT_XCB_GL_INTEGRATION=xcb_glx
 # The headless figure (OSMesa, no display needed), as the README shows it.
 "$build/app/rotavg" render "$data/pendulum.csv" -o "$out/figure-pendulum.png" --size 1200x900
+# Test case 2's 95% confidence regions, seen close to the averages.
+"$build/app/rotavg" render "$data/case2.csv" -o "$out/figure-case2-confidence.png" --size 1200x900 \
+  --confidence 0.95 --methods eu-svd,ri-rv,ri-l1,rva --camera 0.75,0.55,0.75,0.37,0.37,0.37,0,0,1
 run "$gui" "$data/pendulum.csv" --size 1500x950 --timing --screenshot "$out/gui-pendulum.png"
 run "$gui" "$data/case3.csv" --size 1500x950 --select 2 --screenshot "$out/gui-case3-selected.png"
 run "$gui" "$data/case1.csv" --size 1500x950 --view +z --screenshot "$out/gui-case1-top.png"
@@ -38,4 +41,4 @@ if [ -x "$tests" ]; then
   ROTAVG_SCREENSHOT_DIR=$out run "$tests" \
     --gtest_filter='Window.MalformedFile*:Window.MillionRows*' >/dev/null
 fi
-echo "gui-screenshots: wrote $out/figure-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,pendulum-2560x1440,error,loading}.png"
+echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence}.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,pendulum-2560x1440,error,loading}.png"
