@@ -436,6 +436,11 @@ void Scene::set_data(const RotationSet& set, const std::vector<MethodResult>& re
   impl_->dirty = true;
 }
 
+void Scene::set_results(const std::vector<MethodResult>& results) {
+  impl_->results = std::make_shared<const std::vector<MethodResult>>(results);
+  impl_->dirty = true;
+}
+
 void Scene::set_options(const SceneOptions& options) {
   if (!(options.point_size > 0 && options.point_size <= max_point_size))
     throw std::invalid_argument("point size must be a number above 0 and at most " +

@@ -47,10 +47,14 @@ Outcome load(const std::string& path, const io::ReadOptions& options,
     control.progress = [&](double f) { permille->store(int(std::lround(700 * f))); };
     data->input = io::read_rotations(path, options, control);
     stage->store(1);
+    // VTK objects without GL: safe to prepare here; only drawing is on the GUI thread.
+    out.scene = std::make_shared<render::Scene>();
+    out.scene->set_data(data->input.set, {});
     if (data->input.set.size() >= LoadJob::kPointsFirst) {
-      // The data set is not changed from here on: its set can be shown meanwhile.
-      auto scene = std::make_shared<render::Scene>();
-      scene->set_data(data->input.set, {});
+      // The data set is not changed from here on: its points can be shown
+      // meanwhile, by a copy of the scene that shares their geometry (neither
+      // scene changes it; the results come to the other below).
+      std::shared_ptr<render::Scene> scene = out.scene->clone();
       const std::lock_guard<std::mutex> lock(points->mutex);
       points->scene = std::move(scene);
       points->set = std::shared_ptr<const RotationSet>(data, &data->input.set);
@@ -58,9 +62,7 @@ Outcome load(const std::string& path, const io::ReadOptions& options,
     data->results = compute_methods(all_method_ids(), data->input.set, cancel, [&](double f) {
       permille->store(700 + int(std::lround(280 * f)));
     });
-    // VTK objects without GL: safe to prepare here; only drawing is on the GUI thread.
-    out.scene = std::make_shared<render::Scene>();
-    out.scene->set_data(data->input.set, data->results);
+    out.scene->set_results(data->results);
     permille->store(1000);
     out.data = std::move(data);
   } catch (const Cancelled&) {

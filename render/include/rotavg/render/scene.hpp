@@ -73,6 +73,9 @@ class Scene {
   // drawn. A method with status failed is named in the legend as failed and
   // not drawn. The data is shared with clones, not copied again.
   void set_data(const RotationSet& set, const std::vector<MethodResult>& results);
+  // New results for the same data: the cloud's geometry is kept (a large
+  // set's points are not converted again).
+  void set_results(const std::vector<MethodResult>& results);
   // Throws std::invalid_argument for a non-positive point size or axis length;
   // a residual colouring whose method has no result (or failed) is drawn as
   // ColorBy::none.
