@@ -3,7 +3,8 @@
 # compare commands: VTK, GL, OSMesa), which `rotavg render` and `rotavg
 # compare` exec from rotavg's own folder (or ../libexec/rotavg). rotavg_cli
 # holds what both share.
-add_library(rotavg_cli STATIC cli/cli_app.cpp cli/input_options.cpp cli/sibling_program.cpp)
+add_library(rotavg_cli STATIC cli/cli_app.cpp cli/input_options.cpp cli/selection_options.cpp
+                       cli/sibling_program.cpp)
 target_include_directories(rotavg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 

@@ -4,6 +4,8 @@ add_library(rotavg_core STATIC
     src/confidence/dispersion.cpp src/confidence/quantiles.cpp src/confidence/region_geometry.cpp
     src/euler.cpp src/results_csv.cpp src/results_expect.cpp src/results_json.cpp
     src/results_record.cpp src/rotation.cpp src/text.cpp
+    src/selection/describe_selection.cpp src/selection/parse_selection.cpp
+    src/selection/select_samples.cpp
     src/generators/case1.cpp src/generators/case2.cpp src/generators/case3.cpp
     src/generators/normal_sampler.cpp src/generators/pendulum.cpp
     src/generators/pendulum_markers.cpp src/generators/rigid_fit.cpp

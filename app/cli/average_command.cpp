@@ -2,11 +2,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/confidence_output.hpp"
 #include "cli/input_options.hpp"
+#include "cli/selection_options.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/confidence.hpp"
 #include "rotavg/core/methods.hpp"
@@ -18,6 +20,7 @@ namespace {
 
 struct AverageOptions {
   InputOptions input;
+  SelectionOptions selection;
   std::string methods = "all";
   bool json = false;
   int max_iterations = SolverOptions{}.max_iterations;
@@ -55,10 +58,15 @@ std::string method_help() {
   return out.str();
 }
 
-void print_table(const io::ReadResult& input, const std::vector<MethodResult>& results) {
+void print_table(const io::ReadResult& input, const SelectionResult* chosen,
+                 const std::vector<MethodResult>& results) {
   const std::string weights = input.set.weighted() ? ", weighted by " + weights_source(input) : "";
-  std::printf("%s: %zu rotations, format %s%s\n\n", input.path.c_str(), input.set.size(),
+  std::printf("%s: %zu rotations, format %s%s\n", input.path.c_str(), input.set.size(),
               input.format.c_str(), weights.c_str());
+  if (chosen != nullptr)
+    std::printf("%zu of %zu samples selected (%s)\n", chosen->subset.size(), input.set.size(),
+                chosen->description.c_str());
+  std::printf("\n");
   std::printf("%-7s %-13s %10s %10s  %-29s %9s %9s %5s %9s\n", "method", "status", "angle/rad",
               "angle/deg", "axis", "rms/deg", "max/deg", "iter", "time/ms");
   const double deg = 180.0 / kPi;
@@ -116,6 +124,7 @@ void add_average_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "average", "Average the rotations of FILE (or - for stdin) by each selected method.");
   add_input_options(*cmd, opt->input);
+  add_selection_options(*cmd, opt->selection);
   cmd->add_option("--methods", opt->methods, "Comma-separated method ids, or all (default: all)");
   cmd->add_flag("--json", opt->json, "Print the results as JSON instead of a table");
   cmd->add_option("--max-iterations", opt->max_iterations,
@@ -187,19 +196,25 @@ void add_average_command(CLI::App& app) {
         opt->expect.empty() ? ResultsRecord{} : read_results_record(opt->expect);
     const io::ReadResult input = load_input(opt->input);
     if (input.set.size() == 0) throw UsageError(input.path + ": no rotations");
+    const std::string chosen_text = selection_text(opt->selection);
+    std::optional<SelectionResult> chosen;
+    if (chosen_text != "all") chosen = apply_selection(opt->selection, input.set);
+    const RotationSet& set = chosen ? chosen->subset : input.set;
     SolverOptions solver;
     solver.max_iterations = opt->max_iterations;
-    std::vector<MethodResult> results = average_all(ids, input.set, solver);
-    if (want_confidence) add_confidence(results, input.set, conf, solver);
-    const SetDispersion spread = set_dispersion(input.set, results);
-    const InputSummary summary = input_summary(input);
+    std::vector<MethodResult> results = average_all(ids, set, solver);
+    if (want_confidence) add_confidence(results, set, conf, solver);
+    const SetDispersion spread = set_dispersion(set, results);
+    InputSummary summary = input_summary(input);
+    summary.selected = set.size();
+    summary.selection = chosen_text;
     if (opt->json) {
       // File names need not be UTF-8: replace invalid bytes rather than fail.
       std::cout << results_to_json(summary, results, &spread)
                        .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
                 << "\n";
     } else {
-      print_table(input, results);
+      print_table(input, chosen ? &*chosen : nullptr, results);
       print_dispersion(spread);
       if (want_confidence) print_confidence(results, conf);
     }

@@ -44,6 +44,12 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
                  "Column of sample labels or times (default: a column named label or time); in a "
                  ".mat or .npz the name of a vector of times")
       ->type_name("COL");
+  cmd.add_option("--time-column", options.read.time_column,
+                 "Column of each sample's time in seconds, for --time: a header name or a "
+                 "1-based number (default: a column named time or t; else frame, frame "
+                 "numbers; none: no times, --time then uses the row index); a marker file "
+                 "has its frame times")
+      ->type_name("COL");
   cmd.add_option("--variable", options.read.variable,
                  "The .mat variable or .npz entry that holds the rotations (default: the only "
                  "one shaped 3x3xN, Nx3x3, Nx4, Nx3 or Nx9)")

@@ -1,5 +1,6 @@
 // The input options every command that reads a data set shares: FILE|-,
-// --format, --degrees, --weights, --label, --orthonormalize, --markers, --marker-reference.
+// --format, --degrees, --weights, --label, --time-column, --orthonormalize, --markers,
+// --marker-reference.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -82,7 +82,9 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
 }
 
 InputSummary input_summary(const io::ReadResult& input) {
-  return {input.path, input.format, input.set.size(), input.set.weighted(), input.weights_column};
+  return {
+      input.path,       input.format, input.set.size(), input.set.weighted(), input.weights_column,
+      input.set.size(), "all"};
 }
 
 nlohmann::json results_to_json(const InputSummary& input, const std::vector<MethodResult>& results,
@@ -93,7 +95,9 @@ nlohmann::json results_to_json(const InputSummary& input, const std::vector<Meth
                 {"count", input.count},
                 {"weighted", input.weighted},
                 {"weights_column",
-                 input.weighted ? nlohmann::json(input.weights_column) : nlohmann::json(nullptr)}};
+                 input.weighted ? nlohmann::json(input.weights_column) : nlohmann::json(nullptr)},
+                {"selected", input.selected},
+                {"selection", input.selection}};
   j["methods"] = nlohmann::json::array();
   for (const MethodResult& r : results) j["methods"].push_back(method_result_to_json(r));
   if (dispersion)

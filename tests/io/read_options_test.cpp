@@ -128,7 +128,10 @@ TEST(ReadOptions, LabelsAndTimes) {
       "label,qw,qx,qy,qz\nfirst,1,0,0,0\n\"a, \"\"quoted\"\" one\",1,0,0,0\n"
       "  ,1,0,0,0\nπ/2,1,0,0,0\n");
   EXPECT_EQ(r.set.labels, (std::vector<std::string>{"first", "a, \"quoted\" one", "", "π/2"}));
-  const auto t = parse("time\tqw\tqx\tqy\tqz\n0.002\t1\t0\t0\t0\nframe 2 \t1\t0\t0\t0\n");
+  // A time column is also read as numbers (read_times_test): a text label there needs none.
+  rotavg::io::ReadOptions untimed;
+  untimed.time_column = "none";
+  const auto t = parse("time\tqw\tqx\tqy\tqz\n0.002\t1\t0\t0\t0\nframe 2 \t1\t0\t0\t0\n", untimed);
   EXPECT_EQ(t.set.labels, (std::vector<std::string>{"0.002", "frame 2"}));
   const auto ws = parse("label qw qx qy qz\n\"frame 1\"  1 0 0 0\n");
   EXPECT_EQ(ws.set.labels, (std::vector<std::string>{"frame 1"}));

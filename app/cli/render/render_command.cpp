@@ -17,6 +17,7 @@
 #include "cli/input_options.hpp"
 #include "cli/render/image_check.hpp"
 #include "cli/render/render_args.hpp"
+#include "cli/selection_options.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/render/display_options.hpp"
 #include "rotavg/render/osmesa.hpp"
@@ -34,6 +35,7 @@ struct DisplayArg {
 
 struct RenderOptions {
   InputOptions input;
+  SelectionOptions selection;
   std::string output;
   std::vector<std::string> formats;  // figure and/or rotation format, see --format
   std::string size = "1600x1200";
@@ -145,9 +147,15 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   const io::ReadResult data = load_input(input);
   const std::size_t n = data.set.size();
   if (n == 0) throw UsageError(data.path + ": no rotations");
-  scene_options.title = title_given ? opt.title
-                                    : basename_of(data.path) + " (" + std::to_string(n) +
-                                          (n == 1 ? " rotation)" : " rotations)");
+  // Only the chosen samples are drawn, averaged and coloured (the rest are not shown).
+  std::optional<SelectionResult> chosen;
+  if (selection_text(opt.selection) != "all") chosen = apply_selection(opt.selection, data.set);
+  const RotationSet& set = chosen ? chosen->subset : data.set;
+  const std::string count =
+      chosen ? std::to_string(set.size()) + " of " + std::to_string(n) : std::to_string(n);
+  scene_options.title =
+      title_given ? opt.title
+                  : basename_of(data.path) + " (" + count + (n == 1 ? " rotation)" : " rotations)");
   scene.set_options(scene_options);
 
   std::vector<std::string> ids = scene_options.methods;
@@ -155,8 +163,8 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
       std::find(ids.begin(), ids.end(), scene_options.residual_method) == ids.end())
     ids.push_back(scene_options.residual_method);
   const std::vector<MethodResult> results =
-      ids.empty() ? std::vector<MethodResult>{} : average_all(ids, data.set);
-  scene.set_data(data.set, results);
+      ids.empty() ? std::vector<MethodResult>{} : average_all(ids, set);
+  scene.set_data(set, results);
   if (!automatic.empty()) {
     for (const render::DisplayOption* d : automatic)
       d->set(scene_options, d->auto_value(scene.cloud_radius()) ? "true" : "false");
@@ -206,6 +214,7 @@ void add_render_command(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", kRenderDescription);
   add_input_options(*cmd, opt->input);
+  add_selection_options(*cmd, opt->selection);
   // --format names the figure format, the rotation format, or both (given twice).
   cmd->remove_option(cmd->get_option("--format"));
   cmd->add_option(

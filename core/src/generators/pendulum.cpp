@@ -74,6 +74,7 @@ RotationSet generate_pendulum(const PendulumOptions& o) {
   RotationSet set;
   set.rotations.reserve(o.frames);
   set.labels.reserve(o.frames);
+  set.times.reserve(o.frames);
   for (int i = 0; i < o.frames; ++i) {
     rig.pose(i, exact);
     for (int k = 0; k < 5; ++k) measured[k] = exact[k] + normal.vec3(o.marker_noise_m);
@@ -84,6 +85,7 @@ RotationSet generate_pendulum(const PendulumOptions& o) {
     char label[32];
     std::snprintf(label, sizeof label, "%.9g", rig.time(i));
     set.labels.emplace_back(label);
+    set.times.push_back(rig.time(i));
   }
   return set;
 }

@@ -109,6 +109,19 @@ ArrayChoice choose_arrays(const std::vector<ArrayEntry>& entries, const ReadOpti
   } else {
     choice.labels = named(entries, l, "--label", file, kind);
   }
+  const std::string& t = options.time_column;
+  if (lower(t) != "none") {
+    choice.times = t.empty() ? by_default_name(entries, {"time", "t", "frame"}, choice.rotations,
+                                               false, file, kind)
+                             : named(entries, t, "--time-column", file, kind);
+    choice.default_times = t.empty();
+  }
+  if (choice.times && (*choice.times == choice.rotations || choice.times == choice.weights)) {
+    if (!choice.default_times)
+      throw InputError(file, 0, 0,
+                       "--time-column names the " + kind + " of the rotations or weights");
+    choice.times.reset();
+  }
   if (choice.weights && (*choice.weights == choice.rotations)) {
     throw InputError(file, 0, 0, "the weights and the rotations are the same " + kind);
   }

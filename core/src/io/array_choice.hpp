@@ -23,12 +23,15 @@ struct ArrayChoice {
   std::optional<std::size_t> weights;  // index of the weight vector
   std::optional<std::size_t> labels;   // index of the label (time) vector
   bool default_labels = false;         // labels found by name, not asked for
+  std::optional<std::size_t> times;    // index of the time vector (RotationSet::times)
+  bool default_times = false;          // found by name (time, t, frame), not asked for
 };
 
 // `kind` is "variable" or "entry". Rotations: options.variable, else the only
 // array with a rotation shape. Weights: options.weights_column ("none": none),
 // else an array named weight or weights. Labels: options.label_column, else one
-// named label or time. Throws InputError listing the candidates.
+// named label or time. Times: options.time_column ("none": none), else one named
+// time, t or frame. Throws InputError listing the candidates.
 ArrayChoice choose_arrays(const std::vector<ArrayEntry>& entries, const ReadOptions& options,
                           const std::string& file, const std::string& kind);
 

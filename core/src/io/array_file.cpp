@@ -1,6 +1,16 @@
 #include "array_file.hpp"
 
+#include <cctype>
+
 namespace rotavg::io::detail {
+namespace {
+
+std::string lower_name(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
 
 ReadResult read_array_file(const ArrayFile& arrays, const std::string& file,
                            const std::string& container, const std::string& kind,
@@ -28,6 +38,18 @@ ReadResult read_array_file(const ArrayFile& arrays, const std::string& file,
       warnings.add(0, 0,
                    kind + " '" + e.name + "' (" + shape_text(e.shape) + ") is not one value per " +
                        "rotation: not used as labels");
+    }
+  }
+  if (choice.times) {
+    const ArrayEntry& e = entries[*choice.times];
+    if ((element_count(e.shape) == n && e.shape.size() <= 2) || !choice.default_times) {
+      result.set.times = read_array_times(arrays.open(*choice.times).info, n, file);
+      result.time_column = e.name;
+      result.time_unit = lower_name(e.name) == "frame" ? "frame" : "s";
+    } else if (choice.times != choice.labels) {  // else said once, for the labels
+      warnings.add(0, 0,
+                   kind + " '" + e.name + "' (" + shape_text(e.shape) + ") is not one value per " +
+                       "rotation: not used as times");
     }
   }
   result.warnings = warnings.format(file);

@@ -201,6 +201,18 @@ std::vector<double> read_array_weights(const ArrayInfo& array, std::size_t sampl
   return w;
 }
 
+std::vector<double> read_array_times(const ArrayInfo& array, std::size_t samples,
+                                     const std::string& file) {
+  std::vector<double> t = read_vector(array, samples, file, "times");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!std::isfinite(t[i]))
+      throw InputError(file, 0, 0,
+                       "times " + array.name + " element " + std::to_string(i) +
+                           ": not a finite time " + number_text(t[i]));
+  }
+  return t;
+}
+
 std::vector<std::string> read_array_labels(const ArrayInfo& array, std::size_t samples,
                                            const std::string& file) {
   const std::vector<double> v = read_vector(array, samples, file, "labels");

@@ -26,6 +26,9 @@ ReadResult read_array_rotations(const ArrayInfo& array, const std::string& file,
 // all zero; InputError otherwise.
 std::vector<double> read_array_weights(const ArrayInfo& array, std::size_t samples,
                                        const std::string& file);
+// A vector of N finite numbers: the times, in seconds (or frame numbers).
+std::vector<double> read_array_times(const ArrayInfo& array, std::size_t samples,
+                                     const std::string& file);
 // A vector of N numbers (times) as labels.
 std::vector<std::string> read_array_labels(const ArrayInfo& array, std::size_t samples,
                                            const std::string& file);

@@ -151,6 +151,7 @@ class LayoutBuilder {
     if (label_col_ >= 0) set_role(label_col_, Column::Role::label, 0, "label");
     layout_.weighted = weight_col_ >= 0;
     layout_.labelled = label_col_ >= 0;
+    choose_time_column();
 
     if (!(header_ && map_by_name(given))) map_by_position(given);
     finish_options();
@@ -171,6 +172,30 @@ class LayoutBuilder {
     return f;
   }
 
+  // The times: the column --time-column names, else `time`, `t` or `frame`
+  // (a `time` column may be the label as well: labels stay labels).
+  void choose_time_column() {
+    const std::string spec = lower(options_.time_column);
+    if (spec == "none") return;
+    time_col_ = find_column(options_.time_column, "--time-column");
+    for (const char* name : {"time", "t", "frame"}) {
+      for (std::size_t i = 0; i < names_.size() && time_col_ < 0; ++i) {
+        if (names_[i] == name && static_cast<int>(i) != weight_col_)
+          time_col_ = static_cast<int>(i);
+      }
+    }
+    if (time_col_ < 0) return;
+    if (time_col_ == weight_col_)
+      throw InputError(file_, where_, 0, "the weight and the time column are the same");
+    Column& c = layout_.columns[static_cast<std::size_t>(time_col_)];
+    if (time_col_ != label_col_) set_role(time_col_, Column::Role::ignore, 0, "time");
+    c.time = true;
+    layout_.timed = true;
+    layout_.time_name = header_ ? fields_[static_cast<std::size_t>(time_col_)].text
+                                : "column " + std::to_string(time_col_ + 1);
+    layout_.time_is_frame = header_ && names_[static_cast<std::size_t>(time_col_)] == "frame";
+  }
+
   // The label column given by number holds text in every row.
   long label_number() const {
     return all_digits(options_.label_column) ? std::stol(options_.label_column) : 0;
@@ -180,8 +205,11 @@ class LayoutBuilder {
   // options name.
   bool known_name(const std::string& name) const {
     if (name.empty()) return false;
-    if (name == "weight" || name == "weights" || name == "label" || name == "time") return true;
-    for (const std::string* spec : {&options_.weights_column, &options_.label_column}) {
+    if (name == "weight" || name == "weights" || name == "label" || name == "time" || name == "t" ||
+        name == "frame")
+      return true;
+    for (const std::string* spec :
+         {&options_.weights_column, &options_.label_column, &options_.time_column}) {
       if (!all_digits(*spec) && name == lower(*spec)) return true;
     }
     for (Kind kind : {Kind::matrix, Kind::quat, Kind::rotvec, Kind::axis_angle, Kind::euler}) {
@@ -275,13 +303,16 @@ class LayoutBuilder {
             throw InputError(file_, where_, col + 1,
                              std::string(option) + " " + spec + ": column '" +
                                  fields_[static_cast<std::size_t>(col)].text +
-                                 "' is a rotation component, not " +
-                                 (std::string(option) == "--label" ? "a label" : "a weight"));
+                                 "' is a rotation component, not " + what_column(option));
           }
         }
       }
     }
     return col;
+  }
+
+  static const char* what_column(const std::string& option) {
+    return option == "--label" ? "a label" : option == "--time-column" ? "a time" : "a weight";
   }
 
   int named_column(const std::vector<std::string>& wanted) const {
@@ -303,7 +334,8 @@ class LayoutBuilder {
   }
 
   bool free_column(std::size_t i) const {
-    return static_cast<int>(i) != weight_col_ && static_cast<int>(i) != label_col_;
+    const int col = static_cast<int>(i);
+    return col != weight_col_ && col != label_col_ && col != time_col_;
   }
 
   // Column of each component of `kind` found by header name, if all are there.
@@ -431,6 +463,7 @@ class LayoutBuilder {
   long where_ = 0;  // line for errors about the columns
   int weight_col_ = -1;
   int label_col_ = -1;
+  int time_col_ = -1;
 };
 
 }  // namespace

@@ -19,6 +19,7 @@ struct Column {
   Role role = Role::ignore;
   int component = 0;  // canonical index, for Role::component
   std::string name;   // for messages: the header name, else the component's name
+  bool time = false;  // also parsed as the sample's time (a label column may be it too)
 };
 
 struct Layout {
@@ -29,12 +30,15 @@ struct Layout {
   bool orthonormalize = false;
   bool weighted = false;
   bool labelled = false;
-  long header_line = 0;          // 0: no header
-  std::size_t data_offset = 0;   // byte offset in the text of the first line after the header
-  long data_line = 1;            // line number at data_offset
-  long weight_line = 0;          // where the weight column is set (header or first row)
-  long weight_field_column = 0;  // 1-based byte column of its field in that line
-  std::string weight_name;       // its header name, else "column N"
+  long header_line = 0;             // 0: no header
+  std::size_t data_offset = 0;      // byte offset in the text of the first line after the header
+  long data_line = 1;               // line number at data_offset
+  long weight_line = 0;             // where the weight column is set (header or first row)
+  long weight_field_column = 0;     // 1-based byte column of its field in that line
+  std::string weight_name;          // its header name, else "column N"
+  bool timed = false;               // a column holds the times
+  std::string time_name;            // its header name, else "column N"
+  bool time_is_frame = false;       // the column is `frame`: frame numbers, not seconds
   std::vector<std::string> header;  // the header's names as written; empty: no header
 };
 

@@ -74,6 +74,14 @@ std::optional<ReadResult> read_marker_set(const Input& input, const std::string&
   }
   if (options.format != "auto")
     r.warnings.push_back(name + ": --format " + options.format + " has no effect on a marker file");
+  if (options.time_column != "none") {  // the frame times, in seconds
+    r.set.times = fit.time;
+    r.time_column = "frame times";
+    r.time_unit = "s";
+  }
+  if (!options.time_column.empty() && options.time_column != "none")
+    r.warnings.push_back(name + ": --time-column " + options.time_column +
+                         " has no effect on a marker file (its frame times are the times)");
   ReadResult::MarkerSummary summary;
   summary.markers = std::move(fit.markers);
   summary.frames = data.frames;

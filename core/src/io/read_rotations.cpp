@@ -42,6 +42,7 @@ constexpr std::size_t kSampleBytes = 64 * 1024;   // to estimate the rows of a r
 struct Piece {
   std::vector<Quat> own_rotations;
   std::vector<double> own_weights;
+  std::vector<double> own_times;
   ChunkOutput out;
 };
 
@@ -76,10 +77,11 @@ double lines_per_byte(std::string_view sample) {
          static_cast<double>(std::max<std::size_t>(sample.size(), 1));
 }
 
-void attach(Piece& piece, Quat* rotations, double* weights, std::size_t capacity,
+void attach(Piece& piece, Quat* rotations, double* weights, double* times, std::size_t capacity,
             const Layout& layout) {
   piece.out.rotations = rotations;
   piece.out.weights = weights;
+  piece.out.times = times;
   piece.out.capacity = capacity;
   if (layout.labelled) piece.out.labels.reserve(std::min<std::size_t>(capacity, 1 << 16));
 }
@@ -104,8 +106,9 @@ void parse_range(const detail::Input& input, Range& r, const Layout& layout,
       next.own_rotations.resize(capacity);
       prefer_huge_pages(next.own_rotations.data(), capacity * sizeof(Quat));
       if (layout.weighted) next.own_weights.resize(capacity);
+      if (layout.timed) next.own_times.resize(capacity);
       attach(next, next.own_rotations.data(), layout.weighted ? next.own_weights.data() : nullptr,
-             capacity, layout);
+             layout.timed ? next.own_times.data() : nullptr, capacity, layout);
       piece = &next;
     }
   } catch (...) {
@@ -205,9 +208,11 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
     set.weights.resize(total);
     prefer_huge_pages(set.weights.data(), total * sizeof(double));
   }
+  if (layout.timed) set.times.resize(total);
   for (std::size_t i = 0; i < ranges.size(); ++i) {
     attach(ranges[i].pieces.emplace_back(), set.rotations.data() + base[i],
-           layout.weighted ? set.weights.data() + base[i] : nullptr, base[i + 1] - base[i], layout);
+           layout.weighted ? set.weights.data() + base[i] : nullptr,
+           layout.timed ? set.times.data() + base[i] : nullptr, base[i + 1] - base[i], layout);
   }
   std::thread other;
   std::atomic<bool> second_done{false};
@@ -266,15 +271,19 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
                      n * sizeof(Quat));
         if (layout.weighted)
           std::memmove(set.weights.data() + at, set.weights.data() + base[i], n * sizeof(double));
+        if (layout.timed)
+          std::memmove(set.times.data() + at, set.times.data() + base[i], n * sizeof(double));
       }
       at += n;
     }
     set.rotations.resize(rows);
     if (layout.weighted) set.weights.resize(rows);
+    if (layout.timed) set.times.resize(rows);
   } else {
     // Some range outgrew its estimate: gather the pieces in order.
     std::vector<Quat> all(rows);
     std::vector<double> all_weights(layout.weighted ? rows : 0);
+    std::vector<double> all_times(layout.timed ? rows : 0);
     std::size_t at = 0;
     for (const Range& r : ranges) {
       for (const Piece& p : r.pieces) {
@@ -284,11 +293,16 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
           std::copy(p.out.weights, p.out.weights + p.out.rows,
                     all_weights.begin() + static_cast<std::ptrdiff_t>(at));
         }
+        if (layout.timed) {
+          std::copy(p.out.times, p.out.times + p.out.rows,
+                    all_times.begin() + static_cast<std::ptrdiff_t>(at));
+        }
         at += p.out.rows;
       }
     }
     set.rotations.swap(all);
     set.weights.swap(all_weights);
+    set.times.swap(all_times);
   }
   if (layout.weighted) refuse_zero_weights(set, layout, name);
   if (layout.labelled) {
@@ -301,6 +315,10 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
   }
   result.format = layout.format.name;
   result.weights_column = layout.weight_name;
+  if (layout.timed) {
+    result.time_column = layout.time_name;
+    result.time_unit = layout.time_is_frame ? "frame" : "s";
+  }
   result.header = layout.header;
   result.warnings = warnings.format(name);
   return result;

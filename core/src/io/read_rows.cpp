@@ -104,6 +104,19 @@ class RowParser {
     return malformed(i, start);
   }
 
+  // The time in a field already scanned (it may be the label too); false after fail().
+  bool parse_time(std::size_t i, const char* start, std::string_view text, double& v) {
+    const char* last = text.data() + text.size();
+    const char* problem = text.empty()                                 ? "missing time"
+                          : parse_double(text.data(), last, v) != last ? "malformed time"
+                          : !std::isfinite(v)                          ? "not a finite time"
+                                                                       : nullptr;
+    if (problem == nullptr) return true;
+    fail(start, std::string(problem) + (text.empty() ? "" : " " + quoted_snippet(text)) + " in " +
+                    field_name(i));
+    return false;
+  }
+
   std::size_t field_of_component(int component) const {
     for (std::size_t i = 0; i < layout_.columns.size(); ++i) {
       const Column& c = layout_.columns[i];
@@ -132,6 +145,7 @@ class RowParser {
     double comp[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     const char* comp_at[9] = {};
     double weight = 1.0;
+    double time = 0.0;
     FieldText label;
     const char* rotation_at = nullptr;
     const std::size_t n = layout_.columns.size();
@@ -171,6 +185,7 @@ class RowParser {
         if (e == nullptr) return fail(start, "unterminated quote in " + field_name(i));
         if (e < end_ && !d_.ends_field(*e)) return fail(e, "unexpected text after a quoted field");
         if (col.role == Column::Role::label) label = f;
+        if (col.time && !parse_time(i, start, f.content, time)) return nullptr;
         p = e;
       }
       if (d_.whitespace()) {
@@ -227,6 +242,7 @@ class RowParser {
     }
     out_.rotations[out_.rows] = q;
     if (layout_.weighted) out_.weights[out_.rows] = weight;
+    if (layout_.timed) out_.times[out_.rows] = time;
     ++out_.rows;
     return p;
   }

@@ -16,6 +16,7 @@ namespace rotavg::io::detail {
 struct ChunkOutput {
   Quat* rotations = nullptr;  // room for `capacity` rows
   double* weights = nullptr;  // same, when the layout is weighted
+  double* times = nullptr;    // same, when the layout is timed
   std::size_t capacity = 0;   // rows that fit
   std::vector<std::string> labels;
   std::size_t rows = 0;

@@ -17,9 +17,11 @@ struct InputSummary {
   std::string format;
   std::size_t count = 0;
   bool weighted = false;
-  std::string weights_column;  // the column the weights came from; empty: unweighted
+  std::string weights_column;     // the column the weights came from; empty: unweighted
+  std::size_t selected = 0;       // the samples averaged (selection.hpp): `count` unless chosen
+  std::string selection = "all";  // the choice as given ("--rows 0:10 --positive ..."), or "all"
 };
-// The summary of what was read (path, format, count, weights).
+// The summary of what was read (path, format, count, weights), all of it selected.
 InputSummary input_summary(const io::ReadResult& input);
 
 // {"input": {...}, "methods": [{"id", "status", "message", "warnings", "angle_rad", "axis",

@@ -28,6 +28,11 @@ struct ReadOptions {
   // In a MAT-file or an .npz: the name of a vector of weights (default `weight`/`weights`).
   std::string weights_column;
   std::string label_column;  // header name or 1-based number; empty: `label`/`time` if named
+  // Text files: the column of each sample's time (RotationSet::times), a header
+  // name or 1-based number; empty: a column named `time` or `t` (seconds), else
+  // `frame` (frame numbers); "none": no times (consumers use the index).
+  // Marker files always have their frame times; "none" drops them.
+  std::string time_column;
   // The MAT-file variable or .npz entry of the rotations; empty: the only one
   // of a rotation shape (3x3xN, Nx3x3, Nx4, Nx3, Nx9).
   std::string variable;
@@ -62,8 +67,14 @@ struct ReadResult {
   // The format used, e.g. "quat-wxyz" (never "auto"); for arrays the container
   // first, e.g. "npy matrix", "mat v7.3 quat-wxyz (variable q)".
   std::string format;
-  std::string weights_column;         // the weights' header name or "column N"; empty: unweighted
-  std::vector<std::string> header;    // the header's column names as written; empty: none
+  std::string weights_column;       // the weights' header name or "column N"; empty: unweighted
+  std::vector<std::string> header;  // the header's column names as written; empty: none
+  // Where set.times came from: a header name, "column N" or "frame times" (a
+  // marker file); empty: no times.
+  std::string time_column;
+  // "s", or "frame" when the times are frame numbers (a `frame` column: no
+  // frame rate is known, so times = frame number).
+  std::string time_unit;
   std::vector<std::string> warnings;  // "FILE:LINE:COLUMN: ..."; many collapse into a count
   // Of a marker file only (format "markers-c3d", "markers-trc" or "markers-csv"):
   struct MarkerSummary {

@@ -1,0 +1,92 @@
+#include "cli/selection_options.hpp"
+
+#include <stdexcept>
+
+#include "cli/commands.hpp"
+
+namespace rotavg::cli {
+namespace {
+
+bool given(const CLI::Option* option, const std::string& value) {
+  return option != nullptr ? option->count() > 0 : !value.empty();
+}
+
+SampleSelection parse(const SelectionOptions& o) {
+  SampleSelection s;
+  const bool angle = given(o.angle_given, o.angle_about);
+  if (o.positive && o.negative) throw UsageError("--positive and --negative: give one of them");
+  if (angle && !o.positive && !o.negative)
+    throw UsageError("--angle-about " + o.angle_about +
+                     ": give --positive or --negative (which sign of the angle to keep)");
+  if (!angle && (o.positive || o.negative))
+    throw UsageError(std::string(o.positive ? "--positive" : "--negative") +
+                     ": needs --angle-about X,Y,Z|METHOD (the angle about which axis)");
+  try {
+    if (given(o.rows_given, o.rows)) s.rows = parse_row_range(o.rows);
+    if (given(o.time_given, o.time)) s.time = parse_time_range(o.time);
+    if (angle)
+      s.angle =
+          parse_angle_about(o.angle_about, o.positive ? AngleSign::positive : AngleSign::negative);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  s.invert = o.invert;
+  return s;
+}
+
+}  // namespace
+
+void add_selection_options(CLI::App& cmd, SelectionOptions& o) {
+  const char* group = "Choosing the samples";
+  o.rows_given = cmd.add_option("--rows", o.rows,
+                                "Average only rows A to B-1 (0-based, the end excluded, as in "
+                                "Python); A: runs to the last row, :B starts at the first")
+                     ->type_name("A:B")
+                     ->group(group);
+  o.time_given = cmd.add_option("--time", o.time,
+                                "Average only the samples with time T0 <= t <= T1 seconds (a "
+                                "time, t or frame column, a marker file's frame times; the row "
+                                "index without times); T0: or :T1 leave an end open")
+                     ->type_name("T0:T1")
+                     ->group(group);
+  o.angle_given =
+      cmd.add_option("--angle-about", o.angle_about,
+                     "With --positive or --negative: keep the samples whose angle about an "
+                     "axis (the twist of a swing-twist decomposition: the pendulum angle) has "
+                     "that sign; the axis is a direction X,Y,Z or a method id, whose average "
+                     "of the samples --rows and --time keep gives the axis")
+          ->type_name("X,Y,Z|METHOD")
+          ->group(group);
+  cmd.add_flag("--positive", o.positive,
+               "With --angle-about: keep the samples with a positive angle (0 is neither)")
+      ->group(group);
+  cmd.add_flag("--negative", o.negative,
+               "With --angle-about: keep the samples with a negative angle")
+      ->group(group);
+  cmd.add_flag("--invert-selection", o.invert,
+               "Keep the samples --rows, --time and --angle-about leave out, and only those")
+      ->group(group);
+}
+
+std::string selection_text(const SelectionOptions& o) {
+  std::string s;
+  const auto add = [&s](const std::string& part) { s += (s.empty() ? "" : " ") + part; };
+  if (given(o.rows_given, o.rows)) add("--rows " + o.rows);
+  if (given(o.time_given, o.time)) add("--time " + o.time);
+  if (given(o.angle_given, o.angle_about)) add("--angle-about " + o.angle_about);
+  if (o.positive) add("--positive");
+  if (o.negative) add("--negative");
+  if (o.invert) add("--invert-selection");
+  return s.empty() ? "all" : s;
+}
+
+SelectionResult apply_selection(const SelectionOptions& options, const RotationSet& set) {
+  const SampleSelection selection = parse(options);
+  try {
+    return select_samples(set, selection);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
+}  // namespace rotavg::cli
