@@ -37,35 +37,28 @@ SampleSelection parse(const SelectionOptions& o) {
 }  // namespace
 
 void add_selection_options(CLI::App& cmd, SelectionOptions& o) {
-  const char* group = "Choosing the samples";
   o.rows_given = cmd.add_option("--rows", o.rows,
                                 "Average only rows A to B-1 (0-based, the end excluded, as in "
                                 "Python); A: runs to the last row, :B starts at the first")
-                     ->type_name("A:B")
-                     ->group(group);
+                     ->type_name("A:B");
   o.time_given = cmd.add_option("--time", o.time,
                                 "Average only the samples with time T0 <= t <= T1 seconds (a "
                                 "time, t or frame column, a marker file's frame times; the row "
                                 "index without times); T0: or :T1 leave an end open")
-                     ->type_name("T0:T1")
-                     ->group(group);
+                     ->type_name("T0:T1");
   o.angle_given =
       cmd.add_option("--angle-about", o.angle_about,
                      "With --positive or --negative: keep the samples whose angle about an "
                      "axis (the twist of a swing-twist decomposition: the pendulum angle) has "
                      "that sign; the axis is a direction X,Y,Z or a method id, whose average "
                      "of the samples --rows and --time keep gives the axis")
-          ->type_name("X,Y,Z|METHOD")
-          ->group(group);
+          ->type_name("X,Y,Z|METHOD");
   cmd.add_flag("--positive", o.positive,
-               "With --angle-about: keep the samples with a positive angle (0 is neither)")
-      ->group(group);
+               "With --angle-about: keep the samples with a positive angle (0 is neither)");
   cmd.add_flag("--negative", o.negative,
-               "With --angle-about: keep the samples with a negative angle")
-      ->group(group);
+               "With --angle-about: keep the samples with a negative angle");
   cmd.add_flag("--invert-selection", o.invert,
-               "Keep the samples --rows, --time and --angle-about leave out, and only those")
-      ->group(group);
+               "Keep the samples --rows, --time and --angle-about leave out, and only those");
 }
 
 std::string selection_text(const SelectionOptions& o) {

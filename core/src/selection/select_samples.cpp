@@ -1,5 +1,6 @@
 // select_samples: one pass over the set deciding each sample, then the kept
 // rows copied into the subset (no allocation per sample).
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -107,13 +108,18 @@ SelectionResult select_samples(const RotationSet& set, const SampleSelection& se
   if (sel.angle) r.axis = resolve_axis(set, sel, begin, end);
   const int want = sel.angle && sel.angle->sign == AngleSign::negative ? -1 : 1;
   const bool have_mask = !sel.excluded.empty();
-  r.index.reserve(sel.invert ? n : end - begin);
+  // Kept rows are written without a branch into storage that is not
+  // initialised (its pages are touched only as far as rows are kept): a
+  // random sign per sample would otherwise mispredict half the time.
+  const std::unique_ptr<std::size_t[]> kept(new std::size_t[n + 1]);
+  std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (have_mask && sel.excluded[i]) continue;
     bool chosen = i >= begin && i < end && in_time(set, sel, i);
     if (chosen && r.axis) chosen = twist_sign(set.rotations[i], *r.axis) == want;
-    if (chosen != sel.invert) r.index.push_back(i);
+    kept[k] = i;
+    k += (chosen != sel.invert) && !(have_mask && sel.excluded[i]);
   }
+  r.index.assign(kept.get(), kept.get() + k);
   r.description = describe_selection(sel, set, r.axis);
   if (r.index.empty())
     throw std::invalid_argument("the selection keeps no sample of " + std::to_string(n) + " (" +
