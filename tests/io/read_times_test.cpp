@@ -111,6 +111,20 @@ TEST(ReadTimes, ManyRowsOnTwoThreadsKeepTheirTimes) {
   for (int i = 0; i < n; ++i) ASSERT_EQ(r.set.times[i], i + 0.5) << i;
 }
 
+TEST(ReadTimes, AFileThatOutgrowsTheRowEstimateKeepsItsTimes) {
+  // Long rows first (the reader sizes its arrays from the first 64 KiB), then
+  // short ones: the rest goes to extra pieces, read from a file by pread.
+  std::string text = "time,qw,qx,qy,qz\n";
+  int n = 0;
+  for (; n < 2000; ++n)
+    text += std::string(60, '0') + std::to_string(n) + ".25,1.000000000000000000,0,0,0\n";
+  for (; n < 200000; ++n) text += std::to_string(n) + ".25,1,0,0,0\n";
+  iotest::TempDir dir;
+  const auto r = rotavg::io::read_rotations(dir.write("long-then-short.csv", text));
+  ASSERT_EQ(r.set.times.size(), std::size_t(n));
+  for (int i = 0; i < n; ++i) ASSERT_EQ(r.set.times[i], i + 0.25) << i;
+}
+
 TEST(ReadTimes, AnNpzTimeVectorByNameOrOption) {
   const std::vector<double> identity{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
   const std::vector<double> t{0.5, 1.0, 1.5}, bad{0.5, NAN, 1.5};
