@@ -37,12 +37,13 @@ SampleSelection parse(const SelectionOptions& o) {
 }  // namespace
 
 void add_selection_options(CLI::App& cmd, SelectionOptions& o) {
-  o.rows_given = cmd.add_option("--rows", o.rows,
-                                "Average only rows A to B-1 (0-based, the end excluded, as in "
-                                "Python); A: runs to the last row, :B starts at the first")
-                     ->type_name("A:B");
+  o.rows_given =
+      cmd.add_option("--rows", o.rows,
+                     "Use (average, draw) only rows A to B-1 (0-based, the end excluded, as in "
+                     "Python); A: runs to the last row, :B starts at the first")
+          ->type_name("A:B");
   o.time_given = cmd.add_option("--time", o.time,
-                                "Average only the samples with time T0 <= t <= T1 seconds (a "
+                                "Use only the samples with time T0 <= t <= T1 seconds (a "
                                 "time, t or frame column, a marker file's frame times; the row "
                                 "index without times); T0: or :T1 leave an end open")
                      ->type_name("T0:T1");
