@@ -4,7 +4,8 @@
 set(ROTAVG_VTK_COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonTransforms FiltersSources
     RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingGL2PSOpenGL2
-    IOImage IOExportGL2PS ImagingCore)
+    IOImage IOExportGL2PS ImagingCore
+    ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 InteractionStyle)  # 2-D plots
 find_package(VTK REQUIRED COMPONENTS ${ROTAVG_VTK_COMPONENTS})
 find_package(X11 REQUIRED)  # the x11 backend checks the display before VTK aborts on it
 find_package(PNG REQUIRED)  # reading images to compare (VTK's reader crashes on bad files)
@@ -17,7 +18,8 @@ endif()
 
 add_library(rotavg_render STATIC
     src/box_axes.cpp src/colors.cpp src/creation_date.cpp src/display_options.cpp
-    src/figure_keys.cpp src/image_compare.cpp src/offscreen_context.cpp src/png_read.cpp
+    src/figure_keys.cpp src/image_compare.cpp src/offscreen_context.cpp src/offscreen_window.cpp src/png_read.cpp
+    src/plot_chart.cpp src/plot_envelope.cpp src/plot_items.cpp src/plot_layout.cpp src/plot_output.cpp
     src/scene.cpp src/scene_actors.cpp src/scene_part.cpp src/snapshot.cpp src/text_lines.cpp
     src/vector_fixups.cpp src/vector_overlay.cpp src/vector_text.cpp src/views.cpp
     src/vtk_errors.cpp src/world_parts.cpp src/x11_probe.cpp)

@@ -1,0 +1,93 @@
+#include "plot_chart.hpp"
+
+#include <vtkAxis.h>
+#include <vtkContextScene.h>
+#include <vtkPen.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextProperty.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "plot_items.hpp"
+#include "plot_layout.hpp"
+#include "scene_actors.hpp"
+
+namespace rotavg::render::detail {
+namespace {
+
+constexpr double kText[3] = {0.1, 0.1, 0.1};
+
+void style_text(vtkTextProperty* p, int size, bool bold) {
+  set_face(p, bold ? Face::bold : Face::regular);
+  p->SetFontSize(size);
+  p->SetColor(kText[0], kText[1], kText[2]);
+}
+
+void style_axis(vtkAxis* axis, const std::string& title, Range range, const PlotLayout& l) {
+  axis->SetTitle(title);
+  axis->SetBehavior(vtkAxis::FIXED);
+  axis->SetRange(range.min, range.max);
+  axis->SetTickLabelAlgorithm(vtkAxis::TICK_SIMPLE);  // round values: 0, 2, 4; 0.25, 0.5
+  style_text(axis->GetLabelProperties(), l.tick_font, false);
+  style_text(axis->GetTitleProperties(), l.label_font, false);
+  axis->SetTickLength(float(std::max(3.0, 6 * l.scale)));
+  axis->GetPen()->SetColor(60, 60, 60);
+  axis->GetPen()->SetWidth(float(std::max(1.0, l.scale)));
+  axis->GetGridPen()->SetColor(225, 225, 225);
+  axis->GetGridPen()->SetWidth(float(std::max(1.0, l.scale)));
+  axis->SetGridVisible(true);
+}
+
+void check_series(const PlotSeries& s) {
+  if (s.x.size() != s.y.size())
+    throw std::invalid_argument("plot: " + std::to_string(s.x.size()) + " x values but " +
+                                std::to_string(s.y.size()) + " y values");
+  if (!s.selected.empty() && s.selected.size() != s.x.size())
+    throw std::invalid_argument("plot: " + std::to_string(s.selected.size()) +
+                                " selection flags for " + std::to_string(s.x.size()) + " samples");
+  if (finite_pairs(s.x, s.y) == 0)
+    throw std::invalid_argument("plot: no sample has a finite x and y");
+}
+
+}  // namespace
+
+PlotChart::PlotChart()
+    : view_(vtkSmartPointer<vtkContextView>::New()), chart_(vtkSmartPointer<vtkChartXY>::New()) {
+  view_->GetScene()->AddItem(chart_);
+  view_->GetRenderer()->SetBackground(1, 1, 1);
+  chart_->SetLayoutStrategy(vtkChart::AXES_TO_RECT);  // the plot area is ours: one pixel per column
+  chart_->SetShowLegend(false);
+  chart_->SetAutoAxes(false);
+  chart_->GetAxis(vtkAxis::TOP)->SetVisible(false);
+  chart_->GetAxis(vtkAxis::RIGHT)->SetVisible(false);
+  chart_->SetActionToButton(vtkChart::PAN, -1);  // a figure, not an interactive chart
+}
+
+PlotChart::~PlotChart() = default;
+
+void PlotChart::attach(vtkRenderWindow* window) {
+  view_->SetRenderWindow(window);
+  // The view hands its (X) interactor to the window, which would start it on
+  // the first render: a figure has no interaction, and no display.
+  window->SetInteractor(nullptr);
+}
+
+void PlotChart::set_series(const PlotSeries& s, int width, int height, TextEncoding encoding) {
+  check_series(s);
+  const PlotLayout l = plot_layout(width, height, !s.title.empty());
+  const DataRange xd = finite_range(s.x), yd = finite_range(s.y);
+  const bool envelope = draws_envelope(finite_pairs(s.x, s.y), l);
+  const Range x = plot_x_range(xd.range, envelope);
+  const Range y = padded(yd.range, 0.04);
+
+  chart_->SetSize(vtkRectf(float(l.left), float(l.bottom), float(l.width), float(l.height)));
+  chart_->SetTitle(encode_text(s.title, encoding));
+  style_text(chart_->GetTitleProperties(), l.title_font, true);
+  style_axis(chart_->GetAxis(vtkAxis::BOTTOM), encode_text(s.x_label, encoding), x, l);
+  style_axis(chart_->GetAxis(vtkAxis::LEFT), encode_text(s.y_label, encoding), y, l);
+  set_series_plots(chart_, s, l, x, y);
+}
+
+}  // namespace rotavg::render::detail

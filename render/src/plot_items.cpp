@@ -1,0 +1,151 @@
+#include "plot_items.hpp"
+
+#include <vtkBrush.h>
+#include <vtkDoubleArray.h>
+#include <vtkPen.h>
+#include <vtkPlotLine.h>
+#include <vtkPlotPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkTable.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "plot_envelope.hpp"
+
+namespace rotavg::render::detail {
+namespace {
+
+struct Rgb8 {
+  unsigned char r, g, b;
+};
+constexpr Rgb8 kSelected{0, 114, 178};    // Okabe-Ito blue
+constexpr Rgb8 kExcluded{175, 175, 175};  // dimmed
+constexpr Rgb8 kLinkLine{200, 200, 200};  // the line through a partly selected series
+
+// x and y as a two-column table, the input of a plot.
+vtkSmartPointer<vtkTable> xy_table(const std::vector<double>& x, const std::vector<double>& y) {
+  auto table = vtkSmartPointer<vtkTable>::New();
+  vtkNew<vtkDoubleArray> xs, ys;
+  xs->SetName("x");
+  ys->SetName("y");
+  xs->SetNumberOfValues(vtkIdType(x.size()));
+  ys->SetNumberOfValues(vtkIdType(y.size()));
+  std::copy(x.begin(), x.end(), xs->GetPointer(0));
+  std::copy(y.begin(), y.end(), ys->GetPointer(0));
+  table->AddColumn(xs);
+  table->AddColumn(ys);
+  return table;
+}
+
+void add_plot(vtkChartXY* chart, vtkPlot* plot, const vtkSmartPointer<vtkTable>& table) {
+  plot->SetInputData(table, 0, 1);
+  plot->SetSelectable(false);
+  chart->AddPlot(plot);
+}
+
+// One vertical segment per non-empty column, at its centre, at least a pixel
+// tall so a column of equal values still shows.
+void add_envelope(vtkChartXY* chart, const Envelope& e, Range x, double y_per_pixel, Rgb8 color,
+                  float width) {
+  const int columns = int(e.count.size());
+  const double w = (x.max - x.min) / columns;
+  std::vector<double> xs, ys;
+  xs.reserve(2 * e.count.size());
+  ys.reserve(2 * e.count.size());
+  for (int c = 0; c < columns; ++c) {
+    if (e.count[std::size_t(c)] == 0) continue;
+    double lo = e.lo[std::size_t(c)], hi = e.hi[std::size_t(c)];
+    if (hi - lo < y_per_pixel) {
+      const double mid = 0.5 * (lo + hi);
+      lo = mid - 0.5 * y_per_pixel;
+      hi = mid + 0.5 * y_per_pixel;
+    }
+    const double at = x.min + (c + 0.5) * w;
+    xs.insert(xs.end(), {at, at});
+    ys.insert(ys.end(), {lo, hi});
+  }
+  if (xs.empty()) return;
+  vtkNew<vtkPlotLine> segments;
+  segments->SetPolyLine(false);  // point pairs: one segment each
+  segments->SetMarkerStyle(vtkPlotPoints::NONE);
+  segments->GetPen()->SetColor(color.r, color.g, color.b);
+  segments->GetPen()->SetWidth(width);
+  add_plot(chart, segments, xy_table(xs, ys));
+}
+
+// The samples of `series` whose flag is `flag` (all when there are no flags).
+void take(const PlotSeries& s, bool flag, std::vector<double>& xs, std::vector<double>& ys) {
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+    if (!s.selected.empty() && bool(s.selected[i]) != flag) continue;
+    xs.push_back(s.x[i]);
+    ys.push_back(s.y[i]);
+  }
+}
+
+void add_markers(vtkChartXY* chart, const PlotSeries& s, bool flag, Rgb8 color, float size) {
+  std::vector<double> xs, ys;
+  take(s, flag, xs, ys);
+  if (xs.empty()) return;
+  vtkNew<vtkPlotPoints> points;
+  points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+  points->SetMarkerSize(size);
+  points->GetPen()->SetColor(color.r, color.g, color.b);
+  points->GetBrush()->SetColor(color.r, color.g, color.b);
+  add_plot(chart, points, xy_table(xs, ys));
+}
+
+void add_line(vtkChartXY* chart, const PlotSeries& s, Rgb8 color, float width) {
+  std::vector<double> xs, ys;
+  take(s, true, xs, ys);
+  if (!s.selected.empty()) take(s, false, xs, ys);
+  // In x order, through every sample (a time series is already in order).
+  std::vector<std::size_t> order(xs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return xs[a] < xs[b]; });
+  std::vector<double> ox, oy;
+  for (const std::size_t i : order) {
+    ox.push_back(xs[i]);
+    oy.push_back(ys[i]);
+  }
+  if (ox.size() < 2) return;
+  vtkNew<vtkPlotLine> line;
+  line->SetMarkerStyle(vtkPlotPoints::NONE);
+  line->GetPen()->SetColor(color.r, color.g, color.b);
+  line->GetPen()->SetWidth(width);
+  add_plot(chart, line, xy_table(ox, oy));
+}
+
+}  // namespace
+
+bool draws_envelope(std::size_t samples, const PlotLayout& layout) {
+  return samples > std::size_t(layout.width);
+}
+
+Range plot_x_range(Range data, bool envelope) {
+  return rounded_out(envelope ? data : padded(data, 0.02), 0.04);
+}
+
+void set_series_plots(vtkChartXY* chart, const PlotSeries& s, const PlotLayout& layout, Range x,
+                      Range y) {
+  chart->ClearPlots();
+  const bool partial =
+      !s.selected.empty() && std::find(s.selected.begin(), s.selected.end(), 0) != s.selected.end();
+  const float line_px = float(std::max(1.0, 1.5 * layout.scale));
+  if (draws_envelope(finite_pairs(s.x, s.y), layout)) {
+    const SelectionEnvelopes e = column_envelopes(s.x, s.y, s.selected, x.min, x.max, layout.width);
+    const double y_per_pixel = (y.max - y.min) / layout.height;
+    // One pixel per column: neighbouring columns' segments make a band.
+    if (partial) add_envelope(chart, e.excluded, x, y_per_pixel, kExcluded, 1.0f);
+    add_envelope(chart, e.selected, x, y_per_pixel, kSelected, 1.0f);
+    return;
+  }
+  add_line(chart, s, partial ? kLinkLine : kSelected, line_px);
+  const float marker = float(std::clamp(7.0 * layout.scale, 3.0, 20.0));
+  if (partial) add_markers(chart, s, false, kExcluded, marker);
+  add_markers(chart, s, true, kSelected, marker);
+}
+
+}  // namespace rotavg::render::detail
