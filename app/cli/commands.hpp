@@ -34,7 +34,12 @@ void add_compare_command(CLI::App& app);
 inline constexpr const char* kCompareDescription =
     "Compare two PNG images with the perceptual metric of render --reference: exit 0 when they "
     "match, 1 when they differ.";
-// `render` and `compare` in `rotavg`'s help; running either execs
+// The plot command (VTK's charts): also only in `rotavg-render`.
+void add_plot_command(CLI::App& app);
+inline constexpr const char* kPlotDescription =
+    "Plot one value per sample of FILE (or - for stdin) against time or index: the rotation "
+    "angle, the angle about an axis or a method's average axis, or the residual to an average.";
+// `render`, `compare` and `plot` in `rotavg`'s help; running either execs
 // `rotavg-render` with the same arguments (render_launcher.cpp), so `rotavg`
 // itself never loads VTK or GL.
 void add_render_launcher(CLI::App& app, char** argv);

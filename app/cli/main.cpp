@@ -1,5 +1,5 @@
-// `rotavg`: average 3D rotations from the command line, headless. `render`
-// and `compare` run in their own executable, `rotavg-render` (render/main.cpp).
+// `rotavg`: average 3D rotations from the command line, headless. `render`,
+// `compare` and `plot` run in their own executable, `rotavg-render` (render/main.cpp).
 #include <cstdio>
 #include <cstring>
 

@@ -1,4 +1,4 @@
-// `rotavg render` and `rotavg compare`: listed in rotavg's help, run by
+// `rotavg render`, `compare` and `plot`: listed in rotavg's help, run by
 // `rotavg-render`. VTK, GL and OSMesa are some 80 shared libraries; loading
 // them is most of the start-up time of a process, so only the render
 // executable links them.
@@ -38,6 +38,7 @@ void add_launcher(CLI::App& app, const std::string& command, const char* descrip
 void add_render_launcher(CLI::App& app, char** argv) {
   add_launcher(app, "render", kRenderDescription, argv);
   add_launcher(app, "compare", kCompareDescription, argv);  // reads PNG through VTK
+  add_launcher(app, "plot", kPlotDescription, argv);
 }
 
 }  // namespace rotavg::cli

@@ -2,9 +2,11 @@
 
 #include <vtkAxis.h>
 #include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
 #include <vtkPen.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <vtkTextProperty.h>
 
 #include <cmath>
@@ -12,6 +14,7 @@
 
 #include "plot_items.hpp"
 #include "plot_layout.hpp"
+#include "plot_ticks.hpp"
 #include "scene_actors.hpp"
 
 namespace rotavg::render::detail {
@@ -25,11 +28,19 @@ void style_text(vtkTextProperty* p, int size, bool bold) {
   p->SetColor(kText[0], kText[1], kText[2]);
 }
 
-void style_axis(vtkAxis* axis, const std::string& title, Range range, const PlotLayout& l) {
+void style_axis(vtkAxis* axis, const std::string& title, Range range, const PlotLayout& l,
+                bool horizontal) {
   axis->SetTitle(title);
   axis->SetBehavior(vtkAxis::FIXED);
   axis->SetRange(range.min, range.max);
-  axis->SetTickLabelAlgorithm(vtkAxis::TICK_SIMPLE);  // round values: 0, 2, 4; 0.25, 0.5
+  const Ticks ticks = round_ticks(range, horizontal ? l.width : l.height, l.tick_font, horizontal);
+  vtkNew<vtkDoubleArray> at;
+  vtkNew<vtkStringArray> labels;
+  for (std::size_t i = 0; i < ticks.at.size(); ++i) {
+    at->InsertNextValue(ticks.at[i]);
+    labels->InsertNextValue(ticks.labels[i]);
+  }
+  axis->SetCustomTickPositions(at, labels);
   style_text(axis->GetLabelProperties(), l.tick_font, false);
   style_text(axis->GetTitleProperties(), l.label_font, false);
   axis->SetTickLength(float(std::max(3.0, 6 * l.scale)));
@@ -85,8 +96,8 @@ void PlotChart::set_series(const PlotSeries& s, int width, int height, TextEncod
   chart_->SetSize(vtkRectf(float(l.left), float(l.bottom), float(l.width), float(l.height)));
   chart_->SetTitle(encode_text(s.title, encoding));
   style_text(chart_->GetTitleProperties(), l.title_font, true);
-  style_axis(chart_->GetAxis(vtkAxis::BOTTOM), encode_text(s.x_label, encoding), x, l);
-  style_axis(chart_->GetAxis(vtkAxis::LEFT), encode_text(s.y_label, encoding), y, l);
+  style_axis(chart_->GetAxis(vtkAxis::BOTTOM), encode_text(s.x_label, encoding), x, l, true);
+  style_axis(chart_->GetAxis(vtkAxis::LEFT), encode_text(s.y_label, encoding), y, l, false);
   set_series_plots(chart_, s, l, x, y);
 }
 

@@ -12,6 +12,10 @@ void reset(Envelope& e, int columns) {
   e.lo.assign(std::size_t(columns), inf);
   e.hi.assign(std::size_t(columns), -inf);
   e.count.assign(std::size_t(columns), 0);
+  e.first.assign(std::size_t(columns), 0);
+  e.last.assign(std::size_t(columns), 0);
+  e.first_y.assign(std::size_t(columns), 0);
+  e.last_y.assign(std::size_t(columns), 0);
 }
 
 }  // namespace
@@ -34,9 +38,15 @@ SelectionEnvelopes column_envelopes(const std::vector<double>& x, const std::vec
     if (!(xi >= x0 && xi <= x1) || !std::isfinite(yi)) continue;
     const int c = envelope_column(xi, x0, x1, columns);
     Envelope& e = selected.empty() || selected[i] ? out.selected : out.excluded;
-    e.lo[std::size_t(c)] = std::min(e.lo[std::size_t(c)], yi);
-    e.hi[std::size_t(c)] = std::max(e.hi[std::size_t(c)], yi);
-    ++e.count[std::size_t(c)];
+    const auto k = std::size_t(c);
+    if (e.count[k]++ == 0) {
+      e.first[k] = i;
+      e.first_y[k] = yi;
+    }
+    e.last[k] = i;
+    e.last_y[k] = yi;
+    e.lo[k] = std::min(e.lo[k], yi);
+    e.hi[k] = std::max(e.hi[k], yi);
   }
   return out;
 }

@@ -4,6 +4,7 @@
 // Internal to rotavg::render.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -15,6 +16,10 @@ namespace rotavg::render::detail {
 struct Envelope {
   std::vector<double> lo, hi;        // per column; meaningful where count > 0
   std::vector<std::uint32_t> count;  // samples in the column
+  // The column's first and last samples in data order (their index and y):
+  // the line through a time series enters and leaves the column there.
+  std::vector<std::size_t> first, last;
+  std::vector<double> first_y, last_y;
 };
 
 // The column of `x` (which must be in [x0, x1], x1 > x0).

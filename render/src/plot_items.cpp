@@ -46,23 +46,33 @@ void add_plot(vtkChartXY* chart, vtkPlot* plot, const vtkSmartPointer<vtkTable>&
 }
 
 // One vertical segment per non-empty column, at its centre, at least a pixel
-// tall so a column of equal values still shows.
+// tall so a column of equal values still shows; and where a column's last
+// sample and the next non-empty column's first are neighbours in the data,
+// the line between them, so a steep curve stays one line (as the line through
+// all samples would be drawn, pixel for pixel).
 void add_envelope(vtkChartXY* chart, const Envelope& e, Range x, double y_per_pixel, Rgb8 color,
                   float width) {
   const int columns = int(e.count.size());
   const double w = (x.max - x.min) / columns;
   std::vector<double> xs, ys;
-  xs.reserve(2 * e.count.size());
-  ys.reserve(2 * e.count.size());
+  xs.reserve(4 * e.count.size());
+  ys.reserve(4 * e.count.size());
+  int previous = -1;
   for (int c = 0; c < columns; ++c) {
-    if (e.count[std::size_t(c)] == 0) continue;
-    double lo = e.lo[std::size_t(c)], hi = e.hi[std::size_t(c)];
+    const auto k = std::size_t(c);
+    if (e.count[k] == 0) continue;
+    const double at = x.min + (c + 0.5) * w;
+    if (previous >= 0 && e.last[std::size_t(previous)] + 1 == e.first[k]) {
+      xs.insert(xs.end(), {x.min + (previous + 0.5) * w, at});
+      ys.insert(ys.end(), {e.last_y[std::size_t(previous)], e.first_y[k]});
+    }
+    previous = c;
+    double lo = e.lo[k], hi = e.hi[k];
     if (hi - lo < y_per_pixel) {
       const double mid = 0.5 * (lo + hi);
       lo = mid - 0.5 * y_per_pixel;
       hi = mid + 0.5 * y_per_pixel;
     }
-    const double at = x.min + (c + 0.5) * w;
     xs.insert(xs.end(), {at, at});
     ys.insert(ys.end(), {lo, hi});
   }
@@ -137,9 +147,11 @@ void set_series_plots(vtkChartXY* chart, const PlotSeries& s, const PlotLayout& 
   if (draws_envelope(finite_pairs(s.x, s.y), layout)) {
     const SelectionEnvelopes e = column_envelopes(s.x, s.y, s.selected, x.min, x.max, layout.width);
     const double y_per_pixel = (y.max - y.min) / layout.height;
-    // One pixel per column: neighbouring columns' segments make a band.
-    if (partial) add_envelope(chart, e.excluded, x, y_per_pixel, kExcluded, 1.0f);
-    add_envelope(chart, e.selected, x, y_per_pixel, kSelected, 1.0f);
+    // A pixel per column, or the figure's line width in a large one (where
+    // one pixel is too faint): the vertical extent stays the column's own.
+    const float width = float(std::max(1.0, std::round(layout.scale)));
+    if (partial) add_envelope(chart, e.excluded, x, y_per_pixel, kExcluded, width);
+    add_envelope(chart, e.selected, x, y_per_pixel, kSelected, width);
     return;
   }
   add_line(chart, s, partial ? kLinkLine : kSelected, line_px);

@@ -52,15 +52,21 @@ void expect_envelope_is_brute_force(const std::vector<double>& x, const std::vec
       const double a = x0 + (x1 - x0) * c / columns, b = x0 + (x1 - x0) * (c + 1) / columns;
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       std::uint32_t count = 0;
+      std::size_t first = 0, last = 0;
       for (std::size_t i = 0; i < x.size(); ++i) {
         const bool in = x[i] >= a && (x[i] < b || (c == columns - 1 && x[i] <= x1));
         if (!in || !std::isfinite(y[i]) || (!sel.empty() && bool(sel[i]) != want)) continue;
         lo = std::min(lo, y[i]);
         hi = std::max(hi, y[i]);
-        ++count;
+        if (count++ == 0) first = i;
+        last = i;
       }
       ASSERT_EQ(env.count[std::size_t(c)], count) << "column " << c;
       if (count == 0) continue;
+      EXPECT_EQ(env.first[std::size_t(c)], first);
+      EXPECT_EQ(env.last[std::size_t(c)], last);
+      EXPECT_EQ(env.first_y[std::size_t(c)], y[first]);
+      EXPECT_EQ(env.last_y[std::size_t(c)], y[last]);
       EXPECT_EQ(env.lo[std::size_t(c)], lo) << "column " << c;
       EXPECT_EQ(env.hi[std::size_t(c)], hi) << "column " << c;
     }

@@ -1,4 +1,4 @@
-// `rotavg-render`: `rotavg render` and `rotavg compare` in a process of their
+// `rotavg-render`: `rotavg render`, `compare` and `plot` in a process of their
 // own, the only one of the command line's that loads VTK, GL and OSMesa.
 // `rotavg render ARGS` execs it with its own argv (`rotavg render ARGS`), so
 // the help, messages and exit codes are those of `rotavg` with the command.
@@ -10,5 +10,6 @@ int main(int argc, char** argv) {
   rotavg::cli::describe_app(app);
   rotavg::cli::add_render_command(app);
   rotavg::cli::add_compare_command(app);
+  rotavg::cli::add_plot_command(app);
   return rotavg::cli::run_app(app, argc, argv);
 }

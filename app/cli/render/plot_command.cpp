@@ -1,0 +1,124 @@
+// `rotavg plot`: one value per sample against time or index (the paper's
+// Fig. 3, right), headless through OSMesa, as PNG, SVG, PDF or EPS.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/input_options.hpp"
+#include "cli/render/plot_spec.hpp"
+#include "cli/render/render_args.hpp"
+#include "rotavg/render/osmesa.hpp"
+#include "rotavg/render/plot.hpp"
+
+namespace rotavg::cli {
+namespace {
+
+struct PlotCommandOptions {
+  InputOptions input;
+  std::string output;
+  std::string x = "time";
+  std::string y = "angle-about:ri-rv";
+  std::string size = "1600x1000";
+  std::string title;
+};
+
+std::string basename_of(const std::string& path) {
+  if (path == "-") return "standard input";
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// The samples the plot shows as selected (one flag each; empty: all). The
+// selection options (--rows, --time, --angle-about with --positive or
+// --negative) give their mask here once they exist.
+std::vector<std::uint8_t> selected_samples(const RotationSet& /*set*/) { return {}; }
+
+std::string default_title(const std::string& path, std::size_t n,
+                          const std::vector<std::uint8_t>& selected) {
+  std::string title =
+      basename_of(path) + " (" + std::to_string(n) + (n == 1 ? " rotation" : " rotations");
+  if (!selected.empty()) {
+    std::size_t k = 0;
+    for (const auto s : selected) k += s != 0;
+    title += ", " + std::to_string(k) + " selected; excluded in grey";
+  }
+  return title + ")";
+}
+
+void run(const PlotCommandOptions& opt, bool title_given) {
+  // Everything that can be checked without the data is checked first.
+  const render_args::Figure figure = render_args::figure_format({}, opt.output);
+  const plot_spec::XKind x = plot_spec::parse_x(opt.x);
+  const plot_spec::YSpec y = plot_spec::parse_y(opt.y);
+  render::PlotOptions options;
+  std::tie(options.width, options.height) = render_args::parse_size(opt.size);
+  if (title_given) render_args::check_title(opt.title);
+  // "-": standard output, written in place like any FIFO or device.
+  const std::string output = opt.output == "-" ? std::string("/dev/stdout") : opt.output;
+  render_args::check_output(output);
+  render_args::check_not_input(output, opt.input.path);
+  render::install_osmesa_backend();
+
+  const io::ReadResult data = load_input(opt.input);
+  if (data.set.size() == 0) throw UsageError(data.path + ": no rotations");
+  render::PlotSeries series = plot_spec::plot_series(data.set, x, y);
+  series.selected = selected_samples(data.set);
+  series.title =
+      title_given ? opt.title : default_title(data.path, data.set.size(), series.selected);
+  try {
+    render::export_plot(series, figure.format, options, output);
+  } catch (const render::RenderError&) {
+    throw;  // VTK failed on valid options: an internal error, exit 1
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());  // unwritable output: exit 2
+  }
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app) {
+  auto opt = std::make_shared<PlotCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("plot", kPlotDescription);
+  add_input_options(*cmd, opt->input);
+  cmd->add_option("-o,--output", opt->output,
+                  "Output figure, png, svg, pdf or eps by its extension (png when it has none): "
+                  "a file (replaced atomically), a FIFO or a character device, or - for "
+                  "standard output")
+      ->required()
+      ->type_name("OUT");
+  cmd->add_option("--x", opt->x,
+                  "time: each sample's time in seconds (the sample index when the data has "
+                  "no times), or index")
+      ->capture_default_str()
+      ->type_name("time|index");
+  cmd->add_option("--y", opt->y,
+                  "angle: the rotation angle; angle-about:X,Y,Z: the signed angle about that "
+                  "axis (the twist of a swing-twist decomposition); angle-about:METHOD: about "
+                  "the axis of that method's average; residual:METHOD: the geodesic distance "
+                  "to that method's average; all in degrees")
+      ->capture_default_str()
+      ->type_name("angle|angle-about:AXIS|residual:METHOD");
+  cmd->add_option("--size", opt->size,
+                  "Image size WxH in pixels (points for vector formats): 16 to 8192 per side, "
+                  "at most 4096x4096 in all")
+      ->capture_default_str()
+      ->type_name("WxH");
+  auto* title = cmd->add_option(
+      "--title", opt->title, "Plot title, UTF-8 (default: the file name and count; '' for none)");
+  cmd->footer(
+      "The default, --x time --y angle-about:ri-rv, is the paper's Fig. 3 (right): the pendulum\n"
+      "angle against time. More samples than the plot has pixel columns are drawn as each\n"
+      "column's min-max range (no extreme is lost); fewer as a line with markers. Bad input\n"
+      "or options: exit 2, no file written.");
+  cmd->callback([opt, title]() {
+    try {
+      run(*opt, title->count() > 0);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  });
+}
+
+}  // namespace rotavg::cli
