@@ -1,7 +1,7 @@
 # Each test area is a folder with its own CMakeLists.txt, listed here.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-foreach(area bench bench_cli bench_gui bench_io cli conversions core fuzz generators install io
+foreach(area bench bench_cli bench_gui bench_io bench_plot cli conversions core fuzz generators install io
      markers output render validation widgets)
   add_subdirectory(${area})
 endforeach()

@@ -38,7 +38,7 @@ gtest_discover_tests(rotavg_render_tests DISCOVERY_TIMEOUT 60
 # render --reference and compare (with tests/cli's runner).
 if(TARGET rotavg)
   add_executable(rotavg_render_cli_tests render_cli_test.cpp render_help_test.cpp
-      render_reproducible_test.cpp svg_check.cpp reference_cli_test.cpp
+      render_reproducible_test.cpp svg_check.cpp reference_cli_test.cpp plot_cli_test.cpp
       ${PROJECT_SOURCE_DIR}/tests/cli/run_rotavg.cpp)
   target_link_libraries(rotavg_render_cli_tests PRIVATE rotavg::render GTest::gtest GTest::gtest_main
       EXPAT::EXPAT)
