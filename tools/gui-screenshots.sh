@@ -1,5 +1,5 @@
 #!/bin/sh
-# Screenshots of rotavg-gui in its main states and the headless pendulum figure,
+# Screenshots of rotavg-gui in its main states, the headless pendulum figure and plot,
 # for the README (docs/screenshots/) and for review:
 #   tools/gui-screenshots.sh [BUILD_DIR] [OUT_DIR]
 # Runs under a private Xvfb (2600x1500x24) when there is no display. Each
@@ -25,6 +25,8 @@ run() {
 export QT_XCB_GL_INTEGRATION=xcb_glx
 # The headless figure (OSMesa, no display needed), as the README shows it.
 "$build/app/rotavg" render "$data/pendulum.csv" -o "$out/figure-pendulum.png" --size 1200x900
+# The paper's Fig. 3 (right): the pendulum angle about the ri-rv axis, whole capture.
+"$build/app/rotavg" plot "$data/pendulum-markers.c3d" -o "$out/plot-pendulum.png" --size 1200x750
 run "$gui" "$data/pendulum.csv" --size 1500x950 --timing --screenshot "$out/gui-pendulum.png"
 run "$gui" "$data/case3.csv" --size 1500x950 --select 2 --screenshot "$out/gui-case3-selected.png"
 run "$gui" "$data/case1.csv" --size 1500x950 --view +z --screenshot "$out/gui-case1-top.png"
@@ -38,4 +40,4 @@ if [ -x "$tests" ]; then
   ROTAVG_SCREENSHOT_DIR=$out run "$tests" \
     --gtest_filter='Window.MalformedFile*:Window.MillionRows*' >/dev/null
 fi
-echo "gui-screenshots: wrote $out/figure-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,pendulum-2560x1440,error,loading}.png"
+echo "gui-screenshots: wrote $out/figure-pendulum.png, $out/plot-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,pendulum-2560x1440,error,loading}.png"

@@ -29,11 +29,12 @@ void style_text(vtkTextProperty* p, int size, bool bold) {
 }
 
 void style_axis(vtkAxis* axis, const std::string& title, Range range, const PlotLayout& l,
-                bool horizontal) {
+                bool horizontal, bool whole) {
   axis->SetTitle(title);
   axis->SetBehavior(vtkAxis::FIXED);
   axis->SetRange(range.min, range.max);
-  const Ticks ticks = round_ticks(range, horizontal ? l.width : l.height, l.tick_font, horizontal);
+  const Ticks ticks =
+      round_ticks(range, horizontal ? l.width : l.height, l.tick_font, horizontal, whole);
   vtkNew<vtkDoubleArray> at;
   vtkNew<vtkStringArray> labels;
   for (std::size_t i = 0; i < ticks.at.size(); ++i) {
@@ -96,8 +97,9 @@ void PlotChart::set_series(const PlotSeries& s, int width, int height, TextEncod
   chart_->SetSize(vtkRectf(float(l.left), float(l.bottom), float(l.width), float(l.height)));
   chart_->SetTitle(encode_text(s.title, encoding));
   style_text(chart_->GetTitleProperties(), l.title_font, true);
-  style_axis(chart_->GetAxis(vtkAxis::BOTTOM), encode_text(s.x_label, encoding), x, l, true);
-  style_axis(chart_->GetAxis(vtkAxis::LEFT), encode_text(s.y_label, encoding), y, l, false);
+  style_axis(chart_->GetAxis(vtkAxis::BOTTOM), encode_text(s.x_label, encoding), x, l, true,
+             s.x_whole);
+  style_axis(chart_->GetAxis(vtkAxis::LEFT), encode_text(s.y_label, encoding), y, l, false, false);
   set_series_plots(chart_, s, l, x, y);
 }
 

@@ -13,7 +13,7 @@ PlotLayout plot_layout(int width, int height, bool has_title) {
   l.label_font = px(15);
   l.title_font = px(17);
   // Room for tick labels such as "-0.75" and the rotated axis title.
-  const int left = px(78), right = px(24);
+  const int left = px(78), right = px(30);
   const int bottom = px(58), top = has_title ? px(44) : px(18);
   l.left = std::min(left, width / 3);
   l.bottom = std::min(bottom, height / 3);

@@ -29,12 +29,13 @@ Ticks ticks_with_step(Range r, double step, int decimals) {
 
 }  // namespace
 
-Ticks round_ticks(Range r, double length_px, double font_px, bool side_by_side) {
+Ticks round_ticks(Range r, double length_px, double font_px, bool side_by_side, bool whole) {
   const double width = r.max - r.min;
   if (!(width > 0) || !std::isfinite(width)) return {};
   // From a step of about a hundredth of the range upwards, the first whose
   // labels fit.
   int exponent = int(std::floor(std::log10(width / 100)));
+  if (whole) exponent = std::max(exponent, 0);
   for (int tries = 0; tries < 12; ++tries, ++exponent) {
     const double power = std::pow(10.0, exponent);
     for (const double m : {1.0, 2.0, 5.0}) {

@@ -17,7 +17,7 @@ struct Ticks {
 
 // Ticks in `r` on an axis `length_px` long whose labels, in a font of
 // `font_px`, are side by side (a horizontal axis: each needs its width) or
-// stacked (a vertical one: each needs its height).
-Ticks round_ticks(Range r, double length_px, double font_px, bool side_by_side);
+// stacked (a vertical one: each needs its height). `whole`: steps of 1 or more.
+Ticks round_ticks(Range r, double length_px, double font_px, bool side_by_side, bool whole = false);
 
 }  // namespace rotavg::render::detail

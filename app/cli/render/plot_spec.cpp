@@ -101,6 +101,7 @@ render::PlotSeries plot_series(const RotationSet& set, XKind x, const YSpec& spe
   s.x.resize(n);
   for (std::size_t i = 0; i < n; ++i) s.x[i] = times ? set.time(i) : double(i);
   s.x_label = times ? "time (s)" : "sample index";
+  s.x_whole = !times;
   s.y.resize(n);
   switch (spec.kind) {
     case YSpec::Kind::angle:

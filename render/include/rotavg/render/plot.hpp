@@ -21,6 +21,7 @@ struct PlotSeries {
   std::vector<double> x, y;             // one pair per sample; non-finite pairs are not drawn
   std::vector<std::uint8_t> selected;   // empty: all selected; else one flag per sample
   std::string x_label, y_label, title;  // UTF-8
+  bool x_whole = false;                 // x counts (a sample index): no ticks between whole values
 };
 
 struct PlotOptions {
