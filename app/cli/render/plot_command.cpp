@@ -24,27 +24,20 @@ struct PlotCommandOptions {
   std::string title;
 };
 
-std::string basename_of(const std::string& path) {
-  if (path == "-") return "standard input";
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 // The samples the plot shows as selected (one flag each; empty: all). The
 // selection options (--rows, --time, --angle-about with --positive or
 // --negative) give their mask here once they exist.
 std::vector<std::uint8_t> selected_samples(const RotationSet& /*set*/) { return {}; }
 
-std::string default_title(const std::string& path, std::size_t n,
-                          const std::vector<std::uint8_t>& selected) {
-  std::string title =
-      basename_of(path) + " (" + std::to_string(n) + (n == 1 ? " rotation" : " rotations");
-  if (!selected.empty()) {
-    std::size_t k = 0;
-    for (const auto s : selected) k += s != 0;
-    title += ", " + std::to_string(k) + " selected; excluded in grey";
-  }
-  return title + ")";
+// The file and count, and how many are selected when not all are.
+std::string plot_title(const std::string& path, std::size_t n,
+                       const std::vector<std::uint8_t>& selected) {
+  std::string title = render_args::default_title(path, n);
+  if (selected.empty()) return title;
+  std::size_t k = 0;
+  for (const auto s : selected) k += s != 0;
+  title.pop_back();  // the ")"
+  return title + ", " + std::to_string(k) + " selected; excluded in grey)";
 }
 
 void run(const PlotCommandOptions& opt, bool title_given) {
@@ -65,8 +58,7 @@ void run(const PlotCommandOptions& opt, bool title_given) {
   if (data.set.size() == 0) throw UsageError(data.path + ": no rotations");
   render::PlotSeries series = plot_spec::plot_series(data.set, x, y);
   series.selected = selected_samples(data.set);
-  series.title =
-      title_given ? opt.title : default_title(data.path, data.set.size(), series.selected);
+  series.title = title_given ? opt.title : plot_title(data.path, data.set.size(), series.selected);
   try {
     render::export_plot(series, figure.format, options, output);
   } catch (const render::RenderError&) {

@@ -167,4 +167,12 @@ std::string check_title(const std::string& title) {
   return title;
 }
 
+std::string default_title(const std::string& path, std::size_t count) {
+  const auto slash = path.find_last_of('/');
+  const std::string name = path == "-"                  ? std::string("standard input")
+                           : slash == std::string::npos ? path
+                                                        : path.substr(slash + 1);
+  return name + " (" + std::to_string(count) + (count == 1 ? " rotation)" : " rotations)");
+}
+
 }  // namespace rotavg::cli::render_args

@@ -2,6 +2,7 @@
 // std::invalid_argument with a message naming the option.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,6 +49,10 @@ void check_not_input(const std::string& output, const std::string& input);
 // and neither of them the reference.
 void check_reference_output(const std::string& output, render::FigureFormat format,
                             const std::string& reference);
+
+// The default title of a figure of FILE's `count` rotations: "pendulum.csv
+// (2093 rotations)", "standard input (1 rotation)".
+std::string default_title(const std::string& path, std::size_t count);
 
 // The --title text, unless it is not UTF-8 or holds a control character.
 std::string check_title(const std::string& title);

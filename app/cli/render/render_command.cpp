@@ -48,12 +48,6 @@ struct RenderOptions {
   render::CompareOptions compare;
 };
 
-std::string basename_of(const std::string& path) {
-  if (path == "-") return "standard input";
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 // parse() with its std::invalid_argument prefixed by the option and value.
 template <typename F>
 auto named(const char* option, const std::string& value, F&& parse) {
@@ -145,9 +139,7 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   const io::ReadResult data = load_input(input);
   const std::size_t n = data.set.size();
   if (n == 0) throw UsageError(data.path + ": no rotations");
-  scene_options.title = title_given ? opt.title
-                                    : basename_of(data.path) + " (" + std::to_string(n) +
-                                          (n == 1 ? " rotation)" : " rotations)");
+  scene_options.title = title_given ? opt.title : render_args::default_title(data.path, n);
   scene.set_options(scene_options);
 
   std::vector<std::string> ids = scene_options.methods;
