@@ -109,10 +109,12 @@ TEST(PlotEnvelope, LeavesOutNonFiniteAndOutOfRangeSamples) {
   EXPECT_EQ(e.selected.hi[1], 3);
 }
 
-// Snapshots, at the reference size of a figure (800 x 500) as a reader sees it.
+// Snapshots, at the reference size of a figure (800 x 500) and at twice it,
+// where fonts and lines grow with the figure.
 struct PlotCase {
   std::string name;
   PlotSeries (*series)();
+  int width = 800, height = 500;
 };
 const std::vector<PlotCase>& plot_cases() {
   static const std::vector<PlotCase> cases{
@@ -120,6 +122,8 @@ const std::vector<PlotCase>& plot_cases() {
       {"plot-pendulum-positive", [] { return testing::pendulum_series(true); }},
       {"plot-million-envelope", [] { return testing::large_series(1000000, true); }},
       {"plot-small-markers", [] { return testing::small_series(); }},
+      {"plot-pendulum-positive-1600x1000", [] { return testing::pendulum_series(true); }, 1600,
+       1000},
   };
   return cases;
 }
@@ -130,8 +134,8 @@ TEST_P(PlotSnapshot, MatchesBaseline) {
   const auto& c = *std::find_if(plot_cases().begin(), plot_cases().end(),
                                 [&](const PlotCase& p) { return p.name == GetParam(); });
   PlotOptions o;
-  o.width = 800;
-  o.height = 500;
+  o.width = c.width;
+  o.height = c.height;
   const Image image = render_plot(c.series(), o);
   EXPECT_TRUE(
       testing::matches_baseline(c.name, image, ROTAVG_BASELINE_DIR, ROTAVG_SNAPSHOT_OUTPUT_DIR));
