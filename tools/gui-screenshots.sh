@@ -1,5 +1,5 @@
 #!/bin/sh
-# Screenshots of rotavg-gui in its main states and the headless pendulum figure,
+# Screenshots of rotavg-gui in its main states, the headless pendulum figure and plot,
 # for the README (docs/screenshots/) and for review:
 #   tools/gui-screenshots.sh [BUILD_DIR] [OUT_DIR]
 # Runs under a private Xvfb (2600x1500x24) when there is no display. Each
@@ -28,6 +28,8 @@ export QT_XCB_GL_INTEGRATION=xcb_glx
 # Test case 2's 95% confidence regions, seen close to the averages.
 "$build/app/rotavg" render "$data/case2.csv" -o "$out/figure-case2-confidence.png" --size 1200x900 \
   --confidence 0.95 --methods eu-svd,ri-rv,ri-l1,rva --camera 0.75,0.55,0.75,0.37,0.37,0.37,0,0,1
+# The paper's Fig. 3 (right): the pendulum angle about the ri-rv axis, whole capture.
+"$build/app/rotavg" plot "$data/pendulum-markers.c3d" -o "$out/plot-pendulum.png" --size 1200x750
 run "$gui" "$data/pendulum.csv" --size 1500x950 --timing --screenshot "$out/gui-pendulum.png"
 run "$gui" "$data/case3.csv" --size 1500x950 --select 2 --screenshot "$out/gui-case3-selected.png"
 run "$gui" "$data/case1.csv" --size 1500x950 --view +z --screenshot "$out/gui-case1-top.png"
@@ -41,4 +43,4 @@ if [ -x "$tests" ]; then
   ROTAVG_SCREENSHOT_DIR=$out run "$tests" \
     --gtest_filter='Window.MalformedFile*:Window.MillionRows*' >/dev/null
 fi
-echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence}.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,pendulum-2560x1440,error,loading}.png"
+echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence}.png, $out/plot-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,pendulum-2560x1440,error,loading}.png"

@@ -21,7 +21,8 @@ add_executable(rotavg_render_tests
     headless_main.cpp snapshot_cases.cpp snapshot_check.cpp
     image_compare_test.cpp scene_test.cpp snapshot_test.cpp export_test.cpp
     box_axes_test.cpp vector_fixups_test.cpp figure_keys_test.cpp scene_parts_test.cpp svg_check.cpp
-    vtk_errors_test.cpp display_options_test.cpp figure_clarity_test.cpp)
+    vtk_errors_test.cpp display_options_test.cpp figure_clarity_test.cpp
+    plot_test.cpp plot_cases.cpp)
 target_link_libraries(rotavg_render_tests PRIVATE rotavg::render_osmesa rotavg::render GTest::gtest
     EXPAT::EXPAT)
 # The render library's internals under test (box axes, keys, scene parts, vector repairs).
@@ -37,7 +38,7 @@ gtest_discover_tests(rotavg_render_tests DISCOVERY_TIMEOUT 60
 # render --reference and compare (with tests/cli's runner).
 if(TARGET rotavg)
   add_executable(rotavg_render_cli_tests render_cli_test.cpp render_help_test.cpp
-      render_reproducible_test.cpp svg_check.cpp reference_cli_test.cpp
+      render_reproducible_test.cpp svg_check.cpp reference_cli_test.cpp plot_cli_test.cpp
       ${PROJECT_SOURCE_DIR}/tests/cli/run_rotavg.cpp)
   target_link_libraries(rotavg_render_cli_tests PRIVATE rotavg::render GTest::gtest GTest::gtest_main
       EXPAT::EXPAT)

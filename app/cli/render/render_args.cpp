@@ -167,4 +167,14 @@ std::string check_title(const std::string& title) {
   return title;
 }
 
+std::string default_title(const std::string& path, std::size_t count, std::size_t total) {
+  const auto slash = path.find_last_of('/');
+  const std::string name = path == "-"                  ? std::string("standard input")
+                           : slash == std::string::npos ? path
+                                                        : path.substr(slash + 1);
+  const std::string shown = count == total ? std::to_string(count)
+                                           : std::to_string(count) + " of " + std::to_string(total);
+  return name + " (" + shown + (total == 1 ? " rotation)" : " rotations)");
+}
+
 }  // namespace rotavg::cli::render_args

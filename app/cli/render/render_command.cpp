@@ -53,12 +53,6 @@ struct RenderOptions {
   render::CompareOptions compare;
 };
 
-std::string basename_of(const std::string& path) {
-  if (path == "-") return "standard input";
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 // parse() with its std::invalid_argument prefixed by the option and value.
 template <typename F>
 auto named(const char* option, const std::string& value, F&& parse) {
@@ -155,11 +149,8 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   std::optional<SelectionResult> chosen;
   if (selection_text(opt.selection) != "all") chosen = apply_selection(opt.selection, data.set);
   const RotationSet& set = chosen ? chosen->subset : data.set;
-  const std::string count =
-      chosen ? std::to_string(set.size()) + " of " + std::to_string(n) : std::to_string(n);
   scene_options.title =
-      title_given ? opt.title
-                  : basename_of(data.path) + " (" + count + (n == 1 ? " rotation)" : " rotations)");
+      title_given ? opt.title : render_args::default_title(data.path, set.size(), n);
   scene.set_options(scene_options);
 
   std::vector<std::string> ids = scene_options.methods;
