@@ -22,7 +22,8 @@ add_library(rotavg_core STATIC
     src/methods/damped_newton.cpp src/methods/euclidean.cpp src/methods/geodesic_median.cpp
     src/methods/kernel_choice.cpp
     src/methods/median_exact.cpp src/methods/moments.cpp src/methods/riemannian_common.cpp
-    src/methods/riemannian_log.cpp src/methods/riemannian_rotvec.cpp src/methods/rotvec_sum.cpp
+    src/methods/riemannian_log.cpp src/methods/riemannian_rotvec.cpp src/methods/robust_mean.cpp
+    src/methods/robust_scale.cpp src/methods/rotvec_sum.cpp
     src/methods/shared_work.cpp src/methods/spread.cpp)
 add_library(rotavg::core ALIAS rotavg_core)
 target_include_directories(rotavg_core

@@ -8,3 +8,10 @@ add_test(NAME coverage_reduced
                  --bootstrap-ns 100 --spreads 1,10 --noises iso,aniso --check 88 99
                  --check-bootstrap 78 100)
 set_tests_properties(coverage_reduced PROPERTIES LABELS core)
+# Robustness to outliers (issue 11): the program prints the README's "Robust means"
+# tables; the run at 50% and 80% outliers asserts the goals of ri-trim.
+add_executable(robustness robustness.cpp)
+target_link_libraries(robustness PRIVATE rotavg::core OpenMP::OpenMP_CXX)
+target_include_directories(robustness PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+add_test(NAME robustness_goals COMMAND robustness --trials 200 --fractions 50,80 --check ri-trim)
+set_tests_properties(robustness_goals PROPERTIES LABELS core)

@@ -62,6 +62,11 @@ const std::vector<MethodEntry>& method_table() {
         "Minimiser of the sum of rotation angles (not squared) by Weiszfeld iteration; robust "
         "to outliers."},
        &ri_l1},
+      {{"ri-trim", "Robust geodesic mean, trimmed at an estimated scale", "Lee & Civera 2023",
+        "Geodesic mean of the inliers: the sample with the tightest 10% core starts, residuals "
+        "beyond 4.03 sigma (sigma estimated) are rejected. Trust it with up to 90% outliers "
+        "spread away from a Gaussian core; use ri-rv when there are none."},
+       &ri_trim},
   };
   return table;
 }

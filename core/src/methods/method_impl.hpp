@@ -59,6 +59,8 @@ class SharedWork {
 RawResult ri_m(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
 RawResult ri_rv(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
 RawResult ri_l1(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
+// The robust trimmed geodesic mean (robust_mean.cpp); it runs ri_rv on its inliers.
+RawResult ri_trim(const RotationSet& set, const SolverOptions& options, SharedWork& work);
 
 // A row of the one method table (catalog.cpp): what the method is, and how to run it.
 struct MethodEntry {

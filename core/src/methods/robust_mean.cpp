@@ -1,0 +1,176 @@
+// ri-trim: a robust geodesic mean in the manner of TLUD (Lee & Civera, "Robust
+// Single Rotation Averaging Revisited", 2023): every sample is a candidate start and
+// the one with the tightest core wins; then the inliers about it and their geodesic
+// L2 mean, alternated until the inlier set repeats. Where TLUD takes a fixed
+// threshold, this one estimates the inlier scale sigma (robust_scale.hpp) and
+// rejects residuals beyond kInlierCut * sigma (the 99.9% point of sigma * chi_3).
+#include <omp.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+
+#include "methods/riemannian_common.hpp"
+#include "methods/robust_scale.hpp"
+#include "rotavg/core/angles.hpp"
+
+namespace rotavg::detail {
+namespace {
+
+constexpr std::size_t kMaxCandidates = 1024;  // starts scored
+constexpr std::size_t kMaxScoring = 4096;     // samples each start is scored against
+constexpr int kMaxRounds = 50;                // inlier-set updates
+
+// A key of the rotation itself (not of its index, sign or weight): subsets chosen by
+// it are the same for any sample order and quaternion signs (splitmix64 of the bits).
+std::uint64_t rotation_key(const Quat& q) {
+  const Quat c = canonical(q);
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (int k = 0; k < 4; ++k) {
+    const double v = c.coeffs()[k] + 0.0;  // -0 and +0 alike
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    h ^= bits + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h ^= h >> 30, h *= 0xBF58476D1CE4E5B9ull, h ^= h >> 27, h *= 0x94D049BB133111EBull,
+        h ^= h >> 31;
+  }
+  return h;
+}
+
+// Indices of the samples of positive weight, at most `limit` of them: those of the
+// smallest keys, in index order.
+std::vector<std::size_t> subset(const RotationSet& set, std::size_t limit) {
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed;
+  for (std::size_t i = 0; i < set.size(); ++i)
+    if (set.weight(i) > 0) keyed.emplace_back(0, i);
+  if (keyed.size() > limit) {
+    for (auto& [key, i] : keyed) key = rotation_key(set.rotations[i]);
+    std::nth_element(keyed.begin(), keyed.begin() + limit, keyed.end());
+    keyed.resize(limit);
+  }
+  std::vector<std::size_t> out;
+  for (const auto& [key, i] : keyed) out.push_back(i);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The candidate with the least weighted kMinInlierFraction-quantile of its distances
+// to the scoring samples (the least-quantile criterion of Rousseeuw 1984, over the
+// samples as TLUD's starts); ties to the lexicographically least canonical quaternion.
+Quat consensus_start(const RotationSet& set, const SolverOptions& options) {
+  const std::vector<std::size_t> candidates = subset(set, kMaxCandidates);
+  const std::vector<std::size_t> scoring = subset(set, kMaxScoring);
+  std::vector<double> score(candidates.size(), 0.0);
+  const long long count = static_cast<long long>(candidates.size());
+#pragma omp parallel for schedule(dynamic, 8) if (count * scoring.size() > 100000)
+  for (long long c = 0; c < count; ++c) {
+    if (cancelled(options)) continue;
+    const Quat& q = set.rotations[candidates[c]];
+    std::vector<std::pair<double, double>> vw;
+    vw.reserve(scoring.size());
+    for (std::size_t i : scoring)
+      vw.emplace_back(geodesic_distance(q, set.rotations[i]), set.weight(i));
+    score[c] = weighted_quantile(std::move(vw), kMinInlierFraction);
+  }
+  std::size_t best = 0;
+  const auto less = [&](std::size_t a, std::size_t b) {
+    if (score[a] != score[b]) return score[a] < score[b];
+    const Quat qa = canonical(set.rotations[candidates[a]]);
+    const Quat qb = canonical(set.rotations[candidates[b]]);
+    return std::lexicographical_compare(qa.coeffs().data(), qa.coeffs().data() + 4,
+                                        qb.coeffs().data(), qb.coeffs().data() + 4);
+  };
+  for (std::size_t c = 1; c < candidates.size(); ++c)
+    if (less(c, best)) best = c;
+  return set.rotations[candidates[best]];
+}
+
+std::vector<double> weights_of(const RotationSet& set) {
+  std::vector<double> w(set.size());
+  for (std::size_t i = 0; i < set.size(); ++i) w[i] = set.weight(i);
+  return w;
+}
+
+RotationSet select(const RotationSet& set, const std::vector<char>& in) {
+  RotationSet out;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (!in[i]) continue;
+    out.rotations.push_back(set.rotations[i]);
+    out.weights.push_back(set.weight(i));
+  }
+  return out;
+}
+
+std::string percent(double part, double whole) {
+  std::ostringstream s;
+  s.precision(3);
+  s << 100 * part / whole << "%";
+  return s.str();
+}
+
+}  // namespace
+
+RawResult ri_trim(const RotationSet& set, const SolverOptions& options, SharedWork&) {
+  const std::vector<double> weight = weights_of(set);
+  Quat mean = consensus_start(set, options);
+  if (cancelled(options)) return {Status::failed, "cancelled", {}, Quat::Identity(), 0};
+  std::vector<double> residual = residual_angles(set, mean);
+  double sigma = initial_scale(residual, weight);
+  std::vector<char> in(set.size(), 0), previous;
+  RawResult inner;
+  double cut = 0;
+  int rounds = 0;
+  for (; rounds <= kMaxRounds; ++rounds) {
+    if (cancelled(options)) return {Status::failed, "cancelled", {}, Quat::Identity(), rounds};
+    cut = std::min(kInlierCut * std::max(sigma, kScaleFloor), kPi);
+    for (std::size_t i = 0; i < set.size(); ++i) in[i] = weight[i] > 0 && residual[i] <= cut;
+    if (in == previous) break;  // the mean below is that of this inlier set
+    if (rounds == kMaxRounds) break;
+    const RotationSet inliers = select(set, in);
+    SharedWork work(inliers);
+    inner = ri_rv(inliers, options, work);  // the geodesic L2 mean of the inliers (Eq. 14)
+    if (inner.status == Status::failed) {
+      inner.message = "the mean of the inliers failed: " + inner.message;
+      return inner;
+    }
+    mean = inner.rotation;
+    residual = residual_angles(set, mean);
+    sigma = inlier_scale(residual, weight, cut);
+    previous = in;
+  }
+  double total = 0, kept = 0;
+  std::size_t kept_count = 0, count = 0;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (!(weight[i] > 0)) continue;
+    total += weight[i], ++count;
+    if (in[i]) kept += weight[i], ++kept_count;
+  }
+  RawResult out = inner;
+  out.iterations = rounds;
+  std::ostringstream note;
+  note.precision(4);
+  note << kept_count << " of " << count << " samples (" << percent(kept, total)
+       << " of the weight) within " << to_degrees(cut) << " deg (" << kInlierCut << " sigma, sigma "
+       << to_degrees(std::max(sigma, kScaleFloor)) << " deg)";
+  if (in != previous) {
+    out.status = Status::not_converged;
+    out.message = "the inlier set did not settle in " + std::to_string(kMaxRounds) +
+                  " rounds; last: " + note.str();
+    return out;
+  }
+  if (out.status == Status::ok) {
+    out.message = note.str() + (inner.message.empty() ? "" : "; their mean: " + inner.message);
+  } else {
+    out.message = "the mean of the inliers: " + inner.message + "; " + note.str();
+  }
+  if (kept < 0.5 * total) {
+    out.warnings.insert(out.warnings.begin(),
+                        "more than half the weight (" + percent(total - kept, total) +
+                            ") is rejected as outliers: the robust mean rests on a minority of "
+                            "the samples");
+  }
+  return out;
+}
+
+}  // namespace rotavg::detail

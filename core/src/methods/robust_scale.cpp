@@ -1,0 +1,91 @@
+#include "methods/robust_scale.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "rotavg/core/angles.hpp"
+
+namespace rotavg::detail {
+namespace {
+
+constexpr double kCoincident = 1e-15;  // radians: a residual that is rounding only
+
+// The median of chi_3: sqrt of the median of chi^2_3, 2.365974 (A&S 26.4.4 inverted).
+constexpr double kChi3Median = 1.5381722;
+
+// sqrt(chi^2_3 quantile(0.999)) = sqrt(16.266236).
+double inlier_cut() {
+  double lo = 0, hi = 100;  // bisection of the cdf, as quantiles.cpp does
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (chi_square3_cdf(mid) < 0.999 ? lo : hi) = mid;
+  }
+  return std::sqrt(0.5 * (lo + hi));
+}
+
+}  // namespace
+
+const double kInlierCut = inlier_cut();
+
+double chi_square3_cdf(double x) {
+  if (!(x > 0)) return 0;
+  return std::erf(std::sqrt(x / 2)) - std::sqrt(2 * x / kPi) * std::exp(-x / 2);
+}
+
+double chi_square5_cdf(double x) {
+  if (!(x > 0)) return 0;
+  // P(chi^2_5 <= x) = P(chi^2_3 <= x) - (x/2)^(3/2) e^(-x/2) / Gamma(5/2), Gamma(5/2) = 3
+  // sqrt(pi)/4.
+  return chi_square3_cdf(x) - std::pow(x / 2, 1.5) * std::exp(-x / 2) * 4 / (3 * std::sqrt(kPi));
+}
+
+double weighted_quantile(std::vector<std::pair<double, double>> vw, double p) {
+  if (vw.empty()) return 0;
+  std::sort(vw.begin(), vw.end());
+  double total = 0;
+  for (const auto& [v, w] : vw) total += w;
+  double acc = 0;
+  for (const auto& [v, w] : vw) {
+    acc += w;
+    if (acc >= p * total) return v;
+  }
+  return vw.back().first;
+}
+
+double initial_scale(const std::vector<double>& residual, const std::vector<double>& weight) {
+  std::vector<std::pair<double, double>> vw;
+  vw.reserve(residual.size());
+  for (std::size_t i = 0; i < residual.size(); ++i)
+    if (weight[i] > 0 && residual[i] >= kCoincident) vw.emplace_back(residual[i], weight[i]);
+  return weighted_quantile(std::move(vw), kMinInlierFraction) / kChi3Median;
+}
+
+double inlier_scale(const std::vector<double>& residual, const std::vector<double>& weight,
+                    double cut) {
+  double sum_w = 0, sum_sq = 0;
+  for (std::size_t i = 0; i < residual.size(); ++i) {
+    if (!(weight[i] > 0) || residual[i] > cut) continue;
+    sum_w += weight[i];
+    sum_sq += weight[i] * residual[i] * residual[i];
+  }
+  if (!(sum_w > 0)) return 0;
+  const double c2 = kInlierCut * kInlierCut;
+  const double truncation = chi_square5_cdf(c2) / chi_square3_cdf(c2);
+  return std::sqrt(sum_sq / (3 * sum_w * truncation));
+}
+
+double robust_scale(const std::vector<double>& residual, const std::vector<double>& weight) {
+  double sigma = initial_scale(residual, weight);
+  std::vector<char> in(residual.size(), 0), previous;
+  for (int round = 0; round < 100; ++round) {
+    const double cut = std::min(kInlierCut * std::max(sigma, kScaleFloor), kPi);
+    for (std::size_t i = 0; i < residual.size(); ++i) in[i] = weight[i] > 0 && residual[i] <= cut;
+    if (in == previous) break;
+    sigma = inlier_scale(residual, weight, cut);
+    previous = in;
+  }
+  return std::max(sigma, kScaleFloor);
+}
+
+}  // namespace rotavg::detail
