@@ -265,7 +265,7 @@ TEST(Cancel, IterativeMethodsStopAndSaySo) {
   options.cancel = &stop;
   std::mt19937_64 rng(43);
   const RotationSet set = test::clustered(rng, test::random_rotation(rng), 100, 0.3);
-  for (const char* id : {"ri-m", "ri-rv", "ri-l1"}) {
+  for (const char* id : {"ri-m", "ri-rv", "ri-l1", "ri-trim"}) {
     const MethodResult r = average(id, set, options);
     EXPECT_EQ(r.status, Status::failed) << id;
     EXPECT_EQ(r.message, "cancelled") << id;

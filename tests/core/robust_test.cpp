@@ -1,0 +1,137 @@
+// ri-trim and the outlier flags (issue 11): the robust mean resists outliers and
+// says when most of the weight is rejected; the flags hold their level on clean
+// data and find planted outliers.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "rotavg/core/angles.hpp"
+#include "rotavg/core/methods.hpp"
+#include "rotavg/core/outliers.hpp"
+#include "tangent_noise.hpp"
+
+namespace rotavg {
+namespace {
+
+constexpr double kNoise = 5 * kPi / 180;  // inlier sigma per axis
+
+// `inliers` samples truth * exp(N(0, kNoise^2 I)), then `outliers` at angles in
+// [min_deg, 180] deg from the truth about random axes.
+RotationSet planted(test::NoiseSource& src, const Quat& truth, int inliers, int outliers,
+                    double min_deg) {
+  RotationSet set = test::tangent_noise(src, truth, inliers, kNoise * Mat3::Identity());
+  for (int i = 0; i < outliers; ++i) {
+    const double angle = to_radians(min_deg + (180 - min_deg) * src.uniform());
+    set.rotations.push_back(truth * quat_from_rotvec(angle * src.normal3().normalized()));
+  }
+  return set;
+}
+
+TEST(RobustMean, HasItsCatalogEntry) {
+  const MethodInfo* m = find_method("ri-trim");
+  ASSERT_NE(m, nullptr);
+  EXPECT_FALSE(m->name.empty());
+  EXPECT_NE(m->equation.find("Lee & Civera"), std::string::npos);
+  EXPECT_FALSE(m->summary.empty());
+}
+
+TEST(RobustMean, ResistsHalfTheSamplesAsOutliersAndSaysSoWhenMost) {
+  test::NoiseSource src(11);
+  const Quat truth = src.rotation();
+  const MethodResult half = average("ri-trim", planted(src, truth, 50, 50, 30));
+  ASSERT_EQ(half.status, Status::ok) << half.message;
+  EXPECT_LT(to_degrees(geodesic_distance(half.rotation, truth)), 3.0);
+  EXPECT_NE(half.message.find("50 of 100 samples"), std::string::npos) << half.message;
+  const MethodResult most = average("ri-trim", planted(src, truth, 30, 70, 30));
+  ASSERT_EQ(most.status, Status::ok) << most.message;
+  EXPECT_LT(to_degrees(geodesic_distance(most.rotation, truth)), 4.0);
+  ASSERT_FALSE(most.warnings.empty());
+  EXPECT_NE(most.warnings[0].find("more than half the weight"), std::string::npos);
+}
+
+// Without outliers it is the geodesic mean (ri-rv) of all samples: the 4.03 sigma cut
+// keeps every sample of a Gaussian set of 100 (with probability 0.9).
+TEST(RobustMean, EqualsTheGeodesicMeanOnCleanData) {
+  test::NoiseSource src(12);
+  const Quat truth = src.rotation();
+  const RotationSet set = planted(src, truth, 100, 0, 30);
+  const MethodResult trim = average("ri-trim", set), rv = average("ri-rv", set);
+  EXPECT_LT(geodesic_distance(trim.rotation, rv.rotation), 1e-12) << trim.message;
+  EXPECT_TRUE(trim.warnings.empty());
+}
+
+TEST(RobustMean, ZeroWeightOutliersAreAbsentOnes) {
+  test::NoiseSource src(13);
+  const Quat truth = src.rotation();
+  RotationSet with = planted(src, truth, 40, 10, 30);
+  RotationSet without;
+  without.rotations.assign(with.rotations.begin(), with.rotations.begin() + 40);
+  with.weights.assign(50, 1.0);
+  for (int i = 40; i < 50; ++i) with.weights[i] = 0;
+  EXPECT_LT(
+      geodesic_distance(average("ri-trim", with).rotation, average("ri-trim", without).rotation),
+      1e-12);
+}
+
+TEST(OutlierFlags, HoldTheirLevelOnCleanGaussianData) {
+  double flagged = 0;
+  const int trials = 200, n = 100;
+  for (int t = 0; t < trials; ++t) {
+    test::NoiseSource src(1000 + t);
+    const RotationSet set = planted(src, src.rotation(), n, 0, 30);
+    const OutlierFlags f = flag_outliers(set, 0.01);
+    EXPECT_EQ(f.method, "ri-trim");
+    flagged += f.count;
+  }
+  const double rate = flagged / (trials * n);
+  EXPECT_LE(rate, 0.02);
+  EXPECT_GE(rate, 0.002);  // the test is not vacuous: about alpha
+  RecordProperty("clean_flag_rate", std::to_string(rate));
+  std::printf("clean data, level 0.01: %.2f%% flagged\n", 100 * rate);
+}
+
+TEST(OutlierFlags, FindPlantedOutliersBeyond30Degrees) {
+  int found = 0, planted_count = 0;
+  for (int t = 0; t < 200; ++t) {
+    test::NoiseSource src(5000 + t);
+    const int outliers = 5 + t % 40;  // 5% to 44% of the samples
+    const RotationSet set = planted(src, src.rotation(), 100 - outliers, outliers, 30);
+    const OutlierFlags f = flag_outliers(set, 0.01);
+    for (int i = 100 - outliers; i < 100; ++i) found += f.flagged[i];
+    planted_count += outliers;
+  }
+  const double rate = double(found) / planted_count;
+  EXPECT_GE(rate, 0.9);
+  std::printf("planted outliers >= 30 deg: %.2f%% flagged\n", 100 * rate);
+}
+
+TEST(OutlierFlags, ScoreIsTheResidualOverTheScale) {
+  test::NoiseSource src(14);
+  const RotationSet set = planted(src, src.rotation(), 60, 6, 40);
+  const MethodResult trim = average("ri-trim", set);
+  const OutlierFlags f = flag_outliers(set, trim.rotation, 0.05);
+  const std::vector<double> r = residual_angles(set, trim.rotation);
+  ASSERT_EQ(f.score.size(), set.size());
+  EXPECT_NEAR(f.threshold, std::sqrt(7.814727903), 1e-6);  // chi^2_3 95% point
+  EXPECT_GT(to_degrees(f.scale), 3.0);
+  EXPECT_LT(to_degrees(f.scale), 7.0);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    EXPECT_NEAR(f.score[i], r[i] / f.scale, 1e-12);
+    EXPECT_EQ(bool(f.flagged[i]), f.score[i] > f.threshold);
+    count += f.flagged[i];
+  }
+  EXPECT_EQ(count, f.count);
+  for (int i = 60; i < 66; ++i) EXPECT_TRUE(f.flagged[i]) << i;
+}
+
+TEST(OutlierFlags, BadLevelsAreErrors) {
+  test::NoiseSource src(15);
+  const RotationSet set = planted(src, src.rotation(), 10, 0, 30);
+  for (double level : {0.0, 1.0, -0.5, 2.0, std::nan("")})
+    EXPECT_THROW(flag_outliers(set, level), std::invalid_argument) << level;
+}
+
+}  // namespace
+}  // namespace rotavg
