@@ -7,8 +7,10 @@
 #include "cli/commands.hpp"
 #include "cli/confidence_output.hpp"
 #include "cli/input_options.hpp"
+#include "cli/samples_output.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/confidence.hpp"
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/results_expect.hpp"
 #include "rotavg/core/results_json.hpp"
@@ -28,6 +30,8 @@ struct AverageOptions {
   const CLI::Option* confidence_given = nullptr;
   const CLI::Option* bootstrap_given = nullptr;
   std::uint64_t seed = ConfidenceOptions{}.seed;
+  std::string samples;          // --samples OUT.csv
+  double outlier_level = 0.01;  // --outlier-level
 };
 
 // "column 'weight'" for a header name, "column 5" as the reader names a number.
@@ -149,6 +153,15 @@ void add_average_command(CLI::App& app) {
       ->capture_default_str()
       ->type_name("S")
       ->needs(bootstrap);
+  cmd->add_option("--samples", opt->samples,
+                  "Write OUT.csv: one row per sample with its label or time, its residual to "
+                  "each method (degrees), its outlier score and flag")
+      ->type_name("OUT.csv");
+  cmd->add_option("--outlier-level", opt->outlier_level,
+                  "The level of the outlier flags, in (0, 1): a sample whose residual to "
+                  "ri-trim exceeds sqrt(chi2_3 quantile(1 - A)) robust sigmas is flagged")
+      ->capture_default_str()
+      ->type_name("A");
   opt->confidence_given = confidence;
   opt->bootstrap_given = bootstrap;
   cmd->footer(method_help() +
@@ -182,6 +195,15 @@ void add_average_command(CLI::App& app) {
     conf.seed = opt->seed;
     if (want_confidence && !(conf.level > 0 && conf.level < 1))
       throw UsageError("--confidence: the level must be between 0 and 1 (exclusive), e.g. 0.95");
+    if (!(opt->outlier_level > 0 && opt->outlier_level < 1))
+      throw UsageError("--outlier-level: must be between 0 and 1 (exclusive), e.g. 0.01");
+    if (!opt->samples.empty()) {
+      try {
+        io::check_output_path(opt->samples);
+      } catch (const io::OutputError& e) {
+        throw UsageError(std::string("--samples ") + e.what());
+      }
+    }
     // Read first: a malformed expected file fails before any work.
     const ResultsRecord expected =
         opt->expect.empty() ? ResultsRecord{} : read_results_record(opt->expect);
@@ -193,14 +215,25 @@ void add_average_command(CLI::App& app) {
     if (want_confidence) add_confidence(results, input.set, conf, solver);
     const SetDispersion spread = set_dispersion(input.set, results);
     const InputSummary summary = input_summary(input);
+    std::string no_flags;
+    const std::optional<OutlierFlags> flags =
+        outlier_flags(input.set, results, opt->outlier_level, solver, no_flags);
+    if (!opt->samples.empty()) {
+      try {
+        io::write_output_file(opt->samples, samples_csv(input.set, results, flags));
+      } catch (const io::OutputError& e) {
+        throw UsageError(std::string("--samples ") + e.what());
+      }
+    }
     if (opt->json) {
+      nlohmann::json doc = results_to_json(summary, results, &spread);
+      doc["outliers"] = outliers_to_json(flags);
       // File names need not be UTF-8: replace invalid bytes rather than fail.
-      std::cout << results_to_json(summary, results, &spread)
-                       .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
-                << "\n";
+      std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
       print_table(input, results);
       print_dispersion(spread);
+      print_outliers(flags, no_flags);
       if (want_confidence) print_confidence(results, conf);
     }
     std::cout.flush();

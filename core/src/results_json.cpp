@@ -41,6 +41,15 @@ nlohmann::json confidence_to_json(const std::optional<Confidence>& c) {
           {"angle_interval_deg", {to_degrees(c->angle_low), to_degrees(c->angle_high)}}};
 }
 
+nlohmann::json outliers_to_json(const std::optional<OutlierFlags>& f) {
+  if (!f) return nullptr;
+  nlohmann::json flagged = nlohmann::json::array();
+  for (std::size_t i = 0; i < f->flagged.size(); ++i)
+    if (f->flagged[i]) flagged.push_back(i + 1);
+  return {{"method", f->method}, {"level", f->level},         {"flagged", flagged},
+          {"count", f->count},   {"threshold", f->threshold}, {"scale_deg", to_degrees(f->scale)}};
+}
+
 nlohmann::json dispersion_to_json(const std::string& about, const Dispersion& d) {
   return {{"about", about}, {"std_deg", vec_deg(d.std_dev)}, {"axes", unit_rows(d.axes)}};
 }

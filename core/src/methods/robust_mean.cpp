@@ -55,9 +55,9 @@ std::vector<std::size_t> subset(const RotationSet& set, std::size_t limit) {
   return out;
 }
 
-// The candidate with the least weighted kMinInlierFraction-quantile of its distances
-// to the scoring samples (the least-quantile criterion of Rousseeuw 1984, over the
-// samples as TLUD's starts); ties to the lexicographically least canonical quaternion.
+// The candidate with the least core_radius among the scoring samples (the
+// least-quantile criterion of Rousseeuw 1984, over the samples as TLUD's starts);
+// ties to the lexicographically least canonical quaternion.
 Quat consensus_start(const RotationSet& set, const SolverOptions& options) {
   const std::vector<std::size_t> candidates = subset(set, kMaxCandidates);
   const std::vector<std::size_t> scoring = subset(set, kMaxScoring);
@@ -67,11 +67,13 @@ Quat consensus_start(const RotationSet& set, const SolverOptions& options) {
   for (long long c = 0; c < count; ++c) {
     if (cancelled(options)) continue;
     const Quat& q = set.rotations[candidates[c]];
-    std::vector<std::pair<double, double>> vw;
-    vw.reserve(scoring.size());
-    for (std::size_t i : scoring)
-      vw.emplace_back(geodesic_distance(q, set.rotations[i]), set.weight(i));
-    score[c] = weighted_quantile(std::move(vw), kMinInlierFraction);
+    std::vector<double> d, w;
+    d.reserve(scoring.size()), w.reserve(scoring.size());
+    for (std::size_t i : scoring) {
+      d.push_back(geodesic_distance(q, set.rotations[i]));
+      w.push_back(set.weight(i));
+    }
+    score[c] = core_radius(d, w);
   }
   std::size_t best = 0;
   const auto less = [&](std::size_t a, std::size_t b) {

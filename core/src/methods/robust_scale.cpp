@@ -11,22 +11,22 @@ namespace {
 
 constexpr double kCoincident = 1e-15;  // radians: a residual that is rounding only
 
-// The median of chi_3: sqrt of the median of chi^2_3, 2.365974 (A&S 26.4.4 inverted).
-constexpr double kChi3Median = 1.5381722;
-
-// sqrt(chi^2_3 quantile(0.999)) = sqrt(16.266236).
-double inlier_cut() {
-  double lo = 0, hi = 100;  // bisection of the cdf, as quantiles.cpp does
+// sqrt(chi^2_3 quantile(p)), by bisection of the cdf as quantiles.cpp does.
+double chi3_quantile(double p) {
+  double lo = 0, hi = 100;
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (chi_square3_cdf(mid) < 0.999 ? lo : hi) = mid;
+    (chi_square3_cdf(mid) < p ? lo : hi) = mid;
   }
   return std::sqrt(0.5 * (lo + hi));
 }
 
+// The kMinInlierFraction-quantile of chi_3 (0.7644).
+const double kChi3AtFraction = chi3_quantile(kMinInlierFraction);
+
 }  // namespace
 
-const double kInlierCut = inlier_cut();
+const double kInlierCut = chi3_quantile(0.999);  // sqrt(16.266236) = 4.0331
 
 double chi_square3_cdf(double x) {
   if (!(x > 0)) return 0;
@@ -53,12 +53,16 @@ double weighted_quantile(std::vector<std::pair<double, double>> vw, double p) {
   return vw.back().first;
 }
 
-double initial_scale(const std::vector<double>& residual, const std::vector<double>& weight) {
+double core_radius(const std::vector<double>& residual, const std::vector<double>& weight) {
   std::vector<std::pair<double, double>> vw;
   vw.reserve(residual.size());
   for (std::size_t i = 0; i < residual.size(); ++i)
     if (weight[i] > 0 && residual[i] >= kCoincident) vw.emplace_back(residual[i], weight[i]);
-  return weighted_quantile(std::move(vw), kMinInlierFraction) / kChi3Median;
+  return weighted_quantile(std::move(vw), kMinInlierFraction);
+}
+
+double initial_scale(const std::vector<double>& residual, const std::vector<double>& weight) {
+  return core_radius(residual, weight) / kChi3AtFraction;
 }
 
 double inlier_scale(const std::vector<double>& residual, const std::vector<double>& weight,

@@ -18,9 +18,13 @@ constexpr double kScaleFloor = 1e-12;
 // Weighted p-quantile of `values` (the smallest v with weight(<= v) >= p * total).
 double weighted_quantile(std::vector<std::pair<double, double>> value_weight, double p);
 
-// A start for sigma from below: the kMinInlierFraction-quantile of the residuals that do
-// not coincide with the centre (< 1e-15 rad), over the median of chi_3 (Rousseeuw's least
-// quantile idea, 1984). 0 when every residual coincides.
+// The kMinInlierFraction-quantile of the residuals that do not coincide with the
+// centre (< 1e-15 rad): the radius of the centre's tightest core (the least-quantile idea
+// of Rousseeuw 1984). 0 when every residual coincides.
+double core_radius(const std::vector<double>& residual, const std::vector<double>& weight);
+// A start for sigma: core_radius over the same quantile of chi_3, as if every sample were
+// an inlier (an upper value when there are outliers, a start that does not lock onto a
+// chance sub-cluster when there are none).
 double initial_scale(const std::vector<double>& residual, const std::vector<double>& weight);
 
 // Sigma from the residuals within `cut` (radians) of the centre, corrected for the

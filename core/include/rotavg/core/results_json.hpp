@@ -9,6 +9,7 @@
 #include "rotavg/core/confidence.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/outliers.hpp"
 
 namespace rotavg {
 
@@ -33,5 +34,8 @@ nlohmann::json method_result_to_json(const MethodResult& result);
 // "covariance_deg2" [[3],[3],[3]], "semi_axes_deg" [3], "directions" (one unit vector per
 // semi-axis), "axis_cone_deg", "angle_interval_deg" [2]}.
 nlohmann::json confidence_to_json(const std::optional<Confidence>& confidence);
+// null, or {"method", "level", "flagged" (sample numbers, 1-based), "count", "threshold"
+// (on the score residual / sigma), "scale_deg" (sigma)}.
+nlohmann::json outliers_to_json(const std::optional<OutlierFlags>& flags);
 
 }  // namespace rotavg

@@ -1,0 +1,87 @@
+#include "cli/samples_output.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "rotavg/core/angles.hpp"
+
+namespace rotavg::cli {
+namespace {
+
+// A CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string number(double x) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+}  // namespace
+
+std::optional<OutlierFlags> outlier_flags(const RotationSet& set,
+                                          const std::vector<MethodResult>& results, double level,
+                                          const SolverOptions& solver, std::string& why) {
+  const MethodResult* robust = find_result(results, "ri-trim");
+  const MethodResult computed = robust ? MethodResult{} : average("ri-trim", set, solver);
+  if (!robust) robust = &computed;
+  if (robust->status == Status::failed) {
+    why = "ri-trim failed: " + robust->message;
+    return std::nullopt;
+  }
+  return flag_outliers(set, robust->rotation, level, "ri-trim");
+}
+
+std::string samples_csv(const RotationSet& set, const std::vector<MethodResult>& results,
+                        const std::optional<OutlierFlags>& flags) {
+  std::ostringstream out;
+  const bool timed = !set.times.empty();
+  out << "sample," << (timed ? "time" : "label");
+  std::vector<std::vector<double>> residuals;
+  for (const MethodResult& r : results) {
+    out << ",residual_deg_" << r.id;
+    residuals.push_back(r.status == Status::failed ? std::vector<double>{}
+                                                   : residual_angles(set, r.rotation));
+  }
+  out << ",outlier_score,outlier\n";
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    out << i + 1 << ',';
+    if (timed)
+      out << number(set.times[i]);
+    else if (i < set.labels.size())
+      out << csv_field(set.labels[i]);
+    for (const std::vector<double>& r : residuals)
+      out << ',' << (r.empty() ? std::string() : number(to_degrees(r[i])));
+    if (flags)
+      out << ',' << number(flags->score[i]) << ',' << int(flags->flagged[i]) << '\n';
+    else
+      out << ",,\n";
+  }
+  return out.str();
+}
+
+void print_outliers(const std::optional<OutlierFlags>& flags, const std::string& why) {
+  if (!flags) {
+    std::printf("\nNo outlier flags: %s\n", why.c_str());
+    return;
+  }
+  std::printf(
+      "\n%zu sample%s flagged as outlier%s (level %g: residual to %s > %.4g sigma, robust "
+      "sigma %.5g deg)",
+      flags->count, flags->count == 1 ? "" : "s", flags->count == 1 ? "" : "s", flags->level,
+      flags->method.c_str(), flags->threshold, to_degrees(flags->scale));
+  std::size_t shown = 0;
+  for (std::size_t i = 0; i < flags->flagged.size() && shown < 10; ++i) {
+    if (!flags->flagged[i]) continue;
+    std::printf("%s%zu", shown == 0 ? ": samples " : ", ", i + 1);
+    ++shown;
+  }
+  std::printf("%s\n", flags->count > shown ? ", ..." : "");
+}
+
+}  // namespace rotavg::cli
