@@ -16,7 +16,8 @@ namespace {
 
 using nlohmann::json;
 
-const std::set<std::string> kIds = {"eu-svd", "eu-pd", "ri-m", "ri-rv", "qaa", "rva", "ri-l1"};
+const std::set<std::string> kIds = {"eu-svd", "eu-pd", "ri-m",  "ri-rv",
+                                    "qaa",    "rva",   "ri-l1", "ri-trim"};
 
 // method id -> the table row's fields, for every row that starts with a method id.
 std::map<std::string, std::vector<std::string>> table_rows(const std::string& out) {

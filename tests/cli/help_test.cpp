@@ -6,7 +6,8 @@
 namespace rotavg::cli_test {
 namespace {
 
-const char* const kMethodIds[] = {"eu-svd", "eu-pd", "ri-m", "ri-rv", "qaa", "rva", "ri-l1"};
+const char* const kMethodIds[] = {"eu-svd", "eu-pd", "ri-m",  "ri-rv",
+                                  "qaa",    "rva",   "ri-l1", "ri-trim"};
 const char* const kFormats[] = {"matrix", "quat-wxyz",  "quat-xyzw",
                                 "rotvec", "axis-angle", "euler-"};
 

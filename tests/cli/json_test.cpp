@@ -130,8 +130,8 @@ TEST_P(CliJsonDataset, HasTheIssueShapeAndConsistentRotations) {
     check_method_shape(m);
     ids.insert(m.at("id").get<std::string>());
   }
-  EXPECT_EQ(ids,
-            (std::set<std::string>{"eu-svd", "eu-pd", "ri-m", "ri-rv", "qaa", "rva", "ri-l1"}));
+  EXPECT_EQ(ids, (std::set<std::string>{"eu-svd", "eu-pd", "ri-m", "ri-rv", "qaa", "rva", "ri-l1",
+                                        "ri-trim"}));
   EXPECT_EQ(doc.at("methods").size(), 7u);
 }
 

@@ -61,6 +61,21 @@ TEST(RobustMean, EqualsTheGeodesicMeanOnCleanData) {
   EXPECT_TRUE(trim.warnings.empty());
 }
 
+// A small clean set must not settle on a chance sub-cluster: the alternation restarted
+// at twice the scale keeps the larger inlier set when the mixture model prefers it.
+TEST(RobustMean, SmallCleanSetsKeepTheirSamples) {
+  int kept_all = 0;
+  const int trials = 200;
+  for (int t = 0; t < trials; ++t) {
+    test::NoiseSource src(7000 + t);
+    const RotationSet set = planted(src, src.rotation(), 10, 0, 30);
+    const MethodResult trim = average("ri-trim", set);
+    kept_all += trim.message.rfind("10 of 10 samples", 0) == 0;
+  }
+  std::printf("clean sets of 10: all kept in %d of %d\n", kept_all, trials);
+  EXPECT_GE(kept_all, trials * 90 / 100);  // 190 of 200 today
+}
+
 TEST(RobustMean, ZeroWeightOutliersAreAbsentOnes) {
   test::NoiseSource src(13);
   const Quat truth = src.rotation();

@@ -111,60 +111,100 @@ std::string percent(double part, double whole) {
   return s.str();
 }
 
+// A fixed point of the alternation: the inlier set within kInlierCut sigma of the
+// mean, the mean of those inliers and sigma from their residuals.
+struct FixedPoint {
+  RawResult inner;  // ri-rv on the inliers
+  std::vector<char> in;
+  std::vector<double> residual;  // to inner.rotation
+  double sigma = 0, cut = 0;
+  int rounds = 0;
+  bool settled = false;
+};
+
+FixedPoint settle(const RotationSet& set, const std::vector<double>& weight, const Quat& start,
+                  double sigma, const SolverOptions& options) {
+  FixedPoint f;
+  f.inner.rotation = start;
+  f.residual = residual_angles(set, start);
+  f.sigma = sigma;
+  f.in.assign(set.size(), 0);
+  std::vector<char> previous;
+  for (; f.rounds <= kMaxRounds; ++f.rounds) {
+    if (cancelled(options)) {
+      f.inner = {Status::failed, "cancelled", {}, Quat::Identity(), f.rounds};
+      return f;
+    }
+    f.cut = std::min(kInlierCut * std::max(f.sigma, kScaleFloor), kPi);
+    for (std::size_t i = 0; i < set.size(); ++i) f.in[i] = weight[i] > 0 && f.residual[i] <= f.cut;
+    f.settled = f.in == previous;  // then inner is the mean of this inlier set
+    if (f.settled || f.rounds == kMaxRounds) break;
+    const RotationSet inliers = select(set, f.in);
+    SharedWork work(inliers);
+    f.inner = ri_rv(inliers, options, work);  // the geodesic L2 mean of the inliers (Eq. 14)
+    if (f.inner.status == Status::failed) {
+      f.inner.message = "the mean of the inliers failed: " + f.inner.message;
+      return f;
+    }
+    f.residual = residual_angles(set, f.inner.rotation);
+    f.sigma = inlier_scale(f.residual, weight, f.cut);
+    previous = f.in;
+  }
+  return f;
+}
+
+// From a fixed point, the alternation restarted at twice its sigma: a small clean set
+// can settle on a chance sub-cluster. The larger fixed point is kept when the
+// Gaussian-core-plus-uniform model explains the samples better (robust_scale.hpp).
+FixedPoint grown(const RotationSet& set, const std::vector<double>& weight, FixedPoint f,
+                 const SolverOptions& options) {
+  for (int attempt = 0; attempt < 8 && f.settled && f.cut < kPi; ++attempt) {
+    FixedPoint g = settle(set, weight, f.inner.rotation, 2 * f.sigma, options);
+    if (g.inner.status == Status::failed) return g;
+    g.rounds += f.rounds;
+    if (!g.settled || g.in == f.in ||
+        !(mixture_log_likelihood(g.residual, weight, g.in, g.sigma) >
+          mixture_log_likelihood(f.residual, weight, f.in, f.sigma)))
+      break;
+    f = std::move(g);
+  }
+  return f;
+}
+
 }  // namespace
 
 RawResult ri_trim(const RotationSet& set, const SolverOptions& options, SharedWork&) {
   const std::vector<double> weight = weights_of(set);
-  Quat mean = consensus_start(set, options);
+  const Quat start = consensus_start(set, options);
   if (cancelled(options)) return {Status::failed, "cancelled", {}, Quat::Identity(), 0};
-  std::vector<double> residual = residual_angles(set, mean);
-  double sigma = initial_scale(residual, weight);
-  std::vector<char> in(set.size(), 0), previous;
-  RawResult inner;
-  double cut = 0;
-  int rounds = 0;
-  for (; rounds <= kMaxRounds; ++rounds) {
-    if (cancelled(options)) return {Status::failed, "cancelled", {}, Quat::Identity(), rounds};
-    cut = std::min(kInlierCut * std::max(sigma, kScaleFloor), kPi);
-    for (std::size_t i = 0; i < set.size(); ++i) in[i] = weight[i] > 0 && residual[i] <= cut;
-    if (in == previous) break;  // the mean below is that of this inlier set
-    if (rounds == kMaxRounds) break;
-    const RotationSet inliers = select(set, in);
-    SharedWork work(inliers);
-    inner = ri_rv(inliers, options, work);  // the geodesic L2 mean of the inliers (Eq. 14)
-    if (inner.status == Status::failed) {
-      inner.message = "the mean of the inliers failed: " + inner.message;
-      return inner;
-    }
-    mean = inner.rotation;
-    residual = residual_angles(set, mean);
-    sigma = inlier_scale(residual, weight, cut);
-    previous = in;
-  }
+  FixedPoint f =
+      settle(set, weight, start, initial_scale(residual_angles(set, start), weight), options);
+  if (f.inner.status != Status::failed) f = grown(set, weight, std::move(f), options);
+  if (f.inner.status == Status::failed) return f.inner;
   double total = 0, kept = 0;
   std::size_t kept_count = 0, count = 0;
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (!(weight[i] > 0)) continue;
     total += weight[i], ++count;
-    if (in[i]) kept += weight[i], ++kept_count;
+    if (f.in[i]) kept += weight[i], ++kept_count;
   }
-  RawResult out = inner;
-  out.iterations = rounds;
+  RawResult out = f.inner;
+  out.iterations = f.rounds;
   std::ostringstream note;
   note.precision(4);
   note << kept_count << " of " << count << " samples (" << percent(kept, total)
-       << " of the weight) within " << to_degrees(cut) << " deg (" << kInlierCut << " sigma, sigma "
-       << to_degrees(std::max(sigma, kScaleFloor)) << " deg)";
-  if (in != previous) {
+       << " of the weight) within " << to_degrees(f.cut) << " deg (" << kInlierCut
+       << " sigma, sigma " << to_degrees(std::max(f.sigma, kScaleFloor)) << " deg)";
+  if (!f.settled) {
     out.status = Status::not_converged;
     out.message = "the inlier set did not settle in " + std::to_string(kMaxRounds) +
                   " rounds; last: " + note.str();
     return out;
   }
   if (out.status == Status::ok) {
-    out.message = note.str() + (inner.message.empty() ? "" : "; their mean: " + inner.message);
+    out.message = note.str() + (f.inner.message.empty() ? "" : "; their mean: " + f.inner.message);
   } else {
-    out.message = "the mean of the inliers: " + inner.message + "; " + note.str();
+    out.message = "the mean of the inliers: " + f.inner.message + "; " + note.str();
   }
   if (kept < 0.5 * total) {
     out.warnings.insert(out.warnings.begin(),

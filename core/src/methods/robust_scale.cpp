@@ -92,4 +92,28 @@ double robust_scale(const std::vector<double>& residual, const std::vector<doubl
   return std::max(sigma, kScaleFloor);
 }
 
+double mixture_log_likelihood(const std::vector<double>& residual,
+                              const std::vector<double>& weight, const std::vector<char>& in,
+                              double sigma) {
+  double total = 0, inside = 0;
+  for (std::size_t i = 0; i < residual.size(); ++i) {
+    total += weight[i];
+    if (in[i]) inside += weight[i];
+  }
+  if (!(total > 0) || !(inside > 0)) return -HUGE_VAL;
+  const double share = inside / total, s = std::max(sigma, kScaleFloor);
+  const double log_front = -1.5 * std::log(2 * kPi * s * s) + std::log(8 * kPi * kPi);
+  double sum = 0;
+  for (std::size_t i = 0; i < residual.size(); ++i) {
+    if (!(weight[i] > 0)) continue;
+    const double r = residual[i], half = 0.5 * r;
+    const double jacobian = half < 1e-8 ? 0.0 : 2 * std::log(half / std::sin(half));
+    const double core = std::log(share) + log_front - r * r / (2 * s * s) + jacobian;
+    const double rest = share < 1 ? std::log1p(-share) : -HUGE_VAL;  // uniform: density 1
+    const double top = std::max(core, rest);
+    sum += weight[i] * (top + std::log(std::exp(core - top) + std::exp(rest - top)));
+  }
+  return sum / total;
+}
+
 }  // namespace rotavg::detail

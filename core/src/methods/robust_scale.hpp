@@ -38,6 +38,14 @@ double inlier_scale(const std::vector<double>& residual, const std::vector<doubl
 // 100 rounds). Zero-weight samples do not count.
 double robust_scale(const std::vector<double>& residual, const std::vector<double>& weight);
 
+// Log-likelihood of a mixture of a Gaussian core (sigma, weight share pi of the inliers
+// `in`) and rotations uniform on SO(3): sum w_i log(pi g(r_i) + 1 - pi), with g the
+// tangent Gaussian's density relative to the Haar measure,
+// (2 pi sigma^2)^(-3/2) exp(-r^2 / 2 sigma^2) 8 pi^2 (r/2)^2 / sin^2(r/2).
+double mixture_log_likelihood(const std::vector<double>& residual,
+                              const std::vector<double>& weight, const std::vector<char>& in,
+                              double sigma);
+
 // P(chi^2_k <= x) for k = 3 and 5 (Abramowitz & Stegun 26.4.4 and its recurrence 26.4.8).
 double chi_square3_cdf(double x);
 double chi_square5_cdf(double x);
