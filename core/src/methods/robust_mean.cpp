@@ -18,9 +18,9 @@
 namespace rotavg::detail {
 namespace {
 
-constexpr std::size_t kMaxCandidates = 1024;  // starts scored
-constexpr std::size_t kMaxScoring = 4096;     // samples each start is scored against
-constexpr int kMaxRounds = 50;                // inlier-set updates
+constexpr std::size_t kMaxCandidates = 256;  // starts scored
+constexpr std::size_t kMaxScoring = 2048;    // samples each start is scored against
+constexpr int kMaxRounds = 50;               // inlier-set updates
 
 // A key of the rotation itself (not of its index, sign or weight): subsets chosen by
 // it are the same for any sample order and quaternion signs (splitmix64 of the bits).
@@ -96,10 +96,13 @@ std::vector<double> weights_of(const RotationSet& set) {
 
 RotationSet select(const RotationSet& set, const std::vector<char>& in) {
   RotationSet out;
+  const std::size_t count = static_cast<std::size_t>(std::count(in.begin(), in.end(), 1));
+  out.rotations.reserve(count);
+  if (set.weighted()) out.weights.reserve(count);
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (!in[i]) continue;
     out.rotations.push_back(set.rotations[i]);
-    out.weights.push_back(set.weight(i));
+    if (set.weighted()) out.weights.push_back(set.weights[i]);  // unweighted: the fast kernels
   }
   return out;
 }
@@ -159,12 +162,29 @@ FixedPoint settle(const RotationSet& set, const std::vector<double>& weight, con
 FixedPoint grown(const RotationSet& set, const std::vector<double>& weight, FixedPoint f,
                  const SolverOptions& options) {
   for (int attempt = 0; attempt < 8 && f.settled && f.cut < kPi; ++attempt) {
+    // A Gaussian core leaves 0.1% beyond the cut: a second look only when more is rejected.
+    double total = 0, rejected = 0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      total += weight[i];
+      if (!f.in[i]) rejected += weight[i];
+    }
+    if (!(rejected > 0.01 * total)) break;
+    // A gate of one pass: the samples within twice the cut about the same mean, with
+    // their sigma, must already explain the data better.
+    std::vector<char> wider(set.size());
+    const double wide_cut = std::min(2 * f.cut, kPi);
+    for (std::size_t i = 0; i < set.size(); ++i)
+      wider[i] = weight[i] > 0 && f.residual[i] <= wide_cut;
+    if (wider == f.in) break;
+    const double here = mixture_log_likelihood(f.residual, weight, f.in, f.sigma);
+    if (!(mixture_log_likelihood(f.residual, weight, wider,
+                                 inlier_scale(f.residual, weight, wide_cut)) > here))
+      break;
     FixedPoint g = settle(set, weight, f.inner.rotation, 2 * f.sigma, options);
     if (g.inner.status == Status::failed) return g;
     g.rounds += f.rounds;
     if (!g.settled || g.in == f.in ||
-        !(mixture_log_likelihood(g.residual, weight, g.in, g.sigma) >
-          mixture_log_likelihood(f.residual, weight, f.in, f.sigma)))
+        !(mixture_log_likelihood(g.residual, weight, g.in, g.sigma) > here))
       break;
     f = std::move(g);
   }
