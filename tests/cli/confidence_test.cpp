@@ -29,7 +29,7 @@ void expect_matrix3(const json& m) {
 
 TEST(ConfidenceCli, JsonRegionOfEveryMethod) {
   const json doc = average_json({dataset("case2.csv"), "--confidence", "0.9"});
-  ASSERT_EQ(doc.at("methods").size(), 7u);
+  ASSERT_EQ(doc.at("methods").size(), 8u);
   for (const json& m : doc.at("methods")) {
     SCOPED_TRACE(m.at("id").get<std::string>());
     const json& c = m.at("confidence");

@@ -45,11 +45,11 @@ TEST_F(AverageExpect, TheStoredOutputOfTheSameRunPasses) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("eu-svd"), std::string::npos) << r.out;  // the table, as without it
   EXPECT_NE(r.err.find("the results match"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("7 methods"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("8 methods"), std::string::npos) << r.err;
   // With --json, stdout is still exactly the results document.
   const RunResult j = expect_edited([](json&) {}, {"--json"});
   EXPECT_EQ(j.exit_code, 0) << j.err;
-  EXPECT_EQ(json::parse(j.out)["methods"].size(), 7u);
+  EXPECT_EQ(json::parse(j.out)["methods"].size(), 8u);
 }
 
 TEST_F(AverageExpect, ARotationBeyondTheToleranceFails) {

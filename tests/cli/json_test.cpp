@@ -132,7 +132,7 @@ TEST_P(CliJsonDataset, HasTheIssueShapeAndConsistentRotations) {
   }
   EXPECT_EQ(ids, (std::set<std::string>{"eu-svd", "eu-pd", "ri-m", "ri-rv", "qaa", "rva", "ri-l1",
                                         "ri-trim"}));
-  EXPECT_EQ(doc.at("methods").size(), 7u);
+  EXPECT_EQ(doc.at("methods").size(), 8u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, CliJsonDataset,

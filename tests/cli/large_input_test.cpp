@@ -21,7 +21,7 @@ void expect_all_methods_answer(const std::string& path) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json doc = json::parse(r.out);
   EXPECT_EQ(doc.at("input").at("count"), kRows);
-  EXPECT_EQ(doc.at("methods").size(), 7u);
+  EXPECT_EQ(doc.at("methods").size(), 8u);
 }
 
 TEST(CliLarge, HundredThousandNoisyRotations) {

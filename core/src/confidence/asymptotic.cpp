@@ -14,6 +14,8 @@
 #include "confidence/confidence_impl.hpp"
 #include "methods/method_impl.hpp"
 #include "methods/riemannian_common.hpp"
+#include "methods/robust_scale.hpp"
+#include "rotavg/core/angles.hpp"
 
 namespace rotavg::detail {
 namespace {
@@ -92,10 +94,32 @@ Mat3 rotvec_mean_covariance(const RotationSet& set, double scale) {
 
 ConfidenceOutcome none(std::string reason) { return {std::nullopt, std::move(reason)}; }
 
+// ri-trim is the geodesic mean of its inliers: the region of that mean (the sandwich of
+// ri-rv) over the samples within kInlierCut sigma of the estimate, sigma the robust scale
+// about it (robust_scale.hpp, the fixed point ri-trim stopped at). The cut is treated as
+// fixed: the inliers' sandwich is that of the truncated law.
+RotationSet trimmed_inliers(const RotationSet& set, const Quat& estimate) {
+  const std::vector<double> residual = residual_angles(set, estimate);
+  std::vector<double> weight(set.size());
+  double largest = 0;
+  for (std::size_t i = 0; i < set.size(); ++i) largest = std::max(largest, set.weight(i));
+  for (std::size_t i = 0; i < set.size(); ++i) weight[i] = set.weight(i) / largest;
+  const double cut = std::min(kInlierCut * robust_scale(residual, weight), kPi);
+  RotationSet inliers;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (!(weight[i] > 0) || residual[i] > cut) continue;
+    inliers.rotations.push_back(set.rotations[i]);
+    if (set.weighted()) inliers.weights.push_back(set.weights[i]);
+  }
+  return inliers;
+}
+
 }  // namespace
 
 ConfidenceOutcome asymptotic_region(std::string_view id, const RotationSet& set,
                                     const Quat& estimate, const ConfidenceOptions& options) {
+  if (id == "ri-trim")
+    return asymptotic_region("ri-rv", trimmed_inliers(set, estimate), estimate, options);
   const double n_eff = effective_sample_count(set);
   if (!(n_eff >= 4)) {
     std::ostringstream msg;
