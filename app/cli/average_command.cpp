@@ -32,6 +32,7 @@ struct AverageOptions {
   std::uint64_t seed = ConfidenceOptions{}.seed;
   std::string samples;          // --samples OUT.csv
   double outlier_level = 0.01;  // --outlier-level
+  const CLI::Option* outlier_level_given = nullptr;
 };
 
 // "column 'weight'" for a header name, "column 5" as the reader names a number.
@@ -157,11 +158,12 @@ void add_average_command(CLI::App& app) {
                   "Write OUT.csv: one row per sample with its label or time, its residual to "
                   "each method (degrees), its outlier score and flag")
       ->type_name("OUT.csv");
-  cmd->add_option("--outlier-level", opt->outlier_level,
-                  "The level of the outlier flags, in (0, 1): a sample whose residual to "
-                  "ri-trim exceeds sqrt(chi2_3 quantile(1 - A)) robust sigmas is flagged")
-      ->capture_default_str()
-      ->type_name("A");
+  opt->outlier_level_given =
+      cmd->add_option("--outlier-level", opt->outlier_level,
+                      "The level of the outlier flags, in (0, 1): a sample whose residual to "
+                      "ri-trim exceeds sqrt(chi2_3 quantile(1 - A)) robust sigmas is flagged")
+          ->capture_default_str()
+          ->type_name("A");
   opt->confidence_given = confidence;
   opt->bootstrap_given = bootstrap;
   cmd->footer(method_help() +
@@ -215,9 +217,13 @@ void add_average_command(CLI::App& app) {
     if (want_confidence) add_confidence(results, input.set, conf, solver);
     const SetDispersion spread = set_dispersion(input.set, results);
     const InputSummary summary = input_summary(input);
+    // Flags about ri-trim: free when it was computed; otherwise only when asked for.
     std::string no_flags;
+    const bool want_flags = find_result(results, "ri-trim") || !opt->samples.empty() ||
+                            opt->outlier_level_given->count() > 0;
     const std::optional<OutlierFlags> flags =
-        outlier_flags(input.set, results, opt->outlier_level, solver, no_flags);
+        want_flags ? outlier_flags(input.set, results, opt->outlier_level, solver, no_flags)
+                   : std::nullopt;
     if (!opt->samples.empty()) {
       try {
         io::write_output_file(opt->samples, samples_csv(input.set, results, flags));
@@ -233,7 +239,7 @@ void add_average_command(CLI::App& app) {
     } else {
       print_table(input, results);
       print_dispersion(spread);
-      print_outliers(flags, no_flags);
+      if (want_flags) print_outliers(flags, no_flags);
       if (want_confidence) print_confidence(results, conf);
     }
     std::cout.flush();

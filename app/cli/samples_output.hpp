@@ -10,8 +10,8 @@
 
 namespace rotavg::cli {
 
-// Flags at `level` about ri-trim's mean: the one in `results` when it is there and not
-// failed, else computed. nullopt (and `why`) when ri-trim fails.
+// Flags at `level` about ri-trim's mean: the one in `results` when it is there, else
+// computed. nullopt (and `why`) when ri-trim fails.
 std::optional<OutlierFlags> outlier_flags(const RotationSet& set,
                                           const std::vector<MethodResult>& results, double level,
                                           const SolverOptions& solver, std::string& why);

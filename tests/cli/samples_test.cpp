@@ -108,6 +108,25 @@ TEST(Samples, TableSaysHowManyAreFlaggedAtTheLevelGiven) {
   EXPECT_NE(r.out.find("samples 29, 30"), std::string::npos) << r.out;
 }
 
+// Without ri-trim among the methods the flags cost a method more: only when asked for.
+TEST(Samples, FlagsWithoutRiTrimOnlyWhenAsked) {
+  TempDir dir;
+  std::vector<Quatd> samples;
+  const std::string input = dir.write("set.csv", labelled_set(samples));
+  const RunResult plain = run_rotavg({"average", input, "--methods", "ri-rv", "--json"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_TRUE(json::parse(plain.out).at("outliers").is_null());
+  const std::string out = (dir.path() / "s.csv").string();
+  const RunResult asked =
+      run_rotavg({"average", input, "--methods", "ri-rv", "--json", "--samples", out});
+  ASSERT_EQ(asked.exit_code, 0) << asked.err;
+  EXPECT_EQ(json::parse(asked.out).at("outliers").at("count"), 2);
+  const auto rows = parse_csv(read_file(out));
+  ASSERT_EQ(rows[0].size(), 5u);  // sample, label, residual_deg_ri-rv, score, flag
+  EXPECT_EQ(rows[0][2], "residual_deg_ri-rv");
+  EXPECT_EQ(rows.back().back(), "1");
+}
+
 TEST(Samples, BadUsageIsExitCode2AndWritesNothing) {
   TempDir dir;
   std::vector<Quatd> samples;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/confidence.hpp"
 #include "tangent_noise.hpp"
@@ -109,31 +110,11 @@ bool assumptions_hold(const Cell& cell, const std::string& method) {
          cell.spread_deg <= (method == "rva" ? 1 : 10);
 }
 
-template <class T>
-std::vector<T> parse_list(const std::string& text) {
-  std::vector<T> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::stringstream v(item);
-    T x{};
-    v >> x;
-    out.push_back(x);
-  }
-  return out;
-}
-
 Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "coverage: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+    const auto next = [&] { return validation::option_value("coverage", argc, argv, i); };
     if (a == "--trials")
       o.trials = std::stoi(next());
     else if (a == "--bootstrap-trials")
@@ -141,13 +122,13 @@ Options parse(int argc, char** argv) {
     else if (a == "--replicates")
       o.replicates = std::stoi(next());
     else if (a == "--ns")
-      o.ns = parse_list<int>(next());
+      o.ns = validation::parse_list<int>(next());
     else if (a == "--bootstrap-ns")
-      o.bootstrap_ns = parse_list<int>(next());
+      o.bootstrap_ns = validation::parse_list<int>(next());
     else if (a == "--spreads")
-      o.spreads = parse_list<double>(next());
+      o.spreads = validation::parse_list<double>(next());
     else if (a == "--noises")
-      o.noises = parse_list<std::string>(next());
+      o.noises = validation::parse_list<std::string>(next());
     else if (a == "--markdown")
       o.markdown = true;
     else if (a == "--check") {

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/methods.hpp"
 #include "tangent_noise.hpp"
@@ -82,13 +83,7 @@ Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "robustness: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+    const auto next = [&] { return validation::option_value("robustness", argc, argv, i); };
     if (a == "--trials") {
       o.trials = std::stoi(next());
     } else if (a == "--n") {
@@ -96,10 +91,7 @@ Options parse(int argc, char** argv) {
     } else if (a == "--noise-deg") {
       o.noise_deg = std::stod(next());
     } else if (a == "--fractions") {
-      o.fractions.clear();
-      std::stringstream in(next());
-      std::string item;
-      while (std::getline(in, item, ',')) o.fractions.push_back(std::stoi(item));
+      o.fractions = validation::parse_list<int>(next());
     } else if (a == "--markdown") {
       o.markdown = true;
     } else if (a == "--check") {
