@@ -46,6 +46,9 @@ QString methods_help_html() {
       "<code>qaa</code> are trivial to compute and suit real-time use.</li>"
       "<li><code>ri-l1</code>, the geodesic median, is not in the paper: it resists outliers "
       "(a few wrong frames do not pull it).</li>"
+      "<li><code>ri-trim</code>, the robust geodesic mean (after Lee &amp; Civera 2023), is "
+      "the mean of the samples within 4 estimated standard deviations of a consensus start: "
+      "it stays on the inliers even when most samples are outliers.</li>"
       "<li>A method that did not converge or failed says so in its status, with the reason; "
       "its numbers are not shown as a result.</li></ul>";
   return html;
