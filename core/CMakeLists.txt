@@ -2,7 +2,7 @@
 add_library(rotavg_core STATIC
     src/confidence/asymptotic.cpp src/confidence/bootstrap.cpp src/confidence/confidence.cpp
     src/confidence/dispersion.cpp src/confidence/quantiles.cpp src/confidence/region_geometry.cpp
-    src/euler.cpp src/results_csv.cpp src/results_expect.cpp src/results_json.cpp
+    src/euler.cpp src/outliers.cpp src/results_csv.cpp src/results_expect.cpp src/results_json.cpp
     src/results_record.cpp src/rotation.cpp src/text.cpp
     src/selection/describe_selection.cpp src/selection/parse_selection.cpp
     src/selection/select_samples.cpp
@@ -23,8 +23,9 @@ add_library(rotavg_core STATIC
     src/methods/arithmetic_means.cpp src/methods/average.cpp src/methods/catalog.cpp
     src/methods/damped_newton.cpp src/methods/euclidean.cpp src/methods/geodesic_median.cpp
     src/methods/kernel_choice.cpp
-    src/methods/median_exact.cpp src/methods/moments.cpp src/methods/riemannian_common.cpp src/methods/global_minimum.cpp
-    src/methods/riemannian_log.cpp src/methods/riemannian_rotvec.cpp src/methods/rotvec_sum.cpp
+    src/methods/median_exact.cpp src/methods/moments.cpp src/methods/riemannian_common.cpp
+    src/methods/global_minimum.cpp src/methods/riemannian_log.cpp src/methods/riemannian_rotvec.cpp
+    src/methods/robust_mean.cpp src/methods/robust_scale.cpp src/methods/rotvec_sum.cpp
     src/methods/shared_work.cpp src/methods/spread.cpp)
 add_library(rotavg::core ALIAS rotavg_core)
 target_include_directories(rotavg_core

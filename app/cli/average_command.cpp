@@ -9,9 +9,11 @@
 #include "cli/confidence_options.hpp"
 #include "cli/confidence_output.hpp"
 #include "cli/input_options.hpp"
+#include "cli/samples_output.hpp"
 #include "cli/selection_options.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/confidence.hpp"
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/results_expect.hpp"
 #include "rotavg/core/results_json.hpp"
@@ -28,6 +30,9 @@ struct AverageOptions {
   std::string expect;  // a stored --json output to check the results against
   double tolerance_deg = 1e-9;
   ConfidenceFlags confidence;
+  std::string samples;          // --samples OUT.csv
+  double outlier_level = 0.01;  // --outlier-level
+  const CLI::Option* outlier_level_given = nullptr;
 };
 
 // "column 'weight'" for a header name, "column 5" as the reader names a number.
@@ -139,6 +144,16 @@ void add_average_command(CLI::App& app) {
       ->type_name("T")
       ->needs(expect);
   add_confidence_options(*cmd, opt->confidence);
+  cmd->add_option("--samples", opt->samples,
+                  "Write OUT.csv: one row per sample (of the selection) with its label or time, "
+                  "its residual to each method (degrees), its outlier score and flag")
+      ->type_name("OUT.csv");
+  opt->outlier_level_given =
+      cmd->add_option("--outlier-level", opt->outlier_level,
+                      "The level of the outlier flags, in (0, 1): a sample whose residual to "
+                      "ri-trim exceeds sqrt(chi2_3 quantile(1 - A)) robust sigmas is flagged")
+          ->capture_default_str()
+          ->type_name("A");
   cmd->footer(method_help() +
               "\nA method that fails or does not converge says so in its status; the exit code "
               "is still 0\n(with --expect: 1 when the results differ from the expected ones, 2 "
@@ -160,6 +175,15 @@ void add_average_command(CLI::App& app) {
     if (!(opt->tolerance_deg >= 0))
       throw UsageError("--tolerance-deg: must be a non-negative number of degrees");
     const std::optional<ConfidenceOptions> conf = confidence_options(opt->confidence);
+    if (!(opt->outlier_level > 0 && opt->outlier_level < 1))
+      throw UsageError("--outlier-level: must be between 0 and 1 (exclusive), e.g. 0.01");
+    if (!opt->samples.empty()) {
+      try {
+        io::check_output_path(opt->samples);
+      } catch (const io::OutputError& e) {
+        throw UsageError(std::string("--samples ") + e.what());
+      }
+    }
     // Read first: a malformed expected file fails before any work.
     const ResultsRecord expected =
         opt->expect.empty() ? ResultsRecord{} : read_results_record(opt->expect);
@@ -177,14 +201,29 @@ void add_average_command(CLI::App& app) {
     InputSummary summary = input_summary(input);
     summary.selected = set.size();
     summary.selection = chosen_text;
+    // Flags about ri-trim: free when it was computed; otherwise only when asked for.
+    std::string no_flags;
+    const bool want_flags = find_result(results, "ri-trim") || !opt->samples.empty() ||
+                            opt->outlier_level_given->count() > 0;
+    const std::optional<OutlierFlags> flags =
+        want_flags ? outlier_flags(set, results, opt->outlier_level, solver, no_flags)
+                   : std::nullopt;
+    if (!opt->samples.empty()) {
+      try {
+        io::write_output_file(opt->samples, samples_csv(set, results, flags));
+      } catch (const io::OutputError& e) {
+        throw UsageError(std::string("--samples ") + e.what());
+      }
+    }
     if (opt->json) {
+      nlohmann::json doc = results_to_json(summary, results, &spread);
+      doc["outliers"] = outliers_to_json(flags);
       // File names need not be UTF-8: replace invalid bytes rather than fail.
-      std::cout << results_to_json(summary, results, &spread)
-                       .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
-                << "\n";
+      std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
       print_table(input, chosen ? &*chosen : nullptr, results);
       print_dispersion(spread);
+      if (want_flags) print_outliers(flags, no_flags);
       if (conf) print_confidence(results, *conf);
     }
     std::cout.flush();
