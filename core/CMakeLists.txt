@@ -19,11 +19,11 @@ add_library(rotavg_core STATIC
     src/io/read_marker_set.cpp src/io/read_markers.cpp src/io/write_c3d.cpp src/io/write_trc.cpp
     src/markers/fit_frame.cpp src/markers/fit_markers.cpp src/markers/select_markers.cpp
     src/methods/arithmetic_means.cpp src/methods/average.cpp src/methods/catalog.cpp
-    src/methods/damped_newton.cpp src/methods/euclidean.cpp src/methods/geodesic_median.cpp
+    src/methods/damped_newton.cpp src/methods/euclidean.cpp src/methods/geodesic_median.cpp src/methods/hinge_axis.cpp
     src/methods/kernel_choice.cpp
     src/methods/median_exact.cpp src/methods/moments.cpp src/methods/riemannian_common.cpp
     src/methods/riemannian_log.cpp src/methods/riemannian_rotvec.cpp src/methods/rotvec_sum.cpp
-    src/methods/shared_work.cpp src/methods/spread.cpp)
+    src/methods/result_axis.cpp src/methods/shared_work.cpp src/methods/spread.cpp)
 add_library(rotavg::core ALIAS rotavg_core)
 target_include_directories(rotavg_core
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

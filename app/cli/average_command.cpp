@@ -48,35 +48,64 @@ std::string method_help() {
   out << "Methods (ids for --methods):\n";
   for (const MethodInfo& m : method_catalog()) {
     char line[160];
-    std::snprintf(line, sizeof line, "  %-7s %-11s %s\n", m.id.c_str(), m.equation.c_str(),
+    std::snprintf(line, sizeof line, "  %-10s %-16s %s\n", m.id.c_str(), m.equation.c_str(),
                   m.name.c_str());
     out << line;
   }
   return out.str();
 }
 
+// "[x, y, z]" of a unit axis, fixed width.
+std::string axis_text(const Vec3& a) {
+  char axis[64];
+  std::snprintf(axis, sizeof axis, "[%8.5f, %8.5f, %8.5f]", a.x(), a.y(), a.z());
+  return axis;
+}
+
+// The angle of each method's axis to the hinge axis, when hinge-axis was asked for.
+std::string hinge_column(const std::vector<MethodResult>& results, const MethodResult& r) {
+  if (!find_result(results, "hinge-axis")) return "";
+  const std::optional<double> a = angle_to_hinge_axis(results, r);
+  char text[32];
+  if (a) {
+    std::snprintf(text, sizeof text, " %9.5f", to_degrees(*a));
+  } else {
+    std::snprintf(text, sizeof text, " %9s", "-");
+  }
+  return text;
+}
+
 void print_table(const io::ReadResult& input, const std::vector<MethodResult>& results) {
   const std::string weights = input.set.weighted() ? ", weighted by " + weights_source(input) : "";
   std::printf("%s: %zu rotations, format %s%s\n\n", input.path.c_str(), input.set.size(),
               input.format.c_str(), weights.c_str());
-  std::printf("%-7s %-13s %10s %10s  %-29s %9s %9s %5s %9s\n", "method", "status", "angle/rad",
-              "angle/deg", "axis", "rms/deg", "max/deg", "iter", "time/ms");
+  const bool hinge = find_result(results, "hinge-axis") != nullptr;
+  const int w = hinge ? 10 : 7;  // the id column: "hinge-axis" is 10 wide
+  std::printf("%-*s %-13s %10s %10s  %-29s %9s %9s %5s %9s%s\n", w, "method", "status", "angle/rad",
+              "angle/deg", "axis", "rms/deg", "max/deg", "iter", "time/ms",
+              hinge ? " hinge/deg" : "");
   const double deg = 180.0 / kPi;
   for (const MethodResult& r : results) {
+    const std::string to_hinge = hinge_column(results, r);
     if (r.status == Status::failed) {
-      std::printf("%-7s %-13s %10s %10s  %-29s %9s %9s %5d %9.3f\n", r.id.c_str(),
-                  to_string(r.status), "-", "-", "-", "-", "-", r.iterations, r.time_ms);
+      std::printf("%-*s %-13s %10s %10s  %-29s %9s %9s %5d %9.3f%s\n", w, r.id.c_str(),
+                  to_string(r.status), "-", "-", "-", "-", "-", r.iterations, r.time_ms,
+                  to_hinge.c_str());
+      continue;
+    }
+    const std::string status =
+        std::string(to_string(r.status)) + (r.warnings.empty() ? "" : "*");  // * a caveat below
+    if (r.axis_only) {  // an axis, no angle ("—" is one column wide, three bytes)
+      std::printf("%-*s %-13s %12s %12s  %-29s %9.5f %9.5f %5d %9.3f%s\n", w, r.id.c_str(),
+                  status.c_str(), "—", "—", axis_text(*r.axis_only).c_str(), r.residual.rms * deg,
+                  r.residual.max * deg, r.iterations, r.time_ms, to_hinge.c_str());
       continue;
     }
     const AxisAngle aa = axis_angle_from_quat(r.rotation);
-    char axis[64];
-    std::snprintf(axis, sizeof axis, "[%8.5f, %8.5f, %8.5f]", aa.axis.x(), aa.axis.y(),
-                  aa.axis.z());
-    const std::string status =
-        std::string(to_string(r.status)) + (r.warnings.empty() ? "" : "*");  // * a caveat below
-    std::printf("%-7s %-13s %10.6f %10.5f  %-29s %9.5f %9.5f %5d %9.3f\n", r.id.c_str(),
-                status.c_str(), aa.angle, aa.angle * deg, axis, r.residual.rms * deg,
-                r.residual.max * deg, r.iterations, r.time_ms);
+    std::printf("%-*s %-13s %10.6f %10.5f  %-29s %9.5f %9.5f %5d %9.3f%s\n", w, r.id.c_str(),
+                status.c_str(), aa.angle, aa.angle * deg, axis_text(aa.axis).c_str(),
+                r.residual.rms * deg, r.residual.max * deg, r.iterations, r.time_ms,
+                to_hinge.c_str());
   }
   bool header = false;
   for (const MethodResult& r : results) {
@@ -116,7 +145,9 @@ void add_average_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "average", "Average the rotations of FILE (or - for stdin) by each selected method.");
   add_input_options(*cmd, opt->input);
-  cmd->add_option("--methods", opt->methods, "Comma-separated method ids, or all (default: all)");
+  cmd->add_option("--methods", opt->methods,
+                  "Comma-separated method ids, or all (default: all: the averages; the axis fit "
+                  "hinge-axis by name, e.g. all,hinge-axis)");
   cmd->add_flag("--json", opt->json, "Print the results as JSON instead of a table");
   cmd->add_option("--max-iterations", opt->max_iterations,
                   "Iteration limit of the iterative methods (default 100)")

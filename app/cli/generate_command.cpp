@@ -1,4 +1,4 @@
-// `rotavg generate case1|case2|case3|pendulum|pendulum-markers`: the paper's
+// `rotavg generate case1|case2|case3|pendulum|pendulum-full|pendulum-markers`: the paper's
 // test data sets (Sharf, Wolf & Rubin 2010, Section 4) as CSV on stdout or in a
 // file, and test case 4's marker capture as C3D or TRC.
 #include <cerrno>
@@ -269,6 +269,17 @@ struct PendulumArgs {
   }
 };
 
+// The comment of a written pendulum set: the command that remakes it and what it holds.
+std::string pendulum_comment(const char* command, const PendulumOptions& p, bool all_flag,
+                             std::size_t count) {
+  std::ostringstream c;
+  c << "generate " << command << PendulumArgs::describe(p) << (all_flag ? " --all-frames" : "")
+    << "\n"
+    << count << " of " << p.frames
+    << " frames (simulated Sharf, Wolf & Rubin 2010 test case 4); time and label = time in s";
+  return c.str();
+}
+
 void add_pendulum(CLI::App& generate_cmd) {
   struct Options {
     OutputOptions out;
@@ -283,7 +294,8 @@ void add_pendulum(CLI::App& generate_cmd) {
       "on the mass are measured with Gaussian noise at RATE Hz, and each frame's rotation is a\n"
       "least-squares rigid fit of the markers. Swing angle: OFFSET + AMPLITUDE exp(-t/DECAY)\n"
       "cos(2 pi FREQUENCY t + PHASE). Only frames with a positive angle are kept (the paper's\n"
-      "right half: about 2090 of 4000). The label column is the frame time in seconds.");
+      "right half: about 2090 of 4000). The time column (and the label) is the frame time in\n"
+      "seconds. `generate pendulum-full` keeps every frame.");
   o->args.add_to(cmd);
   cmd->add_flag("--all-frames", o->all, "Keep the frames with negative angle too");
   add_output_options(cmd, o->out);
@@ -292,11 +304,34 @@ void add_pendulum(CLI::App& generate_cmd) {
     PendulumOptions p = o->args.resolve();
     p.positive_only = !o->all;
     const RotationSet set = generate_pendulum(p);
-    std::ostringstream c;
-    c << "generate pendulum" << PendulumArgs::describe(p) << (o->all ? " --all-frames" : "") << "\n"
-      << set.size() << " of " << p.frames
-      << " frames (simulated Sharf, Wolf & Rubin 2010 test case 4); label = time in s";
-    write_output(o->out, set, c.str());
+    write_output(o->out, set, pendulum_comment("pendulum", p, o->all, set.size()));
+  });
+}
+
+// The full capture: both halves of the swing, every frame, with its time.
+void add_pendulum_full(CLI::App& generate_cmd) {
+  struct Options {
+    OutputOptions out;
+    PendulumArgs args{pendulum_full_options()};
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = generate_cmd.add_subcommand(
+      "pendulum-full",
+      "Test case 4 (Section 4.5) simulated, the full capture: every frame of the pendulum, "
+      "both halves of the swing, with time");
+  cmd->footer(
+      "The pendulum of `generate pendulum` with no frame dropped (4000 frames at 500 Hz by\n"
+      "default): the data the paper's study starts from (Fig. 3). The time column (and the\n"
+      "label) is the frame time in seconds. The hinge axis: `rotavg average FILE --methods\n"
+      "all,hinge-axis`.");
+  o->args.add_to(cmd);
+  add_output_options(cmd, o->out);
+  cmd->callback([o]() {
+    check_format(o->out);
+    PendulumOptions p = o->args.resolve();
+    p.positive_only = false;
+    const RotationSet set = generate_pendulum(p);
+    write_output(o->out, set, pendulum_comment("pendulum-full", p, false, set.size()));
   });
 }
 
@@ -367,6 +402,7 @@ void add_generate_command(CLI::App& app) {
   add_case2(*cmd);
   add_case3(*cmd);
   add_pendulum(*cmd);
+  add_pendulum_full(*cmd);
   add_pendulum_markers(*cmd);
 }
 

@@ -38,6 +38,15 @@ std::string results_csv_text(const std::vector<MethodResult>& results) {
       out += ",,,,,,,,,,,,," + std::to_string(m.iterations) + "," + num(m.time_ms) + ",,,\n";
       continue;
     }
+    if (m.axis_only) {  // an axis, no rotation: the angle, rotvec and quat fields are empty
+      const Vec3& a = *m.axis_only;
+      out += ",,," + num(a.x()) + "," + num(a.y()) + "," + num(a.z()) + ",,,,,,,";
+      out += std::to_string(m.iterations) + "," + num(m.time_ms);
+      for (double x : {m.residual.rms, m.residual.median, m.residual.max})
+        out += "," + num(x * kDegPerRad);
+      out += "\n";
+      continue;
+    }
     const AxisAngle aa = axis_angle_from_quat(m.rotation);
     const Vec3 v = rotvec_from_quat(m.rotation);
     const Quat q = canonical(m.rotation);

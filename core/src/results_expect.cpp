@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "rotavg/core/angles.hpp"
+#include "rotavg/core/methods.hpp"
 
 namespace rotavg {
 namespace {
@@ -20,6 +21,8 @@ std::string quat_text(const Quat& q) {
   const Quat c = canonical(q);
   return nlohmann::json{c.w(), c.x(), c.y(), c.z()}.dump();
 }
+
+std::string axis_text(const Vec3& a) { return nlohmann::json{a.x(), a.y(), a.z()}.dump(); }
 
 std::string degrees_text(double deg) {
   char buf[32];
@@ -41,8 +44,12 @@ ResultsRecord record_of(const InputSummary& input, const std::vector<MethodResul
   r.weighted = input.weighted;
   if (input.weighted) r.weights_column = input.weights_column;
   for (const MethodResult& m : results) {
-    RecordedMethod rm{m.id, to_string(m.status), std::nullopt};
-    if (m.status != Status::failed) rm.rotation = m.rotation;
+    RecordedMethod rm{m.id, to_string(m.status), std::nullopt, std::nullopt};
+    if (m.axis_only) {
+      rm.axis = m.axis_only;
+    } else if (m.status != Status::failed) {
+      rm.rotation = m.rotation;
+    }
     r.methods.push_back(std::move(rm));
   }
   return r;
@@ -64,6 +71,13 @@ std::vector<ResultDifference> differences(const ResultsRecord& expected, const R
       continue;
     }
     if (e.status != g->status) out.push_back({e.id, "status", e.status, g->status, ""});
+    if (e.axis && g->axis) {
+      const double deg = to_degrees(line_angle(*e.axis, *g->axis));
+      if (deg > tolerance_deg)
+        out.push_back({e.id, "axis", axis_text(*e.axis), axis_text(*g->axis),
+                       degrees_text(deg) + " apart, tolerance " + degrees_text(tolerance_deg)});
+      continue;
+    }
     // A failed side has no rotation: its status difference says it all.
     if (!e.rotation || !g->rotation) continue;
     const double deg = geodesic_distance(*e.rotation, *g->rotation) * 180.0 / kPi;

@@ -55,10 +55,20 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
   j["status"] = to_string(r.status);
   j["message"] = r.message;
   j["warnings"] = r.warnings;
+  const double deg = 180.0 / kPi;
   if (r.status == Status::failed) {
     for (const char* k : {"angle_rad", "axis", "rotvec", "quat_wxyz", "matrix", "residual_deg"}) {
       j[k] = nullptr;
     }
+  } else if (r.axis_only) {
+    // An axis, no rotation: the rotation fields are null, not an identity.
+    for (const char* k : {"angle_rad", "angle_deg", "rotvec", "quat_wxyz", "matrix"})
+      j[k] = nullptr;
+    const Vec3& a = *r.axis_only;
+    j["axis"] = {a.x(), a.y(), a.z()};
+    j["residual_deg"] = {{"rms", r.residual.rms * deg},
+                         {"median", r.residual.median * deg},
+                         {"max", r.residual.max * deg}};
   } else {
     const AxisAngle aa = axis_angle_from_quat(r.rotation);
     const Vec3 rv = rotvec_from_quat(r.rotation);
@@ -70,7 +80,6 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
     j["quat_wxyz"] = {r.rotation.w(), r.rotation.x(), r.rotation.y(), r.rotation.z()};
     j["matrix"] = json::array();
     for (int i = 0; i < 3; ++i) j["matrix"].push_back({m(i, 0), m(i, 1), m(i, 2)});
-    const double deg = 180.0 / kPi;
     j["residual_deg"] = {{"rms", r.residual.rms * deg},
                          {"median", r.residual.median * deg},
                          {"max", r.residual.max * deg}};
@@ -95,7 +104,15 @@ nlohmann::json results_to_json(const InputSummary& input, const std::vector<Meth
                 {"weights_column",
                  input.weighted ? nlohmann::json(input.weights_column) : nlohmann::json(nullptr)}};
   j["methods"] = nlohmann::json::array();
-  for (const MethodResult& r : results) j["methods"].push_back(method_result_to_json(r));
+  const bool hinge = find_result(results, "hinge-axis") != nullptr;
+  for (const MethodResult& r : results) {
+    nlohmann::json m = method_result_to_json(r);
+    if (hinge) {  // the angle between the lines of the two axes, null where either has none
+      const std::optional<double> a = angle_to_hinge_axis(results, r);
+      m["angle_to_hinge_axis_deg"] = a ? nlohmann::json(to_degrees(*a)) : nlohmann::json(nullptr);
+    }
+    j["methods"].push_back(std::move(m));
+  }
   if (dispersion)
     j["dispersion"] = dispersion->about.empty()
                           ? nlohmann::json(nullptr)

@@ -60,6 +60,23 @@ std::optional<Quat> rotation_of(const json& value, const std::string& status,
   return q;  // as stored: the angle between two does not depend on their norms
 }
 
+// axis: three numbers of a unit vector (to within 1e-6), of an axis-only
+// result; a null "quat_wxyz" with anything else is malformed.
+Vec3 axis_of(const json& value, const std::string& where) {
+  if (value.is_null()) malformed(where, "\"quat_wxyz\" is null, but the method is not failed");
+  if (!value.is_array() || value.size() != 3)
+    malformed(where, "\"axis\" is not an array of three numbers");
+  Vec3 a;
+  for (int i = 0; i < 3; ++i) {
+    if (!value[i].is_number() || !std::isfinite(value[i].get<double>()))
+      malformed(where, "\"axis\" is not an array of three finite numbers");
+    a[i] = value[i].get<double>();
+  }
+  if (!(std::abs(a.norm() - 1.0) <= 1e-6))
+    malformed(where, "\"axis\" is not a unit vector (norm " + json(a.norm()).dump() + ")");
+  return a;
+}
+
 // "line L, column C" of the byte nlohmann stopped at (1-based, as it counts).
 std::pair<long, long> line_and_column(const std::string& text, std::size_t byte) {
   long line = 1, column = 1;
@@ -112,7 +129,12 @@ ResultsRecord record_from_json(const json& doc) {
     for (const RecordedMethod& before : r.methods)
       if (before.id == m.id) malformed(where, "the method is listed twice");
     m.status = status_of(member(methods[i], where, "status"), where);
-    m.rotation = rotation_of(member(methods[i], where, "quat_wxyz"), m.status, where);
+    const json& quat = member(methods[i], where, "quat_wxyz");
+    if (quat.is_null() && m.status != to_string(Status::failed)) {
+      m.axis = axis_of(member(methods[i], where, "axis"), where);  // an axis-only result
+    } else {
+      m.rotation = rotation_of(quat, m.status, where);
+    }
     r.methods.push_back(std::move(m));
   }
   return r;

@@ -42,6 +42,11 @@ void add_confidence(std::vector<MethodResult>& results, const RotationSet& set,
   validate(options);
   for (MethodResult& r : results) {
     if (r.status == Status::failed) continue;
+    if (r.axis_only) {  // an axis fit: no rotation to bound
+      r.message += (r.message.empty() ? "" : "; ") +
+                   std::string("no confidence region: an axis, not a rotation");
+      continue;
+    }
     ConfidenceOutcome outcome = confidence_region(r.id, set, r.rotation, options, solver);
     r.confidence = outcome.region;
     if (!outcome.region)

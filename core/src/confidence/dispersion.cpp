@@ -34,7 +34,7 @@ SetDispersion set_dispersion(const RotationSet& set, const std::vector<MethodRes
   if (!about || about->status == Status::failed) {
     about = nullptr;
     for (const MethodResult& r : results)
-      if (r.status != Status::failed && !about) about = &r;
+      if (r.status != Status::failed && !r.axis_only && !about) about = &r;
   }
   if (!about) return {};
   return {about->id, dispersion(set, about->rotation)};

@@ -74,6 +74,7 @@ RotationSet generate_pendulum(const PendulumOptions& o) {
   RotationSet set;
   set.rotations.reserve(o.frames);
   set.labels.reserve(o.frames);
+  set.times.reserve(o.frames);
   for (int i = 0; i < o.frames; ++i) {
     rig.pose(i, exact);
     for (int k = 0; k < 5; ++k) measured[k] = exact[k] + normal.vec3(o.marker_noise_m);
@@ -81,11 +82,18 @@ RotationSet generate_pendulum(const PendulumOptions& o) {
     // The paper keeps the right half of the cloud: positive angle about the axis.
     if (o.positive_only && rotvec_from_quat(fit).dot(rig.axis()) <= 0.0) continue;
     set.rotations.push_back(fit);
+    set.times.push_back(rig.time(i));  // seconds: frame / rate
     char label[32];
     std::snprintf(label, sizeof label, "%.9g", rig.time(i));
     set.labels.emplace_back(label);
   }
   return set;
+}
+
+PendulumOptions pendulum_full_options() {
+  PendulumOptions o;
+  o.positive_only = false;
+  return o;
 }
 
 }  // namespace rotavg

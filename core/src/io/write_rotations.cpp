@@ -1,6 +1,7 @@
 // CSV writer for rotation data sets; the inverse of read_rotations.
 #include "rotavg/core/io/write_rotations.hpp"
 
+#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -98,6 +99,8 @@ void check_arguments(const RotationSet& set, const std::string& format) {
     throw std::invalid_argument("the set has a different number of weights and rotations");
   if (!set.labels.empty() && set.labels.size() != set.size())
     throw std::invalid_argument("the set has a different number of labels and rotations");
+  if (!set.times.empty() && set.times.size() != set.size())
+    throw std::invalid_argument("the set has a different number of times and rotations");
 }
 
 }  // namespace
@@ -126,7 +129,7 @@ void write_rotations_csv(std::ostream& out, const RotationSet& set, const std::s
 
   write_comment(out, comment);
   out << header_of(format) << (set.weighted() ? ",weight" : "")
-      << (set.labels.empty() ? "" : ",label") << '\n';
+      << (set.times.empty() ? "" : ",time") << (set.labels.empty() ? "" : ",label") << '\n';
   char buf[40];
   std::string row;
   for (std::size_t i = 0; i < set.size(); ++i) {
@@ -140,6 +143,11 @@ void write_rotations_csv(std::ostream& out, const RotationSet& set, const std::s
     if (set.weighted()) {
       std::snprintf(buf, sizeof buf, ",%.17g", set.weights[i]);
       row += buf;
+    }
+    if (!set.times.empty()) {  // seconds, the shortest text that reads back as the same double
+      buf[0] = ',';
+      const std::to_chars_result t = std::to_chars(buf + 1, buf + sizeof buf, set.times[i]);
+      row.append(buf, t.ptr);
     }
     if (!set.labels.empty()) row += "," + label_field(set.labels[i]);
     row += '\n';

@@ -81,24 +81,33 @@ MethodResult run(const detail::MethodEntry& method, const RotationSet& set,
   out.rotation = canonical(raw.rotation);
   out.iterations = raw.iterations;
   out.time_ms = std::chrono::duration<double, std::milli>(stop - start).count();
-  // Never a number dressed as a result: a rotation that is not a finite unit
-  // quaternion is a failure of the method, whatever it said.
-  if (out.status != Status::failed &&
-      !(out.rotation.coeffs().allFinite() && std::abs(out.rotation.norm() - 1.0) < 1e-12)) {
+  const bool axis_only = method.info.axis_only;
+  // Never a number dressed as a result: a rotation (or an axis) that is not
+  // finite and unit is a failure of the method, whatever it said.
+  const bool unit =
+      axis_only ? raw.axis && raw.axis->allFinite() && std::abs(raw.axis->norm() - 1.0) < 1e-12
+                : out.rotation.coeffs().allFinite() && std::abs(out.rotation.norm() - 1.0) < 1e-12;
+  if (out.status != Status::failed && !unit) {
     out.status = Status::failed;
-    raw.message = "the method produced a non-finite or non-unit rotation (an internal error)";
+    raw.message = std::string("the method produced a non-finite or non-unit ") +
+                  (axis_only ? "axis" : "rotation") + " (an internal error)";
     raw.warnings.clear();
   }
   if (out.status == Status::failed) {
     out.rotation = Quat::Identity();
   } else {
     out.warnings = std::move(raw.warnings);
-    const std::vector<std::string>& spread = work.spread_warnings();
+    // The spread check is about a mean rotation; an axis fit has its own.
+    const std::vector<std::string>& spread =
+        axis_only ? std::vector<std::string>{} : work.spread_warnings();
     out.warnings.insert(out.warnings.end(), spread.begin(), spread.end());
+    if (axis_only) out.axis_only = raw.axis;
   }
   out.message = join_message(raw.message, out.warnings);
   if (out.status != Status::failed && options.residuals) {
-    out.residual = summarize_residuals(set, residual_angles(set, out.rotation));
+    out.residual =
+        summarize_residuals(set, out.axis_only ? axis_residual_angles(set, *out.axis_only)
+                                               : residual_angles(set, out.rotation));
   }
   return out;
 }

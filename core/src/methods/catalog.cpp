@@ -62,6 +62,12 @@ const std::vector<MethodEntry>& method_table() {
         "Minimiser of the sum of rotation angles (not squared) by Weiszfeld iteration; robust "
         "to outliers."},
        &ri_l1},
+      {{"hinge-axis", "Fixed-axis fit (hinge)", "beyond the paper",
+        "The axis every sample moves least: the unit a minimising sum w_i |(R_i - I) a|^2, the "
+        "least eigenvector of sum w_i (2I - R_i - R_i^T). An axis, no angle: the pendulum's "
+        "hinge (test case 4). Not part of all; ask for it by name.",
+        true},
+       &hinge_axis},
   };
   return table;
 }
@@ -93,7 +99,8 @@ const MethodInfo* find_method(std::string_view id) {
 std::vector<std::string> parse_method_list(std::string_view list) {
   std::vector<std::string> ids;
   if (list == "all") {
-    for (const MethodInfo& m : method_catalog()) ids.push_back(m.id);
+    for (const MethodInfo& m : method_catalog())
+      if (!m.axis_only) ids.push_back(m.id);
     return ids;
   }
   std::size_t start = 0;
@@ -103,6 +110,7 @@ std::vector<std::string> parse_method_list(std::string_view list) {
     const std::string id(list.substr(start, end - start));
     if (id == "all") {
       for (const MethodInfo& m : method_catalog()) {
+        if (m.axis_only) continue;
         bool seen = false;
         for (const std::string& s : ids) seen = seen || s == m.id;
         if (!seen) ids.push_back(m.id);

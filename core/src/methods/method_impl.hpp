@@ -18,6 +18,7 @@ struct RawResult {
   std::string message;                // the reason when not ok; a note when ok
   std::vector<std::string> warnings;  // caveats on an ok result
   Quat rotation = Quat::Identity();
+  std::optional<Vec3> axis;  // set by an axis-only method (hinge-axis) instead of rotation
   int iterations = 0;
 };
 
@@ -59,6 +60,8 @@ class SharedWork {
 RawResult ri_m(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
 RawResult ri_rv(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
 RawResult ri_l1(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
+// The direct fixed-axis fit (hinge_axis.cpp): an axis, no rotation.
+RawResult hinge_axis(const RotationSet& set, const SolverOptions& options, SharedWork& work);
 
 // A row of the one method table (catalog.cpp): what the method is, and how to run it.
 struct MethodEntry {

@@ -73,7 +73,11 @@ struct PendulumOptions {
   double marker_noise_m = 0.0005;  // standard deviation of each coordinate
   bool positive_only = true;       // keep frames with positive angle (the paper's half)
 };
+// Times (frame / rate, seconds) in `times` and, as text, in `labels`.
 RotationSet generate_pendulum(const PendulumOptions& options = {});
+// The full capture (both halves, every frame): the defaults with positive_only = false,
+// the bundled pendulum-full.csv and `rotavg generate pendulum-full`.
+PendulumOptions pendulum_full_options();
 
 // Test case 4's capture itself: the five markers of the pendulum above as a
 // marker file would hold them (mm, `rate_hz`, Gaussian noise), with one

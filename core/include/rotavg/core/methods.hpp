@@ -32,7 +32,10 @@ struct MethodResult {
   // Caveats on a result that is not failed: the mean is ambiguous, not
   // certified as the global minimum, or the set has no meaningful mean.
   std::vector<std::string> warnings;
-  Quat rotation = Quat::Identity();
+  Quat rotation = Quat::Identity();  // unused (identity) for an axis-only result
+  // Set for an axis-only result (hinge-axis, MethodInfo::axis_only) that is
+  // not failed: the unit axis. Such a result has no rotation or angle.
+  std::optional<Vec3> axis_only;
   int iterations = 0;
   double time_ms = 0.0;  // the algorithm proper, without residuals
   Residuals residual;
@@ -45,13 +48,16 @@ struct MethodInfo {
   std::string name;      // e.g. "Riemannian mean, rotation-vector equations"
   std::string equation;  // e.g. "Eq. 14-18"
   std::string summary;   // one line: what it computes and when to trust it
+  // An axis fit (hinge-axis), not an average rotation: asked for by name, not part of "all".
+  bool axis_only = false;
 };
 
 // All methods in their fixed display order.
 const std::vector<MethodInfo>& method_catalog();
 const MethodInfo* find_method(std::string_view id);
-// Parses "all" or a comma list of ids; throws std::invalid_argument naming an
-// unknown id.
+// Parses "all" (every method that averages rotations; axis fits such as
+// hinge-axis are asked for by name, "all,hinge-axis") or a comma list of ids; throws
+// std::invalid_argument naming an unknown id.
 std::vector<std::string> parse_method_list(std::string_view list);
 
 struct SolverOptions {
@@ -76,6 +82,20 @@ std::vector<MethodResult> average_all(
 
 // The result of method `id` in `results`, or nullptr.
 const MethodResult* find_result(const std::vector<MethodResult>& results, std::string_view id);
+
+// The unit axis of a result that is not failed: the axis of an axis-only
+// result, else its rotation's axis; nullopt when failed or the angle is 0.
+std::optional<Vec3> result_axis(const MethodResult& result);
+// Angle between the lines through the origin along two unit vectors, [0, pi/2] radians.
+double line_angle(const Vec3& a, const Vec3& b);
+// The angle from the axis of `result` to the hinge-axis result among
+// `results`, radians; nullopt when either has no axis.
+std::optional<double> angle_to_hinge_axis(const std::vector<MethodResult>& results,
+                                          const MethodResult& result);
+
+// For each sample, the angle between the unit `axis` a and R_i a (how far the
+// sample moves the axis), radians: the hinge-axis residual.
+std::vector<double> axis_residual_angles(const RotationSet& set, const Vec3& axis);
 
 // Geodesic angle from `mean` to every sample, radians.
 std::vector<double> residual_angles(const RotationSet& set, const Quat& mean);

@@ -17,7 +17,8 @@ namespace rotavg {
 struct RecordedMethod {
   std::string id;
   std::string status;            // as to_string(Status)
-  std::optional<Quat> rotation;  // none exactly when failed
+  std::optional<Quat> rotation;  // none when failed or axis-only
+  std::optional<Vec3> axis;      // an axis-only result (hinge-axis) that is not failed
 };
 
 // The comparable part of one results document.
@@ -39,15 +40,15 @@ ResultsRecord read_results_record(const std::string& path);
 
 struct ResultDifference {
   std::string method;  // empty: the input
-  std::string field;   // "count", "weighting", "result", "status", "rotation"
+  std::string field;   // "count", "weighting", "result", "status", "rotation", "axis"
   std::string expected, got;
   std::string note;  // e.g. how far apart two rotations are
 };
 
 // Every difference, input first, then the expected methods in their order,
 // then methods that were not expected. Rotations differ when their geodesic
-// angle exceeds `tolerance_deg` (throws std::invalid_argument if negative or
-// NaN).
+// angle exceeds `tolerance_deg`, axes when the angle between their lines does (throws
+// std::invalid_argument if negative or NaN).
 std::vector<ResultDifference> differences(const ResultsRecord& expected, const ResultsRecord& got,
                                           double tolerance_deg = 1e-9);
 

@@ -26,6 +26,10 @@ InputSummary input_summary(const io::ReadResult& input);
 // "rotvec", "quat_wxyz", "matrix", "confidence", "iterations", "time_ms", "residual_deg"}]}
 // and, when `dispersion` is given, "dispersion": {"about", "std_deg", "axes"} (or null).
 // A failed method has null rotation fields: no number is dressed as a result.
+// An axis-only result (hinge-axis) has "axis" and null rotation fields
+// ("angle_rad", "angle_deg", "rotvec", "quat_wxyz", "matrix"); when hinge-axis
+// is among `results`, every method has "angle_to_hinge_axis_deg" (the angle
+// between the lines of its axis and the hinge axis, or null).
 nlohmann::json results_to_json(const InputSummary& input, const std::vector<MethodResult>& results,
                                const SetDispersion* dispersion = nullptr);
 nlohmann::json method_result_to_json(const MethodResult& result);

@@ -1,7 +1,8 @@
 // Writing rotation data sets as CSV in the formats the reader accepts (see
 // /work/format-contract.md): a `# rotavg <version>` comment line, a header of
-// canonical names, 17 significant digits, then `weight` and `label` columns
-// when the set has them. Read back, a written file gives the same rotations.
+// canonical names, 17 significant digits, then `weight`, `time` (seconds, the
+// shortest exact text) and `label` columns when the set has them. Read back, a written file gives
+// the same rotations.
 #pragma once
 
 #include <ostream>
@@ -19,7 +20,7 @@ bool is_writable_format(const std::string& format);
 
 // `comment` (may be empty, may hold several lines) follows the version on the
 // first comment line; further lines become comment lines of their own.
-// Throws std::invalid_argument for an unknown format or weights/labels whose
+// Throws std::invalid_argument for an unknown format or weights/times/labels whose
 // count differs from the rotations', std::runtime_error if the stream fails.
 void write_rotations_csv(std::ostream& out, const RotationSet& set, const std::string& format,
                          const std::string& comment);
