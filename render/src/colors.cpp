@@ -16,13 +16,14 @@ constexpr Rgb hex(unsigned v) {
 Rgb method_color(std::string_view id) {
   // Okabe & Ito (2008); the two Euclidean methods share a hue family because
   // they coincide whenever det > 0.
-  if (id == "eu-svd") return hex(0x0072B2);  // blue
-  if (id == "eu-pd") return hex(0x56B4E9);   // sky blue
-  if (id == "ri-m") return hex(0x009E73);    // bluish green
-  if (id == "ri-rv") return hex(0xD55E00);   // vermillion
-  if (id == "qaa") return hex(0xCC79A7);     // reddish purple
-  if (id == "rva") return hex(0xE69F00);     // orange
-  if (id == "ri-l1") return hex(0x000000);   // black
+  if (id == "eu-svd") return hex(0x0072B2);      // blue
+  if (id == "eu-pd") return hex(0x56B4E9);       // sky blue
+  if (id == "ri-m") return hex(0x009E73);        // bluish green
+  if (id == "ri-rv") return hex(0xD55E00);       // vermillion
+  if (id == "qaa") return hex(0xCC79A7);         // reddish purple
+  if (id == "rva") return hex(0xE69F00);         // orange
+  if (id == "ri-l1") return hex(0x000000);       // black
+  if (id == "hinge-axis") return hex(0x882255);  // wine (Tol), a line only
   return hex(0x999999);
 }
 

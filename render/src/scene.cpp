@@ -155,6 +155,8 @@ struct Scene::Impl {
 MethodRows Scene::Impl::method_rows() const {
   MethodRows rows;
   int layer = 0;
+  const bool hinge_drawn = std::find(options.methods.begin(), options.methods.end(),
+                                     "hinge-axis") != options.methods.end();
   for (const auto& id : options.methods) {
     const auto* m = result(id);
     if (!m) continue;
@@ -168,10 +170,23 @@ MethodRows Scene::Impl::method_rows() const {
       rows.results += "\n";
       continue;
     }
+    if (m->axis_only) {  // a line through the origin, its own legend entry, no angle
+      rows.drawn.push_back({id, m->rotation, layer, 0, 1, m->axis_only});
+      const Vec3& a = *m->axis_only;
+      rows.legend.push_back({id + eq + ": axis only", method_color(id)});
+      rows.results += id + ": axis [" + fixed(a.x(), 4) + ", " + fixed(a.y(), 4) + ", " +
+                      fixed(a.z(), 4) + "] (no angle)\n";
+      continue;
+    }
     rows.drawn.push_back({id, m->rotation, layer});
     const AxisAngle aa = axis_angle_from_quat(m->rotation);
+    // With the hinge axis drawn, each average's legend says how far its axis is from it.
+    const std::optional<double> to_hinge =
+        hinge_drawn ? angle_to_hinge_axis(*results, *m) : std::nullopt;
     rows.legend.push_back(
-        {id + eq + (m->status == Status::ok ? "" : ": not converged"), method_color(id)});
+        {id + eq + (m->status == Status::ok ? "" : ": not converged") +
+             (to_hinge ? ", " + fixed(to_degrees(*to_hinge), 3) + "° to hinge" : std::string()),
+         method_color(id)});
     rows.results += id + ": " + fixed(aa.angle, 4) + " rad (" + fixed(aa.angle * 180 / kPi, 2) +
                     " deg) about [" + fixed(aa.axis.x(), 4) + ", " + fixed(aa.axis.y(), 4) + ", " +
                     fixed(aa.axis.z(), 4) + "]\n";
@@ -185,7 +200,8 @@ void Scene::Impl::share_coinciding(MethodRows& rows) {
   auto& drawn = rows.drawn;
   const std::size_t n = drawn.size();
   std::vector<Vec3> axis;
-  for (const auto& a : drawn) axis.push_back(axis_angle_from_quat(a.rotation).axis);
+  for (const auto& a : drawn)
+    axis.push_back(a.axis_only ? *a.axis_only : axis_angle_from_quat(a.rotation).axis);
   // The members of group g: their ids, or "all N" (and "" for one alone).
   auto names = [&](const std::vector<int>& group, int g) {
     std::string out;
@@ -214,6 +230,8 @@ void Scene::Impl::share_coinciding(MethodRows& rows) {
   }
   const std::vector<int> same =
       detail::groups_within(n, detail::kSameAverageDeg, [&](auto i, auto j) {
+        // An axis-only result has no rotation: it shares no marker.
+        if (drawn[i].axis_only || drawn[j].axis_only) return 360.0;
         return to_degrees(geodesic_distance(drawn[i].rotation, drawn[j].rotation));
       });
   std::string groups;
@@ -349,7 +367,7 @@ void Scene::Impl::fit_camera(const std::string& view) {
     const double length = line_half_length();
     for (const auto& id : options.methods)
       if (const auto* m = result(id)) {
-        const Vec3 phi = rotvec_from_quat(m->rotation);
+        const Vec3 phi = m->axis_only ? *m->axis_only : rotvec_from_quat(m->rotation);
         if (phi.norm() < 1e-12) continue;
         const Vec3 end = length * phi.normalized();
         half_h = std::max(half_h, std::abs(end.dot(up)));

@@ -54,7 +54,9 @@ CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi,
       const auto* m = residual_to;
       if (!m || m->status == Status::failed || set.size() == 0) break;
       c.title = "residual to\n" + m->id + " (°)";
-      c.values = residual_angles(set, m->rotation);
+      // An axis fit's residual: the angle by which each sample moves its axis.
+      c.values = m->axis_only ? axis_residual_angles(set, *m->axis_only)
+                              : residual_angles(set, m->rotation);
       for (double& v : c.values) v = to_degrees(v);
       break;
     }
@@ -163,6 +165,12 @@ std::vector<std::pair<double, double>> line_pieces(int slot, int share) {
 Averages::Averages(const std::vector<Average>& averages, double half_length, double marker_size)
     : half_length_(half_length), marker_size_(marker_size) {
   for (const auto& a : averages) {
+    if (a.axis_only) {  // a line through the origin, no marker: there is no rotation to mark
+      Drawn d{a.id, Vec3::Zero(), *a.axis_only, line_pieces(a.slot, a.share), nullptr, nullptr};
+      d.line = make_axis_line(d.axis, half_length, method_color(a.id), a.layer, d.pieces);
+      drawn_.push_back(std::move(d));
+      continue;
+    }
     const AxisAngle aa = axis_angle_from_quat(a.rotation);
     Drawn d{a.id,   rotvec_from_quat(a.rotation), aa.axis, line_pieces(a.slot, a.share), nullptr,
             nullptr};
@@ -176,7 +184,7 @@ Averages::Averages(const std::vector<Average>& averages, double half_length, dou
 std::vector<vtkProp*> Averages::props() const {
   std::vector<vtkProp*> out;
   for (const auto& d : drawn_) {
-    out.push_back(d.marker);
+    if (d.marker) out.push_back(d.marker);
     if (d.line) out.push_back(d.line);
   }
   return out;
@@ -195,7 +203,7 @@ void Averages::set_raster_visible(bool on) {
 void Averages::add_vector_geometry(VectorGeometry& out) const {
   for (const auto& d : drawn_) {
     const Rgb color = method_color(d.id);
-    out.dots.push_back({d.position, color, 0.0, 0.5 * marker_size_, true});
+    if (d.marker) out.dots.push_back({d.position, color, 0.0, 0.5 * marker_size_, true});
     if (!d.line) continue;
     // Short pieces sort well against the points: a whole line in 24.
     constexpr int kSplit = 12;

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -89,6 +90,8 @@ struct Average {
   // Lines that lie on one another (axes within kSameAxisDeg) are drawn as
   // dashes in turn: this one is dash `slot` of every `share`.
   int slot = 0, share = 1;
+  // An axis-only result (hinge-axis): its line through the origin, no marker.
+  std::optional<Vec3> axis_only = std::nullopt;
 };
 
 // Axes closer than this are one line on screen at any figure size (0.5 deg
@@ -109,7 +112,8 @@ std::vector<int> groups_within(std::size_t n, double within,
 std::vector<std::pair<double, double>> line_pieces(int slot, int share);
 
 // Each average's marker at its rotation vector and its axis as a line
-// through the origin (the paper's Figs. 1 and 4).
+// through the origin (the paper's Figs. 1 and 4); an axis-only result's line
+// and no marker.
 class Averages : public ScenePart {
  public:
   // half_length: the lines'; marker_size: the markers' diameter (world).
@@ -126,7 +130,7 @@ class Averages : public ScenePart {
     Vec3 position;                                  // the rotation vector
     Vec3 axis;                                      // unit
     std::vector<std::pair<double, double>> pieces;  // of the line (line_pieces)
-    vtkSmartPointer<vtkActor> marker, line;         // no line for the identity
+    vtkSmartPointer<vtkActor> marker, line;  // no line for the identity, no marker for an axis
   };
   std::vector<Drawn> drawn_;
   double half_length_, marker_size_;

@@ -2,6 +2,7 @@
 // the defaults tools/regenerate-datasets.sh uses (guards against stale files).
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "rotavg/core/generators.hpp"
@@ -21,6 +22,23 @@ void expect_bundled(const char* name, const RotationSet& want, const char* forma
         << name << " row " << i;
   }
   EXPECT_EQ(r.set.labels, want.labels) << name;
+  if (want.times.empty()) return;
+  if (!r.set.times.empty()) {  // a reader that parses the time column
+    EXPECT_EQ(r.set.times, want.times) << name;
+    return;
+  }
+  // A reader that does not parse it yet: the column is there, with the times.
+  std::ifstream in(std::string(ROTAVG_DATASETS) + "/" + name);
+  std::string line;
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+  }
+  EXPECT_EQ(line, "qw,qx,qy,qz,time,label") << name;
+  for (std::size_t i = 0; i < want.size() && std::getline(in, line); ++i) {
+    const std::size_t label = line.rfind(','), time = line.rfind(',', label - 1);
+    ASSERT_NE(time, std::string::npos) << name << " row " << i;
+    EXPECT_EQ(std::stod(line.substr(time + 1, label - time - 1)), want.times[i])
+        << name << " row " << i;
+  }
 }
 
 TEST(BundledDatasets, MatchTheGenerators) {
@@ -28,6 +46,7 @@ TEST(BundledDatasets, MatchTheGenerators) {
   expect_bundled("case2.csv", generate_case2(), "quat-wxyz");
   expect_bundled("case3.csv", generate_case3(), "quat-wxyz");
   expect_bundled("pendulum.csv", generate_pendulum(), "quat-wxyz");
+  expect_bundled("pendulum-full.csv", generate_pendulum(pendulum_full_options()), "quat-wxyz");
 }
 
 // The bundled capture holds what generate_pendulum_markers makes: the same

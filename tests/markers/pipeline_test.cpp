@@ -53,10 +53,10 @@ void check_axis(const std::string& file, const std::string& weights) {
   for (const rotavg::MethodInfo& info : rotavg::method_catalog()) ids.push_back(info.id);
   for (const rotavg::MethodResult& m : rotavg::average_all(ids, half)) {
     ASSERT_NE(m.status, rotavg::Status::failed) << m.id;
-    const rotavg::AxisAngle aa = rotavg::axis_angle_from_quat(m.rotation);
-    const double off = std::acos(std::min(1.0, std::abs(aa.axis.dot(truth)))) * 180.0 / rotavg::kPi;
-    EXPECT_LT(off, 0.1) << file << " " << m.id << " axis " << aa.axis.transpose();
-    EXPECT_GT(aa.axis.dot(truth), 0.0) << m.id;
+    const rotavg::Vec3 axis = rotavg::result_axis(m).value();  // hinge-axis's too
+    const double off = std::acos(std::min(1.0, std::abs(axis.dot(truth)))) * 180.0 / rotavg::kPi;
+    EXPECT_LT(off, 0.1) << file << " " << m.id << " axis " << axis.transpose();
+    EXPECT_GT(axis.dot(truth), 0.0) << m.id;
   }
 }
 

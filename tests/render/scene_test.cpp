@@ -26,7 +26,7 @@ double distance(Rgb a, Rgb b) {
 
 TEST(MethodColor, OneDistinctFixedColourPerMethod) {
   const auto& catalog = method_catalog();
-  ASSERT_EQ(catalog.size(), 7u);
+  ASSERT_EQ(catalog.size(), 8u);
   for (std::size_t i = 0; i < catalog.size(); ++i)
     for (std::size_t j = i + 1; j < catalog.size(); ++j)
       EXPECT_GT(distance(method_color(catalog[i].id), method_color(catalog[j].id)), 0.25)

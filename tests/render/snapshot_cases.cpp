@@ -12,9 +12,7 @@ namespace rotavg::render::testing {
 namespace {
 
 std::vector<std::string> all_ids() {
-  std::vector<std::string> ids;
-  for (const auto& m : method_catalog()) ids.push_back(m.id);
-  return ids;
+  return parse_method_list("all");  // the averages: hinge-axis is asked for by name
 }
 
 void show(Scene& scene, const RotationSet& set, SceneOptions options) {

@@ -91,6 +91,12 @@ TEST(Window, SamplesShowTheCoreLibrarysNumbers) {
                   r.message);
         continue;
       }
+      if (r.axis_only) {  // an axis, no angle
+        EXPECT_EQ(cell(*test::methods_panel(*w), m.id, MethodsPanel::AngleDeg).toStdString(), "—");
+        EXPECT_EQ(cell(*test::methods_panel(*w), m.id, MethodsPanel::AngleRad).toStdString(), "—");
+        EXPECT_TRUE(cell(*test::methods_panel(*w), m.id, MethodsPanel::Axis).startsWith("["));
+        continue;
+      }
       const AxisAngle aa = axis_angle_from_quat(r.rotation);
       const double shown_deg =
           cell(*test::methods_panel(*w), m.id, MethodsPanel::AngleDeg).toDouble();
@@ -412,7 +418,7 @@ TEST(Window, DisplayOptionsMethodsAndRecentFilesPersist) {
   EXPECT_FALSE(o.show_grid);
   const auto shown = test::methods_panel(again)->shown();
   EXPECT_EQ(std::count(shown.begin(), shown.end(), "ri-l1"), 0);
-  EXPECT_EQ(shown.size(), method_catalog().size() - 1);
+  EXPECT_EQ(shown.size(), parse_method_list("all").size() - 1);  // hinge-axis starts unticked
   const QStringList recent = QSettings().value("recent").toStringList();
   ASSERT_FALSE(recent.isEmpty());
   EXPECT_TRUE(recent.first().endsWith(QFileInfo(data).absoluteFilePath()));

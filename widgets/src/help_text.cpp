@@ -46,6 +46,11 @@ QString methods_help_html() {
       "<code>qaa</code> are trivial to compute and suit real-time use.</li>"
       "<li><code>ri-l1</code>, the geodesic median, is not in the paper: it resists outliers "
       "(a few wrong frames do not pull it).</li>"
+      "<li><code>hinge-axis</code> is not an average: it is the axis every sample moves least "
+      "(the direct fixed-axis fit), drawn as a line through the origin with no marker; tick it "
+      "to draw it. For a pendulum or a hinge it is the axis to use: it needs neither half of "
+      "the swing (File &rsaquo; Open Sample &rsaquo; Pendulum (full capture) has both), and the "
+      "table's <i>to hinge</i> column gives the angle from it to each average's axis.</li>"
       "<li>A method that did not converge or failed says so in its status, with the reason; "
       "its numbers are not shown as a result.</li></ul>";
   return html;

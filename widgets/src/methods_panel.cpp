@@ -58,7 +58,10 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
   table_ = new QTableWidget(int(method_catalog().size()), Count, this);
   table_->setHorizontalHeaderLabels({tr("method"), tr("status"), tr("angle (°)"), tr("angle (rad)"),
                                      tr("axis"), tr("RMS (°)"), tr("max (°)"), tr("iter."),
-                                     tr("ms")});
+                                     tr("ms"), tr("to hinge (°)")});
+  table_->horizontalHeaderItem(HingeDeg)->setToolTip(
+      tr("Angle between the lines of the method's axis and the hinge-axis fit (tick hinge-axis "
+         "to draw it)"));
   table_->horizontalHeaderItem(RmsDeg)->setToolTip(
       tr("Residual RMS: geodesic angles to the samples"));
   table_->horizontalHeaderItem(MaxDeg)->setToolTip(tr("Largest residual (geodesic angle)"));
@@ -78,7 +81,8 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
   for (std::size_t i = 0; i < cat.size(); ++i) {
     auto* it = new QTableWidgetItem(swatch(cat[i].id), QString::fromStdString(cat[i].id));
     it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable);
-    it->setCheckState(Qt::Checked);
+    // An axis fit is drawn when asked for, as the command line's "all" leaves it out.
+    it->setCheckState(cat[i].axis_only ? Qt::Unchecked : Qt::Checked);
     it->setData(Qt::UserRole, QString::fromStdString(cat[i].id));
     it->setToolTip(
         QString::fromStdString(cat[i].name + " (" + cat[i].equation + ")\n" + cat[i].summary));
@@ -183,13 +187,18 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
       table_->setSpan(r, AngleDeg, 1, Count - AngleDeg);
       continue;
     }
-    const AxisAngle aa = axis_angle_from_quat(m.rotation);
-    table_->setItem(r, AngleDeg, number_item(fixed(aa.angle * kDegPerRad, 4)));
-    table_->setItem(r, AngleRad, number_item(fixed(aa.angle, 6)));
+    // An axis-only result (hinge-axis) has an axis and no angle.
+    const AxisAngle aa =
+        m.axis_only ? AxisAngle{*m.axis_only, 0.0} : axis_angle_from_quat(m.rotation);
+    table_->setItem(r, AngleDeg, number_item(m.axis_only ? "—" : fixed(aa.angle * kDegPerRad, 4)));
+    table_->setItem(r, AngleRad, number_item(m.axis_only ? "—" : fixed(aa.angle, 6)));
     table_->setItem(
         r, Axis,
         number_item(QString("[%1, %2, %3]")
                         .arg(fixed(aa.axis.x(), 4), fixed(aa.axis.y(), 4), fixed(aa.axis.z(), 4))));
+    const std::optional<double> to_hinge = angle_to_hinge_axis(results, m);
+    table_->setItem(r, HingeDeg,
+                    number_item(to_hinge ? fixed(*to_hinge * kDegPerRad, 4) : QString("—")));
     table_->setItem(r, RmsDeg, number_item(QString::number(m.residual.rms * kDegPerRad, 'f', 3)));
     table_->setItem(r, MaxDeg, number_item(QString::number(m.residual.max * kDegPerRad, 'f', 3)));
     table_->setItem(r, Iterations, number_item(QString::number(m.iterations)));
@@ -208,7 +217,8 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
   caveat_area_->setVisible(!caveats.isEmpty());
   note_->setText(
       tr("Angles and axes of the average rotations; residuals are geodesic angles "
-         "to the samples. Tick a method to draw its average and axis."));
+         "to the samples (for hinge-axis, how far each sample moves the axis). Tick a method "
+         "to draw its average and axis."));
 }
 
 std::vector<std::string> MethodsPanel::shown() const {

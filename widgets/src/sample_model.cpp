@@ -38,7 +38,9 @@ double SampleModel::residual(std::size_t i) const {
   if (!residual_result_ || i >= data_->input.set.size()) {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  return geodesic_distance(residual_result_->rotation, data_->input.set.rotations[i]);
+  const Quat& q = data_->input.set.rotations[i];
+  if (residual_result_->axis_only) return axis_residual_angle(q, *residual_result_->axis_only);
+  return geodesic_distance(residual_result_->rotation, q);
 }
 
 int SampleModel::rowCount(const QModelIndex& parent) const {

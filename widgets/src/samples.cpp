@@ -25,6 +25,7 @@ std::string csv() {
 RotationSet case1() { return generate_case1(); }
 RotationSet case2() { return generate_case2(); }  // Case2Options: the paper's parameters
 RotationSet pendulum() { return generate_pendulum(); }
+RotationSet pendulum_full() { return generate_pendulum(pendulum_full_options()); }
 std::string pendulum_markers() { return io::c3d_bytes(generate_pendulum_markers()); }
 
 }  // namespace
@@ -40,6 +41,9 @@ const std::vector<BundledSample>& bundled_samples() {
        csv<generate_case3>},
       {"pendulum", "pendulum.csv",
        QObject::tr("Test case 4: pendulum, ~2090 measured frames (Fig. 4)"), csv<pendulum>},
+      {"pendulum-full", "pendulum-full.csv",
+       QObject::tr("Pendulum (full capture): test case 4, all 4000 frames with time (Fig. 3)"),
+       csv<pendulum_full>},
       {"pendulum-markers", "pendulum-markers.c3d",
        QObject::tr("Test case 4's capture: five pendulum markers, 4000 frames at 500 Hz (C3D)"),
        pendulum_markers}};

@@ -32,13 +32,16 @@ std::optional<double> angle_to_hinge_axis(const std::vector<MethodResult>& resul
 
 // |(R - I) a| = 2 |v x a| for q = (w, v), the chord 2 sin(psi / 2) of the angle
 // psi between a and R a; exact near the identity.
+double axis_residual_angle(const Quat& q, const Vec3& axis) {
+  return 2.0 * std::asin(std::min(1.0, q.vec().cross(axis).norm()));
+}
+
 std::vector<double> axis_residual_angles(const RotationSet& set, const Vec3& axis) {
   std::vector<double> angles(set.size());
   const long long n = static_cast<long long>(set.size());
   const Quat* q = set.rotations.data();
 #pragma omp parallel for schedule(static) if (n >= (long long)detail::kParallelThreshold)
-  for (long long i = 0; i < n; ++i)
-    angles[i] = 2.0 * std::asin(std::min(1.0, q[i].vec().cross(axis).norm()));
+  for (long long i = 0; i < n; ++i) angles[i] = axis_residual_angle(q[i], axis);
   return angles;
 }
 

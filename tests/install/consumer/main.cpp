@@ -9,8 +9,7 @@
 int main(int argc, char** argv) {
   const rotavg::RotationSet set =
       argc > 1 ? rotavg::io::read_rotations(argv[1]).set : rotavg::generate_case3();
-  std::vector<std::string> ids;
-  for (const auto& m : rotavg::method_catalog()) ids.push_back(m.id);
+  const std::vector<std::string> ids = rotavg::parse_method_list("all");  // the averages
   for (const auto& r : rotavg::average_all(ids, set))
     std::printf("%s %s %.6f\n", r.id.c_str(), rotavg::to_string(r.status),
                 Eigen::AngleAxisd(r.rotation).angle());

@@ -96,6 +96,7 @@ std::optional<double> angle_to_hinge_axis(const std::vector<MethodResult>& resul
 // For each sample, the angle between the unit `axis` a and R_i a (how far the
 // sample moves the axis), radians: the hinge-axis residual.
 std::vector<double> axis_residual_angles(const RotationSet& set, const Vec3& axis);
+double axis_residual_angle(const Quat& sample, const Vec3& axis);
 
 // Geodesic angle from `mean` to every sample, radians.
 std::vector<double> residual_angles(const RotationSet& set, const Quat& mean);

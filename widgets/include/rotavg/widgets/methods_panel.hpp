@@ -31,6 +31,7 @@ class MethodsPanel : public QWidget {
     MaxDeg,
     Iterations,
     TimeMs,
+    HingeDeg,  // the angle between the method's axis and the hinge-axis fit
     Count
   };
 
