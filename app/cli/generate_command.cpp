@@ -269,70 +269,59 @@ struct PendulumArgs {
   }
 };
 
-// The comment of a written pendulum set: the command that remakes it and what it holds.
-std::string pendulum_comment(const char* command, const PendulumOptions& p, bool all_flag,
-                             std::size_t count) {
-  std::ostringstream c;
-  c << "generate " << command << PendulumArgs::describe(p) << (all_flag ? " --all-frames" : "")
-    << "\n"
-    << count << " of " << p.frames
-    << " frames (simulated Sharf, Wolf & Rubin 2010 test case 4); time and label = time in s";
-  return c.str();
-}
-
-void add_pendulum(CLI::App& generate_cmd) {
+// `generate pendulum` (the paper's positive half, or every frame with --all-frames)
+// and `generate pendulum-full` (every frame): one simulation, two defaults.
+void add_pendulum_set(CLI::App& generate_cmd, const char* name, const char* description,
+                      const char* footer, bool full) {
   struct Options {
     OutputOptions out;
     PendulumArgs args{PendulumOptions{}};
     bool all = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = generate_cmd.add_subcommand(
-      "pendulum", "Test case 4 (Section 4.5) simulated: marker-based pendulum rotations");
-  cmd->footer(
+  if (full) o->args = PendulumArgs(pendulum_full_options());
+  CLI::App* cmd = generate_cmd.add_subcommand(name, description);
+  cmd->footer(footer);
+  o->args.add_to(cmd);
+  if (!full) cmd->add_flag("--all-frames", o->all, "Keep the frames with negative angle too");
+  add_output_options(cmd, o->out);
+  cmd->callback([o, name, full]() {
+    check_format(o->out);
+    PendulumOptions p = o->args.resolve();
+    p.positive_only = !(full || o->all);
+    const RotationSet set = generate_pendulum(p);
+    std::ostringstream c;
+    c << "generate " << name << PendulumArgs::describe(p) << (o->all ? " --all-frames" : "") << "\n"
+      << set.size() << " of " << p.frames
+      << " frames (simulated Sharf, Wolf & Rubin 2010 test case 4); time and label = time in s";
+    write_output(o->out, set, c.str());
+  });
+}
+
+void add_pendulum(CLI::App& generate_cmd) {
+  add_pendulum_set(
+      generate_cmd, "pendulum",
+      "Test case 4 (Section 4.5) simulated: marker-based pendulum rotations",
       "A rod swings about a hinge while a mass on springs oscillates along it; five markers\n"
       "on the mass are measured with Gaussian noise at RATE Hz, and each frame's rotation is a\n"
       "least-squares rigid fit of the markers. Swing angle: OFFSET + AMPLITUDE exp(-t/DECAY)\n"
       "cos(2 pi FREQUENCY t + PHASE). Only frames with a positive angle are kept (the paper's\n"
       "right half: about 2090 of 4000). The time column (and the label) is the frame time in\n"
-      "seconds. `generate pendulum-full` keeps every frame.");
-  o->args.add_to(cmd);
-  cmd->add_flag("--all-frames", o->all, "Keep the frames with negative angle too");
-  add_output_options(cmd, o->out);
-  cmd->callback([o]() {
-    check_format(o->out);
-    PendulumOptions p = o->args.resolve();
-    p.positive_only = !o->all;
-    const RotationSet set = generate_pendulum(p);
-    write_output(o->out, set, pendulum_comment("pendulum", p, o->all, set.size()));
-  });
+      "seconds. `generate pendulum-full` keeps every frame.",
+      false);
 }
 
 // The full capture: both halves of the swing, every frame, with its time.
 void add_pendulum_full(CLI::App& generate_cmd) {
-  struct Options {
-    OutputOptions out;
-    PendulumArgs args{pendulum_full_options()};
-  };
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = generate_cmd.add_subcommand(
-      "pendulum-full",
+  add_pendulum_set(
+      generate_cmd, "pendulum-full",
       "Test case 4 (Section 4.5) simulated, the full capture: every frame of the pendulum, "
-      "both halves of the swing, with time");
-  cmd->footer(
+      "both halves of the swing, with time",
       "The pendulum of `generate pendulum` with no frame dropped (4000 frames at 500 Hz by\n"
       "default): the data the paper's study starts from (Fig. 3). The time column (and the\n"
       "label) is the frame time in seconds. The hinge axis: `rotavg average FILE --methods\n"
-      "all,hinge-axis`.");
-  o->args.add_to(cmd);
-  add_output_options(cmd, o->out);
-  cmd->callback([o]() {
-    check_format(o->out);
-    PendulumOptions p = o->args.resolve();
-    p.positive_only = false;
-    const RotationSet set = generate_pendulum(p);
-    write_output(o->out, set, pendulum_comment("pendulum-full", p, false, set.size()));
-  });
+      "all,hinge-axis`.",
+      true);
 }
 
 void add_pendulum_markers(CLI::App& generate_cmd) {

@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/results_csv.hpp"
 #include "rotavg/core/results_json.hpp"
 #include "test_sets.hpp"
 
@@ -205,6 +207,29 @@ TEST(HingeAxis, JsonHasTheAxisNoAngleAndEachMethodsAngleToIt) {
   // Without hinge-axis the field is absent, as before.
   const nlohmann::json plain = results_to_json({}, average_all(parse_method_list("all"), set));
   EXPECT_FALSE(plain["methods"][0].contains("angle_to_hinge_axis_deg"));
+}
+
+TEST(HingeAxis, CsvRowHasTheAxisAndEmptyRotationFields) {
+  RotationSet set;
+  for (double a : {0.2, 0.5}) set.rotations.push_back(quat_from_axis_angle(Vec3::UnitY(), a));
+  const std::string csv = results_csv_text(average_all({"hinge-axis"}, set));
+  const std::string header = csv.substr(0, csv.find('\n'));
+  const std::string row =
+      csv.substr(header.size() + 1, csv.find('\n', header.size() + 1) - header.size() - 1);
+  std::vector<std::string> fields;
+  std::stringstream split(row);
+  for (std::string f; std::getline(split, f, ',');) fields.push_back(f);
+  if (row.back() == ',') fields.emplace_back();
+  ASSERT_EQ(fields.size(), std::size_t(std::count(header.begin(), header.end(), ',') + 1)) << row;
+  EXPECT_EQ(fields[0], "hinge-axis");
+  EXPECT_EQ(fields[1], "ok");
+  EXPECT_EQ(fields[3], "");  // angle_rad
+  EXPECT_EQ(fields[4], "");  // angle_deg
+  EXPECT_NEAR(std::stod(fields[5]), 0.0, 1e-15);
+  EXPECT_NEAR(std::stod(fields[6]), 1.0, 1e-15);
+  EXPECT_NEAR(std::stod(fields[7]), 0.0, 1e-15);
+  for (int k = 8; k < 15; ++k) EXPECT_EQ(fields[k], "") << "rotvec and quaternion, field " << k;
+  EXPECT_NEAR(std::stod(fields[17]), 0.0, 1e-12);  // no sample moves the axis
 }
 
 }  // namespace

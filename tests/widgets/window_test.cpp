@@ -64,7 +64,8 @@ bool set_display(widgets::MainWindow& w, const std::function<void(render::SceneO
 
 TEST(Window, SamplesShowTheCoreLibrarysNumbers) {
   auto w = test::make_window();
-  for (const char* name : {"case1", "case2", "case3", "pendulum", "pendulum-markers"}) {
+  for (const char* name :
+       {"case1", "case2", "case3", "pendulum", "pendulum-full", "pendulum-markers"}) {
     const QString path = widgets::sample_path(name);
     ASSERT_TRUE(QFileInfo::exists(path)) << name;
     ASSERT_TRUE(test::open_and_wait(*w, path))
