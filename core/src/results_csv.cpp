@@ -40,7 +40,7 @@ std::string results_csv_text(const std::vector<MethodResult>& results) {
     }
     if (m.axis_only) {  // an axis, no rotation: the angle, rotvec and quat fields are empty
       const Vec3& a = *m.axis_only;
-      out += ",,," + num(a.x()) + "," + num(a.y()) + "," + num(a.z()) + ",,,,,,,";
+      out += ",,," + num(a.x()) + "," + num(a.y()) + "," + num(a.z()) + ",,,,,,,,";
       out += std::to_string(m.iterations) + "," + num(m.time_ms);
       for (double x : {m.residual.rms, m.residual.median, m.residual.max})
         out += "," + num(x * kDegPerRad);

@@ -61,9 +61,9 @@ std::optional<Quat> rotation_of(const json& value, const std::string& status,
 }
 
 // axis: three numbers of a unit vector (to within 1e-6), of an axis-only
-// result; a null "quat_wxyz" with anything else is malformed.
+// result (hinge-axis) that is not failed.
 Vec3 axis_of(const json& value, const std::string& where) {
-  if (value.is_null()) malformed(where, "\"quat_wxyz\" is null, but the method is not failed");
+  if (value.is_null()) malformed(where, "\"axis\" is null, but the method is not failed");
   if (!value.is_array() || value.size() != 3)
     malformed(where, "\"axis\" is not an array of three numbers");
   Vec3 a;
@@ -130,7 +130,8 @@ ResultsRecord record_from_json(const json& doc) {
       if (before.id == m.id) malformed(where, "the method is listed twice");
     m.status = status_of(member(methods[i], where, "status"), where);
     const json& quat = member(methods[i], where, "quat_wxyz");
-    if (quat.is_null() && m.status != to_string(Status::failed)) {
+    const MethodInfo* info = rotavg::find_method(m.id);
+    if (info && info->axis_only && m.status != to_string(Status::failed)) {
       m.axis = axis_of(member(methods[i], where, "axis"), where);  // an axis-only result
     } else {
       m.rotation = rotation_of(quat, m.status, where);

@@ -6,6 +6,7 @@
 
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/rotation.hpp"
+#include "rotavg/core/sample_residual.hpp"
 
 namespace rotavg::widgets {
 
@@ -38,9 +39,7 @@ double SampleModel::residual(std::size_t i) const {
   if (!residual_result_ || i >= data_->input.set.size()) {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  const Quat& q = data_->input.set.rotations[i];
-  if (residual_result_->axis_only) return axis_residual_angle(q, *residual_result_->axis_only);
-  return geodesic_distance(residual_result_->rotation, q);
+  return sample_residual(*residual_result_, data_->input.set.rotations[i]);
 }
 
 int SampleModel::rowCount(const QModelIndex& parent) const {

@@ -6,6 +6,7 @@
 
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/rotation.hpp"
+#include "rotavg/core/sample_residual.hpp"
 #include "rotavg/widgets/sample_model.hpp"
 #include "rotavg/widgets/scene_view.hpp"
 
@@ -73,7 +74,7 @@ void SelectionSync::update_status() {
     if (m.status == rotavg::Status::failed) continue;
     text += QString(" %1 %2°")
                 .arg(QString::fromStdString(m.id))
-                .arg(geodesic_distance(m.rotation, set.rotations[i]) * kDegPerRad, 0, 'f', 3);
+                .arg(sample_residual(m, set.rotations[i]) * kDegPerRad, 0, 'f', 3);
   }
   emit status_changed(text);
 }

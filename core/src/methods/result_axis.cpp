@@ -5,6 +5,7 @@
 
 #include "methods/method_impl.hpp"
 #include "methods/parallel_sum.hpp"
+#include "rotavg/core/sample_residual.hpp"
 
 namespace rotavg {
 
@@ -34,6 +35,10 @@ std::optional<double> angle_to_hinge_axis(const std::vector<MethodResult>& resul
 // psi between a and R a; exact near the identity.
 double axis_residual_angle(const Quat& q, const Vec3& axis) {
   return 2.0 * std::asin(std::min(1.0, q.vec().cross(axis).norm()));
+}
+
+double sample_residual(const MethodResult& r, const Quat& q) {
+  return r.axis_only ? axis_residual_angle(q, *r.axis_only) : geodesic_distance(r.rotation, q);
 }
 
 std::vector<double> axis_residual_angles(const RotationSet& set, const Vec3& axis) {
