@@ -164,8 +164,9 @@ TEST(FormatDialog, ABinaryArrayAsksForItsFormatAndIsReadWhole) {
   EXPECT_EQ(test::dataset(*w)->input.format, "npy quat-xyzw");
 }
 
-// `rotavg-gui FILE --export-results OUT` writes what `rotavg average --json`
-// prints, weights included; a file it cannot read exits 2.
+// `rotavg-gui FILE --export-results OUT` writes what `rotavg average --methods
+// all,hinge-axis --json` prints (the app computes every method), weights included; a file it cannot
+// read exits 2.
 TEST(GuiBatch, ExportResultsMatchesTheCommandLine) {
   const QString path = write_weighted_file();
   const QString out = test::temp_path("batch-results.json");
@@ -174,7 +175,7 @@ TEST(GuiBatch, ExportResultsMatchesTheCommandLine) {
   ASSERT_TRUE(gui.waitForFinished(120000));
   ASSERT_EQ(gui.exitCode(), 0) << gui.readAllStandardError().toStdString();
   QProcess cli;
-  cli.start(ROTAVG_CLI, {"average", path, "--json"});
+  cli.start(ROTAVG_CLI, {"average", path, "--methods", "all,hinge-axis", "--json"});  // the GUI's
   ASSERT_TRUE(cli.waitForFinished(60000));
   QFile f(out);
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
