@@ -82,12 +82,18 @@ RotationSet generate_pendulum(const PendulumOptions& o) {
     // The paper keeps the right half of the cloud: positive angle about the axis.
     if (o.positive_only && rotvec_from_quat(fit).dot(rig.axis()) <= 0.0) continue;
     set.rotations.push_back(fit);
+    set.times.push_back(rig.time(i));  // seconds: frame / rate
     char label[32];
     std::snprintf(label, sizeof label, "%.9g", rig.time(i));
     set.labels.emplace_back(label);
-    set.times.push_back(rig.time(i));
   }
   return set;
+}
+
+PendulumOptions pendulum_full_options() {
+  PendulumOptions o;
+  o.positive_only = false;
+  return o;
 }
 
 }  // namespace rotavg

@@ -135,7 +135,7 @@ FixedPoint settle(const RotationSet& set, const std::vector<double>& weight, con
   std::vector<char> previous;
   for (; f.rounds <= kMaxRounds; ++f.rounds) {
     if (cancelled(options)) {
-      f.inner = {Status::failed, "cancelled", {}, Quat::Identity(), f.rounds};
+      f.inner = {Status::failed, "cancelled", {}, Quat::Identity(), std::nullopt, f.rounds};
       return f;
     }
     f.cut = std::min(kInlierCut * std::max(f.sigma, kScaleFloor), kPi);
@@ -196,7 +196,7 @@ FixedPoint grown(const RotationSet& set, const std::vector<double>& weight, Fixe
 RawResult ri_trim(const RotationSet& set, const SolverOptions& options, SharedWork&) {
   const std::vector<double> weight = weights_of(set);
   const Quat start = consensus_start(set, options);
-  if (cancelled(options)) return {Status::failed, "cancelled", {}, Quat::Identity(), 0};
+  if (cancelled(options)) return {Status::failed, "cancelled", {}, Quat::Identity(), std::nullopt, 0};
   FixedPoint f =
       settle(set, weight, start, initial_scale(residual_angles(set, start), weight), options);
   if (f.inner.status != Status::failed) f = grown(set, weight, std::move(f), options);
