@@ -29,7 +29,8 @@ export QT_XCB_GL_INTEGRATION=xcb_glx
 "$build/app/rotavg" render "$data/case2.csv" -o "$out/figure-case2-confidence.png" --size 1200x900 \
   --confidence 0.95 --methods eu-svd,ri-rv,ri-l1,rva --camera 0.75,0.55,0.75,0.37,0.37,0.37,0,0,1
 # The paper's Fig. 3 (right): the pendulum angle about the ri-rv axis, whole capture.
-"$build/app/rotavg" plot "$data/pendulum-markers.c3d" -o "$out/plot-pendulum.png" --size 1200x750
+"$build/app/rotavg" plot "$data/pendulum-markers.c3d" -o "$out/plot-pendulum.png" --size 1200x750 \
+  --angle-about 0,-1,0 --positive
 run "$gui" "$data/pendulum.csv" --size 1500x950 --timing --screenshot "$out/gui-pendulum.png"
 run "$gui" "$data/case3.csv" --size 1500x950 --select 2 --screenshot "$out/gui-case3-selected.png"
 run "$gui" "$data/case1.csv" --size 1500x950 --view +z --screenshot "$out/gui-case1-top.png"
