@@ -17,6 +17,7 @@
 #include <QToolBar>
 #include <stdexcept>
 
+#include "rotavg/core/confidence.hpp"
 #include "rotavg/widgets/data_panel.hpp"
 #include "rotavg/widgets/display_panel.hpp"
 #include "rotavg/widgets/dock_layout.hpp"
@@ -61,6 +62,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(selection_, &SelectionSync::status_changed, status_text_, &QLabel::setText);
   connect(methods_, &MethodsPanel::shown_changed, this, &MainWindow::update_scene_options);
+  connect(methods_, &MethodsPanel::confidence_changed, this, &MainWindow::show_confidence);
   // One reference for residuals (issue 10): the highlighted methods row, which
   // the data table's residual column, the colour bar and Display > Residual
   // to all follow; choosing in Display > Residual to highlights that row.
@@ -239,13 +241,31 @@ void MainWindow::apply_dataset(std::shared_ptr<Dataset> data,
   }
   view_->adopt_scene(std::move(scene),
                      std::shared_ptr<const RotationSet>(data_, &data_->input.set));
-  update_scene_options();
+  if (methods_->confidence_level())
+    show_confidence();  // also updates the scene options
+  else
+    update_scene_options();
   view_->reset_camera();
   waiting_frame_ = true;
   status_text_->setText(tr("%1 rotations loaded. Drag to rotate, Shift-drag or middle button to "
                            "pan, wheel to zoom, click a point to select it, r to reset.")
                             .arg(in.set.size()));
   emit dataset_loaded();
+}
+
+void MainWindow::show_confidence() {
+  if (!data_) return;
+  // The data set's results, with the regions asked for added (as `rotavg
+  // average --confidence` adds them), in the table and the view.
+  std::vector<MethodResult> results = data_->results;
+  if (const std::optional<double> level = methods_->confidence_level()) {
+    ConfidenceOptions options;
+    options.level = *level;
+    add_confidence(results, data_->input.set, options);
+  }
+  methods_->set_results(results);
+  view_->scene().set_results(results);
+  update_scene_options();
 }
 
 void MainWindow::update_scene_options() {

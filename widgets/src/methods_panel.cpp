@@ -1,5 +1,8 @@
 #include "rotavg/widgets/methods_panel.hpp"
 
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPainter>
@@ -56,9 +59,15 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   table_ = new QTableWidget(int(method_catalog().size()), Count, this);
-  table_->setHorizontalHeaderLabels({tr("method"), tr("status"), tr("angle (°)"), tr("angle (rad)"),
-                                     tr("axis"), tr("RMS (°)"), tr("max (°)"), tr("iter."),
-                                     tr("ms"), tr("to hinge (°)")});
+  table_->setHorizontalHeaderLabels({tr("method"), tr("status"), tr("angle (°)"), tr("± (°)"),
+                                     tr("angle (rad)"), tr("axis"), tr("axis ± (°)"), tr("RMS (°)"),
+                                     tr("max (°)"), tr("iter."), tr("ms"), tr("to hinge (°)")});
+  table_->horizontalHeaderItem(ConfidenceDeg)
+      ->setToolTip(tr("Largest semi-axis of the average's confidence region (the error in the "
+                      "tangent space at the average), degrees"));
+  table_->horizontalHeaderItem(AxisConeDeg)
+      ->setToolTip(tr("Half-angle of the cone of the axis direction at the confidence level "
+                      "(180: the region holds the identity, no axis is excluded)"));
   table_->horizontalHeaderItem(HingeDeg)->setToolTip(
       tr("Angle between the lines of the method's axis and the hinge-axis fit (tick hinge-axis "
          "to draw it)"));
@@ -108,11 +117,37 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
   caveat_area_->setMaximumHeight(caveats_->fontMetrics().lineSpacing() * 3 + 4);  // it scrolls
   caveat_area_->hide();
   layout->addWidget(caveat_area_);
+  auto* regions_row = new QHBoxLayout;
+  regions_ = new QCheckBox(tr("Confidence regions at"), this);
+  regions_->setObjectName("confidence_regions");
+  regions_->setToolTip(
+      tr("Each average's asymptotic confidence region, drawn around its "
+         "marker, and the cone of its axis (rotavg average --confidence)"));
+  level_ = new QDoubleSpinBox(this);
+  level_->setObjectName("confidence_level");
+  level_->setRange(0.5, 0.999);
+  level_->setDecimals(3);
+  level_->setSingleStep(0.01);
+  level_->setValue(0.95);
+  level_->setEnabled(false);
+  regions_row->addWidget(regions_);
+  regions_row->addWidget(level_);
+  regions_row->addStretch(1);
+  layout->addLayout(regions_row);
+  connect(regions_, &QCheckBox::toggled, this, [this](bool on) {
+    level_->setEnabled(on);
+    emit confidence_changed();
+  });
+  connect(level_, &QDoubleSpinBox::editingFinished, this, [this] {
+    if (regions_->isChecked()) emit confidence_changed();
+  });
   note_ = new QLabel(this);
   note_->setWordWrap(true);
   note_->setStyleSheet("color: palette(mid);");
   layout->addWidget(note_);
   clear_results(tr("No data set loaded."));
+  table_->setColumnHidden(ConfidenceDeg, true);
+  table_->setColumnHidden(AxisConeDeg, true);
 
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* it) {
     if (!updating_ && it->column() == Method) emit shown_changed();
@@ -196,6 +231,11 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
         r, Axis,
         number_item(QString("[%1, %2, %3]")
                         .arg(fixed(aa.axis.x(), 4), fixed(aa.axis.y(), 4), fixed(aa.axis.z(), 4))));
+    if (m.confidence) {
+      table_->setItem(r, ConfidenceDeg,
+                      number_item(fixed(m.confidence->semi_axes(0) * kDegPerRad, 3)));
+      table_->setItem(r, AxisConeDeg, number_item(fixed(m.confidence->axis_cone * kDegPerRad, 3)));
+    }
     const std::optional<double> to_hinge = angle_to_hinge_axis(results, m);
     table_->setItem(r, HingeDeg,
                     number_item(to_hinge ? fixed(*to_hinge * kDegPerRad, 4) : QString("—")));
@@ -212,6 +252,9 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
     }
   }
   updating_ = false;
+  const bool regions = regions_->isChecked();
+  table_->setColumnHidden(ConfidenceDeg, !regions);
+  table_->setColumnHidden(AxisConeDeg, !regions);
   const QString caveats = caveat_lines(results);
   caveats_->setText(caveats);
   caveat_area_->setVisible(!caveats.isEmpty());
@@ -219,6 +262,11 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
       tr("Angles and axes of the average rotations; residuals are geodesic angles "
          "to the samples (for hinge-axis, how far each sample moves the axis). Tick a method "
          "to draw its average and axis."));
+}
+
+std::optional<double> MethodsPanel::confidence_level() const {
+  if (!regions_->isChecked()) return std::nullopt;
+  return level_->value();
 }
 
 std::vector<std::string> MethodsPanel::shown() const {

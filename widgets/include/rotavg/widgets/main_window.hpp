@@ -69,6 +69,7 @@ class MainWindow : public QMainWindow {
   void wire_load_job();
   void apply_dataset(std::shared_ptr<Dataset> data, std::shared_ptr<render::Scene> scene);
   void update_scene_options();
+  void show_confidence();  // the methods panel's confidence regions, in the table and view
   void show_error(const QString& title, const QString& message, const QString& informative);
   void load_settings();
   void save_settings() const;

@@ -3,15 +3,19 @@
 // and radians, axis, residual RMS and max, iterations, time. A method that
 // failed shows its reason instead of numbers; a result with a caveat says
 // "ok, caveat" with a warning icon, and the caveats are listed, in the CLI's
-// words, in plain sight under the table.
+// words, in plain sight under the table. Below it, the confidence regions:
+// on, each average gets the size of its region and the cone of its axis.
 #pragma once
 
 #include <QWidget>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "rotavg/core/methods.hpp"
 
+class QCheckBox;
+class QDoubleSpinBox;
 class QTableWidget;
 class QLabel;
 class QScrollArea;
@@ -25,8 +29,10 @@ class MethodsPanel : public QWidget {
     Method,
     Status,
     AngleDeg,
+    ConfidenceDeg,  // the region's largest semi-axis (shown with confidence regions on)
     AngleRad,
     Axis,
+    AxisConeDeg,  // the half-angle of the axis direction's cone (likewise)
     RmsDeg,
     MaxDeg,
     Iterations,
@@ -44,6 +50,10 @@ class MethodsPanel : public QWidget {
   std::string current() const;  // the highlighted row's id ("" for none)
   void set_current(const std::string& id);
 
+  // The level of the confidence regions asked for below the table (asymptotic,
+  // the kind `rotavg average --confidence` gives), or none when they are off.
+  std::optional<double> confidence_level() const;
+
   QTableWidget* table() const { return table_; }
   // The caveats shown under the table ("" when there are none).
   QString caveats_text() const;
@@ -53,10 +63,14 @@ class MethodsPanel : public QWidget {
  signals:
   void shown_changed();
   void current_changed(const std::string& id);
+  // The confidence regions were turned on or off, or their level changed.
+  void confidence_changed();
 
  private:
   QTableWidget* table_;
   QLabel* note_;
+  QCheckBox* regions_;
+  QDoubleSpinBox* level_;
   QLabel* caveats_;
   QScrollArea* caveat_area_;
   bool updating_ = false;
