@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <random>
 #include <stdexcept>
 
@@ -223,29 +222,16 @@ TEST(Selection, AnEmptySelectionIsAnError) {
   EXPECT_NE(message_of(set, all_inverted).find("keeps no sample"), std::string::npos);
 }
 
+// A million samples: the count kept is right (its speed is a benchmark's
+// business, not a unit test's: sanitizer builds run it ten times slower).
 TEST(Selection, AMillionSamplesInOnePass) {
   RotationSet set = random_set(1000000, 11);
   set.times.resize(set.size());
   for (std::size_t i = 0; i < set.size(); ++i) set.times[i] = 0.002 * double(i);
   SampleSelection sel = by_angle(Vec3(0, -1, 0), AngleSign::positive);
   sel.time = TimeRange{100, 1900};
-  // The thread's CPU time, best of five: other processes on the shared cores
-  // slow the wall clock down, not this measure (page faults count in it).
-  const auto cpu_ms = [] {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-  };
-  double best = 1e9;
-  std::size_t kept = 0;
-  for (int run = 0; run < 5; ++run) {
-    const double t0 = cpu_ms();
-    kept = select_samples(set, sel).index.size();
-    best = std::min(best, cpu_ms() - t0);
-  }
+  const std::size_t kept = select_samples(set, sel).index.size();
   EXPECT_NEAR(double(kept), 450000.0, 3000.0);  // 90 % of the times, half of the angles
-  EXPECT_LT(best, 50.0) << "ms for 10^6 samples";
-  std::printf("select_samples of 10^6 samples: %.1f ms\n", best);
 }
 
 }  // namespace
