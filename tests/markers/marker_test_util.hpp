@@ -2,6 +2,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -39,7 +40,9 @@ inline MarkerTrajectories turning_cluster(std::size_t frames, const Vec3& axis, 
 }
 
 inline std::filesystem::path temp_file(const std::string& name, const std::string& bytes) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rotavg_marker_tests";
+  // One folder per process: ctest runs each test case as its own process, two at a time.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("rotavg_marker_tests-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path p = dir / name;
   std::ofstream(p, std::ios::binary) << bytes;
