@@ -3,9 +3,12 @@
 // data and find planted outliers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <random>
 
+#include "methods/robust_scale.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/outliers.hpp"
@@ -87,6 +90,66 @@ TEST(RobustMean, ZeroWeightOutliersAreAbsentOnes) {
   EXPECT_LT(
       geodesic_distance(average("ri-trim", with).rotation, average("ri-trim", without).rotation),
       1e-12);
+}
+
+// Above 16384 samples the alternation settles on a key-chosen sample first, then on
+// all samples from there. The answer must still be a fixed point on all of them (the
+// geodesic mean of the samples within its own cut) and must not depend on the order
+// or the signs of the samples.
+TEST(RobustMean, LargeSetsSettleOnAllSamples) {
+  test::NoiseSource src(14);
+  const Quat truth = src.rotation();
+  const RotationSet set = planted(src, truth, 24000, 16000, 30);
+  const MethodResult trim = average("ri-trim", set);
+  ASSERT_EQ(trim.status, Status::ok) << trim.message;
+  EXPECT_LT(to_degrees(geodesic_distance(trim.rotation, truth)), 0.2);
+  // Its cut, from the message ("... within C deg (4.033 sigma ..."), keeps the inliers
+  // whose geodesic mean it is.
+  const std::size_t at = trim.message.find(" within ");
+  ASSERT_NE(at, std::string::npos) << trim.message;
+  const double cut = to_radians(std::stod(trim.message.substr(at + 8)));
+  RotationSet inliers;
+  for (const Quat& q : set.rotations)
+    if (geodesic_distance(q, trim.rotation) <= cut) inliers.rotations.push_back(q);
+  EXPECT_NEAR(static_cast<double>(inliers.size()), 24000, 100);
+  const MethodResult inner = average("ri-rv", inliers);
+  EXPECT_LT(geodesic_distance(inner.rotation, trim.rotation), 1e-6);
+
+  RotationSet shuffled = set;
+  for (std::size_t i = shuffled.size() - 1; i > 0; --i)
+    std::swap(
+        shuffled.rotations[i],
+        shuffled.rotations[static_cast<std::size_t>(src.uniform() * static_cast<double>(i + 1)) %
+                           (i + 1)]);
+  for (std::size_t i = 0; i < shuffled.size(); i += 3)
+    shuffled.rotations[i].coeffs() *= -1;  // the same rotations
+  const MethodResult again = average("ri-trim", shuffled);
+  EXPECT_LT(geodesic_distance(again.rotation, trim.rotation), 1e-9);
+}
+
+// The quantile's equal-weight path selects without sorting; it must give what the
+// sorted walk gives, for every rank and weight, ties included.
+TEST(RobustScale, EqualWeightQuantileIsTheSortedWalks) {
+  std::mt19937_64 rng(15);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t n = 1 + rng() % 300;
+    const double w = trial % 3 == 0 ? 1.0 : std::ldexp(1.0 + (rng() % 1000) / 7.0, trial % 40 - 20);
+    std::vector<std::pair<double, double>> vw;
+    for (std::size_t i = 0; i < n; ++i) vw.emplace_back(static_cast<double>(rng() % 50) / 7, w);
+    const double p = trial % 5 == 0 ? 1.0 : static_cast<double>(rng() % 1001) / 1000;
+    std::vector<std::pair<double, double>> sorted = vw;
+    std::sort(sorted.begin(), sorted.end());
+    double total = 0, acc = 0, expected = sorted.back().first;
+    for (const auto& e : sorted) total += e.second;
+    for (const auto& e : sorted) {
+      acc += e.second;
+      if (acc >= p * total) {
+        expected = e.first;
+        break;
+      }
+    }
+    EXPECT_EQ(detail::weighted_quantile(vw, p), expected) << "n " << n << " p " << p;
+  }
 }
 
 TEST(OutlierFlags, HoldTheirLevelOnCleanGaussianData) {

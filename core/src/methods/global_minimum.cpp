@@ -23,7 +23,10 @@ constexpr double kSameBasin = 0.01;
 // fraction of the lowest: the subsample's cost differences err by far less.
 constexpr double kScreenMargin = 0.1;
 
+constexpr const char* kCertifiedMessage = "global minimum (all samples within 90 deg of it)";
+
 // Afsari (2011): within a ball of radius pi/2 (rotation angle) the minimum is unique.
+
 bool certified(const LocalSolution& s) { return s.status == Status::ok && s.max_angle < 0.5 * kPi; }
 
 RotationSet strided_subsample(const RotationSet& set, std::size_t k) {
@@ -143,7 +146,7 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
   out.iterations = search.iterations;
   out.message = best.message;
   if (certified(best)) {
-    out.message = "global minimum (all samples within 90 deg of it)";
+    out.message = kCertifiedMessage;
   } else if (best.status == Status::ok) {
     out.message.clear();
     int same = 0;
@@ -163,6 +166,21 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
     out.message += " (" + std::to_string(search.iterations) + " iterations in all over " +
                    std::to_string(search.tried) + " starts)";
   }
+  return out;
+}
+
+RawResult minimize_from(const RotationSet& set, const Quat& start, const SolverOptions& options,
+                        const LocalSolver& local) {
+  const LocalSolution s = local(set, start);
+  if (!certified(s)) {
+    SharedWork work(set);
+    return minimize_globally(set, options, work, local, false);
+  }
+  RawResult out;
+  out.status = s.status;
+  out.rotation = s.rotation;
+  out.iterations = s.iterations;
+  out.message = kCertifiedMessage;
   return out;
 }
 

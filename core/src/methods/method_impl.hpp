@@ -59,6 +59,8 @@ class SharedWork {
 
 RawResult ri_m(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
 RawResult ri_rv(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
+// ri-rv from a start near the answer; the global search only when it is not certified.
+RawResult ri_rv_from(const RotationSet& set, const Quat& start, const SolverOptions& options);
 RawResult ri_l1(const RotationSet& set, const SolverOptions& options, SharedWork& starts);
 // The robust trimmed geodesic mean (robust_mean.cpp); it runs ri_rv on its inliers.
 RawResult ri_trim(const RotationSet& set, const SolverOptions& options, SharedWork& work);

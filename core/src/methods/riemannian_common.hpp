@@ -61,4 +61,10 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
                             SharedWork& starts, const LocalSolver& local,
                             bool primary_failure_is_final);
 
+// From a start already near the answer (ri-trim's previous mean): `local` once,
+// and when that is certified it is the answer minimize_globally would give; else
+// minimize_globally itself.
+RawResult minimize_from(const RotationSet& set, const Quat& start, const SolverOptions& options,
+                        const LocalSolver& local);
+
 }  // namespace rotavg::detail

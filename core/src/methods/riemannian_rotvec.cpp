@@ -153,5 +153,11 @@ RawResult ri_rv(const RotationSet& set, const SolverOptions& options, SharedWork
   return minimize_globally(set, options, starts, local, false);
 }
 
+RawResult ri_rv_from(const RotationSet& set, const Quat& start, const SolverOptions& options) {
+  return minimize_from(set, start, options, [&](const RotationSet& on, const Quat& from) {
+    return damped_newton(RotvecNewton{on, options}, from, options);
+  });
+}
+
 }  // namespace detail
 }  // namespace rotavg

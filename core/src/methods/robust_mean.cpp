@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <sstream>
 
 #include "methods/riemannian_common.hpp"
@@ -21,6 +22,9 @@ namespace {
 constexpr std::size_t kMaxCandidates = 256;  // starts scored
 constexpr std::size_t kMaxScoring = 2048;    // samples each start is scored against
 constexpr int kMaxRounds = 50;               // inlier-set updates
+// Larger sets settle on this many samples (those of the smallest keys) first, then
+// on all of them from there: one or two passes over all instead of several.
+constexpr std::size_t kSettleSample = 16384;
 
 // A key of the rotation itself (not of its index, sign or weight): subsets chosen by
 // it are the same for any sample order and quaternion signs (splitmix64 of the bits).
@@ -38,29 +42,40 @@ std::uint64_t rotation_key(const Quat& q) {
   return h;
 }
 
-// Indices of the samples of positive weight, at most `limit` of them: those of the
-// smallest keys, in index order.
-std::vector<std::size_t> subset(const RotationSet& set, std::size_t limit) {
-  std::vector<std::pair<std::uint64_t, std::size_t>> keyed;
-  for (std::size_t i = 0; i < set.size(); ++i)
-    if (set.weight(i) > 0) keyed.emplace_back(0, i);
-  if (keyed.size() > limit) {
-    for (auto& [key, i] : keyed) key = rotation_key(set.rotations[i]);
-    std::nth_element(keyed.begin(), keyed.begin() + limit, keyed.end());
-    keyed.resize(limit);
+// Indices of the samples of positive weight ordered by key, and the first
+// `limit` of them (those of the smallest keys) in index order.
+struct KeyOrder {
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed;  // the smallest keys, sorted
+  bool all = false;                                          // every sample is in `keyed`
+
+  KeyOrder(const RotationSet& set, std::size_t limit) {
+    for (std::size_t i = 0; i < set.size(); ++i)
+      if (set.weight(i) > 0) keyed.emplace_back(rotation_key(set.rotations[i]), i);
+    all = keyed.size() <= limit;
+    if (!all) {
+      std::nth_element(keyed.begin(), keyed.begin() + limit, keyed.end());
+      keyed.resize(limit);
+    }
+    std::sort(keyed.begin(), keyed.end());
   }
-  std::vector<std::size_t> out;
-  for (const auto& [key, i] : keyed) out.push_back(i);
-  std::sort(out.begin(), out.end());
-  return out;
-}
+  // With the same result as a KeyOrder of `limit` (<= the size it was made with).
+  std::vector<std::size_t> first(std::size_t limit) const {
+    std::vector<std::size_t> out;
+    const std::size_t k = std::min(limit, keyed.size());
+    for (std::size_t j = 0; j < k; ++j) out.push_back(keyed[j].second);
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+};
 
 // The candidate with the least core_radius among the scoring samples (the
 // least-quantile criterion of Rousseeuw 1984, over the samples as TLUD's starts);
 // ties to the lexicographically least canonical quaternion.
-Quat consensus_start(const RotationSet& set, const SolverOptions& options) {
-  const std::vector<std::size_t> candidates = subset(set, kMaxCandidates);
-  const std::vector<std::size_t> scoring = subset(set, kMaxScoring);
+// `order` holds at least kMaxScoring samples (or all).
+Quat consensus_start(const RotationSet& set, const KeyOrder& order, const SolverOptions& options) {
+  // The candidates are the scoring samples of the smallest keys: one hashing pass.
+  const std::vector<std::size_t> candidates = order.first(kMaxCandidates);
+  const std::vector<std::size_t> scoring = order.first(kMaxScoring);
   std::vector<double> score(candidates.size(), 0.0);
   const long long count = static_cast<long long>(candidates.size());
 #pragma omp parallel for schedule(dynamic, 8) if (count * scoring.size() > 100000)
@@ -94,15 +109,25 @@ std::vector<double> weights_of(const RotationSet& set) {
   return w;
 }
 
-RotationSet select(const RotationSet& set, const std::vector<char>& in) {
-  RotationSet out;
-  const std::size_t count = static_cast<std::size_t>(std::count(in.begin(), in.end(), 1));
+// The samples flagged in `in`, into `out` (its buffers reused from round to round).
+void select(const RotationSet& set, const std::vector<char>& in, RotationSet& out) {
+  out.rotations.clear(), out.weights.clear();
+  const auto count = static_cast<std::size_t>(std::count(in.begin(), in.end(), 1));
   out.rotations.reserve(count);
   if (set.weighted()) out.weights.reserve(count);
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (!in[i]) continue;
     out.rotations.push_back(set.rotations[i]);
     if (set.weighted()) out.weights.push_back(set.weights[i]);  // unweighted: the fast kernels
+  }
+}
+
+RotationSet pick(const RotationSet& set, const std::vector<std::size_t>& rows) {
+  RotationSet out;
+  out.rotations.reserve(rows.size());
+  for (std::size_t i : rows) {
+    out.rotations.push_back(set.rotations[i]);
+    if (set.weighted()) out.weights.push_back(set.weights[i]);
   }
   return out;
 }
@@ -133,6 +158,7 @@ FixedPoint settle(const RotationSet& set, const std::vector<double>& weight, con
   f.sigma = sigma;
   f.in.assign(set.size(), 0);
   std::vector<char> previous;
+  RotationSet inliers;
   for (; f.rounds <= kMaxRounds; ++f.rounds) {
     if (cancelled(options)) {
       f.inner = {Status::failed, "cancelled", {}, Quat::Identity(), std::nullopt, f.rounds};
@@ -142,9 +168,9 @@ FixedPoint settle(const RotationSet& set, const std::vector<double>& weight, con
     for (std::size_t i = 0; i < set.size(); ++i) f.in[i] = weight[i] > 0 && f.residual[i] <= f.cut;
     f.settled = f.in == previous;  // then inner is the mean of this inlier set
     if (f.settled || f.rounds == kMaxRounds) break;
-    const RotationSet inliers = select(set, f.in);
-    SharedWork work(inliers);
-    f.inner = ri_rv(inliers, options, work);  // the geodesic L2 mean of the inliers (Eq. 14)
+    select(set, f.in, inliers);
+    // The geodesic L2 mean of the inliers (Eq. 14), from the last one: a few passes.
+    f.inner = ri_rv_from(inliers, f.inner.rotation, options);
     if (f.inner.status == Status::failed) {
       f.inner.message = "the mean of the inliers failed: " + f.inner.message;
       return f;
@@ -195,10 +221,28 @@ FixedPoint grown(const RotationSet& set, const std::vector<double>& weight, Fixe
 
 RawResult ri_trim(const RotationSet& set, const SolverOptions& options, SharedWork&) {
   const std::vector<double> weight = weights_of(set);
-  const Quat start = consensus_start(set, options);
-  if (cancelled(options)) return {Status::failed, "cancelled", {}, Quat::Identity(), std::nullopt, 0};
+  const KeyOrder order(set, std::max(kSettleSample, kMaxScoring));
+  Quat start = consensus_start(set, order, options);
+  if (cancelled(options))
+    return {Status::failed, "cancelled", {}, Quat::Identity(), std::nullopt, 0};
+  std::optional<double> sigma;
+  int sample_rounds = 0;
+  if (!order.all) {  // a large set: its fixed point on the sample first
+    const RotationSet sample = pick(set, order.first(kSettleSample));
+    const std::vector<double> w = weights_of(sample);
+    FixedPoint s =
+        settle(sample, w, start, initial_scale(residual_angles(sample, start), w), options);
+    if (s.inner.status != Status::failed) s = grown(sample, w, std::move(s), options);
+    if (cancelled(options))
+      return {Status::failed, "cancelled", {}, Quat::Identity(), std::nullopt, 0};
+    if (s.inner.status != Status::failed && s.settled) {
+      start = s.inner.rotation, sigma = s.sigma, sample_rounds = s.rounds;
+    }
+  }
   FixedPoint f =
-      settle(set, weight, start, initial_scale(residual_angles(set, start), weight), options);
+      settle(set, weight, start,
+             sigma ? *sigma : initial_scale(residual_angles(set, start), weight), options);
+  f.rounds += sample_rounds;
   if (f.inner.status != Status::failed) f = grown(set, weight, std::move(f), options);
   if (f.inner.status == Status::failed) return f.inner;
   double total = 0, kept = 0;

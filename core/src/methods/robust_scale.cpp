@@ -42,6 +42,23 @@ double chi_square5_cdf(double x) {
 
 double weighted_quantile(std::vector<std::pair<double, double>> vw, double p) {
   if (vw.empty()) return 0;
+  const double w0 = vw.front().second;
+  const bool equal =
+      std::all_of(vw.begin(), vw.end(), [&](const auto& e) { return e.second == w0; });
+  if (equal) {
+    // The sorted walk's sums depend on the count alone: find its stopping rank
+    // with the same additions, then select that value without sorting.
+    double total = 0;
+    for (std::size_t i = 0; i < vw.size(); ++i) total += w0;
+    double acc = 0;
+    std::size_t k = 0;
+    for (; k + 1 < vw.size(); ++k) {
+      acc += w0;
+      if (acc >= p * total) break;
+    }
+    std::nth_element(vw.begin(), vw.begin() + static_cast<std::ptrdiff_t>(k), vw.end());
+    return vw[k].first;
+  }
   std::sort(vw.begin(), vw.end());
   double total = 0;
   for (const auto& [v, w] : vw) total += w;
