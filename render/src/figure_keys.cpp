@@ -204,13 +204,20 @@ void ColorBar::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
   const int title_px = metrics.font_px(0.022), label_px = metrics.font_px(0.02);
   const double w = metrics.width, h = metrics.height;
   // The bar: x from 0.945 w, 0.033 w wide; y from 0.08 h to 0.44 h.
-  const double x1 = 0.978 * w, x0 = x1 - 0.033 * w;
+  double x1 = 0.978 * w;
   // Under the legend when that reaches down (notes, many methods): the title
-  // and a gap below its box, the bar no shorter than 0.15 h.
+  // and a gap below its box. When that leaves the bar less than 0.15 h (a short
+  // view, whose legend is as small as its text can be), it goes left of the box.
   const double y0 = 0.08 * h;
   double y1 = 0.44 * h;
-  if (above_) y1 = std::min(y1, above_->bottom_px() - title_->height(metrics) * h - title_px);
-  y1 = std::max(y1, y0 + 0.15 * h);
+  if (above_) {
+    const double under = above_->bottom_px() - title_->height(metrics) * h - title_px;
+    if (under >= y0 + 0.15 * h)
+      y1 = std::min(y1, under);
+    else
+      x1 = above_->box().x0 - 1.5 * label_px;
+  }
+  const double x0 = x1 - 0.033 * w;
   constexpr int kBands = 64;  // smooth to the eye, few paths
   double range[2];
   lut_->GetTableRange(range);

@@ -59,6 +59,7 @@ class Legend : public ScenePart {
   const RectLayer& shapes() const { return shapes_; }
   // The box's lower edge as of the last layout, display pixels.
   double bottom_px() const { return bottom_px_; }
+  const ScreenBox& box() const { return box_; }
   void add_footprint(vtkRenderer*, std::vector<ScreenBox>& out) const override {
     out.push_back(box_);
   }

@@ -9,14 +9,17 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QHeaderView>
+#include <QScrollBar>
 #include <QSettings>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTest>
 #include <algorithm>
 #include <fstream>
 
 #include "gui_test_util.hpp"
 #include "rotavg/widgets/dock_layout.hpp"
+#include "rotavg/widgets/methods_panel.hpp"
 #include "rotavg/widgets/sample_model.hpp"
 
 namespace rotavg::test {
@@ -41,6 +44,31 @@ TEST(Layout, NarrowWindowsGetTabsUnderAViewOfFullWidth) {
   EXPECT_GE(view(*w)->width(), w->width() * 9 / 10);
   EXPECT_GE(view(*w)->height(), w->height() / 3);
   EXPECT_FALSE(d->squeezed());
+}
+
+// The nine methods' rows do not squeeze a small window's view: the table keeps
+// three rows and scrolls, and the view keeps over a third of the height (it had
+// a quarter), at least 45% in larger windows. Where
+// there is room every row is in view.
+TEST(Layout, TheMethodsTableScrollsInASmallWindowAndShowsEveryRowInALargeOne) {
+  auto w = make_window();
+  ASSERT_TRUE(open_and_wait(*w, data_file("case3.csv")));  // with caveats under the table
+  auto* table = methods_panel(*w)->findChild<QTableWidget*>();
+  ASSERT_NE(table, nullptr);
+  const int rows = table->rowCount();
+  ASSERT_GE(rows, 9);
+  settle(*w, 800, 600);
+  docks(*w)->methods()->raise();
+  QTest::qWait(100);
+  EXPECT_GE(view(*w)->height(), w->height() * 38 / 100);
+  EXPECT_GE(table->viewport()->height(), 3 * table->verticalHeader()->defaultSectionSize());
+  EXPECT_GT(table->verticalScrollBar()->maximum(), 0);
+  for (const QSize size : {QSize(1500, 950), QSize(2560, 1440)}) {
+    settle(*w, size.width(), size.height());
+    EXPECT_GE(table->viewport()->height(), table->verticalHeader()->length())
+        << size.width() << "x" << size.height();
+    EXPECT_GE(view(*w)->height(), w->height() * 45 / 100) << size.width() << "x" << size.height();
+  }
 }
 
 TEST(Layout, WideWindowsGetDisplayAtTheRight) {

@@ -43,7 +43,11 @@ void DockLayout::apply_default() {
     d->show();
   }
   window_->addDockWidget(Qt::BottomDockWidgetArea, methods_);
-  const int bottom = std::max(220, size.height() * 3 / 10);
+  // The methods panel as tall as its rows need, but never more than 45% of the
+  // window: a short window keeps a usable view, and the table scrolls.
+  const int wanted = methods_->widget()->sizeHint().height() + 30;  // and the tab or title bar
+  const int bottom = std::clamp(wanted, std::min(220, size.height() * 45 / 100),
+                                std::max(size.height() * 3 / 10, size.height() * 45 / 100));
   if (size.width() < kNarrow) {
     window_->tabifyDockWidget(methods_, data_);
     window_->tabifyDockWidget(data_, display_);

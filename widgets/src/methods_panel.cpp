@@ -2,11 +2,13 @@
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPainter>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -97,11 +99,10 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
         QString::fromStdString(cat[i].name + " (" + cat[i].equation + ")\n" + cat[i].summary));
     table_->setItem(int(i), Method, it);
   }
-  // Every method's row stays in view; the caveats scroll below it.
-  const int rows_height = table_->horizontalHeader()->sizeHint().height() +
-                          table_->rowCount() * table_->verticalHeader()->defaultSectionSize() +
-                          2 * table_->frameWidth() + 4;
-  table_->setMinimumHeight(rows_height);
+  // Three rows at least; every row where there is room (sizeHint); the caveats
+  // scroll below it.
+  table_->setMinimumHeight(rows_height(3));
+  table_->installEventFilter(this);  // the note follows the table's height
   layout->addWidget(table_, 1);
   caveats_ = new QLabel;
   caveats_->setObjectName("caveats");
@@ -166,6 +167,39 @@ void MethodsPanel::clear_results(const QString& why) {
   caveats_->clear();
   caveat_area_->hide();
   note_->setText(why);
+}
+
+int MethodsPanel::rows_height(int rows) const {
+  const QHeaderView* v = table_->verticalHeader();
+  const int body = rows < 0 ? v->length() : rows * v->defaultSectionSize();
+  // With room for a horizontal scroll bar: a narrow panel scrolls sideways.
+  return table_->horizontalHeader()->sizeHint().height() + body + 2 * table_->frameWidth() +
+         table_->horizontalScrollBar()->sizeHint().height() + 2;
+}
+
+QSize MethodsPanel::sizeHint() const {
+  QSize s = QWidget::sizeHint();
+  s.rheight() += std::max(0, rows_height() - table_->sizeHint().height());
+  if (note_->isHidden()) s.rheight() += note_->sizeHint().height() + layout()->spacing();
+  // Room for the caveats, which come with a data set.
+  if (caveat_area_->isHidden()) s.rheight() += caveat_area_->maximumHeight() + layout()->spacing();
+  return s;
+}
+
+bool MethodsPanel::eventFilter(QObject* watched, QEvent* e) {
+  if (watched == table_ && e->type() == QEvent::Resize) fit_note();
+  return QWidget::eventFilter(watched, e);
+}
+
+void MethodsPanel::fit_note() {
+  // The note is help text: in a short panel the rows matter more. Hysteresis (it
+  // shows again only when the rows fit with it) keeps it from flickering.
+  const int spare = table_->height() - rows_height();
+  const int note = note_->heightForWidth(width()) + layout()->spacing();
+  if (!note_->isHidden() && spare < 0)
+    note_->hide();
+  else if (note_->isHidden() && spare >= note)
+    note_->show();
 }
 
 QString MethodsPanel::caveats_text() const { return caveats_->text(); }

@@ -60,13 +60,24 @@ class MethodsPanel : public QWidget {
   // Row of a method id, -1 if unknown.
   static int row_of(const std::string& id);
 
+  // Tall enough for every method's row; the table scrolls when the panel is
+  // shorter (a small window keeps its view), and the note under it then hides.
+  QSize sizeHint() const override;
+
  signals:
   void shown_changed();
   void current_changed(const std::string& id);
   // The confidence regions were turned on or off, or their level changed.
   void confidence_changed();
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* e) override;
+
  private:
+  // The table's height with `rows` rows in view (all of them when negative).
+  int rows_height(int rows = -1) const;
+  void fit_note();  // hides the note when the rows do not fit, shows it when they do with it
+
   QTableWidget* table_;
   QLabel* note_;
   QCheckBox* regions_;
