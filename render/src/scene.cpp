@@ -189,6 +189,21 @@ std::string Scene::Impl::confidence_note(const MethodRows& rows) const {
   return note;
 }
 
+namespace {
+
+// "2nd", "3rd", "10th", "21st": for "every 10th of the samples".
+std::string ordinal(std::size_t k) {
+  const std::size_t tens = k % 100, ones = k % 10;
+  const char* suffix = (tens >= 11 && tens <= 13) ? "th"
+                       : ones == 1                ? "st"
+                       : ones == 2                ? "nd"
+                       : ones == 3                ? "rd"
+                                                  : "th";
+  return std::to_string(k) + suffix;
+}
+
+}  // namespace
+
 MethodRows Scene::Impl::method_rows() const {
   MethodRows rows;
   int layer = 0;
@@ -297,15 +312,23 @@ void Scene::Impl::rebuild() {
       options.color_by == ColorBy::residual ? result(options.residual_method) : nullptr;
   const detail::CloudColours colours =
       detail::cloud_colours(*set, *phi, options.color_by, residual_to);
-  const MethodRows rows = method_rows();
+  MethodRows rows = method_rows();
   const bool legend = options.show_legend;
   if (options.show_ball) add(std::make_unique<detail::Ball>(kPi));
   if (options.show_axes || options.show_grid)
     add(std::make_unique<detail::BoxAxes>(axes_half(), options.show_axes, options.show_grid));
   if (set->size() > 0)
     cloud = add(std::make_unique<detail::Cloud>(cloud_geometry, phi, colours.values, colours.lut,
-                                                options.point_size));
+                                                options.point_size, options.max_points));
   if (cloud) cloud->set_moving(moving);
+  if (cloud && cloud->stride() > 1) {
+    const std::size_t k = cloud->stride(), n = set->size();
+    rows.legend.push_back({"Every " + ordinal(k) + " of the " + std::to_string(n) +
+                               " samples drawn (" + std::to_string((n + k - 1) / k) +
+                               "); the averages are of all",
+                           {},
+                           false});
+  }
   std::vector<detail::RegionToDraw> regions;
   for (const detail::Average& a : rows.drawn)
     if (const MethodResult* m = result(a.id); m && m->confidence)
@@ -534,8 +557,10 @@ std::optional<std::size_t> Scene::pick_sample(int x, int y) {
   picker->AddPickList(impl_->cloud->actor());
   if (!picker->Pick(x, y, 0, impl_->renderer)) return std::nullopt;
   const vtkIdType id = picker->GetPointId();
-  if (id < 0 || std::size_t(id) >= impl_->set->size()) return std::nullopt;
-  return std::size_t(id);
+  if (id < 0) return std::nullopt;
+  const std::size_t sample = std::size_t(id) * impl_->cloud->stride();
+  if (sample >= impl_->set->size()) return std::nullopt;
+  return sample;
 }
 
 std::unique_ptr<Scene> Scene::clone() const {

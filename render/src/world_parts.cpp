@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "box_axes.hpp"
 #include "rotavg/core/angles.hpp"
@@ -76,22 +77,43 @@ CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi,
   return c;
 }
 
+namespace {
+
+// Every `step`-th of `points` (and of `values`, when there are any) from the first.
+std::pair<std::vector<Vec3>, std::vector<double>> every(const std::vector<Vec3>& points,
+                                                        const std::vector<double>& values,
+                                                        std::size_t step) {
+  std::pair<std::vector<Vec3>, std::vector<double>> out;
+  for (std::size_t i = 0; i < points.size(); i += step) {
+    out.first.push_back(points[i]);
+    if (!values.empty()) out.second.push_back(values[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
 Cloud::Cloud(vtkPolyData* geometry, std::shared_ptr<const std::vector<Vec3>> points,
-             std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size)
+             std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size,
+             std::size_t max_points)
     : points_(std::move(points)),
       values_(std::move(values)),
       lut_(std::move(lut)),
-      point_size_(point_size),
-      actor_(make_cloud(geometry, values_, lut_, point_size)) {
-  const std::size_t n = points_->size();
+      point_size_(point_size) {
+  std::size_t n = points_->size();
+  if (max_points > 0 && n > max_points) {
+    stride_ = (n + max_points - 1) / max_points;
+    auto [some, some_values] = every(*points_, values_, stride_);
+    points_ = std::make_shared<const std::vector<Vec3>>(std::move(some));
+    values_ = std::move(some_values);
+    n = points_->size();
+    actor_ = make_cloud(make_cloud_geometry(*points_), values_, lut_, point_size);
+  } else {
+    actor_ = make_cloud(geometry, values_, lut_, point_size);
+  }
   if (n <= 2 * kPreviewPoints) return;
   const std::size_t step = (n + kPreviewPoints - 1) / kPreviewPoints;
-  std::vector<Vec3> some;
-  std::vector<double> some_values;
-  for (std::size_t i = 0; i < n; i += step) {
-    some.push_back((*points_)[i]);
-    if (!values_.empty()) some_values.push_back(values_[i]);
-  }
+  const auto [some, some_values] = every(*points_, values_, step);
   preview_ = make_cloud(make_cloud_geometry(some), some_values, lut_, point_size);
   preview_->PickableOff();
   show();

@@ -55,8 +55,14 @@ CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi,
 class Cloud : public ScenePart {
  public:
   // `geometry` holds `points` as vertices (make_cloud_geometry); both are shared.
+  // `max_points` > 0: a larger cloud is drawn (raster and vector) as every k-th
+  // sample, at most max_points of them (a vector figure of 10^6 dots runs to
+  // hundreds of MB); picking gives the sample's own index.
   Cloud(vtkPolyData* geometry, std::shared_ptr<const std::vector<Vec3>> points,
-        std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size);
+        std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size,
+        std::size_t max_points = 0);
+  // 1, or k for every k-th sample drawn.
+  std::size_t stride() const { return stride_; }
   std::vector<vtkProp*> props() const override;
   void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
   void set_raster_visible(bool on) override;
@@ -79,6 +85,7 @@ class Cloud : public ScenePart {
   double point_scale_ = 1;
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkActor> preview_;  // null for a small cloud
+  std::size_t stride_ = 1;
   bool raster_ = true, moving_ = false;
   void show();
 };

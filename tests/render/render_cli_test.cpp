@@ -120,6 +120,46 @@ TEST_F(RenderCli, ConfidenceRegionsAreDrawnAndNamed) {
   EXPECT_EQ(plain.find("confidence"), std::string::npos);
 }
 
+// --max-points draws every k-th sample and says so; the averages are of all
+// samples (the same --results text as without it). A count below 1 is refused.
+TEST_F(RenderCli, MaxPointsThinsTheCloudButNotTheAverages) {
+  const std::string big = dir_ + "/case2.csv";
+  ASSERT_EQ(run("generate case2 -n 3000 --seed 5 -o " + big).code, 0);
+  const std::string common = " --size 640x480 --methods ri-rv --results";
+  ASSERT_EQ(run("render " + big + " -o " + dir_ + "/all.svg" + common).code, 0);
+  const Outcome r =
+      run("render " + big + " -o " + dir_ + "/thin.svg" + common + " --max-points 1000");
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string all = slurp(dir_ + "/all.svg"), thin = slurp(dir_ + "/thin.svg");
+  auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count(all, "<path") - count(thin, "<path"), 2000u);
+  EXPECT_NE(thin.find("Every 3rd of the 3000 samples"), std::string::npos);  // lines wrap
+  EXPECT_NE(thin.find("(1000)"), std::string::npos);
+  EXPECT_EQ(all.find("Every "), std::string::npos);
+  const std::size_t at = all.find("ri-rv: "), at_thin = thin.find("ri-rv: ");
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_NE(at_thin, std::string::npos);
+  EXPECT_EQ(all.substr(at, 60), thin.substr(at_thin, 60));
+  for (const char* bad : {"0", "1e5", "-3"}) {
+    const Outcome refused = run("render " + data_ + " -o " + dir_ + "/x.png --max-points " + bad);
+    EXPECT_EQ(refused.code, 2) << refused.output;
+    EXPECT_NE(refused.output.find(std::string("--max-points: expected a whole number of at least "
+                                              "1, not ") +
+                                  bad),
+              std::string::npos)
+        << refused.output;
+    EXPECT_FALSE(fs::exists(dir_ + "/x.png"));
+  }
+}
+
 // --ball auto (the default) draws the pi ball for a cloud reaching pi/2 and
 // frames a smaller cloud without it: the same pixels as --ball show / hide.
 TEST_F(RenderCli, BallAutoFollowsTheCloudRadius) {

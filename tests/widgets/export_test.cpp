@@ -204,6 +204,32 @@ TEST(Export, LargeVectorFigureIsQuestionedAndCanBeCancelled) {
   QFile::remove(png);
 }
 
+// "Export Thinned": every k-th sample drawn, at most vector_point_limit, the
+// averages of all; the legend says so, and the file is the command line's
+// `rotavg render --max-points`.
+TEST(Export, LargeVectorFigureCanBeThinned) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, large_set(), {}, 120000));
+  const QString path = test::temp_path("large-thinned.svg");
+  QFile::remove(path);
+  bool warned = false;
+  on_modal_dialogs(
+      {choose_file(path), answer_warning("Export Thinned", &warned), accept_size(800, 600)});
+  action(*w, "Export &Figure…")->trigger();
+  EXPECT_TRUE(warned);
+  ASSERT_TRUE(test::wait_for_figure_export(*w, 300000));
+  QFile svg(path);
+  ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
+  const QByteArray text = svg.readAll();
+  EXPECT_TRUE(text.contains("Every 2nd of the 200000 samples")) << "no thinning note";
+  EXPECT_TRUE(text.contains("drawn (100000)"));
+  // Every dot is a path of its own: 10^5 of them, not 2*10^5.
+  const qsizetype dots = text.count("<path");
+  EXPECT_GT(dots, 100000);
+  EXPECT_LT(dots, 150000);
+  QFile::remove(path);
+}
+
 TEST(Export, RunningExportKeepsTheWindowAnsweringAndCancelLeavesNoFile) {
   auto w = test::make_window();
   ASSERT_TRUE(test::open_and_wait(*w, large_set(), {}, 120000));

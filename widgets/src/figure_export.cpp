@@ -103,6 +103,7 @@ void FigureExport::start(const QString& path, render::FigureFormat format, int w
   r.width = width;
   r.height = height;
   r.options = view_->scene().options();
+  if (thinned_) r.options.max_points = vector_point_limit;
   r.camera = camera_pose(view_->scene());
   action()->setEnabled(false);  // one export at a time
   job_->start(path, data_, r);
@@ -126,6 +127,7 @@ void FigureExport::export_to(const QString& path, int width, int height) {
         loop.quit();
       })};
   quiet_ = true;
+  thinned_ = false;
   start(path, format, width, height);
   if (job_->busy()) loop.exec();
   quiet_ = false;
@@ -134,25 +136,28 @@ void FigureExport::export_to(const QString& path, int width, int height) {
 }
 
 QString FigureExport::confirm_large_vector(const QString& path) {
+  thinned_ = false;
   const std::size_t n = data_->input.set.size();
   const QString ext = QFileInfo(path).suffix().toLower();
   if (n <= vector_point_limit || ext.isEmpty() || ext == "png") return path;
-  // Thinning is not offered: the figure would still have to show the whole
-  // set's averages, and the renderer draws every sample it is given.
   QMessageBox box(QMessageBox::Warning, title(),
                   tr("%L1 points as a vector figure (%2)?").arg(n).arg(ext.toUpper()), {}, window_);
   box.setObjectName("large_vector_warning");
   box.setInformativeText(
       tr("Every point becomes a shape of its own: above %L1 points the file runs to hundreds "
-         "of megabytes and takes minutes to write and to open. A PNG shows the same figure.")
+         "of megabytes and takes minutes to write and to open. A PNG shows the same figure; "
+         "a thinned figure draws every k-th sample, %L1 in all, with the averages of all "
+         "of them (its legend says so; rotavg render --max-points).")
           .arg(vector_point_limit));
   QPushButton* png = box.addButton(tr("Export as PNG"), QMessageBox::AcceptRole);
+  QPushButton* thin = box.addButton(tr("Export Thinned"), QMessageBox::AcceptRole);
   QPushButton* all = box.addButton(tr("Export All"), QMessageBox::DestructiveRole);
   box.addButton(QMessageBox::Cancel);
   box.setDefaultButton(png);
   box.exec();
   if (box.clickedButton() == png) return with_suffix(path, "png");
-  if (box.clickedButton() == all) return path;
+  if (box.clickedButton() == thin) thinned_ = true;
+  if (box.clickedButton() == thin || box.clickedButton() == all) return path;
   return {};
 }
 

@@ -80,6 +80,7 @@ QStringList render_arguments(const QString& data, const QString& output, const F
                    r.camera.parallel ? "parallel:" + number(r.camera.parallel_scale)
                                      : "perspective:" + number(r.camera.view_angle)};
   if (!r.options.title.empty()) args << "--title" << QString::fromStdString(r.options.title);
+  if (r.options.max_points > 0) args << "--max-points" << QString::number(r.options.max_points);
   return args + display_arguments(r.options);
 }
 

@@ -48,6 +48,7 @@ struct RenderOptions {
   std::string lens;
   std::string title;
   std::string backend = "osmesa";
+  std::size_t max_points = 0;       // 0: every sample is drawn
   std::vector<DisplayArg> display;  // one per display option, in the table's order
   std::string reference;            // --reference REF.png: compare the figure with it
   render::CompareOptions compare;
@@ -101,6 +102,7 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   const std::optional<ConfidenceOptions> confidence = confidence_options(opt.confidence);
   render::SceneOptions scene_options;
   scene_options.methods = render_args::parse_methods(opt.methods);
+  scene_options.max_points = opt.max_points;
   const std::vector<const render::DisplayOption*> automatic =
       apply_display_args(opt, scene_options);
   if (title_given) render_args::check_title(opt.title);
@@ -251,6 +253,19 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--backend", opt->backend,
                   "osmesa (no display needed) or x11 (off-screen X window; needs DISPLAY)")
       ->capture_default_str();
+  cmd->add_option("--max-points", opt->max_points,
+                  "Draw at most N samples (every k-th, evenly through the file; the legend "
+                  "says so): a vector figure of 10^6 dots runs to hundreds of MB. The "
+                  "averages are of all the samples (default: draw them all)")
+      ->type_name("N")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            return text.find_first_not_of("0123456789") == std::string::npos &&
+                           text.find_first_not_of('0') != std::string::npos
+                       ? std::string()
+                       : "expected a whole number of at least 1, not " + text;
+          },
+          ""));
   add_confidence_options(*cmd, opt->confidence);
   add_display_flags(*cmd, opt->display);
   CLI::Option* reference =

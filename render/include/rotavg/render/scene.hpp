@@ -41,7 +41,11 @@ struct SceneOptions {
   bool show_note = true;  // what the points are, at the top left
   bool show_results_text = false;
   double axis_length = 1.3;  // method axis lines, as a multiple of the cloud radius
-  std::string title;         // invalid UTF-8 and XML-forbidden controls become U+FFFD
+  // > 0: a larger cloud is drawn as every k-th sample, at most this many (a vector
+  // figure of 10^6 dots runs to hundreds of MB); the averages stay those of all
+  // samples, and the legend says so.
+  std::size_t max_points = 0;
+  std::string title;  // invalid UTF-8 and XML-forbidden controls become U+FFFD
 };
 
 struct Rgb {

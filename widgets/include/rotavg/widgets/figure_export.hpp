@@ -41,7 +41,8 @@ class FigureExport : public ExportAction {
   render::FigureFormat checked_format(const QString& path, int width, int height) const;
   void start(const QString& path, render::FigureFormat format, int width, int height);
   // For SVG/PDF/EPS of more than vector_point_limit points: the path to
-  // write (maybe made a .png), or "" when the user cancelled.
+  // write (maybe made a .png), or "" when the user cancelled; sets thinned_
+  // when the user chose a thinned figure.
   QString confirm_large_vector(const QString& path);
   void show_progress(const QString& path);
   void close_progress();
@@ -49,7 +50,8 @@ class FigureExport : public ExportAction {
   SceneView* view_;
   FigureJob* job_;
   QPointer<QProgressDialog> progress_;
-  bool quiet_ = false;  // export_to: no status, no error dialog
+  bool quiet_ = false;    // export_to: no status, no error dialog
+  bool thinned_ = false;  // draw at most vector_point_limit samples (--max-points)
 };
 
 }  // namespace rotavg::widgets
