@@ -37,6 +37,18 @@ Outcome run(const std::string& args, const std::string& tmpdir = "", const std::
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Occurrences of `what` in `text`.
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 class RenderCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -105,16 +117,7 @@ TEST_F(RenderCli, ConfidenceRegionsAreDrawnAndNamed) {
   const Outcome r = run("render " + big + " -o " + dir_ + "/regions.svg" + common +
                         " --confidence 0.9 --bootstrap 50 --seed 4");
   ASSERT_EQ(r.code, 0) << r.output;
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
   const std::string plain = slurp(dir_ + "/plain.svg"), regions = slurp(dir_ + "/regions.svg");
-  auto count = [](const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
-  };
   EXPECT_GT(count(regions, "<path"), count(plain, "<path") + 100);
   EXPECT_NE(regions.find("Shaded: 90% bootstrap confidence"), std::string::npos);
   EXPECT_EQ(plain.find("confidence"), std::string::npos);
@@ -130,16 +133,7 @@ TEST_F(RenderCli, MaxPointsThinsTheCloudButNotTheAverages) {
   const Outcome r =
       run("render " + big + " -o " + dir_ + "/thin.svg" + common + " --max-points 1000");
   ASSERT_EQ(r.code, 0) << r.output;
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
   const std::string all = slurp(dir_ + "/all.svg"), thin = slurp(dir_ + "/thin.svg");
-  auto count = [](const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
-  };
   EXPECT_EQ(count(all, "<path") - count(thin, "<path"), 2000u);
   EXPECT_NE(thin.find("Every 3rd of the 3000 samples"), std::string::npos);  // lines wrap
   EXPECT_NE(thin.find("(1000)"), std::string::npos);
