@@ -9,3 +9,8 @@ if(ROTAVG_BENCHMARKS)
   add_executable(bench_markers bench_markers.cpp)
   target_link_libraries(bench_markers PRIVATE rotavg::core benchmark::benchmark)
 endif()
+if(ROTAVG_BENCHMARKS)
+  # Confidence regions: 1000 bootstrap replicates on the pendulum (issue 11).
+  add_executable(bench_confidence bench_confidence.cpp)
+  target_link_libraries(bench_confidence PRIVATE rotavg::core benchmark::benchmark)
+endif()

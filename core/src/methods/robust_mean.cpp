@@ -222,7 +222,7 @@ FixedPoint grown(const RotationSet& set, const std::vector<double>& weight, Fixe
 RawResult ri_trim(const RotationSet& set, const SolverOptions& options, SharedWork&) {
   const std::vector<double> weight = weights_of(set);
   const KeyOrder order(set, std::max(kSettleSample, kMaxScoring));
-  Quat start = consensus_start(set, order, options);
+  Quat start = options.robust_start ? *options.robust_start : consensus_start(set, order, options);
   if (cancelled(options))
     return {Status::failed, "cancelled", {}, Quat::Identity(), std::nullopt, 0};
   std::optional<double> sigma;

@@ -66,6 +66,9 @@ struct SolverOptions {
   bool residuals = true;     // fill MethodResult::residual (one more pass over the data)
   // Set from another thread to stop the iterative methods: status failed, "cancelled".
   const std::atomic<bool>* cancel = nullptr;
+  // ri-trim: start the inlier alternation here instead of searching every sample
+  // for the tightest core (the bootstrap starts each replicate at the estimate).
+  std::optional<Quat> robust_start;
 };
 
 // Throws std::invalid_argument for an empty set or bad weights (negative,
