@@ -15,6 +15,7 @@ add_library(rotavg_core STATIC
     src/io/input_error.cpp src/io/output_file.cpp src/io/read_convert.cpp
     src/io/read_diagnostics.cpp src/io/read_format.cpp src/io/read_input.cpp src/io/read_layout.cpp
     src/io/read_rotations.cpp src/io/read_rows.cpp src/io/read_stream.cpp src/io/read_text.cpp
+    src/io/binary_magic.cpp src/io/temporary_copy.cpp
     src/io/write_rotations.cpp
     src/io/c3d_parameters.cpp src/io/marker_columns.cpp src/io/marker_text.cpp
     src/io/markers_c3d.cpp src/io/markers_csv.cpp src/io/markers_trc.cpp

@@ -1,5 +1,7 @@
 #include "cli/mat_twin.hpp"
 
+#include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -31,11 +33,41 @@ bool starts_as_mat_file(const char* path) {
   return read && is_mat_header(head);
 }
 
+// A FIFO named on the command line: opening it to look would take its bytes
+// (or wait for a writer that has gone), so the twin reads every one.
+bool is_fifo(const char* path) {
+  struct stat st {};
+  return ::stat(path, &st) == 0 && S_ISFIFO(st.st_mode);
+}
+
+// A pipe on standard input whose first bytes are a MAT-file's header: tee(2)
+// copies them to a pipe of our own without taking them from standard input.
+bool stdin_pipe_is_mat_file() {
+  int probe[2];
+  if (::pipe2(probe, O_CLOEXEC) != 0) return false;
+  char head[19] = {};
+  ssize_t got = 0;
+  for (;;) {
+    const ssize_t n = ::tee(0, probe[1], sizeof head, 0);  // waits for the first bytes
+    if (n <= 0) break;                                     // the end, or not a pipe
+    got = ::read(probe[0], head, static_cast<std::size_t>(n));
+    if (got >= ssize_t(sizeof head)) break;
+    pollfd p{0, POLLIN, 0};
+    if (::poll(&p, 1, 0) == 1 && (p.revents & POLLHUP)) break;  // the writer is done
+    ::usleep(1000);  // fewer bytes than the header so far: the writer is writing
+  }
+  ::close(probe[0]);
+  ::close(probe[1]);
+  return got == ssize_t(sizeof head) && is_mat_header(head);
+}
+
 // Standard input redirected from a MAT-file (`rotavg average - < x.mat`):
-// pread leaves its offset where it is; a pipe fails it and is read as text.
+// pread leaves its offset where it is; a pipe is looked at by tee.
 bool stdin_is_mat_file() {
   struct stat st {};
-  if (::fstat(0, &st) != 0 || !S_ISREG(st.st_mode)) return false;
+  if (::fstat(0, &st) != 0) return false;
+  if (S_ISFIFO(st.st_mode)) return stdin_pipe_is_mat_file();
+  if (!S_ISREG(st.st_mode)) return false;
   char head[19] = {};
   return ::pread(0, head, sizeof head, 0) == ssize_t(sizeof head) && is_mat_header(head);
 }
@@ -46,7 +78,7 @@ void run_twin_for_mat_files(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const bool mat = std::strcmp(argv[i], "-") == 0 ? stdin_is_mat_file()
                      : argv[i][0] == '-'            ? false
-                                                    : starts_as_mat_file(argv[i]);
+                                         : is_fifo(argv[i]) || starts_as_mat_file(argv[i]);
     if (!mat) continue;
     exec_sibling(kDynamicTwin, argv);
     return;

@@ -99,10 +99,12 @@ TEST(CliArrays, MatFileVariables) {
     Mat_VarFree(v);
   }
   Mat_Close(mat);
-  expect_rejected(run_rotavg({"average", path}),
-                  path +
-                      ": several variables could hold the rotations: 'A' (3x3x2), 'B' (3x3x2); "
-                      "choose one with --variable NAME");
+  expect_rejected(
+      run_rotavg({"average", path}),
+      path +
+          ": several variables could hold the rotations: 'A' (3x3x2: matrices), 'B' (3x3x2: "
+          "matrices); "
+          "choose one with --variable NAME");
   const RunResult r = run_rotavg({"average", path, "--variable", "B"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("2 rotations, format mat v7.3 matrix (variable B)"), std::string::npos)

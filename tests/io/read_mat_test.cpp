@@ -160,9 +160,8 @@ TEST(ReadMat, SeveralCandidatesNeedTheVariableOption) {
     const std::string path =
         write_mat(dir, "two.mat", v.ft, {{"Rm", m.shape, m.c_values}, {"q", q.shape, q.c_values}});
     EXPECT_EQ(message_of(path),
-
-              "several variables could hold the rotations: 'Rm' (5x3x3), 'q' (5x4); choose one "
-              "with --variable NAME");
+              "several variables could hold the rotations: 'Rm' (5x3x3: matrices), 'q' (5x4: "
+              "quaternions or axis-angle); choose one with --variable NAME");
     ReadOptions o;
     o.variable = "q";
     o.format = "quat-wxyz";

@@ -223,8 +223,8 @@ TEST(ReadNpz, TheVariableOptionChoosesAmongSeveral) {
   const std::string zip = iotest::zip_bytes({{"a.npy", quat_entry(a)}, {"b.npy", quat_entry(b)}});
   ReadOptions o = with_format("quat-wxyz");
   EXPECT_EQ(npz_error(zip, o),
-            "several entries could hold the rotations: 'a' (4x4), 'b' (6x4); choose one with "
-            "--variable NAME");
+            "several entries could hold the rotations: 'a' (4x4: quaternions or axis-angle), 'b' "
+            "(6x4: quaternions or axis-angle); choose one with --variable NAME");
   o.variable = "b";
   EXPECT_EQ(rotavg::io::parse_rotations(zip, "a.npz", o).set.size(), 6u);
   o.variable = "b.npy";

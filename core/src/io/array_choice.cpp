@@ -65,6 +65,11 @@ std::optional<std::size_t> by_default_name(const std::vector<ArrayEntry>& entrie
   return std::nullopt;
 }
 
+// "'R' (3x3x100: matrices)": a candidate for the rotations, for messages.
+std::string describe_candidate(const ArrayEntry& e) {
+  return "'" + e.name + "' (" + shape_text(e.shape) + ": " + array_reads_as(e.shape) + ")";
+}
+
 }  // namespace
 
 std::string list_arrays(const std::vector<ArrayEntry>& entries) {
@@ -84,14 +89,17 @@ ArrayChoice choose_arrays(const std::vector<ArrayEntry>& entries, const ReadOpti
       if (entries[i].refusal.empty() && rotation_shape(entries[i].shape)) fit.push_back(i);
     }
     if (fit.size() != 1) {
+      if (fit.empty()) {
+        throw InputError(file, 0, 0,
+                         "no " + kind + " holds rotations (3x3xN, Nx3x3, Nx4, Nx3 or Nx9 real " +
+                             "double or single); " + plural(kind) + ": " + list_arrays(entries));
+      }
       std::string which;
-      for (std::size_t i : fit) which += (which.empty() ? "" : ", ") + describe(entries[i]);
-      throw InputError(
-          file, 0, 0,
-          fit.empty() ? "no " + kind + " holds rotations (3x3xN, Nx3x3, Nx4, Nx3 or Nx9 real " +
-                            "double or single); " + plural(kind) + ": " + list_arrays(entries)
-                      : "several " + plural(kind) + " could hold the rotations: " + which +
-                            "; choose one with --variable NAME");
+      for (std::size_t i : fit)
+        which += (which.empty() ? "" : ", ") + describe_candidate(entries[i]);
+      throw VariableNeeded(file, 0, 0,
+                           "several " + plural(kind) + " could hold the rotations: " + which +
+                               "; choose one with --variable NAME");
     }
     choice.rotations = fit[0];
   }
@@ -136,3 +144,19 @@ ArrayChoice choose_arrays(const std::vector<ArrayEntry>& entries, const ReadOpti
 }
 
 }  // namespace rotavg::io::detail
+
+namespace rotavg::io {
+
+std::string array_reads_as(const std::vector<std::size_t>& s) {
+  if (detail::rotation_shape(s)) {
+    if (s.size() == 3) return "matrices";
+    if (s[1] == 9) return "matrices (row-major)";
+    if (s[1] == 4) return "quaternions or axis-angle";
+    return "rotation vectors or Euler angles";
+  }
+  const std::size_t n = detail::element_count(s);
+  const bool vector = s.size() == 1 || (s.size() == 2 && (s[0] == 1 || s[1] == 1));
+  return n > 0 && vector ? "vector" : "";
+}
+
+}  // namespace rotavg::io

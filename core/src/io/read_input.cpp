@@ -133,7 +133,9 @@ std::unique_ptr<Input> owned_memory_input(std::string&& bytes) {
 }
 
 OpenedInput open_input(const std::string& path, const std::string& name, const Monitor* monitor) {
-  const bool std_in = path == "-";
+  // /dev/stdin is read as the descriptor itself: opened anew, a FIFO whose
+  // writer has already written everything and gone would wait for another.
+  const bool std_in = path == "-" || path == "/dev/stdin";
   const int fd = std_in ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(name, 0, 0, std::string("cannot open: ") + std::strerror(errno));
   struct stat st {};
@@ -162,6 +164,7 @@ OpenedInput open_input(const std::string& path, const std::string& name, const M
   if (!std_in) ::close(fd);
   opened.input = std::make_unique<MemoryInput>(std::move(stream.text));
   opened.problem = std::move(stream.problem);
+  opened.streamed = true;
   return opened;
 }
 

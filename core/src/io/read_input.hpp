@@ -38,8 +38,9 @@ struct OpenedInput {
   // A pipe or device whose bytes turned bad at this point: `input` holds the
   // lines before it (read_stream.hpp).
   std::optional<Diag> problem;
+  bool streamed = false;  // read from a pipe or device into memory: no file to open again
 };
-// "-" is standard input. A regular file is read in blocks; anything else is
+// "-" (and /dev/stdin) is standard input. A regular file is read in blocks; anything else is
 // read as it arrives, checked on the way. Throws InputError naming `name`
 // when the file cannot be opened or read, ReadCancelled through `monitor`.
 OpenedInput open_input(const std::string& path, const std::string& name, const Monitor* monitor);

@@ -139,4 +139,8 @@ ReadResult read_mat(const std::string& path, const std::string& file, const Read
   return read_array_file(mat, file, mat.version(), "variable", options, monitor);
 }
 
+std::vector<ArrayEntry> mat_entries(const std::string& path, const std::string& file) {
+  return MatFile(path, file).entries();
+}
+
 }  // namespace rotavg::io::detail

@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "array_choice.hpp"
 #include "read_monitor.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 
@@ -17,5 +18,8 @@ bool is_mat(std::string_view head);
 // Throws InputError naming `file`.
 ReadResult read_mat(const std::string& path, const std::string& file, const ReadOptions& options,
                     Monitor* monitor);
+
+// The variables of the MAT-file at `path`, for io::list_arrays.
+std::vector<ArrayEntry> mat_entries(const std::string& path, const std::string& file);
 
 }  // namespace rotavg::io::detail

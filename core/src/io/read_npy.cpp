@@ -136,4 +136,15 @@ ReadResult read_npz(const Input& input, const std::string& file, const ReadOptio
   return read_array_file(NpzFile(input, file), file, "npz", "entry", options, monitor);
 }
 
+std::vector<ArrayEntry> npz_entries(const Input& input, const std::string& file) {
+  return NpzFile(input, file).entries();
+}
+
+ArrayEntry npy_entry(const Input& input, const std::string& file) {
+  ArrayEntry e;
+  e.name = "array";
+  e.shape = header_of(input, file, "").shape;
+  return e;
+}
+
 }  // namespace rotavg::io::detail

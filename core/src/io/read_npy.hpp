@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "array_choice.hpp"
 #include "read_input.hpp"
 #include "read_monitor.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
@@ -20,5 +21,9 @@ ReadResult read_npy(const Input& input, const std::string& file, const ReadOptio
                     Monitor* monitor);
 ReadResult read_npz(const Input& input, const std::string& file, const ReadOptions& options,
                     Monitor* monitor);
+
+// The arrays of an .npz, and the one of a .npy (named "array"), for io::list_arrays.
+std::vector<ArrayEntry> npz_entries(const Input& input, const std::string& file);
+ArrayEntry npy_entry(const Input& input, const std::string& file);
 
 }  // namespace rotavg::io::detail

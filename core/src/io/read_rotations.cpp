@@ -15,6 +15,8 @@
 #include <system_error>
 #include <thread>
 
+#include "array_shape.hpp"
+#include "binary_magic.hpp"
 #include "huge_pages.hpp"
 #include "read_diagnostics.hpp"
 #include "read_format.hpp"
@@ -26,6 +28,7 @@
 #include "read_npy.hpp"
 #include "read_rows.hpp"
 #include "read_text.hpp"
+#include "temporary_copy.hpp"
 
 namespace rotavg::io {
 namespace {
@@ -325,20 +328,28 @@ ReadResult read_input(const detail::Input& input, const std::string& name,
 }
 
 // A NumPy or MAT-file by its first bytes, whatever its name; nullopt for text.
-// MAT-files are read by libmatio from `path` (empty: the bytes are in memory).
+// MAT-files are read by libmatio from `path`, or from a private copy when the
+// bytes are in memory (`path` empty, or `streamed` from a pipe).
 std::optional<ReadResult> read_array_input(const detail::Input& input, const std::string& path,
-                                           const std::string& name, const ReadOptions& options,
-                                           detail::Monitor* monitor) {
+                                           bool streamed, const std::string& name,
+                                           const ReadOptions& options, detail::Monitor* monitor) {
   std::string scratch;
   const std::string_view head = input.peek(0, 128, scratch);
   if (detail::is_npy(head)) return detail::read_npy(input, name, options, monitor);
   if (detail::is_npz(head)) return detail::read_npz(input, name, options, monitor);
   if (detail::is_mat(head)) {
-    if (path.empty()) {
-      throw InputError(name, 0, 0, "a MAT-file is read from a file, not from memory or a pipe");
+    if (path.empty() || streamed) {
+      std::string bytes_scratch;
+      const detail::TemporaryCopy copy(input.peek(0, input.size(), bytes_scratch), name);
+      return detail::read_mat(copy.path(), name, options, monitor);
     }
-    // Standard input here is a regular file (a pipe is read as text): libmatio opens it anew.
+    // Standard input here is a regular file: libmatio opens it anew.
     return detail::read_mat(path == "-" ? "/dev/stdin" : path, name, options, monitor);
+  }
+  if (detail::is_hdf5(head)) {
+    throw InputError(name, 0, 0,
+                     "an HDF5 file without a MAT-file header: rotavg reads HDF5 as MAT-files "
+                     "v7.3 (MATLAB's save -v7.3), which start with a 128-byte text header");
   }
   if (!options.variable.empty()) {
     throw InputError(name, 0, 0,
@@ -351,9 +362,10 @@ std::optional<ReadResult> read_array_input(const detail::Input& input, const std
 // Arrays (.npy, .npz, .mat: their first bytes), then marker trajectories
 // (C3D, TRC, marker CSV, fitted into rotations), then text. `path` is empty
 // for text in memory.
-ReadResult read_any(detail::Input& input, const std::string& path, const std::string& name,
-                    const ReadOptions& options, detail::Monitor* monitor) {
-  if (std::optional<ReadResult> arrays = read_array_input(input, path, name, options, monitor))
+ReadResult read_any(detail::Input& input, const std::string& path, bool streamed,
+                    const std::string& name, const ReadOptions& options, detail::Monitor* monitor) {
+  if (std::optional<ReadResult> arrays =
+          read_array_input(input, path, streamed, name, options, monitor))
     return std::move(*arrays);
   if (std::optional<ReadResult> markers =
           detail::read_marker_set(input, path.empty() ? name : path, name, options, monitor))
@@ -366,7 +378,7 @@ ReadResult read_any(detail::Input& input, const std::string& path, const std::st
 ReadResult parse_rotations(std::string_view text, const std::string& name,
                            const ReadOptions& options) {
   const std::unique_ptr<detail::Input> input = detail::memory_input(text);
-  ReadResult r = read_any(*input, "", name, options, nullptr);
+  ReadResult r = read_any(*input, "", false, name, options, nullptr);
   r.path = name;
   return r;
 }
@@ -387,10 +399,47 @@ ReadResult read_rotations(const std::string& path, const ReadOptions& options,
     }
     throw InputError(name, p.line, p.column, p.message);
   }
-  ReadResult r = read_any(*opened.input, path, name, options, &monitor);
+  ReadResult r = read_any(*opened.input, path, opened.streamed, name, options, &monitor);
   monitor.finish();
   r.path = path;
   return r;
+}
+
+std::optional<std::vector<ArrayVariable>> list_arrays(const std::string& path) {
+  const std::string name = path == "-" ? "<stdin>" : path;
+  const detail::OpenedInput opened = detail::open_input(path, name, nullptr);
+  const detail::Input& input = *opened.input;
+  std::string scratch;
+  const std::string_view head = input.peek(0, 128, scratch);
+  std::vector<detail::ArrayEntry> entries;
+  if (detail::is_npy(head)) {
+    entries.push_back(detail::npy_entry(input, name));
+  } else if (detail::is_npz(head)) {
+    entries = detail::npz_entries(input, name);
+  } else if (detail::is_mat(head)) {
+    if (opened.streamed) {
+      std::string bytes_scratch;
+      const detail::TemporaryCopy copy(input.peek(0, input.size(), bytes_scratch), name);
+      entries = detail::mat_entries(copy.path(), name);
+    } else {
+      entries = detail::mat_entries(path == "-" ? "/dev/stdin" : path, name);
+    }
+  } else {
+    return std::nullopt;
+  }
+  std::vector<ArrayVariable> out;
+  for (const detail::ArrayEntry& e : entries) {
+    ArrayVariable v;
+    v.name = e.name;
+    v.shape = e.shape;
+    v.shape_text = detail::shape_text(e.shape);
+    v.refusal = e.refusal;
+    v.reads_as = array_reads_as(e.shape);
+    v.rotations = detail::rotation_shape(e.shape);
+    v.vector = v.reads_as == "vector";
+    out.push_back(std::move(v));
+  }
+  return out;
 }
 
 std::vector<std::string> supported_formats() { return detail::format_names(); }

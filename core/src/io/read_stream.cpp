@@ -5,8 +5,10 @@
 
 #include <cerrno>
 #include <cstring>
+#include <new>
 #include <vector>
 
+#include "binary_magic.hpp"
 #include "read_text.hpp"
 #include "rotavg/core/io/input_error.hpp"
 
@@ -72,6 +74,7 @@ void wait_readable(int fd, const Monitor* monitor) {
 StreamText read_stream(int fd, const std::string& name, const Monitor* monitor) {
   StreamText out;
   StreamChecker checker;
+  Sniff kind = Sniff::undecided;  // text is checked as it arrives, binary files read raw
   std::vector<char> chunk(std::size_t(1) << 16);
   for (;;) {
     wait_readable(fd, monitor);
@@ -85,12 +88,24 @@ StreamText read_stream(int fd, const std::string& name, const Monitor* monitor) 
       }
       throw InputError(name, 0, 0, std::string("cannot read: ") + std::strerror(errno));
     }
-    out.text.append(chunk.data(), static_cast<std::size_t>(n));
-    out.problem = checker.check(out.text, n == 0);
-    if (out.problem) {
-      out.text.resize(checker.line_start());
-      out.text.shrink_to_fit();
-      return out;
+    try {
+      out.text.append(chunk.data(), static_cast<std::size_t>(n));
+    } catch (const std::bad_alloc&) {
+      throw InputError(
+          name, 0, 0,
+          "too large to hold in memory (" + std::to_string(out.text.size()) + " bytes read)");
+    }
+    if (kind == Sniff::undecided) {
+      kind = sniff_binary(out.text, n == 0);
+      out.binary = kind == Sniff::binary;
+    }
+    if (kind == Sniff::text) {
+      out.problem = checker.check(out.text, n == 0);
+      if (out.problem) {
+        out.text.resize(checker.line_start());
+        out.text.shrink_to_fit();
+        return out;
+      }
     }
     if (n == 0) return out;
   }

@@ -1,7 +1,8 @@
 // Reading a pipe, terminal or device (anything but a regular file) as it
 // arrives: each block is checked at once for NUL bytes, invalid UTF-8 and a
 // line longer than kMaxLineBytes, so `/dev/zero` or `/dev/urandom` is refused
-// after its first block instead of filling memory.
+// after its first block instead of filling memory. A stream that starts as a
+// binary file rotavg reads (binary_magic.hpp) is read whole, unchecked.
 #pragma once
 
 #include <optional>
@@ -31,10 +32,12 @@ class StreamChecker {
 struct StreamText {
   std::string text;  // everything read; cut before the problem's line when there is one
   std::optional<Diag> problem;
+  bool binary = false;  // an array or C3D file by its first bytes: read raw
 };
 
-// Reads `fd` to its end, stopping early at the first problem. Throws
-// InputError naming `name` when reading fails, ReadCancelled through `monitor`.
+// Reads `fd` to its end, stopping early at the first problem of a text. Throws
+// InputError naming `name` when reading fails or the bytes do not fit in
+// memory, ReadCancelled through `monitor`.
 StreamText read_stream(int fd, const std::string& name, const Monitor* monitor);
 
 }  // namespace rotavg::io::detail

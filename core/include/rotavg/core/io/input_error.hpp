@@ -24,4 +24,11 @@ struct FormatNeeded : InputError {
   using InputError::InputError;
 };
 
+// Several arrays of a MAT-file or .npz could hold the rotations and no
+// --variable names one: the user has to choose (io::list_arrays lists them).
+// The GUI answers it with its format dialog's variable chooser.
+struct VariableNeeded : FormatNeeded {
+  using FormatNeeded::FormatNeeded;
+};
+
 }  // namespace rotavg::io

@@ -97,6 +97,28 @@ ReadResult read_rotations(const std::string& path, const ReadOptions& options = 
 ReadResult parse_rotations(std::string_view text, const std::string& name,
                            const ReadOptions& options = {});
 
+// One named array of a MAT-file or .npz (or a .npy's one array, "array").
+struct ArrayVariable {
+  std::string name;  // as --variable, --weights and --label take it
+  std::vector<std::size_t> shape;
+  std::string shape_text;  // "100x4"
+  // What its shape would be read as: "matrices", "matrices (row-major)",
+  // "quaternions or axis-angle" (--format gives which and the order),
+  // "rotation vectors or Euler angles"; "vector" (one value per row: weights,
+  // labels or times); "" for any other shape.
+  std::string reads_as;
+  bool rotations = false;  // a shape that can hold rotations (reads_as one of the first four)
+  bool vector = false;     // N or Nx1 or 1xN
+  std::string refusal;     // why its values cannot be read ("complex", "a struct"); empty: they can
+};
+
+// The arrays of the MAT-file, .npz or .npy at `path` ("-": standard input), in
+// file order; nullopt for any other file. Throws InputError as read_rotations
+// does for an unreadable one.
+std::optional<std::vector<ArrayVariable>> list_arrays(const std::string& path);
+// What an array of this shape would be read as (ArrayVariable::reads_as).
+std::string array_reads_as(const std::vector<std::size_t>& shape);
+
 // "auto", "matrix", "quat-wxyz", "quat-xyzw", "rotvec", "axis-angle", then the
 // 24 Euler formats (12 intrinsic "euler-XYZ"..., 12 extrinsic "euler-xyz"...).
 std::vector<std::string> supported_formats();
