@@ -1,5 +1,5 @@
 // `rotavg-gui [FILE | --sample NAME] [--format F] [--degrees] [--weights COL]
-// [--screenshot PNG] [--export-results OUT]`: the desktop application. With
+// [--variable NAME] [--screenshot PNG] [--export-results OUT]`: the desktop application. With
 // --screenshot it opens FILE, waits for the first complete frame, saves the
 // whole window and exits 0 (README pictures and CI); with --export-results it
 // writes the results file.
@@ -55,6 +55,11 @@ struct GuiOptions {
                              "Column of sample weights (as `rotavg average --weights`; default: a "
                              "column named weight; none: unweighted).",
                              "COL"};
+  QCommandLineOption variable{"variable",
+                              "The MAT-file variable or .npz entry of the rotations (as `rotavg "
+                              "average --variable`; default: the only one of a rotation shape, "
+                              "else the format dialog asks).",
+                              "NAME"};
   QCommandLineOption screenshot{"screenshot",
                                 "Open FILE, wait for the first complete frame, save a PNG of "
                                 "the whole window to PNG and exit.",
@@ -83,8 +88,8 @@ struct GuiOptions {
     cli.addHelpOption();
     cli.addVersionOption();
     cli.addPositionalArgument("FILE", "Rotations to open (CSV/TSV/text, as `rotavg average`).");
-    cli.addOptions({format, degrees, weights, sample, screenshot, export_results, size, view,
-                    select, timing, no_settings});
+    cli.addOptions({format, degrees, weights, variable, sample, screenshot, export_results, size,
+                    view, select, timing, no_settings});
   }
 };
 
@@ -160,6 +165,7 @@ int main(int argc, char** argv) {
   options.format = cli.value(format).toStdString();
   options.degrees = cli.isSet(degrees);
   options.weights_column = cli.value(opt.weights).toStdString();
+  options.variable = cli.value(opt.variable).toStdString();
   bool known = false;
   for (const auto& f : rotavg::io::supported_formats()) known = known || f == options.format;
   if (!known) {

@@ -235,13 +235,21 @@ TEST(ReadMat, ATruncatedOrFakeMatFileIsAnInputError) {
   header[126] = 'I';
   header[127] = 'M';
   const std::string path = dir.write("fake.mat", header + "garbage");
-  EXPECT_THROW(rotavg::io::read_rotations(path), rotavg::io::InputError);
+  std::string from_file;
+  try {
+    rotavg::io::read_rotations(path);
+    FAIL() << "no error";
+  } catch (const rotavg::io::InputError& e) {
+    from_file = e.message;
+  }
+  // From memory (through a temporary copy for libmatio): the same message.
   const std::string mem = header + "garbage";
   try {
     rotavg::io::parse_rotations(mem, "m.mat");
     FAIL() << "no error";
   } catch (const rotavg::io::InputError& e) {
-    EXPECT_EQ(e.message, "a MAT-file is read from a file, not from memory or a pipe");
+    EXPECT_EQ(e.message, from_file);
+    EXPECT_EQ(e.file, "m.mat");
   }
 }
 

@@ -86,6 +86,21 @@ FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, 
   form->addRow(tr("Format"), format_);
   form->addRow(QString(), degrees_);
   form->addRow(tr("Weights"), weights_);
+  try {
+    // A MAT-file or .npz names its arrays; a .npy has one, nothing to choose.
+    if (const auto arrays = io::list_arrays(path.toStdString());
+        arrays && !(arrays->size() == 1 && arrays->front().name == "array")) {
+      arrays_ = *arrays;
+      variable_ = new QComboBox(this);
+      variable_->setObjectName("variable");
+      variable_->setToolTip(
+          tr("The array of the rotations, as `rotavg average --variable`; an Nx4 one needs the "
+             "quaternion order (or axis-angle) chosen in Format"));
+      form->insertRow(0, tr("Variable"), variable_);
+    }
+  } catch (const io::InputError&) {
+    // The verdict below says what is wrong with the file.
+  }
   layout->addLayout(form);
 
   layout->addWidget(new QLabel(tr("First lines of the file:"), this));
@@ -118,16 +133,49 @@ FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, 
   layout->addWidget(verdict_);
 
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-  buttons->button(QDialogButtonBox::Ok)->setText(tr("Load"));
+  load_ = buttons->button(QDialogButtonBox::Ok);
+  load_->setText(tr("Load"));
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   layout->addWidget(buttons);
 
+  if (variable_ != nullptr) {
+    fill_variables(options.variable);
+    connect(variable_, &QComboBox::currentIndexChanged, this, &FormatDialog::reparse);
+  }
   fill_weights(options.weights_column);
   connect(format_, &QComboBox::currentIndexChanged, this, &FormatDialog::reparse);
   connect(degrees_, &QCheckBox::toggled, this, &FormatDialog::reparse);
   connect(weights_, &QComboBox::currentIndexChanged, this, &FormatDialog::reparse);
   reparse();
+}
+
+void FormatDialog::fill_variables(const std::string& current) {
+  std::vector<const io::ArrayVariable*> candidates;
+  for (const io::ArrayVariable& a : arrays_) {
+    if (a.rotations && a.refusal.empty()) candidates.push_back(&a);
+  }
+  // Several candidates and none asked for: the user picks; nothing is preselected.
+  if (candidates.size() != 1 || !current.empty())
+    variable_->addItem(tr("choose the variable of the rotations…"), QString());
+  for (const io::ArrayVariable* a : candidates) {
+    variable_->addItem(
+        QString::fromStdString(a->name + "  —  " + a->shape_text + ", " + a->reads_as),
+        QString::fromStdString(a->name));
+  }
+  const int k = variable_->findData(QString::fromStdString(current));
+  if (k >= 0) {
+    variable_->setCurrentIndex(k);
+  } else if (!current.empty()) {  // a name the file lacks: the verdict says so
+    variable_->addItem(QString::fromStdString(current), QString::fromStdString(current));
+    variable_->setCurrentIndex(variable_->count() - 1);
+  }
+}
+
+void FormatDialog::update_load_button() {
+  // Load reads the chosen variable: with none chosen among several, nothing to load.
+  load_->setEnabled(variable_ == nullptr || !variable_->currentData().toString().isEmpty() ||
+                    error_.isEmpty());
 }
 
 void FormatDialog::fill_weights(const std::string& current) {
@@ -147,6 +195,11 @@ void FormatDialog::fill_weights(const std::string& current) {
     const QString name = QString::fromStdString(header[i]);
     weights_->addItem(tr("column %1: %2").arg(i + 1).arg(name), name);
   }
+  for (const io::ArrayVariable& a : arrays_) {  // the vectors of a MAT-file or .npz, by name
+    if (!a.vector || !a.refusal.empty()) continue;
+    const QString name = QString::fromStdString(a.name);
+    weights_->addItem(tr("%1 (%2 values)").arg(name, QString::fromStdString(a.shape_text)), name);
+  }
   const int k = weights_->findData(QString::fromStdString(current));
   if (k >= 0) {
     weights_->setCurrentIndex(k);
@@ -161,6 +214,7 @@ io::ReadOptions FormatDialog::options() const {
   o.format = format_->currentData().toString().toStdString();
   o.degrees = degrees_->isChecked();
   o.weights_column = weights_->currentData().toString().toStdString();
+  if (variable_ != nullptr) o.variable = variable_->currentData().toString().toStdString();
   return o;
 }
 
@@ -188,6 +242,7 @@ void FormatDialog::reparse() {
     verdict_->setStyleSheet("color: #b42318;");
     verdict_->setText(error_);
   }
+  update_load_button();
 }
 
 }  // namespace rotavg::widgets

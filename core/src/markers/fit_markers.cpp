@@ -153,6 +153,7 @@ MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& op
     }
   }
   std::size_t kept = 0;
+  out.frame.reserve(data.frames);
   for (std::size_t i = 0; i < data.frames; ++i) {
     if (!ok[i]) {
       ++out.dropped;

@@ -1,5 +1,8 @@
 // Choose how a file is parsed: format, degrees and weights, with a preview of the
-// file's first lines and of what the parser makes of them (or its error).
+// file's first lines and of what the parser makes of them (or its error). For a
+// MAT-file or .npz, also the variable of the rotations (io::list_arrays: name,
+// shape, what it reads as), none chosen when several could be, and the weights
+// by the name of a vector.
 #pragma once
 
 #include <QDialog>
@@ -14,6 +17,7 @@ class QComboBox;
 class QCheckBox;
 class QLabel;
 class QPlainTextEdit;
+class QPushButton;
 
 namespace rotavg::widgets {
 
@@ -38,6 +42,8 @@ class FormatDialog : public QDialog {
   // What `o` makes of the file: its head for text, the whole file for binary ones.
   io::ReadResult parse_preview(const io::ReadOptions& o) const;
   void fill_weights(const std::string& current);
+  void fill_variables(const std::string& current);
+  void update_load_button();
 
   QString path_;
   io::ReadOptions base_;
@@ -46,6 +52,9 @@ class FormatDialog : public QDialog {
   QComboBox* format_;
   QCheckBox* degrees_;
   QComboBox* weights_;
+  QComboBox* variable_ = nullptr;  // MAT-files and .npz only
+  std::vector<io::ArrayVariable> arrays_;
+  QPushButton* load_ = nullptr;
   QPlainTextEdit* head_;
   QLabel* verdict_;
   QString error_;
