@@ -21,6 +21,7 @@ if(ROTAVG_TESTS)
     read_mat_test.cpp
     read_times_test.cpp
     list_arrays_test.cpp
+    mat_corruption_test.cpp
     ${PROJECT_SOURCE_DIR}/app/cli/input_options.cpp)
   target_include_directories(rotavg_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
   # matio writes the MAT-files of read_mat_test, zlib the deflated .npz of npy_writer.hpp.

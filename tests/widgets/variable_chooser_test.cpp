@@ -113,7 +113,7 @@ TEST(VariableChooser, AnNpzWithTwoCandidatesAsksAndLoadsTheChosenOne) {
   EXPECT_FALSE(load_button(*dlg)->isEnabled());
   EXPECT_EQ(variable->itemText(1).toStdString(), "A  —  2x3x3, matrices");
   EXPECT_EQ(variable->itemText(2).toStdString(), "q  —  2x4, quaternions or axis-angle");
-  test::screenshot("variable-chooser-npz");
+  test::screenshot("variable-chooser-npz.png");
 
   // The weights chooser offers the vector by name.
   auto* weights = dlg->findChild<QComboBox*>("weights");

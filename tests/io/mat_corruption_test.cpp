@@ -1,0 +1,83 @@
+// Truncated and corrupted MAT-files: libmatio parses them (no fuzz target of
+// ours can), so every prefix of a small file and files with flipped bytes go
+// through the reader; each is an InputError (a flipped byte may also leave a
+// readable file), never a crash or another exception. Run under ASan in CI.
+#include <gtest/gtest.h>
+#include <matio.h>
+
+#include <fstream>
+#include <iterator>
+
+#include "io_test_util.hpp"
+#include "rotavg/core/io/read_rotations.hpp"
+
+namespace {
+
+std::string small_mat(const iotest::TempDir& dir, mat_ft version, matio_compression compression) {
+  const std::string path = dir.path("small.mat");
+  mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, version);
+  if (mat == nullptr) return "";
+  std::vector<double> r{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, -1, 0, 0, 0, 0, 1};
+  std::size_t dims[3] = {3, 3, 2};
+  matvar_t* v = Mat_VarCreate("R", MAT_C_DOUBLE, MAT_T_DOUBLE, 3, dims, r.data(), 0);
+  Mat_VarWrite(mat, v, compression);
+  Mat_VarFree(v);
+  Mat_Close(mat);
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Reads `bytes` (from memory: the reader hands libmatio a private copy);
+// true when it read, false for an InputError; anything else fails the test.
+bool reads(const std::string& bytes) {
+  try {
+    rotavg::io::parse_rotations(bytes, "corrupt.mat");
+    return true;
+  } catch (const rotavg::io::InputError&) {
+    return false;
+  }
+}
+
+struct Version {
+  const char* name;
+  mat_ft ft;
+  matio_compression compression;
+  std::size_t stride;  // prefix lengths tried: every stride-th (HDF5 files are larger)
+};
+const Version kVersions[] = {{"v5", MAT_FT_MAT5, MAT_COMPRESSION_NONE, 1},
+                             {"v5 zlib", MAT_FT_MAT5, MAT_COMPRESSION_ZLIB, 1},
+                             {"v7.3", MAT_FT_MAT73, MAT_COMPRESSION_NONE, 61}};
+
+TEST(MatCorruption, EveryPrefixIsAnInputError) {
+  iotest::TempDir dir;
+  for (const Version& v : kVersions) {
+    SCOPED_TRACE(v.name);
+    const std::string whole = small_mat(dir, v.ft, v.compression);
+    ASSERT_FALSE(whole.empty());
+    ASSERT_TRUE(reads(whole));
+    for (std::size_t n = 0; n < whole.size(); n += v.stride) {
+      EXPECT_FALSE(reads(whole.substr(0, n))) << n << " of " << whole.size() << " bytes";
+    }
+  }
+}
+
+TEST(MatCorruption, FlippedBytesNeverCrash) {
+  iotest::TempDir dir;
+  for (const Version& v : kVersions) {
+    SCOPED_TRACE(v.name);
+    const std::string whole = small_mat(dir, v.ft, v.compression);
+    ASSERT_FALSE(whole.empty());
+    std::size_t refused = 0, tried = 0;
+    for (std::size_t at = 0; at < whole.size(); at += v.stride * 3) {
+      for (unsigned char mask : {0x01, 0x80, 0xFF}) {
+        std::string bad = whole;
+        bad[at] = static_cast<char>(bad[at] ^ mask);
+        refused += reads(bad) ? 0 : 1;
+        ++tried;
+      }
+    }
+    EXPECT_GT(refused, 0u) << tried;  // the header and the tags matter
+  }
+}
+
+}  // namespace
