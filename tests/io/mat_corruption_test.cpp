@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <optional>
 
 #include "io_test_util.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
@@ -27,14 +28,13 @@ std::string small_mat(const iotest::TempDir& dir, mat_ft version, matio_compress
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// Reads `bytes` (from memory: the reader hands libmatio a private copy);
-// true when it read, false for an InputError; anything else fails the test.
-bool reads(const std::string& bytes) {
+// Reads `bytes` (from memory: the reader hands libmatio a private copy); the
+// result, or nullopt for an InputError; anything else fails the test.
+std::optional<rotavg::io::ReadResult> reads(const std::string& bytes) {
   try {
-    rotavg::io::parse_rotations(bytes, "corrupt.mat");
-    return true;
+    return rotavg::io::parse_rotations(bytes, "corrupt.mat");
   } catch (const rotavg::io::InputError&) {
-    return false;
+    return std::nullopt;
   }
 }
 
@@ -48,15 +48,23 @@ const Version kVersions[] = {{"v5", MAT_FT_MAT5, MAT_COMPRESSION_NONE, 1},
                              {"v5 zlib", MAT_FT_MAT5, MAT_COMPRESSION_ZLIB, 1},
                              {"v7.3", MAT_FT_MAT73, MAT_COMPRESSION_NONE, 61}};
 
-TEST(MatCorruption, EveryPrefixIsAnInputError) {
+TEST(MatCorruption, EveryPrefixIsAnInputErrorOrReadsEveryValue) {
   iotest::TempDir dir;
   for (const Version& v : kVersions) {
     SCOPED_TRACE(v.name);
     const std::string whole = small_mat(dir, v.ft, v.compression);
     ASSERT_FALSE(whole.empty());
-    ASSERT_TRUE(reads(whole));
+    const std::optional<rotavg::io::ReadResult> all = reads(whole);
+    ASSERT_TRUE(all);
     for (std::size_t n = 0; n < whole.size(); n += v.stride) {
-      EXPECT_FALSE(reads(whole.substr(0, n))) << n << " of " << whole.size() << " bytes";
+      // Only a cut in the compressed stream's checksum (its last bytes, which
+      // libmatio does not check) may still read, and then it reads every value.
+      const std::optional<rotavg::io::ReadResult> cut = reads(whole.substr(0, n));
+      if (!cut) continue;
+      EXPECT_GE(n + 8, whole.size()) << n << " of " << whole.size() << " bytes read";
+      ASSERT_EQ(cut->set.size(), all->set.size());
+      for (std::size_t i = 0; i < cut->set.size(); ++i)
+        EXPECT_EQ(cut->set.rotations[i].coeffs(), all->set.rotations[i].coeffs()) << n;
     }
   }
 }
@@ -72,7 +80,7 @@ TEST(MatCorruption, FlippedBytesNeverCrash) {
       for (unsigned char mask : {0x01, 0x80, 0xFF}) {
         std::string bad = whole;
         bad[at] = static_cast<char>(bad[at] ^ mask);
-        refused += reads(bad) ? 0 : 1;
+        refused += reads(bad).has_value() ? 0 : 1;
         ++tried;
       }
     }
