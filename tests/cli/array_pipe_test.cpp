@@ -13,6 +13,7 @@
 #include <chrono>
 #include <thread>
 
+#include "mat_writer.hpp"
 #include "npy_writer.hpp"
 #include "run_rotavg.hpp"
 
@@ -63,14 +64,10 @@ class Fifo {
 
 std::string mat_bytes(const TempDir& dir, mat_ft version) {
   const std::string path = (dir.path() / "r.mat").string();
-  mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, version);
-  if (mat == nullptr) return "";
-  std::vector<double> data{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, -1, 0, 0, 0, 0, 1};
-  std::size_t dims[3] = {3, 3, 2};
-  matvar_t* v = Mat_VarCreate("R", MAT_C_DOUBLE, MAT_T_DOUBLE, 3, dims, data.data(), 0);
-  Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE);
-  Mat_VarFree(v);
-  Mat_Close(mat);
+  // The identity and a quarter turn about z, 3x3x2 in MATLAB's order.
+  if (!iotest::write_matrix_mat(path, version,
+                                {{"R", {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, -1, 0, 0, 0, 0, 1}}}))
+    return "";
   return read_file(path);
 }
 

@@ -10,20 +10,17 @@
 #include <optional>
 
 #include "io_test_util.hpp"
+#include "mat_writer.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 
 namespace {
 
 std::string small_mat(const iotest::TempDir& dir, mat_ft version, matio_compression compression) {
   const std::string path = dir.path("small.mat");
-  mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, version);
-  if (mat == nullptr) return "";
-  std::vector<double> r{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, -1, 0, 0, 0, 0, 1};
-  std::size_t dims[3] = {3, 3, 2};
-  matvar_t* v = Mat_VarCreate("R", MAT_C_DOUBLE, MAT_T_DOUBLE, 3, dims, r.data(), 0);
-  Mat_VarWrite(mat, v, compression);
-  Mat_VarFree(v);
-  Mat_Close(mat);
+  if (!iotest::write_matrix_mat(path, version,
+                                {{"R", {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, -1, 0, 0, 0, 0, 1}}},
+                                compression))
+    return "";
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }

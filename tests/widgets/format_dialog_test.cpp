@@ -80,19 +80,6 @@ TEST(FormatDialog, TheWindowAveragesWithTheWeightsAsTheCommandLineDoes) {
   EXPECT_FALSE(test::dataset(*w)->input.set.weighted());
 }
 
-// A file whose format cannot be told (4 columns, no header) opens the format
-// dialog, not an error box; choosing the format there loads it.
-// Opens `path` in `w`, which cannot tell its format: the load fails asking
-// for it and the format dialog opens (nullptr when it does not).
-widgets::FormatDialog* dialog_after_open(widgets::MainWindow& w, const QString& path) {
-  EXPECT_FALSE(test::open_and_wait(w, path));
-  EXPECT_TRUE(test::last_load_error().contains("Give --format"))
-      << test::last_load_error().toStdString();
-  widgets::FormatDialog* dlg = nullptr;
-  return QTest::qWaitFor([&] { return (dlg = w.findChild<widgets::FormatDialog*>()); }) ? dlg
-                                                                                        : nullptr;
-}
-
 // Picks format `id` in the dialog's format chooser; false when it offers none.
 bool choose_format(widgets::FormatDialog& dlg, const char* id) {
   for (QComboBox* box : dlg.findChildren<QComboBox*>()) {
@@ -104,6 +91,8 @@ bool choose_format(widgets::FormatDialog& dlg, const char* id) {
   return false;
 }
 
+// A file whose format cannot be told (4 columns, no header) opens the format
+// dialog, not an error box; choosing the format there loads it.
 TEST(FormatDialog, AnAmbiguousFileAsksForItsFormat) {
   const QString path = test::temp_path("four-columns.csv");
   {
@@ -112,7 +101,7 @@ TEST(FormatDialog, AnAmbiguousFileAsksForItsFormat) {
     f.write("1,0,0,0\n0.70710678118654757,0,0,0.70710678118654757\n");
   }
   auto w = test::make_window();
-  widgets::FormatDialog* dlg = dialog_after_open(*w, path);
+  widgets::FormatDialog* dlg = test::format_dialog_after_open(*w, path, "Give --format");
   ASSERT_NE(dlg, nullptr);
   EXPECT_TRUE(dlg->isVisible());
   EXPECT_TRUE(w->findChildren<QMessageBox*>().isEmpty());  // asked, not failed
@@ -147,7 +136,7 @@ QString write_quaternion_npy() {
 TEST(FormatDialog, ABinaryArrayAsksForItsFormatAndIsReadWhole) {
   const QString path = write_quaternion_npy();
   auto w = test::make_window();
-  widgets::FormatDialog* dlg = dialog_after_open(*w, path);
+  widgets::FormatDialog* dlg = test::format_dialog_after_open(*w, path, "Give --format");
   ASSERT_NE(dlg, nullptr);
   const QPlainTextEdit* head = dlg->findChild<QPlainTextEdit*>();
   ASSERT_NE(head, nullptr);

@@ -1,5 +1,7 @@
 #include "gui_test_util.hpp"
 
+#include <gtest/gtest.h>
+
 #include <QApplication>
 #include <QScreen>
 #include <QSettings>
@@ -48,6 +50,15 @@ std::shared_ptr<const widgets::Dataset> dataset(widgets::MainWindow& w) {
   return sample_model(w)->dataset();
 }
 QString last_load_error() { return last_error; }
+
+widgets::FormatDialog* format_dialog_after_open(widgets::MainWindow& w, const QString& path,
+                                                const QString& asking) {
+  EXPECT_FALSE(open_and_wait(w, path));
+  EXPECT_TRUE(last_error.contains(asking)) << last_error.toStdString();
+  widgets::FormatDialog* dlg = nullptr;
+  return QTest::qWaitFor([&] { return (dlg = w.findChild<widgets::FormatDialog*>()); }) ? dlg
+                                                                                        : nullptr;
+}
 
 std::unique_ptr<widgets::MainWindow> make_window() {
   QSettings().clear();

@@ -10,6 +10,7 @@
 #include "rotavg/render/scene.hpp"
 #include "rotavg/widgets/display_panel.hpp"
 #include "rotavg/widgets/figure_export.hpp"
+#include "rotavg/widgets/format_dialog.hpp"
 #include "rotavg/widgets/load_job.hpp"
 #include "rotavg/widgets/main_window.hpp"
 #include "rotavg/widgets/methods_panel.hpp"
@@ -43,6 +44,11 @@ bool open_and_wait(widgets::MainWindow& w, const QString& path, const io::ReadOp
                    int timeout_ms = 60000);
 // The message of the last load_failed seen by open_and_wait ("" if none).
 QString last_load_error();
+// Opens `path`, which the reader cannot read without a choice: the load fails
+// with a message containing `asking` and the format dialog opens (nullptr when
+// it does not).
+widgets::FormatDialog* format_dialog_after_open(widgets::MainWindow& w, const QString& path,
+                                                const QString& asking);
 // Runs `action`, then waits for the view to render a new frame.
 bool frame_after(widgets::MainWindow& w, const std::function<void()>& action,
                  int timeout_ms = 20000);

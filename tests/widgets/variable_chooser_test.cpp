@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gui_test_util.hpp"
+#include "mat_writer.hpp"
 #include "npy_writer.hpp"
 #include "rotavg/widgets/format_dialog.hpp"
 #include "rotavg/widgets/results_export.hpp"
@@ -43,31 +44,12 @@ QString write_npz() {
 
 QString write_mat() {
   const QString path = test::temp_path("two-candidates.mat");
-  mat_t* mat = Mat_CreateVer(path.toUtf8().constData(), nullptr, MAT_FT_MAT5);
-  if (mat == nullptr) return QString();
   // MATLAB's order (3x3xN, first index fastest): R1 the identity twice, R2 both matrices.
-  std::vector<double> r1{1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 1};
-  std::vector<double> r2{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, -1, 0, 0, 0, 0, 1};
-  for (auto& [name, data] : {std::pair<const char*, std::vector<double>*>{"R1", &r1},
-                             std::pair<const char*, std::vector<double>*>{"R2", &r2}}) {
-    std::size_t dims[3] = {3, 3, 2};
-    matvar_t* v = Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 3, dims, data->data(), 0);
-    Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE);
-    Mat_VarFree(v);
-  }
-  Mat_Close(mat);
-  return path;
-}
-
-// Opens `path`, which names several candidates: the load fails asking for the
-// variable, and the format dialog opens (nullptr when it does not).
-widgets::FormatDialog* dialog_after_open(widgets::MainWindow& w, const QString& path) {
-  EXPECT_FALSE(test::open_and_wait(w, path));
-  EXPECT_TRUE(test::last_load_error().contains("choose one with --variable NAME"))
-      << test::last_load_error().toStdString();
-  widgets::FormatDialog* dlg = nullptr;
-  return QTest::qWaitFor([&] { return (dlg = w.findChild<widgets::FormatDialog*>()); }) ? dlg
-                                                                                        : nullptr;
+  const bool written =
+      iotest::write_matrix_mat(path.toStdString(), MAT_FT_MAT5,
+                               {{"R1", {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 1}},
+                                {"R2", {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, -1, 0, 0, 0, 0, 1}}});
+  return written ? path : QString();
 }
 
 QPushButton* load_button(widgets::FormatDialog& dlg) {
@@ -101,7 +83,8 @@ void expect_results_as_command_line(widgets::MainWindow& w, QStringList args) {
 TEST(VariableChooser, AnNpzWithTwoCandidatesAsksAndLoadsTheChosenOne) {
   const QString path = write_npz();
   auto w = test::make_window();
-  widgets::FormatDialog* dlg = dialog_after_open(*w, path);
+  widgets::FormatDialog* dlg =
+      test::format_dialog_after_open(*w, path, "choose one with --variable NAME");
   ASSERT_NE(dlg, nullptr);
   EXPECT_TRUE(w->findChildren<QMessageBox*>().isEmpty());  // asked, not failed
   auto* variable = dlg->findChild<QComboBox*>("variable");
@@ -148,7 +131,8 @@ TEST(VariableChooser, AMatFileWithTwoCandidatesLoadsTheChosenOne) {
   const QString path = write_mat();
   ASSERT_FALSE(path.isEmpty());
   auto w = test::make_window();
-  widgets::FormatDialog* dlg = dialog_after_open(*w, path);
+  widgets::FormatDialog* dlg =
+      test::format_dialog_after_open(*w, path, "choose one with --variable NAME");
   ASSERT_NE(dlg, nullptr);
   auto* variable = dlg->findChild<QComboBox*>("variable");
   ASSERT_NE(variable, nullptr);
