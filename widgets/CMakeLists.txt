@@ -8,17 +8,19 @@ find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 RenderingUI InteractionSty
 # actions and state. The headers are listed too: AUTOMOC finds their Q_OBJECTs
 # only among the target's sources (they are not next to the .cpp files).
 set(ROTAVG_WIDGETS_SOURCES
-    src/data_panel.cpp src/dataset.cpp src/display_panel.cpp src/dock_layout.cpp
+    src/brushed_rows.cpp src/data_panel.cpp src/dataset.cpp src/display_panel.cpp src/dock_layout.cpp
     src/export_action.cpp src/figure_export.cpp
     src/figure_job.cpp src/file_dialogs.cpp src/render_command_line.cpp
     src/format_dialog.cpp src/help_menu.cpp src/help_text.cpp src/load_job.cpp src/load_progress.cpp src/loader.cpp
     src/main_window.cpp src/methods_panel.cpp src/recent_files_menu.cpp src/results_export.cpp
+    src/playback.cpp src/plot_panel.cpp src/plot_view.cpp
     src/sample_model.cpp src/samples.cpp src/scene_view.cpp
     src/selection_sync.cpp src/vtk_view.cpp)
 set(ROTAVG_WIDGETS_HEADERS
-    data_panel.hpp dataset.hpp display_panel.hpp dock_layout.hpp export_action.hpp
+    brushed_rows.hpp data_panel.hpp dataset.hpp display_panel.hpp dock_layout.hpp export_action.hpp
     figure_export.hpp figure_job.hpp file_dialogs.hpp render_command_line.hpp format_dialog.hpp
     help_menu.hpp help_text.hpp load_job.hpp load_progress.hpp loader.hpp main_window.hpp methods_panel.hpp
+    playback.hpp plot_panel.hpp plot_view.hpp
     recent_files_menu.hpp results_export.hpp sample_model.hpp samples.hpp
     scene_view.hpp selection_sync.hpp vtk_view.hpp)
 list(TRANSFORM ROTAVG_WIDGETS_HEADERS PREPEND include/rotavg/widgets/)

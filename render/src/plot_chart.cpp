@@ -5,6 +5,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkPen.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkTextProperty.h>
@@ -80,15 +81,18 @@ PlotChart::PlotChart()
 PlotChart::~PlotChart() = default;
 
 void PlotChart::attach(vtkRenderWindow* window) {
+  vtkRenderWindowInteractor* own = window->GetInteractor();
   view_->SetRenderWindow(window);
-  // The view hands its (X) interactor to the window, which would start it on
-  // the first render: a figure has no interaction, and no display.
-  window->SetInteractor(nullptr);
+  // The view hands its (X) interactor to a window without one, which would
+  // start it on the first render: a figure has no interaction, and no
+  // display; the GUI's panel has its own interactor and handles its mouse.
+  window->SetInteractor(own);
 }
 
-void PlotChart::set_series(const PlotSeries& s, int width, int height, TextEncoding encoding) {
+void PlotChart::set_series(const PlotSeries& s, int width, int height, TextEncoding encoding,
+                           double scale) {
   check_series(s);
-  const PlotLayout l = plot_layout(width, height, !s.title.empty());
+  const PlotLayout l = plot_layout(width, height, !s.title.empty(), scale);
   const DataRange xd = finite_range(s.x), yd = finite_range(s.y);
   const bool envelope = draws_envelope(finite_pairs(s.x, s.y), l);
   const Range x = plot_x_range(xd.range, envelope);

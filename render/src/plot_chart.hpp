@@ -22,14 +22,15 @@ class PlotChart {
   PlotChart(const PlotChart&) = delete;
   PlotChart& operator=(const PlotChart&) = delete;
 
-  // Shows the chart in `window`, which then holds the chart's renderer.
+  // Shows the chart in `window`, which then holds the chart's renderer; the
+  // window keeps its interactor (a figure's has none, the GUI's its own).
   void attach(vtkRenderWindow* window);
 
   // Lays the chart out for `width` x `height` and plots `series`; texts are
-  // written in `encoding` (a PDF's or EPS's fonts). Throws
-  // std::invalid_argument as render_plot.
+  // written in `encoding` (a PDF's or EPS's fonts); `scale` as plot_layout's.
+  // Throws std::invalid_argument as render_plot.
   void set_series(const PlotSeries& series, int width, int height,
-                  TextEncoding encoding = TextEncoding::utf8);
+                  TextEncoding encoding = TextEncoding::utf8, double scale = 0);
 
   vtkChartXY* chart() const { return chart_; }
 

@@ -5,9 +5,9 @@
 
 namespace rotavg::render::detail {
 
-PlotLayout plot_layout(int width, int height, bool has_title) {
+PlotLayout plot_layout(int width, int height, bool has_title, double scale) {
   PlotLayout l;
-  l.scale = std::clamp(std::min(width / 800.0, height / 500.0), 0.4, 6.0);
+  l.scale = scale > 0 ? scale : std::clamp(std::min(width / 800.0, height / 500.0), 0.4, 6.0);
   const auto px = [&](double v) { return std::max(1, int(std::lround(v * l.scale))); };
   l.tick_font = px(13);
   l.label_font = px(15);

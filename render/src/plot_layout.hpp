@@ -16,7 +16,9 @@ struct PlotLayout {
 };
 
 // Fonts grow with the figure; the margins hold the tick labels and titles.
-PlotLayout plot_layout(int width, int height, bool has_title);
+// `scale` > 0 fixes the scale instead (a panel on screen: fonts of the
+// screen's size, whatever the panel's).
+PlotLayout plot_layout(int width, int height, bool has_title, double scale = 0);
 
 struct Range {
   double min = 0, max = 1;

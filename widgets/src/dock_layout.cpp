@@ -18,11 +18,13 @@ QDockWidget* dock(QMainWindow* window, const QString& title, const char* name, Q
 
 }  // namespace
 
-DockLayout::DockLayout(QMainWindow* window, QWidget* methods, QWidget* data, QWidget* display)
+DockLayout::DockLayout(QMainWindow* window, QWidget* methods, QWidget* data, QWidget* plot,
+                       QWidget* display)
     : QObject(window),
       window_(window),
       methods_(dock(window, tr("Methods"), "methods_dock", methods)),
       data_(dock(window, tr("Data"), "data_dock", data)),
+      plot_(dock(window, tr("Plot"), "plot_dock", plot)),
       display_(dock(window, tr("Display"), "display_dock", display)),
       reset_(new QAction(tr("Reset &Layout"), this)) {
   reset_->setToolTip(tr("The panels where a new window has them, for its size"));
@@ -32,13 +34,14 @@ DockLayout::DockLayout(QMainWindow* window, QWidget* methods, QWidget* data, QWi
   window_->setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
   window_->addDockWidget(Qt::BottomDockWidgetArea, methods_);
   window_->addDockWidget(Qt::BottomDockWidgetArea, data_);
+  window_->addDockWidget(Qt::BottomDockWidgetArea, plot_);
   window_->addDockWidget(Qt::RightDockWidgetArea, display_);
   apply_default();
 }
 
 void DockLayout::apply_default() {
   const QSize size = window_->size();
-  for (QDockWidget* d : {methods_, data_, display_}) {
+  for (QDockWidget* d : {methods_, data_, plot_, display_}) {
     d->setFloating(false);
     d->show();
   }
@@ -50,11 +53,16 @@ void DockLayout::apply_default() {
                                 std::max(size.height() * 3 / 10, size.height() * 45 / 100));
   if (size.width() < kNarrow) {
     window_->tabifyDockWidget(methods_, data_);
-    window_->tabifyDockWidget(data_, display_);
+    window_->tabifyDockWidget(data_, plot_);
+    window_->tabifyDockWidget(plot_, display_);
     methods_->raise();
     window_->resizeDocks({methods_}, {bottom}, Qt::Vertical);
   } else {
     window_->splitDockWidget(methods_, data_, Qt::Horizontal);
+    // The plot shares Data's place (a tab), so the view is not squeezed;
+    // it is shown first: the first step of the paper's pendulum study.
+    window_->tabifyDockWidget(data_, plot_);
+    plot_->raise();
     window_->addDockWidget(Qt::RightDockWidgetArea, display_);
     // Methods as wide as its nine columns need (about 640 px), Data the rest.
     const int side = 270, left = std::min(660, size.width() * 3 / 5);
@@ -69,7 +77,7 @@ bool DockLayout::squeezed() const {
   const QWidget* view = window_->centralWidget();
   if (!view) return false;
   if (view->width() < window_->width() / 2 || view->height() < window_->height() / 3) return true;
-  for (const QDockWidget* d : {methods_, data_, display_}) {
+  for (const QDockWidget* d : {methods_, data_, plot_, display_}) {
     if (d->isFloating() || !d->isVisible()) continue;
     const QSize min = d->minimumSizeHint();
     if (d->width() < min.width() || d->height() < min.height()) return true;

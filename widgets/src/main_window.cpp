@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "rotavg/core/confidence.hpp"
+#include "rotavg/widgets/brushed_rows.hpp"
 #include "rotavg/widgets/data_panel.hpp"
 #include "rotavg/widgets/display_panel.hpp"
 #include "rotavg/widgets/dock_layout.hpp"
@@ -27,6 +28,8 @@
 #include "rotavg/widgets/load_job.hpp"
 #include "rotavg/widgets/load_progress.hpp"
 #include "rotavg/widgets/methods_panel.hpp"
+#include "rotavg/widgets/plot_panel.hpp"
+#include "rotavg/widgets/plot_view.hpp"
 #include "rotavg/widgets/recent_files_menu.hpp"
 #include "rotavg/widgets/results_export.hpp"
 #include "rotavg/widgets/sample_model.hpp"
@@ -53,6 +56,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   build_menus();
   build_status_bar();
   wire_load_job();
+  wire_plot();
 
   connect(view_, &VtkView::frame_rendered, this, [this] {
     if (waiting_frame_) {
@@ -68,6 +72,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // to all follow; choosing in Display > Residual to highlights that row.
   connect(methods_, &MethodsPanel::current_changed, this, [this](const std::string& id) {
     data_panel_->model()->set_residual_method(id);
+    plot_->set_reference(id);
     selection_->update_status();
     render::SceneOptions o;
     display_->apply_to(o);
@@ -106,7 +111,8 @@ void MainWindow::build_docks() {
   methods_ = new MethodsPanel(this);
   display_ = new DisplayPanel(this);
   data_panel_ = new DataPanel(this);
-  docks_ = new DockLayout(this, methods_, data_panel_, display_);
+  plot_ = new PlotPanel(this);
+  docks_ = new DockLayout(this, methods_, data_panel_, plot_, display_);
 }
 
 void MainWindow::reset_layout() { docks_->apply_default(); }
@@ -153,7 +159,7 @@ void MainWindow::build_menus() {
     bar->addAction(a);
   }
   viewm->addSeparator();
-  for (QDockWidget* d : {docks_->methods(), docks_->data(), docks_->display()})
+  for (QDockWidget* d : {docks_->methods(), docks_->data(), docks_->plot(), docks_->display()})
     viewm->addAction(d->toggleViewAction());
   viewm->addAction(docks_->reset_action());
 
@@ -213,6 +219,23 @@ void MainWindow::wire_load_job() {
           });
 }
 
+// The plot follows the selection and selects; a brushed range highlights
+// its rows for now (the active subset will take range_brushed).
+void MainWindow::wire_plot() {
+  connect(selection_, &SelectionSync::selected_changed, plot_, &PlotPanel::set_current);
+  connect(plot_, &PlotPanel::sample_chosen, this, [this](std::size_t i) { selection_->select(i); });
+  connect(plot_, &PlotPanel::range_brushed, this, [this](double x0, double x1) {
+    if (!data_) return;
+    const render::PlotSeries& s = plot_->view()->plot().series();
+    // x counts samples (x_whole) or is the time in seconds.
+    status_text_->setText(highlight_brushed_rows(data_panel_->table(), s.x, !s.x_whole, x0, x1));
+  });
+  connect(plot_, &PlotPanel::brush_cleared, this, [this] {
+    selection_->select(view_->selected());  // the table shows the selected row alone again
+    status_text_->setText(tr("Brush cleared."));
+  });
+}
+
 std::vector<ExportAction*> MainWindow::exports() const { return {figure_export_, results_export_}; }
 
 void MainWindow::open_file(const QString& path, const io::ReadOptions& options) {
@@ -230,6 +253,8 @@ void MainWindow::apply_dataset(std::shared_ptr<Dataset> data,
   if (model->residual_method().empty()) methods_->set_current("ri-rv");  // the first data set
   model->set_residual_method(methods_->current());
   data_panel_->set_dataset(data_);
+  plot_->set_reference(methods_->current());
+  plot_->set_dataset(data_);
   methods_->set_results(data_->results);
   for (ExportAction* e : exports()) e->set_dataset(data_);
   const auto& in = data_->input;

@@ -50,6 +50,7 @@ void SelectionSync::select(std::optional<std::size_t> index) {
     table_->clearSelection();
   }
   syncing_ = false;
+  emit selected_changed(index);
   if (index)
     update_status();
   else if (data)  // said once, when it is cleared; other status text stays

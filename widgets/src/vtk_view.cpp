@@ -146,7 +146,7 @@ void VtkView::update_size() {
   interactor_->UpdateSize(dev.width(), dev.height());
   window_->SetSize(dev.width(), dev.height());
   // Text and line sizes follow the device pixel ratio, as on any high-DPI screen.
-  window_->SetDPI(static_cast<int>(std::lround(72.0 * dpr)));
+  window_->SetDPI(text_follows_ratio_ ? static_cast<int>(std::lround(72.0 * dpr)) : 72);
   dirty_ = true;
 }
 

@@ -1,18 +1,17 @@
 #include "cli/render/plot_spec.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/render/sample_series.hpp"
 
 namespace rotavg::cli::plot_spec {
 namespace {
 
-constexpr double kDegrees = 180.0 / M_PI;
 constexpr const char* kYChoices = "angle, angle-about:X,Y,Z, angle-about:METHOD or residual:METHOD";
 
 std::string known_methods() {
@@ -45,18 +44,12 @@ bool parse_axis(const std::string& text, Vec3& axis) {
   return true;
 }
 
-std::string axis_text(const Vec3& a) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", a.x(), a.y(), a.z());
-  return buf;
-}
-
-// The method's average; its rotation, or UsageError saying why there is none.
-Quat method_average(const std::string& id, const RotationSet& set) {
-  const MethodResult r = average(id, set);
+// The method's average, or UsageError saying why there is none.
+MethodResult method_average(const std::string& id, const RotationSet& set) {
+  MethodResult r = average(id, set);
   if (r.status == Status::failed)
     throw UsageError("--y: the " + id + " average failed: " + r.message);
-  return r.rotation;
+  return r;
 }
 
 }  // namespace
@@ -95,42 +88,29 @@ YSpec parse_y(const std::string& text) {
 }
 
 render::PlotSeries plot_series(const RotationSet& set, XKind x, const YSpec& spec) {
-  render::PlotSeries s;
-  const std::size_t n = set.size();
-  const bool times = x == XKind::time && !set.times.empty();
-  s.x.resize(n);
-  for (std::size_t i = 0; i < n; ++i) s.x[i] = times ? set.time(i) : double(i);
-  s.x_label = times ? "time (s)" : "sample index";
-  s.x_whole = !times;
-  s.y.resize(n);
+  render::SeriesY y;
+  MethodResult average;  // of angle_about_method and residual
   switch (spec.kind) {
     case YSpec::Kind::angle:
-      for (std::size_t i = 0; i < n; ++i) s.y[i] = rotation_angle(set.rotations[i]) * kDegrees;
-      s.y_label = "rotation angle (°)";
       break;
     case YSpec::Kind::angle_about_axis:
-    case YSpec::Kind::angle_about_method: {
-      Vec3 axis = spec.axis;
-      s.y_label = "angle about " + axis_text(axis) + " (°)";
-      if (spec.kind == YSpec::Kind::angle_about_method) {
-        const AxisAngle aa = axis_angle_from_quat(method_average(spec.method, set));
-        if (aa.angle == 0)
-          throw UsageError("--y angle-about:" + spec.method + ": the " + spec.method +
-                           " average is the identity, which has no axis");
-        axis = aa.axis;
-        s.y_label = "angle about the " + spec.method + " axis (°)";
-      }
-      for (std::size_t i = 0; i < n; ++i) s.y[i] = twist_angle(set.rotations[i], axis) * kDegrees;
+      y.kind = render::SeriesY::Kind::angle_about;
+      y.axis = spec.axis;
       break;
-    }
-    case YSpec::Kind::residual: {
-      const std::vector<double> r = residual_angles(set, method_average(spec.method, set));
-      for (std::size_t i = 0; i < n; ++i) s.y[i] = r[i] * kDegrees;
-      s.y_label = "distance to the " + spec.method + " average (°)";
+    case YSpec::Kind::angle_about_method:
+    case YSpec::Kind::residual:
+      average = method_average(spec.method, set);
+      y.kind = spec.kind == YSpec::Kind::residual ? render::SeriesY::Kind::residual
+                                                  : render::SeriesY::Kind::angle_about;
+      y.method = &average;
       break;
-    }
   }
-  return s;
+  try {
+    return render::sample_series(
+        set, x == XKind::time ? render::SeriesX::time : render::SeriesX::index, y);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--y ") + e.what());
+  }
 }
 
 }  // namespace rotavg::cli::plot_spec

@@ -24,7 +24,7 @@ struct YSpec {
 YSpec parse_y(const std::string& text);
 
 // x and y of every sample of `set`, with the axis titles (units included);
-// the title and selection are the caller's.
+// the title and selection are the caller's (render::sample_series).
 render::PlotSeries plot_series(const RotationSet& set, XKind x, const YSpec& y);
 
 }  // namespace rotavg::cli::plot_spec

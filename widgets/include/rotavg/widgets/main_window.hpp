@@ -1,5 +1,5 @@
 // The rotavg-gui window: the interactive view in the middle, the methods and
-// display panels on the right, the samples below. It lays out the pieces and
+// display panels on the right, the samples and the plot below. It lays out the pieces and
 // wires their signals; each piece owns its actions and state: LoadJob (the
 // background read and averaging), RecentFilesMenu, SamplesMenu, FigureExport,
 // ResultsExport, SelectionSync, HelpMenu, the panels. Bad input shows a dialog
@@ -28,6 +28,7 @@ class ExportAction;
 class FigureExport;
 class LoadJob;
 class MethodsPanel;
+class PlotPanel;
 class RecentFilesMenu;
 class ResultsExport;
 class SceneView;
@@ -67,6 +68,7 @@ class MainWindow : public QMainWindow {
   void build_menus();
   void build_status_bar();
   void wire_load_job();
+  void wire_plot();
   void apply_dataset(std::shared_ptr<Dataset> data, std::shared_ptr<render::Scene> scene);
   void update_scene_options();
   void show_confidence();  // the methods panel's confidence regions, in the table and view
@@ -82,6 +84,7 @@ class MainWindow : public QMainWindow {
   MethodsPanel* methods_ = nullptr;
   DisplayPanel* display_ = nullptr;
   DataPanel* data_panel_ = nullptr;
+  PlotPanel* plot_ = nullptr;
   DockLayout* docks_ = nullptr;
   LoadJob* job_ = nullptr;
   SelectionSync* selection_ = nullptr;

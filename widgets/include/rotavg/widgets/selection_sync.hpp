@@ -1,7 +1,8 @@
 // One selected sample in three places: the highlight in the 3-D view, the row
 // of the sample table and the status bar's line about it (angle, axis and the
 // residual to every method). A click in the view or a row chosen in the table
-// selects; select() does it from code.
+// selects; select() does it from code; selected_changed tells the rest (the
+// plot panel's marker).
 #pragma once
 
 #include <QObject>
@@ -27,6 +28,8 @@ class SelectionSync : public QObject {
 
  signals:
   void status_changed(const QString& text);
+  // After every select(): the sample now selected, or none (the plot follows).
+  void selected_changed(std::optional<std::size_t> index);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;  // Escape clears

@@ -72,6 +72,10 @@ class VtkView : public QOpenGLWidget {
   void keyPressEvent(QKeyEvent* e) override;
   void keyReleaseEvent(QKeyEvent* e) override;
 
+  // Off: VTK's DPI stays 72 whatever the device pixel ratio, for a view
+  // that sizes its text in device pixels itself (the plot panel).
+  void set_text_follows_ratio(bool on) { text_follows_ratio_ = on; }
+
  private:
   void on_window_event(vtkObject* caller, unsigned long id, void* data);
   void on_render_request(vtkObject* caller, unsigned long id, void* data);
@@ -87,6 +91,7 @@ class VtkView : public QOpenGLWidget {
   bool gl_ready_ = false;
   bool dirty_ = true;
   bool in_paint_ = false;
+  bool text_follows_ratio_ = true;
   QMetaObject::Connection context_connection_;
   QPointF press_pos_;
   bool press_moved_ = false;

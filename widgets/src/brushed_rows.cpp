@@ -1,0 +1,49 @@
+#include "rotavg/widgets/brushed_rows.hpp"
+
+#include <QAbstractItemModel>
+#include <QItemSelection>
+#include <QItemSelectionModel>
+#include <QTableView>
+#include <cstddef>
+
+namespace rotavg::widgets {
+
+QString highlight_brushed_rows(QTableView* table, const std::vector<double>& x, bool times,
+                               double x0, double x1) {
+  QAbstractItemModel* model = table->model();
+  const int columns = model->columnCount();
+  QItemSelection rows;
+  std::size_t count = 0, first = 0, last = 0;
+  double t0 = 0, t1 = 0;
+  // One selection range per run of consecutive rows (one for a time series).
+  int run = -1;
+  const auto close_run = [&](int end) {
+    if (run >= 0) rows.select(model->index(run, 0), model->index(end - 1, columns - 1));
+    run = -1;
+  };
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const bool in = x[i] >= x0 && x[i] <= x1;
+    if (!in) {
+      close_run(int(i));
+      continue;
+    }
+    if (run < 0) run = int(i);
+    if (count++ == 0) {
+      first = i;
+      t0 = t1 = x[i];
+    }
+    last = i;
+    t0 = std::min(t0, x[i]);
+    t1 = std::max(t1, x[i]);
+  }
+  close_run(int(x.size()));
+  table->selectionModel()->select(rows, QItemSelectionModel::ClearAndSelect);
+  if (count == 0)
+    return QObject::tr("No sample in the brushed range (Escape in the plot clears it).");
+  QString text = QObject::tr("samples %1–%2").arg(first).arg(last);
+  if (count != last - first + 1) text += QObject::tr(" (%1 of them)").arg(count);
+  if (times) text += QObject::tr(" (t %1–%2 s)").arg(t0, 0, 'f', 3).arg(t1, 0, 'f', 3);
+  return text + QObject::tr(" brushed; Escape in the plot clears it.");
+}
+
+}  // namespace rotavg::widgets
