@@ -87,6 +87,18 @@ TEST(PlotPanel, ShowsTheLoadedSetAsTheAngleAboutTheReferenceAxisAgainstTime) {
   const int loaded = count_non_background(frame_of(v));
   EXPECT_GT(loaded, empty + 1000) << empty << " " << loaded;
   screenshot("gui-plot-panel.png");
+  // A narrow window: the plot is a tab under a view of the window's width,
+  // and the window is not widened by it.
+  w->resize(800, 600);
+  w->reset_layout();
+  QTest::qWait(200);
+  EXPECT_EQ(w->width(), 800);
+  shown_plot(*w);
+  EXPECT_GT(count_non_background(frame_of(v)), empty + 1000);
+  screenshot("gui-plot-panel-800x600.png");
+  w->resize(1400, 900);
+  w->reset_layout();
+  QTest::qWait(200);
   // y: the rotation angle (never negative) and the distance to ri-rv.
   plot_panel(*w)->y_choice()->setCurrentIndex(widgets::PlotPanel::Angle);
   EXPECT_GE(*std::min_element(v->plot().series().y.begin(), v->plot().series().y.end()), 0);

@@ -4,6 +4,7 @@
 #include <QDockWidget>
 #include <QLayout>
 #include <QMainWindow>
+#include <QTimer>
 #include <algorithm>
 
 namespace rotavg::widgets {
@@ -41,9 +42,11 @@ DockLayout::DockLayout(QMainWindow* window, QWidget* methods, QWidget* data, QWi
 
 void DockLayout::apply_default() {
   const QSize size = window_->size();
+  // Hidden while they move: a dock standing beside the others for a moment
+  // (Plot beside the Methods and Data tabs, say) would widen the window for good.
   for (QDockWidget* d : {methods_, data_, plot_, display_}) {
     d->setFloating(false);
-    d->show();
+    d->hide();
   }
   window_->addDockWidget(Qt::BottomDockWidgetArea, methods_);
   // The methods panel as tall as its rows need, but never more than 45% of the
@@ -51,25 +54,34 @@ void DockLayout::apply_default() {
   const int wanted = methods_->widget()->sizeHint().height() + 30;  // and the tab or title bar
   const int bottom = std::clamp(wanted, std::min(220, size.height() * 45 / 100),
                                 std::max(size.height() * 3 / 10, size.height() * 45 / 100));
-  if (size.width() < kNarrow) {
+  const bool narrow = size.width() < kNarrow;
+  if (narrow) {
     window_->tabifyDockWidget(methods_, data_);
     window_->tabifyDockWidget(data_, plot_);
     window_->tabifyDockWidget(plot_, display_);
-    methods_->raise();
-    window_->resizeDocks({methods_}, {bottom}, Qt::Vertical);
   } else {
     window_->splitDockWidget(methods_, data_, Qt::Horizontal);
-    // The plot shares Data's place (a tab), so the view is not squeezed;
-    // it is shown first: the first step of the paper's pendulum study.
+    // The plot shares Data's place (a tab), so the view is not squeezed.
     window_->tabifyDockWidget(data_, plot_);
-    plot_->raise();
     window_->addDockWidget(Qt::RightDockWidgetArea, display_);
-    // Methods as wide as its nine columns need (about 640 px), Data the rest.
-    const int side = 270, left = std::min(660, size.width() * 3 / 5);
-    window_->resizeDocks({methods_, data_}, {left, size.width() - left}, Qt::Horizontal);
-    window_->resizeDocks({methods_}, {bottom}, Qt::Vertical);
-    window_->resizeDocks({display_}, {side}, Qt::Horizontal);
   }
+  // The tab in front is the one shown last (and raised).
+  QDockWidget* front = narrow ? methods_ : plot_;  // Plot: the first step of the pendulum study
+  for (QDockWidget* d : {methods_, data_, plot_, display_})
+    if (d != front) d->show();
+  front->show();
+  front->raise();
+  // A window not shown yet has no tab bars: raised again once it has.
+  QTimer::singleShot(0, front, [front] { front->raise(); });
+  if (narrow) {
+    window_->resizeDocks({methods_}, {bottom}, Qt::Vertical);
+    return;
+  }
+  // Methods as wide as its nine columns need (about 640 px), Data the rest.
+  const int side = 270, left = std::min(660, size.width() * 3 / 5);
+  window_->resizeDocks({methods_, data_}, {left, size.width() - left}, Qt::Horizontal);
+  window_->resizeDocks({methods_}, {bottom}, Qt::Vertical);
+  window_->resizeDocks({display_}, {side}, Qt::Horizontal);
 }
 
 bool DockLayout::squeezed() const {

@@ -36,6 +36,10 @@ PlotPanel::PlotPanel(QWidget* parent)
   x_->setObjectName("plot_x");
   x_->addItems({tr("time"), tr("index")});
   x_->setToolTip(tr("Against each sample's time, or its index (rotavg plot --x)"));
+  // Narrow when the dock is: the window's minimum width is not the choices'.
+  y_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  y_->setMinimumWidth(fontMetrics().horizontalAdvance("angle about") + 30);
+  x_->setMinimumWidth(fontMetrics().horizontalAdvance("index") + 30);
   note_ = new QLabel(this);
   note_->setStyleSheet("color:#9a6700");
   note_->hide();
@@ -73,11 +77,11 @@ QWidget* PlotPanel::build_player() {
   slider_->setToolTip(tr("The current sample, in time order"));
   speed_ = new QComboBox(row);
   for (const double s : kSpeeds) speed_->addItem(QString("×%1").arg(s), s);
+  speed_->setMinimumWidth(fontMetrics().horizontalAdvance("×10") + 30);
   speed_->setCurrentIndex(3);  // x1: real time
   speed_->setToolTip(tr("Playing speed: ×1 is real time (a set without times plays in %1 s)")
                          .arg(Playback::kIndexSeconds));
   time_label_ = new QLabel(row);
-  time_label_->setMinimumWidth(fontMetrics().horizontalAdvance("t 000.000 s · #0000000"));
   h->addWidget(play_);
   h->addWidget(slider_, 1);
   h->addWidget(time_label_);
@@ -114,6 +118,12 @@ void PlotPanel::set_dataset(std::shared_ptr<const Dataset> data) {
   data_ = std::move(data);
   current_.reset();  // a new set: nothing selected yet
   const bool times = data_ && !data_->input.set.times.empty();
+  // A narrow dock cuts the label rather than widening the window.
+  const std::size_t n = data_ ? data_->input.set.size() : 0;
+  const int label = fontMetrics().horizontalAdvance(
+      times ? QString("t %1 s · #%2").arg(data_->input.set.time(n - 1), 0, 'f', 3).arg(n)
+            : QString("#%1").arg(n));
+  time_label_->setMinimumWidth(std::min(label, 60));  // digits are of equal width
   {
     QSignalBlocker quiet(x_);
     // Time when the set has times (else index, and "time" says it is absent).
