@@ -30,9 +30,7 @@ struct AverageOptions {
   std::string expect;  // a stored --json output to check the results against
   double tolerance_deg = 1e-9;
   ConfidenceFlags confidence;
-  std::string samples;          // --samples OUT.csv
-  double outlier_level = 0.01;  // --outlier-level
-  const CLI::Option* outlier_level_given = nullptr;
+  std::string samples;  // --samples OUT.csv (the flags' level: selection.outlier_level)
 };
 
 // "column 'weight'" for a header name, "column 5" as the reader names a number.
@@ -179,12 +177,6 @@ void add_average_command(CLI::App& app) {
                   "Write OUT.csv: one row per sample (of the selection) with its label or time, "
                   "its residual to each method (degrees), its outlier score and flag")
       ->type_name("OUT.csv");
-  opt->outlier_level_given =
-      cmd->add_option("--outlier-level", opt->outlier_level,
-                      "The level of the outlier flags, in (0, 1): a sample whose residual to "
-                      "ri-trim exceeds sqrt(chi2_3 quantile(1 - A)) robust sigmas is flagged")
-          ->capture_default_str()
-          ->type_name("A");
   cmd->footer(method_help() +
               "\nA method that fails or does not converge says so in its status; the exit code "
               "is still 0\n(with --expect: 1 when the results differ from the expected ones, 2 "
@@ -206,8 +198,7 @@ void add_average_command(CLI::App& app) {
     if (!(opt->tolerance_deg >= 0))
       throw UsageError("--tolerance-deg: must be a non-negative number of degrees");
     const std::optional<ConfidenceOptions> conf = confidence_options(opt->confidence);
-    if (!(opt->outlier_level > 0 && opt->outlier_level < 1))
-      throw UsageError("--outlier-level: must be between 0 and 1 (exclusive), e.g. 0.01");
+    check_outlier_level(opt->selection);
     if (!opt->samples.empty()) {
       try {
         io::check_output_path(opt->samples);
@@ -235,9 +226,9 @@ void add_average_command(CLI::App& app) {
     // Flags about ri-trim: free when it was computed; otherwise only when asked for.
     std::string no_flags;
     const bool want_flags = find_result(results, "ri-trim") || !opt->samples.empty() ||
-                            opt->outlier_level_given->count() > 0;
+                            opt->selection.outlier_level_given->count() > 0;
     const std::optional<OutlierFlags> flags =
-        want_flags ? outlier_flags(set, results, opt->outlier_level, solver, no_flags)
+        want_flags ? outlier_flags(set, results, opt->selection.outlier_level, solver, no_flags)
                    : std::nullopt;
     if (!opt->samples.empty()) {
       try {

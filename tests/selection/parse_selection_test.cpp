@@ -77,3 +77,38 @@ TEST(ParseSelection, AngleAboutADirectionOrAMethod) {
 
 }  // namespace
 }  // namespace rotavg
+
+namespace rotavg {
+namespace {
+
+TEST(ParseSelection, RowListsAndTheirMasks) {
+  const std::vector<bool> mask = row_mask(parse_row_list("3, 17,20:25,8:"), 10 + 20);
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i]) rows.push_back(i);
+  std::vector<std::size_t> want = {3};
+  for (std::size_t i = 8; i < 30; ++i) want.push_back(i);
+  EXPECT_EQ(rows, want);
+  EXPECT_EQ(message_of([] { row_mask(parse_row_list("3,12"), 10); }),
+            "--exclude-rows: row 12 is past the end (the set has 10 samples, rows 0 to 9)");
+  EXPECT_EQ(message_of([] { parse_row_list("3,,4"); }),
+            "--exclude-rows 3,,4: expected rows and ranges like 3,17,20:25");
+  EXPECT_EQ(message_of([] { parse_row_list("5:5"); }),
+            "--exclude-rows 5:5: the range 5:5 is empty (the end row is excluded)");
+  EXPECT_EQ(message_of([] { parse_row_list("x"); }),
+            "--exclude-rows x: 'x' is not a row number (0, 1, 2, ...)");
+  EXPECT_EQ(message_of([] { parse_row_list(":4"); }),
+            "--exclude-rows :4: a range needs its first row (A:B or A:)");
+}
+
+TEST(ParseSelection, RowListTextReadsBackToTheSameMask) {
+  std::vector<bool> mask(40, false);
+  for (std::size_t i : {3, 17, 18, 20, 21, 22, 23, 24, 39}) mask[i] = true;
+  EXPECT_EQ(row_list_text(mask), "3,17,18,20:25,39");
+  EXPECT_EQ(row_mask(parse_row_list(row_list_text(mask)), mask.size()), mask);
+  EXPECT_EQ(row_list_text(std::vector<bool>(5, false)), "");
+  EXPECT_EQ(row_list_text(std::vector<bool>(5, true)), "0:5");
+}
+
+}  // namespace
+}  // namespace rotavg

@@ -145,7 +145,7 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   const io::ReadResult data = load_input(input);
   const std::size_t n = data.set.size();
   if (n == 0) throw UsageError(data.path + ": no rotations");
-  // Only the chosen samples are drawn, averaged and coloured (the rest are not shown).
+  // The chosen samples are averaged and coloured; the rest are drawn dimmed.
   std::optional<SelectionResult> chosen;
   if (selection_text(opt.selection) != "all") chosen = apply_selection(opt.selection, data.set);
   const RotationSet& set = chosen ? chosen->subset : data.set;
@@ -160,7 +160,12 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   std::vector<MethodResult> results =
       ids.empty() ? std::vector<MethodResult>{} : average_all(ids, set);
   if (confidence) add_confidence(results, set, *confidence);
-  scene.set_data(set, results);
+  scene.set_data(data.set, results);
+  if (chosen) {
+    std::vector<bool> included(n, false);
+    for (const std::size_t i : chosen->index) included[i] = true;
+    scene.set_included(std::move(included));
+  }
   if (!automatic.empty()) {
     for (const render::DisplayOption* d : automatic)
       d->set(scene_options, d->auto_value(scene.cloud_radius()) ? "true" : "false");

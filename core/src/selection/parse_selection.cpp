@@ -1,5 +1,7 @@
 // The command-line forms of a selection: --rows A:B, --time T0:T1,
-// --angle-about X,Y,Z|METHOD. Every message quotes the option and its value.
+// --angle-about X,Y,Z|METHOD, --exclude-rows 3,17,20:25. Every message quotes the option and its
+// value.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -99,6 +101,68 @@ AngleAbout parse_angle_about(std::string_view text, AngleSign sign) {
     refuse("--angle-about", text, "the direction has no length (or one too large)");
   a.axis = v / n;
   return a;
+}
+
+std::vector<RowRange> parse_row_list(std::string_view text) {
+  constexpr const char* option = "--exclude-rows";
+  std::vector<RowRange> list;
+  std::string_view rest = text;
+  while (true) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view item = trimmed(rest.substr(0, comma));
+    if (item.empty()) refuse(option, text, "expected rows and ranges like 3,17,20:25");
+    RowRange r;
+    if (item.find(':') == std::string_view::npos) {
+      r.begin = row_number(option, text, item);
+      r.end = r.begin + 1;
+    } else {
+      const auto [a, b] = sides(option, item, "A:B (0-based rows, end excluded) or A:");
+      if (a.empty()) refuse(option, text, "a range needs its first row (A:B or A:)");
+      r.begin = row_number(option, text, a);
+      if (!b.empty()) r.end = row_number(option, text, b);
+      if (r.end && *r.end <= r.begin)
+        refuse(option, text,
+               "the range " + std::string(item) + " is empty (the end row is excluded)");
+    }
+    list.push_back(r);
+    if (comma == std::string_view::npos) break;
+    rest = rest.substr(comma + 1);
+  }
+  return list;
+}
+
+std::vector<bool> row_mask(const std::vector<RowRange>& list, std::size_t n) {
+  std::vector<bool> mask(n, false);
+  for (const RowRange& r : list) {
+    const std::size_t end = r.end ? *r.end : n;
+    if (r.begin >= n || end > n)
+      throw std::invalid_argument("--exclude-rows: row " +
+                                  std::to_string(std::max(r.begin, end - 1)) +
+                                  " is past the end (the set has " + std::to_string(n) +
+                                  " samples, rows 0 to " + std::to_string(n - 1) + ")");
+    for (std::size_t i = r.begin; i < end; ++i) mask[i] = true;
+  }
+  return mask;
+}
+
+std::string row_list_text(const std::vector<bool>& mask) {
+  std::string s;
+  for (std::size_t i = 0; i < mask.size();) {
+    if (!mask[i]) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end < mask.size() && mask[end]) ++end;
+    if (!s.empty()) s += ',';
+    if (end - i >= 3) {
+      s += std::to_string(i) + ":" + std::to_string(end);
+    } else {
+      for (std::size_t k = i; k < end; ++k) s += (k > i ? "," : "") + std::to_string(k);
+    }
+    i = end;
+  }
+  return s;
 }
 
 }  // namespace rotavg

@@ -62,6 +62,15 @@ RowRange parse_row_range(std::string_view text);    // "A:B", "A:" or ":B"
 TimeRange parse_time_range(std::string_view text);  // "T0:T1", "T0:" or ":T1"
 // "X,Y,Z" (any non-zero length, normalised) or a method id ("ri-rv").
 AngleAbout parse_angle_about(std::string_view text, AngleSign sign);
+// "3,17,20:25": rows and ranges A:B (0-based, end excluded; A: runs to the
+// last row), the form of --exclude-rows, for a set hand-picked in the GUI.
+std::vector<RowRange> parse_row_list(std::string_view text);
+// One flag per sample of a set of `n`: true on the rows of `list`. Throws
+// std::invalid_argument naming the first row past the end.
+std::vector<bool> row_mask(const std::vector<RowRange>& list, std::size_t n);
+// The rows flagged in `mask` in the form parse_row_list reads, runs of three
+// or more as ranges ("3,17,20:25"); "" when none is.
+std::string row_list_text(const std::vector<bool>& mask);
 
 struct SelectionResult {
   std::vector<std::size_t> index;  // the kept samples' rows, in order
