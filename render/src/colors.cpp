@@ -29,6 +29,8 @@ Rgb method_color(std::string_view id) {
 }
 
 Rgb cloud_color() { return hex(0x5A5A5A); }
+// Light enough to read as "not part of it" next to any colour map entry.
+Rgb excluded_color() { return hex(0xA8A8A8); }
 
 ColorBy parse_color_by(std::string_view text, std::string* residual_method) {
   if (text == "angle") return ColorBy::angle;

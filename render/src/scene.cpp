@@ -73,6 +73,7 @@ struct Scene::Impl {
       std::make_shared<std::vector<MethodResult>>();
   std::shared_ptr<const std::vector<Vec3>> phi = std::make_shared<std::vector<Vec3>>();
   double radius = 0.0;
+  std::vector<bool> included;  // empty: every sample is averaged (set_included)
   // One vertex per rotation vector, built with the data (off the GUI thread
   // when the GUI loads); every rebuild shares it.
   vtkSmartPointer<vtkPolyData> cloud_geometry = detail::make_cloud_geometry({});
@@ -89,6 +90,7 @@ struct Scene::Impl {
   // The figure's parts in drawing order, and two of them by name.
   std::vector<std::unique_ptr<detail::ScenePart>> parts;
   detail::Cloud* cloud = nullptr;             // picked
+  detail::Cloud* dimmed = nullptr;            // the samples left out (set_included)
   bool moving = false;                        // the camera moves (set_moving)
   detail::TextLines* results_text = nullptr;  // the camera makes room for it
   vtkNew<detail::VectorOverlay> vectors;      // the parts' shapes, in vector export
@@ -232,6 +234,13 @@ MethodRows Scene::Impl::method_rows() const {
   share_coinciding(rows);
   if (const std::string note = confidence_note(rows); !note.empty())
     rows.legend.push_back({note, {}, false});
+  if (!included.empty()) {
+    const std::size_t k = std::size_t(std::count(included.begin(), included.end(), true));
+    rows.legend.push_back({std::to_string(k) + " of " + std::to_string(included.size()) +
+                               " samples averaged; grey: the " +
+                               std::to_string(included.size() - k) + " left out",
+                           excluded_color()});
+  }
   return rows;
 }
 
@@ -291,20 +300,35 @@ void Scene::Impl::rebuild() {
   encoded.clear();
   parts.clear();
   cloud = nullptr;
+  dimmed = nullptr;
   results_text = nullptr;
 
   const MethodResult* residual_to =
       options.color_by == ColorBy::residual ? result(options.residual_method) : nullptr;
   const detail::CloudColours colours =
-      detail::cloud_colours(*set, *phi, options.color_by, residual_to);
+      detail::cloud_colours(*set, *phi, options.color_by, residual_to, included);
   const MethodRows rows = method_rows();
   const bool legend = options.show_legend;
   if (options.show_ball) add(std::make_unique<detail::Ball>(kPi));
   if (options.show_axes || options.show_grid)
     add(std::make_unique<detail::BoxAxes>(axes_half(), options.show_axes, options.show_grid));
+  std::shared_ptr<std::vector<std::size_t>> kept;  // null: all
+  if (!included.empty()) {
+    // The samples left out first, smaller and grey, under the others.
+    kept = std::make_shared<std::vector<std::size_t>>();
+    auto out = std::make_shared<std::vector<std::size_t>>();
+    for (std::size_t i = 0; i < included.size(); ++i) (included[i] ? kept : out)->push_back(i);
+    if (!out->empty()) {
+      dimmed =
+          add(std::make_unique<detail::Cloud>(cloud_geometry, phi, std::vector<double>{}, nullptr,
+                                              0.7 * options.point_size, out, excluded_color()));
+      dimmed->set_behind();
+      dimmed->set_moving(moving);
+    }
+  }
   if (set->size() > 0)
     cloud = add(std::make_unique<detail::Cloud>(cloud_geometry, phi, colours.values, colours.lut,
-                                                options.point_size));
+                                                options.point_size, kept));
   if (cloud) cloud->set_moving(moving);
   std::vector<detail::RegionToDraw> regions;
   for (const detail::Average& a : rows.drawn)
@@ -451,6 +475,7 @@ void Scene::set_data(const RotationSet& set, const std::vector<MethodResult>& re
   impl_->cloud_geometry = detail::make_cloud_geometry(*phi);
   impl_->phi = std::move(phi);
   impl_->radius = r;
+  impl_->included.clear();
   impl_->dirty = true;
 }
 
@@ -458,6 +483,16 @@ void Scene::set_results(const std::vector<MethodResult>& results) {
   impl_->results = std::make_shared<const std::vector<MethodResult>>(results);
   impl_->dirty = true;
 }
+
+void Scene::set_included(std::vector<bool> included) {
+  if (!included.empty() && included.size() != impl_->set->size())
+    throw std::invalid_argument("Scene::set_included: " + std::to_string(included.size()) +
+                                " flags for " + std::to_string(impl_->set->size()) + " samples");
+  impl_->included = std::move(included);
+  impl_->dirty = true;
+}
+
+const std::vector<bool>& Scene::included() const { return impl_->included; }
 
 void Scene::set_options(const SceneOptions& options) {
   if (!(options.point_size > 0 && options.point_size <= max_point_size))
@@ -492,6 +527,7 @@ double Scene::cloud_radius() const { return impl_->radius; }
 void Scene::set_moving(bool moving) {
   impl_->moving = moving;
   if (impl_->cloud) impl_->cloud->set_moving(moving);
+  if (impl_->dimmed) impl_->dimmed->set_moving(moving);
 }
 
 void Scene::reset_camera() { impl_->pending_view = std::string("iso"); }
@@ -545,6 +581,7 @@ std::unique_ptr<Scene> Scene::clone() const {
   copy->impl_->phi = impl_->phi;
   copy->impl_->cloud_geometry = impl_->cloud_geometry;
   copy->impl_->radius = impl_->radius;
+  copy->impl_->included = impl_->included;
   copy->impl_->options = impl_->options;
   copy->impl_->pending_view = impl_->pending_view;
   copy->impl_->renderer->GetActiveCamera()->DeepCopy(impl_->renderer->GetActiveCamera());

@@ -68,11 +68,25 @@ vtkSmartPointer<vtkPolyData> make_cloud_geometry(const std::vector<Vec3>& points
 }
 
 vtkSmartPointer<vtkActor> make_cloud(vtkPolyData* geometry, const std::vector<double>& scalars,
-                                     vtkLookupTable* lut, double point_size) {
+                                     vtkLookupTable* lut, double point_size,
+                                     const std::vector<std::size_t>* only, Rgb plain) {
   const vtkIdType n = geometry->GetNumberOfPoints();
-  auto data = vtkSmartPointer<vtkPolyData>::New();  // shares the points and cells
+  auto data = vtkSmartPointer<vtkPolyData>::New();  // shares the points (and cells)
   data->SetPoints(geometry->GetPoints());
-  data->SetVerts(geometry->GetVerts());
+  if (only) {  // a vertex per point drawn; the rest stay points, which the picker sees
+    auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+    auto conn = vtkSmartPointer<vtkIdTypeArray>::New();
+    const auto k = static_cast<vtkIdType>(only->size());
+    offsets->SetNumberOfValues(k + 1);
+    conn->SetNumberOfValues(k);
+    for (vtkIdType i = 0; i <= k; ++i) offsets->SetValue(i, i);
+    for (vtkIdType i = 0; i < k; ++i) conn->SetValue(i, vtkIdType((*only)[std::size_t(i)]));
+    auto verts = vtkSmartPointer<vtkCellArray>::New();
+    verts->SetData(offsets, conn);
+    data->SetVerts(verts);
+  } else {
+    data->SetVerts(geometry->GetVerts());
+  }
   auto actor = actor_for(data);
   auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
   if (!scalars.empty() && lut) {
@@ -86,7 +100,7 @@ vtkSmartPointer<vtkActor> make_cloud(vtkPolyData* geometry, const std::vector<do
     mapper->SetLookupTable(lut);
     mapper->UseLookupTableScalarRangeOn();
   } else {
-    set_color(actor->GetProperty(), cloud_color());
+    set_color(actor->GetProperty(), plain);
   }
   actor->GetProperty()->SetPointSize(point_size);
   actor->GetProperty()->RenderPointsAsSpheresOn();

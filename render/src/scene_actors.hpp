@@ -22,10 +22,13 @@ vtkSmartPointer<vtkLookupTable> make_colormap(double lo, double hi);
 // One vertex per rotation vector: the cloud's points and cells.
 vtkSmartPointer<vtkPolyData> make_cloud_geometry(const std::vector<Vec3>& points);
 
-// The cloud's actor over `geometry` (shared, not copied); coloured through
-// `lut` when `scalars` (one per point) is non-empty, else plain cloud_color().
+// The cloud's actor over `geometry` (shared, not copied): all its vertices,
+// or those of the points in `only`; coloured through `lut` when `scalars`
+// (one per point of `geometry`) is non-empty, else plain `plain`.
 vtkSmartPointer<vtkActor> make_cloud(vtkPolyData* geometry, const std::vector<double>& scalars,
-                                     vtkLookupTable* lut, double point_size);
+                                     vtkLookupTable* lut, double point_size,
+                                     const std::vector<std::size_t>* only = nullptr,
+                                     Rgb plain = cloud_color());
 
 // Faint wire sphere (meridians and parallels) of the given radius, in ball_color().
 vtkSmartPointer<vtkActor> make_ball(double radius);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "box_axes.hpp"
 #include "rotavg/core/angles.hpp"
@@ -36,7 +37,7 @@ void Ball::add_vector_geometry(VectorGeometry& out) const {  // the circles as s
 }
 
 CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi, ColorBy by,
-                           const MethodResult* residual_to) {
+                           const MethodResult* residual_to, const std::vector<bool>& included) {
   // Angles in degrees, as the tables and the paper's figures give them.
   CloudColours c;
   switch (by) {
@@ -64,9 +65,12 @@ CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi,
       break;
   }
   if (c.values.empty()) return c;
-  auto [lo_it, hi_it] = std::minmax_element(c.values.begin(), c.values.end());
-  double lo = *lo_it, hi = *hi_it;
-  if (hi - lo < 1e-9) {  // one value: centre it on a readable range
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = 0; i < c.values.size(); ++i)
+    if (included.empty() || included[i])
+      lo = std::min(lo, c.values[i]), hi = std::max(hi, c.values[i]);
+  if (!(lo <= hi)) lo = hi = 0;  // nothing included: any range
+  if (hi - lo < 1e-9) {          // one value: centre it on a readable range
     const double pad = by == ColorBy::index ? 0.5 : std::max(0.05, 0.05 * lo);
     lo -= pad;
     hi += pad;
@@ -77,24 +81,36 @@ CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi,
 }
 
 Cloud::Cloud(vtkPolyData* geometry, std::shared_ptr<const std::vector<Vec3>> points,
-             std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size)
+             std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size,
+             std::shared_ptr<const std::vector<std::size_t>> only, Rgb plain)
     : points_(std::move(points)),
+      only_(std::move(only)),
+      plain_(plain),
       values_(std::move(values)),
       lut_(std::move(lut)),
       point_size_(point_size),
-      actor_(make_cloud(geometry, values_, lut_, point_size)) {
-  const std::size_t n = points_->size();
+      actor_(make_cloud(geometry, values_, lut_, point_size, only_.get(), plain)) {
+  const std::size_t n = only_ ? only_->size() : points_->size();
   if (n <= 2 * kPreviewPoints) return;
   const std::size_t step = (n + kPreviewPoints - 1) / kPreviewPoints;
   std::vector<Vec3> some;
   std::vector<double> some_values;
-  for (std::size_t i = 0; i < n; i += step) {
+  for (std::size_t k = 0; k < n; k += step) {
+    const std::size_t i = only_ ? (*only_)[k] : k;
     some.push_back((*points_)[i]);
     if (!values_.empty()) some_values.push_back(values_[i]);
   }
-  preview_ = make_cloud(make_cloud_geometry(some), some_values, lut_, point_size);
+  preview_ = make_cloud(make_cloud_geometry(some), some_values, lut_, point_size, nullptr, plain);
   preview_->PickableOff();
   show();
+}
+
+void Cloud::set_behind() {
+  // Points pushed back in depth: where a left-out sample and an averaged one
+  // meet, the averaged one is on top.
+  for (vtkActor* a : {actor_.Get(), preview_.Get()})
+    if (a) a->GetMapper()->SetRelativeCoincidentTopologyPointOffsetParameter(40);
+  actor_->PickableOff();
 }
 
 std::vector<vtkProp*> Cloud::props() const {
@@ -124,9 +140,11 @@ void Cloud::layout(vtkRenderer*, const FrameMetrics& metrics) {
 }
 
 void Cloud::add_vector_geometry(VectorGeometry& out) const {
-  out.dots.reserve(out.dots.size() + points_->size());
-  for (std::size_t i = 0; i < points_->size(); ++i) {
-    Rgb c = cloud_color();
+  const std::size_t n = only_ ? only_->size() : points_->size();
+  out.dots.reserve(out.dots.size() + n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = only_ ? (*only_)[k] : k;
+    Rgb c = plain_;
     if (lut_) lut_->GetColor(values_[i], &c.r);
     out.dots.push_back({(*points_)[i], c, point_size_ / 2 * point_scale_, 0.0, false});
   }

@@ -46,17 +46,21 @@ struct CloudColours {
   std::vector<double> ticks;  // round values; the colour map spans the first to the last
 };
 // phi: the samples' rotation vectors; residual_to: for ColorBy::residual (a
-// missing or failed result gives a plain cloud).
+// missing or failed result gives a plain cloud); included: empty, or the
+// samples whose values the colour map spans (those averaged).
 CloudColours cloud_colours(const RotationSet& set, const std::vector<Vec3>& phi, ColorBy by,
-                           const MethodResult* residual_to);
+                           const MethodResult* residual_to, const std::vector<bool>& included = {});
 
-// One dot per rotation vector, coloured through `lut` by `values` (one per
-// point) when there is a lut, else plain cloud_color().
+// One dot per rotation vector (or per point in `only`), coloured through
+// `lut` by `values` (one per point) when there is a lut, else plain `plain`.
 class Cloud : public ScenePart {
  public:
   // `geometry` holds `points` as vertices (make_cloud_geometry); both are shared.
   Cloud(vtkPolyData* geometry, std::shared_ptr<const std::vector<Vec3>> points,
-        std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size);
+        std::vector<double> values, vtkSmartPointer<vtkLookupTable> lut, double point_size,
+        std::shared_ptr<const std::vector<std::size_t>> only = nullptr, Rgb plain = cloud_color());
+  // Drawn behind the other clouds where they overlap (the samples left out).
+  void set_behind();
   std::vector<vtkProp*> props() const override;
   void layout(vtkRenderer* renderer, const FrameMetrics& metrics) override;
   void set_raster_visible(bool on) override;
@@ -73,6 +77,8 @@ class Cloud : public ScenePart {
 
  private:
   std::shared_ptr<const std::vector<Vec3>> points_;
+  std::shared_ptr<const std::vector<std::size_t>> only_;  // null: every point
+  Rgb plain_;
   std::vector<double> values_;
   vtkSmartPointer<vtkLookupTable> lut_;
   double point_size_;

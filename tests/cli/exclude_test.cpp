@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "average_json.hpp"
 #include "run_rotavg.hpp"
 
 namespace rotavg::cli_test {
@@ -32,14 +33,6 @@ std::string planted_file(const TempDir& dir) {
     text += row;
   }
   return dir.write("planted.csv", text);
-}
-
-json average_json(std::vector<std::string> args) {
-  args.insert(args.begin(), "average");
-  args.push_back("--json");
-  const RunResult r = run_rotavg(args);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return r.exit_code == 0 ? json::parse(r.out) : json();
 }
 
 const json& method(const json& doc, const std::string& id) {
@@ -114,21 +107,21 @@ TEST(CliExclude, RefusesBadListsLevelsAndEmptySubsets) {
 }
 
 #ifdef ROTAVG_HAVE_RENDER
+// render and plot parse the same options (selection_options.cpp): each takes
+// both, and a row past the end is a usage error there too.
 TEST(CliExclude, RenderAndPlotTakeTheOptions) {
   TempDir dir;
   const std::string file = planted_file(dir);
-  const std::string png = (dir.path() / "planted.png").string();
-  const RunResult render = run_rotavg(
-      {"render", file, "-o", png, "--size", "160x120", "--exclude-outliers", "--methods", "rva"});
-  EXPECT_EQ(render.exit_code, 0) << render.err;
-  EXPECT_FALSE(read_file(png).empty());
-  const std::string svg = (dir.path() / "planted.svg").string();
-  const RunResult plot = run_rotavg({"plot", file, "-o", svg, "--exclude-rows", "1,2,3"});
-  EXPECT_EQ(plot.exit_code, 0) << plot.err;
-  EXPECT_FALSE(read_file(svg).empty());
-  const RunResult bad = run_rotavg({"render", file, "-o", png, "--exclude-rows", "99"});
-  EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("row 99 is past the end"), std::string::npos) << bad.err;
+  for (const char* command : {"render", "plot"}) {
+    const std::string out = (dir.path() / (std::string(command) + ".svg")).string();
+    const RunResult r = run_rotavg({command, file, "-o", out, "--size", "320x240",
+                                    "--exclude-outliers", "--exclude-rows", "1,2,3"});
+    EXPECT_EQ(r.exit_code, 0) << command << ": " << r.err;
+    EXPECT_NE(read_file(out).find("<svg"), std::string::npos) << command;
+    const RunResult past = run_rotavg({command, file, "-o", out, "--exclude-rows", "99"});
+    EXPECT_EQ(past.exit_code, 2) << command;
+    EXPECT_NE(past.err.find("row 99 is past the end"), std::string::npos) << past.err;
+  }
 }
 #endif
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "average_json.hpp"
 #include "run_rotavg.hpp"
 
 namespace rotavg::cli_test {
@@ -35,14 +36,6 @@ double mean_angle(const std::vector<int>& rows) {
   double s = 0;
   for (int i : rows) s += angle(i);
   return s / double(rows.size());
-}
-
-json average_json(std::vector<std::string> args) {
-  args.insert(args.begin(), "average");
-  args.push_back("--json");
-  const RunResult r = run_rotavg(args);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return r.exit_code == 0 ? json::parse(r.out) : json();
 }
 
 // rva's signed angle about +z.

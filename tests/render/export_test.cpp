@@ -3,7 +3,9 @@
 // leave nothing behind on error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -181,6 +183,31 @@ TEST(Export, TextIsEncodedForTheStandardFonts) {
 
 // Everything is a vector: the raster under the vectors (GL2PS's background
 // pass) is blank white, while the PNG of the same scene is not.
+// The samples left out (Scene::set_included) are in the vector figure as in
+// the PNG: one grey dot each, smaller than the others, and the legend's count.
+TEST(Export, ExcludedSamplesAreDimmedDotsInTheVectorFigure) {
+  const std::string dir = fresh_dir("excluded");
+  Scene scene;
+  testing::snapshot_case("case2-excluded").setup(scene);
+  const std::size_t left_out =
+      std::size_t(std::count(scene.included().begin(), scene.included().end(), false));
+  ASSERT_GT(left_out, 7u);  // the eight planted, maybe one more
+  export_figure(scene, FigureFormat::svg, 640, 480, dir + "/fig.svg");
+  const std::string svg = slurp(dir + "/fig.svg");
+  EXPECT_TRUE(render_test::well_formed_xml(svg));
+  const Rgb c = excluded_color();
+  char grey[64];
+  std::snprintf(grey, sizeof grey, "rgb(%d,%d,%d)", int(std::lround(255 * c.r)),
+                int(std::lround(255 * c.g)), int(std::lround(255 * c.b)));
+  std::size_t dots = 0;
+  for (std::size_t at = svg.find(grey); at != std::string::npos; at = svg.find(grey, at + 1))
+    ++dots;
+  EXPECT_EQ(dots, left_out + 1) << grey;  // and the legend's swatch
+  EXPECT_NE(svg.find(std::to_string(scene.included().size() - left_out) + " of " +
+                     std::to_string(scene.included().size()) + " samples averaged"),
+            std::string::npos);
+}
+
 TEST(Export, VectorFigureCarriesNoRaster) {
   Scene scene;
   testing::snapshot_case("case2-residual").setup(scene);  // legend and colour bar

@@ -1,12 +1,15 @@
-// The snapshot scenes: the paper's Figs. 1 and 4, test case 2 by residual, a
-// single rotation, no methods, and the six axis views of one set.
+// The snapshot scenes: the paper's Figs. 1 and 4, test case 2 by residual, with
+// its outliers left out (dimmed), a single rotation, no methods, and the six axis views of one set.
 #include "snapshot_cases.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "rotavg/core/confidence.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/outliers.hpp"
+#include "rotavg/core/selection.hpp"
 
 namespace rotavg::render::testing {
 
@@ -31,6 +34,25 @@ SceneOptions with(std::vector<std::string> methods, std::string title, double po
 }
 
 RotationSet case2() { return generate_case2(100, 0.2, case2_default_mean(), 7); }
+
+// Test case 2 with eight far samples planted, the outlier flags' samples left
+// out: averaged without them, drawn dimmed.
+void case2_excluded(Scene& scene) {
+  RotationSet set = case2();
+  for (int k = 0; k < 8; ++k)
+    set.rotations.push_back(quat_from_rotvec(
+        2.2 * Vec3(std::cos(0.8 * k), std::sin(0.8 * k), k % 2 ? -0.5 : 0.3).normalized()));
+  const OutlierFlags flags = flag_outliers(set, 0.01);
+  SampleSelection sel;
+  sel.excluded.assign(flags.flagged.begin(), flags.flagged.end());
+  const SelectionResult kept = select_samples(set, sel);
+  const std::vector<std::string> ids = {"eu-svd", "ri-rv", "ri-l1", "rva"};
+  scene.set_data(set, average_all(ids, kept.subset));
+  std::vector<bool> included(set.size(), false);
+  for (std::size_t i : kept.index) included[i] = true;
+  scene.set_included(included);
+  scene.set_options(with(ids, "Test case 2 with planted outliers, flagged ones left out", 6));
+}
 
 }  // namespace
 
@@ -70,6 +92,7 @@ const std::vector<SnapshotCase>& snapshot_cases() {
                    // Close to the averages: the regions span a few degrees.
                    s.set_camera(Vec3(0.75, 0.55, 0.75), Vec3(0.37, 0.37, 0.37), Vec3(0, 0, 1));
                  }});
+    c.push_back({"case2-excluded", case2_excluded});
     c.push_back({"no-methods", [](Scene& s) {
                    show(s, case2(), with({}, "Test case 2, no methods selected", 6));
                  }});

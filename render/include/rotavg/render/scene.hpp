@@ -53,6 +53,8 @@ struct Rgb {
 Rgb method_color(std::string_view id);
 // Colour of the plain point cloud (ColorBy::none).
 Rgb cloud_color();
+// Colour of the samples left out of the averages (Scene::set_included).
+Rgb excluded_color();
 
 // The named views: "iso", "+x", "-x", "+y", "-y", "+z", "-z".
 const std::vector<std::string>& view_names();
@@ -76,6 +78,13 @@ class Scene {
   // New results for the same data: the cloud's geometry is kept (a large
   // set's points are not converted again).
   void set_results(const std::vector<MethodResult>& results);
+  // Which samples the averages use: empty (all), or one flag per sample of
+  // the data. The others stay in the figure, dimmed (excluded_color(),
+  // smaller, under the rest), and the legend says "K of N samples averaged".
+  // The results are the caller's: those of the included subset. Throws
+  // std::invalid_argument for a mask of another size; set_data clears it.
+  void set_included(std::vector<bool> included);
+  const std::vector<bool>& included() const;
   // Throws std::invalid_argument for a non-positive point size or axis length;
   // a residual colouring whose method has no result (or failed) is drawn as
   // ColorBy::none.
