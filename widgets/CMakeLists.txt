@@ -14,13 +14,15 @@ set(ROTAVG_WIDGETS_SOURCES
     src/format_dialog.cpp src/help_menu.cpp src/help_text.cpp src/load_job.cpp src/load_progress.cpp src/loader.cpp
     src/main_window.cpp src/methods_panel.cpp src/recent_files_menu.cpp src/results_export.cpp
     src/sample_model.cpp src/samples.cpp src/scene_view.cpp
-    src/selection_sync.cpp src/vtk_view.cpp)
+    src/selection_sync.cpp src/vtk_view.cpp src/subset_model.cpp src/subset_job.cpp
+    src/active_subset.cpp src/equivalent_command.cpp src/box_select.cpp)
 set(ROTAVG_WIDGETS_HEADERS
     data_panel.hpp dataset.hpp display_panel.hpp dock_layout.hpp export_action.hpp
     figure_export.hpp figure_job.hpp file_dialogs.hpp render_command_line.hpp format_dialog.hpp
     help_menu.hpp help_text.hpp load_job.hpp load_progress.hpp loader.hpp main_window.hpp methods_panel.hpp
     recent_files_menu.hpp results_export.hpp sample_model.hpp samples.hpp
-    scene_view.hpp selection_sync.hpp vtk_view.hpp)
+    scene_view.hpp selection_sync.hpp vtk_view.hpp subset_model.hpp subset_job.hpp
+    active_subset.hpp equivalent_command.hpp box_select.hpp)
 list(TRANSFORM ROTAVG_WIDGETS_HEADERS PREPEND include/rotavg/widgets/)
 add_library(rotavg_widgets STATIC ${ROTAVG_WIDGETS_SOURCES} ${ROTAVG_WIDGETS_HEADERS}
             ${PROJECT_SOURCE_DIR}/resources/rotavg.qrc)

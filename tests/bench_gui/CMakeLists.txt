@@ -11,3 +11,7 @@ target_include_directories(bench_gui_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
 target_link_libraries(bench_gui_view PRIVATE rotavg::widgets Qt6::Test benchmark::benchmark)
 target_compile_definitions(bench_gui_view PRIVATE
     ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets")
+# Recomputing every method for a new subset of 10^5 samples (issue 12: 150 ms):
+# the active subset's job, without a window.
+add_executable(bench_subset bench_subset.cpp)
+target_link_libraries(bench_subset PRIVATE rotavg::widgets benchmark::benchmark)

@@ -11,7 +11,7 @@ add_executable(rotavg_widgets_tests
     test_main.cpp gui_test_util.cpp corpus_test.cpp window_test.cpp view_test.cpp
     dialogs_test.cpp display_panel_test.cpp format_dialog_test.cpp file_dialog_test.cpp
     export_test.cpp blocking_open.cpp dialog_driver.cpp residual_reference_test.cpp layout_test.cpp
-    moving_view_test.cpp points_first_test.cpp confidence_test.cpp
+    moving_view_test.cpp points_first_test.cpp confidence_test.cpp subset_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/../render/svg_check.cpp)
 target_include_directories(rotavg_widgets_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../render)
 target_link_libraries(rotavg_widgets_tests PRIVATE rotavg::widgets Qt6::Test GTest::gtest

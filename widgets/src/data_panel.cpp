@@ -1,9 +1,11 @@
 #include "rotavg/widgets/data_panel.hpp"
 
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -25,6 +27,16 @@ DataPanel::DataPanel(QWidget* parent) : QWidget(parent), model_(new SampleModel(
   top->addWidget(summary_, 1);
   top->addWidget(format_button);
   v->addLayout(top);
+  auto* subset = new QHBoxLayout;
+  subset_ = new QLabel(this);
+  subset_->setObjectName("subset_summary");
+  command_ = new QLineEdit(this);
+  command_->setObjectName("equivalent_command");
+  command_->setReadOnly(true);
+  command_->setToolTip(tr("The command line that gives these numbers (select and copy it)"));
+  subset->addWidget(subset_);
+  subset->addWidget(command_, 1);
+  v->addLayout(subset);
   table_ = new QTableView(this);
   table_->setObjectName("samples");
   table_->setModel(model_);
@@ -43,6 +55,7 @@ void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
   const auto& in = data->input;
   table_->setColumnHidden(SampleModel::Label, in.set.labels.empty());
   table_->setColumnHidden(SampleModel::Weight, !in.set.weighted());
+  table_->setColumnHidden(SampleModel::Subset, true);  // shown once a sample is excluded
   table_->resizeColumnsToContents();
   // Qt sizes columns from the first 1000 rows: "#" must fit the last index too.
   const int digits = int(QString::number(std::max<std::size_t>(in.set.size(), 1) - 1).size());
@@ -51,6 +64,12 @@ void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
       std::max(table_->columnWidth(SampleModel::Index),
                table_->fontMetrics().horizontalAdvance(QString(digits, '0')) +
                    table_->fontMetrics().horizontalAdvance(QString(2, ' ')) + 12));
+  // The subset and outlier columns are filled later (an exclusion, a flag):
+  // wide enough for their words from the start.
+  const QFontMetrics fm = table_->fontMetrics();
+  table_->setColumnWidth(SampleModel::Subset, fm.horizontalAdvance(tr("excl.")) + 12);
+  table_->setColumnWidth(SampleModel::Outlier,
+                         fm.horizontalAdvance("99.99!") + fm.height() + 14);  // and the icon
   // The input column can be long (9 matrix entries): it takes the width the
   // other columns leave (elided, the tooltip has it all), so they stay in view.
   table_->horizontalHeader()->setSectionResizeMode(SampleModel::Input, QHeaderView::Stretch);
@@ -71,5 +90,15 @@ void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
   }
   summary_->setText(summary);
 }
+
+void DataPanel::set_subset(const QString& summary, const QString& command, bool all) {
+  table_->setColumnHidden(SampleModel::Subset, all);
+  subset_->setText(summary);
+  command_->setText(command);
+  command_->setCursorPosition(0);
+}
+
+QString DataPanel::subset_summary() const { return subset_->text(); }
+QString DataPanel::command() const { return command_->text(); }
 
 }  // namespace rotavg::widgets

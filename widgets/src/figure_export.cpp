@@ -104,6 +104,7 @@ void FigureExport::start(const QString& path, render::FigureFormat format, int w
   r.height = height;
   r.options = view_->scene().options();
   r.camera = camera_pose(view_->scene());
+  r.selection = subset_arguments(view_->scene().included());
   action()->setEnabled(false);  // one export at a time
   job_->start(path, data_, r);
 }

@@ -17,7 +17,7 @@
 #include <QToolBar>
 #include <stdexcept>
 
-#include "rotavg/core/confidence.hpp"
+#include "rotavg/widgets/active_subset.hpp"
 #include "rotavg/widgets/data_panel.hpp"
 #include "rotavg/widgets/display_panel.hpp"
 #include "rotavg/widgets/dock_layout.hpp"
@@ -33,6 +33,7 @@
 #include "rotavg/widgets/samples.hpp"
 #include "rotavg/widgets/scene_view.hpp"
 #include "rotavg/widgets/selection_sync.hpp"
+#include "rotavg/widgets/subset_model.hpp"
 
 namespace rotavg::widgets {
 
@@ -50,6 +51,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   selection_ = new SelectionSync(view_, data_panel_->table(), data_panel_->model(), this);
   figure_export_ = new FigureExport(view_, this);
   results_export_ = new ResultsExport(this);
+  subset_ = new ActiveSubset(view_, methods_, data_panel_, this);
   build_menus();
   build_status_bar();
   wire_load_job();
@@ -62,7 +64,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(selection_, &SelectionSync::status_changed, status_text_, &QLabel::setText);
   connect(methods_, &MethodsPanel::shown_changed, this, &MainWindow::update_scene_options);
-  connect(methods_, &MethodsPanel::confidence_changed, this, &MainWindow::show_confidence);
+  // The regions are computed with the subset's averages, off the GUI thread.
+  connect(methods_, &MethodsPanel::confidence_changed, subset_, &ActiveSubset::recompute);
+  connect(subset_, &ActiveSubset::shown, this, &MainWindow::update_scene_options);
+  connect(subset_, &ActiveSubset::status_changed, status_text_, &QLabel::setText);
   // One reference for residuals (issue 10): the highlighted methods row, which
   // the data table's residual column, the colour bar and Display > Residual
   // to all follow; choosing in Display > Residual to highlights that row.
@@ -127,6 +132,8 @@ void MainWindow::build_menus() {
   file->addAction(results_export_->action());
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+  menuBar()->addMenu(subset_->edit_menu());
+  menuBar()->addMenu(subset_->samples_menu());
 
   QMenu* viewm = menuBar()->addMenu(tr("&View"));
   QToolBar* bar = addToolBar(tr("View"));
@@ -241,10 +248,8 @@ void MainWindow::apply_dataset(std::shared_ptr<Dataset> data,
   }
   view_->adopt_scene(std::move(scene),
                      std::shared_ptr<const RotationSet>(data_, &data_->input.set));
-  if (methods_->confidence_level())
-    show_confidence();  // also updates the scene options
-  else
-    update_scene_options();
+  subset_->set_dataset(data_);  // every sample; regions (off the GUI thread) when on
+  update_scene_options();
   view_->reset_camera();
   waiting_frame_ = true;
   status_text_->setText(tr("%1 rotations loaded. Drag to rotate, Shift-drag or middle button to "
@@ -253,29 +258,16 @@ void MainWindow::apply_dataset(std::shared_ptr<Dataset> data,
   emit dataset_loaded();
 }
 
-void MainWindow::show_confidence() {
-  if (!data_) return;
-  // The data set's results, with the regions asked for added (as `rotavg
-  // average --confidence` adds them), in the table and the view.
-  std::vector<MethodResult> results = data_->results;
-  if (const std::optional<double> level = methods_->confidence_level()) {
-    ConfidenceOptions options;
-    options.level = *level;
-    add_confidence(results, data_->input.set, options);
-  }
-  methods_->set_results(results);
-  view_->scene().set_results(results);
-  update_scene_options();
-}
-
 void MainWindow::update_scene_options() {
   render::SceneOptions o;
   display_->apply_to(o);
   o.methods = methods_->shown();
   if (data_) {
     // The default title of `rotavg render`, so exports match the command line.
+    const SubsetModel& subset = *subset_->model();
+    const std::string n = std::to_string(data_->input.set.size());
     o.title = QFileInfo(QString::fromStdString(data_->input.path)).fileName().toStdString() + " (" +
-              std::to_string(data_->input.set.size()) + " rotations)";
+              (subset.all() ? n : std::to_string(subset.count()) + " of " + n) + " rotations)";
   }
   try {
     view_->set_options(o);

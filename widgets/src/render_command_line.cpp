@@ -5,9 +5,11 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
+#include "rotavg/core/selection.hpp"
 #include "rotavg/render/display_options.hpp"
 
 namespace rotavg::widgets {
@@ -80,7 +82,15 @@ QStringList render_arguments(const QString& data, const QString& output, const F
                    r.camera.parallel ? "parallel:" + number(r.camera.parallel_scale)
                                      : "perspective:" + number(r.camera.view_angle)};
   if (!r.options.title.empty()) args << "--title" << QString::fromStdString(r.options.title);
-  return args + display_arguments(r.options);
+  return args + r.selection + display_arguments(r.options);
+}
+
+QStringList subset_arguments(const std::vector<bool>& included) {
+  if (included.empty() || std::all_of(included.begin(), included.end(), [](bool b) { return b; }))
+    return {};
+  std::vector<bool> out = included;
+  out.flip();
+  return {"--exclude-rows", QString::fromStdString(row_list_text(out))};
 }
 
 QString render_program() {

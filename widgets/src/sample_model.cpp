@@ -1,22 +1,25 @@
 #include "rotavg/widgets/sample_model.hpp"
 
+#include <QApplication>
+#include <QColor>
 #include <QFont>
+#include <QStyle>
 #include <cmath>
 #include <limits>
 
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/rotation.hpp"
 #include "rotavg/core/sample_residual.hpp"
+#include "rotavg/widgets/subset_model.hpp"
 
 namespace rotavg::widgets {
-
-namespace {}
 
 SampleModel::SampleModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void SampleModel::set_dataset(std::shared_ptr<const Dataset> data) {
   beginResetModel();
   data_ = std::move(data);
+  results_.reset();
   residual_result_ = nullptr;
   const std::string keep = residual_method_;
   residual_method_.clear();
@@ -24,11 +27,25 @@ void SampleModel::set_dataset(std::shared_ptr<const Dataset> data) {
   set_residual_method(keep);
 }
 
+const std::vector<MethodResult>& SampleModel::results() const {
+  return results_ ? *results_ : data_->results;
+}
+
+void SampleModel::set_subset(const SubsetModel* subset) {
+  subset_ = subset;
+  if (rowCount() > 0) emit dataChanged(index(0, 0), index(rowCount() - 1, Count - 1));
+}
+
+void SampleModel::set_results(std::shared_ptr<const std::vector<MethodResult>> results) {
+  results_ = std::move(results);
+  set_residual_method(residual_method_);
+}
+
 void SampleModel::set_residual_method(const std::string& id) {
   residual_method_ = id;
   residual_result_ = nullptr;
   if (data_ && !id.empty()) {
-    const MethodResult* r = data_->result(id);
+    const MethodResult* r = find_result(results(), id);
     if (r && r->status != Status::failed) residual_result_ = r;
   }
   emit headerDataChanged(Qt::Horizontal, ResidualDeg, ResidualDeg);
@@ -56,11 +73,32 @@ QVariant SampleModel::data(const QModelIndex& index, int role) const {
   const auto& set = data_->input.set;
   const std::size_t i = static_cast<std::size_t>(index.row());
   if (i >= set.size()) return {};
+  const bool excluded = subset_ && i < subset_->included().size() && !subset_->included()[i];
+  const OutlierFlags* flags = subset_ ? subset_->flags() : nullptr;
+  const bool flagged = flags && i < flags->flagged.size() && flags->flagged[i];
   if (role == Qt::TextAlignmentRole) {
-    if (index.column() == Label || index.column() == Input) {
+    if (index.column() == Label || index.column() == Input || index.column() == Subset) {
       return int(Qt::AlignLeft | Qt::AlignVCenter);
     }
     return int(Qt::AlignRight | Qt::AlignVCenter);
+  }
+  if (role == Qt::ForegroundRole && excluded) return QColor(150, 150, 150);  // greyed
+  if (role == Qt::DecorationRole && index.column() == Outlier && flagged)
+    return QApplication::style()->standardIcon(QStyle::SP_MessageBoxWarning);
+  if (index.column() == Subset && (role == Qt::DisplayRole || role == Qt::ToolTipRole))
+    return excluded
+               ? (role == Qt::DisplayRole ? tr("excl.") : tr("Excluded: left out of the averages"))
+               : QString();
+  if (index.column() == Outlier && (role == Qt::DisplayRole || role == Qt::ToolTipRole)) {
+    if (!flags || i >= flags->score.size()) return QString("—");
+    const QString score = QString::number(flags->score[i], 'f', 2);
+    // Narrow, so the input column keeps its width: "!" and the icon mark a flag.
+    if (role == Qt::DisplayRole) return flagged ? score + "!" : score;
+    return tr("%1: residual to ri-trim in robust sigmas: %2 (flagged above %3, level %4)")
+        .arg(flagged ? tr("Flagged as an outlier") : tr("Not flagged"))
+        .arg(score)
+        .arg(flags->threshold, 0, 'f', 2)
+        .arg(flags->level);
   }
   if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
   const Quat& q = set.rotations[i];
@@ -101,7 +139,15 @@ QVariant SampleModel::headerData(int section, Qt::Orientation o, int role) const
       case PhiZ:
         return tr("Rotation vector φ = angle × axis (Eq. 17), radians");
       case ResidualDeg:
-        return tr("Geodesic angle from the selected method's average to the sample");
+        return tr(
+            "Geodesic angle from the selected method's average (of the samples "
+            "averaged) to the sample");
+      case Subset:
+        return tr("Whether the averages use the sample (Samples menu: exclude, include)");
+      case Outlier:
+        return tr(
+            "Outlier score: the residual to ri-trim in robust sigmas; flagged (\"!\" and a "
+            "warning icon) above the threshold of level 0.01, as rotavg average --samples");
       default:
         return {};
     }
@@ -110,6 +156,10 @@ QVariant SampleModel::headerData(int section, Qt::Orientation o, int role) const
   switch (section) {
     case Index:
       return tr("#");
+    case Subset:
+      return tr("subset");
+    case Outlier:
+      return tr("outlier");
     case Label:
       return tr("label / time");
     case Input:

@@ -80,6 +80,7 @@ void SceneView::adopt_scene(std::shared_ptr<render::Scene> scene,
   held_.reset();
   swap_scene(std::move(scene), std::move(set));
   selected_.reset();
+  marked_.clear();
   update_highlight();
   request_render();
 }
@@ -135,14 +136,32 @@ void SceneView::set_selected(std::optional<std::size_t> index) {
   request_render();
 }
 
+void SceneView::set_marked(std::vector<std::size_t> rows) {
+  rows.erase(
+      std::remove_if(rows.begin(), rows.end(), [this](std::size_t i) { return i >= set_->size(); }),
+      rows.end());
+  marked_ = std::move(rows);
+  update_highlight();
+  request_render();
+}
+
 void SceneView::update_highlight() {
-  if (!selected_) {
+  std::vector<std::size_t> rows = marked_;
+  if (selected_) rows.push_back(*selected_);
+  if (rows.empty()) {
     highlight_->VisibilityOff();
     return;
   }
-  const Vec3 p = rotvec_from_quat(set_->rotations[*selected_]);
-  marker_->GetPoints()->SetPoint(0, p.x(), p.y(), p.z());
-  marker_->GetPoints()->Modified();
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> verts;
+  for (const std::size_t i : rows) {
+    if (i >= set_->size()) continue;  // marks of the data set held (show_points_first)
+    const Vec3 p = rotvec_from_quat(set_->rotations[i]);
+    const vtkIdType id = pts->InsertNextPoint(p.x(), p.y(), p.z());
+    verts->InsertNextCell(1, &id);
+  }
+  marker_->SetPoints(pts);
+  marker_->SetVerts(verts);
   marker_->Modified();
   const double size = std::max(11.0, 2.5 * scene_->options().point_size);
   highlight_->GetProperty()->SetPointSize(float(size * devicePixelRatioF()));

@@ -1,5 +1,7 @@
 // The Data dock: a line about the data set (file, count, format, weights,
-// reader warnings), the Format… button and the table of samples.
+// reader warnings), the Format… button, a line about the active subset ("K
+// of N samples averaged") with the `rotavg average` command that gives its
+// numbers (read-only, to copy), and the table of samples.
 #pragma once
 
 #include <QWidget>
@@ -8,6 +10,7 @@
 #include "rotavg/widgets/dataset.hpp"
 
 class QLabel;
+class QLineEdit;
 class QTableView;
 
 namespace rotavg::widgets {
@@ -23,6 +26,10 @@ class DataPanel : public QWidget {
   QTableView* table() const { return table_; }  // objectName "samples"
   // Shows `data` (keeps the model's residual method).
   void set_dataset(std::shared_ptr<const Dataset> data);
+  // `all`: every sample averaged (the table's subset column is hidden).
+  void set_subset(const QString& summary, const QString& command, bool all);
+  QString subset_summary() const;
+  QString command() const;  // objectName "equivalent_command"
 
  signals:
   // Format… was clicked: re-parse the file in another format.
@@ -32,6 +39,8 @@ class DataPanel : public QWidget {
   SampleModel* model_;
   QTableView* table_;
   QLabel* summary_;
+  QLabel* subset_;
+  QLineEdit* command_;
 };
 
 }  // namespace rotavg::widgets

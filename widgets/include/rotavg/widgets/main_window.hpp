@@ -1,7 +1,8 @@
 // The rotavg-gui window: the interactive view in the middle, the methods and
 // display panels on the right, the samples below. It lays out the pieces and
 // wires their signals; each piece owns its actions and state: LoadJob (the
-// background read and averaging), RecentFilesMenu, SamplesMenu, FigureExport,
+// background read and averaging), ActiveSubset (the samples averaged, the
+// Edit and Samples menus, the recomputation), RecentFilesMenu, SamplesMenu, FigureExport,
 // ResultsExport, SelectionSync, HelpMenu, the panels. Bad input shows a dialog
 // and keeps the previous data set.
 #pragma once
@@ -21,6 +22,7 @@ class QMessageBox;
 
 namespace rotavg::widgets {
 
+class ActiveSubset;
 class DataPanel;
 class DisplayPanel;
 class DockLayout;
@@ -69,7 +71,6 @@ class MainWindow : public QMainWindow {
   void wire_load_job();
   void apply_dataset(std::shared_ptr<Dataset> data, std::shared_ptr<render::Scene> scene);
   void update_scene_options();
-  void show_confidence();  // the methods panel's confidence regions, in the table and view
   void show_error(const QString& title, const QString& message, const QString& informative);
   void load_settings();
   void save_settings() const;
@@ -85,6 +86,7 @@ class MainWindow : public QMainWindow {
   DockLayout* docks_ = nullptr;
   LoadJob* job_ = nullptr;
   SelectionSync* selection_ = nullptr;
+  ActiveSubset* subset_ = nullptr;
   FigureExport* figure_export_ = nullptr;
   ResultsExport* results_export_ = nullptr;
   RecentFilesMenu* recent_ = nullptr;

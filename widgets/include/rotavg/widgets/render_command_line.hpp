@@ -1,10 +1,11 @@
 // The `rotavg-render` command that draws the figure the view shows: its data
-// (as a file), display options, methods, title and camera. Export Figure runs
+// (as a file), the active subset, display options, methods, title and camera. Export Figure runs
 // it (FigureJob), so an exported figure is the command line's, byte for byte.
 #pragma once
 
 #include <QString>
 #include <QStringList>
+#include <vector>
 
 #include "rotavg/core/rotation.hpp"
 #include "rotavg/render/scene.hpp"
@@ -25,7 +26,13 @@ struct FigureRequest {
   int width = 1600, height = 1200;  // pixels, or points for vector formats
   render::SceneOptions options;
   CameraPose camera;
+  // The selection options of the active subset (e.g. --exclude-rows 3,17):
+  // the figure averages what the view averages and dims the rest.
+  QStringList selection;
 };
+
+// The selection options that keep the samples `included` flags (empty: all).
+QStringList subset_arguments(const std::vector<bool>& included);
 
 // `data` holds the samples as quat-wxyz (with weight and label columns when
 // the set has them); the figure goes to `output`.

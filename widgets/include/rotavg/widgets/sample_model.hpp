@@ -1,7 +1,9 @@
-// The samples of a data set as a table model: index, label/time, the input
-// representation, rotation vector, angle, weight and the residual to one
-// method. Every value is computed when a row is drawn, so 10^6 rows cost no
-// more than the data itself and switching the residual method is instant.
+// The samples of a data set as a table model: index, whether the active
+// subset averages it (excluded rows greyed, "excluded"), its outlier flag and
+// score, label/time, the input representation, rotation vector, angle,
+// weight and the residual to one method's average of the subset. Every value is computed when a row
+// is drawn, so 10^6 rows cost no more than the data itself and switching the residual method is
+// instant.
 #pragma once
 
 #include <QAbstractTableModel>
@@ -13,14 +15,34 @@
 
 namespace rotavg::widgets {
 
+class SubsetModel;
+
 class SampleModel : public QAbstractTableModel {
   Q_OBJECT
  public:
-  enum Column { Index, Label, Input, PhiX, PhiY, PhiZ, AngleDeg, Weight, ResidualDeg, Count };
+  enum Column {
+    Index,
+    Subset,   // "excluded" when the active subset leaves the sample out
+    Outlier,  // the outlier score, with a flag icon and "outlier" when flagged
+    Label,
+    Input,
+    PhiX,
+    PhiY,
+    PhiZ,
+    AngleDeg,
+    Weight,
+    ResidualDeg,
+    Count
+  };
 
   explicit SampleModel(QObject* parent = nullptr);
 
   void set_dataset(std::shared_ptr<const Dataset> data);
+  // The active subset (its flags and outlier flags) and the averages of it,
+  // whose residuals the last column shows; null: every sample, the data
+  // set's own results.
+  void set_subset(const SubsetModel* subset);
+  void set_results(std::shared_ptr<const std::vector<MethodResult>> results);
   std::shared_ptr<const Dataset> dataset() const { return data_; }
   // The method whose residuals fill the last column ("" for none).
   void set_residual_method(const std::string& id);
@@ -34,7 +56,10 @@ class SampleModel : public QAbstractTableModel {
   QVariant headerData(int section, Qt::Orientation o, int role = Qt::DisplayRole) const override;
 
  private:
+  const std::vector<MethodResult>& results() const;
   std::shared_ptr<const Dataset> data_;
+  std::shared_ptr<const std::vector<MethodResult>> results_;  // null: data_->results
+  const SubsetModel* subset_ = nullptr;
   std::string residual_method_;
   const MethodResult* residual_result_ = nullptr;  // in data_; null: no column
 };

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rotavg/render/scene.hpp"
 #include "rotavg/widgets/vtk_view.hpp"
@@ -47,6 +48,12 @@ class SceneView : public VtkView {
   // Highlights one sample (or none) without changing the camera.
   void set_selected(std::optional<std::size_t> index);
   std::optional<std::size_t> selected() const { return selected_; }
+  // Marks a set of samples (a box selection) with the same highlight; an
+  // index past the data set is dropped.
+  void set_marked(std::vector<std::size_t> rows);
+  const std::vector<std::size_t>& marked() const { return marked_; }
+  // The data set shown (empty before the first).
+  const RotationSet& set() const { return *set_; }
 
   // The sample under a display position (VTK coordinates), as a click picks it.
   std::optional<std::size_t> pick(QPoint display);
@@ -70,6 +77,7 @@ class SceneView : public VtkView {
   std::shared_ptr<render::Scene> scene_;
   std::shared_ptr<const RotationSet> set_ = std::make_shared<RotationSet>();
   std::optional<std::size_t> selected_;
+  std::vector<std::size_t> marked_;
   vtkActor* highlight_ = nullptr;
   vtkPolyData* marker_ = nullptr;
   vtkRenderer* overlay_ = nullptr;  // layer 1: the selection marker

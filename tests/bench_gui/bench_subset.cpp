@@ -1,0 +1,48 @@
+// Issue 12's goal: excluding samples from a 10^5-sample set and recomputing
+// every method on the new subset, as the window's SubsetJob does it
+// (widgets::average_subset: select_samples, then every averaging method),
+// under 150 ms. No window: the work the job runs off the GUI thread.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+
+#include "rotavg/core/generators.hpp"
+#include "rotavg/core/methods.hpp"
+#include "rotavg/widgets/loader.hpp"
+#include "rotavg/widgets/subset_job.hpp"
+
+namespace {
+
+using namespace rotavg;
+
+std::shared_ptr<const widgets::Dataset> dataset(std::size_t n) {
+  auto data = std::make_shared<widgets::Dataset>();
+  data->input.set = generate_case2(int(n), 0.2, case2_default_mean(), 42);
+  std::vector<std::string> ids;
+  for (const MethodInfo& m : method_catalog()) ids.push_back(m.id);
+  data->results = widgets::compute_methods(ids, data->input.set);
+  return data;
+}
+
+// Each iteration a new subset: a different tenth of the samples left out.
+void BM_RecomputeAllMethodsForANewSubset(benchmark::State& state) {
+  const std::size_t n = std::size_t(state.range(0));
+  static const auto data = dataset(n);
+  widgets::SubsetRequest request{data, std::vector<bool>(n, true), std::nullopt};
+  std::size_t round = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::fill(request.included.begin(), request.included.end(), true);
+    for (std::size_t i = round++ % 10; i < n; i += 10) request.included[i] = false;
+    state.ResumeTiming();
+    const std::vector<MethodResult> results = widgets::average_subset(request);
+    benchmark::DoNotOptimize(results.data());
+  }
+  state.counters["N"] = double(n);
+  state.counters["goal_ms"] = 150;
+}
+BENCHMARK(BM_RecomputeAllMethodsForANewSubset)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

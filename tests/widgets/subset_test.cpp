@@ -1,0 +1,249 @@
+// The active subset in the real window: Samples > Exclude Flagged Outliers on
+// a set with planted outliers gives the core's averages of the subset in the
+// methods table, the excluded rows greyed and marked, the points dimmed in
+// the view, the equivalent command line the same numbers; Edit > Undo brings
+// the old numbers back; Include All; an empty subset is refused.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QProcess>
+#include <QTableWidget>
+#include <QTest>
+#include <QUndoStack>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "gui_test_util.hpp"
+#include "rotavg/core/io/read_rotations.hpp"
+#include "rotavg/core/outliers.hpp"
+#include "rotavg/core/selection.hpp"
+#include "rotavg/widgets/active_subset.hpp"
+#include "rotavg/widgets/data_panel.hpp"
+#include "rotavg/widgets/subset_model.hpp"
+
+using namespace rotavg;
+using widgets::MethodsPanel;
+using widgets::SampleModel;
+
+namespace {
+
+// 40 rotations about +z near 0.3 rad, but rows 5, 17, 30 and 31: 2 rad about +x.
+QString planted_file() {
+  const QString path = test::temp_path("subset-planted.csv");
+  std::ofstream out(path.toStdString());
+  out << "qw,qx,qy,qz\n";
+  out.precision(17);
+  for (int i = 0; i < 40; ++i) {
+    if (i == 5 || i == 17 || i == 30 || i == 31) {
+      out << std::cos(1.0) << "," << std::sin(1.0) << ",0,0\n";
+    } else {
+      const double a = 0.3 + 0.002 * ((i * 7) % 13 - 6);
+      out << std::cos(a / 2) << ",0,0," << std::sin(a / 2) << "\n";
+    }
+  }
+  return path;
+}
+
+QString cell(MethodsPanel& p, const char* id, int column) {
+  const auto* it = p.table()->item(MethodsPanel::row_of(id), column);
+  return it ? it->text() : QString();
+}
+
+// The methods table's angle (rad, as shown) of every method.
+std::vector<QString> angles(MethodsPanel& p) {
+  std::vector<QString> out;
+  for (const MethodInfo& m : method_catalog())
+    out.push_back(cell(p, m.id.c_str(), MethodsPanel::AngleRad));
+  return out;
+}
+
+widgets::ActiveSubset* active_subset(widgets::MainWindow& w) {
+  return w.findChild<widgets::ActiveSubset*>("active_subset");
+}
+
+// Waits until the averages of the current subset are shown.
+bool settled(widgets::MainWindow& w) {
+  widgets::ActiveSubset* s = active_subset(w);
+  return QTest::qWaitFor(
+      [&] {
+        const auto& shown = test::view(w)->scene().included();
+        const bool same = shown.empty() ? s->model()->all() : shown == s->model()->included();
+        return !s->busy() && same;
+      },
+      20000);
+}
+
+void trigger(widgets::MainWindow& w, const char* name) {
+  QAction* a = w.findChild<QAction*>(name);
+  ASSERT_TRUE(a) << name;
+  a->trigger();
+}
+
+}  // namespace
+
+TEST(Subset, ExcludeFlaggedOutliersUndoAndIncludeAll) {
+  auto w = test::make_window();
+  const QString path = planted_file();
+  ASSERT_TRUE(test::open_and_wait(*w, path));
+  MethodsPanel& panel = *test::methods_panel(*w);
+  widgets::ActiveSubset* subset = active_subset(*w);
+  ASSERT_TRUE(subset);
+  auto* data = w->findChild<widgets::DataPanel*>();
+  ASSERT_TRUE(data);
+  EXPECT_TRUE(data->subset_summary().startsWith("All 40 samples averaged."))
+      << data->subset_summary().toStdString();
+  const std::vector<QString> before = angles(panel);
+  const QImage frame_before = test::view(*w)->grabFramebuffer();
+
+  trigger(*w, "exclude_flagged");
+  ASSERT_TRUE(settled(*w));
+
+  // The core's averages of the samples the flags leave.
+  const io::ReadResult input = io::read_rotations(path.toStdString());
+  const OutlierFlags flags = flag_outliers(input.set, 0.01);
+  ASSERT_EQ(flags.count, 4u);
+  SampleSelection sel;
+  sel.excluded.assign(flags.flagged.begin(), flags.flagged.end());
+  const SelectionResult kept = select_samples(input.set, sel);
+  std::vector<std::string> ids;
+  for (const MethodInfo& m : method_catalog()) ids.push_back(m.id);
+  const std::vector<MethodResult> core = average_all(ids, kept.subset);
+  for (const MethodResult& m : core) {
+    if (m.status == Status::failed || m.axis_only) continue;
+    EXPECT_EQ(cell(panel, m.id.c_str(), MethodsPanel::AngleRad),
+              QString::number(axis_angle_from_quat(m.rotation).angle, 'f', 6))
+        << m.id;
+  }
+  EXPECT_NE(angles(panel), before);  // the L2 means moved back to the cluster
+  EXPECT_TRUE(data->subset_summary().startsWith("36 of 40 samples averaged (4 excluded)."))
+      << data->subset_summary().toStdString();
+
+  // The table: excluded rows greyed and marked, every outlier flagged.
+  SampleModel* model = test::sample_model(*w);
+  for (int row : {5, 17, 30, 31}) {
+    EXPECT_EQ(model->index(row, SampleModel::Subset).data().toString(), "excl.") << row;
+    EXPECT_TRUE(model->index(row, SampleModel::Outlier).data().toString().endsWith("!"));
+    EXPECT_FALSE(model->index(row, SampleModel::Outlier).data(Qt::DecorationRole).isNull());
+    EXPECT_TRUE(model->index(row, SampleModel::AngleDeg).data(Qt::ForegroundRole).isValid());
+  }
+  EXPECT_EQ(model->index(0, SampleModel::Subset).data().toString(), "");
+  EXPECT_FALSE(model->index(0, SampleModel::Outlier).data().toString().endsWith("!"));
+  EXPECT_TRUE(model->index(0, SampleModel::Outlier).data(Qt::DecorationRole).isNull());
+  EXPECT_FALSE(model->index(0, SampleModel::AngleDeg).data(Qt::ForegroundRole).isValid());
+
+  // The view draws the subset's averages and the four points dimmed.
+  const std::vector<bool>& shown = test::view(*w)->scene().included();
+  ASSERT_EQ(shown.size(), 40u);
+  EXPECT_EQ(std::count(shown.begin(), shown.end(), false), 4);
+  EXPECT_FALSE(shown[5]);
+  const QImage frame_after = test::view(*w)->grabFramebuffer();
+  ASSERT_EQ(frame_after.size(), frame_before.size());
+  EXPECT_NE(frame_after, frame_before);
+  test::screenshot("gui-subset.png");
+
+  // The equivalent command line, run: the window's numbers.
+  const QString command = data->command();
+  EXPECT_EQ(command, "rotavg average " + path + " --exclude-outliers");
+  QStringList args = command.split(' ').mid(1);
+  QProcess cli;
+  cli.start(ROTAVG_CLI, args << "--json");
+  ASSERT_TRUE(cli.waitForFinished(60000));
+  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+  const nlohmann::json doc = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+  EXPECT_EQ(doc["input"]["selected"], 36);
+  for (const nlohmann::json& m : doc["methods"]) {
+    if (m["angle_rad"].is_null()) continue;
+    EXPECT_EQ(cell(panel, m["id"].get<std::string>().c_str(), MethodsPanel::AngleRad),
+              QString::number(m["angle_rad"].get<double>(), 'f', 6))
+        << m["id"];
+  }
+
+  // Edit > Undo: the old numbers; Redo: the subset's again.
+  subset->model()->history()->undo();
+  ASSERT_TRUE(settled(*w));
+  EXPECT_EQ(angles(panel), before);
+  EXPECT_TRUE(test::view(*w)->scene().included().empty());
+  subset->model()->history()->redo();
+  ASSERT_TRUE(settled(*w));
+  EXPECT_EQ(subset->model()->count(), 36u);
+
+  // A hand-picked sample more: its row in --exclude-rows.
+  test::view(*w);
+  w->select_sample(2);
+  trigger(*w, "exclude_selected");
+  ASSERT_TRUE(settled(*w));
+  EXPECT_EQ(subset->model()->count(), 35u);
+  EXPECT_EQ(data->command(), "rotavg average " + path + " --exclude-rows 2,5,17,30,31");
+
+  trigger(*w, "include_all");
+  ASSERT_TRUE(settled(*w));
+  EXPECT_EQ(angles(panel), before);
+  EXPECT_TRUE(data->command().endsWith(path));
+}
+
+TEST(Subset, AnEmptySubsetIsRefusedWithAMessage) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, planted_file()));
+  widgets::ActiveSubset* subset = active_subset(*w);
+  ASSERT_TRUE(subset);
+  const std::vector<QString> before = angles(*test::methods_panel(*w));
+  trigger(*w, "invert_inclusion");  // of all: none
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w->findChild<QMessageBox*>("subset_refused"); }, 5000));
+  QMessageBox* box = w->findChild<QMessageBox*>("subset_refused");
+  EXPECT_TRUE(box->text().contains("no sample to average")) << box->text().toStdString();
+  box->close();
+  EXPECT_TRUE(subset->model()->all());
+  EXPECT_EQ(subset->model()->history()->count(), 0);
+  EXPECT_EQ(angles(*test::methods_panel(*w)), before);
+  // The plot's brush keeps a range: one call.
+  EXPECT_TRUE(subset->model()->exclude_outside({0, 1, 2, 3, 4, 6}));
+  ASSERT_TRUE(settled(*w));
+  EXPECT_EQ(subset->model()->count(), 6u);
+  EXPECT_FALSE(subset->model()->exclude_outside({}));
+}
+
+// Shift+Ctrl-drag a box around the planted outliers' point: they are picked
+// (the scene's own world-to-display position of each sample says which lie
+// inside), marked, and Exclude Selected leaves them out; Escape clears.
+TEST(Subset, BoxSelectionPicksTheSamplesInsideAndExcludesThem) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, planted_file()));
+  widgets::SceneView* view = test::view(*w);
+  widgets::ActiveSubset* subset = active_subset(*w);
+  ASSERT_TRUE(subset);
+  const auto at = view->display_position(5);  // device pixels, y up
+  ASSERT_TRUE(at);
+  const double dpr = view->devicePixelRatioF();
+  const QPoint centre(int(at->x() / dpr), int((view->height() * dpr - at->y()) / dpr));
+  const QPoint a = centre - QPoint(20, 20), b = centre + QPoint(20, 20);
+  std::vector<std::size_t> expected;
+  for (std::size_t i = 0; i < 40; ++i) {
+    const auto p = view->display_position(i);
+    const QPoint q(int(p->x() / dpr), int((view->height() * dpr - p->y()) / dpr));
+    if (q.x() >= a.x() && q.x() <= b.x() && q.y() >= a.y() && q.y() <= b.y()) expected.push_back(i);
+  }
+  EXPECT_EQ(expected, (std::vector<std::size_t>{5, 17, 30, 31}));
+
+  const auto mods = Qt::ShiftModifier | Qt::ControlModifier;
+  QTest::mousePress(view, Qt::LeftButton, mods, a);
+  QMouseEvent move(QEvent::MouseMove, QPointF(b), view->mapToGlobal(QPointF(b)), Qt::NoButton,
+                   Qt::LeftButton, mods);
+  QApplication::sendEvent(view, &move);
+  QTest::mouseRelease(view, Qt::LeftButton, mods, b);
+  EXPECT_EQ(subset->model()->picked(), expected);
+  EXPECT_EQ(view->marked(), expected);
+
+  trigger(*w, "exclude_selected");
+  ASSERT_TRUE(settled(*w));
+  EXPECT_EQ(subset->model()->count(), 36u);
+  for (std::size_t i : expected) EXPECT_FALSE(subset->model()->included()[i]);
+
+  QTest::keyClick(view, Qt::Key_Escape);
+  EXPECT_TRUE(subset->model()->picked().empty());
+  EXPECT_TRUE(view->marked().empty());
+}

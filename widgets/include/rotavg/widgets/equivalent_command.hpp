@@ -1,0 +1,20 @@
+// The `rotavg average` command that gives the window's numbers: the file as
+// read (its read options) and the active subset's selection options.
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include "rotavg/core/io/read_rotations.hpp"
+
+namespace rotavg::widgets {
+
+// FILE and the options that read it as `options` did, then `selection`
+// (e.g. "--exclude-outliers"), for `rotavg average`.
+QStringList average_arguments(const QString& path, const io::ReadOptions& options,
+                              const QStringList& selection);
+// "rotavg average 'my file.csv' --exclude-rows 3,17": arguments quoted for a
+// POSIX shell where they need it.
+QString shell_command(const QString& program, const QStringList& args);
+
+}  // namespace rotavg::widgets

@@ -1,0 +1,167 @@
+#include "rotavg/widgets/active_subset.hpp"
+
+#include <QAction>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QTableView>
+#include <QUndoStack>
+
+#include "rotavg/widgets/box_select.hpp"
+#include "rotavg/widgets/data_panel.hpp"
+#include "rotavg/widgets/equivalent_command.hpp"
+#include "rotavg/widgets/methods_panel.hpp"
+#include "rotavg/widgets/sample_model.hpp"
+#include "rotavg/widgets/scene_view.hpp"
+#include "rotavg/widgets/subset_job.hpp"
+#include "rotavg/widgets/subset_model.hpp"
+
+namespace rotavg::widgets {
+
+ActiveSubset::ActiveSubset(SceneView* view, MethodsPanel* methods, DataPanel* data, QWidget* window)
+    : QObject(window),
+      view_(view),
+      methods_(methods),
+      data_(data),
+      model_(new SubsetModel(this)),
+      job_(new SubsetJob(this)) {
+  setObjectName("active_subset");
+  data_->model()->set_subset(model_);
+  build_menus(window);
+  connect(model_, &SubsetModel::changed, this, &ActiveSubset::recompute);
+  connect(model_, &SubsetModel::refused, this, [this, window](const QString& message) {
+    emit status_changed(message);
+    auto* box = new QMessageBox(QMessageBox::Information, tr("Subset unchanged"), message,
+                                QMessageBox::Ok, window);
+    box->setObjectName("subset_refused");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();  // window-modal, does not block the event loop
+  });
+  connect(job_, &SubsetJob::ready, this, &ActiveSubset::show_results);
+  connect(job_, &SubsetJob::failed, this, [this](const QString& message) {
+    emit status_changed(tr("Averaging the subset failed: %1").arg(message));
+  });
+  // The sample picked in the view or the table is the one Exclude Selected takes.
+  connect(view_, &SceneView::sample_picked, model_,
+          [this](std::size_t i) { model_->set_picked({i}); });
+  connect(data_->table()->selectionModel(), &QItemSelectionModel::currentRowChanged, model_,
+          [this](const QModelIndex& row) {
+            if (row.isValid()) model_->set_picked({std::size_t(row.row())});
+          });
+  // Shift+Ctrl-drag in the view: the samples in the box, marked there.
+  auto* box = new BoxSelect(view_);
+  connect(box, &BoxSelect::picked, this, [this](const std::vector<std::size_t>& rows) {
+    view_->set_marked(rows);
+    model_->set_picked(rows);
+    emit status_changed(
+        rows.empty() ? tr("Box selection cleared.")
+                     : tr("%n sample(s) in the box: Samples ▸ Exclude Selected (Delete) or Keep "
+                          "Only Selected.",
+                          "", int(rows.size())));
+  });
+}
+
+void ActiveSubset::build_menus(QWidget* window) {
+  edit_ = new QMenu(tr("&Edit"), window);
+  QAction* undo = model_->history()->createUndoAction(edit_, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = model_->history()->createRedoAction(edit_, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit_->addAction(undo);
+  edit_->addAction(redo);
+
+  samples_ = new QMenu(tr("&Samples"), window);
+  samples_->setObjectName("samples_menu");
+  const auto add = [this](const QString& text, const char* name, const QString& tip, auto slot) {
+    QAction* a = samples_->addAction(text, model_, slot);
+    a->setObjectName(name);
+    a->setToolTip(tip);
+    a->setStatusTip(tip);
+    return a;
+  };
+  add(tr("Exclude &Flagged Outliers"), "exclude_flagged",
+      tr("Leave out the samples the outlier column flags (residual to ri-trim, level 0.01)"),
+      &SubsetModel::exclude_flagged);
+  QAction* picked = add(tr("Exclude &Selected Sample(s)"), "exclude_selected",
+                        tr("Leave out the sample(s) picked in the view or the table"),
+                        &SubsetModel::exclude_picked);
+  picked->setShortcut(QKeySequence(Qt::Key_Delete));
+  QAction* keep = add(tr("&Keep Only Selected Sample(s)"), "keep_selected",
+                      tr("Average only the sample(s) picked in the view or the table"),
+                      &SubsetModel::keep_only_picked);
+  samples_->addSeparator();
+  add(tr("&Include All"), "include_all", tr("Average every sample again"),
+      &SubsetModel::include_all);
+  add(tr("In&vert Inclusion"), "invert_inclusion",
+      tr("Average the samples left out, and only those"), &SubsetModel::invert);
+  const auto enable = [this, picked, keep] {
+    picked->setEnabled(!model_->picked().empty());
+    keep->setEnabled(!model_->picked().empty());
+  };
+  connect(model_, &SubsetModel::picked_changed, this, enable);
+  enable();
+}
+
+void ActiveSubset::set_dataset(std::shared_ptr<const Dataset> data) {
+  view_->set_marked({});
+  results_ = std::make_shared<const std::vector<MethodResult>>(data->results);
+  shown_included_.assign(data->input.set.size(), true);
+  model_->set_dataset(std::move(data));  // changed(): recompute
+}
+
+bool ActiveSubset::busy() const { return job_->busy(); }
+
+void ActiveSubset::recompute() {
+  const auto data = model_->dataset();
+  if (!data) return;
+  if (model_->all() && !methods_->confidence_level()) {  // the data set's own results
+    show_results(std::make_shared<const std::vector<MethodResult>>(data->results),
+                 model_->included());
+    return;
+  }
+  if (!model_->all())
+    emit status_changed(
+        tr("Averaging %1 of %2 samples…").arg(model_->count()).arg(data->input.set.size()));
+  job_->run({data, model_->included(), methods_->confidence_level()});
+}
+
+void ActiveSubset::show_results(const std::shared_ptr<const std::vector<MethodResult>>& results,
+                                const std::vector<bool>& included) {
+  if (included != model_->included()) return;  // a newer subset is on its way
+  results_ = results;
+  shown_included_ = included;
+  methods_->set_results(*results_);
+  data_->model()->set_results(results_);
+  data_->model()->set_subset(model_);
+  view_->scene().set_results(*results_);
+  view_->scene().set_included(model_->all() ? std::vector<bool>{} : included);
+  update_summary();
+  if (!model_->all())
+    emit status_changed(tr("%1 of %2 samples averaged.").arg(model_->count()).arg(included.size()));
+  emit shown();
+}
+
+QString ActiveSubset::command_line() const {
+  const auto data = model_->dataset();
+  if (!data) return {};
+  const QString options = model_->command_line_options();
+  return shell_command("rotavg",
+                       average_arguments(QString::fromStdString(data->input.path), data->options,
+                                         options.isEmpty() ? QStringList{} : options.split(' ')));
+}
+
+void ActiveSubset::update_summary() {
+  const std::size_t n = model_->included().size();
+  QString text = model_->all() ? tr("All %1 samples averaged.").arg(n)
+                               : tr("%1 of %2 samples averaged (%3 excluded).")
+                                     .arg(model_->count())
+                                     .arg(n)
+                                     .arg(n - model_->count());
+  if (const OutlierFlags* f = model_->flags())
+    text += tr(" %n flagged as outlier(s).", "", int(f->count));
+  else
+    text += " " + model_->flags_note() + ".";
+  data_->set_subset(text, command_line(), model_->all());
+}
+
+}  // namespace rotavg::widgets

@@ -1,0 +1,144 @@
+#include "rotavg/widgets/subset_model.hpp"
+
+#include <QUndoCommand>
+#include <QUndoStack>
+#include <algorithm>
+#include <stdexcept>
+
+#include "rotavg/core/selection.hpp"
+
+namespace rotavg::widgets {
+
+// One change of the subset: the flags before and after.
+class SubsetModel::Change : public QUndoCommand {
+ public:
+  Change(SubsetModel* model, std::vector<bool> before, std::vector<bool> after, const QString& text)
+      : QUndoCommand(text), model_(model), before_(std::move(before)), after_(std::move(after)) {}
+  void redo() override { model_->apply(after_); }
+  void undo() override { model_->apply(before_); }
+
+ private:
+  SubsetModel* model_;
+  std::vector<bool> before_, after_;
+};
+
+SubsetModel::SubsetModel(QObject* parent) : QObject(parent), history_(new QUndoStack(this)) {
+  setObjectName("subset_model");
+}
+
+void SubsetModel::set_dataset(std::shared_ptr<const Dataset> data) {
+  data_ = std::move(data);
+  history_->clear();
+  picked_.clear();
+  flags_.reset();
+  flags_note_.clear();
+  const std::size_t n = data_ ? data_->input.set.size() : 0;
+  included_.assign(n, true);
+  count_ = n;
+  if (data_) {
+    // About ri-trim's mean, computed with the data set: one pass here.
+    const MethodResult* robust = data_->result("ri-trim");
+    if (!robust || robust->status == Status::failed) {
+      flags_note_ = tr("no outlier flags: ri-trim failed");
+    } else {
+      try {
+        flags_ = flag_outliers(data_->input.set, robust->rotation, kOutlierLevel, "ri-trim");
+      } catch (const std::exception& e) {
+        flags_note_ = tr("no outlier flags: %1").arg(QString::fromStdString(e.what()));
+      }
+    }
+  }
+  emit picked_changed();
+  emit changed();
+}
+
+void SubsetModel::apply(const std::vector<bool>& included) {
+  included_ = included;
+  count_ = std::size_t(std::count(included_.begin(), included_.end(), true));
+  emit changed();
+}
+
+bool SubsetModel::set_included(std::vector<bool> included, const QString& description) {
+  if (!data_ || included.size() != included_.size()) {
+    emit refused(tr("The subset does not fit the data set (%1 flags for %2 samples).")
+                     .arg(included.size())
+                     .arg(included_.size()));
+    return false;
+  }
+  if (std::none_of(included.begin(), included.end(), [](bool b) { return b; })) {
+    emit refused(
+        tr("%1 would leave no sample to average; the subset is unchanged.").arg(description));
+    return false;
+  }
+  if (included == included_) return true;  // nothing to undo
+  history_->push(new Change(this, included_, std::move(included), description));
+  return true;
+}
+
+bool SubsetModel::exclude_outside(const std::vector<std::size_t>& keep) {
+  std::vector<bool> mask(included_.size(), false);
+  for (std::size_t i : keep)
+    if (i < mask.size()) mask[i] = true;
+  return set_included(std::move(mask), tr("Keep %1 samples").arg(keep.size()));
+}
+
+bool SubsetModel::exclude_flagged() {
+  if (!flags_) {
+    emit refused(tr("Exclude Flagged Outliers: %1.").arg(flags_note_));
+    return false;
+  }
+  std::vector<bool> mask = included_;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (flags_->flagged[i]) mask[i] = false;
+  return set_included(std::move(mask), tr("Exclude %1 flagged outliers").arg(flags_->count));
+}
+
+bool SubsetModel::exclude_picked() {
+  std::vector<bool> mask = included_;
+  for (std::size_t i : picked_) mask[i] = false;
+  return set_included(std::move(mask),
+                      tr("Exclude %n selected sample(s)", "", int(picked_.size())));
+}
+
+bool SubsetModel::keep_only_picked() {
+  std::vector<bool> mask(included_.size(), false);
+  for (std::size_t i : picked_) mask[i] = included_[i];
+  return set_included(std::move(mask),
+                      tr("Keep only %n selected sample(s)", "", int(picked_.size())));
+}
+
+bool SubsetModel::include_all() {
+  return set_included(std::vector<bool>(included_.size(), true), tr("Include all samples"));
+}
+
+bool SubsetModel::invert() {
+  std::vector<bool> mask = included_;
+  mask.flip();
+  return set_included(std::move(mask), tr("Invert the subset"));
+}
+
+void SubsetModel::set_picked(std::vector<std::size_t> rows) {
+  std::sort(rows.begin(), rows.end());
+  rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+  rows.erase(std::remove_if(rows.begin(), rows.end(),
+                            [this](std::size_t i) { return i >= included_.size(); }),
+             rows.end());
+  if (rows == picked_) return;
+  picked_ = std::move(rows);
+  emit picked_changed();
+}
+
+QString SubsetModel::command_line_options() const {
+  if (all()) return {};
+  if (flags_) {
+    bool only_flags = true;
+    for (std::size_t i = 0; i < included_.size() && only_flags; ++i)
+      only_flags = included_[i] != bool(flags_->flagged[i]);
+    if (only_flags) return "--exclude-outliers";
+  }
+  std::vector<bool> out = included_;
+  out.flip();
+  return "--exclude-rows " + QString::fromStdString(row_list_text(out));
+}
+
+}  // namespace rotavg::widgets
