@@ -7,6 +7,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QMouseEvent>
@@ -19,6 +20,8 @@
 #include <nlohmann/json.hpp>
 
 #include "gui_test_util.hpp"
+#include "rotavg/core/angles.hpp"
+#include "rotavg/core/confidence.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/outliers.hpp"
 #include "rotavg/core/selection.hpp"
@@ -246,4 +249,32 @@ TEST(Subset, BoxSelectionPicksTheSamplesInsideAndExcludesThem) {
   QTest::keyClick(view, Qt::Key_Escape);
   EXPECT_TRUE(subset->model()->picked().empty());
   EXPECT_TRUE(view->marked().empty());
+}
+
+// The confidence regions are computed with the subset's averages, in the
+// same job: the table's ri-rv region is the core's for the subset.
+TEST(Subset, ConfidenceRegionsAreThoseOfTheSubset) {
+  auto w = test::make_window();
+  const QString path = planted_file();
+  ASSERT_TRUE(test::open_and_wait(*w, path));
+  MethodsPanel& panel = *test::methods_panel(*w);
+  trigger(*w, "exclude_flagged");
+  ASSERT_TRUE(settled(*w));
+  auto* regions = panel.findChild<QCheckBox*>("confidence_regions");
+  ASSERT_TRUE(regions);
+  regions->setChecked(true);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return !cell(panel, "ri-rv", MethodsPanel::ConfidenceDeg).isEmpty(); }, 20000));
+  ASSERT_TRUE(settled(*w));
+
+  const io::ReadResult input = io::read_rotations(path.toStdString());
+  const OutlierFlags flags = flag_outliers(input.set, 0.01);
+  SampleSelection sel;
+  sel.excluded.assign(flags.flagged.begin(), flags.flagged.end());
+  const SelectionResult kept = select_samples(input.set, sel);
+  std::vector<MethodResult> core = average_all({"ri-rv"}, kept.subset);
+  add_confidence(core, kept.subset, ConfidenceOptions{});
+  ASSERT_TRUE(core[0].confidence);
+  EXPECT_EQ(cell(panel, "ri-rv", MethodsPanel::ConfidenceDeg),
+            QString::number(to_degrees(core[0].confidence->semi_axes(0)), 'f', 3));
 }

@@ -252,9 +252,11 @@ void MainWindow::apply_dataset(std::shared_ptr<Dataset> data,
   update_scene_options();
   view_->reset_camera();
   waiting_frame_ = true;
-  status_text_->setText(tr("%1 rotations loaded. Drag to rotate, Shift-drag or middle button to "
-                           "pan, wheel to zoom, click a point to select it, r to reset.")
-                            .arg(in.set.size()));
+  status_text_->setText(
+      tr("%1 rotations loaded. Drag to rotate, Shift-drag or middle button to "
+         "pan, wheel to zoom, click a point to select it, Shift+Ctrl-drag a box to "
+         "select many, r to reset.")
+          .arg(in.set.size()));
   emit dataset_loaded();
 }
 
