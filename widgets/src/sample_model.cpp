@@ -91,7 +91,8 @@ QVariant SampleModel::data(const QModelIndex& index, int role) const {
                : QString();
   if (index.column() == Outlier && (role == Qt::DisplayRole || role == Qt::ToolTipRole)) {
     if (!flags || i >= flags->score.size()) return QString("—");
-    const QString score = QString::number(flags->score[i], 'f', 2);
+    const double v = flags->score[i];
+    const QString score = QString::number(v, 'f', v < 100 ? 2 : 0);  // fits the column
     // Narrow, so the input column keeps its width: "!" and the icon mark a flag.
     if (role == Qt::DisplayRole) return flagged ? score + "!" : score;
     return tr("%1: residual to ri-trim in robust sigmas: %2 (flagged above %3, level %4)")
