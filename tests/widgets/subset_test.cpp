@@ -27,6 +27,7 @@
 #include "rotavg/core/selection.hpp"
 #include "rotavg/widgets/active_subset.hpp"
 #include "rotavg/widgets/data_panel.hpp"
+#include "rotavg/widgets/render_command_line.hpp"
 #include "rotavg/widgets/subset_model.hpp"
 
 using namespace rotavg;
@@ -148,6 +149,12 @@ TEST(Subset, ExcludeFlaggedOutliersUndoAndIncludeAll) {
   ASSERT_EQ(frame_after.size(), frame_before.size());
   EXPECT_NE(frame_after, frame_before);
   test::screenshot("gui-subset.png");
+  // Export Figure draws it with rotavg-render given the same subset.
+  EXPECT_EQ(widgets::subset_arguments(shown), (QStringList{"--exclude-rows", "5,17,30,31"}));
+  widgets::FigureRequest figure;
+  figure.selection = widgets::subset_arguments(shown);
+  const QStringList argv = widgets::render_arguments("data.csv", "out.png", figure);
+  EXPECT_TRUE(argv.join(' ').contains("--exclude-rows 5,17,30,31")) << argv.join(' ').toStdString();
 
   // The equivalent command line, run: the window's numbers.
   const QString command = data->command();
