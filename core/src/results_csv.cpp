@@ -64,11 +64,16 @@ std::string results_csv_text(const std::vector<MethodResult>& results) {
 
 void write_results_file(const std::string& path, const io::ReadResult& input,
                         const std::vector<MethodResult>& results) {
+  write_results_file(path, input_summary(input), results);
+}
+
+void write_results_file(const std::string& path, const InputSummary& input,
+                        const std::vector<MethodResult>& results) {
   std::string text;
   if (io::file_extension(path) == "csv") {
     text = results_csv_text(results);
   } else {
-    text = results_to_json(input_summary(input), results).dump(2) + "\n";
+    text = results_to_json(input, results).dump(2) + "\n";
   }
   io::write_output_file(path, text);
 }

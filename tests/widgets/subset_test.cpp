@@ -173,6 +173,22 @@ TEST(Subset, ExcludeFlaggedOutliersUndoAndIncludeAll) {
         << m["id"];
   }
 
+  // Export Results writes the JSON `rotavg average` prints for the subset.
+  const QString exported = test::temp_path("subset-results.json");
+  test::results_export(*w)->export_to(exported);
+  std::ifstream in(exported.toStdString());
+  const nlohmann::json gui = nlohmann::json::parse(in);
+  EXPECT_EQ(gui["input"]["selected"], 36);
+  EXPECT_EQ(gui["input"]["selection"], "--exclude-outliers");
+  std::size_t compared = 0;  // the CLI's `all` has no hinge-axis; the window has it too
+  for (const nlohmann::json& m : doc["methods"])
+    for (const nlohmann::json& g : gui["methods"])
+      if (g["id"] == m["id"]) {
+        EXPECT_EQ(g["quat_wxyz"], m["quat_wxyz"]) << m["id"];
+        ++compared;
+      }
+  EXPECT_EQ(compared, doc["methods"].size());
+
   // Edit > Undo: the old numbers; Redo: the subset's again.
   subset->model()->history()->undo();
   ASSERT_TRUE(settled(*w));

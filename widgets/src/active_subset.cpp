@@ -141,6 +141,11 @@ void ActiveSubset::show_results(const std::shared_ptr<const std::vector<MethodRe
   emit shown();
 }
 
+std::string ActiveSubset::selection_text() const {
+  const QString options = model_->command_line_options();
+  return options.isEmpty() ? "all" : options.toStdString();
+}
+
 QString ActiveSubset::command_line() const {
   const auto data = model_->dataset();
   if (!data) return {};

@@ -67,6 +67,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // The regions are computed with the subset's averages, off the GUI thread.
   connect(methods_, &MethodsPanel::confidence_changed, subset_, &ActiveSubset::recompute);
   connect(subset_, &ActiveSubset::shown, this, &MainWindow::update_scene_options);
+  connect(subset_, &ActiveSubset::shown, results_export_, [this] {
+    results_export_->set_results(subset_->shared_results(), subset_->model()->count(),
+                                 subset_->selection_text());
+  });
   connect(subset_, &ActiveSubset::status_changed, status_text_, &QLabel::setText);
   // One reference for residuals (issue 10): the highlighted methods row, which
   // the data table's residual column, the colour bar and Display > Residual

@@ -15,7 +15,17 @@ ResultsExport::ResultsExport(QWidget* window) : ExportAction(tr("Export Results"
 
 void ResultsExport::export_to(const QString& path) {
   if (!data_) throw std::runtime_error("no data set loaded");
-  write_results_file(path.toStdString(), data_->input, data_->results);
+  InputSummary input = input_summary(data_->input);
+  const bool subset = results_ && selection_ != "all";
+  if (subset) input.selected = selected_, input.selection = selection_;
+  write_results_file(path.toStdString(), input, subset ? *results_ : data_->results);
+}
+
+void ResultsExport::set_results(std::shared_ptr<const std::vector<MethodResult>> results,
+                                std::size_t selected, const std::string& selection) {
+  results_ = std::move(results);
+  selected_ = selected;
+  selection_ = selection;
 }
 
 void ResultsExport::run() {

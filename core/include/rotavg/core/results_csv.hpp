@@ -7,6 +7,7 @@
 
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/results_json.hpp"
 
 namespace rotavg {
 
@@ -22,6 +23,9 @@ std::string results_csv_text(const std::vector<MethodResult>& results);
 // for a FIFO or character device). Throws io::OutputError (a
 // std::runtime_error) naming the path on failure.
 void write_results_file(const std::string& path, const io::ReadResult& input,
+                        const std::vector<MethodResult>& results);
+// The same with the input as summarised (a subset: its `selected` and `selection`).
+void write_results_file(const std::string& path, const InputSummary& input,
                         const std::vector<MethodResult>& results);
 
 }  // namespace rotavg

@@ -43,6 +43,9 @@ class ActiveSubset : public QObject {
   bool busy() const;
   // The latest results shown (those of the subset).
   const std::vector<MethodResult>& results() const { return *results_; }
+  std::shared_ptr<const std::vector<MethodResult>> shared_results() const { return results_; }
+  // The options of `rotavg average` that keep the subset, "all" for every sample.
+  std::string selection_text() const;
   // `rotavg average FILE [read options] [subset options]`, as shown.
   QString command_line() const;
 

@@ -1,6 +1,11 @@
 // File > Export Results: the JSON of `rotavg average --json` or a CSV table
-// with one row per method (rotavg::write_results_file, core/results_csv.hpp).
+// with one row per method (rotavg::write_results_file, core/results_csv.hpp),
+// of the active subset's averages.
 #pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "rotavg/widgets/export_action.hpp"
 
@@ -15,9 +20,16 @@ class ResultsExport : public ExportAction {
   // Without dialogs: ".csv" writes CSV, anything else JSON. Throws
   // std::runtime_error (io::OutputError naming the path) on failure.
   void export_to(const QString& path);
+  // The averages shown: of the samples `selection` keeps (the options of
+  // `rotavg average` that keep them, "all" for every sample).
+  void set_results(std::shared_ptr<const std::vector<MethodResult>> results, std::size_t selected,
+                   const std::string& selection);
 
  private:
   void run() override;
+  std::shared_ptr<const std::vector<MethodResult>> results_;  // null: the data set's
+  std::size_t selected_ = 0;
+  std::string selection_ = "all";
 };
 
 }  // namespace rotavg::widgets
