@@ -73,6 +73,7 @@ struct Scene::Impl {
       std::make_shared<std::vector<MethodResult>>();
   std::shared_ptr<const std::vector<Vec3>> phi = std::make_shared<std::vector<Vec3>>();
   double radius = 0.0;
+  std::vector<bool> included;  // empty: every sample is averaged (set_included)
   // One vertex per rotation vector, built with the data (off the GUI thread
   // when the GUI loads); every rebuild shares it.
   vtkSmartPointer<vtkPolyData> cloud_geometry = detail::make_cloud_geometry({});
@@ -89,6 +90,7 @@ struct Scene::Impl {
   // The figure's parts in drawing order, and two of them by name.
   std::vector<std::unique_ptr<detail::ScenePart>> parts;
   detail::Cloud* cloud = nullptr;             // picked
+  detail::Cloud* dimmed = nullptr;            // the samples left out (set_included)
   bool moving = false;                        // the camera moves (set_moving)
   detail::TextLines* results_text = nullptr;  // the camera makes room for it
   vtkNew<detail::VectorOverlay> vectors;      // the parts' shapes, in vector export
@@ -247,6 +249,13 @@ MethodRows Scene::Impl::method_rows() const {
   share_coinciding(rows);
   if (const std::string note = confidence_note(rows); !note.empty())
     rows.legend.push_back({note, {}, false});
+  if (!included.empty()) {
+    const std::size_t k = std::size_t(std::count(included.begin(), included.end(), true));
+    rows.legend.push_back({std::to_string(k) + " of " + std::to_string(included.size()) +
+                               " samples averaged; grey: the " +
+                               std::to_string(included.size() - k) + " left out",
+                           excluded_color()});
+  }
   return rows;
 }
 
@@ -306,25 +315,51 @@ void Scene::Impl::rebuild() {
   encoded.clear();
   parts.clear();
   cloud = nullptr;
+  dimmed = nullptr;
   results_text = nullptr;
 
   const MethodResult* residual_to =
       options.color_by == ColorBy::residual ? result(options.residual_method) : nullptr;
   const detail::CloudColours colours =
-      detail::cloud_colours(*set, *phi, options.color_by, residual_to);
+      detail::cloud_colours(*set, *phi, options.color_by, residual_to, included);
   MethodRows rows = method_rows();
   const bool legend = options.show_legend;
   if (options.show_ball) add(std::make_unique<detail::Ball>(kPi));
   if (options.show_axes || options.show_grid)
     add(std::make_unique<detail::BoxAxes>(axes_half(), options.show_axes, options.show_grid));
-  if (set->size() > 0)
+  // A figure of at most max_points samples draws every k-th of the averaged
+  // ones and of those left out (SceneOptions::max_points).
+  const std::size_t n = set->size();
+  const std::size_t k = options.max_points > 0 && n > options.max_points
+                            ? (n + options.max_points - 1) / options.max_points
+                            : 1;
+  std::shared_ptr<std::vector<std::size_t>> kept;  // null: all
+  std::size_t drawn = n;
+  if (!included.empty() || k > 1) {
+    // The samples left out first, smaller and grey, under the others.
+    kept = std::make_shared<std::vector<std::size_t>>();
+    auto out = std::make_shared<std::vector<std::size_t>>();
+    std::size_t seen_kept = 0, seen_out = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool in = included.empty() || included[i];
+      if ((in ? seen_kept++ : seen_out++) % k == 0) (in ? kept : out)->push_back(i);
+    }
+    drawn = kept->size() + out->size();
+    if (!out->empty()) {
+      dimmed =
+          add(std::make_unique<detail::Cloud>(cloud_geometry, phi, std::vector<double>{}, nullptr,
+                                              0.7 * options.point_size, out, excluded_color()));
+      dimmed->set_behind();
+      dimmed->set_moving(moving);
+    }
+  }
+  if (n > 0)
     cloud = add(std::make_unique<detail::Cloud>(cloud_geometry, phi, colours.values, colours.lut,
-                                                options.point_size, options.max_points));
+                                                options.point_size, kept));
   if (cloud) cloud->set_moving(moving);
-  if (cloud && cloud->stride() > 1) {
-    const std::size_t k = cloud->stride(), n = set->size();
+  if (k > 1) {
     rows.legend.push_back({"Every " + ordinal(k) + " of the " + std::to_string(n) +
-                               " samples drawn (" + std::to_string((n + k - 1) / k) +
+                               " samples drawn (" + std::to_string(drawn) +
                                "); the averages are of all",
                            {},
                            false});
@@ -474,6 +509,7 @@ void Scene::set_data(const RotationSet& set, const std::vector<MethodResult>& re
   impl_->cloud_geometry = detail::make_cloud_geometry(*phi);
   impl_->phi = std::move(phi);
   impl_->radius = r;
+  impl_->included.clear();
   impl_->dirty = true;
 }
 
@@ -481,6 +517,16 @@ void Scene::set_results(const std::vector<MethodResult>& results) {
   impl_->results = std::make_shared<const std::vector<MethodResult>>(results);
   impl_->dirty = true;
 }
+
+void Scene::set_included(std::vector<bool> included) {
+  if (!included.empty() && included.size() != impl_->set->size())
+    throw std::invalid_argument("Scene::set_included: " + std::to_string(included.size()) +
+                                " flags for " + std::to_string(impl_->set->size()) + " samples");
+  impl_->included = std::move(included);
+  impl_->dirty = true;
+}
+
+const std::vector<bool>& Scene::included() const { return impl_->included; }
 
 void Scene::set_options(const SceneOptions& options) {
   if (!(options.point_size > 0 && options.point_size <= max_point_size))
@@ -515,6 +561,7 @@ double Scene::cloud_radius() const { return impl_->radius; }
 void Scene::set_moving(bool moving) {
   impl_->moving = moving;
   if (impl_->cloud) impl_->cloud->set_moving(moving);
+  if (impl_->dimmed) impl_->dimmed->set_moving(moving);
 }
 
 void Scene::reset_camera() { impl_->pending_view = std::string("iso"); }
@@ -557,10 +604,8 @@ std::optional<std::size_t> Scene::pick_sample(int x, int y) {
   picker->AddPickList(impl_->cloud->actor());
   if (!picker->Pick(x, y, 0, impl_->renderer)) return std::nullopt;
   const vtkIdType id = picker->GetPointId();
-  if (id < 0) return std::nullopt;
-  const std::size_t sample = std::size_t(id) * impl_->cloud->stride();
-  if (sample >= impl_->set->size()) return std::nullopt;
-  return sample;
+  if (id < 0 || std::size_t(id) >= impl_->set->size()) return std::nullopt;
+  return std::size_t(id);
 }
 
 std::unique_ptr<Scene> Scene::clone() const {
@@ -570,6 +615,7 @@ std::unique_ptr<Scene> Scene::clone() const {
   copy->impl_->phi = impl_->phi;
   copy->impl_->cloud_geometry = impl_->cloud_geometry;
   copy->impl_->radius = impl_->radius;
+  copy->impl_->included = impl_->included;
   copy->impl_->options = impl_->options;
   copy->impl_->pending_view = impl_->pending_view;
   copy->impl_->renderer->GetActiveCamera()->DeepCopy(impl_->renderer->GetActiveCamera());

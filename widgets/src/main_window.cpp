@@ -17,7 +17,7 @@
 #include <QToolBar>
 #include <stdexcept>
 
-#include "rotavg/core/confidence.hpp"
+#include "rotavg/widgets/active_subset.hpp"
 #include "rotavg/widgets/brushed_rows.hpp"
 #include "rotavg/widgets/data_panel.hpp"
 #include "rotavg/widgets/display_panel.hpp"
@@ -36,6 +36,7 @@
 #include "rotavg/widgets/samples.hpp"
 #include "rotavg/widgets/scene_view.hpp"
 #include "rotavg/widgets/selection_sync.hpp"
+#include "rotavg/widgets/subset_model.hpp"
 
 namespace rotavg::widgets {
 
@@ -53,6 +54,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   selection_ = new SelectionSync(view_, data_panel_->table(), data_panel_->model(), this);
   figure_export_ = new FigureExport(view_, this);
   results_export_ = new ResultsExport(this);
+  subset_ = new ActiveSubset(view_, methods_, data_panel_, this);
   build_menus();
   build_status_bar();
   wire_load_job();
@@ -66,7 +68,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(selection_, &SelectionSync::status_changed, status_text_, &QLabel::setText);
   connect(methods_, &MethodsPanel::shown_changed, this, &MainWindow::update_scene_options);
-  connect(methods_, &MethodsPanel::confidence_changed, this, &MainWindow::show_confidence);
+  // The regions are computed with the subset's averages, off the GUI thread.
+  connect(methods_, &MethodsPanel::confidence_changed, subset_, &ActiveSubset::recompute);
+  connect(subset_, &ActiveSubset::shown, this, &MainWindow::update_scene_options);
+  connect(subset_, &ActiveSubset::shown, results_export_, [this] {
+    results_export_->set_results(subset_->shared_results(), subset_->model()->count(),
+                                 subset_->selection_text());
+  });
+  connect(subset_, &ActiveSubset::status_changed, status_text_, &QLabel::setText);
   // One reference for residuals (issue 10): the highlighted methods row, which
   // the data table's residual column, the colour bar and Display > Residual
   // to all follow; choosing in Display > Residual to highlights that row.
@@ -133,6 +142,8 @@ void MainWindow::build_menus() {
   file->addAction(results_export_->action());
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+  menuBar()->addMenu(subset_->edit_menu());
+  menuBar()->addMenu(subset_->samples_menu());
 
   QMenu* viewm = menuBar()->addMenu(tr("&View"));
   QToolBar* bar = addToolBar(tr("View"));
@@ -219,20 +230,28 @@ void MainWindow::wire_load_job() {
           });
 }
 
-// The plot follows the selection and selects; a brushed range highlights
-// its rows for now (the active subset will take range_brushed).
+// The plot follows the selection and selects; a brushed range becomes the
+// active subset (undoably: Edit > Undo, Samples > Include All) and its rows
+// are highlighted in the table.
 void MainWindow::wire_plot() {
   connect(selection_, &SelectionSync::selected_changed, plot_, &PlotPanel::set_current);
   connect(plot_, &PlotPanel::sample_chosen, this, [this](std::size_t i) { selection_->select(i); });
   connect(plot_, &PlotPanel::range_brushed, this, [this](double x0, double x1) {
     if (!data_) return;
     const render::PlotSeries& s = plot_->view()->plot().series();
+    std::vector<std::size_t> rows;
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      if (s.x[i] >= x0 && s.x[i] <= x1) rows.push_back(i);
     // x counts samples (x_whole) or is the time in seconds.
-    status_text_->setText(highlight_brushed_rows(data_panel_->table(), s.x, !s.x_whole, x0, x1));
+    const QString text = highlight_brushed_rows(data_panel_->table(), s.x, !s.x_whole, x0, x1);
+    if (!rows.empty() && subset_->model()->exclude_outside(rows))
+      status_text_->setText(text + tr(" Averaging them (Edit ▸ Undo to go back)."));
+    else
+      status_text_->setText(text);
   });
   connect(plot_, &PlotPanel::brush_cleared, this, [this] {
     selection_->select(view_->selected());  // the table shows the selected row alone again
-    status_text_->setText(tr("Brush cleared."));
+    status_text_->setText(tr("Brush cleared; the subset stays (Samples ▸ Include All)."));
   });
 }
 
@@ -266,31 +285,16 @@ void MainWindow::apply_dataset(std::shared_ptr<Dataset> data,
   }
   view_->adopt_scene(std::move(scene),
                      std::shared_ptr<const RotationSet>(data_, &data_->input.set));
-  if (methods_->confidence_level())
-    show_confidence();  // also updates the scene options
-  else
-    update_scene_options();
+  subset_->set_dataset(data_);  // every sample; regions (off the GUI thread) when on
+  update_scene_options();
   view_->reset_camera();
   waiting_frame_ = true;
-  status_text_->setText(tr("%1 rotations loaded. Drag to rotate, Shift-drag or middle button to "
-                           "pan, wheel to zoom, click a point to select it, r to reset.")
-                            .arg(in.set.size()));
+  status_text_->setText(
+      tr("%1 rotations loaded. Drag to rotate, Shift-drag or middle button to "
+         "pan, wheel to zoom, click a point to select it, Shift+Ctrl-drag a box to "
+         "select many, r to reset.")
+          .arg(in.set.size()));
   emit dataset_loaded();
-}
-
-void MainWindow::show_confidence() {
-  if (!data_) return;
-  // The data set's results, with the regions asked for added (as `rotavg
-  // average --confidence` adds them), in the table and the view.
-  std::vector<MethodResult> results = data_->results;
-  if (const std::optional<double> level = methods_->confidence_level()) {
-    ConfidenceOptions options;
-    options.level = *level;
-    add_confidence(results, data_->input.set, options);
-  }
-  methods_->set_results(results);
-  view_->scene().set_results(results);
-  update_scene_options();
 }
 
 void MainWindow::update_scene_options() {
@@ -299,8 +303,10 @@ void MainWindow::update_scene_options() {
   o.methods = methods_->shown();
   if (data_) {
     // The default title of `rotavg render`, so exports match the command line.
+    const SubsetModel& subset = *subset_->model();
+    const std::string n = std::to_string(data_->input.set.size());
     o.title = QFileInfo(QString::fromStdString(data_->input.path)).fileName().toStdString() + " (" +
-              std::to_string(data_->input.set.size()) + " rotations)";
+              (subset.all() ? n : std::to_string(subset.count()) + " of " + n) + " rotations)";
   }
   try {
     view_->set_options(o);
