@@ -136,12 +136,12 @@ TEST(RobustMean, AGivenStartReachesTheSameFixedPoint) {
   const MethodResult searched = average("ri-trim", set);
   ASSERT_EQ(searched.status, Status::ok) << searched.message;
   SolverOptions from;
-  from.robust_start = searched.rotation * quat_from_rotvec(Vec3(0.02, -0.01, 0.015));
+  from.start = searched.rotation * quat_from_rotvec(Vec3(0.02, -0.01, 0.015));
   const MethodResult started = average("ri-trim", set, from);
   ASSERT_EQ(started.status, Status::ok) << started.message;
   EXPECT_LT(geodesic_distance(started.rotation, searched.rotation), 1e-9);
   EXPECT_EQ(started.message.substr(0, 20), searched.message.substr(0, 20));
-  from.robust_start = set.rotations.back();  // an outlier: a core of its own, far from truth
+  from.start = set.rotations.back();  // an outlier: a core of its own, far from truth
   const MethodResult elsewhere = average("ri-trim", set, from);
   EXPECT_GT(to_degrees(geodesic_distance(elsewhere.rotation, truth)), 10.0) << elsewhere.message;
 }

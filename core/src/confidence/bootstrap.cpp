@@ -1,6 +1,6 @@
 // Bootstrap regions (Efron & Tibshirani 1993, Ch. 13, percentile method):
 // each replicate draws n samples uniformly with replacement, each keeping its
-// weight, and reruns the method (ri-trim from the estimate). Replicate b has its own generator
+// weight, and reruns the method from the estimate. Replicate b has its own generator
 // seeded by splitmix64 of (seed, b) and its own slot: the same bits for any thread count.
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -65,10 +65,11 @@ ConfidenceOutcome bootstrap_region(std::string_view id, const RotationSet& set,
                                    const SolverOptions& solver) {
   SolverOptions inner = solver;
   inner.residuals = false;
-  // ri-trim's replicates start at the estimate rather than searching all samples
-  // for a start (the warm start of Salibian-Barrera & Zamar 2002's fast robust
-  // bootstrap): 1000 replicates in a second, not a minute.
-  inner.robust_start = estimate;
+  // Each replicate's iterations start at the estimate (the warm start of
+  // Salibian-Barrera & Zamar 2002's fast robust bootstrap): ri-trim skips its
+  // search over all samples, and ri-l1 takes a few steps where it would take many
+  // from rva; an answer that is not certified global is still searched for.
+  inner.start = estimate;
   const long long count = options.replicates;
   std::vector<Replicate> reps(static_cast<std::size_t>(count));
   // Resampling an empty-weight set can draw only zero weights: that replicate fails.

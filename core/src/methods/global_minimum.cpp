@@ -29,6 +29,15 @@ constexpr const char* kCertifiedMessage = "global minimum (all samples within 90
 
 bool certified(const LocalSolution& s) { return s.status == Status::ok && s.max_angle < 0.5 * kPi; }
 
+RawResult certified_result(const LocalSolution& s) {
+  RawResult out;
+  out.status = s.status;
+  out.rotation = s.rotation;
+  out.iterations = s.iterations;
+  out.message = kCertifiedMessage;
+  return out;
+}
+
 RotationSet strided_subsample(const RotationSet& set, std::size_t k) {
   RotationSet sub;
   const std::size_t n = set.size();
@@ -112,6 +121,10 @@ void screen_starts(const RotationSet& set, const RotationSet& sub, const SolverO
 RawResult minimize_globally(const RotationSet& set, const SolverOptions& options,
                             SharedWork& starts, const LocalSolver& local,
                             bool primary_failure_is_final) {
+  if (options.start) {  // a start near the answer: enough when it is certified
+    const LocalSolution s = local(set, *options.start);
+    if (certified(s)) return certified_result(s);
+  }
   Search search;
   Quat start = starts.rva().rotation;
   const RotationSet sub =
@@ -171,17 +184,10 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
 
 RawResult minimize_from(const RotationSet& set, const Quat& start, const SolverOptions& options,
                         const LocalSolver& local) {
-  const LocalSolution s = local(set, start);
-  if (!certified(s)) {
-    SharedWork work(set);
-    return minimize_globally(set, options, work, local, false);
-  }
-  RawResult out;
-  out.status = s.status;
-  out.rotation = s.rotation;
-  out.iterations = s.iterations;
-  out.message = kCertifiedMessage;
-  return out;
+  SolverOptions from = options;
+  from.start = start;
+  SharedWork work(set);  // its estimates are computed only when asked for
+  return minimize_globally(set, from, work, local, false);
 }
 
 std::vector<Quat> candidate_starts(const RotationSet& set, std::size_t extra_samples,

@@ -76,10 +76,13 @@ struct LogNewton : QuatCoordinates {
 
 RawResult ri_m(const RotationSet& set, const SolverOptions& options, SharedWork& starts) {
   // A failure from rva is final: the principal log broke down on the paper's path.
+  // rva is nearer a mean than any given start: SolverOptions::start is not used.
+  SolverOptions o = options;
+  o.start.reset();
   const auto local = [&](const RotationSet& on, const Quat& start) {
-    return damped_newton(LogNewton{{}, on, options}, start, options);
+    return damped_newton(LogNewton{{}, on, o}, start, o);
   };
-  return minimize_globally(set, options, starts, local, true);
+  return minimize_globally(set, o, starts, local, true);
 }
 
 }  // namespace rotavg::detail

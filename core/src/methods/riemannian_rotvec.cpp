@@ -147,10 +147,14 @@ struct RotvecNewton {
 }  // namespace
 
 RawResult ri_rv(const RotationSet& set, const SolverOptions& options, SharedWork& starts) {
+  // rva is nearer a mean than any given start (it differs by O(spread^3); the
+  // bootstrap's estimate by the sampling error): SolverOptions::start is not used.
+  SolverOptions o = options;
+  o.start.reset();
   const auto local = [&](const RotationSet& on, const Quat& start) {
-    return damped_newton(RotvecNewton{on, options}, start, options);
+    return damped_newton(RotvecNewton{on, o}, start, o);
   };
-  return minimize_globally(set, options, starts, local, false);
+  return minimize_globally(set, o, starts, local, false);
 }
 
 RawResult ri_rv_from(const RotationSet& set, const Quat& start, const SolverOptions& options) {

@@ -221,14 +221,17 @@ FixedPoint grown(const RotationSet& set, const std::vector<double>& weight, Fixe
 
 RawResult ri_trim(const RotationSet& set, const SolverOptions& options, SharedWork&) {
   const std::vector<double> weight = weights_of(set);
-  const KeyOrder order(set, std::max(kSettleSample, kMaxScoring));
-  Quat start = options.robust_start ? *options.robust_start : consensus_start(set, order, options);
+  // The key order serves the start's search and the large-set sample only.
+  std::optional<KeyOrder> order;
+  if (!options.start || set.size() > kSettleSample)
+    order.emplace(set, std::max(kSettleSample, kMaxScoring));
+  Quat start = options.start ? *options.start : consensus_start(set, *order, options);
   if (cancelled(options))
     return {Status::failed, "cancelled", {}, Quat::Identity(), std::nullopt, 0};
   std::optional<double> sigma;
   int sample_rounds = 0;
-  if (!order.all) {  // a large set: its fixed point on the sample first
-    const RotationSet sample = pick(set, order.first(kSettleSample));
+  if (order && !order->all) {  // a large set: its fixed point on the sample first
+    const RotationSet sample = pick(set, order->first(kSettleSample));
     const std::vector<double> w = weights_of(sample);
     FixedPoint s =
         settle(sample, w, start, initial_scale(residual_angles(sample, start), w), options);
@@ -239,9 +242,14 @@ RawResult ri_trim(const RotationSet& set, const SolverOptions& options, SharedWo
       start = s.inner.rotation, sigma = s.sigma, sample_rounds = s.rounds;
     }
   }
-  FixedPoint f =
-      settle(set, weight, start,
-             sigma ? *sigma : initial_scale(residual_angles(set, start), weight), options);
+  if (!sigma) {
+    const std::vector<double> r = residual_angles(set, start);
+    // A given start is near the answer: its consistent scale (no solve needed)
+    // picks the inliers of the first round as the last will. A searched start is
+    // a sample, its scale from the core alone.
+    sigma = options.start ? robust_scale(r, weight) : initial_scale(r, weight);
+  }
+  FixedPoint f = settle(set, weight, start, *sigma, options);
   f.rounds += sample_rounds;
   if (f.inner.status != Status::failed) f = grown(set, weight, std::move(f), options);
   if (f.inner.status == Status::failed) return f.inner;

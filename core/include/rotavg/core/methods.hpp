@@ -66,9 +66,12 @@ struct SolverOptions {
   bool residuals = true;     // fill MethodResult::residual (one more pass over the data)
   // Set from another thread to stop the iterative methods: status failed, "cancelled".
   const std::atomic<bool>* cancel = nullptr;
-  // ri-trim: start the inlier alternation here instead of searching every sample
-  // for the tightest core (the bootstrap starts each replicate at the estimate).
-  std::optional<Quat> robust_start;
+  // A start near the answer (the bootstrap's: the full-sample estimate). ri-l1
+  // solves from it first, and from its usual starts only when that answer is not
+  // certified global; ri-trim starts its inlier alternation there instead of
+  // searching every sample for the tightest core. ri-m and ri-rv start from rva,
+  // which is nearer a mean.
+  std::optional<Quat> start;
 };
 
 // Throws std::invalid_argument for an empty set or bad weights (negative,

@@ -1,7 +1,6 @@
-// What a brushed range in the plot does for now: the samples whose x lies in
-// it are highlighted in the sample table, and the status line says which.
-// (The active subset for averaging is built elsewhere and will take the
-// plot's range_brushed signal instead.)
+// A brushed range in the plot, in the sample table: the samples whose x lies
+// in it are highlighted, and the status line says which (MainWindow makes
+// them the active subset too).
 #pragma once
 
 #include <QString>
