@@ -37,11 +37,7 @@ using test::on_modal_dialogs;
 
 namespace {
 
-QString status_text(widgets::MainWindow& w) {
-  QStringList texts;
-  for (QLabel* l : w.statusBar()->findChildren<QLabel*>()) texts << l->text();
-  return texts.join(" | ");
-}
+using test::status_text;
 
 // A step: the next modal dialog must be the window's error box (shown
 // window-modal, not blocking); keeps its text and closes it.

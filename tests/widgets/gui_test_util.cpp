@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QLabel>
 #include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
@@ -126,5 +128,11 @@ void screenshot(const QString& name) {
 }
 
 QString data_file(const QString& name) { return QStringLiteral(ROTAVG_TEST_DATA_DIR) + "/" + name; }
+
+QString status_text(widgets::MainWindow& w) {
+  QStringList texts;
+  for (QLabel* l : w.statusBar()->findChildren<QLabel*>()) texts << l->text();
+  return texts.join(" | ");
+}
 
 }  // namespace rotavg::test

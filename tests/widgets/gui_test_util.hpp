@@ -44,6 +44,8 @@ bool open_and_wait(widgets::MainWindow& w, const QString& path, const io::ReadOp
                    int timeout_ms = 60000);
 // The message of the last load_failed seen by open_and_wait ("" if none).
 QString last_load_error();
+// The status bar's texts, joined by " | ".
+QString status_text(widgets::MainWindow& w);
 // Opens `path`, which the reader cannot read without a choice: the load fails
 // with a message containing `asking` and the format dialog opens (nullptr when
 // it does not).

@@ -301,3 +301,55 @@ TEST(Subset, ConfidenceRegionsAreThoseOfTheSubset) {
   EXPECT_EQ(cell(panel, "ri-rv", MethodsPanel::ConfidenceDeg),
             QString::number(to_degrees(core[0].confidence->semi_axes(0)), 'f', 3));
 }
+
+// The paper's test case 4 in the window: File > Open Sample > Pendulum (full
+// capture), then Samples > Keep Positive Angles About the Reference Axis; the
+// averages are those of `rotavg average … --angle-about ri-rv --positive`, the
+// command the data panel shows.
+TEST(Subset, KeepPositiveAnglesIsThePapersStep) {
+  auto w = test::make_window();
+  const QString path = test::data_file("pendulum-full.csv");
+  ASSERT_TRUE(test::open_and_wait(*w, path));
+  ASSERT_TRUE(settled(*w));
+  widgets::ActiveSubset* subset = active_subset(*w);
+  MethodsPanel& panel = *test::methods_panel(*w);
+  ASSERT_EQ(panel.current(), "ri-rv");
+  trigger(*w, "keep_positive_angle");
+  ASSERT_TRUE(settled(*w));
+  const std::size_t n = subset->model()->included().size();
+  EXPECT_GT(subset->model()->count(), n / 4);
+  EXPECT_LT(subset->model()->count(), n * 3 / 4);
+  auto* data = w->findChild<widgets::DataPanel*>();
+  ASSERT_NE(data, nullptr);
+  const QString command = data->command();
+  EXPECT_EQ(command, "rotavg average " + path + " --angle-about ri-rv --positive");
+  QProcess cli;
+  cli.start(ROTAVG_CLI, command.split(' ').mid(1) << "--json");
+  ASSERT_TRUE(cli.waitForFinished(60000));
+  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+  const nlohmann::json doc = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+  EXPECT_EQ(doc["input"]["selected"], subset->model()->count());
+  std::size_t compared = 0;
+  for (const nlohmann::json& m : doc["methods"]) {
+    if (m["angle_rad"].is_null()) continue;
+    EXPECT_EQ(cell(panel, m["id"].get<std::string>().c_str(), MethodsPanel::AngleRad),
+              QString::number(m["angle_rad"].get<double>(), 'f', 6))
+        << m["id"];
+    ++compared;
+  }
+  EXPECT_GE(compared, 8u);
+  // The status line's residuals are to the subset's averages.
+  const QString status_before = test::status_text(*w);
+  w->select_sample(0);
+  const MethodResult* rv = find_result(subset->results(), "ri-rv");
+  ASSERT_NE(rv, nullptr);
+  const double residual =
+      geodesic_distance(rv->rotation, test::dataset(*w)->input.set.rotations[0]);
+  EXPECT_TRUE(
+      test::status_text(*w).contains(QString("ri-rv %1°").arg(to_degrees(residual), 0, 'f', 3)))
+      << test::status_text(*w).toStdString();
+  // The negative half is the rest but for angles of exactly 0.
+  trigger(*w, "keep_negative_angle");
+  ASSERT_TRUE(settled(*w));
+  EXPECT_TRUE(data->command().endsWith("--angle-about ri-rv --negative"));
+}

@@ -90,6 +90,22 @@ void ActiveSubset::build_menus(QWidget* window) {
                       tr("Average only the sample(s) picked in the view or the table"),
                       &SubsetModel::keep_only_picked);
   samples_->addSeparator();
+  // The paper's step in test case 4, about the highlighted (reference) method's axis.
+  for (const bool positive : {true, false}) {
+    QAction* a =
+        samples_->addAction(positive ? tr("Keep &Positive Angles About the Reference Axis")
+                                     : tr("Keep &Negative Angles About the Reference Axis"));
+    a->setObjectName(positive ? "keep_positive_angle" : "keep_negative_angle");
+    const QString tip =
+        tr("Average only the samples turned %1 about the axis of the highlighted method's "
+           "average (the paper's test case 4: rotavg average --angle-about ID --%2)")
+            .arg(positive ? tr("forwards") : tr("backwards"), positive ? "positive" : "negative");
+    a->setToolTip(tip);
+    a->setStatusTip(tip);
+    connect(a, &QAction::triggered, model_,
+            [this, positive] { model_->keep_angle_sign(methods_->current(), positive); });
+  }
+  samples_->addSeparator();
   add(tr("&Include All"), "include_all", tr("Average every sample again"),
       &SubsetModel::include_all);
   add(tr("In&vert Inclusion"), "invert_inclusion",

@@ -71,7 +71,7 @@ void SelectionSync::update_status() {
               .arg(aa.axis.x(), 0, 'f', 4)
               .arg(aa.axis.y(), 0, 'f', 4)
               .arg(aa.axis.z(), 0, 'f', 4);
-  for (const MethodResult& m : data->results) {
+  for (const MethodResult& m : model_->results()) {  // the active subset's averages
     if (m.status == rotavg::Status::failed) continue;
     text += QString(" %1 %2°")
                 .arg(QString::fromStdString(m.id))

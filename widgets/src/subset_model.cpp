@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "rotavg/core/rotation.hpp"
 #include "rotavg/core/selection.hpp"
 
 namespace rotavg::widgets {
@@ -82,6 +83,30 @@ bool SubsetModel::exclude_outside(const std::vector<std::size_t>& keep) {
   return set_included(std::move(mask), tr("Keep %1 samples").arg(keep.size()));
 }
 
+bool SubsetModel::keep_angle_sign(const std::string& id, bool positive) {
+  if (!data_) return false;
+  const MethodResult* m = data_->result(id);
+  const std::optional<Vec3> axis = m ? result_axis(*m) : std::nullopt;
+  if (!axis) {
+    emit refused(tr("%1 has no average axis on this data set: no angle to test.")
+                     .arg(QString::fromStdString(id)));
+    return false;
+  }
+  const RotationSet& set = data_->input.set;
+  std::vector<bool> mask(set.size());
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const double angle = twist_angle(set.rotations[i], *axis);  // 0 has neither sign
+    mask[i] = positive ? angle > 0 : angle < 0;
+  }
+  const QString sign = positive ? tr("positive") : tr("negative");
+  named_mask_ = mask;
+  named_options_ = QString("--angle-about %1 --%2")
+                       .arg(QString::fromStdString(id), positive ? "positive" : "negative");
+  return set_included(
+      std::move(mask),
+      tr("Keep the %1 angles about the %2 axis").arg(sign, QString::fromStdString(id)));
+}
+
 bool SubsetModel::exclude_flagged() {
   if (!flags_) {
     emit refused(tr("Exclude Flagged Outliers: %1.").arg(flags_note_));
@@ -130,6 +155,7 @@ void SubsetModel::set_picked(std::vector<std::size_t> rows) {
 
 QString SubsetModel::command_line_options() const {
   if (all()) return {};
+  if (!named_options_.isEmpty() && included_ == named_mask_) return named_options_;
   if (flags_) {
     bool only_flags = true;
     for (std::size_t i = 0; i < included_.size() && only_flags; ++i)

@@ -43,6 +43,8 @@ class SampleModel : public QAbstractTableModel {
   // set's own results.
   void set_subset(const SubsetModel* subset);
   void set_results(std::shared_ptr<const std::vector<MethodResult>> results);
+  // The averages shown: the subset's, else the data set's own.
+  const std::vector<MethodResult>& results() const;
   std::shared_ptr<const Dataset> dataset() const { return data_; }
   // The method whose residuals fill the last column ("" for none).
   void set_residual_method(const std::string& id);
@@ -56,7 +58,6 @@ class SampleModel : public QAbstractTableModel {
   QVariant headerData(int section, Qt::Orientation o, int role = Qt::DisplayRole) const override;
 
  private:
-  const std::vector<MethodResult>& results() const;
   std::shared_ptr<const Dataset> data_;
   std::shared_ptr<const std::vector<MethodResult>> results_;  // null: data_->results
   const SubsetModel* subset_ = nullptr;

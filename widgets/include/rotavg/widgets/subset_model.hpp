@@ -50,6 +50,10 @@ class SubsetModel : public QObject {
   // Keeps only the rows in `keep` (e.g. a time range brushed in a plot).
   bool exclude_outside(const std::vector<std::size_t>& keep);
   bool exclude_flagged();
+  // The paper's step in test case 4: keeps the samples whose twist angle about
+  // the axis of method `id`'s average over the whole set has the sign asked
+  // for (`rotavg average --angle-about ID --positive|--negative`).
+  bool keep_angle_sign(const std::string& id, bool positive);
   bool exclude_picked();
   bool keep_only_picked();
   bool include_all();
@@ -72,6 +76,10 @@ class SubsetModel : public QObject {
   std::optional<OutlierFlags> flags_;
   QString flags_note_;
   std::vector<std::size_t> picked_;
+  // The command-line options of a subset made by an option of its own (the
+  // angle test) rather than by rows: shown while that subset is the active one.
+  std::vector<bool> named_mask_;
+  QString named_options_;
   QUndoStack* history_;
 };
 
