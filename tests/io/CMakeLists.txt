@@ -29,5 +29,9 @@ if(ROTAVG_TESTS)
                                                 PkgConfig::MATIO ZLIB::ZLIB)
   target_compile_definitions(rotavg_io_tests PRIVATE
                              ROTAVG_NUMPY_FILES="${CMAKE_CURRENT_SOURCE_DIR}/numpy_files")
-  gtest_discover_tests(rotavg_io_tests)
+  # Under ASan a malloc the system would refuse aborts instead: libmatio asks for
+  # what a corrupted MAT-file header says (154 GB in MatCorruption) and must see
+  # NULL, as without the sanitizer. C++ `new` still aborts on such a size.
+  gtest_discover_tests(rotavg_io_tests PROPERTIES ENVIRONMENT
+                       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1")
 endif()
