@@ -48,4 +48,18 @@ std::string format_input(const Quat& q, const std::string& format, bool degrees)
   return join({q.w(), q.x(), q.y(), q.z()});
 }
 
+void flag_dataset_outliers(Dataset& data, double level) {
+  data.flagged = true;
+  const MethodResult* robust = data.result("ri-trim");
+  if (!robust || robust->status == Status::failed) {
+    data.outliers_note = "no outlier flags: ri-trim failed";
+    return;
+  }
+  try {
+    data.outliers = flag_outliers(data.input.set, robust->rotation, level, "ri-trim");
+  } catch (const std::exception& e) {
+    data.outliers_note = std::string("no outlier flags: ") + e.what();
+  }
+}
+
 }  // namespace rotavg::widgets

@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "rotavg/widgets/loader.hpp"
+#include "rotavg/widgets/subset_model.hpp"
 
 namespace rotavg::widgets {
 
@@ -63,6 +64,7 @@ Outcome load(const std::string& path, const io::ReadOptions& options,
       permille->store(700 + int(std::lround(280 * f)));
     });
     out.scene->set_results(data->results);
+    flag_dataset_outliers(*data, SubsetModel::kOutlierLevel);  // not on the GUI thread
     permille->store(1000);
     out.data = std::move(data);
   } catch (const Cancelled&) {

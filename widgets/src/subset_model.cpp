@@ -37,17 +37,18 @@ void SubsetModel::set_dataset(std::shared_ptr<const Dataset> data) {
   included_.assign(n, true);
   count_ = n;
   if (data_) {
-    // About ri-trim's mean, computed with the data set: one pass here.
-    const MethodResult* robust = data_->result("ri-trim");
-    if (!robust || robust->status == Status::failed) {
-      flags_note_ = tr("no outlier flags: ri-trim failed");
-    } else {
-      try {
-        flags_ = flag_outliers(data_->input.set, robust->rotation, kOutlierLevel, "ri-trim");
-      } catch (const std::exception& e) {
-        flags_note_ = tr("no outlier flags: %1").arg(QString::fromStdString(e.what()));
-      }
+    // About ri-trim's mean, flagged with the data set off the GUI thread (LoadJob);
+    // a data set made elsewhere is flagged here.
+    Dataset flagged;
+    const Dataset* d = data_.get();
+    if (!d->flagged) {
+      flagged.input.set = d->input.set;
+      flagged.results = d->results;
+      flag_dataset_outliers(flagged, kOutlierLevel);
+      d = &flagged;
     }
+    flags_ = d->outliers;
+    flags_note_ = QString::fromStdString(d->outliers_note);
   }
   emit picked_changed();
   emit changed();

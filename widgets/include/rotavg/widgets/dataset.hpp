@@ -2,11 +2,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/outliers.hpp"
 
 namespace rotavg::widgets {
 
@@ -14,9 +16,17 @@ struct Dataset {
   io::ReadResult input;
   io::ReadOptions options;  // as used to read it (format resolved in input.format)
   std::vector<MethodResult> results;
+  // The outlier flags about ri-trim's mean at level 0.01 (flag_dataset_outliers,
+  // off the GUI thread); `flagged` false: not computed yet.
+  std::optional<OutlierFlags> outliers;
+  std::string outliers_note;  // why there are none
+  bool flagged = false;
 
   const MethodResult* result(const std::string& id) const { return find_result(results, id); }
 };
+
+// Fills `outliers` (or `outliers_note`) from the ri-trim result: one pass over the set.
+void flag_dataset_outliers(Dataset& data, double level);
 
 // The sample in the representation of `format` (e.g. "w, x, y, z" for
 // quat-wxyz), 6 significant digits; angles in degrees when `degrees`.
