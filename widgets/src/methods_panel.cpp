@@ -48,6 +48,26 @@ QTableWidgetItem* number_item(const QString& text) {
   it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
   return it;
 }
+
+// Columns that fit their contents re-measure every cell at each setItem: filling
+// the table so took 40 ms (0.3 s under ASan, twice per data set) on the GUI
+// thread. They are measured once, when the guard ends; guards nest.
+class FitColumnsOnce {
+ public:
+  explicit FitColumnsOnce(QHeaderView* h)
+      : h_(h), fitting_(h->sectionResizeMode(0) == QHeaderView::ResizeToContents) {
+    if (fitting_) h_->setSectionResizeMode(QHeaderView::Fixed);
+  }
+  ~FitColumnsOnce() {
+    if (fitting_) h_->setSectionResizeMode(QHeaderView::ResizeToContents);
+  }
+  FitColumnsOnce(const FitColumnsOnce&) = delete;
+  FitColumnsOnce& operator=(const FitColumnsOnce&) = delete;
+
+ private:
+  QHeaderView* h_;
+  bool fitting_;
+};
 }  // namespace
 
 int MethodsPanel::row_of(const std::string& id) {
@@ -158,6 +178,7 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void MethodsPanel::clear_results(const QString& why) {
+  const FitColumnsOnce fit(table_->horizontalHeader());
   updating_ = true;
   for (int r = 0; r < table_->rowCount(); ++r) {
     if (table_->columnSpan(r, AngleDeg) > 1) table_->setSpan(r, AngleDeg, 1, 1);
@@ -228,6 +249,7 @@ QString caveat_lines(const std::vector<MethodResult>& results) {
 }  // namespace
 
 void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
+  const FitColumnsOnce fit(table_->horizontalHeader());
   updating_ = true;
   clear_results({});
   updating_ = true;
