@@ -91,12 +91,16 @@ struct QuatCoordinates {
 class StepStretch {
  public:
   static constexpr double kLocalStep = 0.1;  // rad
+  // A shorter step crosses the cut loci of only a few samples, whose gradient
+  // jumps then swamp the secant: stretching it made ri-rv bounce near its
+  // minimum (12 passes instead of 9 at 10^6 samples, half of them outliers).
+  static constexpr double kNoisyStep = 1e-4;  // rad
 
   // The factor for the step proposed with `descent` (= -grad / scale) now.
   double factor(const Vec3& descent) const {
     // Far from a minimum the cost is not quadratic and no secant says much.
     const double length = last_step_.norm();
-    if (length == 0.0 || length > kLocalStep) return 1.0;
+    if (length < kNoisyStep || length > kLocalStep) return 1.0;
     const double model = last_step_.dot(last_descent_) * last_factor_;  // s.H s, H s = f g
     const double seen = last_step_.dot(last_descent_ - descent);
     if (!(model > 0) || !(seen > 0)) return 1.0;
