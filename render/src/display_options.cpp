@@ -144,6 +144,8 @@ std::vector<DisplayOption> make_table() {
            "the legend and colour bar"),
       flag("note", &SceneOptions::show_note, "--no-note", "note",
            "the note on rotation vectors at the top"),
+      flag("outliers", &SceneOptions::show_outliers, "--no-outliers", "outliers",
+           "a cross over each sample flagged as an outlier (--outlier-level)"),
       flag("results_text", &SceneOptions::show_results_text, "--results", "results text",
            "each method's angle and axis in the figure"),
       number("axis_length", &SceneOptions::axis_length, "--axis-length", "Axis lines",

@@ -128,7 +128,7 @@ std::vector<vtkProp*> Legend::props() const {
   return out;
 }
 
-void Legend::layout(vtkRenderer*, const FrameMetrics& metrics) {
+void Legend::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
   const int font_px = metrics.font_px(0.02);
   const double w = metrics.width, h = metrics.height;
   double longest = 1;  // in characters, a note's counting the swatch's room too
@@ -145,9 +145,18 @@ void Legend::layout(vtkRenderer*, const FrameMetrics& metrics) {
   // for the colour bar under the box).
   const int font = std::max(6, std::min({font_px, int(std::floor(0.3 * w / box_ems)),
                                          int(std::floor(0.55 * h / box_h_ems))}));
-  const double box_w = box_ems * font;
   // A method's line is taller than a note's: its swatch needs air.
   const double line = 1.9 * font, note_line = 1.35 * font, pad = pad_em * font;
+  // The estimate errs for lines of wide letters: the box is at least as wide
+  // as the text measured, so no line runs out of it (or off the figure).
+  double box_w = box_ems * font;
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    texts_[i]->GetTextProperty()->SetFontSize(font);
+    double b[4];
+    texts_[i]->GetBoundingBox(renderer, b);
+    const double indent = entries_[i].swatch ? (swatch_em + gap_em) * font : 0.0;
+    box_w = std::max(box_w, 2 * pad + indent + (b[1] - b[0]));
+  }
   const double x0 = 0.99 * w - box_w, top = 0.92 * h;
   double box_h = 2 * pad;
   for (const auto& e : entries_) box_h += e.swatch ? line : note_line;

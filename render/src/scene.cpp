@@ -23,6 +23,7 @@
 #include "box_axes.hpp"
 #include "confidence_part.hpp"
 #include "figure_keys.hpp"
+#include "outlier_crosses.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/text.hpp"
 #include "scene_actors.hpp"
@@ -50,6 +51,9 @@ std::string significant(double v, int digits) {
   return buf;
 }
 
+// At most this many samples flagged as outliers are crossed (every k-th of more).
+constexpr std::size_t kMostCrosses = 5000;
+
 // No '|' here: VTK takes it for math text and GL2PS would get paths.
 constexpr const char* kNote =
     "Points: rotation vectors \u03c6 = \u03b8\u00b7axis, \u03b8 \u2264 \u03c0. Near \u03b8 = "
@@ -73,7 +77,9 @@ struct Scene::Impl {
       std::make_shared<std::vector<MethodResult>>();
   std::shared_ptr<const std::vector<Vec3>> phi = std::make_shared<std::vector<Vec3>>();
   double radius = 0.0;
-  std::vector<bool> included;  // empty: every sample is averaged (set_included)
+  std::vector<bool> included;         // empty: every sample is averaged (set_included)
+  std::vector<std::size_t> outliers;  // flagged samples (set_outliers)
+  std::string outliers_test;          // how they were flagged, for the legend
   // One vertex per rotation vector, built with the data (off the GUI thread
   // when the GUI loads); every rebuild shares it.
   vtkSmartPointer<vtkPolyData> cloud_geometry = detail::make_cloud_geometry({});
@@ -122,6 +128,16 @@ struct Scene::Impl {
   Impl& operator=(const Impl&) = delete;
 
   const MethodResult* result(std::string_view id) const { return find_result(*results, id); }
+
+  // The flagged samples crossed: all, or every k-th of thousands (they would
+  // be a smear, rebuilt at each camera move); none while show_outliers is off.
+  std::size_t crossing_step() const { return (outliers.size() + kMostCrosses - 1) / kMostCrosses; }
+  std::vector<std::size_t> crossed_samples() const {
+    if (!options.show_outliers || outliers.empty()) return {};
+    std::vector<std::size_t> shown;
+    for (std::size_t j = 0; j < outliers.size(); j += crossing_step()) shown.push_back(outliers[j]);
+    return shown;
+  }
 
   // Half-length of the method axis lines.
   double line_half_length() const {
@@ -364,6 +380,16 @@ void Scene::Impl::rebuild() {
                            {},
                            false});
   }
+  if (std::vector<std::size_t> shown = crossed_samples(); !shown.empty()) {
+    const std::size_t step = crossing_step();
+    add(std::make_unique<detail::OutlierCrosses>(phi, std::move(shown), options.point_size));
+    const std::string count = std::to_string(outliers.size());
+    // Short beside the swatch (the legend fits its widest entry); the test in a note.
+    rows.legend.push_back({count + (outliers.size() == 1 ? " outlier" : " outliers") + ", crossed" +
+                               (step > 1 ? " (every " + ordinal(step) + ")" : std::string()),
+                           detail::outlier_color()});
+    rows.legend.push_back({"Outliers: " + outliers_test, {}, false});
+  }
   std::vector<detail::RegionToDraw> regions;
   for (const detail::Average& a : rows.drawn)
     if (const MethodResult* m = result(a.id); m && m->confidence)
@@ -510,6 +536,7 @@ void Scene::set_data(const RotationSet& set, const std::vector<MethodResult>& re
   impl_->phi = std::move(phi);
   impl_->radius = r;
   impl_->included.clear();
+  impl_->outliers.clear();
   impl_->dirty = true;
 }
 
@@ -527,6 +554,22 @@ void Scene::set_included(std::vector<bool> included) {
 }
 
 const std::vector<bool>& Scene::included() const { return impl_->included; }
+
+void Scene::set_outliers(const OutlierFlags& flags) {
+  if (flags.flagged.size() != impl_->set->size())
+    throw std::invalid_argument("Scene::set_outliers: " + std::to_string(flags.flagged.size()) +
+                                " flags for " + std::to_string(impl_->set->size()) + " samples");
+  impl_->outliers.clear();
+  for (std::size_t i = 0; i < flags.flagged.size(); ++i)
+    if (flags.flagged[i]) impl_->outliers.push_back(i);
+  char test[160];
+  std::snprintf(test, sizeof test, "residual to %s > %.3g \xCF\x83, level %g", flags.method.c_str(),
+                flags.threshold, flags.level);
+  impl_->outliers_test = test;
+  impl_->dirty = true;
+}
+
+std::size_t Scene::outliers_crossed() const { return impl_->crossed_samples().size(); }
 
 void Scene::set_options(const SceneOptions& options) {
   if (!(options.point_size > 0 && options.point_size <= max_point_size))
@@ -616,6 +659,8 @@ std::unique_ptr<Scene> Scene::clone() const {
   copy->impl_->cloud_geometry = impl_->cloud_geometry;
   copy->impl_->radius = impl_->radius;
   copy->impl_->included = impl_->included;
+  copy->impl_->outliers = impl_->outliers;
+  copy->impl_->outliers_test = impl_->outliers_test;
   copy->impl_->options = impl_->options;
   copy->impl_->pending_view = impl_->pending_view;
   copy->impl_->renderer->GetActiveCamera()->DeepCopy(impl_->renderer->GetActiveCamera());

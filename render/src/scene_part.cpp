@@ -1,11 +1,14 @@
 #include "scene_part.hpp"
 
+#include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "rotavg/core/angles.hpp"
 
 namespace rotavg::render::detail {
 
@@ -14,6 +17,17 @@ ScreenBox text_box(vtkTextActor* t, vtkRenderer* renderer) {
   t->GetBoundingBox(renderer, b);
   const int* at = t->GetPositionCoordinate()->GetComputedDisplayValue(renderer);
   return {at[0] + b[0], at[1] + b[2], at[0] + b[1], at[1] + b[3]};
+}
+
+double world_per_pixel(vtkRenderer* renderer, const FrameMetrics& metrics, const Vec3& at) {
+  vtkCamera* cam = renderer->GetActiveCamera();
+  const double height = std::max(1, metrics.height);
+  if (cam->GetParallelProjection()) return 2 * cam->GetParallelScale() / height;
+  Vec3 position, focal;
+  cam->GetPosition(position.data());
+  cam->GetFocalPoint(focal.data());
+  const double depth = std::max(0.0, (at - position).dot((focal - position).normalized()));
+  return 2 * depth * std::tan(0.5 * cam->GetViewAngle() * kPi / 180) / height;
 }
 
 int FrameMetrics::font_px(double fraction) const {

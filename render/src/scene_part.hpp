@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "rotavg/core/rotation.hpp"
 #include "vector_overlay.hpp"
 
 class vtkProp;
@@ -38,6 +39,10 @@ struct ScreenBox {
     return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
   }
 };
+
+// World length of one pixel at `at` in the renderer's current view: fixed in
+// a parallel projection, growing with depth in a perspective one.
+double world_per_pixel(vtkRenderer* renderer, const FrameMetrics& metrics, const Vec3& at);
 
 // Where text actor `t` covers the screen (its bounding box is relative to its position).
 ScreenBox text_box(vtkTextActor* t, vtkRenderer* renderer);

@@ -208,10 +208,19 @@ std::vector<vtkProp*> Averages::props() const {
   return out;
 }
 
-void Averages::layout(vtkRenderer*, const FrameMetrics& metrics) {
+void Averages::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
   line_px_ = metrics.line_px;
-  for (const auto& d : drawn_)
+  // Zoomed in on the averages (their confidence regions), a marker of the
+  // figure's size would cover the regions: it stays at most kMostMarkerPx.
+  const double most_px = kMostMarkerPx * metrics.point_scale;
+  for (auto& d : drawn_) {
     if (d.line) d.line->GetProperty()->SetLineWidth(line_px_);
+    if (!d.marker) continue;
+    const double px = marker_size_ / world_per_pixel(renderer, metrics, d.position);
+    d.scale = px > most_px ? most_px / px : 1.0;
+    d.marker->SetOrigin(d.position.data());
+    d.marker->SetScale(d.scale);
+  }
 }
 
 void Averages::set_raster_visible(bool on) {
@@ -221,7 +230,7 @@ void Averages::set_raster_visible(bool on) {
 void Averages::add_vector_geometry(VectorGeometry& out) const {
   for (const auto& d : drawn_) {
     const Rgb color = method_color(d.id);
-    if (d.marker) out.dots.push_back({d.position, color, 0.0, 0.5 * marker_size_, true});
+    if (d.marker) out.dots.push_back({d.position, color, 0.0, 0.5 * d.scale * marker_size_, true});
     if (!d.line) continue;
     // Short pieces sort well against the points: a whole line in 24.
     constexpr int kSplit = 12;

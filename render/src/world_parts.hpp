@@ -137,7 +137,9 @@ class Averages : public ScenePart {
     Vec3 axis;                                      // unit
     std::vector<std::pair<double, double>> pieces;  // of the line (line_pieces)
     vtkSmartPointer<vtkActor> marker, line;  // no line for the identity, no marker for an axis
+    double scale = 1;                        // of the marker in this frame (layout)
   };
+  static constexpr double kMostMarkerPx = 20;  // about twice a full view's marker
   std::vector<Drawn> drawn_;
   double half_length_, marker_size_;
   double line_px_ = 2;

@@ -16,6 +16,7 @@
 #include <random>
 
 #include "box_axes.hpp"
+#include "pixels_of.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/render/snapshot.hpp"
 #include "scene_actors.hpp"
@@ -24,15 +25,7 @@
 namespace rotavg::render {
 namespace {
 
-// Pixels of `im` within 40 (sum over channels) of colour c.
-std::size_t pixels_of(const Image& im, Rgb c) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i + 2 < im.rgb.size(); i += 3)
-    n += std::abs(im.rgb[i] - 255 * c.r) + std::abs(im.rgb[i + 1] - 255 * c.g) +
-             std::abs(im.rgb[i + 2] - 255 * c.b) <
-         40;
-  return n;
-}
+using testing::pixels_of;
 
 MethodResult result(const std::string& id, const Quat& q) {
   MethodResult r;

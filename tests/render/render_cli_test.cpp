@@ -154,6 +154,36 @@ TEST_F(RenderCli, MaxPointsThinsTheCloudButNotTheAverages) {
   }
 }
 
+// The samples flagged as outliers of the whole set are crossed (as in the
+// window), at --outlier-level; --no-outliers leaves the crosses out.
+TEST_F(RenderCli, FlaggedOutliersAreCrossedUnlessAskedNotTo) {
+  const std::string pendulum = dir_ + "/pendulum.csv";
+  ASSERT_EQ(run("generate pendulum -o " + pendulum).code, 0);
+  const std::string common = " --size 640x480 --methods ri-rv";
+  const std::string crimson = "rgb(204,0,51)";  // the crosses' strokes and their swatch
+  ASSERT_EQ(run("render " + pendulum + " -o " + dir_ + "/crossed.svg" + common).code, 0);
+  const std::string crossed = slurp(dir_ + "/crossed.svg");
+  EXPECT_NE(crossed.find(">5 outliers, crossed</text>"), std::string::npos);
+  EXPECT_EQ(count(crossed, crimson), 2 * 5 + 1u);
+  ASSERT_EQ(
+      run("render " + pendulum + " -o " + dir_ + "/plain.svg" + common + " --no-outliers").code, 0);
+  const std::string plain = slurp(dir_ + "/plain.svg");
+  EXPECT_EQ(count(plain, crimson), 0u);
+  EXPECT_EQ(plain.find("outliers, crossed"), std::string::npos);
+  // A looser level flags more.
+  ASSERT_EQ(
+      run("render " + pendulum + " -o " + dir_ + "/loose.svg" + common + " --outlier-level 0.2")
+          .code,
+      0);
+  EXPECT_GT(count(slurp(dir_ + "/loose.svg"), crimson), 2 * 5 + 1u);
+  const Outcome bad =
+      run("render " + pendulum + " -o " + dir_ + "/bad.svg" + common + " --outlier-level 2");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--outlier-level: must be between 0 and 1"), std::string::npos)
+      << bad.output;
+  EXPECT_FALSE(fs::exists(dir_ + "/bad.svg"));
+}
+
 // --ball auto (the default) draws the pi ball for a cloud reaching pi/2 and
 // frames a smaller cloud without it: the same pixels as --ball show / hide.
 TEST_F(RenderCli, BallAutoFollowsTheCloudRadius) {

@@ -1,5 +1,6 @@
 // The snapshot scenes: the paper's Figs. 1 and 4, test case 2 by residual, with
-// its outliers left out (dimmed), a single rotation, no methods, and the six axis views of one set.
+// its outliers left out (dimmed, crossed), confidence regions of case 2 and of
+// the pendulum, a single rotation, no methods, and the six axis views of one set.
 #include "snapshot_cases.hpp"
 
 #include <cmath>
@@ -36,7 +37,7 @@ SceneOptions with(std::vector<std::string> methods, std::string title, double po
 RotationSet case2() { return generate_case2(100, 0.2, case2_default_mean(), 7); }
 
 // Test case 2 with eight far samples planted, the outlier flags' samples left
-// out: averaged without them, drawn dimmed.
+// out: averaged without them, drawn dimmed and crossed.
 void case2_excluded(Scene& scene) {
   RotationSet set = case2();
   for (int k = 0; k < 8; ++k)
@@ -51,6 +52,7 @@ void case2_excluded(Scene& scene) {
   std::vector<bool> included(set.size(), false);
   for (std::size_t i : kept.index) included[i] = true;
   scene.set_included(included);
+  scene.set_outliers(flags);
   scene.set_options(with(ids, "Test case 2 with planted outliers, flagged ones left out", 6));
 }
 
@@ -93,6 +95,21 @@ const std::vector<SnapshotCase>& snapshot_cases() {
                    s.set_camera(Vec3(0.75, 0.55, 0.75), Vec3(0.37, 0.37, 0.37), Vec3(0, 0, 1));
                  }});
     c.push_back({"case2-excluded", case2_excluded});
+    c.push_back({"pendulum-confidence", [](Scene& s) {
+                   const RotationSet set = generate_pendulum();
+                   const std::vector<std::string> ids = {"eu-svd", "ri-rv", "ri-l1", "rva"};
+                   std::vector<MethodResult> results = average_all(ids, set);
+                   add_confidence(results, set, ConfidenceOptions{});
+                   s.set_data(set, results);
+                   s.set_outliers(flag_outliers(set, 0.01));
+                   auto o = with(ids, "Pendulum (test case 4), 95% confidence regions", 3);
+                   o.show_ball = false;
+                   s.set_options(o);
+                   // From the side of the axis, close: the regions are needles
+                   // along it, 1 deg long (the angle) and 0.02 deg across.
+                   const Vec3 at = rotvec_from_quat(results[1].rotation);
+                   s.set_camera(at + Vec3(0.04, 0, 0), at, Vec3(0, 0, 1));
+                 }});
     c.push_back({"no-methods", [](Scene& s) {
                    show(s, case2(), with({}, "Test case 2, no methods selected", 6));
                  }});

@@ -25,8 +25,8 @@
 namespace rotavg {
 namespace {
 
-const std::vector<std::string> kMethods = {"eu-svd", "eu-pd", "ri-m", "ri-rv",
-                                           "qaa",    "rva",   "ri-l1"};
+const std::vector<std::string> kMethods = {"eu-svd", "eu-pd", "ri-m",  "ri-rv",
+                                           "qaa",    "rva",   "ri-l1", "ri-trim"};
 
 struct Cell {
   std::string noise;  // iso, aniso, heavy

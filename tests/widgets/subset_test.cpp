@@ -2,7 +2,8 @@
 // a set with planted outliers gives the core's averages of the subset in the
 // methods table, the excluded rows greyed and marked, the points dimmed in
 // the view, the equivalent command line the same numbers; Edit > Undo brings
-// the old numbers back; Include All; an empty subset is refused.
+// the old numbers back; Include All; an empty subset is refused; flagged
+// samples are crossed in the view.
 #include <gtest/gtest.h>
 
 #include <QAction>
@@ -352,4 +353,22 @@ TEST(Subset, KeepPositiveAnglesIsThePapersStep) {
   trigger(*w, "keep_negative_angle");
   ASSERT_TRUE(settled(*w));
   EXPECT_TRUE(data->command().endsWith("--angle-about ri-rv --negative"));
+}
+
+// Flagged samples are crossed in the view (a shape, not only the table's
+// colour), and Display > outliers hides the crosses.
+TEST(Subset, FlaggedOutliersAreCrossedInTheViewUntilTheDisplayHidesThem) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, planted_file()));
+  auto* view = test::view(*w);
+  EXPECT_EQ(view->scene().outliers_crossed(), 4u);
+  ASSERT_TRUE(test::frame_after(*w, [&] { view->request_render(); }));
+  const render::Rgb crimson{0.80, 0.0, 0.20};  // the crosses' and their legend swatch's
+  EXPECT_GT(test::count_color(view->grabFramebuffer(), crimson, 40), 20);
+  auto* box = test::display_panel(*w)->findChild<QCheckBox*>("outliers");
+  ASSERT_TRUE(box);
+  EXPECT_TRUE(box->isChecked());
+  ASSERT_TRUE(test::frame_after(*w, [&] { box->setChecked(false); }));
+  EXPECT_EQ(view->scene().outliers_crossed(), 0u);
+  EXPECT_EQ(test::count_color(view->grabFramebuffer(), crimson, 40), 0);
 }

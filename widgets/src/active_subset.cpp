@@ -123,6 +123,8 @@ void ActiveSubset::set_dataset(std::shared_ptr<const Dataset> data) {
   results_ = std::make_shared<const std::vector<MethodResult>>(data->results);
   shown_included_.assign(data->input.set.size(), true);
   model_->set_dataset(std::move(data));  // changed(): recompute
+  // Crossed in the view as in the table's outlier column (Display: outliers).
+  if (const OutlierFlags* flags = model_->flags()) view_->scene().set_outliers(*flags);
 }
 
 bool ActiveSubset::busy() const { return job_->busy(); }

@@ -21,6 +21,7 @@
 #include "cli/selection_options.hpp"
 #include "rotavg/core/confidence.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/outliers.hpp"
 #include "rotavg/render/display_options.hpp"
 #include "rotavg/render/osmesa.hpp"
 #include "rotavg/render/scene.hpp"
@@ -86,6 +87,23 @@ std::vector<const render::DisplayOption*> apply_display_args(const RenderOptions
       automatic.push_back(&d);
   }
   return automatic;
+}
+
+// The crosses over the samples flagged as outliers of the whole set, about
+// ri-trim's mean (the one of `whole` when it holds it), as the GUI draws them.
+// Without flags (ri-trim failed) the figure has none, and stderr says why.
+void cross_outliers(render::Scene& scene, const RotationSet& set,
+                    const std::vector<MethodResult>* whole, const RenderOptions& opt) {
+  check_outlier_level(opt.selection);
+  const MethodResult* robust = whole ? find_result(*whole, "ri-trim") : nullptr;
+  try {
+    scene.set_outliers(
+        robust && robust->status != Status::failed
+            ? flag_outliers(set, robust->rotation, opt.selection.outlier_level, "ri-trim")
+            : flag_outliers(set, opt.selection.outlier_level));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotavg render: no outlier crosses: %s\n", e.what());
+  }
 }
 
 void run(const RenderOptions& opt, bool title_given, bool camera_given, bool lens_given) {
@@ -163,6 +181,8 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
       ids.empty() ? std::vector<MethodResult>{} : average_all(ids, set);
   if (confidence) add_confidence(results, set, *confidence);
   scene.set_data(data.set, results);
+  if (scene_options.show_outliers)
+    cross_outliers(scene, data.set, chosen ? nullptr : &results, opt);
   if (chosen) {
     std::vector<bool> included(n, false);
     for (const std::size_t i : chosen->index) included[i] = true;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/outliers.hpp"
 #include "rotavg/core/rotation_set.hpp"
 
 class vtkRenderWindow;
@@ -40,7 +41,8 @@ struct SceneOptions {
   bool show_ball = true, show_axes = true, show_grid = true, show_legend = true;
   bool show_note = true;  // what the points are, at the top left
   bool show_results_text = false;
-  double axis_length = 1.3;  // method axis lines, as a multiple of the cloud radius
+  bool show_outliers = true;  // a cross over each flagged sample (Scene::set_outliers)
+  double axis_length = 1.3;   // method axis lines, as a multiple of the cloud radius
   // > 0: a larger cloud is drawn as every k-th sample, at most this many (a vector
   // figure of 10^6 dots runs to hundreds of MB); the averages stay those of all
   // samples, and the legend says so.
@@ -89,6 +91,12 @@ class Scene {
   // std::invalid_argument for a mask of another size; set_data clears it.
   void set_included(std::vector<bool> included);
   const std::vector<bool>& included() const;
+  // The samples flagged as outliers (of the whole data set), crossed while
+  // SceneOptions::show_outliers holds; the legend says how many and by which
+  // test. Throws std::invalid_argument for flags of another size; set_data
+  // clears them.
+  void set_outliers(const OutlierFlags& flags);
+  std::size_t outliers_crossed() const;  // with the current options
   // Throws std::invalid_argument for a non-positive point size or axis length;
   // a residual colouring whose method has no result (or failed) is drawn as
   // ColorBy::none.
