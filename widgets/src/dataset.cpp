@@ -48,18 +48,25 @@ std::string format_input(const Quat& q, const std::string& format, bool degrees)
   return join({q.w(), q.x(), q.y(), q.z()});
 }
 
-void flag_dataset_outliers(Dataset& data, double level) {
-  data.flagged = true;
-  const MethodResult* robust = data.result("ri-trim");
+std::optional<OutlierFlags> outlier_flags_of(const RotationSet& set,
+                                             const std::vector<MethodResult>& results, double level,
+                                             std::string& note) {
+  const MethodResult* robust = find_result(results, "ri-trim");
   if (!robust || robust->status == Status::failed) {
-    data.outliers_note = "no outlier flags: ri-trim failed";
-    return;
+    note = "no outlier flags: ri-trim failed";
+    return std::nullopt;
   }
   try {
-    data.outliers = flag_outliers(data.input.set, robust->rotation, level, "ri-trim");
+    return flag_outliers(set, robust->rotation, level, "ri-trim");
   } catch (const std::exception& e) {
-    data.outliers_note = std::string("no outlier flags: ") + e.what();
+    note = std::string("no outlier flags: ") + e.what();
+    return std::nullopt;
   }
+}
+
+void flag_dataset_outliers(Dataset& data, double level) {
+  data.flagged = true;
+  data.outliers = outlier_flags_of(data.input.set, data.results, level, data.outliers_note);
 }
 
 }  // namespace rotavg::widgets

@@ -39,16 +39,11 @@ void SubsetModel::set_dataset(std::shared_ptr<const Dataset> data) {
   if (data_) {
     // About ri-trim's mean, flagged with the data set off the GUI thread (LoadJob);
     // a data set made elsewhere is flagged here.
-    Dataset flagged;
-    const Dataset* d = data_.get();
-    if (!d->flagged) {
-      flagged.input.set = d->input.set;
-      flagged.results = d->results;
-      flag_dataset_outliers(flagged, kOutlierLevel);
-      d = &flagged;
-    }
-    flags_ = d->outliers;
-    flags_note_ = QString::fromStdString(d->outliers_note);
+    std::string note = data_->outliers_note;
+    flags_ = data_->flagged
+                 ? data_->outliers
+                 : outlier_flags_of(data_->input.set, data_->results, kOutlierLevel, note);
+    flags_note_ = QString::fromStdString(note);
   }
   emit picked_changed();
   emit changed();

@@ -25,7 +25,12 @@ struct Dataset {
   const MethodResult* result(const std::string& id) const { return find_result(results, id); }
 };
 
-// Fills `outliers` (or `outliers_note`) from the ri-trim result: one pass over the set.
+// The flags of `set` about the ri-trim result in `results` (one pass over the
+// set), or nullopt and why there are none in `note`.
+std::optional<OutlierFlags> outlier_flags_of(const RotationSet& set,
+                                             const std::vector<MethodResult>& results, double level,
+                                             std::string& note);
+// Fills `outliers` (or `outliers_note`) so.
 void flag_dataset_outliers(Dataset& data, double level);
 
 // The sample in the representation of `format` (e.g. "w, x, y, z" for
