@@ -28,6 +28,10 @@ export QT_XCB_GL_INTEGRATION=xcb_glx
 # Test case 2's 95% confidence regions, seen close to the averages.
 "$build/app/rotavg" render "$data/case2.csv" -o "$out/figure-case2-confidence.png" --size 1200x900 \
   --confidence 0.95 --methods eu-svd,ri-rv,ri-l1,rva --camera 0.75,0.55,0.75,0.37,0.37,0.37,0,0,1
+# The pendulum's regions from the side of its axis: needles along it.
+"$build/app/rotavg" render "$data/pendulum.csv" -o "$out/figure-pendulum-confidence.png" --size 1200x900 \
+  --confidence 0.95 --methods eu-svd,ri-rv,ri-l1,rva --ball hide \
+  --camera 0.0593,-0.312,-0.0306,0.0193,-0.312,-0.0306,0,0,1
 # The paper's Fig. 3 (right): the pendulum angle about the ri-rv axis, whole capture.
 "$build/app/rotavg" plot "$data/pendulum-markers.c3d" -o "$out/plot-pendulum.png" --size 1200x750 \
   --angle-about 0,-1,0 --positive
@@ -44,4 +48,4 @@ if [ -x "$tests" ]; then
   ROTAVG_SCREENSHOT_DIR=$out run "$tests" \
     --gtest_filter='Window.MalformedFile*:Window.MillionRows*' >/dev/null
 fi
-echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence}.png, $out/plot-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,pendulum-2560x1440,error,loading}.png"
+echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence,pendulum-confidence}.png, $out/plot-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,pendulum-2560x1440,error,loading}.png"
