@@ -27,14 +27,12 @@ std::string number(double x) {
 std::optional<OutlierFlags> outlier_flags(const RotationSet& set,
                                           const std::vector<MethodResult>& results, double level,
                                           const SolverOptions& solver, std::string& why) {
-  const MethodResult* robust = find_result(results, "ri-trim");
-  const MethodResult computed = robust ? MethodResult{} : average("ri-trim", set, solver);
-  if (!robust) robust = &computed;
-  if (robust->status == Status::failed) {
-    why = "ri-trim failed: " + robust->message;
+  try {
+    return flag_outliers(set, level, solver, results);
+  } catch (const std::runtime_error& e) {  // ri-trim failed
+    why = e.what();
     return std::nullopt;
   }
-  return flag_outliers(set, robust->rotation, level, "ri-trim");
 }
 
 std::string samples_csv(const RotationSet& set, const std::vector<MethodResult>& results,

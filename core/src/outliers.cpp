@@ -42,12 +42,15 @@ OutlierFlags flag_outliers(const RotationSet& set, const Quat& center, double le
   return out;
 }
 
-OutlierFlags flag_outliers(const RotationSet& set, double level, const SolverOptions& options) {
+OutlierFlags flag_outliers(const RotationSet& set, double level, const SolverOptions& options,
+                           const std::vector<MethodResult>& results) {
   if (!(level > 0 && level < 1))
     throw std::invalid_argument("the outlier level must be between 0 and 1 (exclusive)");
-  const MethodResult robust = average("ri-trim", set, options);
+  const MethodResult* given = find_result(results, "ri-trim");
+  const MethodResult computed = given ? MethodResult{} : average("ri-trim", set, options);
+  const MethodResult& robust = given ? *given : computed;
   if (robust.status == Status::failed)
-    throw std::runtime_error("ri-trim failed, so no outlier flags: " + robust.message);
+    throw std::runtime_error("ri-trim failed: " + robust.message);
   return flag_outliers(set, robust.rotation, level, "ri-trim");
 }
 

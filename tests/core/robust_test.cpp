@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "methods/robust_scale.hpp"
 #include "rotavg/core/angles.hpp"
@@ -221,6 +222,30 @@ TEST(OutlierFlags, ScoreIsTheResidualOverTheScale) {
   }
   EXPECT_EQ(count, f.count);
   for (int i = 60; i < 66; ++i) EXPECT_TRUE(f.flagged[i]) << i;
+}
+
+// The ri-trim result a caller already holds is used, not computed again: the
+// same flags; a failed one is an error that says so.
+TEST(OutlierFlags, UseTheRiTrimResultGiven) {
+  test::NoiseSource src(16);
+  const RotationSet set = planted(src, src.rotation(), 50, 5, 40);
+  const OutlierFlags computed = flag_outliers(set, 0.01);
+  const std::vector<MethodResult> results = average_all({"ri-rv", "ri-trim"}, set);
+  const OutlierFlags given = flag_outliers(set, 0.01, {}, results);
+  EXPECT_EQ(given.flagged, computed.flagged);
+  EXPECT_EQ(given.score, computed.score);
+  // A different "ri-trim" result moves the centre: it is the one used.
+  std::vector<MethodResult> moved = results;
+  moved[1].rotation = results[0].rotation * quat_from_rotvec(Vec3(0.3, 0, 0));
+  EXPECT_NE(flag_outliers(set, 0.01, {}, moved).score, computed.score);
+  moved[1].status = Status::failed;
+  moved[1].message = "cancelled";
+  try {
+    flag_outliers(set, 0.01, {}, moved);
+    ADD_FAILURE() << "a failed ri-trim gave flags";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "ri-trim failed: cancelled");
+  }
 }
 
 TEST(OutlierFlags, BadLevelsAreErrors) {

@@ -51,13 +51,8 @@ std::string format_input(const Quat& q, const std::string& format, bool degrees)
 std::optional<OutlierFlags> outlier_flags_of(const RotationSet& set,
                                              const std::vector<MethodResult>& results, double level,
                                              std::string& note) {
-  const MethodResult* robust = find_result(results, "ri-trim");
-  if (!robust || robust->status == Status::failed) {
-    note = "no outlier flags: ri-trim failed";
-    return std::nullopt;
-  }
   try {
-    return flag_outliers(set, robust->rotation, level, "ri-trim");
+    return flag_outliers(set, level, {}, results);
   } catch (const std::exception& e) {
     note = std::string("no outlier flags: ") + e.what();
     return std::nullopt;

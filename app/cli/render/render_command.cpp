@@ -95,12 +95,9 @@ std::vector<const render::DisplayOption*> apply_display_args(const RenderOptions
 void cross_outliers(render::Scene& scene, const RotationSet& set,
                     const std::vector<MethodResult>* whole, const RenderOptions& opt) {
   check_outlier_level(opt.selection);
-  const MethodResult* robust = whole ? find_result(*whole, "ri-trim") : nullptr;
   try {
-    scene.set_outliers(
-        robust && robust->status != Status::failed
-            ? flag_outliers(set, robust->rotation, opt.selection.outlier_level, "ri-trim")
-            : flag_outliers(set, opt.selection.outlier_level));
+    scene.set_outliers(flag_outliers(set, opt.selection.outlier_level, {},
+                                     whole ? *whole : std::vector<MethodResult>{}));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rotavg render: no outlier crosses: %s\n", e.what());
   }

@@ -31,7 +31,9 @@ struct OutlierFlags {
 // or bad weights.
 OutlierFlags flag_outliers(const RotationSet& set, const Quat& center, double level,
                            std::string method = "ri-trim");
-// The same about ri-trim's mean, computed here; throws std::runtime_error when it fails.
-OutlierFlags flag_outliers(const RotationSet& set, double level, const SolverOptions& options = {});
+// The same about ri-trim's mean: the result in `results` when it holds one,
+// else computed here. Throws std::runtime_error "ri-trim failed: WHY" when it fails.
+OutlierFlags flag_outliers(const RotationSet& set, double level, const SolverOptions& options = {},
+                           const std::vector<MethodResult>& results = {});
 
 }  // namespace rotavg

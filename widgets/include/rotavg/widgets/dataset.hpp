@@ -26,7 +26,7 @@ struct Dataset {
 };
 
 // The flags of `set` about the ri-trim result in `results` (one pass over the
-// set), or nullopt and why there are none in `note`.
+// set; ri-trim is computed when not there), or nullopt and why in `note`.
 std::optional<OutlierFlags> outlier_flags_of(const RotationSet& set,
                                              const std::vector<MethodResult>& results, double level,
                                              std::string& note);
