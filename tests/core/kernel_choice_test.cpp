@@ -11,7 +11,9 @@
 #include <random>
 #include <vector>
 
+#include "methods/log_stats.hpp"
 #include "methods/moments.hpp"
+#include "methods/rotvec_stats.hpp"
 #include "methods/rotvec_sum.hpp"
 #include "rotavg/core/methods.hpp"
 #include "test_sets.hpp"
@@ -64,8 +66,28 @@ std::vector<double> kernel_outputs(const RotationSet& set) {
   const detail::RotvecSum r = detail::weighted_rotvec_sum(
       set.rotations.data(), set.weighted() ? set.weights.data() : nullptr, 0, set.size());
   const detail::QuatMoments m = detail::quaternion_moments(set);
-  return {r.sum.x(), r.sum.y(), r.sum.z(), r.near_pi, m.ww, m.wx, m.wy,    m.wz,
-          m.xx,      m.xy,      m.xz,      m.yy,      m.yz, m.zz, m.sum_w, m.sum_w2};
+  std::vector<double> out = {r.sum.x(), r.sum.y(), r.sum.z(), r.near_pi, m.ww, m.wx,
+                             m.wy,      m.wz,      m.xx,      m.xy,      m.xz, m.yy,
+                             m.yz,      m.zz,      m.sum_w,   m.sum_w2};
+  // ri-rv's and ri-m's sums at the first sample (some samples near it) and at a point
+  // antipodal to it (the first on the cut locus).
+  const Vec3 first = rotvec_from_quat(set.rotations[0]);
+  const Vec3 antipode = rotvec_from_quat(set.rotations[0] * quat_from_rotvec(kPi * Vec3::UnitY()));
+  for (const Vec3& phi : {first, antipode, Vec3(first + Vec3(0.01, -0.02, 0.03))}) {
+    const detail::RvStats s =
+        detail::rotvec_stats(set.rotations.data(), set.weighted() ? set.weights.data() : nullptr, 0,
+                             set.size(), quat_from_rotvec(phi), estimate_terms(phi));
+    out.insert(out.end(), {s.eq18.x(), s.eq18.y(), s.eq18.z(), s.cut_sum.x(), s.cut_sum.y(),
+                           s.cut_sum.z(), s.cost, s.max_angle, static_cast<double>(s.at_pi)});
+    out.insert(out.end(), s.hessian.data(), s.hessian.data() + 9);
+    const detail::LogStats l =
+        detail::log_stats(set.rotations.data(), set.weighted() ? set.weights.data() : nullptr, 0,
+                          set.size(), quat_from_rotvec(phi));
+    out.insert(out.end(), {l.log_sum.x(), l.log_sum.y(), l.log_sum.z(), l.cost, l.max_angle,
+                           static_cast<double>(l.at_pi), static_cast<double>(l.at_pi_index)});
+    out.insert(out.end(), l.hessian.data(), l.hessian.data() + 9);
+  }
+  return out;
 }
 
 std::vector<double> method_outputs(const RotationSet& set) {

@@ -174,8 +174,9 @@ RawResult minimize_globally(const RotationSet& set, const SolverOptions& options
     out.warnings.push_back(caveat.str());
   }
   // `iterations` counts every start's iterations: say so where a message
-  // quotes the count of one of them.
-  if (search.tried > 1 && search.iterations != best.iterations && best.status != Status::ok) {
+  // quotes the count of one of them. A cancel is only that.
+  if (!search.cancelled && search.tried > 1 && search.iterations != best.iterations &&
+      best.status != Status::ok) {
     out.message += " (" + std::to_string(search.iterations) + " iterations in all over " +
                    std::to_string(search.tried) + " starts)";
   }

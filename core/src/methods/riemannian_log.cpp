@@ -4,42 +4,16 @@
 #include <sstream>
 
 #include "methods/damped_newton.hpp"
+#include "methods/log_stats.hpp"
 #include "methods/parallel_sum.hpp"
 
 namespace rotavg::detail {
 namespace {
 
-struct LogStats {
-  Vec3 log_sum = Vec3::Zero();  // sum w_i log(R^T R_i), body frame: -(Eq. 11 residual)
-  Mat3 hessian = Mat3::Zero();  // sum w_i Hess (1/2) d_i^2
-  double cost = 0;              // sum w_i d_i^2, Eq. 10
-  double max_angle = 0;
-  long long at_pi = 0;
-  long long at_pi_index = -1;
-  LogStats& operator+=(const LogStats& o) {
-    log_sum += o.log_sum, hessian += o.hessian, cost += o.cost;
-    max_angle = std::max(max_angle, o.max_angle);
-    if (at_pi_index < 0) at_pi_index = o.at_pi_index;
-    at_pi += o.at_pi;
-    return *this;
-  }
-};
-
-LogStats log_stats(const RotationSet& set, const Quat& q) {
-  const Quat* qs = set.rotations.data();
-  return parallel_sum(set.size(), LogStats{}, [&](std::size_t i, LogStats& s) {
-    const double w = set.weight(i);
-    if (w == 0) return;
-    const Relative r = relative(q, qs[i]);
-    s.max_angle = std::max(s.max_angle, r.angle);
-    s.cost += w * r.angle * r.angle;
-    if (r.w < kCutLocusW) {  // principal log of a rotation by pi is not unique
-      if (s.at_pi_index < 0) s.at_pi_index = static_cast<long long>(i);
-      ++s.at_pi;
-      return;
-    }
-    s.log_sum += w * relative_log(r);
-    s.hessian += w * half_squared_distance_hessian(r);
+LogStats set_log_stats(const RotationSet& set, const Quat& q) {
+  const double* weights = set.weighted() ? set.weights.data() : nullptr;
+  return parallel_block_sum(set.size(), LogStats{}, [&](std::size_t begin, std::size_t end) {
+    return log_stats(set.rotations.data(), weights, begin, end, q);
   });
 }
 
@@ -50,7 +24,7 @@ struct LogNewton : QuatCoordinates {
   const double total = total_weight(set);
   static constexpr LineSearch line_search{60, 1e-6, true};
 
-  LogStats evaluate(const Quat& q) const { return log_stats(set, q); }
+  LogStats evaluate(const Quat& q) const { return set_log_stats(set, q); }
 
   Proposal propose(const Quat&, const LogStats& s, int it) const {
     if (s.at_pi > 0) {

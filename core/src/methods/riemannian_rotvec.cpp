@@ -5,6 +5,7 @@
 
 #include "methods/damped_newton.hpp"
 #include "methods/parallel_sum.hpp"
+#include "methods/rotvec_stats.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/riemannian_gradient.hpp"
 
@@ -68,43 +69,12 @@ Vec3 eq18_sum(const RotationSet& set, const Vec3& phi) {
 namespace detail {
 namespace {
 
-struct RvStats {
-  Vec3 eq18 = Vec3::Zero();     // sum w_i (dphi_i / sin dphi_i) g_i = -grad f, Eq. 18
-  Mat3 hessian = Mat3::Zero();  // sum w_i Hess (1/2) d_i^2, body frame
-  Vec3 cut_sum = Vec3::Zero();  // sum w_i pi u_i over samples at relative angle pi
-  double cost = 0;              // f = sum w_i dphi_i^2, Eq. 14
-  double max_angle = 0;
-  long long at_pi = 0;
-  RvStats& operator+=(const RvStats& o) {
-    eq18 += o.eq18, hessian += o.hessian, cut_sum += o.cut_sum, cost += o.cost;
-    at_pi += o.at_pi;
-    max_angle = std::max(max_angle, o.max_angle);
-    return *this;
-  }
-};
-
-RvStats rv_stats(const RotationSet& set, const Vec3& phi) {
+RvStats set_rv_stats(const RotationSet& set, const Vec3& phi) {
   const EstimateTerms e = estimate_terms(phi);
   const Quat q = quat_from_rotvec(phi);
-  const Quat* qs = set.rotations.data();
-  return parallel_sum(set.size(), RvStats{}, [&](std::size_t i, RvStats& s) {
-    const double w = set.weight(i);
-    if (w == 0) return;
-    const Relative r = relative(q, qs[i]);
-    s.max_angle = std::max(s.max_angle, r.angle);
-    s.cost += w * r.angle * r.angle;
-    // On the cut locus (dphi_i = pi) f is not differentiable and g_i / sin
-    // dphi_i is 0/0. Every direction lowers dphi_i; take the one-sided
-    // derivative along the relative axis so a point on a ridge moves off it.
-    if (r.w < kCutLocusW) {
-      ++s.at_pi;
-      const Vec3 u = r.vec / r.norm;
-      s.cut_sum += (w * kPi) * u;
-      s.hessian += w * u * u.transpose();
-      return;
-    }
-    s.eq18 += (w * relative_angle_over_sin(r)) * g_vector_inline(e, qs[i]);
-    s.hessian += w * half_squared_distance_hessian(r);
+  const double* weights = set.weighted() ? set.weights.data() : nullptr;
+  return parallel_block_sum(set.size(), RvStats{}, [&](std::size_t begin, std::size_t end) {
+    return rotvec_stats(set.rotations.data(), weights, begin, end, q, e);
   });
 }
 
@@ -120,7 +90,7 @@ struct RotvecNewton {
   static Vec3 trial(const Vec3& phi, const Vec3& dphi) { return phi + dphi; }
   static Vec3 settle(const Vec3& phi) { return wrap_rotvec(phi); }
   static Quat rotation(const Vec3& phi) { return quat_from_rotvec(phi); }
-  RvStats evaluate(const Vec3& phi) const { return rv_stats(set, phi); }
+  RvStats evaluate(const Vec3& phi) const { return set_rv_stats(set, phi); }
 
   Proposal propose(const Vec3& phi, const RvStats& s, int) const {
     const Mat3 jr = right_jacobian(phi);

@@ -1,0 +1,168 @@
+// The per-sample geometry of the vectorised Newton kernels (rotvec_stats.cpp
+// for ri-rv, log_stats.cpp for ri-m): the sample seen from the estimate and
+// its Hessian term, written as selects instead of branches so the lanes of a
+// loop vectorise. Their files are built without trapping maths (GCC keeps a
+// ?: whose arm may trap as a branch); denominators are 1 where a select drops
+// the quotient.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "methods/fast_math.hpp"
+#include "methods/kernel_choice.hpp"
+#include "methods/riemannian_common.hpp"
+
+namespace rotavg::detail {
+
+// Samples per step, summed in independent lanes (one AVX2 register).
+constexpr std::size_t kLanes = 4;
+
+// The canonical relative quaternion q* q_i (w >= 0), as relative() gives it.
+struct LaneRelative {
+  double x, y, z, w;
+  double s2, norm;   // |vec|^2, |vec| = sin(angle / 2)
+  double angle;      // geodesic angle, [0, pi]
+  bool cut;          // on the cut locus (w < kCutLocusW)
+  bool small;        // |vec| < 1e-4: the series forms below
+  double norm_or_1;  // |vec|, or 1 where small
+};
+
+// `q`: the estimate's x, y, z, w; `b`: the sample's, as Eigen stores them.
+__attribute__((always_inline)) inline LaneRelative lane_relative(const double* q, const double* b) {
+  const double qx = q[0], qy = q[1], qz = q[2], qw = q[3];
+  const double bx = b[0], by = b[1], bz = b[2], bw = b[3];
+  LaneRelative r;
+  r.w = qw * bw + (qx * bx + qy * by + qz * bz);
+  r.x = qw * bx - bw * qx - (qy * bz - qz * by);
+  r.y = qw * by - bw * qy - (qz * bx - qx * bz);
+  r.z = qw * bz - bw * qz - (qx * by - qy * bx);
+  const double sign = r.w < 0 ? -1.0 : 1.0;
+  r.w *= sign, r.x *= sign, r.y *= sign, r.z *= sign;
+  r.s2 = r.x * r.x + r.y * r.y + r.z * r.z;
+  r.norm = std::sqrt(r.s2);
+  r.angle = 2.0 * atan2_nonneg(r.norm, r.w);
+  r.cut = r.w < kCutLocusW;
+  r.small = r.norm < 1e-4;
+  r.norm_or_1 = r.small ? 1.0 : r.norm;
+  return r;
+}
+
+// Per-lane sums of the Hessian of (1/2) d_i^2 in body coordinates,
+// k v v^T + c I (half_squared_distance_hessian).
+struct HessianLanes {
+  double xx[kLanes] = {}, xy[kLanes] = {}, xz[kLanes] = {};
+  double yy[kLanes] = {}, yz[kLanes] = {}, zz[kLanes] = {}, c[kLanes] = {};
+
+  // One sample of weight `wt` into lane j; on the cut locus (`as_cut`) its
+  // one-sided term u u^T, u = vec / |vec|, instead.
+  __attribute__((always_inline)) void add(std::size_t j, double wt, const LaneRelative& r,
+                                          bool as_cut) {
+    const double half = 0.5 * r.angle;
+    const double c_far = half * r.w / r.norm_or_1;
+    const double k = as_cut    ? 1.0 / r.norm_or_1 / r.norm_or_1
+                     : r.small ? 1.0 / 3.0 + 2.0 * half * half / 15.0
+                               : (1.0 - c_far) / (r.norm_or_1 * r.norm_or_1);
+    const double ck = as_cut ? 0.0 : r.small ? 1.0 - half * half / 3.0 : c_far;
+    const double wk = wt * k;
+    xx[j] += wk * r.x * r.x, xy[j] += wk * r.x * r.y, xz[j] += wk * r.x * r.z;
+    yy[j] += wk * r.y * r.y, yz[j] += wk * r.y * r.z, zz[j] += wk * r.z * r.z;
+    c[j] += wt * ck;
+  }
+  // The lanes' total, added in lane order.
+  Mat3 total() const {
+    Mat3 out = Mat3::Zero();
+    double sum_c = 0;
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      Mat3 h;
+      h << xx[j], xy[j], xz[j], xy[j], yy[j], yz[j], xz[j], yz[j], zz[j];
+      out += h;
+      sum_c += c[j];
+    }
+    out.diagonal().array() += sum_c;
+    return out;
+  }
+};
+
+// The sums both kernels keep of the distances: the cost sum w_i d_i^2, the
+// largest angle and the count on the cut locus (both over samples of
+// non-zero weight: a sample of weight 0 is not there).
+struct DistanceLanes {
+  double cost[kLanes] = {}, max_angle[kLanes] = {}, at_pi[kLanes] = {};
+
+  __attribute__((always_inline)) void add(std::size_t j, double wt, const LaneRelative& r) {
+    const double live = wt != 0 ? 1.0 : 0.0;  // a product, not a select: this one vectorises
+    const double angle = live * r.angle;
+    max_angle[j] = max_angle[j] < angle ? angle : max_angle[j];
+    cost[j] += wt * r.angle * r.angle;
+    at_pi[j] += r.cut ? live : 0.0;
+  }
+  // The lanes' totals, added in lane order.
+  double total_cost() const { return sum(cost); }
+  long long total_at_pi() const { return static_cast<long long>(sum(at_pi)); }
+  double largest_angle() const {
+    double out = 0;
+    for (double a : max_angle) out = std::max(out, a);
+    return out;
+  }
+
+ private:
+  static double sum(const double (&lanes)[kLanes]) {
+    double out = 0;
+    for (double v : lanes) out += v;
+    return out;
+  }
+};
+
+// Feeds samples [begin, end) of `q` to add(lane, sample's x y z w, weight):
+// kLanes at a time into lanes 0..kLanes-1, which the compiler vectorises,
+// then the tail into lane 0. `weights` is read only when kWeighted.
+template <bool kWeighted, class Add>
+__attribute__((always_inline)) inline void for_each_lane(const Quat* q, const double* weights,
+                                                         std::size_t begin, std::size_t end,
+                                                         Add&& add) {
+  static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat must be four packed doubles");
+  if (begin >= end) return;
+  const double* c = q[0].coeffs().data();
+  std::size_t i = begin;
+  for (; i + kLanes <= end; i += kLanes) {
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      add(j, c + 4 * (i + j), kWeighted ? weights[i + j] : 1.0);
+    }
+  }
+  for (; i < end; ++i) add(std::size_t{0}, c + 4 * i, kWeighted ? weights[i] : 1.0);
+}
+
+// The builds of a kernel `K`: a struct with types Out and Estimate and an
+// always-inline `template <bool kWeighted> static Out sums(q, weights, begin,
+// end, estimate)`, compiled into each clone below for its target.
+template <class K, bool kWeighted>
+typename K::Out kernel_baseline(const Quat* q, const double* w, std::size_t b, std::size_t e,
+                                const typename K::Estimate& x) {
+  return K::template sums<kWeighted>(q, w, b, e, x);
+}
+
+#if ROTAVG_HAVE_AVX2_KERNELS
+template <class K, bool kWeighted>
+ROTAVG_TARGET_AVX2 typename K::Out kernel_avx2(const Quat* q, const double* w, std::size_t b,
+                                               std::size_t e, const typename K::Estimate& x) {
+  return K::template sums<kWeighted>(q, w, b, e, x);
+}
+#endif
+
+// Kernel K over samples [begin, end) of `q` (`weights` may be null: all ones),
+// in the build active_kernels() picks.
+template <class K>
+typename K::Out run_kernel(const Quat* q, const double* weights, std::size_t begin, std::size_t end,
+                           const typename K::Estimate& x) {
+#if ROTAVG_HAVE_AVX2_KERNELS
+  if (active_kernels() == Kernels::avx2)
+    return weights ? kernel_avx2<K, true>(q, weights, begin, end, x)
+                   : kernel_avx2<K, false>(q, weights, begin, end, x);
+#endif
+  return weights ? kernel_baseline<K, true>(q, weights, begin, end, x)
+                 : kernel_baseline<K, false>(q, weights, begin, end, x);
+}
+
+}  // namespace rotavg::detail
