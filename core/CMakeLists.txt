@@ -23,7 +23,7 @@ add_library(rotavg_core STATIC
     src/markers/fit_frame.cpp src/markers/fit_markers.cpp src/markers/select_markers.cpp
     src/methods/arithmetic_means.cpp src/methods/average.cpp src/methods/catalog.cpp
     src/methods/damped_newton.cpp src/methods/euclidean.cpp src/methods/geodesic_median.cpp src/methods/hinge_axis.cpp
-    src/methods/kernel_choice.cpp src/methods/log_stats.cpp
+    src/methods/kernel_choice.cpp src/methods/l1_stats.cpp src/methods/log_stats.cpp
     src/methods/median_exact.cpp src/methods/moments.cpp src/methods/riemannian_common.cpp
     src/methods/global_minimum.cpp src/methods/riemannian_log.cpp src/methods/riemannian_rotvec.cpp
     src/methods/robust_mean.cpp src/methods/robust_scale.cpp src/methods/rotvec_stats.cpp src/methods/rotvec_sum.cpp
@@ -50,11 +50,12 @@ set_target_properties(rotavg_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT
 # builds of the kernels (methods/kernel_choice.hpp) then give the same bits,
 # and so do compilers that contract differently.
 target_compile_options(rotavg_core PRIVATE -ffp-contract=off)
-# The Newton kernels of ri-rv and ri-m select between the arms of their
+# The Newton kernels of ri-rv, ri-m and ri-l1 select between the arms of their
 # formulas; with trapping maths (and errno from sqrt) GCC keeps them as
 # branches and the loops scalar. These flags change no result: IEEE operations
 # round the same, only the exception flags nobody reads differ.
-set_property(SOURCE src/methods/rotvec_stats.cpp src/methods/log_stats.cpp APPEND
+set_property(SOURCE src/methods/rotvec_stats.cpp src/methods/log_stats.cpp
+             src/methods/l1_stats.cpp APPEND
              PROPERTY COMPILE_OPTIONS -fno-trapping-math -fno-math-errno)
 
 # Installed as rotavg::core (packaging/ writes the package files around the

@@ -1,6 +1,8 @@
 // The shared damped Newton driver of ri-m, ri-rv and ri-l1, and the starts
 // average_all computes once for all of them: running methods together must
 // give exactly what running each alone gives.
+#include "methods/damped_newton.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 #include <thread>
 #include <vector>
 
-#include "methods/damped_newton.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/methods.hpp"
 
@@ -137,12 +138,16 @@ TEST(SharedStarts, CancelDuringTheMedianOfAMillionSamplesReturnsQuickly) {
   average("ri-l1", set, one);
   const double pass_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // The whole solve, uncancelled, to cancel at a third of it.
+  const auto t1 = std::chrono::steady_clock::now();
+  average("ri-l1", set, SolverOptions{});
+  const auto whole = std::chrono::steady_clock::now() - t1;
   std::atomic<bool> stop{false};
   SolverOptions o;
   o.cancel = &stop;
   std::chrono::steady_clock::time_point stopped;
   std::thread canceller([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well inside the solve
+    std::this_thread::sleep_for(whole / 3);  // well inside the solve
     stopped = std::chrono::steady_clock::now();
     stop = true;
   });

@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "methods/l1_stats.hpp"
 #include "methods/log_stats.hpp"
 #include "methods/moments.hpp"
 #include "methods/rotvec_stats.hpp"
@@ -69,7 +70,7 @@ std::vector<double> kernel_outputs(const RotationSet& set) {
   std::vector<double> out = {r.sum.x(), r.sum.y(), r.sum.z(), r.near_pi, m.ww, m.wx,
                              m.wy,      m.wz,      m.xx,      m.xy,      m.xz, m.yy,
                              m.yz,      m.zz,      m.sum_w,   m.sum_w2};
-  // ri-rv's and ri-m's sums at the first sample (some samples near it) and at a point
+  // ri-rv's, ri-m's and ri-l1's sums at the first sample (some samples near it) and at a point
   // antipodal to it (the first on the cut locus).
   const Vec3 first = rotvec_from_quat(set.rotations[0]);
   const Vec3 antipode = rotvec_from_quat(set.rotations[0] * quat_from_rotvec(kPi * Vec3::UnitY()));
@@ -86,6 +87,13 @@ std::vector<double> kernel_outputs(const RotationSet& set) {
     out.insert(out.end(), {l.log_sum.x(), l.log_sum.y(), l.log_sum.z(), l.cost, l.max_angle,
                            static_cast<double>(l.at_pi), static_cast<double>(l.at_pi_index)});
     out.insert(out.end(), l.hessian.data(), l.hessian.data() + 9);
+    const detail::L1Stats m1 =
+        detail::l1_stats(set.rotations.data(), set.weighted() ? set.weights.data() : nullptr, 0,
+                         set.size(), quat_from_rotvec(phi));
+    out.insert(out.end(),
+               {m1.unit_sum.x(), m1.unit_sum.y(), m1.unit_sum.z(), m1.inverse_sum, m1.cost,
+                m1.coincident_weight, m1.max_angle, static_cast<double>(m1.at_pi)});
+    out.insert(out.end(), m1.hessian.data(), m1.hessian.data() + 9);
   }
   return out;
 }

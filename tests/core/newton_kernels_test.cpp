@@ -1,14 +1,17 @@
-// The vectorised Newton kernels of ri-rv and ri-m against the definitions of
-// their sums, computed another way: the cost and largest angle from Eigen's
-// angular distance, Eq. 18 from the serial eq18_sum, the log sum from
-// rotvec_from_quat, and the Hessian of (1/2) d^2 by central differences of
-// its gradient -log(q* q_i); for every tail length, weighted (zeros included)
-// and not, samples near and far; and the cut locus.
+// The vectorised Newton kernels of ri-rv, ri-m and ri-l1 against the
+// definitions of their sums, computed another way: costs and the largest
+// angle from Eigen's angular distance, Eq. 18 from the serial eq18_sum, log
+// and unit sums from rotvec_from_quat, and the Hessians of (1/2) d^2 and of d
+// by central differences of their gradients; for every tail length, weighted
+// (zeros included) and not, samples near and far; the cut locus, and a
+// sample at the estimate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
+#include "methods/l1_stats.hpp"
 #include "methods/log_stats.hpp"
 #include "methods/rotvec_stats.hpp"
 #include "rotavg/core/angles.hpp"
@@ -30,25 +33,46 @@ detail::LogStats log_kernel(const RotationSet& set, const Vec3& phi, std::size_t
                            e, quat_from_rotvec(phi));
 }
 
+detail::L1Stats l1_kernel(const RotationSet& set, const Vec3& phi, std::size_t b, std::size_t e) {
+  return detail::l1_stats(set.rotations.data(), set.weighted() ? set.weights.data() : nullptr, b, e,
+                          quat_from_rotvec(phi));
+}
+
 // The body-frame gradient of (1/2) d^2 at q exp(delta): -log((q exp(delta))* q_i).
 Vec3 half_squared_gradient(const Quat& q, const Vec3& delta, const Quat& qi) {
   return -rotvec_from_quat((q * quat_from_rotvec(delta)).conjugate() * qi);
 }
 
-Mat3 finite_difference_hessian(const Quat& q, const Quat& qi) {
-  constexpr double h = 1e-6;
+// ... and of d itself: -u, the unit vector of that log.
+Vec3 distance_gradient(const Quat& q, const Vec3& delta, const Quat& qi) {
+  return half_squared_gradient(q, delta, qi).normalized();
+}
+
+// Central differences of `gradient` with step h: 1e-6, or a thousandth of the
+// angle to the sample where d's curvature (1 / d) varies faster.
+template <class Gradient>
+Mat3 finite_difference_hessian(const Quat& q, const Quat& qi, Gradient gradient) {
+  const double h = std::min(1e-6, 1e-3 * q.angularDistance(qi));
   Mat3 out;
   for (int k = 0; k < 3; ++k) {
     const Vec3 d = h * Vec3::Unit(k);
-    out.col(k) = (half_squared_gradient(q, d, qi) - half_squared_gradient(q, -d, qi)) / (2 * h);
+    out.col(k) = (gradient(q, d, qi) - gradient(q, -d, qi)) / (2 * h);
   }
   return 0.5 * (out + out.transpose());
+}
+
+Mat3 finite_difference_hessian(const Quat& q, const Quat& qi) {
+  return finite_difference_hessian(q, qi, half_squared_gradient);
 }
 
 struct Reference {
   double cost = 0, max_angle = 0;
   Vec3 log_sum = Vec3::Zero();
   Mat3 hessian = Mat3::Zero();
+  // ri-l1's: sum w d, sum w u, sum w / d, sum w Hess d
+  double l1_cost = 0, inverse_sum = 0;
+  Vec3 unit_sum = Vec3::Zero();
+  Mat3 l1_hessian = Mat3::Zero();
 };
 
 Reference reference(const RotationSet& set, const Vec3& phi, std::size_t b, std::size_t e) {
@@ -62,6 +86,10 @@ Reference reference(const RotationSet& set, const Vec3& phi, std::size_t b, std:
     r.max_angle = std::max(r.max_angle, angle);
     r.hessian += w * finite_difference_hessian(q, set.rotations[i]);
     r.log_sum += w * rotvec_from_quat(q.conjugate() * set.rotations[i]);
+    r.l1_cost += w * angle;
+    r.inverse_sum += w / angle;
+    r.unit_sum += w * rotvec_from_quat(q.conjugate() * set.rotations[i]).normalized();
+    r.l1_hessian += w * finite_difference_hessian(q, set.rotations[i], distance_gradient);
   }
   return r;
 }
@@ -114,6 +142,15 @@ TEST(NewtonKernels, MatchesTheDefinitionsOfItsSumsForEveryTailLength) {
       EXPECT_LT((log.hessian - want.hessian).norm(), 1e-6 * scale) << what;
       EXPECT_EQ(log.at_pi, 0) << what;
       EXPECT_EQ(log.at_pi_index, -1) << what;
+      const detail::L1Stats l1 = l1_kernel(set, phi, b, e);
+      EXPECT_NEAR(l1.cost, want.l1_cost, 1e-12 * scale * 3) << what;
+      EXPECT_EQ(l1.max_angle, got.max_angle) << what;
+      EXPECT_NEAR(l1.inverse_sum, want.inverse_sum, 1e-9 * want.inverse_sum) << what;
+      EXPECT_LT((l1.unit_sum - want.unit_sum).norm(), 1e-9 * scale) << what;
+      // The differences of d's gradient near a sample 1e-7 rad away keep 1e-6 of 1 / d.
+      EXPECT_LE((l1.hessian - want.l1_hessian).norm(), 1e-5 * want.l1_hessian.norm()) << what;
+      EXPECT_EQ(l1.at_pi, 0) << what;
+      EXPECT_EQ(l1.coincident_weight, 0.0) << what;
     }
   }
 }
@@ -149,6 +186,14 @@ TEST(NewtonKernels, ASampleOnTheCutLocusPullsAlongItsAxisAndIsCounted) {
   std::swap(set.weights[0], set.weights[2]);  // the weightless one first: 2 is the first counted
   std::swap(set.rotations[0], set.rotations[2]);
   EXPECT_EQ(log_kernel(set, phi, 0, set.size()).at_pi_index, 2);
+  // ri-l1: the sample at pi pulls along u and adds no curvature.
+  const detail::L1Stats l1 = l1_kernel(set, phi, 0, set.size());
+  const Vec3 u1 = rotvec_from_quat(q.conjugate() * set.rotations[1]).normalized();
+  EXPECT_EQ(l1.at_pi, 1);
+  EXPECT_NEAR(std::abs((l1.unit_sum - u1).dot(axis)), 2.0, 1e-9);
+  EXPECT_NEAR(l1.inverse_sum, 2.0 / kPi + 1.0 / 0.5, 1e-9);
+  EXPECT_LT((l1.hessian - finite_difference_hessian(q, set.rotations[1], distance_gradient)).norm(),
+            1e-6);
 }
 
 TEST(NewtonKernels, ASampleAtTheEstimateAddsTheIdentityAndNoPull) {
@@ -163,6 +208,14 @@ TEST(NewtonKernels, ASampleAtTheEstimateAddsTheIdentityAndNoPull) {
   const detail::LogStats log = log_kernel(set, phi, 0, 1);
   EXPECT_LT((log.hessian - Mat3::Identity()).norm(), 1e-12);
   EXPECT_LT(log.log_sum.norm(), 1e-15);
+  // ri-l1: a coincident sample enters the subgradient test only.
+  set.rotations.push_back(quat_from_rotvec(phi) * quat_from_rotvec(Vec3(0, 0.25, 0)));
+  set.weights = {3.0, 1.0};
+  const detail::L1Stats l1 = l1_kernel(set, phi, 0, 2);
+  EXPECT_EQ(l1.coincident_weight, 3.0);
+  EXPECT_NEAR(l1.cost, 0.25, 1e-15);
+  EXPECT_NEAR(l1.inverse_sum, 4.0, 1e-12);
+  EXPECT_LT((l1.unit_sum - Vec3(0, 1, 0)).norm(), 1e-15);
 }
 
 }  // namespace

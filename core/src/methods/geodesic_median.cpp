@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "methods/damped_newton.hpp"
+#include "methods/l1_stats.hpp"
 #include "methods/median_exact.hpp"
 #include "methods/parallel_sum.hpp"
 #include "rotavg/core/angles.hpp"
@@ -12,50 +13,10 @@
 namespace rotavg::detail {
 namespace {
 
-// Below this angle a sample coincides with the estimate: its distance is not
-// differentiable there and it enters through the subgradient condition.
-constexpr double kCoincident = 1e-12;
-
-struct L1Stats {
-  Vec3 unit_sum = Vec3::Zero();  // sum w_i u_i over non-coincident samples: -grad
-  Mat3 hessian = Mat3::Zero();   // sum w_i Hess d_i = sum w_i (c_i / t_i)(I - u_i u_i^T)
-  double inverse_sum = 0;        // sum w_i / t_i: Weiszfeld's step scale
-  double cost = 0;               // sum w_i t_i
-  double coincident_weight = 0;
-  double max_angle = 0;
-  long long at_pi = 0;
-  L1Stats& operator+=(const L1Stats& o) {
-    unit_sum += o.unit_sum, hessian += o.hessian, inverse_sum += o.inverse_sum;
-    cost += o.cost, coincident_weight += o.coincident_weight, at_pi += o.at_pi;
-    max_angle = std::max(max_angle, o.max_angle);
-    return *this;
-  }
-};
-
-L1Stats l1_stats(const RotationSet& set, const Quat& q) {
-  const Quat* qs = set.rotations.data();
-  return parallel_sum(set.size(), L1Stats{}, [&](std::size_t i, L1Stats& s) {
-    const double w = set.weight(i);
-    if (w == 0) return;
-    const Relative r = relative(q, qs[i]);
-    s.max_angle = std::max(s.max_angle, r.angle);
-    s.cost += w * r.angle;
-    if (r.angle < kCoincident) {
-      s.coincident_weight += w;
-      return;
-    }
-    const double a = r.norm;
-    const Vec3 u = r.vec / a;
-    if (r.w < kCutLocusW) {  // at pi: any direction lowers d_i; one-sided pull
-      ++s.at_pi;
-      s.unit_sum += w * u;
-      s.inverse_sum += w / r.angle;
-      return;
-    }
-    s.unit_sum += w * u;
-    s.inverse_sum += w / r.angle;
-    const double c = 0.5 * r.angle * r.w / a;  // (t/2) cot(t/2)
-    s.hessian += (w * c / r.angle) * (Mat3::Identity() - u * u.transpose());
+L1Stats set_l1_stats(const RotationSet& set, const Quat& q) {
+  const double* weights = set.weighted() ? set.weights.data() : nullptr;
+  return parallel_block_sum(set.size(), L1Stats{}, [&](std::size_t begin, std::size_t end) {
+    return l1_stats(set.rotations.data(), weights, begin, end, q);
   });
 }
 
@@ -66,7 +27,7 @@ struct WeiszfeldNewton : QuatCoordinates {
   const double total = total_weight(set);
   static constexpr LineSearch line_search{40, 1e-9, false};
 
-  L1Stats evaluate(const Quat& q) const { return l1_stats(set, q); }
+  L1Stats evaluate(const Quat& q) const { return set_l1_stats(set, q); }
 
   Proposal propose(const Quat&, const L1Stats& s, int) const {
     const double g = s.unit_sum.norm();
@@ -116,7 +77,7 @@ RawResult ri_l1(const RotationSet& set, const SolverOptions& options, SharedWork
     const double mean_distance = s.status == Status::ok ? s.objective / method.total : kPi;
     if (const std::optional<Quat> vertex =
             median_at_nearest_sample(on, s.rotation, mean_distance)) {
-      const L1Stats at = l1_stats(on, *vertex);
+      const L1Stats at = set_l1_stats(on, *vertex);
       s.status = Status::ok;
       s.message.clear();
       s.rotation = *vertex;

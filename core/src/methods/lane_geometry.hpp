@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 
@@ -55,20 +56,25 @@ struct HessianLanes {
   double xx[kLanes] = {}, xy[kLanes] = {}, xz[kLanes] = {};
   double yy[kLanes] = {}, yz[kLanes] = {}, zz[kLanes] = {}, c[kLanes] = {};
 
-  // One sample of weight `wt` into lane j; on the cut locus (`as_cut`) its
+  // wk v v^T + wc I into lane j, v the relative quaternion's vector part.
+  __attribute__((always_inline)) void add(std::size_t j, double wk, double wc,
+                                          const LaneRelative& r) {
+    xx[j] += wk * r.x * r.x, xy[j] += wk * r.x * r.y, xz[j] += wk * r.x * r.z;
+    yy[j] += wk * r.y * r.y, yz[j] += wk * r.y * r.z, zz[j] += wk * r.z * r.z;
+    c[j] += wc;
+  }
+  // The Hessian of (1/2) d^2 of a sample of weight `wt` into lane j
+  // (half_squared_distance_hessian); on the cut locus (`as_cut`) its
   // one-sided term u u^T, u = vec / |vec|, instead.
-  __attribute__((always_inline)) void add(std::size_t j, double wt, const LaneRelative& r,
-                                          bool as_cut) {
+  __attribute__((always_inline)) void add_half_squared(std::size_t j, double wt,
+                                                       const LaneRelative& r, bool as_cut) {
     const double half = 0.5 * r.angle;
     const double c_far = half * r.w / r.norm_or_1;
     const double k = as_cut    ? 1.0 / r.norm_or_1 / r.norm_or_1
                      : r.small ? 1.0 / 3.0 + 2.0 * half * half / 15.0
                                : (1.0 - c_far) / (r.norm_or_1 * r.norm_or_1);
     const double ck = as_cut ? 0.0 : r.small ? 1.0 - half * half / 3.0 : c_far;
-    const double wk = wt * k;
-    xx[j] += wk * r.x * r.x, xy[j] += wk * r.x * r.y, xz[j] += wk * r.x * r.z;
-    yy[j] += wk * r.y * r.y, yz[j] += wk * r.y * r.z, zz[j] += wk * r.z * r.z;
-    c[j] += wt * ck;
+    add(j, wt * k, wt * ck, r);
   }
   // The lanes' total, added in lane order.
   Mat3 total() const {
@@ -85,17 +91,19 @@ struct HessianLanes {
   }
 };
 
-// The sums both kernels keep of the distances: the cost sum w_i d_i^2, the
-// largest angle and the count on the cut locus (both over samples of
-// non-zero weight: a sample of weight 0 is not there).
+// The sums every kernel keeps of the distances: its cost, the largest angle
+// and the count on the cut locus (both over samples of non-zero weight: a
+// sample of weight 0 is not there).
 struct DistanceLanes {
   double cost[kLanes] = {}, max_angle[kLanes] = {}, at_pi[kLanes] = {};
 
-  __attribute__((always_inline)) void add(std::size_t j, double wt, const LaneRelative& r) {
+  // A sample of weight `wt` whose term of the cost is `term`.
+  __attribute__((always_inline)) void add(std::size_t j, double wt, const LaneRelative& r,
+                                          double term) {
     const double live = wt != 0 ? 1.0 : 0.0;  // a product, not a select: this one vectorises
     const double angle = live * r.angle;
     max_angle[j] = max_angle[j] < angle ? angle : max_angle[j];
-    cost[j] += wt * r.angle * r.angle;
+    cost[j] += term;
     at_pi[j] += r.cut ? live : 0.0;
   }
   // The lanes' totals, added in lane order.
@@ -115,54 +123,70 @@ struct DistanceLanes {
   }
 };
 
-// Feeds samples [begin, end) of `q` to add(lane, sample's x y z w, weight):
-// kLanes at a time into lanes 0..kLanes-1, which the compiler vectorises,
-// then the tail into lane 0. `weights` is read only when kWeighted.
-template <bool kWeighted, class Add>
-__attribute__((always_inline)) inline void for_each_lane(const Quat* q, const double* weights,
-                                                         std::size_t begin, std::size_t end,
-                                                         Add&& add) {
+// Every kernel's totals of its `distance` and `hessian` lanes into `out`.
+template <class Lanes, class Out>
+void add_common_totals(const Lanes& a, Out& out) {
+  out.hessian = a.hessian.total();
+  out.cost = a.distance.total_cost();
+  out.max_angle = a.distance.largest_angle();
+  out.at_pi = a.distance.total_at_pi();
+}
+
+// The estimate's quaternion as the kernels read it: x, y, z, w.
+using EstimateQuat = std::array<double, 4>;
+inline EstimateQuat estimate_quat(const Quat& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+
+// A kernel is its Lanes (per-lane partial sums), an always-inline
+// add_sample(Lanes&, lane, sample's x y z w, weight, const Estimate&) and
+// Out totals(const Lanes&), both found beside Lanes. Its lanes over samples
+// [begin, end) of `q`: kLanes samples at a time into lanes 0..kLanes-1, which
+// the compiler vectorises, then the tail into lane 0 (`weights` read only
+// when kWeighted).
+template <class Lanes, bool kWeighted, class Estimate>
+__attribute__((always_inline)) inline Lanes lanes_of(const Quat* q, const double* weights,
+                                                     std::size_t begin, std::size_t end,
+                                                     const Estimate& e) {
   static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat must be four packed doubles");
-  if (begin >= end) return;
+  Lanes a;
+  if (begin >= end) return a;
   const double* c = q[0].coeffs().data();
   std::size_t i = begin;
   for (; i + kLanes <= end; i += kLanes) {
     for (std::size_t j = 0; j < kLanes; ++j) {
-      add(j, c + 4 * (i + j), kWeighted ? weights[i + j] : 1.0);
+      add_sample(a, j, c + 4 * (i + j), kWeighted ? weights[i + j] : 1.0, e);
     }
   }
-  for (; i < end; ++i) add(std::size_t{0}, c + 4 * i, kWeighted ? weights[i] : 1.0);
+  for (; i < end; ++i) add_sample(a, std::size_t{0}, c + 4 * i, kWeighted ? weights[i] : 1.0, e);
+  return a;
 }
 
-// The builds of a kernel `K`: a struct with types Out and Estimate and an
-// always-inline `template <bool kWeighted> static Out sums(q, weights, begin,
-// end, estimate)`, compiled into each clone below for its target.
-template <class K, bool kWeighted>
-typename K::Out kernel_baseline(const Quat* q, const double* w, std::size_t b, std::size_t e,
-                                const typename K::Estimate& x) {
-  return K::template sums<kWeighted>(q, w, b, e, x);
+// The builds of a kernel: the loop is inlined into each, compiled for its target.
+template <class Lanes, bool kWeighted, class Estimate>
+auto kernel_baseline(const Quat* q, const double* w, std::size_t b, std::size_t e,
+                     const Estimate& x) {
+  return totals(lanes_of<Lanes, kWeighted>(q, w, b, e, x));
 }
 
 #if ROTAVG_HAVE_AVX2_KERNELS
-template <class K, bool kWeighted>
-ROTAVG_TARGET_AVX2 typename K::Out kernel_avx2(const Quat* q, const double* w, std::size_t b,
-                                               std::size_t e, const typename K::Estimate& x) {
-  return K::template sums<kWeighted>(q, w, b, e, x);
+template <class Lanes, bool kWeighted, class Estimate>
+ROTAVG_TARGET_AVX2 auto kernel_avx2(const Quat* q, const double* w, std::size_t b, std::size_t e,
+                                    const Estimate& x) {
+  return totals(lanes_of<Lanes, kWeighted>(q, w, b, e, x));
 }
 #endif
 
-// Kernel K over samples [begin, end) of `q` (`weights` may be null: all ones),
-// in the build active_kernels() picks.
-template <class K>
-typename K::Out run_kernel(const Quat* q, const double* weights, std::size_t begin, std::size_t end,
-                           const typename K::Estimate& x) {
+// The kernel of `Lanes` over samples [begin, end) of `q` (`weights` may be
+// null: all ones) at the estimate `x`, in the build active_kernels() picks.
+template <class Lanes, class Estimate>
+auto run_kernel(const Quat* q, const double* weights, std::size_t begin, std::size_t end,
+                const Estimate& x) {
 #if ROTAVG_HAVE_AVX2_KERNELS
   if (active_kernels() == Kernels::avx2)
-    return weights ? kernel_avx2<K, true>(q, weights, begin, end, x)
-                   : kernel_avx2<K, false>(q, weights, begin, end, x);
+    return weights ? kernel_avx2<Lanes, true>(q, weights, begin, end, x)
+                   : kernel_avx2<Lanes, false>(q, weights, begin, end, x);
 #endif
-  return weights ? kernel_baseline<K, true>(q, weights, begin, end, x)
-                 : kernel_baseline<K, false>(q, weights, begin, end, x);
+  return weights ? kernel_baseline<Lanes, true>(q, weights, begin, end, x)
+                 : kernel_baseline<Lanes, false>(q, weights, begin, end, x);
 }
 
 }  // namespace rotavg::detail

@@ -18,7 +18,7 @@ struct Lanes {
 
 // The estimate's terms, unpacked for the lanes.
 struct RvEstimate {
-  double q[4];        // its quaternion, x, y, z, w
+  EstimateQuat q;     // its quaternion
   double fx, fy, fz;  // Eq. 16's axis f
   double a1, a3, a4, sin_t, sinc_t;
 };
@@ -26,8 +26,8 @@ struct RvEstimate {
 // One sample `b` (x, y, z, w as Eigen stores it) of weight `wt` into lane j.
 __attribute__((always_inline)) inline void add_sample(Lanes& a, std::size_t j, const double* b,
                                                       double wt, const RvEstimate& e) {
-  const LaneRelative r = lane_relative(e.q, b);
-  a.distance.add(j, wt, r);
+  const LaneRelative r = lane_relative(e.q.data(), b);
+  a.distance.add(j, wt, r, wt * r.angle * r.angle);  // Eq. 14
   // On the cut locus (dphi_i = pi) f is not differentiable and g_i / sin
   // dphi_i is 0/0. Every direction lowers dphi_i: the sample pulls one-sided,
   // along its relative axis, so a point on a ridge moves off it.
@@ -45,44 +45,28 @@ __attribute__((always_inline)) inline void add_sample(Lanes& a, std::size_t j, c
   a.ex[j] += f18 * (gv * vx + gf * e.fx);
   a.ey[j] += f18 * (gv * vy + gf * e.fy);
   a.ez[j] += f18 * (gv * vz + gf * e.fz);
-  a.hessian.add(j, wt, r, r.cut);
+  a.hessian.add_half_squared(j, wt, r, r.cut);
   // The one-sided pull pi u of a sample on the cut locus.
   const double pull = r.cut ? wt * kPi / r.norm_or_1 : 0.0;
   a.cx[j] += pull * r.x, a.cy[j] += pull * r.y, a.cz[j] += pull * r.z;
 }
 
-// The kernel for run_kernel (lane_geometry.hpp).
-struct Kernel {
-  using Out = RvStats;
-  using Estimate = RvEstimate;
-  template <bool kWeighted>
-  __attribute__((always_inline)) static Out sums(const Quat* q, const double* weights,
-                                                 std::size_t begin, std::size_t end,
-                                                 const Estimate& e) {
-    Lanes a;
-    for_each_lane<kWeighted>(
-        q, weights, begin,
-        end, [&](std::size_t j, const double* b, double wt) __attribute__((always_inline)) {
-          add_sample(a, j, b, wt, e);
-        });
-    RvStats out;
-    for (std::size_t j = 0; j < kLanes; ++j) {
-      out.eq18 += Vec3(a.ex[j], a.ey[j], a.ez[j]);
-      out.cut_sum += Vec3(a.cx[j], a.cy[j], a.cz[j]);
-    }
-    out.hessian = a.hessian.total();
-    out.cost = a.distance.total_cost();
-    out.max_angle = a.distance.largest_angle();
-    out.at_pi = a.distance.total_at_pi();
-    return out;
+// The sums from the lanes, added in lane order.
+RvStats totals(const Lanes& a) {
+  RvStats out;
+  for (std::size_t j = 0; j < kLanes; ++j) {
+    out.eq18 += Vec3(a.ex[j], a.ey[j], a.ez[j]);
+    out.cut_sum += Vec3(a.cx[j], a.cy[j], a.cz[j]);
   }
-};
+  add_common_totals(a, out);
+  return out;
+}
 
 }  // namespace
 
 RvStats rotvec_stats(const Quat* q, const double* weights, std::size_t begin, std::size_t end,
                      const Quat& estimate, const EstimateTerms& t) {
-  const RvEstimate e{{estimate.x(), estimate.y(), estimate.z(), estimate.w()},
+  const RvEstimate e{estimate_quat(estimate),
                      t.axis.x(),
                      t.axis.y(),
                      t.axis.z(),
@@ -91,7 +75,7 @@ RvStats rotvec_stats(const Quat* q, const double* weights, std::size_t begin, st
                      t.a4,
                      t.sin_t,
                      t.sinc_t};
-  return run_kernel<Kernel>(q, weights, begin, end, e);
+  return run_kernel<Lanes>(q, weights, begin, end, e);
 }
 
 }  // namespace rotavg::detail
