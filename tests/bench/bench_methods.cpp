@@ -79,15 +79,24 @@ void global_check(benchmark::State& state, const std::string& id) {
   state.SetLabel(r.warnings.empty() ? r.message : r.warnings.front());
 }
 
-void all_methods(benchmark::State& state) {
+// The catalog's methods one after another; `seven`: the first seven only
+// (the paper's and ri-l1, without ri-trim's consensus search and hinge-axis).
+void methods_together(benchmark::State& state, bool seven) {
   const RotationSet& set = data(static_cast<std::size_t>(state.range(0)));
   rotavg::SolverOptions options;
   options.residuals = false;
+  std::vector<std::string> ids;
+  for (const rotavg::MethodInfo& m : rotavg::method_catalog()) {
+    if (!seven || ids.size() < 7) ids.push_back(m.id);
+  }
   for (auto _ : state) {
-    for (const rotavg::MethodInfo& m : rotavg::method_catalog()) {
-      benchmark::DoNotOptimize(rotavg::average(m.id, set, options).rotation);
+    for (const std::string& id : ids) {
+      benchmark::DoNotOptimize(rotavg::average(id, set, options).rotation);
     }
   }
+  std::string label;
+  for (const std::string& id : ids) label += (label.empty() ? "" : " ") + id;
+  state.SetLabel(label);
 }
 
 void export_sets(const char* dir) {
@@ -124,7 +133,10 @@ int main(int argc, char** argv) {
         ->Arg(500)
         ->Unit(benchmark::kMillisecond);
   }
-  benchmark::RegisterBenchmark("all_methods_together", all_methods)
+  benchmark::RegisterBenchmark("all_methods_together", methods_together, false)
+      ->Arg(2090)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("seven_methods_together", methods_together, true)
       ->Arg(2090)
       ->Unit(benchmark::kMicrosecond);
   benchmark::Initialize(&argc, argv);

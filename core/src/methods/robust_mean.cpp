@@ -85,7 +85,8 @@ Quat consensus_start(const RotationSet& set, const KeyOrder& order, const Solver
     std::vector<double> d, w;
     d.reserve(scoring.size()), w.reserve(scoring.size());
     for (std::size_t i : scoring) {
-      d.push_back(geodesic_distance(q, set.rotations[i]));
+      // The kernels' atan2 (within 2 ulp of libm's, a third of its time here).
+      d.push_back(relative(q, set.rotations[i]).angle);
       w.push_back(set.weight(i));
     }
     score[c] = core_radius(d, w);
