@@ -252,9 +252,11 @@ TEST(PropertySuite, RotationVectorMeanIsConjugationInvariantOnly) {
 // the thread count must not change a single bit of any result.
 TEST(PropertySuite, ResultsAreTheSameBitsForAnyThreadCount) {
   const int saved = omp_get_max_threads();
-  // 10^3 (below the parallel threshold: one block), 10^5, 2*10^5 weighted, 10^6.
-  const int sizes[] = {0, 1000, 100000, 200000, 1000000};
-  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+  // 10^3 (below the parallel threshold: one block), 10^5, 2*10^5 weighted, 10^6,
+  // and 4*10^4 with a third uniform outliers (not certified: the global check
+  // screens its starts on a subsample, side by side on the threads).
+  const int sizes[] = {0, 1000, 100000, 200000, 1000000, 40000};
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
     std::mt19937_64 rng(seed);
     RotationSet set =
         test::clustered(rng, test::random_rotation(rng), sizes[seed], seed == 4 ? 0.1 : 0.25);
@@ -262,8 +264,18 @@ TEST(PropertySuite, ResultsAreTheSameBitsForAnyThreadCount) {
       std::uniform_real_distribution<double> u(0.1, 3.0);
       for (std::size_t i = 0; i < set.size(); ++i) set.weights.push_back(u(rng));
     }
+    if (seed == 5) {
+      for (std::size_t i = 0; i < set.size(); i += 3) set.rotations[i] = test::random_rotation(rng);
+    }
     omp_set_num_threads(1);
     const std::vector<MethodResult> one = run_all(set);
+    if (seed == 5) {  // the screening ran
+      int screened = 0;
+      for (const MethodResult& r : one)
+        for (const std::string& w : r.warnings)
+          screened += w.find("screened on") != std::string::npos;
+      EXPECT_GE(screened, 3);
+    }
     for (int threads : {2, 3, 8}) {
       omp_set_num_threads(threads);
       const std::vector<MethodResult> got = run_all(set);

@@ -3,6 +3,8 @@
 // large sets the extra starts run on a strided subsample first, and only the
 // distinct basins with a competitive cost are refined on every sample: the
 // check then costs about one more full solve, not 18 (issue 11).
+#include <omp.h>
+
 #include <limits>
 #include <sstream>
 
@@ -96,10 +98,17 @@ void screen_starts(const RotationSet& set, const RotationSet& sub, const SolverO
   // The first start's own basin, already solved on every sample.
   const bool primary_basin =
       search.best.status == Status::ok && add_basin(local(sub, search.best.rotation));
-  for (const Quat& q : starts) {
-    if ((search.cancelled = cancelled(options))) return;
-    add_basin(local(sub, q));
+  // The starts are independent and each too small to thread its own passes:
+  // solved side by side, then taken in order (the same basins on any thread count).
+  std::vector<LocalSolution> solved(starts.size());
+  const long long count = static_cast<long long>(starts.size());
+#pragma omp parallel for schedule(dynamic, 1) if (omp_get_max_threads() > 1)
+  for (long long k = 0; k < count; ++k) {
+    if (cancelled(options)) continue;
+    solved[static_cast<std::size_t>(k)] = local(sub, starts[static_cast<std::size_t>(k)]);
   }
+  if ((search.cancelled = cancelled(options))) return;
+  for (LocalSolution& s : solved) add_basin(std::move(s));
   double lowest = std::numeric_limits<double>::infinity();
   for (const LocalSolution& b : basins) lowest = std::min(lowest, b.objective);
   int refined = 0;
