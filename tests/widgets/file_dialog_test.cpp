@@ -83,7 +83,15 @@ TEST(FileDialog, TypingAFolderOfSpecialFilesNeverOpensThem) {
   test::release_blocking_opens();
 
   EXPECT_EQ(test::blocked_open_count(), 0) << "the dialog opened a file to list the folder";
-  EXPECT_LT(longest_gap, 2000) << "the window stopped answering for " << longest_gap << " ms";
+  // A blocked open waits 5 s (blocking_open.cpp), which either bound catches;
+  // under the sanitizers typing the path and listing the folder took up to 2.2 s.
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr qint64 kLongestGapMs = 4000;
+#else
+  constexpr qint64 kLongestGapMs = 2000;
+#endif
+  EXPECT_LT(longest_gap, kLongestGapMs)
+      << "the window stopped answering for " << longest_gap << " ms";
   EXPECT_EQ(listed, 5);  // three FIFOs, the link and the file
   QDir(dir).removeRecursively();
 }

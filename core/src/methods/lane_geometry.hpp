@@ -1,7 +1,9 @@
-// The per-sample geometry of the vectorised Newton kernels (rotvec_stats.cpp
-// for ri-rv, log_stats.cpp for ri-m): the sample seen from the estimate and
-// its Hessian term, written as selects instead of branches so the lanes of a
-// loop vectorise. Their files are built without trapping maths (GCC keeps a
+// The vectorised Newton kernels of the iterative methods (rotvec_stats.cpp for
+// ri-rv, log_stats.cpp for ri-m, l1_stats.cpp for ri-l1) share this: the
+// sample seen from the estimate, the Hessian and distance sums, the lane loop
+// and its AVX2 and baseline builds. Everything is written as selects instead
+// of branches so the lanes of a loop vectorise. Their files are built without trapping maths (GCC
+// keeps a
 // ?: whose arm may trap as a branch); denominators are 1 where a select drops
 // the quotient.
 #pragma once
@@ -50,8 +52,8 @@ __attribute__((always_inline)) inline LaneRelative lane_relative(const double* q
   return r;
 }
 
-// Per-lane sums of the Hessian of (1/2) d_i^2 in body coordinates,
-// k v v^T + c I (half_squared_distance_hessian).
+// Per-lane sums of a Hessian in body coordinates of the form k v v^T + c I
+// (each sample's), v the relative quaternion's vector part.
 struct HessianLanes {
   double xx[kLanes] = {}, xy[kLanes] = {}, xz[kLanes] = {};
   double yy[kLanes] = {}, yz[kLanes] = {}, zz[kLanes] = {}, c[kLanes] = {};

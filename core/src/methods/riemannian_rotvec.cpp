@@ -31,10 +31,9 @@ EstimateTerms estimate_terms(const Vec3& phi) {
   return e;
 }
 
-namespace {
-
-// Eq. 16 for one sample; inlined into the per-sample loop.
-inline Vec3 g_vector_inline(const EstimateTerms& e, const Quat& sample) {
+// Eq. 16 for one sample, as the serial eq18_sum (tests) uses it; the kernel
+// (rotvec_stats.cpp) writes the same terms for its lanes.
+Vec3 g_vector(const EstimateTerms& e, const Quat& sample) {
   // Sample terms from the canonical quaternion (w >= 0): 1 - cos phi_i = 2|v|^2,
   // sin phi_i f_i = 2 w v, 1 + cos phi_i = 2 w^2. Exact at phi_i = 0 and pi.
   const double sign = sample.w() < 0 ? -1.0 : 1.0;
@@ -45,10 +44,6 @@ inline Vec3 g_vector_inline(const EstimateTerms& e, const Quat& sample) {
   return (2.0 * e.a1 * vf + 4.0 * e.sinc_t * w) * v +
          (2.0 * e.a3 * vf * vf - 2.0 * w * w * e.sin_t + 4.0 * w * vf * e.a4) * e.axis;
 }
-
-}  // namespace
-
-Vec3 g_vector(const EstimateTerms& e, const Quat& sample) { return g_vector_inline(e, sample); }
 
 double angle_over_sin(double angle) {
   return angle < 1e-4 ? 1.0 + angle * angle / 6.0 : angle / std::sin(angle);
