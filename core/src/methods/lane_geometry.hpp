@@ -2,10 +2,9 @@
 // ri-rv, log_stats.cpp for ri-m, l1_stats.cpp for ri-l1) share this: the
 // sample seen from the estimate, the Hessian and distance sums, the lane loop
 // and its AVX2 and baseline builds. Everything is written as selects instead
-// of branches so the lanes of a loop vectorise. Their files are built without trapping maths (GCC
-// keeps a
-// ?: whose arm may trap as a branch); denominators are 1 where a select drops
-// the quotient.
+// of branches so the lanes of a loop vectorise. Their files are built without
+// trapping maths (GCC keeps a ?: whose arm may trap as a branch); denominators
+// are 1 where a select drops the quotient.
 #pragma once
 
 #include <algorithm>
@@ -25,7 +24,7 @@ constexpr std::size_t kLanes = 4;
 // The canonical relative quaternion q* q_i (w >= 0), as relative() gives it.
 struct LaneRelative {
   double x, y, z, w;
-  double s2, norm;   // |vec|^2, |vec| = sin(angle / 2)
+  double norm;       // |vec| = sin(angle / 2)
   double angle;      // geodesic angle, [0, pi]
   bool cut;          // on the cut locus (w < kCutLocusW)
   bool small;        // |vec| < 1e-4: the series forms below
@@ -43,8 +42,7 @@ __attribute__((always_inline)) inline LaneRelative lane_relative(const double* q
   r.z = qw * bz - bw * qz - (qx * by - qy * bx);
   const double sign = r.w < 0 ? -1.0 : 1.0;
   r.w *= sign, r.x *= sign, r.y *= sign, r.z *= sign;
-  r.s2 = r.x * r.x + r.y * r.y + r.z * r.z;
-  r.norm = std::sqrt(r.s2);
+  r.norm = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
   r.angle = 2.0 * atan2_nonneg(r.norm, r.w);
   r.cut = r.w < kCutLocusW;
   r.small = r.norm < 1e-4;

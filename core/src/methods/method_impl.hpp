@@ -100,11 +100,6 @@ inline Vec3 relative_log(const Relative& r) {
   return r.norm < 1e-8 ? Vec3(r.vec * (2.0 / r.w)) : Vec3(r.vec * (r.angle / r.norm));
 }
 
-// angle / sin(angle) from the relative quaternion, sin(angle) = 2 |vec| w.
-inline double relative_angle_over_sin(const Relative& r) {
-  return r.norm < 1e-4 ? 1.0 + r.angle * r.angle / 6.0 : r.angle / (2.0 * r.norm * r.w);
-}
-
 // Further starts for the global minimum: eu-svd and qaa where they succeed,
 // then `extra_samples` evenly strided samples.
 std::vector<Quat> candidate_starts(const RotationSet& set, std::size_t extra_samples,

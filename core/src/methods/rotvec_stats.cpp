@@ -28,9 +28,6 @@ __attribute__((always_inline)) inline void add_sample(Lanes& a, std::size_t j, c
                                                       double wt, const RvEstimate& e) {
   const LaneRelative r = lane_relative(e.q.data(), b);
   a.distance.add(j, wt, r, wt * r.angle * r.angle);  // Eq. 14
-  // On the cut locus (dphi_i = pi) f is not differentiable and g_i / sin
-  // dphi_i is 0/0. Every direction lowers dphi_i: the sample pulls one-sided,
-  // along its relative axis, so a point on a ridge moves off it.
   // Eq. 18's factor dphi_i / sin dphi_i, sin dphi_i = 2 |vec| w.
   const double over_sin =
       r.small ? 1.0 + r.angle * r.angle / 6.0 : r.angle / (r.cut ? 1.0 : 2.0 * r.norm_or_1 * r.w);
@@ -46,7 +43,10 @@ __attribute__((always_inline)) inline void add_sample(Lanes& a, std::size_t j, c
   a.ey[j] += f18 * (gv * vy + gf * e.fy);
   a.ez[j] += f18 * (gv * vz + gf * e.fz);
   a.hessian.add_half_squared(j, wt, r, r.cut);
-  // The one-sided pull pi u of a sample on the cut locus.
+  // On the cut locus (dphi_i = pi) f is not differentiable and g_i / sin
+  // dphi_i is 0/0, so the sample is left out of Eq. 18. Every direction lowers
+  // dphi_i: it pulls one-sided, pi u along its relative axis u, so a point on
+  // a ridge moves off it.
   const double pull = r.cut ? wt * kPi / r.norm_or_1 : 0.0;
   a.cx[j] += pull * r.x, a.cy[j] += pull * r.y, a.cz[j] += pull * r.z;
 }
