@@ -6,13 +6,13 @@ add_library(rotavg_core STATIC
     src/results_record.cpp src/rotation.cpp src/text.cpp
     src/selection/describe_selection.cpp src/selection/parse_selection.cpp
     src/selection/select_samples.cpp
-    src/generators/case1.cpp src/generators/case2.cpp src/generators/case3.cpp
+    src/generators/case1.cpp src/generators/case2.cpp src/generators/check_generated.cpp src/generators/case3.cpp
     src/generators/normal_sampler.cpp src/generators/pendulum.cpp
     src/generators/pendulum_markers.cpp src/generators/rigid_fit.cpp
     src/io/array_blocks.cpp src/io/array_choice.cpp src/io/array_file.cpp
     src/io/array_rotations.cpp src/io/array_shape.cpp
     src/io/matio_library.cpp src/io/npy_header.cpp src/io/read_mat.cpp src/io/read_npy.cpp src/io/zip_directory.cpp
-    src/io/input_error.cpp src/io/output_file.cpp src/io/read_convert.cpp
+    src/io/input_error.cpp src/io/output_file.cpp src/io/protected_inputs.cpp src/io/read_convert.cpp
     src/io/read_diagnostics.cpp src/io/read_format.cpp src/io/read_input.cpp src/io/read_layout.cpp
     src/io/read_rotations.cpp src/io/read_rows.cpp src/io/read_stream.cpp src/io/read_text.cpp
     src/io/binary_magic.cpp src/io/temporary_copy.cpp

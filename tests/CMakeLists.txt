@@ -2,6 +2,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 foreach(area bench bench_cli bench_gui bench_io bench_plot cli conversions core fuzz generators
-     install io markers output render selection validation widgets)
+     hostile install io markers output render selection validation widgets)
   add_subdirectory(${area})
 endforeach()

@@ -162,10 +162,11 @@ void add_average_command(CLI::App& app) {
                   "Iteration limit of the iterative methods (default 100)")
       ->check(CLI::Range(1, 100000));
   CLI::Option* expect =
-      cmd->add_option(
-             "--expect", opt->expect,
-             "Check the results against EXPECTED.json, a stored --json output: the input "
-             "count and weighting, each method's status and rotation; exit 1 on a difference")
+      read_as_data(cmd->add_option("--expect", opt->expect,
+                                   "Check the results against EXPECTED.json, a stored --json "
+                                   "output: the input count and weighting, each method's "
+                                   "status and rotation; exit 1 on a difference"),
+                   "the --expect file")
           ->type_name("EXPECTED.json");
   cmd->add_option("--tolerance-deg", opt->tolerance_deg,
                   "With --expect: the geodesic angle in degrees by which rotations may differ")

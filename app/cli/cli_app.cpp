@@ -1,5 +1,8 @@
 #include "cli/cli_app.hpp"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <string>
 
@@ -22,6 +25,22 @@ void describe_app(CLI::App& app) {
       "bad input, 1 a reference check found a difference (or an internal error).\n"
       "Run `rotavg COMMAND --help` for a command's options.");
 }
+
+namespace {
+
+// What a command printed is its result: a write to standard output that
+// failed (a full disk, /dev/full) is not a success, whichever command wrote.
+// errno is left as the failed write set it (later successful calls keep it).
+int finish_stdout() {
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!failed) return 0;
+  const int err = errno != 0 ? errno : EIO;
+  std::cerr << "rotavg: standard output: write failed: " << std::strerror(err) << "\n";
+  return 1;
+}
+
+}  // namespace
 
 int run_app(CLI::App& app, int argc, char** argv) {
   try {
@@ -63,7 +82,7 @@ int run_app(CLI::App& app, int argc, char** argv) {
               << ")\nRun `rotavg --help` for usage.\n";
     return 2;
   }
-  return 0;
+  return finish_stdout();
 }
 
 }  // namespace rotavg::cli

@@ -5,6 +5,9 @@
 
 #include <CLI/CLI.hpp>
 #include <stdexcept>
+#include <string>
+
+#include "rotavg/core/io/protected_inputs.hpp"
 
 namespace rotavg::cli {
 
@@ -18,6 +21,13 @@ struct UsageError : std::runtime_error {
 struct CheckFailed : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// Marks the file `option` names as read as data: no output of the command may
+// replace it (io::protect_input, checked by every io::OutputFile). Recorded as
+// the option is parsed, so the early output checks see it.
+inline CLI::Option* read_as_data(CLI::Option* option, std::string role) {
+  return option->each([role](const std::string& path) { io::protect_input(path, role); });
+}
 
 void add_average_command(CLI::App& app);
 void add_generate_command(CLI::App& app);

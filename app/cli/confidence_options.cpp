@@ -1,6 +1,7 @@
 #include "cli/confidence_options.hpp"
 
 #include "cli/commands.hpp"
+#include "cli/whole_number_option.hpp"
 
 namespace rotavg::cli {
 
@@ -11,16 +12,16 @@ void add_confidence_options(CLI::App& cmd, ConfidenceFlags& flags) {
                      "1), e.g. 0.95: asymptotic unless --bootstrap")
           ->type_name("LEVEL");
   CLI::Option* bootstrap =
-      cmd.add_option("--bootstrap", flags.bootstrap,
-                     "With --confidence: bootstrap regions from N resamples of the samples "
-                     "(with their weights), e.g. 1000")
-          ->type_name("N")
+      add_whole_number_option(cmd, "--bootstrap", flags.bootstrap, 1, kMaxBootstrapReplicates,
+                              "With --confidence: bootstrap regions from N resamples of the "
+                              "samples (with their weights), e.g. 1000; at most " +
+                                  std::to_string(kMaxBootstrapReplicates),
+                              "must be a whole number: at least 1 replicate, at most " +
+                                  std::to_string(kMaxBootstrapReplicates))
           ->needs(level);
-  cmd.add_option("--seed", flags.seed,
-                 "With --bootstrap: the seed of the resampling; the same seed gives the same "
-                 "region, bit for bit")
-      ->capture_default_str()
-      ->type_name("S")
+  add_seed_option(cmd, flags.seed,
+                  "With --bootstrap: the seed of the resampling; the same seed gives the same "
+                  "region, bit for bit")
       ->needs(bootstrap);
   flags.level_given = level;
   flags.bootstrap_given = bootstrap;
@@ -34,8 +35,7 @@ std::optional<ConfidenceOptions> confidence_options(const ConfidenceFlags& flags
     throw UsageError("--confidence: the level must be between 0 and 1 (exclusive), e.g. 0.95");
   if (flags.bootstrap_given->count() > 0) {
     conf.kind = ConfidenceKind::bootstrap;
-    conf.replicates = flags.bootstrap;
-    if (flags.bootstrap < 1) throw UsageError("--bootstrap: N must be at least 1 replicate");
+    conf.replicates = flags.bootstrap;  // checked while parsing
   }
   conf.seed = flags.seed;
   return conf;

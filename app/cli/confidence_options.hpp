@@ -10,6 +10,11 @@
 
 namespace rotavg::cli {
 
+// --bootstrap's bound: far above the thousands a region needs. Each replicate reruns
+// the method and its result is kept until the end, so a mistyped 10^9 would take
+// hours and tens of GB before failing.
+inline constexpr int kMaxBootstrapReplicates = 1'000'000;
+
 struct ConfidenceFlags {
   double level = 0;   // with --confidence only
   int bootstrap = 0;  // replicates, with --bootstrap only
@@ -21,7 +26,7 @@ struct ConfidenceFlags {
 void add_confidence_options(CLI::App& cmd, ConfidenceFlags& flags);
 
 // The regions asked for, or none without --confidence. Throws UsageError for
-// a level outside (0, 1) or fewer than one replicate.
+// a level outside (0, 1); --bootstrap and --seed are checked while parsing.
 std::optional<ConfidenceOptions> confidence_options(const ConfidenceFlags& flags);
 
 }  // namespace rotavg::cli

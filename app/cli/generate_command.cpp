@@ -1,8 +1,6 @@
 // `rotavg generate case1|case2|case3|pendulum|pendulum-full|pendulum-markers`: the paper's
 // test data sets (Sharf, Wolf & Rubin 2010, Section 4) as CSV on stdout or in a
 // file, and test case 4's marker capture as C3D or TRC.
-#include <cerrno>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -11,6 +9,7 @@
 #include <stdexcept>
 
 #include "cli/commands.hpp"
+#include "cli/whole_number_option.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/output_file.hpp"
@@ -26,6 +25,7 @@ struct OutputOptions {
 };
 
 // A plain number, or a multiple of pi: "pi", "-pi/2", "2pi/3", "2*pi/3", "0.25pi".
+// Its range (and inf, nan, 1e400) is validate()'s, which names the limit.
 double parse_angle(const std::string& text, const char* option) {
   const auto fail = [&]() -> double {
     throw UsageError(std::string(option) + ": '" + text +
@@ -34,9 +34,8 @@ double parse_angle(const std::string& text, const char* option) {
   const auto number = [&](const std::string& s) {
     if (s.empty()) return fail();
     char* end = nullptr;
-    errno = 0;
     const double v = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) return fail();
+    if (end != s.c_str() + s.size()) return fail();
     return v;
   };
   const std::size_t pi = text.find("pi");
@@ -79,6 +78,35 @@ std::string num(double v) {
 }
 
 std::string vec(const Vec3& v) { return num(v.x()) + "," + num(v.y()) + "," + num(v.z()); }
+
+// A generator's out-of-range parameter as a usage error naming the option, with the text
+// the user typed when the option was given: "--theta 1e300: must be a finite angle ...".
+template <typename F>
+void naming_options(const CLI::App& cmd, F&& body) {
+  try {
+    body();
+  } catch (const GeneratorParameterError& e) {
+    const std::string option = "--" + e.parameter;
+    const CLI::Option* opt = cmd.get_option_no_throw(option);
+    const std::string value =
+        opt && opt->count() > 0 && !opt->results().empty() ? opt->results().back() : e.value;
+    throw UsageError(option + " " + value + ": " + e.requirement);
+  }
+}
+
+// The ranges of validate() (generators.hpp), for the options' help.
+const std::string kAngleRange = " (|value| <= " + num(kMaxGeneratorAngle) + ")";
+const std::string kCountHelp = ", 1 to " + std::to_string(kMaxGeneratedCount);
+
+CLI::Option* add_count(CLI::App* cmd, const std::string& names, int& count,
+                       const std::string& help) {
+  return add_whole_number_option(*cmd, names, count, 1, kMaxGeneratedCount, help + kCountHelp)
+      ->capture_default_str();
+}
+
+std::string range(double lo, double hi, const char* unit) {
+  return " (" + num(lo) + " to " + num(hi) + (*unit ? " " : "") + unit + ")";
+}
 
 void add_output_options(CLI::App* cmd, OutputOptions& out) {
   cmd->add_option("-o,--output", out.path,
@@ -133,24 +161,24 @@ void add_case1(CLI::App& generate_cmd) {
       "cos(ALPHA)], b_i = 2(i-1)pi/N. Every bi-invariant mean is about z, through the angle\n"
       "of Eq. 29: tan(mean/2) = cos(ALPHA) tan(THETA/2). Angles: a number or a multiple of\n"
       "pi such as pi/4 or 2*pi/3.");
-  cmd->add_option("-n,--count", o->n, "Number of rotations N")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--theta", o->theta, "Rotation angle, radians (e.g. 0.785 or pi/4)")
+  add_count(cmd, "-n,--count", o->n, "Number of rotations N");
+  cmd->add_option("--theta", o->theta, "Rotation angle, radians (e.g. 0.785 or pi/4)" + kAngleRange)
       ->type_name("ANGLE")
       ->capture_default_str();
-  cmd->add_option("--alpha", o->alpha, "Cone angle of the axes from z, radians")
+  cmd->add_option("--alpha", o->alpha, "Cone angle of the axes from z, radians" + kAngleRange)
       ->type_name("ANGLE")
       ->capture_default_str();
   add_output_options(cmd, o->out);
-  cmd->callback([o]() {
+  cmd->callback([o, cmd]() {
     check_format(o->out);
-    const double theta = parse_angle(o->theta, "--theta");
-    const double alpha = parse_angle(o->alpha, "--alpha");
-    const RotationSet set = generate_case1(o->n, theta, alpha);
-    write_output(o->out, set,
-                 "generate case1 --count " + std::to_string(o->n) + " --theta " + num(theta) +
-                     " --alpha " + num(alpha) + " (Sharf, Wolf & Rubin 2010, test case 1)");
+    naming_options(*cmd, [&] {
+      const double theta = parse_angle(o->theta, "--theta");
+      const double alpha = parse_angle(o->alpha, "--alpha");
+      const RotationSet set = generate_case1(o->n, theta, alpha);
+      write_output(o->out, set,
+                   "generate case1 --count " + std::to_string(o->n) + " --theta " + num(theta) +
+                       " --alpha " + num(alpha) + " (Sharf, Wolf & Rubin 2010, test case 1)");
+    });
   });
 }
 
@@ -167,28 +195,31 @@ void add_case2(CLI::App& generate_cmd) {
   cmd->footer(
       "N rotations R_i = Rbar exp(phi_i x) with Rbar = exp(MEAN x) and phi_i ~ N(0, SIGMA^2 I).\n"
       "The same seed gives the same data on every platform.");
-  cmd->add_option("-n,--count", o->p.count, "Number of rotations N")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--sigma", o->sigma, "Standard deviation of each component of phi_i, radians")
+  add_count(cmd, "-n,--count", o->p.count, "Number of rotations N");
+  cmd->add_option("--sigma", o->sigma,
+                  "Standard deviation of each component of phi_i, radians" +
+                      range(0, kMaxGeneratorAngle, ""))
       ->type_name("ANGLE")
       ->capture_default_str();
   cmd->add_option("--mean", o->mean,
                   "Mean rotation vector X,Y,Z, radians (default: pi/5 [1,1,1]/sqrt(3), the "
-                  "paper's)")
+                  "paper's; |X|, |Y|, |Z| <= " +
+                      num(kMaxGeneratorAngle) + ")")
       ->type_name("X,Y,Z");
-  cmd->add_option("--seed", o->p.seed, "Random seed")->capture_default_str();
+  add_seed_option(*cmd, o->p.seed, "Random seed");
   add_output_options(cmd, o->out);
-  cmd->callback([o]() {
+  cmd->callback([o, cmd]() {
     check_format(o->out);
-    Case2Options p = o->p;
-    p.sigma = parse_angle(o->sigma, "--sigma");
-    if (!o->mean.empty()) p.mean_rotvec = parse_vec3(o->mean, "--mean");
-    const RotationSet set = generate_case2(p);
-    write_output(o->out, set,
-                 "generate case2 --count " + std::to_string(p.count) + " --sigma " + num(p.sigma) +
-                     " --mean " + vec(p.mean_rotvec) + " --seed " + std::to_string(p.seed) +
-                     " (Sharf, Wolf & Rubin 2010, test case 2)");
+    naming_options(*cmd, [&] {
+      Case2Options p = o->p;
+      p.sigma = parse_angle(o->sigma, "--sigma");
+      if (!o->mean.empty()) p.mean_rotvec = parse_vec3(o->mean, "--mean");
+      const RotationSet set = generate_case2(p);
+      write_output(o->out, set,
+                   "generate case2 --count " + std::to_string(p.count) + " --sigma " +
+                       num(p.sigma) + " --mean " + vec(p.mean_rotvec) + " --seed " +
+                       std::to_string(p.seed) + " (Sharf, Wolf & Rubin 2010, test case 2)");
+    });
   });
 }
 
@@ -215,35 +246,42 @@ struct PendulumArgs {
       : p(d), amplitude(num(d.amplitude_rad)), offset(num(d.offset_rad)), phase(num(d.phase_rad)) {}
 
   void add_to(CLI::App* cmd) {
-    cmd->add_option("--seed", p.seed, "Random seed of the marker noise")->capture_default_str();
-    cmd->add_option("--frames", p.frames, "Number of frames simulated")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--rate", p.rate_hz, "Frame rate, Hz")->capture_default_str();
+    add_seed_option(*cmd, p.seed, "Random seed of the marker noise");
+    add_count(cmd, "--frames", p.frames, "Number of frames simulated");
+    cmd->add_option("--rate", p.rate_hz, "Frame rate" + range(kMinFrameRate, kMaxFrameRate, "Hz"))
+        ->capture_default_str();
     cmd->add_option("--axis", axis,
                     "Hinge axis X,Y,Z, normalised (default: the paper's [0.06137,-0.99338,"
-                    "-0.09713])")
+                    "-0.09713]; |X|, |Y|, |Z| <= " +
+                        num(kMaxGeneratorAngle) + ", length >= " + num(kMinAxisLength) + ")")
         ->type_name("X,Y,Z");
-    cmd->add_option("--amplitude", amplitude, "Initial swing amplitude, radians")
+    cmd->add_option("--amplitude", amplitude, "Initial swing amplitude, radians" + kAngleRange)
         ->type_name("ANGLE")
         ->capture_default_str();
-    cmd->add_option("--offset", offset, "Centre of the swing, radians")
+    cmd->add_option("--offset", offset, "Centre of the swing, radians" + kAngleRange)
         ->type_name("ANGLE")
         ->capture_default_str();
-    cmd->add_option("--frequency", p.frequency_hz, "Swing frequency, Hz")->capture_default_str();
-    cmd->add_option("--phase", phase, "Swing phase at t = 0, radians")
+    cmd->add_option("--frequency", p.frequency_hz,
+                    "Swing frequency" + range(0, kMaxGeneratorFrequency, "Hz"))
+        ->capture_default_str();
+    cmd->add_option("--phase", phase, "Swing phase at t = 0, radians" + kAngleRange)
         ->type_name("ANGLE")
         ->capture_default_str();
-    cmd->add_option("--decay", p.decay_time_s, "Amplitude decay time, s")->capture_default_str();
-    cmd->add_option("--rod-length", p.rod_length_m, "Hinge to mass at rest, m")
+    cmd->add_option("--decay", p.decay_time_s,
+                    "Amplitude decay time (above 0, at most " + num(kMaxDecayTime) + " s)")
+        ->capture_default_str();
+    cmd->add_option("--rod-length", p.rod_length_m,
+                    "Hinge to mass at rest (above 0, at most " + num(kMaxGeneratorLength) + " m)")
         ->capture_default_str();
     cmd->add_option("--spring-amplitude", p.spring_amplitude_m,
-                    "Oscillation of the mass along the rod, m")
+                    "Oscillation of the mass along the rod" + range(0, kMaxGeneratorLength, "m"))
         ->capture_default_str();
     cmd->add_option("--spring-frequency", p.spring_frequency_hz,
-                    "Frequency of that oscillation, Hz")
+                    "Frequency of that oscillation" + range(0, kMaxGeneratorFrequency, "Hz"))
         ->capture_default_str();
-    cmd->add_option("--noise", p.marker_noise_m, "Standard deviation of each marker coordinate, m")
+    cmd->add_option(
+           "--noise", p.marker_noise_m,
+           "Standard deviation of each marker coordinate" + range(0, kMaxGeneratorLength, "m"))
         ->capture_default_str();
   }
 
@@ -285,16 +323,19 @@ void add_pendulum_set(CLI::App& generate_cmd, const char* name, const char* desc
   o->args.add_to(cmd);
   if (!full) cmd->add_flag("--all-frames", o->all, "Keep the frames with negative angle too");
   add_output_options(cmd, o->out);
-  cmd->callback([o, name, full]() {
+  cmd->callback([o, name, full, cmd]() {
     check_format(o->out);
-    PendulumOptions p = o->args.resolve();
-    p.positive_only = !(full || o->all);
-    const RotationSet set = generate_pendulum(p);
-    std::ostringstream c;
-    c << "generate " << name << PendulumArgs::describe(p) << (o->all ? " --all-frames" : "") << "\n"
-      << set.size() << " of " << p.frames
-      << " frames (simulated Sharf, Wolf & Rubin 2010 test case 4); time and label = time in s";
-    write_output(o->out, set, c.str());
+    naming_options(*cmd, [&] {
+      PendulumOptions p = o->args.resolve();
+      p.positive_only = !(full || o->all);
+      const RotationSet set = generate_pendulum(p);
+      std::ostringstream c;
+      c << "generate " << name << PendulumArgs::describe(p) << (o->all ? " --all-frames" : "")
+        << "\n"
+        << set.size() << " of " << p.frames
+        << " frames (simulated Sharf, Wolf & Rubin 2010 test case 4); time and label = time in s";
+      write_output(o->out, set, c.str());
+    });
   });
 }
 
@@ -341,9 +382,9 @@ void add_pendulum_markers(CLI::App& generate_cmd) {
       "GAPS of the frames. `rotavg markers FILE` turns it into rotations relative to the\n"
       "capture's mean pose.");
   o->args.add_to(cmd);
-  cmd->add_option("--gaps", o->m.gap_fraction, "Fraction of frames with one marker missing")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--gaps", o->m.gap_fraction,
+                  "Fraction of frames with one marker missing (0 to 1)")
+      ->capture_default_str();
   cmd->add_option("--format", o->format,
                   "c3d (Intel, float) or trc (default: from the -o extension, else trc)")
       ->type_name("c3d|trc")
@@ -351,7 +392,7 @@ void add_pendulum_markers(CLI::App& generate_cmd) {
   cmd->add_option("-o,--output", o->path,
                   "Write to FILE instead of standard output (replaced atomically)")
       ->type_name("FILE");
-  cmd->callback([o]() {
+  cmd->callback([o, cmd]() {
     std::string format = o->format;
     if (format.empty()) format = io::file_extension(o->path) == "c3d" ? "c3d" : "trc";
     const bool to_stdout = o->path.empty() || o->path == "-";
@@ -363,8 +404,11 @@ void add_pendulum_markers(CLI::App& generate_cmd) {
       }
     }
     PendulumMarkerOptions m = o->m;
-    m.pendulum = o->args.resolve();
-    const MarkerTrajectories data = generate_pendulum_markers(m);
+    MarkerTrajectories data;
+    naming_options(*cmd, [&] {
+      m.pendulum = o->args.resolve();
+      data = generate_pendulum_markers(m);
+    });
     const std::string name = to_stdout ? "pendulum-markers.trc" : o->path;
     const std::string bytes = format == "c3d"
                                   ? io::c3d_bytes(data)

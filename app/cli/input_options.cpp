@@ -4,14 +4,18 @@
 #include <cctype>
 #include <iostream>
 
+#include "cli/commands.hpp"
+
 namespace rotavg::cli {
 
 void add_input_options(CLI::App& cmd, InputOptions& options) {
-  cmd.add_option("FILE", options.path,
-                 "Data set: CSV, TSV or whitespace-separated text, `#` comments, optional "
-                 "header; `-` reads standard input; a NumPy .npy/.npz or MATLAB .mat (v5, "
-                 "v7.3) array of rotations; or marker trajectories (.c3d, .trc, CSV of "
-                 "NAME_x,NAME_y,NAME_z columns), fitted into one rotation per frame")
+  read_as_data(
+      cmd.add_option("FILE", options.path,
+                     "Data set: CSV, TSV or whitespace-separated text, `#` comments, optional "
+                     "header; `-` reads standard input; a NumPy .npy/.npz or MATLAB .mat (v5, "
+                     "v7.3) array of rotations; or marker trajectories (.c3d, .trc, CSV of "
+                     "NAME_x,NAME_y,NAME_z columns), fitted into one rotation per frame"),
+      "the input file")
       ->required();
   const std::vector<std::string> formats = io::supported_formats();
   cmd.add_option("--format", options.read.format,

@@ -97,12 +97,14 @@ void add_markers_command(CLI::App& app) {
       "output (CSV: time, qw, qx, qy, qz, rms_mm) reads back with `rotavg average`; `rotavg\n"
       "average FILE.c3d` does the same fit on the fly. Coordinates are taken in mm (the\n"
       "file's POINT:UNITS, TRC Units or a `# units: m` CSV comment are honoured).");
-  cmd->add_option("FILE", o->path,
-                  "Marker file: .c3d, .trc or CSV with NAME_x,NAME_y,NAME_z columns")
+  read_as_data(cmd->add_option("FILE", o->path,
+                               "Marker file: .c3d, .trc or CSV with NAME_x,NAME_y,NAME_z columns"),
+               "the marker file")
       ->required();
   add_marker_options(*cmd, o->read, "--reference");
   cmd->add_option("--weights", o->read.weights_column,
-                  "fit: add a weight column 1/RMS^2 (inverse variance of each frame's fit)")
+                  "fit: add a weight column 1/RMS^2 (inverse variance of each frame's fit; an RMS "
+                  "below the median counts as the median)")
       ->type_name("fit|none")
       ->check(CLI::IsMember({"fit", "none"}));
   cmd->add_option("--half-along", o->half,

@@ -18,6 +18,7 @@
 #include <string_view>
 
 #include "rotavg/core/io/output_file.hpp"
+#include "rotavg/core/io/protected_inputs.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/render/scene.hpp"
 #include "rotavg/widgets/main_window.hpp"
@@ -173,6 +174,8 @@ int main(int argc, char** argv) {
                  options.format.c_str());
     return 2;
   }
+  // Neither --screenshot nor --export-results may replace the data file.
+  if (!files.isEmpty()) rotavg::io::protect_input(files[0].toStdString(), "the input file");
   const QString shot = cli.value(screenshot);
   if (!shot.isEmpty()) {
     try {

@@ -1,12 +1,15 @@
 // Reading a stored `rotavg average --json` document back as a ResultsRecord,
 // strictly: whatever the comparison needs must be there and make sense.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
+#include <vector>
 
 #include "rotavg/core/io/input_error.hpp"
 #include "rotavg/core/methods.hpp"
@@ -99,6 +102,120 @@ std::string parse_reason(const std::string& what) {
   return colon == std::string::npos ? what : what.substr(colon + 2);
 }
 
+constexpr const char* kExpected = "expected the output of `rotavg average --json`";
+
+// A results document is a few kilobytes; beyond this a file is not one, and a
+// device such as /dev/zero would otherwise be read until memory runs out.
+constexpr std::size_t kMaxRecordBytes = std::size_t(64) << 20;
+
+struct FdCloser {
+  int fd;
+  ~FdCloser() { ::close(fd); }
+};
+
+// The file's bytes, block by block as they arrive, so that a pipe or device is
+// refused at its first bad block: a NUL byte (never in JSON text) or more than
+// kMaxRecordBytes. Throws io::InputError naming `path`.
+std::string read_bounded(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw io::InputError(path, 0, 0, std::string("cannot open: ") + std::strerror(errno));
+  const FdCloser closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    throw io::InputError(path, 0, 0, std::string("cannot be read: ") + std::strerror(errno));
+  }
+  if (S_ISDIR(st.st_mode)) throw io::InputError(path, 0, 0, "is a directory, not a file");
+  const std::string too_large = "larger than " + std::to_string(kMaxRecordBytes >> 20) +
+                                " MiB, the most a results file may be; " + kExpected;
+  if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) > kMaxRecordBytes) {
+    throw io::InputError(path, 0, 0, std::to_string(st.st_size) + " bytes: " + too_large);
+  }
+  std::string text;
+  std::vector<char> block(std::size_t(1) << 16);
+  for (;;) {
+    const ssize_t n = ::read(fd, block.data(), block.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      throw io::InputError(path, 0, 0, std::string("cannot be read: ") + std::strerror(errno));
+    }
+    if (n == 0) return text;
+    const std::size_t got = static_cast<std::size_t>(n);
+    if (const void* nul = std::memchr(block.data(), '\0', got)) {
+      text.append(block.data(),
+                  static_cast<std::size_t>(static_cast<const char*>(nul) - block.data()));
+      const auto [line, column] = line_and_column(text, text.size() + 1);
+      throw io::InputError(path, line, column,
+                           std::string("binary data (NUL byte), not JSON; ") + kExpected);
+    }
+    if (got > kMaxRecordBytes - text.size()) throw io::InputError(path, 0, 0, too_large);
+    text.append(block.data(), got);
+  }
+}
+
+// Where and why parsing stops, through the SAX interface, which is told the
+// position of errors that the DOM parser throws without one.
+struct ErrorLocator final : nlohmann::json_sax<json> {
+  std::size_t start = 0;  // 0-based offset of the token at fault
+  std::string reason;
+
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string& token,
+                   const nlohmann::detail::exception& e) override {
+    // `position` is just past the token (a number is not followed by a byte read ahead).
+    start = position >= token.size() ? position - token.size() : 0;
+    const std::string shown = token.size() > 40 ? token.substr(0, 40) + "..." : token;
+    reason = e.id == 406 ? "the number " + shown + " is beyond the range of a double"
+                         : "not JSON (" + parse_reason(e.what()) + ")";
+    return false;
+  }
+};
+
+// A results document nests four deep; a file of a million '[' takes the DOM
+// parser 20 s to refuse. Past kMaxDepth the scan stops at the offending
+// bracket (1-based offset), 0 when the nesting is fine.
+constexpr int kMaxDepth = 64;
+
+std::size_t too_deep(const std::string& text) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxDepth) return i + 1;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return 0;
+}
+
+ErrorLocator locate_error(const std::string& text) {
+  ErrorLocator where;
+  where.reason = "not JSON";
+  json::sax_parse(text, &where);
+  return where;
+}
+
 }  // namespace
 
 ResultsRecord record_from_json(const json& doc) {
@@ -142,27 +259,29 @@ ResultsRecord record_from_json(const json& doc) {
 }
 
 ResultsRecord read_results_record(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw io::InputError(path, 0, 0, "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw io::InputError(path, 0, 0, std::string("cannot open: ") + std::strerror(errno));
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw io::InputError(path, 0, 0, "cannot be read");
+  const std::string text = read_bounded(path);
+  if (const std::size_t deep = too_deep(text)) {
+    const auto [line, column] = line_and_column(text, deep);
+    throw io::InputError(path, line, column,
+                         "nested more than " + std::to_string(kMaxDepth) + " deep; " + kExpected);
+  }
   json doc;
   try {
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
     const auto [line, column] = line_and_column(text, e.byte);
     throw io::InputError(path, line, column,
-                         "not JSON (" + parse_reason(e.what()) +
-                             "); expected the output of `rotavg average --json`");
+                         "not JSON (" + parse_reason(e.what()) + "); " + kExpected);
+  } catch (const json::exception&) {
+    // A number beyond a double (406): the DOM parser gives no position.
+    const ErrorLocator where = locate_error(text);
+    const auto [line, column] = line_and_column(text, where.start + 1);
+    throw io::InputError(path, line, column, where.reason + "; " + kExpected);
   }
   try {
     return record_from_json(doc);
   } catch (const std::invalid_argument& e) {
-    throw io::InputError(
-        path, 0, 0, std::string(e.what()) + " (expected the output of `rotavg average --json`)");
+    throw io::InputError(path, 0, 0, std::string(e.what()) + " (" + kExpected + ")");
   }
 }
 

@@ -9,7 +9,9 @@ add_executable(rotavg_cli_tests run_rotavg.cpp help_test.cpp average_test.cpp js
                                 reproducible_output_test.cpp expect_test.cpp confidence_test.cpp
                                 array_input_test.cpp array_pipe_test.cpp markers_test.cpp
                                 selection_test.cpp
-                                samples_test.cpp hinge_axis_test.cpp exclude_test.cpp)
+                                samples_test.cpp hinge_axis_test.cpp exclude_test.cpp
+                                no_data_lost_test.cpp generate_bounds_test.cpp
+                                auxiliary_input_test.cpp)
 # angles.hpp only (header constants); the tests exercise the binary, not the library.
 # tests/io's NumPy writer and matio write the array files of array_input_test.
 target_include_directories(rotavg_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/include

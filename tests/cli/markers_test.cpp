@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <sstream>
 
+#include "average_json.hpp"
 #include "run_rotavg.hpp"
 
 namespace rotavg::cli_test {
@@ -121,3 +123,44 @@ TEST(MarkersCommand, RenderDrawsAMarkerFile) {
 }  // namespace
 }  // namespace rotavg::cli_test
 #endif
+
+namespace rotavg::cli_test {
+namespace {
+
+double ri_rv_angle_deg(const nlohmann::json& doc) {
+  for (const auto& m : doc["methods"])
+    if (m["id"] == "ri-rv") return m["angle_deg"].get<double>();
+  ADD_FAILURE() << "no ri-rv";
+  return 0;
+}
+
+// --marker-reference first: the reference frame fits itself exactly. Its
+// weight must be no more than the typical frame's, or the weighted mean is that
+// frame (0 degrees, called ok) whatever the other 3999 frames say.
+TEST(MarkersFitWeights, TheReferenceFrameEarnsNoWeightByFittingItself) {
+  const std::string c3d = dataset("pendulum-markers.c3d");
+  const nlohmann::json plain =
+      average_json({c3d, "--marker-reference", "first", "--methods", "ri-rv"});
+  const nlohmann::json fit =
+      average_json({c3d, "--marker-reference", "first", "--weights", "fit", "--methods", "ri-rv"});
+  const double a = ri_rv_angle_deg(plain), b = ri_rv_angle_deg(fit);
+  EXPECT_GT(a, 1.0) << "the capture's mean is far from its first frame";
+  EXPECT_NEAR(b, a, 0.5) << "the fit weights moved the mean to the reference frame";
+  const RunResult m = run_rotavg({"markers", c3d, "--reference", "first", "--weights", "fit"});
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  std::istringstream rows(m.out);
+  std::string line;
+  std::vector<double> weights;
+  while (std::getline(rows, line))
+    if (!line.empty() && line[0] != '#' && line[0] != 't')
+      weights.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+  ASSERT_GT(weights.size(), 100u);
+  const double largest = *std::max_element(weights.begin(), weights.end());
+  std::vector<double> sorted = weights;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(largest, sorted[sorted.size() / 2]) << "no frame outweighs the median frame";
+  EXPECT_LE(weights.front(), largest);
+}
+
+}  // namespace
+}  // namespace rotavg::cli_test

@@ -13,16 +13,8 @@
 namespace rotavg {
 namespace {
 
-const std::vector<std::string>& all_ids() {
-  static const std::vector<std::string> ids = parse_method_list("all");
-  return ids;
-}
-
-bool mentions(const MethodResult& r, const std::string& text) {
-  for (const std::string& w : r.warnings)
-    if (w.find(text) != std::string::npos) return true;
-  return false;
-}
+using test::all_ids;
+using test::mentions;
 
 TEST(WeightScale, WeightsWhoseSumOverflowsGiveTheUnweightedMean) {
   std::mt19937_64 rng(11);

@@ -4,8 +4,11 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "rotavg/core/angles.hpp"
+#include "rotavg/core/methods.hpp"
 #include "rotavg/core/rotation_set.hpp"
 
 namespace rotavg::test {
@@ -47,5 +50,18 @@ inline RotationSet clustered(std::mt19937_64& rng, const Quat& mean, int n, doub
 }
 
 inline double angle_between(const Quat& a, const Quat& b) { return geodesic_distance(a, b); }
+
+// Every averaging method's id, in the catalog's order.
+inline const std::vector<std::string>& all_ids() {
+  static const std::vector<std::string> ids = parse_method_list("all");
+  return ids;
+}
+
+// Whether one of the result's caveats holds `text`.
+inline bool mentions(const MethodResult& r, const std::string& text) {
+  for (const std::string& w : r.warnings)
+    if (w.find(text) != std::string::npos) return true;
+  return false;
+}
 
 }  // namespace rotavg::test

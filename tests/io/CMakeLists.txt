@@ -22,9 +22,11 @@ if(ROTAVG_TESTS)
     read_times_test.cpp
     list_arrays_test.cpp
     mat_corruption_test.cpp
+    input_bounds_test.cpp
     ${PROJECT_SOURCE_DIR}/app/cli/input_options.cpp)
   target_include_directories(rotavg_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
-  # matio writes the MAT-files of read_mat_test, zlib the deflated .npz of npy_writer.hpp.
+  # matio writes the MAT-files of read_mat_test, zlib the deflated .npz of npy_writer.hpp,
+  # libhdf5 (in matio's link line) the h5py-like v7.3 files of input_bounds_test.
   target_link_libraries(rotavg_io_tests PRIVATE rotavg::core CLI11::CLI11 GTest::gtest_main
                                                 PkgConfig::MATIO ZLIB::ZLIB)
   target_compile_definitions(rotavg_io_tests PRIVATE

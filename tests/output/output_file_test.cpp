@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include "rotavg/core/io/protected_inputs.hpp"
+
 namespace rotavg::io {
 namespace {
 
@@ -65,6 +67,29 @@ class OutputFileTest : public ::testing::Test {
   }
   std::string dir_;
 };
+
+// A file the process reads as data is no output, however it is reached (by
+// name, a link, a hard link); forgetting the inputs frees it again.
+TEST_F(OutputFileTest, AProtectedInputIsNeverReplaced) {
+  write_output_file(at("data.csv"), "1,0,0,0\n");
+  fs::create_symlink(at("data.csv"), at("link.csv"));
+  fs::create_hard_link(at("data.csv"), at("hard.csv"));
+  protect_input(at("link.csv"), "the input file");
+  protect_input(at("missing.csv"), "the input file");  // nothing there to lose: ignored
+  protect_input("/dev/null", "the input file");        // not a regular file: ignored
+  for (const std::string name : {"data.csv", "link.csv", "hard.csv"}) {
+    EXPECT_EQ(refusal(at(name)), at(name) + ": is the input file " + at("link.csv") +
+                                     " (the output would replace it)");
+    EXPECT_THROW(check_output_path(at(name)), OutputError);
+  }
+  EXPECT_EQ(slurp(at("data.csv")), "1,0,0,0\n");
+  write_output_file(at("missing.csv"), "new\n");  // created after it was named: not read
+  write_output_file("/dev/null", "x");
+  clear_protected_inputs();
+  write_output_file(at("data.csv"), "replaced\n");
+  EXPECT_EQ(slurp(at("hard.csv")), "1,0,0,0\n");  // a rename replaces the name only
+  EXPECT_EQ(slurp(at("data.csv")), "replaced\n");
+}
 
 TEST_F(OutputFileTest, NewFileIsWrittenAndNoTemporaryRemains) {
   write_output_file(at("out.txt"), "hello\n");

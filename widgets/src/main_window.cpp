@@ -17,6 +17,7 @@
 #include <QToolBar>
 #include <stdexcept>
 
+#include "rotavg/core/io/protected_inputs.hpp"
 #include "rotavg/widgets/active_subset.hpp"
 #include "rotavg/widgets/brushed_rows.hpp"
 #include "rotavg/widgets/data_panel.hpp"
@@ -277,6 +278,9 @@ void MainWindow::apply_dataset(std::shared_ptr<Dataset> data,
   methods_->set_results(data_->results);
   for (ExportAction* e : exports()) e->set_dataset(data_);
   const auto& in = data_->input;
+  // The exports may replace no file of the data shown (io::OutputFile checks).
+  io::clear_protected_inputs();
+  io::protect_input(in.path, "the open data file");
   setWindowTitle(tr("%1 — rotavg").arg(QFileInfo(QString::fromStdString(in.path)).fileName()));
 
   if (ball_auto_) {  // before the scene is adopted: one options change, one rebuild

@@ -16,10 +16,13 @@ void add_compare_command(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("compare", kCompareDescription);
-  cmd->add_option("A", opt->expected, "The expected image (the reference), PNG")
+  read_as_data(cmd->add_option("A", opt->expected, "The expected image (the reference), PNG"),
+               "the image")
       ->required()
       ->type_name("PNG");
-  cmd->add_option("B", opt->actual, "The image to check, PNG")->required()->type_name("PNG");
+  read_as_data(cmd->add_option("B", opt->actual, "The image to check, PNG"), "the image")
+      ->required()
+      ->type_name("PNG");
   cmd->add_option("--diff", opt->diff,
                   "On a difference, write D.png: A faded, the differing pixels in red")
       ->type_name("D.png");
@@ -35,10 +38,6 @@ void add_compare_command(CLI::App& app) {
       } catch (const io::OutputError& e) {
         throw UsageError(std::string("--diff ") + e.what());
       }
-      for (const std::string& input : {opt->expected, opt->actual})
-        if (image_check::same_file(opt->diff, input))
-          throw UsageError("--diff " + opt->diff + ": is the image " + input +
-                           " (the difference would replace it)");
     }
     const render::Image expected = image_check::read_image(opt->expected, "");
     const render::Image actual = image_check::read_image(opt->actual, "");

@@ -58,7 +58,6 @@ void run(const PlotCommandOptions& opt, bool title_given) {
   // "-": standard output, written in place like any FIFO or device.
   const std::string output = opt.output == "-" ? std::string("/dev/stdout") : opt.output;
   render_args::check_output(output);
-  render_args::check_not_input(output, opt.input.path);
   render::install_osmesa_backend();
 
   const io::ReadResult data = load_input(opt.input);

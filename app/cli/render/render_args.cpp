@@ -134,12 +134,6 @@ void check_output(const std::string& path) {
   }
 }
 
-void check_not_input(const std::string& output, const std::string& input) {
-  if (input != "-" && image_check::same_file(output, input))
-    throw std::invalid_argument("-o " + output + ": is the input file " + input +
-                                " (the figure would replace the data)");
-}
-
 void check_reference_output(const std::string& output, render::FigureFormat format,
                             const std::string& reference) {
   if (format != render::FigureFormat::png)
@@ -150,13 +144,17 @@ void check_reference_output(const std::string& output, render::FigureFormat form
     throw std::invalid_argument("--reference: -o " + output +
                                 " is not a file the figure can be read back from");
   const std::string diff = image_check::diff_path_for(output);
-  check_output(diff);
   if (image_check::same_file(output, reference))
     throw std::invalid_argument("-o " + output + ": is the reference " + reference +
                                 " (the figure would replace it)");
   if (image_check::same_file(diff, reference))
     throw std::invalid_argument("--reference " + reference + ": is " + diff +
                                 ", where a difference image would be written");
+  try {  // the difference image may replace no input either
+    io::check_output_path(diff);
+  } catch (const io::OutputError& e) {
+    throw std::invalid_argument(std::string("--reference: the difference image ") + e.what());
+  }
 }
 
 std::string check_title(const std::string& title) {

@@ -38,11 +38,9 @@ struct Lens {
 Lens parse_lens(const std::string& text);
 
 // OUT must be something io::OutputFile writes: a file in an existing,
-// writable directory, a link to one, a FIFO or a character device.
+// writable directory, a link to one, a FIFO or a character device, and no
+// file the command reads (io::protect_input).
 void check_output(const std::string& path);
-
-// OUT must not be the data file FILE (same file, maybe through a link).
-void check_not_input(const std::string& output, const std::string& input);
 
 // With --reference: OUT must be a PNG file that can be read back (not
 // standard output, a FIFO or a device), with OUT.diff.png writable next to it,

@@ -151,7 +151,6 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   // "-": standard output, written in place like any FIFO or device.
   const std::string output = opt.output == "-" ? std::string("/dev/stdout") : opt.output;
   render_args::check_output(output);
-  render_args::check_not_input(output, input.path);
   if (backend == render::Backend::osmesa) render::install_osmesa_backend();
   try {
     render::check_backend(backend);
@@ -291,9 +290,11 @@ void add_render_command(CLI::App& app) {
   add_confidence_options(*cmd, opt->confidence);
   add_display_flags(*cmd, opt->display);
   CLI::Option* reference =
-      cmd->add_option("--reference", opt->reference,
-                      "Compare the PNG figure with REF.png (the perceptual metric of the test "
-                      "suite): on a difference write OUT.diff.png and exit 1")
+      read_as_data(cmd->add_option("--reference", opt->reference,
+                                   "Compare the PNG figure with REF.png (the perceptual metric "
+                                   "of the test suite): on a difference write OUT.diff.png and "
+                                   "exit 1"),
+                   "the reference figure")
           ->type_name("REF.png");
   image_check::add_threshold_options(*cmd, opt->compare, reference);
   cmd->footer(

@@ -1,16 +1,21 @@
 // Test case 1 (Section 4.2): equal angles about axes on a cone around z.
 #include <cmath>
-#include <stdexcept>
 
+#include "parameter_checks.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 
 namespace rotavg {
 
+void validate_case1(int n, double theta, double alpha) {
+  const detail::ParameterChecks check("case1");
+  check.count("count", n);
+  check.angle("theta", theta);
+  check.angle("alpha", alpha);
+}
+
 RotationSet generate_case1(int n, double theta, double alpha) {
-  if (n < 1) throw std::invalid_argument("case1: N must be at least 1");
-  if (!std::isfinite(theta) || !std::isfinite(alpha))
-    throw std::invalid_argument("case1: theta and alpha must be finite");
+  validate_case1(n, theta, alpha);
   RotationSet set;
   set.rotations.reserve(n);
   for (int i = 1; i <= n; ++i) {
@@ -19,6 +24,7 @@ RotationSet generate_case1(int n, double theta, double alpha) {
                     std::cos(alpha));
     set.rotations.push_back(quat_from_axis_angle(axis, theta));
   }
+  check_generated(set, "case1");
   return set;
 }
 

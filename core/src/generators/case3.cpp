@@ -9,6 +9,7 @@ RotationSet generate_case3() {
   set.rotations = {quat_from_axis_angle(Vec3::UnitX(), kPi / 3.0),
                    quat_from_axis_angle(Vec3::UnitY(), kPi / 2.0),
                    quat_from_axis_angle(Vec3::UnitZ(), kPi)};
+  check_generated(set, "case3");
   return set;
 }
 

@@ -1,35 +1,34 @@
 // Test case 4 (Section 4.5) simulated: marker-based pose of a pendulum mass.
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
+#include "parameter_checks.hpp"
 #include "pendulum_rig.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 
 namespace rotavg {
-namespace detail {
-namespace {
 
-void check(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("pendulum: ") + what);
+void validate(const PendulumOptions& o) {
+  const detail::ParameterChecks check("pendulum");
+  check.count("frames", o.frames);
+  check.within("rate", o.rate_hz, kMinFrameRate, kMaxFrameRate, "Hz");
+  check.vec("axis", o.hinge_axis, kMaxGeneratorAngle, kMinAxisLength, "");
+  check.angle("amplitude", o.amplitude_rad);
+  check.angle("offset", o.offset_rad);
+  check.within("frequency", o.frequency_hz, 0.0, kMaxGeneratorFrequency, "Hz");
+  check.angle("phase", o.phase_rad);
+  check.within("decay", o.decay_time_s, 0.0, kMaxDecayTime, "s", true);
+  check.within("rod-length", o.rod_length_m, 0.0, kMaxGeneratorLength, "m", true);
+  check.within("spring-amplitude", o.spring_amplitude_m, 0.0, kMaxGeneratorLength, "m");
+  check.within("spring-frequency", o.spring_frequency_hz, 0.0, kMaxGeneratorFrequency, "Hz");
+  check.within("noise", o.marker_noise_m, 0.0, kMaxGeneratorLength, "m");
 }
 
-}  // namespace
+namespace detail {
 
 PendulumRig::PendulumRig(const PendulumOptions& o) : o_(o) {
-  check(o.frames >= 1, "frames must be at least 1");
-  check(std::isfinite(o.rate_hz) && o.rate_hz > 0.0, "rate must be positive");
-  check(o.hinge_axis.allFinite() && o.hinge_axis.norm() > 0.0, "hinge axis must be non-zero");
-  check(std::isfinite(o.amplitude_rad) && std::isfinite(o.offset_rad) &&
-            std::isfinite(o.frequency_hz) && std::isfinite(o.phase_rad),
-        "swing parameters must be finite");
-  check(std::isfinite(o.decay_time_s) && o.decay_time_s > 0.0, "decay time must be positive");
-  check(std::isfinite(o.rod_length_m) && o.rod_length_m > 0.0, "rod length must be positive");
-  check(std::isfinite(o.spring_amplitude_m) && std::isfinite(o.spring_frequency_hz),
-        "spring parameters must be finite");
-  check(std::isfinite(o.marker_noise_m) && o.marker_noise_m >= 0.0,
-        "marker noise must be finite and non-negative");
+  validate(o);
 
   // Frame of the rod at rest: hanging "down" (-z) as far as the hinge allows.
   n_ = o.hinge_axis.normalized();
@@ -87,6 +86,7 @@ RotationSet generate_pendulum(const PendulumOptions& o) {
     std::snprintf(label, sizeof label, "%.9g", rig.time(i));
     set.labels.emplace_back(label);
   }
+  check_generated(set, "pendulum");
   return set;
 }
 

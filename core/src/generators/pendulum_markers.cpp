@@ -1,17 +1,20 @@
 // Test case 4 (Section 4.5) simulated as the capture: the pendulum's five
 // markers frame by frame, with noise and gaps, in millimetres.
-#include <stdexcept>
-
+#include "parameter_checks.hpp"
 #include "pendulum_rig.hpp"
 #include "rotavg/core/generators.hpp"
 
 namespace rotavg {
 
+void validate(const PendulumMarkerOptions& options) {
+  validate(options.pendulum);
+  detail::ParameterChecks("pendulum-markers").within("gaps", options.gap_fraction, 0.0, 1.0, "");
+}
+
 MarkerTrajectories generate_pendulum_markers(const PendulumMarkerOptions& options) {
+  validate(options);
   const PendulumOptions& o = options.pendulum;
   const detail::PendulumRig rig(o);
-  if (!(options.gap_fraction >= 0.0 && options.gap_fraction <= 1.0))
-    throw std::invalid_argument("pendulum-markers: the gap fraction must be in [0, 1]");
   NormalSampler noise(o.seed);
   NormalSampler gaps(o.seed ^ 0x9E3779B97F4A7C15ULL);  // a stream of its own for the gaps
   MarkerTrajectories out;
@@ -33,6 +36,7 @@ MarkerTrajectories generate_pendulum_markers(const PendulumMarkerOptions& option
     }
     out.time.push_back(rig.time(i));
   }
+  check_generated(out, "pendulum-markers");
   return out;
 }
 

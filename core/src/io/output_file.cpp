@@ -11,10 +11,13 @@
 #include <cctype>
 #include <cerrno>
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+
+#include "rotavg/core/io/protected_inputs.hpp"
 
 namespace rotavg::io {
 namespace {
@@ -74,6 +77,8 @@ struct Resolved {
 // An existing regular file `target` (maybe reached through links from `path`).
 Resolved existing_file(const std::string& path, const std::string& target, const struct stat& st,
                        const std::string& what) {
+  const std::string conflict = protected_input_conflict(target);
+  if (!conflict.empty()) fail(path, conflict);
   if (::access(target.c_str(), W_OK) != 0) fail(path, what + "is not writable (" + target + ")");
   check_directory(path, target, what);
   Resolved r;
@@ -215,13 +220,37 @@ bool write_all(int fd, const char* data, std::size_t size) {
   return true;
 }
 
+// Opens the FIFO or device `path` for writing. A FIFO without a reader is
+// waited for (that is how pipes work), but after kReaderWait the wait is said
+// on stderr, so a command that seems to hang tells why.
+constexpr int kReaderWaitMs = 2000;
+
+int open_stream(const std::string& path) {
+  int waited_ms = 0;
+  for (;;) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd >= 0) {
+      const int flags = ::fcntl(fd, F_GETFL);
+      if (flags >= 0) (void)::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);  // blocking writes
+      return fd;
+    }
+    if (errno == EINTR) continue;
+    if (errno != ENXIO) return -1;  // ENXIO: a FIFO with no reader yet
+    if (waited_ms == kReaderWaitMs)
+      std::fprintf(stderr, "rotavg: waiting for a reader on FIFO %s (Ctrl-C to stop)\n",
+                   path.c_str());
+    ::usleep(20 * 1000);
+    waited_ms += 20;
+  }
+}
+
+// The temporary file is unlinked once open, so that Ctrl-C while a FIFO waits
+// for its reader leaves nothing behind.
 void copy_into(const std::string& path, const std::string& from) {
   const int in = ::open(from.c_str(), O_RDONLY | O_CLOEXEC);
   if (in < 0) fail(path, "cannot read the temporary file " + from + ": " + error_text(errno));
-  int out = -1;
-  do {
-    out = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  } while (out < 0 && errno == EINTR);
+  ::unlink(from.c_str());
+  const int out = open_stream(path);
   if (out < 0) {
     const int err = errno;
     ::close(in);

@@ -103,8 +103,8 @@ class LayoutBuilder {
     const std::string_view line = text.substr(first->begin, first->end - first->begin);
     layout_.dialect = dialect_of(line);
     Diag err;
-    std::optional<std::vector<LineField>> fields =
-        split_line(line.data(), line.data() + line.size(), layout_.dialect, err);
+    std::optional<std::vector<LineField>> fields = split_line(
+        line.data(), line.data() + line.size(), layout_.dialect, err, first->end < text.size());
     if (!fields) throw InputError(file_, first->line, err.column, err.message);
     fields_ = std::move(*fields);
 

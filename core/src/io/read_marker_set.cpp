@@ -1,5 +1,6 @@
 #include "read_marker_set.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,7 +10,25 @@ namespace rotavg::io::detail {
 namespace {
 
 constexpr std::size_t kDetectBytes = 256 * 512 + 4;  // the header and any parameter pointer
-constexpr double kRmsFloorMm = 1e-6;                 // an exact fit weighs as one of 1 nm RMS
+constexpr double kRmsFloorMm = 1e-6;                 // a set of exact fits weighs as 1 nm RMS
+
+// Inverse variance of each frame's fit, 1 / max(rms, floor)^2, the floor the
+// median RMS: a fit closer than the typical one is a lucky draw of a few
+// markers' noise, not a better frame, and the reference frame of --reference
+// first fits itself exactly (RMS 0) without earning any weight by it.
+std::vector<double> fit_weights(const std::vector<double>& rms_mm) {
+  std::vector<double> sorted = rms_mm;
+  const auto mid = sorted.begin() + std::ptrdiff_t(sorted.size() / 2);
+  std::nth_element(sorted.begin(), mid, sorted.end());
+  const double floor = sorted.empty() ? kRmsFloorMm : std::max(*mid, kRmsFloorMm);
+  std::vector<double> weights;
+  weights.reserve(rms_mm.size());
+  for (double rms : rms_mm) {
+    const double e = std::max(rms, floor);
+    weights.push_back(1.0 / (e * e));
+  }
+  return weights;
+}
 
 const char* format_name(MarkerFormat f) {
   switch (f) {
@@ -61,11 +80,7 @@ std::optional<ReadResult> read_marker_set(const Input& input, const std::string&
   r.set = std::move(fit.set);
   if (w == "fit") {
     r.weights_column = "fit";
-    r.set.weights.reserve(fit.rms_mm.size());
-    for (double rms : fit.rms_mm) {
-      const double e = std::max(rms, kRmsFloorMm);
-      r.set.weights.push_back(1.0 / (e * e));  // inverse variance of the fit
-    }
+    r.set.weights = fit_weights(fit.rms_mm);
   }
   if (fit.dropped > 0) {
     r.warnings.push_back(name + ": " + std::to_string(fit.dropped) + " of " +

@@ -48,6 +48,90 @@ std::string refusal(const matvar_t& v) {
   }
 }
 
+// A v7.3 MAT-file opened with the libhdf5 that libmatio links, for what
+// libmatio does not say: the variables it cannot list and why. It reads a
+// variable's MATLAB_class attribute as a NUL-terminated string of the
+// attribute's own size, so h5py's fixed-length default (NULLPAD, no room for
+// the NUL) loses its last letter ("doubl": the class reads as empty), and a
+// variable-length string (h5py's for a str) or no attribute at all ends its
+// list of variables there.
+class Hdf5View {
+ public:
+  explicit Hdf5View(const std::string& path) : h5_(hdf5_library()) {
+    if (h5_ == nullptr) return;
+    h5_->eget_auto(H5E_DEFAULT, &said_, &said_data_);
+    h5_->eset_auto(H5E_DEFAULT, nullptr, nullptr);  // a missing attribute is an answer here
+    file_ =
+        h5_->fopen(path.c_str(), 0u /* H5F_ACC_RDONLY, whose macro calls H5open */, H5P_DEFAULT);
+  }
+  ~Hdf5View() {
+    if (h5_ == nullptr) return;
+    if (file_ >= 0) h5_->fclose(file_);
+    h5_->eset_auto(H5E_DEFAULT, said_, said_data_);
+  }
+  Hdf5View(const Hdf5View&) = delete;
+  Hdf5View& operator=(const Hdf5View&) = delete;
+
+  // The names at the top of the file, but libmatio's own (#refs#, #subsystem#).
+  std::vector<std::string> variables() const {
+    std::vector<std::string> names;
+    H5G_info_t info{};
+    if (file_ < 0 || h5_->gget_info(file_, &info) < 0) return names;
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+      const ssize_t n =
+          h5_->lget_name_by_idx(file_, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+      if (n <= 0) continue;
+      std::string name(static_cast<std::size_t>(n) + 1, '\0');
+      h5_->lget_name_by_idx(file_, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), name.size(),
+                            H5P_DEFAULT);
+      name.resize(static_cast<std::size_t>(n));
+      if (name[0] != '#') names.push_back(std::move(name));
+    }
+    return names;
+  }
+
+  // Why libmatio cannot take the class of variable `name`; empty when its
+  // MATLAB_class attribute is as MATLAB writes it (or cannot be looked at).
+  std::string class_problem(const std::string& name) const {
+    const hid_t object = file_ < 0 ? -1 : h5_->oopen(file_, name.c_str(), H5P_DEFAULT);
+    if (object < 0) return "";
+    const std::string nullterm =
+        " as a NULLTERM string (as MATLAB writes it; h5py: a type from h5py.h5t.C_S1 with "
+        "set_strpad(h5py.h5t.STR_NULLTERM)) or save a v7 MAT-file";
+    const std::string cannot = ", which libmatio cannot read; write it" + nullterm;
+    std::string problem;
+    const htri_t has = h5_->aexists(object, "MATLAB_class");
+    if (has == 0) {
+      problem =
+          "unreadable: it has no MATLAB_class attribute, which libmatio needs; give it one "
+          "('double')" +
+          nullterm;
+    } else if (has > 0) {
+      const hid_t attribute = h5_->aopen(object, "MATLAB_class", H5P_DEFAULT);
+      const hid_t type = attribute < 0 ? -1 : h5_->aget_type(attribute);
+      if (type >= 0 && h5_->tget_class(type) == H5T_STRING) {
+        if (h5_->tis_variable_str(type) > 0) {
+          problem = "unreadable: its MATLAB_class attribute is a variable-length string" + cannot;
+        } else if (const H5T_str_t pad = h5_->tget_strpad(type);
+                   pad == H5T_STR_NULLPAD || pad == H5T_STR_SPACEPAD) {
+          problem = std::string("unreadable: its MATLAB_class attribute is a ") +
+                    (pad == H5T_STR_NULLPAD ? "NULLPAD" : "SPACEPAD") + " string" + cannot;
+        }
+      }
+      if (type >= 0) h5_->tclose(type);
+      if (attribute >= 0) h5_->aclose(attribute);
+    }
+    h5_->oclose(object);
+    return problem;
+  }
+
+ private:
+  const Hdf5Library* h5_;
+  hid_t file_ = -1;
+  H5E_auto2_t said_ = nullptr;
+  void* said_data_ = nullptr;
+};
+
 struct MatCloser {
   const MatioLibrary* matio;
   void operator()(mat_t* m) const { matio->close(m); }
@@ -80,6 +164,7 @@ class MatFile final : public ArrayFile {
       e.refusal = refusal(*v);
       entries_.push_back(std::move(e));
     }
+    if (version_ == "mat v7.3") explain_v73(path);
   }
 
   const std::string& version() const { return version_; }
@@ -118,6 +203,27 @@ class MatFile final : public ArrayFile {
 
  private:
   static std::string said() { return matio_said.empty() ? "" : " (matio: " + matio_said + ")"; }
+
+  // Variables libmatio read as empty or did not list: why, from libhdf5.
+  void explain_v73(const std::string& path) {
+    const Hdf5View h5(path);
+    for (ArrayEntry& e : entries_) {
+      if (e.refusal != "empty") continue;
+      const std::string why = h5.class_problem(e.name);
+      if (!why.empty()) e.refusal = why;
+    }
+    for (const std::string& name : h5.variables()) {
+      bool listed = false;
+      for (const ArrayEntry& e : entries_) listed = listed || e.name == name;
+      if (listed) continue;
+      ArrayEntry e;
+      e.name = name;
+      e.refusal = h5.class_problem(name);
+      if (e.refusal.empty())
+        e.refusal = "unreadable: libmatio stopped listing the variables before it";
+      entries_.push_back(std::move(e));
+    }
+  }
 
   const std::string& file_;
   const MatioLibrary& matio_;

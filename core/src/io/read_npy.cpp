@@ -1,5 +1,7 @@
 #include "read_npy.hpp"
 
+#include <cstdint>
+
 #include "array_file.hpp"
 #include "npy_header.hpp"
 #include "zip_directory.hpp"
@@ -9,6 +11,14 @@ namespace {
 
 constexpr std::size_t kHeaderPeek = 4096;                // NumPy's headers are a few hundred bytes
 constexpr std::size_t kMaxEntryHeader = (1 << 16) + 16;  // what NumPy's version 1.0 allows
+
+// What a deflated entry may inflate to, checked before inflating: a stored
+// array is backed by the file's own bytes (as a text file's rows are), a
+// deflated one only by its declared size, which zeros make 1000 times the file.
+// Measured rotations compress a few times at most (float mantissas are noise),
+// so any such array passes, and up to 256 MiB of anything, however repetitive.
+constexpr std::uint64_t kInflateFloor = std::uint64_t(256) << 20;
+constexpr std::uint64_t kInflateRatio = 64;
 
 NpyHeader header_of(const Input& input, const std::string& file, const std::string& what) {
   std::string scratch;
@@ -59,6 +69,7 @@ class NpzFile final : public ArrayFile {
       : zip_(zip), file_(file), directory_(read_zip_directory(zip, file)) {
     for (const ZipEntry& e : directory_) {
       ArrayEntry a;
+      std::string descr;
       a.name = entry_name(e.name);
       if (a.name == e.name) {
         a.refusal = "not a .npy entry";
@@ -66,7 +77,9 @@ class NpzFile final : public ArrayFile {
         try {
           const std::unique_ptr<Input> head =
               open_zip_entry(zip_, e, file_, what(a.name), kMaxEntryHeader);
-          a.shape = header_of(*head, file_, what(a.name)).shape;
+          const NpyHeader h = header_of(*head, file_, what(a.name));
+          a.shape = h.shape;
+          descr = h.descr;
         } catch (const InputError& err) {
           const std::string own = what(a.name) + ": ";  // said once, by the caller
           a.refusal =
@@ -75,6 +88,7 @@ class NpzFile final : public ArrayFile {
         }
       }
       entries_.push_back(std::move(a));
+      descr_.push_back(std::move(descr));
     }
   }
 
@@ -82,6 +96,7 @@ class NpzFile final : public ArrayFile {
 
   OpenedArray open(std::size_t i) const override {
     const std::string name = what(entries_[i].name);
+    refuse_over_budget(i, name);
     std::shared_ptr<Input> entry = open_zip_entry(zip_, directory_[i], file_, name);
     OpenedArray opened;
     opened.info = npy_array(*entry, header_of(*entry, file_, name), file_, name);
@@ -92,10 +107,29 @@ class NpzFile final : public ArrayFile {
  private:
   static std::string what(const std::string& name) { return "entry '" + name + "'"; }
 
+  // Before inflating: the declared size against the budget (the header's
+  // shape was read from the first bytes alone).
+  void refuse_over_budget(std::size_t i, const std::string& name) const {
+    const ZipEntry& z = directory_[i];
+    if (z.method != 8 || z.size <= kInflateFloor || z.size / kInflateRatio <= z.compressed_size) {
+      return;
+    }
+    const std::string& descr = descr_[i];
+    throw InputError(file_, 0, 0,
+                     name + " (" + shape_text(entries_[i].shape) +
+                         (descr.empty() ? "" : ", " + descr) + "): " + std::to_string(z.size) +
+                         " bytes deflated into " + std::to_string(z.compressed_size) +
+                         ": rotavg inflates at most " + std::to_string(kInflateFloor >> 20) +
+                         " MiB, or " + std::to_string(kInflateRatio) +
+                         " times the deflated size, per entry; save it with numpy.savez (stored, "
+                         "not compressed) to read it");
+  }
+
   const Input& zip_;
   const std::string& file_;
   std::vector<ZipEntry> directory_;
   std::vector<ArrayEntry> entries_;
+  std::vector<std::string> descr_;  // each entry's dtype as written ("" when unreadable)
 };
 
 std::string refused_option(const ReadOptions& options) {

@@ -74,11 +74,16 @@ class RowParser {
 
   bool at_terminator(const char* p) const { return p == end_ || *p == '\n' || *p == '#'; }
 
+  std::nullptr_t unterminated(std::size_t i, const char* quote) {
+    return fail(quote, "unterminated quote in " + field_name(i) +
+                           (quote_meets_newline(quote, end_) ? kQuoteLineBreak : ""));
+  }
+
   // The whole field at `start`, for a message about it.
   std::nullptr_t malformed(std::size_t i, const char* start) {
     FieldText f;
     const char* after = scan_field(start, end_, d_, f);
-    if (after == nullptr) return fail(start, "unterminated quote in " + field_name(i));
+    if (after == nullptr) return unterminated(i, start);
     if (f.content.empty() && !f.quoted) return fail(start, "missing number in " + field_name(i));
     if (!d_.whitespace() && !f.quoted) {
       // A comma or tab table with blanks inside a field: show all of it.
@@ -182,7 +187,7 @@ class RowParser {
       } else {
         FieldText f;
         const char* e = scan_field(p, end_, d_, f);
-        if (e == nullptr) return fail(start, "unterminated quote in " + field_name(i));
+        if (e == nullptr) return unterminated(i, start);
         if (e < end_ && !d_.ends_field(*e)) return fail(e, "unexpected text after a quoted field");
         if (col.role == Column::Role::label) label = f;
         if (col.time && !parse_time(i, start, f.content, time)) return nullptr;

@@ -68,8 +68,24 @@ std::string field_string(const FieldText& field) {
   return s;
 }
 
+bool quote_meets_newline(const char* quote, const char* end) {
+  if (quote >= end || *quote != '"') return false;
+  for (const char* p = quote + 1; p < end; ++p) {  // as scan_field reads it
+    if (*p == '\n') return true;
+    if (*p == '"') {
+      if (p + 1 < end && p[1] == '"') {
+        ++p;
+        continue;
+      }
+      return false;
+    }
+  }
+  return false;
+}
+
 std::optional<std::vector<LineField>> split_line(const char* begin, const char* end,
-                                                 const Dialect& d, Diag& error) {
+                                                 const Dialect& d, Diag& error,
+                                                 bool newline_follows) {
   std::vector<LineField> fields;
   const char* p = begin;
   if (d.whitespace()) {
@@ -85,7 +101,8 @@ std::optional<std::vector<LineField>> split_line(const char* begin, const char* 
     FieldText text;
     const char* after = scan_field(p, end, d, text);
     if (after == nullptr) {
-      error = {0, f.column, "unterminated quote"};
+      error = {0, f.column,
+               std::string("unterminated quote") + (newline_follows ? kQuoteLineBreak : "")};
       return std::nullopt;
     }
     if (after < end && !d.ends_field(*after)) {

@@ -53,6 +53,13 @@ struct FieldText {
 const char* scan_field(const char* p, const char* end, const Dialect& d, FieldText& field);
 // The content with "" unescaped when quoted.
 std::string field_string(const FieldText& field);
+// Whether the quoted field opening at `quote` meets a newline before its
+// closing quote (what an RFC 4180 field over several lines does).
+bool quote_meets_newline(const char* quote, const char* end);
+// What to add to "unterminated quote" when the line ends inside the quotes:
+// rotavg reads a line at a time, so a field over several lines is refused.
+inline constexpr const char* kQuoteLineBreak =
+    ": it does not close on its line (line breaks inside quoted fields are not supported)";
 
 // The fields of one line, for the header and the first row (slow path).
 struct LineField {
@@ -60,11 +67,12 @@ struct LineField {
   long column = 0;   // 1-based byte column of the field's start
   bool quoted = false;
 };
-// Splits [begin, end) (one line without its newline) into fields; a `#`
-// outside quotes ends the line. Returns nullopt and sets `error` on an
-// unterminated quote.
+// Splits [begin, end) (one line without its newline, `newline_follows` when it
+// has one) into fields; a `#` outside quotes ends the line. Returns nullopt and
+// sets `error` on an unterminated quote.
 std::optional<std::vector<LineField>> split_line(const char* begin, const char* end,
-                                                 const Dialect& d, Diag& error);
+                                                 const Dialect& d, Diag& error,
+                                                 bool newline_follows = false);
 
 // 'text' for messages: control bytes escaped, long text cut short.
 std::string quoted_snippet(std::string_view text);

@@ -2,7 +2,9 @@
 // rotation-vector mean (Eq. 19).
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <string>
 
 #include "methods/method_impl.hpp"
 #include "methods/parallel_sum.hpp"
@@ -80,6 +82,63 @@ RawResult qaa(const RotationSet& set) {
   return out;
 }
 
+namespace {
+
+// The samples beyond 90 degrees (|w| < cos 45 deg): only they can lie near
+// the 180-degree shell of the rotation-vector ball.
+constexpr double kFarW = 0.70710678118654752;
+
+struct FarScatter {
+  Mat3 m = Mat3::Zero();  // sum w v v^T of the far samples' vector parts
+  FarScatter& operator+=(const FarScatter& o) {
+    m += o.m;
+    return *this;
+  }
+};
+
+struct FarSides {
+  double along = 0, against = 0;  // weight of far samples with v.a > 0, < 0
+  long long against_count = 0;
+  FarSides& operator+=(const FarSides& o) {
+    along += o.along, against += o.against, against_count += o.against_count;
+    return *this;
+  }
+};
+
+// A rotation near 180 deg about a has rotation vectors near +pi a and -pi a:
+// samples on both sides of the shell are near each other in SO(3) but far
+// apart in the ball, and their arithmetic mean (Eq. 19) is near none of them
+// (Rz(179 deg) and Rz(-179 deg) average to the identity). The far samples'
+// vector parts (canonical q, w >= 0) then point both ways along their
+// principal axis a.
+FarSides shell_sides(const RotationSet& set) {
+  const FarScatter scatter =
+      parallel_block_sum(set.size(), FarScatter{}, [&](std::size_t b, std::size_t e) {
+        FarScatter s;
+        for (std::size_t i = b; i < e; ++i) {
+          const Quat& q = set.rotations[i];
+          if (!(std::abs(q.w()) < kFarW) || !(set.weight(i) > 0)) continue;
+          s.m.noalias() += set.weight(i) * q.vec() * q.vec().transpose();
+        }
+        return s;
+      });
+  if (!(scatter.m.trace() > 0)) return {};
+  const Vec3 a = Eigen::SelfAdjointEigenSolver<Mat3>(scatter.m).eigenvectors().col(2);
+  return parallel_block_sum(set.size(), FarSides{}, [&](std::size_t b, std::size_t e) {
+    FarSides s;
+    for (std::size_t i = b; i < e; ++i) {
+      const double w = set.weight(i);
+      if (!(std::abs(set.rotations[i].w()) < kFarW) || !(w > 0)) continue;
+      const double side = canonical(set.rotations[i]).vec().dot(a);
+      if (side > 0) s.along += w;
+      if (side < 0) s.against += w, ++s.against_count;
+    }
+    return s;
+  });
+}
+
+}  // namespace
+
 RawResult rva(const RotationSet& set) {
   const double* weights = set.weights.empty() ? nullptr : set.weights.data();
   const RotvecSum sum =
@@ -94,6 +153,16 @@ RawResult rva(const RotationSet& set) {
     msg << sum.near_pi << " sample(s) are rotations by 180 degrees, whose rotation vector is "
         << "+pi or -pi times the axis: the mean takes the sign of the canonical quaternion and "
         << "depends on that choice, so it is ambiguous";
+    out.warnings.push_back(msg.str());
+  } else if (const FarSides sides = shell_sides(set); sides.against > 0 && sides.along > 0) {
+    const double share =
+        100.0 * std::min(sides.against, sides.along) / (sides.against + sides.along);
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "the samples beyond 90 degrees lie on both sides of the 180-degree shell of the "
+        << "rotation-vector ball (" << share << "% of their weight on the smaller side): "
+        << "rotation vectors near +pi a and -pi a are near each other as rotations, but their "
+        << "arithmetic mean is near neither; use ri-rv or eu-svd";
     out.warnings.push_back(msg.str());
   }
   return out;

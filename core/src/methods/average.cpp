@@ -45,7 +45,16 @@ double validate(const RotationSet& set) {
 // smallest positive value: it still counts as a sample.
 constexpr int kSafeExponent = 100;
 
+// Equal weights, whatever their value, are the unweighted mean bit for bit:
+// the set is averaged without them (no scaled sum can round differently).
 const RotationSet& in_safe_range(const RotationSet& set, double largest, RotationSet& storage) {
+  if (set.weighted() &&
+      std::all_of(set.weights.begin(), set.weights.end(), [&](double w) { return w == largest; })) {
+    storage.rotations = set.rotations;
+    storage.labels.clear();
+    storage.weights.clear();
+    return storage;
+  }
   int exponent = 0;
   std::frexp(largest, &exponent);
   if (!set.weighted() || std::abs(exponent) <= kSafeExponent) return set;

@@ -15,7 +15,13 @@ const QuatMoments& SharedWork::moments() {
 }
 
 const std::vector<std::string>& SharedWork::spread_warnings() {
-  if (!spread_warnings_) spread_warnings_ = detail::spread_warnings(quaternion_spread(moments()));
+  if (!spread_warnings_) {
+    Spread s = quaternion_spread(moments());
+    s.weighted_count = 0;
+    if (set_.weighted())
+      for (double w : set_.weights) s.weighted_count += w > 0 ? 1 : 0;
+    spread_warnings_ = detail::spread_warnings(s);
+  }
   return *spread_warnings_;
 }
 

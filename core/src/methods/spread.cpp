@@ -43,6 +43,15 @@ std::vector<std::string> spread_warnings(const Spread& s) {
                   s.bingham, kBinghamChi2_99);
     out.emplace_back(text);
   }
+  if (s.weighted_count >= 2 &&
+      s.effective_count < kSkewedWeightsFraction * double(s.weighted_count)) {
+    std::snprintf(text, sizeof text,
+                  "the weights are concentrated on few samples: the effective sample size "
+                  "(sum w)^2 / sum w^2 is %.3g of %zu weighted samples, so the mean rests on "
+                  "about that many",
+                  s.effective_count, s.weighted_count);
+    out.emplace_back(text);
+  }
   return out;
 }
 
