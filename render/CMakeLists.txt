@@ -20,7 +20,8 @@ add_library(rotavg_render STATIC
     src/box_axes.cpp src/colors.cpp src/creation_date.cpp src/display_options.cpp
     src/figure_keys.cpp src/image_compare.cpp src/offscreen_context.cpp src/offscreen_window.cpp src/png_read.cpp
     src/plot_chart.cpp src/plot_envelope.cpp src/plot_items.cpp src/plot_layout.cpp src/plot_output.cpp src/plot_ticks.cpp src/sample_series.cpp src/live_plot.cpp
-    src/scene.cpp src/scene_actors.cpp src/scene_part.cpp src/snapshot.cpp src/text_lines.cpp
+    src/legend_rows.cpp src/number_text.cpp src/scene.cpp src/scene_actors.cpp src/scene_assembly.cpp
+    src/scene_camera.cpp src/scene_data.cpp src/scene_part.cpp src/snapshot.cpp src/text_lines.cpp
     src/vector_fixups.cpp src/vector_overlay.cpp src/vector_text.cpp src/views.cpp
     src/vtk_errors.cpp src/world_parts.cpp src/x11_probe.cpp
     src/confidence_part.cpp src/outlier_crosses.cpp)

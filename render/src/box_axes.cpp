@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 
+#include "number_text.hpp"
 #include "scene_actors.hpp"
 
 namespace rotavg::render::detail {
@@ -111,9 +111,7 @@ std::string tick_label(double value, double step) {
                                   std::round(step * std::pow(10.0, decimals))) > 1e-9)
     ++decimals;
   if (std::abs(value) < 0.5 * step) value = 0;  // no "-0"
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  return buf;
+  return fixed(value, decimals);
 }
 
 BoxAxes::BoxAxes(double half, bool labels, bool grid)

@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "number_text.hpp"
 
 namespace rotavg::render::detail {
 namespace {
 
 std::string label(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s = buf;
+  std::string s = fixed(v, decimals);
   if (s.find_first_not_of("-0.") == std::string::npos) s = "0";  // not "-0" or "0.00"
   return s;
 }

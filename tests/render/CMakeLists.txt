@@ -22,7 +22,7 @@ add_executable(rotavg_render_tests
     image_compare_test.cpp scene_test.cpp snapshot_test.cpp export_test.cpp
     box_axes_test.cpp vector_fixups_test.cpp figure_keys_test.cpp scene_parts_test.cpp svg_check.cpp
     vtk_errors_test.cpp display_options_test.cpp figure_clarity_test.cpp
-    plot_test.cpp plot_cases.cpp live_plot_test.cpp outlier_crosses_test.cpp)
+    plot_test.cpp plot_cases.cpp live_plot_test.cpp outlier_crosses_test.cpp legend_rows_test.cpp)
 target_link_libraries(rotavg_render_tests PRIVATE rotavg::render_osmesa rotavg::render GTest::gtest
     EXPAT::EXPAT)
 # The render library's internals under test (box axes, keys, scene parts, vector repairs).
