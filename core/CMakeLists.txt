@@ -6,6 +6,10 @@ add_library(rotavg_core STATIC
     src/results_record.cpp src/rotation.cpp src/text.cpp
     src/selection/describe_selection.cpp src/selection/parse_selection.cpp
     src/selection/select_samples.cpp
+    src/request/analyse.cpp src/request/analysis_option_tables.cpp
+    src/request/option_table.cpp src/request/read_option_table.cpp
+    src/request/request_arguments.cpp
+    src/request/selection_option_table.cpp
     src/generators/case1.cpp src/generators/case2.cpp src/generators/check_generated.cpp src/generators/case3.cpp
     src/generators/normal_sampler.cpp src/generators/pendulum.cpp
     src/generators/pendulum_markers.cpp src/generators/rigid_fit.cpp

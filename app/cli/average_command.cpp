@@ -9,12 +9,14 @@
 #include "cli/confidence_options.hpp"
 #include "cli/confidence_output.hpp"
 #include "cli/input_options.hpp"
+#include "cli/request_options.hpp"
 #include "cli/samples_output.hpp"
 #include "cli/selection_options.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/confidence.hpp"
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/request/analyse.hpp"
 #include "rotavg/core/results_expect.hpp"
 #include "rotavg/core/results_json.hpp"
 
@@ -22,14 +24,10 @@ namespace rotavg::cli {
 namespace {
 
 struct AverageOptions {
-  InputOptions input;
-  SelectionOptions selection;
-  std::string methods = "all";
+  request::AnalysisRequest request;  // FILE, reading, selection, methods, confidence
   bool json = false;
-  int max_iterations = SolverOptions{}.max_iterations;
   std::string expect;  // a stored --json output to check the results against
   double tolerance_deg = 1e-9;
-  ConfidenceFlags confidence;
   std::string samples;  // --samples OUT.csv (the flags' level: selection.outlier_level)
 };
 
@@ -150,17 +148,15 @@ void check_expected(const AverageOptions& opt, const ResultsRecord& expected,
 
 void add_average_command(CLI::App& app) {
   auto opt = std::make_shared<AverageOptions>();
+  request::AnalysisRequest& req = opt->request;
   CLI::App* cmd = app.add_subcommand(
       "average", "Average the rotations of FILE (or - for stdin) by each selected method.");
-  add_input_options(*cmd, opt->input);
-  add_selection_options(*cmd, opt->selection);
-  cmd->add_option("--methods", opt->methods,
-                  "Comma-separated method ids, or all (default: all: the averages; the axis fit "
-                  "hinge-axis by name, e.g. all,hinge-axis)");
+  add_input_file(*cmd, req.path);
+  add_table_options(*cmd, request::read_option_table(), req.read);
+  add_selection_options(*cmd, req.selection);
+  add_table_options(*cmd, request::methods_option_table(), req.methods, {{"methods"}, {}});
   cmd->add_flag("--json", opt->json, "Print the results as JSON instead of a table");
-  cmd->add_option("--max-iterations", opt->max_iterations,
-                  "Iteration limit of the iterative methods (default 100)")
-      ->check(CLI::Range(1, 100000));
+  add_table_options(*cmd, request::methods_option_table(), req.methods, {{"max_iterations"}, {}});
   CLI::Option* expect =
       read_as_data(cmd->add_option("--expect", opt->expect,
                                    "Check the results against EXPECTED.json, a stored --json "
@@ -173,7 +169,7 @@ void add_average_command(CLI::App& app) {
       ->capture_default_str()
       ->type_name("T")
       ->needs(expect);
-  add_confidence_options(*cmd, opt->confidence);
+  add_confidence_options(*cmd, req.confidence);
   cmd->add_option("--samples", opt->samples,
                   "Write OUT.csv: one row per sample (of the selection) with its label or time, "
                   "its residual to each method (degrees), its outlier score and flag")
@@ -189,17 +185,10 @@ void add_average_command(CLI::App& app) {
               "region\nof the resampled averages. A method without a region says why in its "
               "message.");
   cmd->callback([opt]() {
-    std::vector<std::string> ids;
-    try {
-      ids = parse_method_list(opt->methods);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-    if (ids.empty()) throw UsageError("--methods selects no method");
+    const request::AnalysisRequest& req = opt->request;
+    if (request::method_ids(req.methods).empty()) throw UsageError("--methods selects no method");
     if (!(opt->tolerance_deg >= 0))
       throw UsageError("--tolerance-deg: must be a non-negative number of degrees");
-    const std::optional<ConfidenceOptions> conf = confidence_options(opt->confidence);
-    check_outlier_level(opt->selection);
     if (!opt->samples.empty()) {
       try {
         io::check_output_path(opt->samples);
@@ -210,50 +199,39 @@ void add_average_command(CLI::App& app) {
     // Read first: a malformed expected file fails before any work.
     const ResultsRecord expected =
         opt->expect.empty() ? ResultsRecord{} : read_results_record(opt->expect);
-    const io::ReadResult input = load_input(opt->input);
-    if (input.set.size() == 0) throw UsageError(input.path + ": no rotations");
-    const std::string chosen_text = selection_text(opt->selection);
-    std::optional<SelectionResult> chosen;
-    if (chosen_text != "all") chosen = apply_selection(opt->selection, input.set);
-    const RotationSet& set = chosen ? chosen->subset : input.set;
-    SolverOptions solver;
-    solver.max_iterations = opt->max_iterations;
-    std::vector<MethodResult> results = average_all(ids, set, solver);
-    if (conf) add_confidence(results, set, *conf, solver);
-    const SetDispersion spread = set_dispersion(set, results);
-    InputSummary summary = input_summary(input);
+    request::AnalysisControl control;
+    control.flag_outliers = !opt->samples.empty();
+    const request::Analysis a = request::analyse(req, control);
+    print_warnings(a.input);
+    const RotationSet& set = a.set();
+    InputSummary summary = input_summary(a.input);
     summary.selected = set.size();
-    summary.selection = chosen_text;
-    // Flags about ri-trim: free when it was computed; otherwise only when asked for.
-    std::string no_flags;
-    const bool want_flags = find_result(results, "ri-trim") || !opt->samples.empty() ||
-                            opt->selection.outlier_level_given->count() > 0;
-    const std::optional<OutlierFlags> flags =
-        want_flags ? outlier_flags(set, results, opt->selection.outlier_level, solver, no_flags)
-                   : std::nullopt;
+    summary.selection = selection_text(req.selection);
+    const bool want_flags = find_result(a.results, "ri-trim") || !opt->samples.empty() ||
+                            req.selection.outlier_level.has_value();
     if (!opt->samples.empty()) {
       try {
-        io::write_output_file(opt->samples, samples_csv(set, results, flags));
+        io::write_output_file(opt->samples, samples_csv(set, a.results, a.outliers));
       } catch (const io::OutputError& e) {
         throw UsageError(std::string("--samples ") + e.what());
       }
     }
     if (opt->json) {
-      nlohmann::json doc = results_to_json(summary, results, &spread);
-      doc["outliers"] = outliers_to_json(flags);
+      nlohmann::json doc = results_to_json(summary, a.results, &a.dispersion);
+      doc["outliers"] = outliers_to_json(a.outliers);
       // File names need not be UTF-8: replace invalid bytes rather than fail.
       std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
-      print_table(input, chosen ? &*chosen : nullptr, results);
-      print_dispersion(spread);
-      if (want_flags) print_outliers(flags, no_flags);
-      if (conf) print_confidence(results, *conf);
+      print_table(a.input, a.selection ? &*a.selection : nullptr, a.results);
+      print_dispersion(a.dispersion);
+      if (want_flags) print_outliers(a.outliers, a.no_outliers);
+      if (a.confidence) print_confidence(a.results, *a.confidence);
     }
     std::cout.flush();
     if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
       throw std::runtime_error("writing the results to standard output failed");
     }
-    if (!opt->expect.empty()) check_expected(*opt, expected, record_of(summary, results));
+    if (!opt->expect.empty()) check_expected(*opt, expected, record_of(summary, a.results));
   });
 }
 

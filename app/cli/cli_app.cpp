@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/request_options.hpp"
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
 
@@ -51,6 +52,9 @@ int run_app(CLI::App& app, int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const OptionRefused& e) {  // names the option and the value: enough said
+    std::cerr << "rotavg: " << e.what() << "\n";
+    return 2;
   } catch (const CLI::ParseError& e) {
     std::cerr << "rotavg: " << e.what() << "\nRun `rotavg --help` for usage.\n";
     return 2;

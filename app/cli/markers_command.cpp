@@ -101,7 +101,7 @@ void add_markers_command(CLI::App& app) {
                                "Marker file: .c3d, .trc or CSV with NAME_x,NAME_y,NAME_z columns"),
                "the marker file")
       ->required();
-  add_marker_options(*cmd, o->read, "--reference");
+  add_marker_options(*cmd, o->read);
   cmd->add_option("--weights", o->read.weights_column,
                   "fit: add a weight column 1/RMS^2 (inverse variance of each frame's fit; an RMS "
                   "below the median counts as the median)")

@@ -24,17 +24,6 @@ std::string number(double x) {
 
 }  // namespace
 
-std::optional<OutlierFlags> outlier_flags(const RotationSet& set,
-                                          const std::vector<MethodResult>& results, double level,
-                                          const SolverOptions& solver, std::string& why) {
-  try {
-    return flag_outliers(set, level, solver, results);
-  } catch (const std::runtime_error& e) {  // ri-trim failed
-    why = e.what();
-    return std::nullopt;
-  }
-}
-
 std::string samples_csv(const RotationSet& set, const std::vector<MethodResult>& results,
                         const std::optional<OutlierFlags>& flags) {
   std::ostringstream out;

@@ -10,12 +10,6 @@
 
 namespace rotavg::cli {
 
-// Flags at `level` about ri-trim's mean: the one in `results` when it is there, else
-// computed. nullopt (and `why`) when ri-trim fails.
-std::optional<OutlierFlags> outlier_flags(const RotationSet& set,
-                                          const std::vector<MethodResult>& results, double level,
-                                          const SolverOptions& solver, std::string& why);
-
 // CSV: sample (1-based), label or time, residual_deg_<id> per method (empty when the
 // method failed), outlier_score, outlier (0 or 1; both empty without flags).
 std::string samples_csv(const RotationSet& set, const std::vector<MethodResult>& results,

@@ -9,34 +9,23 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "rotavg/core/request/whole_number.hpp"
 
 namespace rotavg::cli {
 
-inline constexpr std::uint64_t kMaxSeed = std::numeric_limits<std::uint64_t>::max();
-
-// "must be a whole number from MIN to MAX".
-inline std::string whole_number_range(std::uint64_t min, std::uint64_t max) {
-  return "must be a whole number from " + std::to_string(min) + " to " + std::to_string(max);
-}
+using request::kMaxSeed;
+using request::whole_number_range;
 
 // `text` as a decimal number in [min, max]; else UsageError "OPTION TEXT: REQUIREMENT"
 // (by default whole_number_range).
 inline std::uint64_t parse_whole_number(const std::string& text, const std::string& option,
                                         std::uint64_t min, std::uint64_t max,
                                         const std::string& requirement = "") {
-  std::uint64_t v = 0;
-  bool ok = !text.empty();
-  for (const char c : text) {
-    if (c < '0' || c > '9' || v > (kMaxSeed - static_cast<unsigned>(c - '0')) / 10) {
-      ok = false;
-      break;
-    }
-    v = v * 10 + static_cast<unsigned>(c - '0');
+  try {
+    return request::parse_whole_number(text, option, min, max, requirement);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
-  if (!ok || v < min || v > max)
-    throw UsageError(option + " " + text + ": " +
-                     (requirement.empty() ? whole_number_range(min, max) : requirement));
-  return v;
 }
 
 // Adds option `names` ("-n,--count") bound to `target`, accepting [min, max] only. The

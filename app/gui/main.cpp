@@ -16,10 +16,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string_view>
+#include <vector>
 
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/protected_inputs.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
+#include "rotavg/core/request/analysis_request.hpp"
 #include "rotavg/render/scene.hpp"
 #include "rotavg/widgets/main_window.hpp"
 #include "rotavg/widgets/results_export.hpp"
@@ -48,19 +50,17 @@ QString sample_names() {
 
 // The command line's options: one definition for the display-less --help and
 // --version and for the real run.
+// The reading options are the request's table, as `rotavg average` has them.
+QCommandLineOption read_option(const rotavg::request::Option<rotavg::io::ReadOptions>& e) {
+  QStringList names{QString::fromStdString(e.flag.substr(2))};
+  if (e.key == "format") names.prepend("f");
+  const QString help = QString::fromStdString(e.help);
+  if (e.kind == rotavg::request::OptionKind::flag) return QCommandLineOption(names, help);
+  return QCommandLineOption(names, help, QString::fromStdString(e.type_name));
+}
+
 struct GuiOptions {
-  QCommandLineOption format{
-      {"f", "format"}, "Input format (as `rotavg average --format`).", "F", "auto"};
-  QCommandLineOption degrees{"degrees", "Angles in the file are in degrees."};
-  QCommandLineOption weights{"weights",
-                             "Column of sample weights (as `rotavg average --weights`; default: a "
-                             "column named weight; none: unweighted).",
-                             "COL"};
-  QCommandLineOption variable{"variable",
-                              "The MAT-file variable or .npz entry of the rotations (as `rotavg "
-                              "average --variable`; default: the only one of a rotation shape, "
-                              "else the format dialog asks).",
-                              "NAME"};
+  std::vector<QCommandLineOption> read;  // one per entry of request::read_option_table()
   QCommandLineOption screenshot{"screenshot",
                                 "Open FILE, wait for the first complete frame, save a PNG of "
                                 "the whole window to PNG and exit.",
@@ -81,6 +81,22 @@ struct GuiOptions {
                                 ") instead of a FILE, as File > Open Sample does.",
                             "NAME"};
 
+  GuiOptions() {
+    for (const auto& e : rotavg::request::read_option_table()) read.push_back(read_option(e));
+  }
+
+  // The reading options given; std::invalid_argument for a value the table refuses.
+  rotavg::io::ReadOptions read_options(const QCommandLineParser& cli) const {
+    rotavg::io::ReadOptions options;
+    const auto& table = rotavg::request::read_option_table();
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      if (!cli.isSet(read[i])) continue;
+      const bool flag = table[i].kind == rotavg::request::OptionKind::flag;
+      table[i].set(options, flag ? "true" : cli.value(read[i]).toStdString());
+    }
+    return options;
+  }
+
   void add_to(QCommandLineParser& cli) const {
     cli.setApplicationDescription(
         "Explore a set of 3D rotations and its averages by every method of Sharf, Wolf & Rubin "
@@ -89,8 +105,8 @@ struct GuiOptions {
     cli.addHelpOption();
     cli.addVersionOption();
     cli.addPositionalArgument("FILE", "Rotations to open (CSV/TSV/text, as `rotavg average`).");
-    cli.addOptions({format, degrees, weights, variable, sample, screenshot, export_results, size,
-                    view, select, timing, no_settings});
+    cli.addOptions(QList<QCommandLineOption>(read.begin(), read.end()));
+    cli.addOptions({sample, screenshot, export_results, size, view, select, timing, no_settings});
   }
 };
 
@@ -136,8 +152,6 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   name_application();
   cli.process(app);
-  const auto& format = opt.format;
-  const auto& degrees = opt.degrees;
   const auto& screenshot = opt.screenshot;
   const auto& size = opt.size;
   const auto& timing = opt.timing;
@@ -163,15 +177,10 @@ int main(int argc, char** argv) {
     files << rotavg::widgets::sample_path(name);
   }
   rotavg::io::ReadOptions options;
-  options.format = cli.value(format).toStdString();
-  options.degrees = cli.isSet(degrees);
-  options.weights_column = cli.value(opt.weights).toStdString();
-  options.variable = cli.value(opt.variable).toStdString();
-  bool known = false;
-  for (const auto& f : rotavg::io::supported_formats()) known = known || f == options.format;
-  if (!known) {
-    std::fprintf(stderr, "rotavg-gui: unknown format '%s' (see `rotavg average --help`)\n",
-                 options.format.c_str());
+  try {
+    options = opt.read_options(cli);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "rotavg-gui: %s (see `rotavg average --help`)\n", e.what());
     return 2;
   }
   // Neither --screenshot nor --export-results may replace the data file.

@@ -160,17 +160,14 @@ void ActiveSubset::show_results(const std::shared_ptr<const std::vector<MethodRe
 }
 
 std::string ActiveSubset::selection_text() const {
-  const QString options = model_->command_line_options();
-  return options.isEmpty() ? "all" : options.toStdString();
+  return request::selection_text(model_->command_line_options());
 }
 
 QString ActiveSubset::command_line() const {
   const auto data = model_->dataset();
   if (!data) return {};
-  const QString options = model_->command_line_options();
-  return shell_command("rotavg",
-                       average_arguments(QString::fromStdString(data->input.path), data->options,
-                                         options.isEmpty() ? QStringList{} : options.split(' ')));
+  return shell_command("rotavg", average_arguments(QString::fromStdString(data->input.path),
+                                                   data->options, model_->command_line_options()));
 }
 
 void ActiveSubset::update_summary() {

@@ -5,21 +5,14 @@
 namespace rotavg::widgets {
 
 QStringList average_arguments(const QString& path, const io::ReadOptions& o,
-                              const QStringList& selection) {
-  QStringList args{"average", path};
-  const auto add = [&args](const char* flag, const std::string& value) {
-    if (!value.empty()) args << flag << QString::fromStdString(value);
-  };
-  if (o.format != "auto") add("--format", o.format);
-  if (o.degrees) args << "--degrees";
-  add("--weights", o.weights_column);
-  add("--label", o.label_column);
-  add("--time-column", o.time_column);
-  add("--variable", o.variable);
-  if (o.orthonormalize) args << "--orthonormalize";
-  add("--markers", o.markers);
-  if (o.reference != io::ReadOptions{}.reference) add("--marker-reference", o.reference);
-  return args + selection;
+                              const request::SelectionRequest& selection) {
+  request::AnalysisRequest r;  // the methods and confidence the window shows are the defaults
+  r.path = path.toStdString();
+  r.read = o;
+  r.selection = selection;
+  QStringList args{"average"};
+  for (const std::string& a : request::to_arguments(r)) args << QString::fromStdString(a);
+  return args;
 }
 
 QString shell_command(const QString& program, const QStringList& args) {

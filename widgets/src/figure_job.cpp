@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "rotavg/core/cancelled.hpp"
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
 
@@ -49,14 +50,14 @@ void copy_into_place(const std::string& from, const std::string& to,
     std::vector<char> block(1 << 20);
     while (in) {
       // out's destructor removes the temporary file.
-      if (cancel) throw std::runtime_error("cancelled");
+      if (cancel) throw Cancelled();
       in.read(block.data(), std::streamsize(block.size()));
       dst.write(block.data(), in.gcount());
     }
     dst.flush();
     if (!dst || in.bad()) throw io::OutputError(to + ": write failed (disk full?)");
   }
-  if (cancel) throw std::runtime_error("cancelled");
+  if (cancel) throw Cancelled();
   out.commit();
 }
 

@@ -67,9 +67,7 @@ Outcome load(const std::string& path, const io::ReadOptions& options,
     flag_dataset_outliers(*data, SubsetModel::kOutlierLevel);  // not on the GUI thread
     permille->store(1000);
     out.data = std::move(data);
-  } catch (const Cancelled&) {
-    out.cancelled = true;
-  } catch (const io::ReadCancelled&) {
+  } catch (const Cancelled&) {  // reading or averaging: one outcome
     out.cancelled = true;
   } catch (const io::FormatNeeded& e) {
     out.error = QString::fromStdString(e.what());

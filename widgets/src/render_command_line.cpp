@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "rotavg/core/selection.hpp"
+#include "rotavg/core/request/analysis_request.hpp"
 #include "rotavg/render/display_options.hpp"
 
 namespace rotavg::widgets {
@@ -89,9 +89,11 @@ QStringList render_arguments(const QString& data, const QString& output, const F
 QStringList subset_arguments(const std::vector<bool>& included) {
   if (included.empty() || std::all_of(included.begin(), included.end(), [](bool b) { return b; }))
     return {};
-  std::vector<bool> out = included;
-  out.flip();
-  return {"--exclude-rows", QString::fromStdString(row_list_text(out))};
+  QStringList args;
+  for (const std::string& a :
+       request::arguments(request::selection_option_table(), request::selection_keeping(included)))
+    args << QString::fromStdString(a);
+  return args;
 }
 
 QString render_program() {

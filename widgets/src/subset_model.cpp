@@ -96,8 +96,10 @@ bool SubsetModel::keep_angle_sign(const std::string& id, bool positive) {
   }
   const QString sign = positive ? tr("positive") : tr("negative");
   named_mask_ = mask;
-  named_options_ = QString("--angle-about %1 --%2")
-                       .arg(QString::fromStdString(id), positive ? "positive" : "negative");
+  request::SelectionRequest named;
+  named.angle_about = id;
+  (positive ? named.positive : named.negative) = true;
+  named_ = named;
   return set_included(
       std::move(mask),
       tr("Keep the %1 angles about the %2 axis").arg(sign, QString::fromStdString(id)));
@@ -149,18 +151,20 @@ void SubsetModel::set_picked(std::vector<std::size_t> rows) {
   emit picked_changed();
 }
 
-QString SubsetModel::command_line_options() const {
+request::SelectionRequest SubsetModel::command_line_options() const {
   if (all()) return {};
-  if (!named_options_.isEmpty() && included_ == named_mask_) return named_options_;
+  if (named_ && included_ == named_mask_) return *named_;
   if (flags_) {
     bool only_flags = true;
     for (std::size_t i = 0; i < included_.size() && only_flags; ++i)
       only_flags = included_[i] != bool(flags_->flagged[i]);
-    if (only_flags) return "--exclude-outliers";
+    if (only_flags) {
+      request::SelectionRequest s;
+      s.exclude_outliers = true;
+      return s;
+    }
   }
-  std::vector<bool> out = included_;
-  out.flip();
-  return "--exclude-rows " + QString::fromStdString(row_list_text(out));
+  return request::selection_keeping(included_);
 }
 
 }  // namespace rotavg::widgets

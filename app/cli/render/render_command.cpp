@@ -22,6 +22,7 @@
 #include "rotavg/core/confidence.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/outliers.hpp"
+#include "rotavg/core/request/analyse.hpp"
 #include "rotavg/render/display_options.hpp"
 #include "rotavg/render/osmesa.hpp"
 #include "rotavg/render/scene.hpp"
@@ -94,9 +95,8 @@ std::vector<const render::DisplayOption*> apply_display_args(const RenderOptions
 // Without flags (ri-trim failed) the figure has none, and stderr says why.
 void cross_outliers(render::Scene& scene, const RotationSet& set,
                     const std::vector<MethodResult>* whole, const RenderOptions& opt) {
-  check_outlier_level(opt.selection);
   try {
-    scene.set_outliers(flag_outliers(set, opt.selection.outlier_level, {},
+    scene.set_outliers(flag_outliers(set, opt.selection.level(), {},
                                      whole ? *whole : std::vector<MethodResult>{}));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rotavg render: no outlier crosses: %s\n", e.what());
@@ -114,7 +114,6 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   InputOptions input = opt.input;
   if (!figure.rotation_format.empty()) input.read.format = figure.rotation_format;
   const auto [width, height] = render_args::parse_size(opt.size);
-  const std::optional<ConfidenceOptions> confidence = confidence_options(opt.confidence);
   render::SceneOptions scene_options;
   scene_options.methods = render_args::parse_methods(opt.methods);
   scene_options.max_points = opt.max_points;
@@ -158,30 +157,30 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
     throw UsageError("--backend " + opt.backend + ": " + e.what());
   }
 
-  const io::ReadResult data = load_input(input);
-  const std::size_t n = data.set.size();
-  if (n == 0) throw UsageError(data.path + ": no rotations");
   // The chosen samples are averaged and coloured; the rest are drawn dimmed.
-  std::optional<SelectionResult> chosen;
-  if (selection_text(opt.selection) != "all") chosen = apply_selection(opt.selection, data.set);
-  const RotationSet& set = chosen ? chosen->subset : data.set;
-  scene_options.title =
-      title_given ? opt.title : render_args::default_title(data.path, set.size(), n);
-  scene.set_options(scene_options);
-
+  request::AnalysisRequest req;
+  req.path = input.path;
+  req.read = input.read;
+  req.selection = opt.selection;
+  req.confidence = opt.confidence;
   std::vector<std::string> ids = scene_options.methods;
   if (scene_options.color_by == render::ColorBy::residual &&
       std::find(ids.begin(), ids.end(), scene_options.residual_method) == ids.end())
     ids.push_back(scene_options.residual_method);
-  std::vector<MethodResult> results =
-      ids.empty() ? std::vector<MethodResult>{} : average_all(ids, set);
-  if (confidence) add_confidence(results, set, *confidence);
-  scene.set_data(data.set, results);
+  req.methods.methods = ids.empty() ? "none" : ids.front();
+  for (std::size_t i = 1; i < ids.size(); ++i) req.methods.methods += "," + ids[i];
+  const request::Analysis a = request::analyse(req);
+  print_warnings(a.input);
+  const std::size_t n = a.input.set.size();
+  scene_options.title =
+      title_given ? opt.title : render_args::default_title(a.input.path, a.set().size(), n);
+  scene.set_options(scene_options);
+  scene.set_data(a.input.set, a.results);
   if (scene_options.show_outliers)
-    cross_outliers(scene, data.set, chosen ? nullptr : &results, opt);
-  if (chosen) {
+    cross_outliers(scene, a.input.set, a.selection ? nullptr : &a.results, opt);
+  if (a.selection) {
     std::vector<bool> included(n, false);
-    for (const std::size_t i : chosen->index) included[i] = true;
+    for (const std::size_t i : a.selection->index) included[i] = true;
     scene.set_included(std::move(included));
   }
   if (!automatic.empty()) {

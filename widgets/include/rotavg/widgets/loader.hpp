@@ -10,13 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "rotavg/core/cancelled.hpp"
 #include "rotavg/core/methods.hpp"
 
 namespace rotavg::widgets {
 
-struct Cancelled : std::runtime_error {
-  Cancelled() : std::runtime_error("cancelled") {}
-};
+using rotavg::Cancelled;
 
 // Every method in `ids` by average_all, in order, reporting the fraction done
 // after each; `cancel` (may be null) stops even an iteration mid-way, and then

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rotavg/core/outliers.hpp"
+#include "rotavg/core/request/analysis_request.hpp"
 #include "rotavg/widgets/dataset.hpp"
 
 class QUndoStack;
@@ -37,10 +38,10 @@ class SubsetModel : public QObject {
   QUndoStack* history() const { return history_; }
   // The samples picked (a click, a row, a box in the view), sorted.
   const std::vector<std::size_t>& picked() const { return picked_; }
-  // The selection options of `rotavg average` that keep this subset
-  // ("" for all): --exclude-outliers when it is the flagged ones left out,
-  // else --exclude-rows LIST.
-  QString command_line_options() const;
+  // The selection of `rotavg average` that keeps this subset (none for all):
+  // the angle test that made it, --exclude-outliers when it is the flagged
+  // ones left out, else --exclude-rows LIST.
+  request::SelectionRequest command_line_options() const;
 
  public slots:
   // Makes `included` the subset, undoably, under the name `description`
@@ -79,7 +80,7 @@ class SubsetModel : public QObject {
   // The command-line options of a subset made by an option of its own (the
   // angle test) rather than by rows: shown while that subset is the active one.
   std::vector<bool> named_mask_;
-  QString named_options_;
+  std::optional<request::SelectionRequest> named_;
   QUndoStack* history_;
 };
 

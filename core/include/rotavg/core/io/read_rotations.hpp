@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rotavg/core/cancelled.hpp"
 #include "rotavg/core/io/input_error.hpp"
 #include "rotavg/core/rotation_set.hpp"
 
@@ -57,9 +58,7 @@ struct ReadControl {
 };
 
 // The read was cancelled through ReadControl::cancel. Not an InputError.
-struct ReadCancelled : std::runtime_error {
-  ReadCancelled() : std::runtime_error("cancelled") {}
-};
+using ReadCancelled = rotavg::Cancelled;
 
 struct ReadResult {
   RotationSet set;

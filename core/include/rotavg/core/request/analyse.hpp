@@ -1,0 +1,61 @@
+// The one pipeline every front end runs: read -> select -> average ->
+// confidence -> dispersion -> outlier flags. `rotavg average`, `render` and
+// `plot`, the window's load and subset jobs and the Python module call it
+// with a request (analysis_request.hpp) and print, draw or return what it
+// gives.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rotavg/core/confidence.hpp"
+#include "rotavg/core/io/read_rotations.hpp"
+#include "rotavg/core/methods.hpp"
+#include "rotavg/core/outliers.hpp"
+#include "rotavg/core/request/analysis_request.hpp"
+#include "rotavg/core/selection.hpp"
+
+namespace rotavg::request {
+
+struct AnalysisControl {
+  // Reading: progress in [0, 1] and the cancel flag (io::ReadControl).
+  std::function<void(double)> read_progress;
+  // The methods: the fraction of them done, after each.
+  std::function<void(double)> method_progress;
+  // Once true, reading and every iterative method stop, and analyse throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+  // Outlier flags of the averaged samples: also when no ri-trim result is asked for
+  // and no --outlier-level given (rotavg average --samples wants them).
+  bool flag_outliers = false;
+};
+
+struct Analysis {
+  io::ReadResult input;
+  std::optional<SelectionResult> selection;  // when the request selects samples
+  std::vector<MethodResult> results;         // in the order of the request's methods
+  std::optional<ConfidenceOptions> confidence;
+  SetDispersion dispersion;  // of the averaged samples about ri-rv (or the first result)
+  std::optional<OutlierFlags> outliers;  // of the averaged samples, when wanted
+  std::string no_outliers;               // why there are none, when wanted and failed
+
+  // The samples averaged: the selection's, or every sample of the input.
+  const RotationSet& set() const { return selection ? selection->subset : input.set; }
+};
+
+// The method ids of the request ("none": none); std::invalid_argument for an
+// unknown id.
+std::vector<std::string> method_ids(const MethodsRequest& m);
+
+// The regions the request asks for, or none.
+std::optional<ConfidenceOptions> confidence_options(const ConfidenceRequest& c);
+
+// Throws io::InputError for bad input, std::invalid_argument for a request
+// that does not fit the data (rows past the end, an empty selection, no
+// rotations), Cancelled through `control`. Reading's warnings are in
+// input.warnings.
+Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control = {});
+
+}  // namespace rotavg::request
