@@ -5,8 +5,15 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/install-deps.sh"
-"$root/tools/build.sh"
 build=${BUILD_DIR:-$root/build}
+# Only what this script runs: the tests are tools/test.sh's (the same build/,
+# configured alike, so a later test.sh reuses every object built here).
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+targets=(rotavg)
+for t in rotavg-dynamic rotavg-render rotavg-gui; do
+  if cmake --build "$build" --target help | grep -q "^\.\.\. $t\$"; then targets+=("$t"); fi
+done
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
 data="$root/resources/datasets/pendulum.csv"
 "$build/app/rotavg" average "$data"
 if [ -x "$build/app/gui/rotavg-gui" ]; then
