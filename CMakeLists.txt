@@ -46,7 +46,7 @@ find_package(CLI11 REQUIRED)
 # MAT-files (v5 and the HDF5-based v7.3) through libmatio; it has no CMake package.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
-# rotavg::core dlopens it by its soname (core/src/io/matio_library.hpp).
+# rotavg::core dlopens it by its soname (core/src/io/arrays/matio_library.hpp).
 find_library(ROTAVG_MATIO_LIBRARY NAMES matio HINTS ${MATIO_LIBRARY_DIRS} REQUIRED)
 execute_process(COMMAND objdump -p ${ROTAVG_MATIO_LIBRARY} OUTPUT_VARIABLE ROTAVG_MATIO_DUMP)
 string(REGEX MATCH "SONAME +([^\n]+)" ROTAVG_MATIO_SONAME_LINE "${ROTAVG_MATIO_DUMP}")

@@ -9,17 +9,20 @@ add_library(rotavg_core STATIC
     src/generators/case1.cpp src/generators/case2.cpp src/generators/check_generated.cpp src/generators/case3.cpp
     src/generators/normal_sampler.cpp src/generators/pendulum.cpp
     src/generators/pendulum_markers.cpp src/generators/rigid_fit.cpp
-    src/io/array_blocks.cpp src/io/array_choice.cpp src/io/array_file.cpp
-    src/io/array_rotations.cpp src/io/array_shape.cpp
-    src/io/matio_library.cpp src/io/npy_header.cpp src/io/read_mat.cpp src/io/read_npy.cpp src/io/zip_directory.cpp
-    src/io/input_error.cpp src/io/output_file.cpp src/io/protected_inputs.cpp src/io/read_convert.cpp
-    src/io/read_diagnostics.cpp src/io/read_format.cpp src/io/read_input.cpp src/io/read_layout.cpp
-    src/io/read_rotations.cpp src/io/read_rows.cpp src/io/read_stream.cpp src/io/read_text.cpp
-    src/io/binary_magic.cpp src/io/temporary_copy.cpp
-    src/io/write_rotations.cpp
-    src/io/c3d_parameters.cpp src/io/marker_columns.cpp src/io/marker_text.cpp
-    src/io/markers_c3d.cpp src/io/markers_csv.cpp src/io/markers_trc.cpp
-    src/io/read_marker_set.cpp src/io/read_markers.cpp src/io/write_c3d.cpp src/io/write_trc.cpp
+    src/io/binary_magic.cpp src/io/input_error.cpp src/io/read_input.cpp src/io/read_rotations.cpp
+    src/io/text/read_convert.cpp src/io/text/read_diagnostics.cpp src/io/text/read_format.cpp
+    src/io/text/read_layout.cpp src/io/text/read_rows.cpp src/io/text/read_stream.cpp
+    src/io/text/read_text.cpp
+    src/io/arrays/array_blocks.cpp src/io/arrays/array_choice.cpp src/io/arrays/array_file.cpp
+    src/io/arrays/array_rotations.cpp src/io/arrays/array_shape.cpp src/io/arrays/matio_library.cpp
+    src/io/arrays/npy_header.cpp src/io/arrays/read_mat.cpp src/io/arrays/read_npy.cpp
+    src/io/arrays/zip_directory.cpp
+    src/io/markers/c3d_parameters.cpp src/io/markers/marker_columns.cpp
+    src/io/markers/marker_text.cpp src/io/markers/markers_c3d.cpp src/io/markers/markers_csv.cpp
+    src/io/markers/markers_trc.cpp src/io/markers/read_marker_set.cpp
+    src/io/markers/read_markers.cpp src/io/markers/write_c3d.cpp src/io/markers/write_trc.cpp
+    src/io/output/output_file.cpp src/io/output/protected_inputs.cpp
+    src/io/output/temporary_copy.cpp src/io/output/write_rotations.cpp
     src/markers/fit_frame.cpp src/markers/fit_markers.cpp src/markers/select_markers.cpp
     src/methods/arithmetic_means.cpp src/methods/average.cpp src/methods/catalog.cpp
     src/methods/damped_newton.cpp src/methods/euclidean.cpp src/methods/geodesic_median.cpp src/methods/hinge_axis.cpp
@@ -42,7 +45,7 @@ target_link_libraries(rotavg_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_j
                                   PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:FastFloat::fast_float>
                                           z ${CMAKE_DL_LIBS})
 target_include_directories(rotavg_core PRIVATE ${MATIO_INCLUDE_DIRS})
-set_property(SOURCE src/io/matio_library.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+set_property(SOURCE src/io/arrays/matio_library.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              ROTAVG_MATIO_SONAME="${ROTAVG_MATIO_SONAME}")
 target_compile_definitions(rotavg_core PUBLIC ROTAVG_VERSION="${PROJECT_VERSION}")
 set_target_properties(rotavg_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)

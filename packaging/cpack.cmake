@@ -21,7 +21,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME rotavg)
 # and what they load at run time, which no link line shows: Qt's X11 platform
 # plugin, Mesa's GL drivers, and a font for the window's text.
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
-# libmatio is dlopened for MAT-files (core/src/io/matio_library.hpp).
+# libmatio is dlopened for MAT-files (core/src/io/arrays/matio_library.hpp).
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "libmatio11")
 if(TARGET rotavg-gui)
   string(APPEND CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS

@@ -1,5 +1,5 @@
 // MAT-files from the statically linked rotavg. libmatio is loaded with dlopen
-// on first use (core/src/io/matio_library.hpp), which needs the dynamic
+// on first use (core/src/io/arrays/matio_library.hpp), which needs the dynamic
 // loader that a static program lacks; so this rotavg hands a command that
 // names a MAT-file to `rotavg-dynamic`, the same program linked dynamically.
 #pragma once

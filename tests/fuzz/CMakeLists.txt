@@ -10,33 +10,33 @@ if(ROTAVG_FUZZ)
   endif()
   # The reader's own sources, instrumented; the rest comes from rotavg::core.
   set(ROTAVG_READER_SOURCES
-    ${PROJECT_SOURCE_DIR}/core/src/io/array_blocks.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/array_choice.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/array_file.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/array_rotations.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/array_shape.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/npy_header.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_npy.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/zip_directory.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/arrays/array_blocks.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/arrays/array_choice.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/arrays/array_file.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/arrays/array_rotations.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/arrays/array_shape.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/arrays/npy_header.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/arrays/read_npy.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/arrays/zip_directory.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/input_error.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_convert.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_diagnostics.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_format.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/text/read_convert.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/text/read_diagnostics.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/text/read_format.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/read_input.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_layout.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/text/read_layout.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/read_rotations.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_rows.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_stream.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_text.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/text/read_rows.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/text/read_stream.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/text/read_text.cpp
     # Marker files (C3D, TRC, marker CSV), which parse_rotations detects and fits.
-    ${PROJECT_SOURCE_DIR}/core/src/io/c3d_parameters.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/marker_columns.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/marker_text.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/markers_c3d.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/markers_csv.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/markers_trc.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_marker_set.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/read_markers.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers/c3d_parameters.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers/marker_columns.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers/marker_text.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers/markers_c3d.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers/markers_csv.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers/markers_trc.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers/read_marker_set.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/markers/read_markers.cpp
     ${PROJECT_SOURCE_DIR}/core/src/markers/fit_frame.cpp
     ${PROJECT_SOURCE_DIR}/core/src/markers/fit_markers.cpp
     ${PROJECT_SOURCE_DIR}/core/src/markers/select_markers.cpp)

@@ -1,10 +1,10 @@
-#include "binary_magic.hpp"
+#include "io/binary_magic.hpp"
 
 #include <cstddef>
 #include <string>
 
-#include "read_mat.hpp"
-#include "read_npy.hpp"
+#include "io/arrays/read_mat.hpp"
+#include "io/arrays/read_npy.hpp"
 #include "rotavg/core/io/read_markers.hpp"
 
 namespace rotavg::io::detail {

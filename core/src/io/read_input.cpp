@@ -1,4 +1,4 @@
-#include "read_input.hpp"
+#include "io/read_input.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,8 +8,8 @@
 #include <cstring>
 #include <vector>
 
-#include "read_stream.hpp"
-#include "read_text.hpp"
+#include "io/text/read_stream.hpp"
+#include "io/text/read_text.hpp"
 #include "rotavg/core/io/input_error.hpp"
 
 namespace rotavg::io::detail {

@@ -10,9 +10,9 @@
 #include <string>
 #include <string_view>
 
-#include "read_layout.hpp"
-#include "read_monitor.hpp"
-#include "read_rows.hpp"
+#include "io/read_monitor.hpp"
+#include "io/text/read_layout.hpp"
+#include "io/text/read_rows.hpp"
 
 namespace rotavg::io::detail {
 

@@ -15,20 +15,20 @@
 #include <system_error>
 #include <thread>
 
-#include "array_shape.hpp"
-#include "binary_magic.hpp"
-#include "huge_pages.hpp"
-#include "read_diagnostics.hpp"
-#include "read_format.hpp"
-#include "read_input.hpp"
-#include "read_layout.hpp"
-#include "read_marker_set.hpp"
-#include "read_mat.hpp"
-#include "read_monitor.hpp"
-#include "read_npy.hpp"
-#include "read_rows.hpp"
-#include "read_text.hpp"
-#include "temporary_copy.hpp"
+#include "io/arrays/array_shape.hpp"
+#include "io/arrays/read_mat.hpp"
+#include "io/arrays/read_npy.hpp"
+#include "io/binary_magic.hpp"
+#include "io/huge_pages.hpp"
+#include "io/markers/read_marker_set.hpp"
+#include "io/output/temporary_copy.hpp"
+#include "io/read_input.hpp"
+#include "io/read_monitor.hpp"
+#include "io/text/read_diagnostics.hpp"
+#include "io/text/read_format.hpp"
+#include "io/text/read_layout.hpp"
+#include "io/text/read_rows.hpp"
+#include "io/text/read_text.hpp"
 
 namespace rotavg::io {
 namespace {

@@ -1,0 +1,102 @@
+#include "io/text/read_format.hpp"
+
+#include <cctype>
+
+namespace rotavg::io::detail {
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Tait-Bryan, then proper Euler sequences.
+const char* const kEulerSequences[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+                                       "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+
+}  // namespace
+
+int component_count(Kind kind) {
+  switch (kind) {
+    case Kind::matrix:
+      return 9;
+    case Kind::quat:
+    case Kind::axis_angle:
+      return 4;
+    case Kind::rotvec:
+    case Kind::euler:
+      return 3;
+  }
+  return 0;
+}
+
+const std::vector<std::vector<std::string>>& component_names(Kind kind) {
+  static const std::vector<std::vector<std::string>> matrix{
+      {"r11"}, {"r12"}, {"r13"}, {"r21"}, {"r22"}, {"r23"}, {"r31"}, {"r32"}, {"r33"}};
+  static const std::vector<std::vector<std::string>> quat{
+      {"qw", "w"}, {"qx", "x"}, {"qy", "y"}, {"qz", "z"}};
+  static const std::vector<std::vector<std::string>> rotvec{{"rx"}, {"ry"}, {"rz"}};
+  static const std::vector<std::vector<std::string>> axis_angle{{"ax"}, {"ay"}, {"az"}, {"angle"}};
+  static const std::vector<std::vector<std::string>> euler{{"a1"}, {"a2"}, {"a3"}};
+  switch (kind) {
+    case Kind::matrix:
+      return matrix;
+    case Kind::quat:
+      return quat;
+    case Kind::rotvec:
+      return rotvec;
+    case Kind::axis_angle:
+      return axis_angle;
+    case Kind::euler:
+      return euler;
+  }
+  return quat;
+}
+
+std::optional<Format> parse_format(std::string_view name) {
+  Format f;
+  const std::string low = lower(name);
+  if (low == "matrix") {
+    f.kind = Kind::matrix;
+  } else if (low == "quat-wxyz") {
+    f.kind = Kind::quat;
+  } else if (low == "quat-xyzw") {
+    f.kind = Kind::quat;
+    f.positional = {1, 2, 3, 0, 4, 5, 6, 7, 8};
+  } else if (low == "rotvec") {
+    f.kind = Kind::rotvec;
+  } else if (low == "axis-angle") {
+    f.kind = Kind::axis_angle;
+  } else if (low.rfind("euler-", 0) == 0) {
+    // The sequence keeps its case: upper intrinsic, lower extrinsic.
+    const std::optional<EulerSequence> seq = parse_euler_sequence(name.substr(6));
+    if (!seq) return std::nullopt;
+    f.kind = Kind::euler;
+    f.euler = *seq;
+    f.name = "euler-" + to_string(*seq);
+    return f;
+  } else {
+    return std::nullopt;
+  }
+  f.name = low;
+  return f;
+}
+
+std::vector<std::string> format_names() {
+  std::vector<std::string> names{"auto",      "matrix", "quat-wxyz",
+                                 "quat-xyzw", "rotvec", "axis-angle"};
+  for (const char* seq : kEulerSequences) {
+    std::string upper = seq;
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    names.push_back("euler-" + upper);
+  }
+  for (const char* seq : kEulerSequences) names.push_back(std::string("euler-") + seq);
+  return names;
+}
+
+bool has_angles(Kind kind) {
+  return kind == Kind::rotvec || kind == Kind::axis_angle || kind == Kind::euler;
+}
+
+}  // namespace rotavg::io::detail

@@ -1,0 +1,497 @@
+#include "io/text/read_layout.hpp"
+
+#include <cctype>
+#include <cstring>
+#include <optional>
+
+#include "rotavg/core/angles.hpp"
+
+namespace rotavg::io::detail {
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string s;
+  for (const std::string& item : items) s += (s.empty() ? "" : ", ") + item;
+  return s;
+}
+
+bool is_number(const std::string& text) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  return parse_double(text.data(), end, v) == end;
+}
+
+bool all_digits(const std::string& s) {
+  if (s.empty() || s.size() > 9) return false;
+  for (char c : s) {
+    if (c < '0' || c > '9') return false;
+  }
+  return true;
+}
+
+bool has_digit(const std::string& s) {
+  for (char c : s) {
+    if (c >= '0' && c <= '9') return true;
+  }
+  return false;
+}
+
+struct ContentLine {
+  std::size_t begin = 0, end = 0;  // byte offsets, end at the newline
+  long line = 0;
+};
+
+// The first line that is neither blank nor a comment.
+std::optional<ContentLine> first_content_line(std::string_view text, const std::string& file) {
+  std::size_t pos = 0;
+  for (long line = 1; pos < text.size(); ++line) {
+    const void* nl = std::memchr(text.data() + pos, '\n', text.size() - pos);
+    const std::size_t end =
+        nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - text.data()) : text.size();
+    std::size_t p = pos;
+    while (p < end && is_blank(text[p])) ++p;
+    if (p < end && text[p] != '#') return ContentLine{pos, end, line};
+    if (end - pos > kMaxLineBytes) throw InputError(file, line, kTooLongColumn, too_long_message());
+    pos = end + 1;
+  }
+  return std::nullopt;
+}
+
+// Comma if the line has one outside quotes and comments; else tab if it has
+// one and no tab-separated field has blanks inside (a table aligned with a mix
+// of tabs and spaces is whitespace-separated); else runs of blanks.
+Dialect dialect_of(std::string_view line) {
+  bool quoted = false, comma = false, tab = false, inner_blank = false;
+  bool in_field = false, blank_after_text = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    if (quoted) continue;
+    if (c == '#') break;
+    comma = comma || c == ',';
+    if (c == '\t') {
+      tab = true;
+      in_field = blank_after_text = false;
+    } else if (is_blank(c)) {
+      blank_after_text = blank_after_text || in_field;
+    } else {
+      inner_blank = inner_blank || blank_after_text;
+      in_field = true;
+    }
+  }
+  Dialect d;
+  d.delim = comma ? ',' : tab && !inner_blank ? '\t' : ' ';
+  return d;
+}
+
+class LayoutBuilder {
+ public:
+  LayoutBuilder(const std::string& file, const ReadOptions& options, Warnings& warnings)
+      : file_(file), options_(options), warnings_(warnings) {}
+
+  Layout build(std::string_view text) {
+    std::optional<Format> given = given_format();
+    const std::optional<ContentLine> first = first_content_line(text, file_);
+    if (!first) throw InputError(file_, 0, 0, "empty input (no data rows)");
+    if (first->end - first->begin > kMaxLineBytes)
+      throw InputError(file_, first->line, kTooLongColumn, too_long_message());
+    const std::string_view line = text.substr(first->begin, first->end - first->begin);
+    layout_.dialect = dialect_of(line);
+    Diag err;
+    std::optional<std::vector<LineField>> fields = split_line(
+        line.data(), line.data() + line.size(), layout_.dialect, err, first->end < text.size());
+    if (!fields) throw InputError(file_, first->line, err.column, err.message);
+    fields_ = std::move(*fields);
+
+    header_ = is_header();
+    where_ = first->line;
+    if (header_) {
+      layout_.header_line = first->line;
+      layout_.data_offset = std::min(first->end + 1, text.size());
+      layout_.data_line = first->line + 1;
+      for (const LineField& f : fields_) {
+        names_.push_back(lower(f.text));
+        layout_.header.push_back(f.text);
+      }
+      refuse_duplicate_names();
+    } else {
+      layout_.data_offset = first->begin;
+      layout_.data_line = first->line;
+      refuse_text_in_first_row();
+    }
+    layout_.columns.resize(fields_.size());
+    for (std::size_t i = 0; i < fields_.size(); ++i) {  // until set_role names them
+      layout_.columns[i].name = header_ && !fields_[i].text.empty() ? fields_[i].text : "unused";
+    }
+
+    // A column named `weight` is the weights unless the options say otherwise:
+    // a file that holds weights is not averaged as if it did not.
+    // Columns the options name come first; the names rotavg knows take what is left.
+    const bool no_weights = lower(options_.weights_column) == "none";
+    if (!no_weights) weight_col_ = find_column(options_.weights_column, "--weights");
+    label_col_ = find_column(options_.label_column, "--label");
+    if (weight_col_ < 0 && !no_weights && header_)
+      weight_col_ = named_column({"weight", "weights"});
+    if (label_col_ < 0 && header_) label_col_ = named_column({"label", "time"});
+    if (weight_col_ >= 0 && weight_col_ == label_col_) {
+      throw InputError(file_, where_, 0, "the weight and the label column are the same");
+    }
+    if (weight_col_ >= 0) {
+      set_role(weight_col_, Column::Role::weight, 0, "weight");
+      layout_.weight_line = where_;
+      layout_.weight_field_column = fields_[static_cast<std::size_t>(weight_col_)].column;
+      layout_.weight_name = header_ ? fields_[static_cast<std::size_t>(weight_col_)].text
+                                    : "column " + std::to_string(weight_col_ + 1);
+    }
+    if (label_col_ >= 0) set_role(label_col_, Column::Role::label, 0, "label");
+    layout_.weighted = weight_col_ >= 0;
+    layout_.labelled = label_col_ >= 0;
+    choose_time_column();
+
+    if (!(header_ && map_by_name(given))) map_by_position(given);
+    finish_options();
+    return layout_;
+  }
+
+ private:
+  std::optional<Format> given_format() const {
+    const std::string low = lower(options_.format);
+    if (low.empty() || low == "auto") return std::nullopt;
+    std::optional<Format> f = parse_format(options_.format);
+    if (!f) {
+      throw InputError(file_, 0, 0,
+                       "unknown format '" + options_.format +
+                           "' (formats: auto, matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle, "
+                           "euler-<seq> such as euler-ZYX intrinsic or euler-zyx extrinsic)");
+    }
+    return f;
+  }
+
+  // The times: the column --time-column names, else `time`, `t` or `frame`
+  // (a `time` column may be the label as well: labels stay labels).
+  void choose_time_column() {
+    const std::string spec = lower(options_.time_column);
+    if (spec == "none") return;
+    time_col_ = find_column(options_.time_column, "--time-column");
+    for (const char* name : {"time", "t", "frame"}) {
+      for (std::size_t i = 0; i < names_.size() && time_col_ < 0; ++i) {
+        if (names_[i] == name && static_cast<int>(i) != weight_col_)
+          time_col_ = static_cast<int>(i);
+      }
+    }
+    if (time_col_ < 0) return;
+    if (time_col_ == weight_col_)
+      throw InputError(file_, where_, 0, "the weight and the time column are the same");
+    Column& c = layout_.columns[static_cast<std::size_t>(time_col_)];
+    if (time_col_ != label_col_) set_role(time_col_, Column::Role::ignore, 0, "time");
+    c.time = true;
+    layout_.timed = true;
+    layout_.time_name = header_ ? fields_[static_cast<std::size_t>(time_col_)].text
+                                : "column " + std::to_string(time_col_ + 1);
+    layout_.time_is_frame = header_ && names_[static_cast<std::size_t>(time_col_)] == "frame";
+  }
+
+  // The label column given by number holds text in every row.
+  long label_number() const {
+    return all_digits(options_.label_column) ? std::stol(options_.label_column) : 0;
+  }
+
+  // Whether `name` (lower case) is a column name rotavg knows, or one the
+  // options name.
+  bool known_name(const std::string& name) const {
+    if (name.empty()) return false;
+    if (name == "weight" || name == "weights" || name == "label" || name == "time" || name == "t" ||
+        name == "frame")
+      return true;
+    for (const std::string* spec :
+         {&options_.weights_column, &options_.label_column, &options_.time_column}) {
+      if (!all_digits(*spec) && name == lower(*spec)) return true;
+    }
+    for (Kind kind : {Kind::matrix, Kind::quat, Kind::rotvec, Kind::axis_angle, Kind::euler}) {
+      for (const std::vector<std::string>& accepted : component_names(kind)) {
+        for (const std::string& a : accepted) {
+          if (name == a) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // The first content line is a header when its fields look like names: one
+  // of them is a known column name, or none of them reads as a number. A
+  // first row with one typo (`1O` for `10`) is a data row, and its bad field
+  // an error, not a header silently dropped.
+  bool is_header() const {
+    bool text = false, number = false;
+    for (std::size_t i = 0; i < fields_.size(); ++i) {
+      const std::string& t = fields_[i].text;
+      if (static_cast<long>(i) + 1 == label_number() || t.empty()) continue;
+      if (known_name(lower(t))) return true;
+      (is_number(t) ? number : text) = true;
+    }
+    return text && !number;
+  }
+
+  void refuse_duplicate_names() const {
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+      for (std::size_t j = 0; j < i && !names_[i].empty(); ++j) {
+        if (names_[j] == names_[i]) {
+          throw InputError(file_, where_, fields_[i].column,
+                           "duplicate column name " + quoted_snippet(fields_[i].text) +
+                               " (also column " + std::to_string(j + 1) + "): which one is meant?");
+        }
+      }
+    }
+  }
+
+  // No header: every field but the label column must be a number (or empty,
+  // which the row parser reports as a missing number).
+  void refuse_text_in_first_row() const {
+    for (std::size_t i = 0; i < fields_.size(); ++i) {
+      const std::string& t = fields_[i].text;
+      if (static_cast<long>(i) + 1 == label_number() || t.empty() || is_number(t)) continue;
+      throw InputError(
+          file_, where_, fields_[i].column,
+          "malformed number " + quoted_snippet(t) + " in field " + std::to_string(i + 1) +
+              " (the line has numbers, so it is a data row, not a header" +
+              (has_digit(t) || i > 0
+                   ? ")"
+                   : "; --label " + std::to_string(i + 1) + " reads the field as a label)"));
+    }
+  }
+
+  // Column index named by --weights/--label: a header name or a 1-based number.
+  int find_column(const std::string& spec, const char* option) const {
+    if (spec.empty()) return -1;
+    const std::string low = lower(spec);
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+      if (names_[i] == low) return not_a_component(static_cast<int>(i), spec, option);
+    }
+    const std::string n = std::to_string(fields_.size());
+    if (all_digits(spec)) {
+      const long k = std::stol(spec);
+      if (k >= 1 && k <= static_cast<long>(fields_.size())) {
+        return not_a_component(static_cast<int>(k - 1), spec, option);
+      }
+      throw InputError(file_, where_, 0,
+                       std::string(option) + " " + spec + ": the file has " + n + " columns");
+    }
+    if (!header_) {
+      throw InputError(file_, where_, 0,
+                       std::string(option) + " '" + spec +
+                           "': the file has no header; give a column number (1 to " + n + ")");
+    }
+    throw InputError(
+        file_, where_, 0,
+        std::string(option) + " '" + spec + "': no such column (columns: " + join(names_) + ")");
+  }
+
+  // A weight or label column named like a rotation component would silently
+  // shift the rotation columns: refuse it.
+  int not_a_component(int col, const std::string& spec, const char* option) const {
+    if (!header_) return col;
+    const std::string& name = names_[static_cast<std::size_t>(col)];
+    for (Kind kind : {Kind::matrix, Kind::quat, Kind::rotvec, Kind::axis_angle}) {
+      for (const std::vector<std::string>& accepted : component_names(kind)) {
+        for (const std::string& a : accepted) {
+          if (name == a) {
+            throw InputError(file_, where_, col + 1,
+                             std::string(option) + " " + spec + ": column '" +
+                                 fields_[static_cast<std::size_t>(col)].text +
+                                 "' is a rotation component, not " + what_column(option));
+          }
+        }
+      }
+    }
+    return col;
+  }
+
+  static const char* what_column(const std::string& option) {
+    return option == "--label" ? "a label" : option == "--time-column" ? "a time" : "a weight";
+  }
+
+  int named_column(const std::vector<std::string>& wanted) const {
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+      if (static_cast<int>(i) == weight_col_ || static_cast<int>(i) == label_col_) continue;
+      for (const std::string& w : wanted) {
+        if (names_[i] == w) return static_cast<int>(i);
+      }
+    }
+    return -1;
+  }
+
+  void set_role(int col, Column::Role role, int component, const std::string& fallback) {
+    Column& c = layout_.columns[static_cast<std::size_t>(col)];
+    c.role = role;
+    c.component = component;
+    const std::string& named = fields_[static_cast<std::size_t>(col)].text;
+    c.name = header_ && !named.empty() ? named : fallback;
+  }
+
+  bool free_column(std::size_t i) const {
+    const int col = static_cast<int>(i);
+    return col != weight_col_ && col != label_col_ && col != time_col_;
+  }
+
+  // Column of each component of `kind` found by header name, if all are there.
+  std::optional<std::vector<int>> columns_named(Kind kind) const {
+    std::vector<int> cols;
+    for (const std::vector<std::string>& accepted : component_names(kind)) {
+      int found = -1;
+      for (std::size_t i = 0; i < names_.size() && found < 0; ++i) {
+        if (!free_column(i)) continue;
+        for (const std::string& a : accepted) {
+          if (names_[i] == a) found = static_cast<int>(i);
+        }
+      }
+      if (found < 0) return std::nullopt;
+      cols.push_back(found);
+    }
+    return cols;
+  }
+
+  bool map_by_name(const std::optional<Format>& given) {
+    std::optional<std::vector<int>> cols;
+    Format format;
+    if (given) {
+      format = *given;
+      cols = columns_named(format.kind);
+    } else {
+      for (Kind kind : {Kind::matrix, Kind::quat, Kind::axis_angle, Kind::rotvec}) {
+        cols = columns_named(kind);
+        if (!cols) continue;
+        const char* name = kind == Kind::matrix       ? "matrix"
+                           : kind == Kind::axis_angle ? "axis-angle"
+                           : kind == Kind::rotvec     ? "rotvec"
+                           : (*cols)[0] < (*cols)[1]  ? "quat-wxyz"
+                                                      : "quat-xyzw";
+        format = *parse_format(name);
+        break;
+      }
+      if (!cols && columns_named(Kind::euler)) {
+        throw FormatNeeded(file_, where_, 0,
+                           "columns a1, a2, a3 hold Euler angles: give --format euler-<seq> "
+                           "(e.g. euler-ZYX intrinsic, euler-zyx extrinsic) and --degrees if "
+                           "they are in degrees");
+      }
+    }
+    if (!cols) return false;
+    layout_.format = format;
+    const std::vector<std::vector<std::string>>& names = component_names(format.kind);
+    for (std::size_t c = 0; c < cols->size(); ++c) {
+      set_role((*cols)[c], Column::Role::component, static_cast<int>(c), names[c][0]);
+    }
+    return true;
+  }
+
+  void map_by_position(const std::optional<Format>& given) {
+    std::vector<int> cols;
+    for (std::size_t i = 0; i < fields_.size(); ++i) {
+      const bool extra =
+          header_ && (names_[i] == "weight" || names_[i] == "label" || names_[i] == "time");
+      if (free_column(i) && !extra) cols.push_back(static_cast<int>(i));
+    }
+    const std::size_t m = cols.size();
+    const std::string what =
+        header_ ? " columns not named in the header" : " columns and no header";
+    Format format;
+    if (given) {
+      format = *given;
+      const auto need = static_cast<std::size_t>(component_count(format.kind));
+      if (m != need) {
+        throw InputError(
+            file_, where_, 0,
+            format.name + " needs " + std::to_string(need) + " rotation columns, the file has " +
+                std::to_string(m) +
+                (layout_.weighted || layout_.labelled ? " besides weight and label" : ""));
+      }
+    } else if (m == 9) {
+      format = *parse_format("matrix");
+    } else if (m == 3) {
+      format = *parse_format("rotvec");
+      if (header_) {
+        warnings_.add(where_, 0,
+                      "3" + what +
+                          ": read as rotvec (rx, ry, rz, radians) by position; give --format if "
+                          "they are something else (e.g. euler-ZYX --degrees)");
+      }
+    } else if (m == 4) {
+      throw FormatNeeded(file_, where_, 0,
+                         "4" + what +
+                             ": quat-wxyz, quat-xyzw or axis-angle? Give --format (or a header "
+                             "such as qw,qx,qy,qz)");
+    } else {
+      throw FormatNeeded(file_, where_, 0,
+                         "cannot tell the format from " + std::to_string(m) + what +
+                             " (9: matrix, 3: rotvec); give --format");
+    }
+    layout_.format = format;
+    const std::vector<std::vector<std::string>>& names = component_names(format.kind);
+    for (std::size_t k = 0; k < m; ++k) {
+      const int c = format.positional[k];
+      set_role(cols[k], Column::Role::component, c, names[static_cast<std::size_t>(c)][0]);
+    }
+  }
+
+  void finish_options() {
+    const Kind kind = layout_.format.kind;
+    if (options_.degrees) {
+      if (has_angles(kind)) {
+        layout_.angle_scale = kPi / 180.0;
+      } else {
+        warnings_.add(0, 0, "--degrees has no effect on " + layout_.format.name);
+      }
+    }
+    layout_.orthonormalize = options_.orthonormalize;
+    if (options_.orthonormalize && kind != Kind::matrix) {
+      warnings_.add(0, 0, "--orthonormalize has no effect on " + layout_.format.name);
+    }
+  }
+
+  const std::string& file_;
+  const ReadOptions& options_;
+  Warnings& warnings_;
+  Layout layout_;
+  std::vector<LineField> fields_;
+  std::vector<std::string> names_;  // lower case; empty without a header
+  bool header_ = false;
+  long where_ = 0;  // line for errors about the columns
+  int weight_col_ = -1;
+  int label_col_ = -1;
+  int time_col_ = -1;
+};
+
+}  // namespace
+
+std::size_t first_content_line_end(std::string_view prefix) {
+  std::size_t pos = 0;
+  while (pos < prefix.size()) {
+    const void* nl = std::memchr(prefix.data() + pos, '\n', prefix.size() - pos);
+    if (nl == nullptr) {  // a line too long is reported by make_layout
+      return prefix.size() - pos > kMaxLineBytes ? prefix.size() : std::string_view::npos;
+    }
+    const auto end = static_cast<std::size_t>(static_cast<const char*>(nl) - prefix.data());
+    if (end - pos > kMaxLineBytes) return end + 1;
+    std::size_t p = pos;
+    while (p < end && is_blank(prefix[p])) ++p;
+    if (p < end && prefix[p] != '#') return end + 1;
+    pos = end + 1;
+  }
+  return std::string_view::npos;
+}
+
+bool has_first_content_line(std::string_view prefix) {
+  return first_content_line_end(prefix) != std::string_view::npos;
+}
+
+Layout make_layout(std::string_view text, const std::string& file, const ReadOptions& options,
+                   Warnings& warnings) {
+  return LayoutBuilder(file, options, warnings).build(text);
+}
+
+}  // namespace rotavg::io::detail
