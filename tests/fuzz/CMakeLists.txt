@@ -19,6 +19,7 @@ if(ROTAVG_FUZZ)
     ${PROJECT_SOURCE_DIR}/core/src/io/arrays/read_npy.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/arrays/zip_directory.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/input_error.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/text/first_line.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_convert.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_diagnostics.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_format.cpp
@@ -27,6 +28,7 @@ if(ROTAVG_FUZZ)
     ${PROJECT_SOURCE_DIR}/core/src/io/read_rotations.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_rows.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_stream.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/text/read_table.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_text.cpp
     # Marker files (C3D, TRC, marker CSV), which parse_rotations detects and fits.
     ${PROJECT_SOURCE_DIR}/core/src/io/markers/c3d_parameters.cpp

@@ -42,12 +42,6 @@ struct Layout {
   std::vector<std::string> header;  // the header's names as written; empty: no header
 };
 
-// Whether `prefix` of a longer text is enough for make_layout: it holds the
-// first content line with its newline (or a line too long to be one).
-bool has_first_content_line(std::string_view prefix);
-// Offset just after the first content line (or a line too long), npos if none.
-std::size_t first_content_line_end(std::string_view prefix);
-
 // Throws InputError (empty input, unknown format or column, ambiguous columns).
 // `text` starts at line 1 (any byte order mark already removed).
 Layout make_layout(std::string_view text, const std::string& file, const ReadOptions& options,
