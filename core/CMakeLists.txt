@@ -9,7 +9,7 @@ add_library(rotavg_core STATIC
     src/generators/case1.cpp src/generators/case2.cpp src/generators/check_generated.cpp src/generators/case3.cpp
     src/generators/normal_sampler.cpp src/generators/pendulum.cpp
     src/generators/pendulum_markers.cpp src/generators/rigid_fit.cpp
-    src/io/binary_magic.cpp src/io/input_error.cpp src/io/read_input.cpp src/io/read_rotations.cpp
+    src/io/input_error.cpp src/io/read_input.cpp src/io/read_rotations.cpp src/io/sniff.cpp
     src/io/text/first_line.cpp src/io/text/read_convert.cpp src/io/text/read_diagnostics.cpp
     src/io/text/read_format.cpp src/io/text/read_layout.cpp src/io/text/read_rows.cpp
     src/io/text/read_stream.cpp src/io/text/read_table.cpp src/io/text/read_text.cpp

@@ -7,17 +7,19 @@
 
 #include <cstdio>
 #include <cstring>
+#include <string_view>
 
 #include "cli/sibling_program.hpp"
+#include "rotavg/core/io/sniff.hpp"
 
 namespace rotavg::cli {
 namespace {
 
-// The MAT-file header's text: both versions begin with it (v7.3 in the HDF5
-// user block). An argument that is not a regular file costs a stat, one that
-// is a 19-byte read.
-bool is_mat_header(const char* head) {
-  return std::memcmp(head, "MATLAB ", 7) == 0 && std::memcmp(head + 10, " MAT-file", 9) == 0;
+// What the reader takes for a MAT-file (io::sniff: its 128-byte header, in
+// both versions; v7.3 in the HDF5 user block). An argument that is not a
+// regular file costs a stat, one that is a 128-byte read.
+bool is_mat_header(const char* head, std::size_t size) {
+  return io::sniff(std::string_view(head, size)) == io::FileKind::mat;
 }
 
 bool starts_as_mat_file(const char* path) {
@@ -27,10 +29,10 @@ bool starts_as_mat_file(const char* path) {
   if (::stat(path, &st) != 0 || !S_ISREG(st.st_mode)) return false;
   std::FILE* f = std::fopen(path, "rb");
   if (!f) return false;
-  char head[19] = {};
-  const bool read = std::fread(head, 1, sizeof head, f) == sizeof head;
+  char head[io::kMatHeaderBytes] = {};
+  const std::size_t got = std::fread(head, 1, sizeof head, f);
   std::fclose(f);
-  return read && is_mat_header(head);
+  return is_mat_header(head, got);
 }
 
 // A FIFO named on the command line: opening it to look would take its bytes
@@ -45,20 +47,22 @@ bool is_fifo(const char* path) {
 bool stdin_pipe_is_mat_file() {
   int probe[2];
   if (::pipe2(probe, O_CLOEXEC) != 0) return false;
-  char head[19] = {};
+  char head[io::kMatHeaderBytes] = {};
   ssize_t got = 0;
   for (;;) {
     const ssize_t n = ::tee(0, probe[1], sizeof head, 0);  // waits for the first bytes
     if (n <= 0) break;                                     // the end, or not a pipe
     got = ::read(probe[0], head, static_cast<std::size_t>(n));
     if (got >= ssize_t(sizeof head)) break;
+    // Bytes that start no binary file: no need to wait for the rest of a header.
+    if (got > 0 && io::sniff_bytes_needed(std::string_view(head, std::size_t(got))) == 0) break;
     pollfd p{0, POLLIN, 0};
     if (::poll(&p, 1, 0) == 1 && (p.revents & POLLHUP)) break;  // the writer is done
     ::usleep(1000);  // fewer bytes than the header so far: the writer is writing
   }
   ::close(probe[0]);
   ::close(probe[1]);
-  return got == ssize_t(sizeof head) && is_mat_header(head);
+  return got > 0 && is_mat_header(head, static_cast<std::size_t>(got));
 }
 
 // Standard input redirected from a MAT-file (`rotavg average - < x.mat`):
@@ -68,8 +72,9 @@ bool stdin_is_mat_file() {
   if (::fstat(0, &st) != 0) return false;
   if (S_ISFIFO(st.st_mode)) return stdin_pipe_is_mat_file();
   if (!S_ISREG(st.st_mode)) return false;
-  char head[19] = {};
-  return ::pread(0, head, sizeof head, 0) == ssize_t(sizeof head) && is_mat_header(head);
+  char head[io::kMatHeaderBytes] = {};
+  const ssize_t got = ::pread(0, head, sizeof head, 0);
+  return got > 0 && is_mat_header(head, static_cast<std::size_t>(got));
 }
 
 }  // namespace

@@ -9,7 +9,7 @@ namespace rotavg::cli {
 constexpr const char* kDynamicTwin = "rotavg-dynamic";
 
 // When an argument names an existing file that starts as a MAT-file does
-// ("MATLAB 5.0 MAT-file" or "MATLAB 7.3 MAT-file"), or names a FIFO, or is
+// (io::sniff's FileKind::mat: the reader's test), or names a FIFO, or is
 // "-" with standard input redirected from one or a pipe that starts as one,
 // replaces this process with
 // the twin; returns when there is none or the twin is missing (reading the

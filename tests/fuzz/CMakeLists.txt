@@ -26,6 +26,7 @@ if(ROTAVG_FUZZ)
     ${PROJECT_SOURCE_DIR}/core/src/io/read_input.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_layout.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/read_rotations.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/sniff.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_rows.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_stream.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_table.cpp

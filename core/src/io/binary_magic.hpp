@@ -1,6 +1,6 @@
 // Whether the first bytes of a stream are those of a binary file rotavg reads
-// (NumPy .npy, .npz/ZIP, MAT-file v5 or v7.3, a bare HDF5 file, C3D), so a
-// pipe carrying one is read whole and raw instead of checked as text.
+// (io::sniff: NumPy .npy, .npz/ZIP, MAT-file v5 or v7.3, a bare HDF5 file,
+// C3D), so a pipe carrying one is read whole and raw instead of checked as text.
 #pragma once
 
 #include <string_view>
@@ -12,8 +12,5 @@ enum class Sniff { undecided, text, binary };
 // `head` is all of the stream so far; `final` when no more will come. Needs at
 // most the C3D parameter section's first block (< 131 KiB) to decide.
 Sniff sniff_binary(std::string_view head, bool final);
-
-// The HDF5 signature (a MAT-file v7.3 has it at byte 512, after its header).
-bool is_hdf5(std::string_view head);
 
 }  // namespace rotavg::io::detail

@@ -2,66 +2,71 @@
 // then the array, marker or text reader.
 #include "rotavg/core/io/read_rotations.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 
 #include "io/arrays/array_shape.hpp"
 #include "io/arrays/read_mat.hpp"
 #include "io/arrays/read_npy.hpp"
-#include "io/binary_magic.hpp"
 #include "io/markers/read_marker_set.hpp"
 #include "io/output/temporary_copy.hpp"
 #include "io/read_input.hpp"
 #include "io/read_monitor.hpp"
 #include "io/text/read_format.hpp"
 #include "io/text/read_table.hpp"
+#include "rotavg/core/io/sniff.hpp"
 
 namespace rotavg::io {
 namespace {
 
-// A NumPy or MAT-file by its first bytes, whatever its name; nullopt for text.
-// MAT-files are read by libmatio from `path`, or from a private copy when the
-// bytes are in memory (`path` empty, or `streamed` from a pipe).
-std::optional<ReadResult> read_array_input(const detail::Input& input, const std::string& path,
-                                           bool streamed, const std::string& name,
-                                           const ReadOptions& options, detail::Monitor* monitor) {
+FileKind sniff_input(const detail::Input& input, const std::string& hint) {
   std::string scratch;
-  const std::string_view head = input.peek(0, 128, scratch);
-  if (detail::is_npy(head)) return detail::read_npy(input, name, options, monitor);
-  if (detail::is_npz(head)) return detail::read_npz(input, name, options, monitor);
-  if (detail::is_mat(head)) {
-    if (path.empty() || streamed) {
-      std::string bytes_scratch;
-      const detail::TemporaryCopy copy(input.peek(0, input.size(), bytes_scratch), name);
-      return detail::read_mat(copy.path(), name, options, monitor);
-    }
-    // Standard input here is a regular file: libmatio opens it anew.
-    return detail::read_mat(path == "-" ? "/dev/stdin" : path, name, options, monitor);
+  return sniff(input.peek(0, std::min(input.size(), kSniffBytes), scratch), hint);
+}
+
+// libmatio reads a MAT-file from `path`, or from a private copy when the bytes
+// are in memory (`path` empty, or `streamed` from a pipe).
+template <class Read>
+auto with_mat_path(const detail::Input& input, const std::string& path, bool streamed,
+                   const std::string& name, Read read) {
+  if (path.empty() || streamed) {
+    std::string bytes_scratch;
+    const detail::TemporaryCopy copy(input.peek(0, input.size(), bytes_scratch), name);
+    return read(copy.path());
   }
-  if (detail::is_hdf5(head)) {
-    throw InputError(name, 0, 0,
-                     "an HDF5 file without a MAT-file header: rotavg reads HDF5 as MAT-files "
-                     "v7.3 (MATLAB's save -v7.3), which start with a 128-byte text header");
+  // Standard input here is a regular file: libmatio opens it anew.
+  return read(path == "-" ? "/dev/stdin" : path);
+}
+
+// By the first bytes, whatever the name: arrays (.npy, .npz, .mat), then
+// marker trajectories (C3D, TRC, marker CSV, fitted into rotations), then
+// text. `path` is empty for text in memory.
+ReadResult read_any(detail::Input& input, const std::string& path, bool streamed,
+                    const std::string& name, const ReadOptions& options, detail::Monitor* monitor) {
+  const FileKind kind = sniff_input(input, path.empty() ? name : path);
+  switch (kind) {
+    case FileKind::npy:
+      return detail::read_npy(input, name, options, monitor);
+    case FileKind::npz:
+      return detail::read_npz(input, name, options, monitor);
+    case FileKind::mat:
+      return with_mat_path(input, path, streamed, name, [&](const std::string& mat_path) {
+        return detail::read_mat(mat_path, name, options, monitor);
+      });
+    case FileKind::hdf5:
+      throw InputError(name, 0, 0,
+                       "an HDF5 file without a MAT-file header: rotavg reads HDF5 as MAT-files "
+                       "v7.3 (MATLAB's save -v7.3), which start with a 128-byte text header");
+    default:
+      break;
   }
   if (!options.variable.empty()) {
     throw InputError(name, 0, 0,
                      "--variable " + options.variable +
                          ": a text file has no variables (it names an array of a .mat or .npz)");
   }
-  return std::nullopt;
-}
-
-// Arrays (.npy, .npz, .mat: their first bytes), then marker trajectories
-// (C3D, TRC, marker CSV, fitted into rotations), then text. `path` is empty
-// for text in memory.
-ReadResult read_any(detail::Input& input, const std::string& path, bool streamed,
-                    const std::string& name, const ReadOptions& options, detail::Monitor* monitor) {
-  if (std::optional<ReadResult> arrays =
-          read_array_input(input, path, streamed, name, options, monitor))
-    return std::move(*arrays);
-  if (std::optional<ReadResult> markers =
-          detail::read_marker_set(input, path.empty() ? name : path, name, options, monitor))
-    return std::move(*markers);
+  if (is_markers(kind)) return detail::read_marker_set(input, kind, name, options, monitor);
   return detail::read_table(input, name, options, monitor);
 }
 
@@ -101,23 +106,21 @@ std::optional<std::vector<ArrayVariable>> list_arrays(const std::string& path) {
   const std::string name = path == "-" ? "<stdin>" : path;
   const detail::OpenedInput opened = detail::open_input(path, name, nullptr);
   const detail::Input& input = *opened.input;
-  std::string scratch;
-  const std::string_view head = input.peek(0, 128, scratch);
   std::vector<detail::ArrayEntry> entries;
-  if (detail::is_npy(head)) {
-    entries.push_back(detail::npy_entry(input, name));
-  } else if (detail::is_npz(head)) {
-    entries = detail::npz_entries(input, name);
-  } else if (detail::is_mat(head)) {
-    if (opened.streamed) {
-      std::string bytes_scratch;
-      const detail::TemporaryCopy copy(input.peek(0, input.size(), bytes_scratch), name);
-      entries = detail::mat_entries(copy.path(), name);
-    } else {
-      entries = detail::mat_entries(path == "-" ? "/dev/stdin" : path, name);
-    }
-  } else {
-    return std::nullopt;
+  switch (sniff_input(input, path)) {
+    case FileKind::npy:
+      entries.push_back(detail::npy_entry(input, name));
+      break;
+    case FileKind::npz:
+      entries = detail::npz_entries(input, name);
+      break;
+    case FileKind::mat:
+      entries = with_mat_path(input, path, opened.streamed, name, [&](const std::string& mat_path) {
+        return detail::mat_entries(mat_path, name);
+      });
+      break;
+    default:
+      return std::nullopt;
   }
   std::vector<ArrayVariable> out;
   for (const detail::ArrayEntry& e : entries) {

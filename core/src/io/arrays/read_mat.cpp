@@ -234,11 +234,6 @@ class MatFile final : public ArrayFile {
 
 }  // namespace
 
-bool is_mat(std::string_view head) {
-  return head.size() >= 128 && head.substr(0, 6) == "MATLAB" &&
-         (head.substr(126, 2) == "IM" || head.substr(126, 2) == "MI");
-}
-
 ReadResult read_mat(const std::string& path, const std::string& file, const ReadOptions& options,
                     Monitor* monitor) {
   const MatFile mat(path, file);

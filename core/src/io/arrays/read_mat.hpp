@@ -11,10 +11,6 @@
 
 namespace rotavg::io::detail {
 
-// Whether the first 128 bytes are a MAT-file's header (v5 and v7.3 alike:
-// text starting "MATLAB", the byte order mark "IM" or "MI" at 126).
-bool is_mat(std::string_view head);
-
 // Throws InputError naming `file`.
 ReadResult read_mat(const std::string& path, const std::string& file, const ReadOptions& options,
                     Monitor* monitor);

@@ -142,12 +142,6 @@ std::string refused_option(const ReadOptions& options) {
 
 }  // namespace
 
-bool is_npy(std::string_view head) { return head.substr(0, kNpyMagic.size()) == kNpyMagic; }
-
-bool is_npz(std::string_view head) {
-  return head.substr(0, 4) == kZipMagic || head.substr(0, 4) == kEmptyZipMagic;
-}
-
 ReadResult read_npy(const Input& input, const std::string& file, const ReadOptions& options,
                     Monitor* monitor) {
   const std::string refused = refused_option(options);

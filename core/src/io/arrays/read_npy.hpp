@@ -12,10 +12,6 @@
 
 namespace rotavg::io::detail {
 
-// Whether the first bytes of a file are those of a .npy or of a ZIP archive.
-bool is_npy(std::string_view head);
-bool is_npz(std::string_view head);
-
 // Throw InputError naming `file`.
 ReadResult read_npy(const Input& input, const std::string& file, const ReadOptions& options,
                     Monitor* monitor);

@@ -9,8 +9,7 @@
 namespace rotavg::io::detail {
 namespace {
 
-constexpr std::size_t kDetectBytes = 256 * 512 + 4;  // the header and any parameter pointer
-constexpr double kRmsFloorMm = 1e-6;                 // a set of exact fits weighs as 1 nm RMS
+constexpr double kRmsFloorMm = 1e-6;  // a set of exact fits weighs as 1 nm RMS
 
 // Inverse variance of each frame's fit, 1 / max(rms, floor)^2, the floor the
 // median RMS: a fit closer than the typical one is a lucky draw of a few
@@ -43,13 +42,12 @@ const char* format_name(MarkerFormat f) {
 
 }  // namespace
 
-std::optional<ReadResult> read_marker_set(const Input& input, const std::string& path,
-                                          const std::string& name, const ReadOptions& options,
-                                          const Monitor* monitor) {
+ReadResult read_marker_set(const Input& input, FileKind kind, const std::string& name,
+                           const ReadOptions& options, const Monitor* monitor) {
   std::string scratch;
-  const MarkerFormat format =
-      detect_marker_format(path, input.peek(0, std::min(input.size(), kDetectBytes), scratch));
-  if (format == MarkerFormat::none) return std::nullopt;
+  const MarkerFormat format = kind == FileKind::c3d   ? MarkerFormat::c3d
+                              : kind == FileKind::trc ? MarkerFormat::trc
+                                                      : MarkerFormat::csv;
   if (monitor != nullptr) monitor->check();
   const std::string& w = options.weights_column;
   if (!w.empty() && w != "none" && w != "fit")
