@@ -3,14 +3,10 @@
 #include <cctype>
 
 #include "io/arrays/array_rotations.hpp"
+#include "io/ascii.hpp"
 
 namespace rotavg::io::detail {
 namespace {
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::string describe(const ArrayEntry& e) {
   return "'" + e.name + "' (" + (e.refusal.empty() ? shape_text(e.shape) : e.refusal) + ")";
@@ -22,8 +18,8 @@ std::optional<std::size_t> find(const std::vector<ArrayEntry>& entries, const st
     if (entries[i].name == spec) return i;
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    const std::string name = lower(entries[i].name);
-    if (name == lower(spec) || name + ".npy" == lower(spec)) return i;
+    const std::string name = lower_ascii(entries[i].name);
+    if (name == lower_ascii(spec) || name + ".npy" == lower_ascii(spec)) return i;
   }
   return std::nullopt;
 }
@@ -104,7 +100,7 @@ ArrayChoice choose_arrays(const std::vector<ArrayEntry>& entries, const ReadOpti
     choice.rotations = fit[0];
   }
   const std::string& w = options.weights_column;
-  if (lower(w) != "none") {
+  if (lower_ascii(w) != "none") {
     choice.weights = w.empty() ? by_default_name(entries, {"weight", "weights"}, choice.rotations,
                                                  true, file, kind)
                                : named(entries, w, "--weights", file, kind);
@@ -118,7 +114,7 @@ ArrayChoice choose_arrays(const std::vector<ArrayEntry>& entries, const ReadOpti
     choice.labels = named(entries, l, "--label", file, kind);
   }
   const std::string& t = options.time_column;
-  if (lower(t) != "none") {
+  if (lower_ascii(t) != "none") {
     choice.times = t.empty() ? by_default_name(entries, {"time", "t", "frame"}, choice.rotations,
                                                false, file, kind)
                              : named(entries, t, "--time-column", file, kind);

@@ -2,16 +2,9 @@
 
 #include <cctype>
 
+#include "io/ascii.hpp"
+
 namespace rotavg::io::detail {
-namespace {
-
-std::string lower_name(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-}  // namespace
-
 ReadResult read_array_file(const ArrayFile& arrays, const std::string& file,
                            const std::string& container, const std::string& kind,
                            const ReadOptions& options, Monitor* monitor) {
@@ -45,7 +38,7 @@ ReadResult read_array_file(const ArrayFile& arrays, const std::string& file,
     if ((element_count(e.shape) == n && e.shape.size() <= 2) || !choice.default_times) {
       result.set.times = read_array_times(arrays.open(*choice.times).info, n, file);
       result.time_column = e.name;
-      result.time_unit = lower_name(e.name) == "frame" ? "frame" : "s";
+      result.time_unit = lower_ascii(e.name) == "frame" ? "frame" : "s";
     } else if (choice.times != choice.labels) {  // else said once, for the labels
       warnings.add(0, 0,
                    kind + " '" + e.name + "' (" + shape_text(e.shape) + ") is not one value per " +

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "io/ascii.hpp"
+
 namespace rotavg::io::detail {
 namespace {
 
@@ -37,11 +39,6 @@ Addressing address(const ArrayInfo& a, bool first, std::vector<std::vector<std::
   return ad;
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 class ShapeReader {
  public:
   ShapeReader(const ArrayInfo& a, const std::string& file, const ReadOptions& options,
@@ -49,7 +46,7 @@ class ShapeReader {
       : a_(a), file_(file), options_(options), warnings_(warnings) {}
 
   Interpretation interpret() {
-    const std::string low = lower(options_.format);
+    const std::string low = lower_ascii(options_.format);
     if (!low.empty() && low != "auto") {
       given_ = parse_format(options_.format);
       if (!given_) throw error("unknown format '" + options_.format + "'");

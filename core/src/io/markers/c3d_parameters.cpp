@@ -3,19 +3,10 @@
 #include <cctype>
 #include <map>
 
+#include "io/ascii.hpp"
 #include "rotavg/core/io/input_error.hpp"
 
 namespace rotavg::io::detail {
-namespace {
-
-std::string upper(std::string_view s) {
-  std::string u(s);
-  for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return u;
-}
-
-}  // namespace
-
 std::size_t C3dParameter::count() const {
   std::size_t n = 1;
   for (int d : dims) n *= static_cast<std::size_t>(d);
@@ -55,7 +46,7 @@ C3dParameters::C3dParameters(std::string_view bytes, std::size_t start, const st
     std::size_t p = at + 2;
     if (p + static_cast<std::size_t>(name_len) + 2 > end)
       fail(record, "a parameter record runs past the end of the parameter section");
-    const std::string name = upper(bytes.substr(p, static_cast<std::size_t>(name_len)));
+    const std::string name = upper_ascii(bytes.substr(p, static_cast<std::size_t>(name_len)));
     p += static_cast<std::size_t>(name_len);
     const std::size_t pointer_at = p;
     const int next = c3d_i16(b + p, processor_);

@@ -5,6 +5,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "io/ascii.hpp"
+
 namespace rotavg::io::detail {
 
 LineCursor::LineCursor(std::string_view text) : text_(text) {
@@ -64,12 +66,6 @@ double number_field(const Field& f, const std::string& file, long line, const st
     throw InputError(file, line, f.column,
                      "'" + std::string(f.text.substr(0, 40)) + "' is not a number (" + what + ")");
   return v;
-}
-
-std::string lower_ascii(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
 }
 
 }  // namespace rotavg::io::detail

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "io/ascii.hpp"
 #include "rotavg/core/io/input_error.hpp"
 
 namespace rotavg::io::detail {
@@ -42,7 +43,5 @@ std::optional<double> gap_or_number(const Field& f, const std::string& file, lon
 
 // A number; throws InputError at the field when it is not one.
 double number_field(const Field& f, const std::string& file, long line, const std::string& what);
-
-std::string lower_ascii(std::string_view s);
 
 }  // namespace rotavg::io::detail

@@ -2,14 +2,10 @@
 
 #include <cctype>
 
+#include "io/ascii.hpp"
+
 namespace rotavg::io::detail {
 namespace {
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 // Tait-Bryan, then proper Euler sequences.
 const char* const kEulerSequences[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
@@ -56,7 +52,7 @@ const std::vector<std::vector<std::string>>& component_names(Kind kind) {
 
 std::optional<Format> parse_format(std::string_view name) {
   Format f;
-  const std::string low = lower(name);
+  const std::string low = lower_ascii(name);
   if (low == "matrix") {
     f.kind = Kind::matrix;
   } else if (low == "quat-wxyz") {
@@ -87,9 +83,7 @@ std::vector<std::string> format_names() {
   std::vector<std::string> names{"auto",      "matrix", "quat-wxyz",
                                  "quat-xyzw", "rotvec", "axis-angle"};
   for (const char* seq : kEulerSequences) {
-    std::string upper = seq;
-    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    names.push_back("euler-" + upper);
+    names.push_back("euler-" + upper_ascii(seq));
   }
   for (const char* seq : kEulerSequences) names.push_back(std::string("euler-") + seq);
   return names;

@@ -4,17 +4,12 @@
 #include <cstring>
 #include <optional>
 
+#include "io/ascii.hpp"
 #include "io/text/first_line.hpp"
 #include "rotavg/core/angles.hpp"
 
 namespace rotavg::io::detail {
 namespace {
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 std::string join(const std::vector<std::string>& items) {
   std::string s;
@@ -69,7 +64,7 @@ class LayoutBuilder {
       layout_.data_offset = std::min(first->end + 1, text.size());
       layout_.data_line = first->line + 1;
       for (const LineField& f : fields_) {
-        names_.push_back(lower(f.text));
+        names_.push_back(lower_ascii(f.text));
         layout_.header.push_back(f.text);
       }
       refuse_duplicate_names();
@@ -86,7 +81,7 @@ class LayoutBuilder {
     // A column named `weight` is the weights unless the options say otherwise:
     // a file that holds weights is not averaged as if it did not.
     // Columns the options name come first; the names rotavg knows take what is left.
-    const bool no_weights = lower(options_.weights_column) == "none";
+    const bool no_weights = lower_ascii(options_.weights_column) == "none";
     if (!no_weights) weight_col_ = find_column(options_.weights_column, "--weights");
     label_col_ = find_column(options_.label_column, "--label");
     if (weight_col_ < 0 && !no_weights && header_)
@@ -114,7 +109,7 @@ class LayoutBuilder {
 
  private:
   std::optional<Format> given_format() const {
-    const std::string low = lower(options_.format);
+    const std::string low = lower_ascii(options_.format);
     if (low.empty() || low == "auto") return std::nullopt;
     std::optional<Format> f = parse_format(options_.format);
     if (!f) {
@@ -129,7 +124,7 @@ class LayoutBuilder {
   // The times: the column --time-column names, else `time`, `t` or `frame`
   // (a `time` column may be the label as well: labels stay labels).
   void choose_time_column() {
-    const std::string spec = lower(options_.time_column);
+    const std::string spec = lower_ascii(options_.time_column);
     if (spec == "none") return;
     time_col_ = find_column(options_.time_column, "--time-column");
     for (const char* name : {"time", "t", "frame"}) {
@@ -164,7 +159,7 @@ class LayoutBuilder {
       return true;
     for (const std::string* spec :
          {&options_.weights_column, &options_.label_column, &options_.time_column}) {
-      if (!all_digits(*spec) && name == lower(*spec)) return true;
+      if (!all_digits(*spec) && name == lower_ascii(*spec)) return true;
     }
     for (Kind kind : {Kind::matrix, Kind::quat, Kind::rotvec, Kind::axis_angle, Kind::euler}) {
       for (const std::vector<std::string>& accepted : component_names(kind)) {
@@ -185,7 +180,7 @@ class LayoutBuilder {
     for (std::size_t i = 0; i < fields_.size(); ++i) {
       const std::string& t = fields_[i].text;
       if (static_cast<long>(i) + 1 == label_number() || t.empty()) continue;
-      if (known_name(lower(t))) return true;
+      if (known_name(lower_ascii(t))) return true;
       (is_number(t) ? number : text) = true;
     }
     return text && !number;
@@ -222,7 +217,7 @@ class LayoutBuilder {
   // Column index named by --weights/--label: a header name or a 1-based number.
   int find_column(const std::string& spec, const char* option) const {
     if (spec.empty()) return -1;
-    const std::string low = lower(spec);
+    const std::string low = lower_ascii(spec);
     for (std::size_t i = 0; i < names_.size(); ++i) {
       if (names_[i] == low) return not_a_component(static_cast<int>(i), spec, option);
     }
