@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "rotavg/core/io/read_rotations.hpp"
+#include "test_support/read_file.hpp"
+#include "test_support/temp_dir.hpp"
 
 namespace iotest {
 
@@ -73,24 +75,7 @@ inline rotavg::io::InputError error_of(const std::string& text, const std::strin
   return error_of(text, o);
 }
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() /
-            ("rotavg-io-test-" + std::to_string(rd()) + std::to_string(rd()));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& content) const {
-    const std::string p = (path_ / name).string();
-    std::ofstream(p, std::ios::binary) << content;
-    return p;
-  }
-  std::string path(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using rotavg::test_support::read_file;
+using rotavg::test_support::TempDir;  // dir.path(NAME), dir.write(NAME, BYTES)
 
 }  // namespace iotest

@@ -21,8 +21,7 @@ std::string small_mat(const iotest::TempDir& dir, mat_ft version, matio_compress
                                 {{"R", {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, -1, 0, 0, 0, 0, 1}}},
                                 compression))
     return "";
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  return iotest::read_file(path);
 }
 
 // Reads `bytes` (from memory: the reader hands libmatio a private copy); the
