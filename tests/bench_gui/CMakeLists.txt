@@ -6,13 +6,9 @@ if(NOT ROTAVG_BENCHMARKS OR NOT TARGET rotavg_widgets)
 endif()
 find_package(benchmark REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(bench_gui_view bench_gui_view.cpp ../widgets/gui_test_util.cpp)
-target_include_directories(bench_gui_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../widgets)
-find_package(GTest REQUIRED)  # gui_test_util reports through gtest
-target_link_libraries(bench_gui_view PRIVATE rotavg::widgets Qt6::Test GTest::gtest
-    benchmark::benchmark)
-target_compile_definitions(bench_gui_view PRIVATE
-    ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets")
+add_executable(bench_gui_view bench_gui_view.cpp)
+# tests/widgets' helpers (rotavg_gui_test_util), which report through gtest.
+target_link_libraries(bench_gui_view PRIVATE rotavg_gui_test_util benchmark::benchmark)
 # Recomputing every method for a new subset of 10^5 samples (issue 12: 150 ms):
 # the active subset's job, without a window.
 add_executable(bench_subset bench_subset.cpp)

@@ -1,7 +1,6 @@
 // Bad input: exit code 2, a message naming file, line and column where they apply, and
 // nothing on stdout (so a script never mistakes an error for a result).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <random>
@@ -175,12 +174,8 @@ TEST(CliBadInputMisc, EndlessDevices) {
 TEST(CliBadInputMisc, PipedInput) {
   const auto run_shell = [](const std::string& producer) {
     const std::string cmd = producer + " | " + ROTAVG_EXE + " average - --methods rva 2>&1";
-    FILE* p = ::popen(cmd.c_str(), "r");
-    std::string out;
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-    const int status = ::pclose(p);
-    return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, out);
+    const RunResult r = test_support::run_shell(cmd, RunOptions().through_pipes());
+    return std::make_pair(r.exit_code, r.out);
   };
   auto [code, out] = run_shell("head -c 50000000 /dev/zero | tr '\\0' 1");
   EXPECT_EQ(code, 2) << out;

@@ -4,11 +4,9 @@
 // checked in io::OutputFile). Streams are not files: /dev/null stays an
 // output. A result that cannot be written is an error; a FIFO with no reader
 // says it waits.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -168,28 +166,17 @@ TEST(NoDataLost, AFifoWithoutAReaderSaysItWaits) {
   TempDir dir;
   const std::string fifo = (dir.path() / "pipe").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  const std::string err_path = (dir.path() / "err.txt").string();
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    ::dup2(err, 2);
-    ::setenv("TMPDIR", dir.path().c_str(), 1);
-    const std::string data = dataset("case3.csv");
-    ::execl(ROTAVG_EXE, ROTAVG_EXE, "average", data.c_str(), "--samples", fifo.c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  test_support::Child child(ROTAVG_EXE, {"average", dataset("case3.csv"), "--samples", fifo},
+                            RunOptions().with_env("TMPDIR=" + dir.path().string()));
   std::string said;
   for (int i = 0; i < 100 && said.find("waiting") == std::string::npos; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    if (fs::exists(err_path)) said = read_file(err_path);
+    said = child.err_so_far();
   }
   EXPECT_NE(said.find("waiting for a reader on FIFO " + fifo), std::string::npos) << said;
-  ::kill(child, SIGINT);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
+  child.kill(SIGINT);
+  const RunResult r = child.wait();
+  EXPECT_EQ(r.signal, SIGINT) << r.exit_code << ": " << r.err;
   std::size_t left = 0;
   for (const auto& e : fs::directory_iterator(dir.path()))
     left += e.path().filename().string().rfind("rotavg-output-", 0) == 0 ? 1 : 0;

@@ -75,10 +75,7 @@ TEST_F(GenerateOutput, SymlinkIsWrittenThrough) {
 TEST_F(GenerateOutput, FifoIsWrittenInPlace) {
   ASSERT_EQ(::mkfifo(at("pipe").c_str(), 0600), 0);
   std::string received;
-  std::thread reader([&] {
-    std::ifstream in(at("pipe"), std::ios::binary);
-    received.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  });
+  std::thread reader([&] { received = read_file(at("pipe")); });
   const RunResult r = run_rotavg({"generate", "case2", "-n", "20000", "-o", at("pipe")});
   if (r.exit_code != 0) std::ofstream(at("pipe")) << "";  // release the reader
   reader.join();

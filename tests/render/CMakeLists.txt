@@ -15,41 +15,45 @@ execute_process(COMMAND dpkg-query -W -f=\${Version} libosmesa6
 # the CLI tests inherit this).
 set(ROTAVG_RENDER_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 
+# Test code other folders use too: the SVG check (tests/widgets) and the plot
+# cases (tests/bench_plot). Their headers are in this folder.
+add_library(rotavg_svg_check STATIC svg_check.cpp)
+target_include_directories(rotavg_svg_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rotavg_svg_check PUBLIC GTest::gtest PRIVATE EXPAT::EXPAT
+                                              rotavg_test_support)
+add_library(rotavg_plot_cases STATIC plot_cases.cpp)
+target_include_directories(rotavg_plot_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rotavg_plot_cases PUBLIC rotavg::render)
+
 # Headless: OSMesa. rotavg::render_osmesa goes first so its glX* definitions
 # and libOSMesa's gl* come before libGL's.
-add_executable(rotavg_render_tests
-    headless_main.cpp snapshot_cases.cpp snapshot_check.cpp
-    image_compare_test.cpp scene_test.cpp snapshot_test.cpp export_test.cpp
-    box_axes_test.cpp vector_fixups_test.cpp figure_keys_test.cpp scene_parts_test.cpp svg_check.cpp
-    vtk_errors_test.cpp display_options_test.cpp figure_clarity_test.cpp
-    plot_test.cpp plot_cases.cpp live_plot_test.cpp outlier_crosses_test.cpp legend_rows_test.cpp)
-target_link_libraries(rotavg_render_tests PRIVATE rotavg::render_osmesa rotavg::render GTest::gtest
-    EXPAT::EXPAT)
 # The render library's internals under test (box axes, keys, scene parts, vector repairs).
-target_include_directories(rotavg_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
-target_compile_definitions(rotavg_render_tests PRIVATE
-    ROTAVG_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"
-    ROTAVG_SNAPSHOT_OUTPUT_DIR="${ROTAVG_SNAPSHOT_OUTPUT_DIR}"
-    ROTAVG_MESA_VERSION="${ROTAVG_MESA_VERSION}")
-gtest_discover_tests(rotavg_render_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
+rotavg_add_test(NAME rotavg_render_tests OWN_MAIN LABELS render
+  SOURCES headless_main.cpp snapshot_cases.cpp snapshot_check.cpp image_compare_test.cpp
+          scene_test.cpp snapshot_test.cpp export_test.cpp box_axes_test.cpp
+          vector_fixups_test.cpp figure_keys_test.cpp scene_parts_test.cpp vtk_errors_test.cpp
+          display_options_test.cpp figure_clarity_test.cpp plot_test.cpp live_plot_test.cpp
+          outlier_crosses_test.cpp legend_rows_test.cpp
+  LIBS rotavg::render_osmesa rotavg::render rotavg_svg_check rotavg_plot_cases
+  INCLUDES ${PROJECT_SOURCE_DIR}/render/src
+  DEFINITIONS ROTAVG_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"
+              ROTAVG_SNAPSHOT_OUTPUT_DIR="${ROTAVG_SNAPSHOT_OUTPUT_DIR}"
+              ROTAVG_MESA_VERSION="${ROTAVG_MESA_VERSION}"
+  ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
 
 # `rotavg render` end to end: exit codes, messages, no partial files, --help;
 # render --reference and compare (with tests/cli's runner).
 if(TARGET rotavg)
-  add_executable(rotavg_render_cli_tests render_cli_test.cpp render_help_test.cpp
-      render_reproducible_test.cpp svg_check.cpp reference_cli_test.cpp plot_cli_test.cpp
-      ${PROJECT_SOURCE_DIR}/tests/cli/run_rotavg.cpp)
-  target_link_libraries(rotavg_render_cli_tests PRIVATE rotavg::render GTest::gtest GTest::gtest_main
-      EXPAT::EXPAT)
-  target_compile_definitions(rotavg_render_cli_tests PRIVATE
-      ROTAVG_EXE="$<TARGET_FILE:rotavg>"
-      ROTAVG_DATASETS="${PROJECT_SOURCE_DIR}/resources/datasets"
-      ROTAVG_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli-tmp"
-      ROTAVG_PENDULUM="${PROJECT_SOURCE_DIR}/resources/datasets/pendulum.csv")
-  add_dependencies(rotavg_render_cli_tests rotavg rotavg-render)  # `rotavg render` execs rotavg-render
-  gtest_discover_tests(rotavg_render_cli_tests DISCOVERY_TIMEOUT 60
-      PROPERTIES LABELS "render" ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
+  rotavg_add_test(NAME rotavg_render_cli_tests LABELS render
+    SOURCES render_cli_test.cpp render_help_test.cpp render_reproducible_test.cpp
+            reference_cli_test.cpp plot_cli_test.cpp
+    LIBS rotavg::render rotavg_svg_check rotavg_cli_test_util
+    DEFINITIONS ROTAVG_EXE="$<TARGET_FILE:rotavg>"
+                ROTAVG_DATASETS="${PROJECT_SOURCE_DIR}/resources/datasets"
+                ROTAVG_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli-tmp"
+                ROTAVG_PENDULUM="${PROJECT_SOURCE_DIR}/resources/datasets/pendulum.csv"
+    DEPENDS rotavg rotavg-render  # `rotavg render` execs rotavg-render
+    ENVIRONMENT "${ROTAVG_RENDER_TEST_ENV}")
 
   # The README's CI example job against this build: its references
   # (examples/ci/) must stay those of the figure and numbers rotavg makes.
@@ -62,13 +66,12 @@ endif()
 # The x11 backend, cross-checked against the OSMesa baselines. Registered at
 # ctest time only when DISPLAY is set (run: xvfb-run -a ctest -L x11
 # --no-tests=error), so a headless run neither skips nor passes it.
-add_executable(rotavg_render_x11_tests
-    x11_main.cpp snapshot_cases.cpp snapshot_check.cpp x11_test.cpp)
-target_link_libraries(rotavg_render_x11_tests PRIVATE rotavg::render_osmesa rotavg::render GTest::gtest)
-target_compile_definitions(rotavg_render_x11_tests PRIVATE
-    ROTAVG_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"
-    ROTAVG_SNAPSHOT_OUTPUT_DIR="${ROTAVG_SNAPSHOT_OUTPUT_DIR}-x11"
-    $<$<TARGET_EXISTS:rotavg>:ROTAVG_EXE="$<TARGET_FILE:rotavg>">)
+rotavg_add_test(NAME rotavg_render_x11_tests OWN_MAIN NO_DISCOVER
+  SOURCES x11_main.cpp snapshot_cases.cpp snapshot_check.cpp x11_test.cpp
+  LIBS rotavg::render_osmesa rotavg::render
+  DEFINITIONS ROTAVG_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"
+              ROTAVG_SNAPSHOT_OUTPUT_DIR="${ROTAVG_SNAPSHOT_OUTPUT_DIR}-x11"
+              $<$<TARGET_EXISTS:rotavg>:ROTAVG_EXE="$<TARGET_FILE:rotavg>">)
 if(TARGET rotavg)
   add_dependencies(rotavg_render_x11_tests rotavg rotavg-render)
 endif()

@@ -16,6 +16,7 @@
 #include "rotavg/render/snapshot.hpp"
 #include "snapshot_cases.hpp"
 #include "svg_check.hpp"
+#include "test_support/read_file.hpp"
 #include "vector_text.hpp"
 
 namespace rotavg::render {
@@ -34,10 +35,7 @@ std::size_t files_in(const std::string& dir) {
   return std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string slurp(const std::string& path) { return rotavg::test_support::read_file(path); }
 
 TEST(Export, PngHasTheRequestedSizeAndNoTemporaryIsLeft) {
   const std::string dir = fresh_dir("png");

@@ -20,6 +20,7 @@
 #include "rotavg/core/methods.hpp"
 #include "rotavg/render/snapshot.hpp"
 #include "scene_actors.hpp"
+#include "test_support/read_file.hpp"
 #include "world_parts.hpp"
 
 namespace rotavg::render {
@@ -90,8 +91,7 @@ std::string export_svg(const Scene& scene, const std::string& name) {
   const std::string dir = std::string(ROTAVG_SNAPSHOT_OUTPUT_DIR) + "/clarity";
   std::filesystem::create_directories(dir);
   export_figure(scene, FigureFormat::svg, 800, 600, dir + "/" + name);
-  std::ifstream in(dir + "/" + name);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return rotavg::test_support::read_file(dir + "/" + name);
 }
 
 TEST(FigureClarity, TheLegendSaysWhichAveragesCoincide) {

@@ -16,6 +16,7 @@
 #include "rotavg/core/outliers.hpp"
 #include "rotavg/render/snapshot.hpp"
 #include "svg_check.hpp"
+#include "test_support/read_file.hpp"
 
 namespace rotavg::render {
 namespace {
@@ -107,8 +108,7 @@ std::string export_svg(const Scene& scene, const std::string& name) {
   std::filesystem::create_directories(dir);
   export_figure(scene, FigureFormat::svg, 800, 600, dir + "/" + name);
   EXPECT_TRUE(render_test::well_formed_svg_file(dir + "/" + name));
-  std::ifstream in(dir + "/" + name);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return rotavg::test_support::read_file(dir + "/" + name);
 }
 
 std::size_t count(const std::string& text, const std::string& what) {

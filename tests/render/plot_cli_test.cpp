@@ -7,19 +7,17 @@
 #include <fstream>
 #include <iterator>
 
-#include "../cli/run_rotavg.hpp"
 #include "rotavg/render/image_compare.hpp"
+#include "run_rotavg.hpp"
 #include "svg_check.hpp"
+#include "test_support/read_file.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using rotavg::cli_test::run_rotavg;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string slurp(const std::string& path) { return rotavg::test_support::read_file(path); }
 
 class PlotCli : public ::testing::Test {
  protected:

@@ -17,6 +17,7 @@
 #include "rotavg/render/image_compare.hpp"
 #include "snapshot_check.hpp"
 #include "svg_check.hpp"
+#include "test_support/read_file.hpp"
 
 namespace rotavg::render {
 namespace {
@@ -30,10 +31,7 @@ std::string fresh_dir(const std::string& name) {
   return dir;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string slurp(const std::string& path) { return rotavg::test_support::read_file(path); }
 
 // Brute force: for each column, every sample checked against the column's
 // edges, computed on their own.

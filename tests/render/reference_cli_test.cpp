@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "../cli/run_rotavg.hpp"
 #include "rotavg/render/image_compare.hpp"
+#include "run_rotavg.hpp"
 
 namespace rotavg::cli_test {
 namespace {

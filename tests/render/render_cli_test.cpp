@@ -2,7 +2,6 @@
 // input or option exits 2 with a clear message and leaves no file.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +11,8 @@
 
 #include "rotavg/render/image_compare.hpp"
 #include "svg_check.hpp"
+#include "test_support/read_file.hpp"
+#include "test_support/run_program.hpp"
 
 namespace {
 
@@ -29,18 +30,13 @@ Outcome run(const std::string& args, const std::string& tmpdir = "", const std::
   const std::string command =
       "env -u DISPLAY " + (tmpdir.empty() ? std::string() : "TMPDIR=" + tmpdir + " ") +
       (env.empty() ? std::string() : env + " ") + std::string(ROTAVG_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  // Through a pipe, as under popen: "-o -" writes to a pipe, not a file.
+  const rotavg::test_support::RunResult r =
+      rotavg::test_support::run_shell(command, rotavg::test_support::RunOptions().through_pipes());
+  return {r.exit_code, r.out};
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using rotavg::test_support::read_file;
 
 // Occurrences of `what` in `text`.
 std::size_t count(const std::string& text, const std::string& what) {
@@ -117,7 +113,8 @@ TEST_F(RenderCli, ConfidenceRegionsAreDrawnAndNamed) {
   const Outcome r = run("render " + big + " -o " + dir_ + "/regions.svg" + common +
                         " --confidence 0.9 --bootstrap 50 --seed 4");
   ASSERT_EQ(r.code, 0) << r.output;
-  const std::string plain = slurp(dir_ + "/plain.svg"), regions = slurp(dir_ + "/regions.svg");
+  const std::string plain = read_file(dir_ + "/plain.svg"),
+                    regions = read_file(dir_ + "/regions.svg");
   EXPECT_GT(count(regions, "<path"), count(plain, "<path") + 100);
   EXPECT_NE(regions.find("Shaded: 90% bootstrap confidence"), std::string::npos);
   EXPECT_EQ(plain.find("confidence"), std::string::npos);
@@ -133,7 +130,7 @@ TEST_F(RenderCli, MaxPointsThinsTheCloudButNotTheAverages) {
   const Outcome r =
       run("render " + big + " -o " + dir_ + "/thin.svg" + common + " --max-points 1000");
   ASSERT_EQ(r.code, 0) << r.output;
-  const std::string all = slurp(dir_ + "/all.svg"), thin = slurp(dir_ + "/thin.svg");
+  const std::string all = read_file(dir_ + "/all.svg"), thin = read_file(dir_ + "/thin.svg");
   EXPECT_EQ(count(all, "<path") - count(thin, "<path"), 2000u);
   EXPECT_NE(thin.find("Every 3rd of the 3000 samples"), std::string::npos);  // lines wrap
   EXPECT_NE(thin.find("(1000)"), std::string::npos);
@@ -162,12 +159,12 @@ TEST_F(RenderCli, FlaggedOutliersAreCrossedUnlessAskedNotTo) {
   const std::string common = " --size 640x480 --methods ri-rv";
   const std::string crimson = "rgb(204,0,51)";  // the crosses' strokes and their swatch
   ASSERT_EQ(run("render " + pendulum + " -o " + dir_ + "/crossed.svg" + common).code, 0);
-  const std::string crossed = slurp(dir_ + "/crossed.svg");
+  const std::string crossed = read_file(dir_ + "/crossed.svg");
   EXPECT_NE(crossed.find(">5 outliers, crossed</text>"), std::string::npos);
   EXPECT_EQ(count(crossed, crimson), 2 * 5 + 1u);
   ASSERT_EQ(
       run("render " + pendulum + " -o " + dir_ + "/plain.svg" + common + " --no-outliers").code, 0);
-  const std::string plain = slurp(dir_ + "/plain.svg");
+  const std::string plain = read_file(dir_ + "/plain.svg");
   EXPECT_EQ(count(plain, crimson), 0u);
   EXPECT_EQ(plain.find("outliers, crossed"), std::string::npos);
   // A looser level flags more.
@@ -175,7 +172,7 @@ TEST_F(RenderCli, FlaggedOutliersAreCrossedUnlessAskedNotTo) {
       run("render " + pendulum + " -o " + dir_ + "/loose.svg" + common + " --outlier-level 0.2")
           .code,
       0);
-  EXPECT_GT(count(slurp(dir_ + "/loose.svg"), crimson), 2 * 5 + 1u);
+  EXPECT_GT(count(read_file(dir_ + "/loose.svg"), crimson), 2 * 5 + 1u);
   const Outcome bad =
       run("render " + pendulum + " -o " + dir_ + "/bad.svg" + common + " --outlier-level 2");
   EXPECT_EQ(bad.code, 2) << bad.output;
@@ -187,10 +184,7 @@ TEST_F(RenderCli, FlaggedOutliersAreCrossedUnlessAskedNotTo) {
 // --ball auto (the default) draws the pi ball for a cloud reaching pi/2 and
 // frames a smaller cloud without it: the same pixels as --ball show / hide.
 TEST_F(RenderCli, BallAutoFollowsTheCloudRadius) {
-  auto bytes = [&](const std::string& name) {
-    std::ifstream in(dir_ + "/" + name, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
+  auto bytes = [&](const std::string& name) { return read_file(dir_ + "/" + name); };
   const std::string small = dir_ + "/small.csv";  // angles up to 0.3 rad
   std::ofstream(small) << "rx,ry,rz\n0.1,0,0\n0,0.2,0\n0,0,0.3\n";
   for (const char* ball : {"auto", "show", "hide"}) {
@@ -365,19 +359,14 @@ TEST_F(RenderCli, DirectoryThatRefusesNewFilesIsAnError) {
 }
 
 TEST_F(RenderCli, TheInputFileIsNotReplaced) {
-  const std::string before = [&] {
-    std::ifstream in(data_, std::ios::binary);
-    return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }();
+  const std::string before = read_file(data_);
   expect_usage_error(data_ + " -o " + data_ + " --format png",
                      "-o " + data_ + ": is the input file " + data_);
   fs::create_symlink("case3.csv", dir_ + "/alias.png");
   const Outcome r = run("render " + data_ + " -o " + dir_ + "/alias.png", dir_);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("is the input file"), std::string::npos) << r.output;
-  std::ifstream in(data_, std::ios::binary);
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),
-            before);
+  EXPECT_EQ(read_file(data_), before);
 }
 
 TEST_F(RenderCli, UnwritableDirectoryIsRefused) {
@@ -413,10 +402,7 @@ TEST_F(RenderCli, FifoIsWrittenInPlace) {
   const std::string pipe = dir_ + "/pipe.svg";
   ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
   std::string received;
-  std::thread reader([&] {
-    std::ifstream in(pipe, std::ios::binary);
-    received.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  });
+  std::thread reader([&] { received = read_file(pipe); });
   const Outcome r = run("render " + data_ + " -o " + pipe + " --size 200x150", dir_);
   if (r.code != 0) std::ofstream(pipe) << "";  // let the reader finish
   reader.join();
@@ -481,8 +467,7 @@ TEST_F(RenderCli, DefaultTitleFromANonUtf8FileNameIsRepaired) {
   const Outcome r = run("render '" + latin1 + "' -o " + dir_ + "/fig.svg --size 200x150", dir_);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(rotavg::render_test::well_formed_svg_file(dir_ + "/fig.svg"));
-  std::ifstream in(dir_ + "/fig.svg", std::ios::binary);
-  const std::string svg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string svg = read_file(dir_ + "/fig.svg");
   EXPECT_NE(svg.find("caf\xEF\xBF\xBD.csv (3 rotations)"), std::string::npos);
 }
 

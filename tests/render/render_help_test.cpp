@@ -1,23 +1,20 @@
 // `rotavg render --help` lists every display option's flag (from the table in
 // render/display_options.hpp) with its help text.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <string>
 
 #include "rotavg/render/display_options.hpp"
+#include "test_support/run_program.hpp"
 
 namespace {
 
 std::string help_text(int& code) {
-  FILE* pipe = popen((std::string(ROTAVG_EXE) + " render --help 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
+  const rotavg::test_support::RunResult r = rotavg::test_support::run_program(
+      ROTAVG_EXE, {"render", "--help"},
+      rotavg::test_support::RunOptions().merge_stderr().through_pipes());
+  code = r.exit_code;
+  return r.out;
 }
 
 TEST(RenderHelp, ListsEveryDisplayOptionsFlag) {

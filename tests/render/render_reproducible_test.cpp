@@ -2,13 +2,14 @@
 // whatever the thread count (issue 14); vector figures too, once
 // SOURCE_DATE_EPOCH fixes the date GL2PS stamps into them.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
+#include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
+#include <thread>
+
+#include "test_support/read_file.hpp"
+#include "test_support/run_program.hpp"
 
 namespace {
 
@@ -18,14 +19,10 @@ namespace fs = std::filesystem;
 int render(const std::string& env, const std::string& args) {
   const std::string command = "env -u DISPLAY " + env + " " + std::string(ROTAVG_EXE) + " render " +
                               args + " >/dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return rotavg::test_support::run_shell(command).exit_code;
 }
 
-std::string bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string bytes(const std::string& path) { return rotavg::test_support::read_file(path); }
 
 class RenderReproducible : public ::testing::Test {
  protected:
@@ -58,7 +55,7 @@ TEST_F(RenderReproducible, VectorFiguresAreTheSameBytesWithSourceDateEpoch) {
     const std::string first = figure(std::string("a.") + ext, "SOURCE_DATE_EPOCH=1700000000");
     ASSERT_GT(first.size(), 1000u) << ext;
     // Across a second boundary: GL2PS's own stamp would differ by then.
-    std::system("sleep 1.1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
     EXPECT_EQ(figure(std::string("b.") + ext, "SOURCE_DATE_EPOCH=1700000000"), first) << ext;
     const std::string stamp = std::string(ext) == "pdf" ? "/CreationDate (D:20231114221320"
                                                         : "CreationDate: Tue Nov 14 22:13:20 2023";

@@ -6,6 +6,8 @@
 #include <iterator>
 #include <memory>
 
+#include "test_support/read_file.hpp"
+
 namespace rotavg::render_test {
 namespace {
 
@@ -34,9 +36,9 @@ void XMLCALL on_start(void* user_data, const XML_Char* name, const XML_Char**) {
 }
 
 ::testing::AssertionResult well_formed_svg_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return ::testing::AssertionFailure() << "cannot read " << path;
-  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (!std::ifstream(path, std::ios::binary))
+    return ::testing::AssertionFailure() << "cannot read " << path;
+  const std::string bytes = rotavg::test_support::read_file(path);
   auto result = well_formed_xml(bytes);
   if (!result) return ::testing::AssertionFailure() << path << ": " << result.message();
   return result;

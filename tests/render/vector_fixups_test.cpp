@@ -8,6 +8,8 @@
 #include <iterator>
 
 #include "svg_check.hpp"
+#include "test_support/read_file.hpp"
+#include "test_support/temp_dir.hpp"
 
 namespace rotavg::render::detail {
 namespace {
@@ -36,18 +38,14 @@ TEST(EscapeSvgText, RepairsTextThatIsNotUtf8OrHoldsControls) {
 }
 
 TEST(RepairPdf, BlanksUndeclaredStatesAndAlphaKeepingEveryOffset) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "rotavg-repair-pdf-test.pdf").string();
+  const test_support::TempDir dir("repair-pdf");
+  const std::string path = dir.path("rotavg-repair-pdf-test.pdf");
   const std::string in =
       "%PDF-1.4\n/GSa gs\n/GS340 gs\nq\n0.86 0.86 0.88 RG\n1.00 CA\n0.50 ca\n320.50 529.53 m\n"
       "Q\n/ExtGState\n<<\n/GSa 7 0 R\n>>\n";
-  {
-    std::ofstream out(path, std::ios::binary);
-    out << in;
-  }
+  dir.write("rotavg-repair-pdf-test.pdf", in);
   repair_pdf(path);
-  std::ifstream back(path, std::ios::binary);
-  const std::string got((std::istreambuf_iterator<char>(back)), std::istreambuf_iterator<char>());
+  const std::string got = rotavg::test_support::read_file(path);
   std::filesystem::remove(path);
   ASSERT_EQ(got.size(), in.size());
   EXPECT_NE(got.find("/GSa gs\n"), std::string::npos);  // declared: kept

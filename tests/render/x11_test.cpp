@@ -1,16 +1,18 @@
 // The x11 backend (under xvfb-run): it renders, and agrees with the OSMesa
 // path within the snapshot comparison (wide lines may differ slightly).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "rotavg/render/image_compare.hpp"
 #include "rotavg/render/snapshot.hpp"
 #include "snapshot_cases.hpp"
 #include "snapshot_check.hpp"
+#include "test_support/run_program.hpp"
 
 namespace rotavg::render::testing {
 namespace {
@@ -43,10 +45,10 @@ TEST(X11, CommandLineBackend) {
   std::fclose(f);
   const std::string out = dir + "/x11.png";
   fs::remove(out);
-  const std::string cmd =
-      std::string(ROTAVG_EXE) + " render " + data + " -o " + out + " --backend x11 --size 300x200";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  const std::vector<std::string> args{"render",    data,  "-o",     out,
+                                      "--backend", "x11", "--size", "300x200"};
+  const test_support::RunResult r = test_support::run_program(ROTAVG_EXE, args);
+  ASSERT_EQ(r.exit_code, 0) << "rotavg render " << data << " -o " << out << "\n" << r.err;
   const Image im = read_png(out);
   EXPECT_EQ(im.width, 300);
   EXPECT_EQ(im.height, 200);

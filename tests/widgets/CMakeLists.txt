@@ -5,36 +5,38 @@ if(NOT TARGET rotavg_widgets)
   return()
 endif()
 find_package(Qt6 REQUIRED COMPONENTS Test)
-find_package(EXPAT REQUIRED)  # exported SVG figures are parsed (../render/svg_check.hpp)
+# The GUI tests' helpers (gui_test_util.hpp), for tests/bench_gui too.
+add_library(rotavg_gui_test_util STATIC gui_test_util.cpp)
+target_include_directories(rotavg_gui_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rotavg_gui_test_util PUBLIC rotavg::widgets Qt6::Test GTest::gtest
+                                                  rotavg_test_support)
+target_compile_definitions(rotavg_gui_test_util PRIVATE
+    ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets")
 
-add_executable(rotavg_widgets_tests
-    test_main.cpp gui_test_util.cpp corpus_test.cpp window_test.cpp view_test.cpp
-    dialogs_test.cpp display_panel_test.cpp format_dialog_test.cpp file_dialog_test.cpp
-    export_test.cpp blocking_open.cpp dialog_driver.cpp residual_reference_test.cpp layout_test.cpp
-    moving_view_test.cpp points_first_test.cpp confidence_test.cpp variable_chooser_test.cpp
-    plot_panel_test.cpp subset_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/../render/svg_check.cpp)
-target_include_directories(rotavg_widgets_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../render
-    ${CMAKE_CURRENT_SOURCE_DIR}/../io)  # npy_writer.hpp: the .npz of variable_chooser_test
-# matio and zlib write the test's MAT-file and .npz.
-target_link_libraries(rotavg_widgets_tests PRIVATE rotavg::widgets Qt6::Test GTest::gtest
-    EXPAT::EXPAT PkgConfig::MATIO ZLIB::ZLIB ${CMAKE_DL_LIBS})  # dlsym: blocking_open.cpp
-set_target_properties(rotavg_widgets_tests PROPERTIES AUTOMOC ON)
-target_compile_definitions(rotavg_widgets_tests PRIVATE
-    ROTAVG_CLI="$<TARGET_FILE:rotavg>"
-    ROTAVG_GUI_EXE="$<TARGET_FILE:rotavg-gui>"
-    ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets"
-    ROTAVG_TEST_RENDER_PROGRAM="$<TARGET_FILE:rotavg-render>"
-    ROTAVG_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
-target_include_directories(rotavg_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
-add_dependencies(rotavg_widgets_tests rotavg rotavg-render)  # `rotavg render` execs rotavg-render
-# Every test (and the discovery run) goes through the display wrapper.
-set_target_properties(rotavg_widgets_tests PROPERTIES
+# Exported SVG figures are parsed (rotavg_svg_check); matio and zlib write the
+# test's MAT-file and .npz (rotavg_array_writers); corpus_options.hpp decodes
+# tests/fuzz/corpus. Every test (and the discovery run) goes through the display
+# wrapper (CROSSCOMPILING_EMULATOR below).
+rotavg_add_test(NAME rotavg_widgets_tests OWN_MAIN LABELS gui PREFIX "widgets."
+  DISCOVERY_MODE PRE_TEST TIMEOUT 300
+  SOURCES test_main.cpp corpus_test.cpp window_test.cpp view_test.cpp dialogs_test.cpp
+          display_panel_test.cpp format_dialog_test.cpp file_dialog_test.cpp export_test.cpp
+          blocking_open.cpp dialog_driver.cpp residual_reference_test.cpp layout_test.cpp
+          moving_view_test.cpp points_first_test.cpp confidence_test.cpp
+          variable_chooser_test.cpp plot_panel_test.cpp subset_test.cpp
+  LIBS rotavg_gui_test_util rotavg_svg_check rotavg_array_writers
+       ${CMAKE_DL_LIBS}  # dlsym: blocking_open.cpp
+  INCLUDES ${PROJECT_SOURCE_DIR}/tests/fuzz
+  DEFINITIONS ROTAVG_CLI="$<TARGET_FILE:rotavg>"
+              ROTAVG_GUI_EXE="$<TARGET_FILE:rotavg-gui>"
+              ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets"
+              ROTAVG_TEST_RENDER_PROGRAM="$<TARGET_FILE:rotavg-render>"
+              ROTAVG_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"
+  DEPENDS rotavg rotavg-render  # `rotavg render` execs rotavg-render
+  ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx")
+set_target_properties(rotavg_widgets_tests PROPERTIES AUTOMOC ON
     CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh)
-gtest_discover_tests(rotavg_widgets_tests
-    TEST_PREFIX "widgets."
-    DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx" TIMEOUT 300 LABELS gui)
+
 # The view and picking tests again at device pixel ratios 2 and 1.5 (a
 # fractional ratio rounds framebuffer sizes and click positions).
 foreach(dpr 2 1.5)

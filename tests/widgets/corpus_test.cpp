@@ -11,7 +11,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QSignalSpy>
 #include <QTest>
 #include <cmath>
@@ -20,6 +19,7 @@
 
 #include "corpus_options.hpp"
 #include "gui_test_util.hpp"
+#include "test_support/read_file.hpp"
 
 using namespace rotavg;
 
@@ -33,13 +33,12 @@ struct CliRun {
 CliRun run_cli(const QString& path, const io::ReadOptions& o) {
   QStringList args{"average", path, "--json", "--methods", "rva,eu-svd"};
   for (const std::string& a : corpus::cli_args(o)) args << QString::fromStdString(a);
-  QProcess p;
-  p.start(ROTAVG_CLI, args);
+  const test_support::RunResult p = test::run(ROTAVG_CLI, args, 60000);
   CliRun r;
-  if (!p.waitForFinished(60000)) return r;
-  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = p.readAllStandardOutput().toStdString();
-  r.err = p.readAllStandardError().toStdString();
+  if (p.timed_out) return r;
+  r.exit_code = p.exit_code;
+  r.out = p.out;
+  r.err = p.err;
   return r;
 }
 
@@ -121,8 +120,7 @@ TEST(Corpus, EveryCorpusFileLoadsInTheGuiAsInTheCli) {
   loaded_sets = refusals = 0;
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(ROTAVG_CORPUS_DIR)) {
-    std::ifstream in(entry.path(), std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const std::string bytes = test_support::read_file(entry.path());
     const corpus::Case c = corpus::decode(bytes);
     const QString path =
         write_file(QString::fromStdString(entry.path().filename().string()), std::string(c.text));

@@ -14,7 +14,6 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
-#include <QProcess>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSpinBox>
@@ -152,10 +151,10 @@ TEST(Export, ExportedFigureKeepsTheViewsParallelCamera) {
   const QString gui_png = test::temp_path("export-plus-z.png");
   const QString ref_png = test::temp_path("cli-plus-z.png");
   test::figure_export(*w)->export_to(gui_png, 640, 480);
-  QProcess cli;
-  cli.start(ROTAVG_CLI, {"render", data, "-o", ref_png, "--size", "640x480", "--view", "+z"});
-  ASSERT_TRUE(cli.waitForFinished(120000));
-  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+  const test_support::RunResult cli = test::run(
+      ROTAVG_CLI, {"render", data, "-o", ref_png, "--size", "640x480", "--view", "+z"}, 120000);
+  ASSERT_FALSE(cli.timed_out);
+  ASSERT_EQ(cli.exit_code, 0) << cli.err;
   const render::CompareResult c = render::compare_images(render::read_png(ref_png.toStdString()),
                                                          render::read_png(gui_png.toStdString()));
   EXPECT_TRUE(c.passed) << c.differing << " differing pixels";

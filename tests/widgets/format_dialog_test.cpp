@@ -10,7 +10,6 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPlainTextEdit>
-#include <QProcess>
 #include <QSignalSpy>
 #include <QTest>
 #include <nlohmann/json.hpp>
@@ -159,17 +158,17 @@ TEST(FormatDialog, ABinaryArrayAsksForItsFormatAndIsReadWhole) {
 TEST(GuiBatch, ExportResultsMatchesTheCommandLine) {
   const QString path = write_weighted_file();
   const QString out = test::temp_path("batch-results.json");
-  QProcess gui;
-  gui.start(ROTAVG_GUI_EXE, {path, "--export-results", out});
-  ASSERT_TRUE(gui.waitForFinished(120000));
-  ASSERT_EQ(gui.exitCode(), 0) << gui.readAllStandardError().toStdString();
-  QProcess cli;
-  cli.start(ROTAVG_CLI, {"average", path, "--methods", "all,hinge-axis", "--json"});  // the GUI's
-  ASSERT_TRUE(cli.waitForFinished(60000));
+  const test_support::RunResult gui =
+      test::run(ROTAVG_GUI_EXE, {path, "--export-results", out}, 120000);
+  ASSERT_FALSE(gui.timed_out);
+  ASSERT_EQ(gui.exit_code, 0) << gui.err;
+  const test_support::RunResult cli =  // the GUI's methods
+      test::run(ROTAVG_CLI, {"average", path, "--methods", "all,hinge-axis", "--json"}, 60000);
+  ASSERT_FALSE(cli.timed_out);
   QFile f(out);
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
   nlohmann::json from_gui = nlohmann::json::parse(f.readAll().toStdString());
-  nlohmann::json from_cli = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+  nlohmann::json from_cli = nlohmann::json::parse(cli.out);
   EXPECT_EQ(from_gui["input"], from_cli["input"]);
   EXPECT_EQ(from_gui["input"]["weights_column"], "weight");
   ASSERT_EQ(from_gui["methods"].size(), from_cli["methods"].size());
@@ -179,10 +178,10 @@ TEST(GuiBatch, ExportResultsMatchesTheCommandLine) {
     b.erase("time_ms");
     EXPECT_EQ(a, b) << i;
   }
-  QProcess bad;
-  bad.start(ROTAVG_GUI_EXE, {test::temp_path("no-such-file.csv"), "--export-results", out});
-  ASSERT_TRUE(bad.waitForFinished(60000));
-  EXPECT_EQ(bad.exitCode(), 2);
+  const test_support::RunResult bad = test::run(
+      ROTAVG_GUI_EXE, {test::temp_path("no-such-file.csv"), "--export-results", out}, 60000);
+  ASSERT_FALSE(bad.timed_out);
+  EXPECT_EQ(bad.exit_code, 2);
 }
 
 }  // namespace

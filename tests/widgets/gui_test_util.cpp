@@ -9,10 +9,12 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTableView>
-#include <QTemporaryDir>
 #include <QTest>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+
+#include "test_support/temp_dir.hpp"
 
 namespace rotavg::test {
 
@@ -116,8 +118,16 @@ int count_non_background(const QImage& image) {
 }
 
 QString temp_path(const QString& name) {
-  static QTemporaryDir dir;
-  return dir.filePath(name);
+  static const test_support::TempDir dir("gui-test");
+  return QString::fromStdString(dir.path(name.toStdString()));
+}
+
+test_support::RunResult run(const QString& exe, const QStringList& args, int timeout_ms) {
+  std::vector<std::string> argv;
+  for (const QString& a : args) argv.push_back(a.toStdString());
+  return test_support::run_program(exe.toStdString(), argv,
+                                   test_support::RunOptions().through_pipes().with_timeout(
+                                       std::chrono::milliseconds(timeout_ms)));
 }
 
 void screenshot(const QString& name) {

@@ -18,6 +18,7 @@
 #include "rotavg/widgets/sample_model.hpp"
 #include "rotavg/widgets/samples.hpp"
 #include "rotavg/widgets/scene_view.hpp"
+#include "test_support/run_program.hpp"
 
 class QTableView;
 
@@ -35,6 +36,11 @@ widgets::FigureExport* figure_export(widgets::MainWindow& w);
 widgets::ResultsExport* results_export(widgets::MainWindow& w);
 // The data set the window shows (the sample model's).
 std::shared_ptr<const widgets::Dataset> dataset(widgets::MainWindow& w);
+
+// `exe ARGS...` run to its end by tests/support's runner (standard input
+// /dev/null, the output through pipes, as QProcess has it); past `timeout_ms`
+// it is killed and timed_out.
+test_support::RunResult run(const QString& exe, const QStringList& args, int timeout_ms);
 
 // A shown main window with fresh settings.
 std::unique_ptr<widgets::MainWindow> make_window();

@@ -12,7 +12,6 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QMouseEvent>
-#include <QProcess>
 #include <QTableWidget>
 #include <QTest>
 #include <QUndoStack>
@@ -161,11 +160,10 @@ TEST(Subset, ExcludeFlaggedOutliersUndoAndIncludeAll) {
   const QString command = data->command();
   EXPECT_EQ(command, "rotavg average " + path + " --exclude-outliers");
   QStringList args = command.split(' ').mid(1);
-  QProcess cli;
-  cli.start(ROTAVG_CLI, args << "--json");
-  ASSERT_TRUE(cli.waitForFinished(60000));
-  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
-  const nlohmann::json doc = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+  const test_support::RunResult cli = test::run(ROTAVG_CLI, args << "--json", 60000);
+  ASSERT_FALSE(cli.timed_out);
+  ASSERT_EQ(cli.exit_code, 0) << cli.err;
+  const nlohmann::json doc = nlohmann::json::parse(cli.out);
   EXPECT_EQ(doc["input"]["selected"], 36);
   for (const nlohmann::json& m : doc["methods"]) {
     if (m["angle_rad"].is_null()) continue;
@@ -324,11 +322,11 @@ TEST(Subset, KeepPositiveAnglesIsThePapersStep) {
   ASSERT_NE(data, nullptr);
   const QString command = data->command();
   EXPECT_EQ(command, "rotavg average " + path + " --angle-about ri-rv --positive");
-  QProcess cli;
-  cli.start(ROTAVG_CLI, command.split(' ').mid(1) << "--json");
-  ASSERT_TRUE(cli.waitForFinished(60000));
-  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
-  const nlohmann::json doc = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+  const test_support::RunResult cli =
+      test::run(ROTAVG_CLI, command.split(' ').mid(1) << "--json", 60000);
+  ASSERT_FALSE(cli.timed_out);
+  ASSERT_EQ(cli.exit_code, 0) << cli.err;
+  const nlohmann::json doc = nlohmann::json::parse(cli.out);
   EXPECT_EQ(doc["input"]["selected"], subset->model()->count());
   std::size_t compared = 0;
   for (const nlohmann::json& m : doc["methods"]) {

@@ -10,7 +10,6 @@
 #include <QDialogButtonBox>
 #include <QFile>
 #include <QMessageBox>
-#include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
@@ -61,15 +60,15 @@ QPushButton* load_button(widgets::FormatDialog& dlg) {
 void expect_results_as_command_line(widgets::MainWindow& w, QStringList args) {
   const QString out = test::temp_path("variable-results.json");
   w.findChild<widgets::ResultsExport*>()->export_to(out);
-  QProcess cli;
-  cli.start(ROTAVG_CLI,
-            QStringList{"average"} + args + QStringList{"--methods", "all,hinge-axis", "--json"});
-  ASSERT_TRUE(cli.waitForFinished(60000));
-  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+  const test_support::RunResult cli = test::run(
+      ROTAVG_CLI,
+      QStringList{"average"} + args + QStringList{"--methods", "all,hinge-axis", "--json"}, 60000);
+  ASSERT_FALSE(cli.timed_out);
+  ASSERT_EQ(cli.exit_code, 0) << cli.err;
   QFile f(out);
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
   nlohmann::json from_gui = nlohmann::json::parse(f.readAll().toStdString());
-  nlohmann::json from_cli = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+  nlohmann::json from_cli = nlohmann::json::parse(cli.out);
   EXPECT_EQ(from_gui["input"], from_cli["input"]);
   ASSERT_EQ(from_gui["methods"].size(), from_cli["methods"].size());
   for (std::size_t i = 0; i < from_gui["methods"].size(); ++i) {
@@ -154,10 +153,10 @@ TEST(VariableChooser, AMatFileWithTwoCandidatesLoadsTheChosenOne) {
 TEST(VariableChooser, TheCommandLineNamesTheVariable) {
   const QString path = write_mat();
   const QString out = test::temp_path("variable-batch.json");
-  QProcess gui;
-  gui.start(ROTAVG_GUI_EXE, {path, "--variable", "R1", "--export-results", out});
-  ASSERT_TRUE(gui.waitForFinished(120000));
-  ASSERT_EQ(gui.exitCode(), 0) << gui.readAllStandardError().toStdString();
+  const test_support::RunResult gui =
+      test::run(ROTAVG_GUI_EXE, {path, "--variable", "R1", "--export-results", out}, 120000);
+  ASSERT_FALSE(gui.timed_out);
+  ASSERT_EQ(gui.exit_code, 0) << gui.err;
   QFile f(out);
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
   const nlohmann::json j = nlohmann::json::parse(f.readAll().toStdString());

@@ -14,7 +14,6 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTableView>
@@ -156,11 +155,11 @@ TEST(Window, ExportedFigureMatchesTheHeadlessRender) {
   test::figure_export(*w)->export_to(gui_png, 640, 480);
   ASSERT_TRUE(QFileInfo::exists(gui_png));
   // The headless path: `rotavg render` through OSMesa in its own process.
-  QProcess cli;
   // Both draw the ball as the cloud calls for it (no ball for the pendulum).
-  cli.start(ROTAVG_CLI, {"render", data, "-o", ref_png, "--size", "640x480"});
-  ASSERT_TRUE(cli.waitForFinished(120000));
-  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+  const test_support::RunResult cli =
+      test::run(ROTAVG_CLI, {"render", data, "-o", ref_png, "--size", "640x480"}, 120000);
+  ASSERT_FALSE(cli.timed_out);
+  ASSERT_EQ(cli.exit_code, 0) << cli.err;
   const render::Image expected = render::read_png(ref_png.toStdString());
   const render::Image actual = render::read_png(gui_png.toStdString());
   const render::CompareResult c = render::compare_images(expected, actual);
