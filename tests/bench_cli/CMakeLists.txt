@@ -5,7 +5,7 @@
 if(ROTAVG_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_cli_startup bench_cli_startup.cpp)
-  target_link_libraries(bench_cli_startup PRIVATE benchmark::benchmark)
+  target_link_libraries(bench_cli_startup PRIVATE rotavg_test_support benchmark::benchmark)
   target_compile_definitions(bench_cli_startup PRIVATE ROTAVG_EXE="$<TARGET_FILE:rotavg>")
   add_dependencies(bench_cli_startup rotavg)
   if(TARGET rotavg-render)

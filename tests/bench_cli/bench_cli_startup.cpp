@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "test_support/temp_dir.hpp"
+
 extern char** environ;
 
 namespace {
@@ -30,13 +32,9 @@ std::string rotavg_exe = ROTAVG_EXE;
 
 // A temporary three-row data set, removed at exit.
 struct ThreeRows {
-  std::filesystem::path path;
-  ThreeRows() {
-    path = std::filesystem::temp_directory_path() /
-           ("rotavg-bench-cli-" + std::to_string(::getpid()) + ".csv");
-    std::ofstream(path) << "qw,qx,qy,qz\n1,0,0,0\n0.9,0.1,0.3,0.3\n0.8,0.2,0.4,0.4\n";
-  }
-  ~ThreeRows() { std::filesystem::remove(path); }
+  rotavg::test_support::TempDir dir{"bench-cli"};
+  std::string path =
+      dir.write("three.csv", "qw,qx,qy,qz\n1,0,0,0\n0.9,0.1,0.3,0.3\n0.8,0.2,0.4,0.4\n");
 };
 
 double seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; }
@@ -79,7 +77,7 @@ void BM_version(benchmark::State& state) { run_each(state, {"--version"}); }
 
 void BM_average_three_rows(benchmark::State& state) {
   static const ThreeRows data;
-  run_each(state, {"average", data.path.string()});
+  run_each(state, {"average", data.path});
 }
 
 #ifdef ROTAVG_HAVE_RENDER

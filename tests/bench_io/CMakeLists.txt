@@ -4,5 +4,6 @@
 if(ROTAVG_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_read_rotations bench_read_rotations.cpp)
-  target_link_libraries(bench_read_rotations PRIVATE rotavg::core benchmark::benchmark)
+  target_link_libraries(bench_read_rotations PRIVATE rotavg::core rotavg_test_support
+                                               benchmark::benchmark)
 endif()

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "rotavg/core/io/read_rotations.hpp"
+#include "test_support/temp_dir.hpp"
 
 namespace {
 
@@ -26,15 +27,9 @@ double peak_rss_mb() {
 
 // A temporary directory with the generated files, removed at exit.
 struct Files {
-  std::filesystem::path dir;
-  std::string quat, matrix;
-  Files() {
-    dir = std::filesystem::temp_directory_path() / ("rotavg-bench-io-" + std::to_string(getpid()));
-    std::filesystem::create_directories(dir);
-    quat = write((dir / "quat.csv").string(), 1000000, false);
-    matrix = write((dir / "matrix.csv").string(), 200000, true);
-  }
-  ~Files() { std::filesystem::remove_all(dir); }
+  rotavg::test_support::TempDir dir{"bench-io"};
+  std::string quat = write(dir.path("quat.csv"), 1000000, false);
+  std::string matrix = write(dir.path("matrix.csv"), 200000, true);
 
   // Random unit quaternions (or their matrices), 17 significant digits.
   static std::string write(const std::string& path, int rows, bool as_matrix) {

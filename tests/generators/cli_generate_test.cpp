@@ -1,7 +1,6 @@
 // `rotavg generate` end to end: the built binary writes the library's data sets,
 // and bad options exit with code 2 leaving no file behind.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +11,8 @@
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
+#include "test_support/run_program.hpp"
+#include "test_support/temp_dir.hpp"
 
 namespace rotavg {
 namespace {
@@ -20,25 +21,17 @@ namespace fs = std::filesystem;
 
 class GenerateCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("rotavg-cli-" + std::to_string(std::random_device{}()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Exit code of `rotavg ARGS`, stdout to out.txt and stderr to err.txt in the directory.
   int run(const std::string& args) const {
     const std::string cmd = std::string("'") + ROTAVG_EXE + "' " + args + " >'" +
                             (dir_ / "out.txt").string() + "' 2>'" + (dir_ / "err.txt").string() +
                             "'";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return test_support::run_shell(cmd).exit_code;
   }
   std::string file(const char* name) const { return (dir_ / name).string(); }
 
-  fs::path dir_;
+  test_support::TempDir tmp_{"cli-generate"};
+  const fs::path dir_ = tmp_.path();
 };
 
 void expect_same(const RotationSet& got, const RotationSet& want, double tol) {

@@ -14,6 +14,8 @@
 #include "rotavg/core/euler.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
+#include "test_support/read_file.hpp"
+#include "test_support/temp_dir.hpp"
 
 namespace rotavg {
 namespace {
@@ -123,23 +125,14 @@ TEST(WriteRotations, RejectsBadArguments) {
 
 class WriteFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("rotavg-write-" + std::to_string(std::random_device{}()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::size_t entries() const {
     return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), {}));
   }
-  fs::path dir_;
+  test_support::TempDir tmp_{"write"};
+  const fs::path dir_ = tmp_.path();
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+std::string slurp(const fs::path& p) { return test_support::read_file(p); }
 
 TEST_F(WriteFile, WritesTheSameTextAndReplaces) {
   const RotationSet set = sample_set(true, true);

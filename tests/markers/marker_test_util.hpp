@@ -12,6 +12,7 @@
 
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/markers.hpp"
+#include "test_support/temp_dir.hpp"
 
 namespace markertest {
 
@@ -41,12 +42,8 @@ inline MarkerTrajectories turning_cluster(std::size_t frames, const Vec3& axis, 
 
 inline std::filesystem::path temp_file(const std::string& name, const std::string& bytes) {
   // One folder per process: ctest runs each test case as its own process, two at a time.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("rotavg_marker_tests-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path p = dir / name;
-  std::ofstream(p, std::ios::binary) << bytes;
-  return p;
+  static const rotavg::test_support::TempDir dir("marker-tests");
+  return dir.write(name, bytes);
 }
 
 // The message of reading `bytes` as file `name` (fails when it reads).

@@ -21,16 +21,15 @@
 #include <vector>
 
 #include "rotavg/core/io/protected_inputs.hpp"
+#include "test_support/read_file.hpp"
+#include "test_support/temp_dir.hpp"
 
 namespace rotavg::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test_support::read_file;
 
 std::vector<std::string> names_in(const std::string& dir) {
   std::vector<std::string> out;
@@ -41,19 +40,6 @@ std::vector<std::string> names_in(const std::string& dir) {
 
 class OutputFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = (fs::temp_directory_path() /
-            ("rotavg-output-test-" + std::to_string(::getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name()))
-               .string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(dir_, ec);
-  }
   std::string at(const std::string& name) const { return dir_ + "/" + name; }
   // The message of the OutputError that writing `path` throws.
   static std::string refusal(const std::string& path) { return refusal_with(path, "data"); }
@@ -65,7 +51,8 @@ class OutputFileTest : public ::testing::Test {
     }
     return "(no error)";
   }
-  std::string dir_;
+  test_support::TempDir tmp_{"output-test"};
+  const std::string dir_ = tmp_.path().string();
 };
 
 // A file the process reads as data is no output, however it is reached (by
@@ -82,18 +69,18 @@ TEST_F(OutputFileTest, AProtectedInputIsNeverReplaced) {
                                      " (the output would replace it)");
     EXPECT_THROW(check_output_path(at(name)), OutputError);
   }
-  EXPECT_EQ(slurp(at("data.csv")), "1,0,0,0\n");
+  EXPECT_EQ(read_file(at("data.csv")), "1,0,0,0\n");
   write_output_file(at("missing.csv"), "new\n");  // created after it was named: not read
   write_output_file("/dev/null", "x");
   clear_protected_inputs();
   write_output_file(at("data.csv"), "replaced\n");
-  EXPECT_EQ(slurp(at("hard.csv")), "1,0,0,0\n");  // a rename replaces the name only
-  EXPECT_EQ(slurp(at("data.csv")), "replaced\n");
+  EXPECT_EQ(read_file(at("hard.csv")), "1,0,0,0\n");  // a rename replaces the name only
+  EXPECT_EQ(read_file(at("data.csv")), "replaced\n");
 }
 
 TEST_F(OutputFileTest, NewFileIsWrittenAndNoTemporaryRemains) {
   write_output_file(at("out.txt"), "hello\n");
-  EXPECT_EQ(slurp(at("out.txt")), "hello\n");
+  EXPECT_EQ(read_file(at("out.txt")), "hello\n");
   EXPECT_EQ(names_in(dir_), std::vector<std::string>{"out.txt"});
   EXPECT_EQ(check_output_path(at("out.txt")), OutputKind::file);
 }
@@ -102,7 +89,7 @@ TEST_F(OutputFileTest, ExistingFileIsReplacedAndKeepsItsPermissions) {
   std::ofstream(at("out.txt")) << "old content that is longer";
   ::chmod(at("out.txt").c_str(), 0640);
   write_output_file(at("out.txt"), "new");
-  EXPECT_EQ(slurp(at("out.txt")), "new");
+  EXPECT_EQ(read_file(at("out.txt")), "new");
   struct stat st {};
   ASSERT_EQ(::stat(at("out.txt").c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 07777, 0640u);
@@ -118,7 +105,7 @@ TEST_F(OutputFileTest, ExistingFileKeepsItsOwnerWhereAllowed) {
   ASSERT_EQ(::stat(at("theirs.txt").c_str(), &st), 0);
   EXPECT_EQ(st.st_uid, 65534u);
   EXPECT_EQ(st.st_gid, 65534u);
-  EXPECT_EQ(slurp(at("theirs.txt")), "new");
+  EXPECT_EQ(read_file(at("theirs.txt")), "new");
 }
 
 TEST_F(OutputFileTest, TemporaryFileIsNextToTheTargetWithTheSuffix) {
@@ -136,7 +123,7 @@ TEST_F(OutputFileTest, UncommittedOutputLeavesNothingAndKeepsTheOldFile) {
     OutputFile out(at("keep.txt"));
     std::ofstream(out.temp_path()) << "half";
   }  // e.g. the renderer threw
-  EXPECT_EQ(slurp(at("keep.txt")), "precious");
+  EXPECT_EQ(read_file(at("keep.txt")), "precious");
   { OutputFile out(at("new.txt")); }
   EXPECT_EQ(names_in(dir_), std::vector<std::string>{"keep.txt"});
 }
@@ -147,11 +134,11 @@ TEST_F(OutputFileTest, SymlinkIsWrittenThroughAndStaysALink) {
   fs::create_symlink(at("target.txt"), at("absolute-link"));
   write_output_file(at("relative-link"), "via relative");
   EXPECT_TRUE(fs::is_symlink(at("relative-link")));
-  EXPECT_EQ(slurp(at("target.txt")), "via relative");
+  EXPECT_EQ(read_file(at("target.txt")), "via relative");
   write_output_file(at("absolute-link"), "via absolute");
   EXPECT_TRUE(fs::is_symlink(at("absolute-link")));
   EXPECT_EQ(fs::read_symlink(at("absolute-link")), fs::path(at("target.txt")));
-  EXPECT_EQ(slurp(at("target.txt")), "via absolute");
+  EXPECT_EQ(read_file(at("target.txt")), "via absolute");
   EXPECT_EQ(names_in(dir_),
             (std::vector<std::string>{"absolute-link", "relative-link", "target.txt"}));
 }
@@ -164,7 +151,7 @@ TEST_F(OutputFileTest, SymlinkIntoAnotherDirectoryAndChainsOfLinks) {
   write_output_file(at("two"), "through two links");
   EXPECT_TRUE(fs::is_symlink(at("one")));
   EXPECT_TRUE(fs::is_symlink(at("two")));
-  EXPECT_EQ(slurp(at("sub/target.txt")), "through two links");
+  EXPECT_EQ(read_file(at("sub/target.txt")), "through two links");
   EXPECT_EQ(names_in(at("sub")), std::vector<std::string>{"target.txt"});
 }
 
@@ -173,7 +160,7 @@ TEST_F(OutputFileTest, DanglingSymlinkCreatesItsTarget) {
   fs::create_symlink("sub/new.txt", at("link"));
   write_output_file(at("link"), "created");
   EXPECT_TRUE(fs::is_symlink(at("link")));
-  EXPECT_EQ(slurp(at("sub/new.txt")), "created");
+  EXPECT_EQ(read_file(at("sub/new.txt")), "created");
   fs::create_symlink("missing-dir/new.txt", at("bad-link"));
   EXPECT_NE(refusal(at("bad-link")).find("does not exist"), std::string::npos)
       << refusal(at("bad-link"));
@@ -195,10 +182,7 @@ TEST_F(OutputFileTest, FifoIsWrittenInPlace) {
   ASSERT_EQ(::mkfifo(at("pipe").c_str(), 0600), 0);
   EXPECT_EQ(check_output_path(at("pipe")), OutputKind::stream);
   std::string received;
-  std::thread reader([&] {
-    std::ifstream in(at("pipe"), std::ios::binary);
-    received.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  });
+  std::thread reader([&] { received = read_file(at("pipe")); });
   const std::string big(1 << 20, 'x');  // more than a pipe buffer
   write_output_file(at("pipe"), big);
   reader.join();
@@ -213,10 +197,7 @@ TEST_F(OutputFileTest, FifoThroughASymlink) {
   ASSERT_EQ(::mkfifo(at("pipe").c_str(), 0600), 0);
   fs::create_symlink("pipe", at("link"));
   std::string received;
-  std::thread reader([&] {
-    std::ifstream in(at("pipe"), std::ios::binary);
-    received.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  });
+  std::thread reader([&] { received = read_file(at("pipe")); });
   write_output_file(at("link"), "through the link");
   reader.join();
   EXPECT_EQ(received, "through the link");
@@ -319,7 +300,7 @@ TEST_F(OutputFileTest, UnwritableDirectoryAndFileAreRefused) {
   std::ofstream(at("locked.txt")) << "x";
   ::chmod(at("locked.txt").c_str(), 0400);
   EXPECT_NE(refusal(at("locked.txt")).find("is not writable"), std::string::npos);
-  EXPECT_EQ(slurp(at("locked.txt")), "x");
+  EXPECT_EQ(read_file(at("locked.txt")), "x");
 }
 
 TEST_F(OutputFileTest, CheckingCreatesNothing) {

@@ -20,6 +20,8 @@
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/results_json.hpp"
 #include "rotavg/core/rotation.hpp"
+#include "test_support/read_file.hpp"
+#include "test_support/temp_dir.hpp"
 
 namespace rotavg {
 namespace {
@@ -147,13 +149,9 @@ TEST(ResultsCsv, WriteResultsFileChoosesByExtension) {
   input.path = "case3.csv";
   input.format = "quat-wxyz";
   const std::vector<MethodResult> results = average_all(parse_method_list("all"), input.set);
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("rotavg-results-csv-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
+  const test_support::TempDir tmp("results-csv");
+  const std::filesystem::path& dir = tmp.path();
+  const auto slurp = [](const std::filesystem::path& p) { return test_support::read_file(p); };
   write_results_file((dir / "r.CSV").string(), input, results);
   EXPECT_EQ(slurp(dir / "r.CSV"), results_csv_text(results));
   write_results_file((dir / "r.json").string(), input, results);
@@ -161,7 +159,6 @@ TEST(ResultsCsv, WriteResultsFileChoosesByExtension) {
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "r.json")), results_to_json(summary, results));
   write_results_file((dir / "csv").string(), input, results);  // no extension: JSON
   EXPECT_TRUE(nlohmann::json::parse(slurp(dir / "csv")).is_object());
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/input_error.hpp"
+#include "test_support/temp_dir.hpp"
 
 namespace rotavg {
 namespace {
@@ -180,13 +181,6 @@ TEST(ResultsExpect, MalformedDocumentsSayWhatIsWrong) {
 
 class ResultsFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("rotavg-expect-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string write(const std::string& name, const std::string& text) const {
     const std::string path = (dir_ / name).string();
     std::ofstream(path, std::ios::binary) << text;
@@ -202,7 +196,8 @@ class ResultsFile : public ::testing::Test {
     }
     return "accepted";
   }
-  std::filesystem::path dir_;
+  test_support::TempDir tmp_{"expect"};
+  const std::filesystem::path dir_ = tmp_.path();
 };
 
 TEST_F(ResultsFile, ReadsWhatResultsToJsonWrote) {
