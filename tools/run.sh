@@ -10,8 +10,9 @@ build=${BUILD_DIR:-$root/build}
 # configured alike, so a later test.sh reuses every object built here).
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 targets=(rotavg)
+known=$(cmake --build "$build" --target help)  # whole, not piped: grep -q would cut it short
 for t in rotavg-dynamic rotavg-render rotavg-gui; do
-  if cmake --build "$build" --target help | grep -q "^\.\.\. $t\$"; then targets+=("$t"); fi
+  if grep -qx "\.\.\. $t" <<<"$known"; then targets+=("$t"); fi
 done
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
 data="$root/resources/datasets/pendulum.csv"
