@@ -207,8 +207,6 @@ void add_average_command(CLI::App& app) {
     InputSummary summary = input_summary(a.input);
     summary.selected = set.size();
     summary.selection = selection_text(req.selection);
-    const bool want_flags = find_result(a.results, "ri-trim") || !opt->samples.empty() ||
-                            req.selection.outlier_level.has_value();
     if (!opt->samples.empty()) {
       try {
         io::write_output_file(opt->samples, samples_csv(set, a.results, a.outliers));
@@ -224,7 +222,7 @@ void add_average_command(CLI::App& app) {
     } else {
       print_table(a.input, a.selection ? &*a.selection : nullptr, a.results);
       print_dispersion(a.dispersion);
-      if (want_flags) print_outliers(a.outliers, a.no_outliers);
+      if (a.outliers_wanted) print_outliers(a.outliers, a.no_outliers);
       if (a.confidence) print_confidence(a.results, *a.confidence);
     }
     std::cout.flush();

@@ -46,9 +46,9 @@ Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control)
   if (a.confidence) add_confidence(a.results, set, *a.confidence, solver);
   a.dispersion = set_dispersion(set, a.results);
   // Flags about ri-trim: free when it was computed; otherwise only when asked for.
-  const bool want_flags = find_result(a.results, "ri-trim") || control.flag_outliers ||
-                          request.selection.outlier_level.has_value();
-  if (want_flags) {
+  a.outliers_wanted = find_result(a.results, "ri-trim") || control.flag_outliers ||
+                      request.selection.outlier_level.has_value();
+  if (a.outliers_wanted) {
     try {
       a.outliers = flag_outliers(set, request.selection.level(), solver, a.results);
     } catch (const std::runtime_error& e) {  // ri-trim failed

@@ -37,7 +37,8 @@ struct Analysis {
   std::optional<SelectionResult> selection;  // when the request selects samples
   std::vector<MethodResult> results;         // in the order of the request's methods
   std::optional<ConfidenceOptions> confidence;
-  SetDispersion dispersion;  // of the averaged samples about ri-rv (or the first result)
+  SetDispersion dispersion;      // of the averaged samples about ri-rv (or the first result)
+  bool outliers_wanted = false;  // flags were asked for (or came free with ri-trim)
   std::optional<OutlierFlags> outliers;  // of the averaged samples, when wanted
   std::string no_outliers;               // why there are none, when wanted and failed
 
