@@ -69,7 +69,7 @@ void add_table_options(CLI::App& cmd, const request::OptionTable<R>& table, R& t
                    },
                    e.help)
                 ->type_name(e.type_name);
-        const std::string d = e.default_text();
+        const std::string d = e.get(target);  // the command's default (plot: its --size)
         if (!d.empty()) o->default_str(d);
       }
       if (name != e.flag) o->group("");  // an old name: works, not listed

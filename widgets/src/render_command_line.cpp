@@ -6,21 +6,15 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <algorithm>
-#include <cstdio>
 #include <stdexcept>
 
 #include "rotavg/core/request/analysis_request.hpp"
 #include "rotavg/render/display_options.hpp"
+#include "rotavg/render/figure_request.hpp"
 
 namespace rotavg::widgets {
 
 namespace {
-QString number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);  // reads back to the same double
-  return QString::fromLatin1(text);
-}
-
 QString join(const std::vector<std::string>& ids) {
   QStringList l;
   for (const std::string& id : ids) l << QString::fromStdString(id);
@@ -61,28 +55,19 @@ CameraPose camera_pose(const render::Scene& scene) {
 }
 
 QStringList render_arguments(const QString& data, const QString& output, const FigureRequest& r) {
-  QStringList camera;
-  for (const Vec3* v : {&r.camera.position, &r.camera.focal, &r.camera.up})
-    for (int i = 0; i < 3; ++i) camera << number((*v)[i]);
-  QStringList args{"render",
-                   data,
-                   "--format",
-                   "quat-wxyz",
-                   "--format",
-                   render::extension(r.format),
-                   "-o",
-                   output,
-                   "--size",
-                   QString("%1x%2").arg(r.width).arg(r.height),
-                   "--methods",
-                   r.options.methods.empty() ? QString("none") : join(r.options.methods),
-                   "--camera",
-                   camera.join(','),
-                   "--lens",
-                   r.camera.parallel ? "parallel:" + number(r.camera.parallel_scale)
-                                     : "perspective:" + number(r.camera.view_angle)};
-  if (!r.options.title.empty()) args << "--title" << QString::fromStdString(r.options.title);
-  if (r.options.max_points > 0) args << "--max-points" << QString::number(r.options.max_points);
+  render::FigureRequest figure;  // written down by the table rotavg-render reads it with
+  figure.size = std::to_string(r.width) + "x" + std::to_string(r.height);
+  figure.methods = r.options.methods.empty() ? "none" : join(r.options.methods).toStdString();
+  figure.camera = render::camera_text({r.camera.position, r.camera.focal, r.camera.up});
+  figure.lens = render::lens_text(
+      {r.camera.parallel, r.camera.parallel ? r.camera.parallel_scale : r.camera.view_angle});
+  if (!r.options.title.empty()) figure.title = r.options.title;
+  figure.max_points = r.options.max_points;
+  QStringList args{"render",    data,       "--format",
+                   "quat-wxyz", "--format", render::extension(r.format),
+                   "-o",        output};
+  for (const std::string& a : request::arguments(render::figure_option_table(), figure))
+    args << QString::fromStdString(a);
   return args + r.selection + display_arguments(r.options);
 }
 

@@ -9,7 +9,10 @@
 #include "cli/input_options.hpp"
 #include "cli/render/plot_spec.hpp"
 #include "cli/render/render_args.hpp"
+#include "cli/request_options.hpp"
 #include "cli/selection_options.hpp"
+#include "rotavg/core/request/analyse.hpp"
+#include "rotavg/render/figure_request.hpp"
 #include "rotavg/render/osmesa.hpp"
 #include "rotavg/render/plot.hpp"
 
@@ -21,18 +24,16 @@ struct PlotCommandOptions {
   std::string output;
   std::string x = "time";
   std::string y = "angle-about:ri-rv";
-  std::string size = "1600x1000";
-  std::string title;
+  render::FigureRequest figure;  // --size and --title
   SelectionOptions selection;
 };
 
-// The samples the plot shows as selected (one flag each; empty: all), as the
-// selection options choose them for `rotavg average`.
-std::vector<std::uint8_t> selected_samples(const SelectionOptions& selection,
-                                           const RotationSet& set) {
-  if (selection_text(selection) == "all") return {};
-  std::vector<std::uint8_t> flags(set.size(), 0);
-  for (const std::size_t i : apply_selection(selection, set).index) flags[i] = 1;
+// The samples the plot shows as selected (one flag each; empty: all): those
+// `rotavg average` with the same options averages.
+std::vector<std::uint8_t> selected_samples(const request::Analysis& a) {
+  if (!a.selection) return {};
+  std::vector<std::uint8_t> flags(a.input.set.size(), 0);
+  for (const std::size_t i : a.selection->index) flags[i] = 1;
   return flags;
 }
 
@@ -47,24 +48,30 @@ std::string plot_title(const std::string& path, std::size_t n,
   return title + ", " + std::to_string(k) + " selected; excluded in grey)";
 }
 
-void run(const PlotCommandOptions& opt, bool title_given) {
+void run(const PlotCommandOptions& opt) {
   // Everything that can be checked without the data is checked first.
   const render_args::Figure figure = render_args::figure_format({}, opt.output);
   const plot_spec::XKind x = plot_spec::parse_x(opt.x);
   const plot_spec::YSpec y = plot_spec::parse_y(opt.y);
   render::PlotOptions options;
-  std::tie(options.width, options.height) = render_args::parse_size(opt.size);
-  if (title_given) render_args::check_title(opt.title);
+  std::tie(options.width, options.height) = render::parse_size(opt.figure.size);
   // "-": standard output, written in place like any FIFO or device.
   const std::string output = opt.output == "-" ? std::string("/dev/stdout") : opt.output;
   render_args::check_output(output);
   render::install_osmesa_backend();
 
-  const io::ReadResult data = load_input(opt.input);
-  if (data.set.size() == 0) throw UsageError(data.path + ": no rotations");
+  request::AnalysisRequest req;  // read and select; the series needs no averages
+  req.path = opt.input.path;
+  req.read = opt.input.read;
+  req.selection = opt.selection;
+  req.methods.methods = "none";
+  const request::Analysis a = request::analyse(req);
+  print_warnings(a.input);
+  const io::ReadResult& data = a.input;
   render::PlotSeries series = plot_spec::plot_series(data.set, x, y);
-  series.selected = selected_samples(opt.selection, data.set);
-  series.title = title_given ? opt.title : plot_title(data.path, data.set.size(), series.selected);
+  series.selected = selected_samples(a);
+  series.title = opt.figure.title ? *opt.figure.title
+                                  : plot_title(data.path, data.set.size(), series.selected);
   try {
     render::export_plot(series, figure.format, options, output);
   } catch (const render::RenderError&) {
@@ -99,13 +106,8 @@ void add_plot_command(CLI::App& app) {
                   "to that method's average; all in degrees")
       ->capture_default_str()
       ->type_name("angle|angle-about:AXIS|residual:METHOD");
-  cmd->add_option("--size", opt->size,
-                  "Image size WxH in pixels (points for vector formats): 16 to 8192 per side, "
-                  "at most 4096x4096 in all")
-      ->capture_default_str()
-      ->type_name("WxH");
-  auto* title = cmd->add_option(
-      "--title", opt->title, "Plot title, UTF-8 (default: the file name and count; '' for none)");
+  opt->figure.size = "1600x1000";  // a plot is wider than it is tall
+  add_table_options(*cmd, render::figure_option_table(), opt->figure, {{"size", "title"}, {}});
   cmd->footer(
       "The default, --x time --y angle-about:ri-rv, is the paper's Fig. 3 (right): the pendulum\n"
       "angle against time. More samples than the plot has pixel columns are drawn as each\n"
@@ -113,9 +115,9 @@ void add_plot_command(CLI::App& app) {
       "or options: exit 2, no file written. The selection options mark the samples that\n"
       "`rotavg average` with the same options averages; the others are drawn in grey (the\n"
       "values, and a METHOD's average, are of every sample).");
-  cmd->callback([opt, title]() {
+  cmd->callback([opt]() {
     try {
-      run(*opt, title->count() > 0);
+      run(*opt);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

@@ -1,13 +1,12 @@
-// Parsing and checks of `rotavg render`'s option values. Each throws
+// Checks of `rotavg render`'s and `plot`'s output options (the figure's own
+// options are render::FigureRequest's table). Each throws
 // std::invalid_argument with a message naming the option.
 #pragma once
 
 #include <cstddef>
 #include <string>
-#include <utility>
 #include <vector>
 
-#include "rotavg/core/rotation.hpp"
 #include "rotavg/render/snapshot.hpp"
 
 namespace rotavg::cli::render_args {
@@ -19,23 +18,6 @@ struct Figure {
 // Sorts the --format values into a figure format and a rotation format;
 // without a figure format, uses OUT's extension (png when unknown).
 Figure figure_format(const std::vector<std::string>& values, const std::string& output);
-
-std::pair<int, int> parse_size(const std::string& text);          // "WxH"
-std::vector<std::string> parse_methods(const std::string& text);  // also "none" and ""
-
-struct Camera {
-  Vec3 position, focal, up;
-};
-Camera parse_camera(const std::string& text);  // nine comma-separated numbers
-
-// --lens, how --camera projects: perspective:DEG (the vertical view angle,
-// above 0 and below 180) or parallel:H (the half-height of the view, in the
-// figure's units, above 0 and at most 1e6).
-struct Lens {
-  bool parallel = false;
-  double value = 30;
-};
-Lens parse_lens(const std::string& text);
 
 // OUT must be something io::OutputFile writes: a file in an existing,
 // writable directory, a link to one, a FIFO or a character device, and no
@@ -52,8 +34,5 @@ void check_reference_output(const std::string& output, render::FigureFormat form
 // (2093 rotations)", "standard input (1 rotation)".
 // "FILE (N rotations)", or "FILE (K of N rotations)" for a selection.
 std::string default_title(const std::string& path, std::size_t count, std::size_t total);
-
-// The --title text, unless it is not UTF-8 or holds a control character.
-std::string check_title(const std::string& title);
 
 }  // namespace rotavg::cli::render_args

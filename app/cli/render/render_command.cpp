@@ -18,12 +18,14 @@
 #include "cli/input_options.hpp"
 #include "cli/render/image_check.hpp"
 #include "cli/render/render_args.hpp"
+#include "cli/request_options.hpp"
 #include "cli/selection_options.hpp"
 #include "rotavg/core/confidence.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/outliers.hpp"
 #include "rotavg/core/request/analyse.hpp"
 #include "rotavg/render/display_options.hpp"
+#include "rotavg/render/figure_request.hpp"
 #include "rotavg/render/osmesa.hpp"
 #include "rotavg/render/scene.hpp"
 #include "rotavg/render/snapshot.hpp"
@@ -42,29 +44,12 @@ struct RenderOptions {
   SelectionOptions selection;
   std::string output;
   std::vector<std::string> formats;  // figure and/or rotation format, see --format
-  std::string size = "1600x1200";
-  std::string methods = "all";
-  ConfidenceFlags confidence;  // regions drawn around the averages
-  std::string view = "iso";
-  std::string camera;
-  std::string lens;
-  std::string title;
-  std::string backend = "osmesa";
-  std::size_t max_points = 0;       // 0: every sample is drawn
-  std::vector<DisplayArg> display;  // one per display option, in the table's order
-  std::string reference;            // --reference REF.png: compare the figure with it
+  render::FigureRequest figure;      // size, methods, view, camera, lens, title, ...
+  ConfidenceFlags confidence;        // regions drawn around the averages
+  std::vector<DisplayArg> display;   // one per display option, in the table's order
+  std::string reference;             // --reference REF.png: compare the figure with it
   render::CompareOptions compare;
 };
-
-// parse() with its std::invalid_argument prefixed by the option and value.
-template <typename F>
-auto named(const char* option, const std::string& value, F&& parse) {
-  try {
-    return parse();
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string(option) + " " + value + ": " + e.what());
-  }
-}
 
 // Puts the display flags in `options`; returns the options left to decide
 // from the data (auto).
@@ -103,7 +88,7 @@ void cross_outliers(render::Scene& scene, const RotationSet& set,
   }
 }
 
-void run(const RenderOptions& opt, bool title_given, bool camera_given, bool lens_given) {
+void run(const RenderOptions& opt) {
   // Everything that can be checked without the data is checked first.
   const render_args::Figure figure = render_args::figure_format(opt.formats, opt.output);
   std::optional<render::Image> reference;
@@ -113,21 +98,20 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   }
   InputOptions input = opt.input;
   if (!figure.rotation_format.empty()) input.read.format = figure.rotation_format;
-  const auto [width, height] = render_args::parse_size(opt.size);
+  const render::FigureRequest& fig = opt.figure;  // each value checked as it was parsed
+  const auto [width, height] = render::parse_size(fig.size);
   render::SceneOptions scene_options;
-  scene_options.methods = render_args::parse_methods(opt.methods);
-  scene_options.max_points = opt.max_points;
+  scene_options.methods = render::parse_methods(fig.methods);
+  scene_options.max_points = fig.max_points;
   const std::vector<const render::DisplayOption*> automatic =
       apply_display_args(opt, scene_options);
-  if (title_given) render_args::check_title(opt.title);
-  const render::Backend backend =
-      named("--backend", opt.backend, [&] { return render::parse_backend(opt.backend); });
-  std::optional<render_args::Camera> camera;
-  if (camera_given) camera = render_args::parse_camera(opt.camera);
-  std::optional<render_args::Lens> lens;
-  if (lens_given) {
-    if (!camera) throw UsageError("--lens " + opt.lens + ": needs --camera");
-    lens = render_args::parse_lens(opt.lens);
+  const render::Backend backend = render::parse_backend(fig.backend);
+  std::optional<render::Camera> camera;
+  if (!fig.camera.empty()) camera = render::parse_camera(fig.camera);
+  std::optional<render::Lens> lens;
+  if (!fig.lens.empty()) {
+    if (!camera) throw UsageError("--lens " + fig.lens + ": needs --camera");
+    lens = render::parse_lens(fig.lens);
   }
   render::Scene scene;
   scene.set_options(scene_options);  // validates point size and axis length
@@ -135,9 +119,9 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
     if (camera)
       scene.set_camera(camera->position, camera->focal, camera->up);
     else
-      scene.apply_view(opt.view);
+      scene.apply_view(fig.view);
   } catch (const std::invalid_argument& e) {
-    throw UsageError((camera ? "--camera " + opt.camera : "--view " + opt.view) + ": " + e.what());
+    throw UsageError((camera ? "--camera " + fig.camera : "--view " + fig.view) + ": " + e.what());
   }
   if (lens) {  // after set_camera, which makes the camera a perspective one
     vtkCamera* c = scene.renderer()->GetActiveCamera();
@@ -154,7 +138,7 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   try {
     render::check_backend(backend);
   } catch (const std::runtime_error& e) {
-    throw UsageError("--backend " + opt.backend + ": " + e.what());
+    throw UsageError("--backend " + fig.backend + ": " + e.what());
   }
 
   // The chosen samples are averaged and coloured; the rest are drawn dimmed.
@@ -173,7 +157,7 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
   print_warnings(a.input);
   const std::size_t n = a.input.set.size();
   scene_options.title =
-      title_given ? opt.title : render_args::default_title(a.input.path, a.set().size(), n);
+      fig.title ? *fig.title : render_args::default_title(a.input.path, a.set().size(), n);
   scene.set_options(scene_options);
   scene.set_data(a.input.set, a.results);
   if (scene_options.show_outliers)
@@ -249,43 +233,7 @@ void add_render_command(CLI::App& app) {
          "FIFO or a character device, or - for standard output")
       ->required()
       ->type_name("OUT");
-  cmd->add_option("--size", opt->size,
-                  "Image size WxH in pixels (points for vector formats): 16 to 8192 per side, "
-                  "at most 4096x4096 in all")
-      ->capture_default_str()
-      ->type_name("WxH");
-  cmd->add_option("--methods", opt->methods, "Comma-separated method ids, all, or none")
-      ->capture_default_str();
-  cmd->add_option("--view", opt->view, "Named view: iso, +x, -x, +y, -y, +z, -z")
-      ->capture_default_str();
-  auto* camera =
-      cmd->add_option("--camera", opt->camera,
-                      "Explicit camera px,py,pz,fx,fy,fz,ux,uy,uz (position, focal point, up); "
-                      "overrides --view")
-          ->type_name("P,F,U");
-  auto* lens = cmd->add_option("--lens", opt->lens,
-                               "With --camera: perspective:DEG, the vertical view angle "
-                               "(default 30), or parallel:H, a parallel projection H high "
-                               "from the centre (the GUI's exports give it)")
-                   ->type_name("KIND:N");
-  auto* title = cmd->add_option("--title", opt->title,
-                                "Figure title, UTF-8 (default: the file name; '' for none)");
-  cmd->add_option("--backend", opt->backend,
-                  "osmesa (no display needed) or x11 (off-screen X window; needs DISPLAY)")
-      ->capture_default_str();
-  cmd->add_option("--max-points", opt->max_points,
-                  "Draw at most N samples (every k-th, evenly through the file; the legend "
-                  "says so): a vector figure of 10^6 dots runs to hundreds of MB. The "
-                  "averages are of all the samples (default: draw them all)")
-      ->type_name("N")
-      ->check(CLI::Validator(
-          [](std::string& text) {
-            return text.find_first_not_of("0123456789") == std::string::npos &&
-                           text.find_first_not_of('0') != std::string::npos
-                       ? std::string()
-                       : "expected a whole number of at least 1, not " + text;
-          },
-          ""));
+  add_table_options(*cmd, render::figure_option_table(), opt->figure);
   add_confidence_options(*cmd, opt->confidence);
   add_display_flags(*cmd, opt->display);
   CLI::Option* reference =
@@ -302,9 +250,9 @@ void add_render_command(CLI::App& app) {
       "shell and are drawn where their phi is. Bad input or options: exit 2, no file written.\n"
       "With --reference: 0 the figure matches, 1 it differs (OUT is kept, OUT.diff.png shows\n"
       "where), 2 bad input, options or reference file.");
-  cmd->callback([opt, title, camera, lens]() {
+  cmd->callback([opt]() {
     try {
-      run(*opt, title->count() > 0, camera->count() > 0, lens->count() > 0);
+      run(*opt);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

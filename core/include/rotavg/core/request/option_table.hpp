@@ -32,9 +32,12 @@ struct Option {
   // that names the flag and the value ("--rows 5:2: the end is before the start").
   std::function<void(R&, const std::string&)> set;
   std::string needs;  // the flag this one needs, e.g. --bootstrap needs --confidence
+  // Whether the option is given, for one whose given value may be its default
+  // text (--title ''); unset: given when its text is not the default's.
+  std::function<bool(const R&)> given;
 
   std::string default_text() const { return get(R{}); }
-  bool is_default(const R& r) const { return get(r) == default_text(); }
+  bool is_default(const R& r) const { return given ? !given(r) : get(r) == default_text(); }
 };
 
 template <typename R>
