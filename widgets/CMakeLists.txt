@@ -19,7 +19,7 @@ set(ROTAVG_WIDGETS_SOURCES
     src/active_subset.cpp src/equivalent_command.cpp src/box_select.cpp)
 set(ROTAVG_WIDGETS_HEADERS
     brushed_rows.hpp data_panel.hpp dataset.hpp display_panel.hpp dock_layout.hpp export_action.hpp
-    figure_export.hpp figure_job.hpp file_dialogs.hpp render_command_line.hpp format_dialog.hpp
+    job.hpp figure_export.hpp figure_job.hpp file_dialogs.hpp render_command_line.hpp format_dialog.hpp
     help_menu.hpp help_text.hpp load_job.hpp load_progress.hpp loader.hpp main_window.hpp methods_panel.hpp
     playback.hpp plot_panel.hpp plot_view.hpp
     recent_files_menu.hpp results_export.hpp sample_model.hpp samples.hpp

@@ -1,9 +1,7 @@
 #include "rotavg/widgets/load_job.hpp"
 
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QTimer>
-#include <QtConcurrent/QtConcurrentRun>
 #include <atomic>
 #include <cmath>
 #include <mutex>
@@ -14,13 +12,6 @@
 namespace rotavg::widgets {
 
 namespace {
-struct Outcome {
-  std::shared_ptr<Dataset> data;
-  std::shared_ptr<render::Scene> scene;  // data already set, built off the GUI thread
-  QString error;
-  bool format_needed = false;  // io::FormatNeeded: the user chooses the format
-  bool cancelled = false;
-};
 
 std::vector<std::string> all_method_ids() {
   std::vector<std::string> ids;
@@ -35,11 +26,20 @@ struct PointsFirst {
   std::shared_ptr<const RotationSet> set;
 };
 
-Outcome load(const std::string& path, const io::ReadOptions& options,
-             const std::atomic<bool>* cancel, std::atomic<int>* permille, std::atomic<int>* stage,
-             PointsFirst* points) {
-  Outcome out;
-  try {
+}  // namespace
+
+struct LoadJob::Loaded {
+  std::shared_ptr<Dataset> data;
+  std::shared_ptr<render::Scene> scene;  // data already set, built off the GUI thread
+};
+
+namespace {
+// Reads, averages and builds the scene; throws io::FormatNeeded, Cancelled, ...
+LoadJob::Loaded load(const std::string& path, const io::ReadOptions& options,
+                     const std::atomic<bool>* cancel, std::atomic<int>* permille,
+                     std::atomic<int>* stage, PointsFirst* points) {
+  LoadJob::Loaded out;
+  {
     auto data = std::make_shared<Dataset>();
     data->options = options;
     // Loading is 70 % of the bar, the methods the rest.
@@ -67,31 +67,24 @@ Outcome load(const std::string& path, const io::ReadOptions& options,
     flag_dataset_outliers(*data, SubsetModel::kOutlierLevel);  // not on the GUI thread
     permille->store(1000);
     out.data = std::move(data);
-  } catch (const Cancelled&) {  // reading or averaging: one outcome
-    out.cancelled = true;
-  } catch (const io::FormatNeeded& e) {
-    out.error = QString::fromStdString(e.what());
-    out.format_needed = true;
-  } catch (const std::exception& e) {
-    out.error = QString::fromStdString(e.what());
   }
   return out;
 }
 }  // namespace
 
-struct LoadJob::Job {
+// What one run shares with poll(): the file and how far the worker is.
+struct LoadJob::Current {
   QString path;
   io::ReadOptions options;
-  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
   std::shared_ptr<std::atomic<int>> permille = std::make_shared<std::atomic<int>>(0);
   std::shared_ptr<std::atomic<int>> stage = std::make_shared<std::atomic<int>>(0);
   std::shared_ptr<PointsFirst> points = std::make_shared<PointsFirst>();
-  // Deleted later: it is the sender of the finished() being handled.
-  QFutureWatcher<Outcome>* watcher = new QFutureWatcher<Outcome>;
-  ~Job() { watcher->deleteLater(); }
 };
 
-LoadJob::LoadJob(QObject* parent) : QObject(parent) {
+LoadJob::LoadJob(QObject* parent)
+    : QObject(parent), job_(std::make_unique<Job<Loaded>>(this, [this](JobOutcome<Loaded> out) {
+        on_finished(std::move(out));
+      })) {
   setObjectName("load_job");
   poll_timer_ = new QTimer(this);
   poll_timer_->setInterval(40);
@@ -100,22 +93,22 @@ LoadJob::LoadJob(QObject* parent) : QObject(parent) {
 
 LoadJob::~LoadJob() { cancel_and_wait(); }
 
+bool LoadJob::busy() const { return job_->busy(); }
+
 void LoadJob::run(const QString& path, const io::ReadOptions& options) {
-  if (job_) {
+  if (job_->busy()) {
     // One job at a time: stop the current one, then open this.
     queued_ = {path, options};
     cancel();
     return;
   }
-  job_ = std::make_unique<Job>();
-  job_->path = path;
-  job_->options = options;
-  connect(job_->watcher, &QFutureWatcher<Outcome>::finished, this, &LoadJob::on_finished);
-  job_->watcher->setFuture(
-      QtConcurrent::run([p = path.toStdString(), options, cancel = job_->cancel,
-                         permille = job_->permille, stage = job_->stage, points = job_->points] {
-        return load(p, options, cancel.get(), permille.get(), stage.get(), points.get());
-      }));
+  current_ = std::make_unique<Current>();
+  current_->path = path;
+  current_->options = options;
+  job_->run([p = path.toStdString(), options, permille = current_->permille,
+             stage = current_->stage, points = current_->points](const std::atomic<bool>& cancel) {
+    return load(p, options, &cancel, permille.get(), stage.get(), points.get());
+  });
   percent_ = 0;
   emit started(path);
   emit status_changed(tr("Loading %1…").arg(QFileInfo(path).fileName()));
@@ -123,57 +116,67 @@ void LoadJob::run(const QString& path, const io::ReadOptions& options) {
 }
 
 void LoadJob::cancel() {
-  if (!job_) return;
-  job_->cancel->store(true);
+  if (!job_->busy()) return;
+  job_->cancel();
   emit cancelling();
   emit status_changed(tr("Cancelling…"));
 }
 
 void LoadJob::cancel_and_wait() {
-  if (!job_) return;
-  job_->cancel->store(true);
-  job_->watcher->waitForFinished();
+  queued_.reset();
+  job_->cancel_and_wait();
+  poll_timer_->stop();
+  current_.reset();
 }
 
 void LoadJob::poll() {
-  if (!job_) return;
-  const int pct = job_->permille->load() / 10;
+  if (!current_) return;
+  const int pct = current_->permille->load() / 10;
   if (pct != percent_) {
     percent_ = pct;
     emit progress_changed(pct);
   }
-  if (!job_->cancel->load()) {
-    emit status_changed(job_->stage->load() == 0
-                            ? tr("Loading %1…").arg(QFileInfo(job_->path).fileName())
+  const bool cancelling = job_->cancelling();
+  if (!cancelling) {
+    emit status_changed(current_->stage->load() == 0
+                            ? tr("Loading %1…").arg(QFileInfo(current_->path).fileName())
                             : tr("Computing the averages…"));
   }
   std::shared_ptr<render::Scene> scene;
   std::shared_ptr<const RotationSet> set;
   {
-    const std::lock_guard<std::mutex> lock(job_->points->mutex);
-    scene = std::move(job_->points->scene);
-    set = job_->points->set;
+    const std::lock_guard<std::mutex> lock(current_->points->mutex);
+    scene = std::move(current_->points->scene);
+    set = current_->points->set;
   }
-  if (scene && !job_->cancel->load()) emit points_ready(scene, set, job_->path);
+  if (scene && !cancelling) emit points_ready(scene, set, current_->path);
 }
 
-void LoadJob::on_finished() {
+void LoadJob::on_finished(JobOutcome<Loaded> out) {
   poll_timer_->stop();
-  Outcome out = job_->watcher->result();
-  const QString path = job_->path;
-  const io::ReadOptions options = job_->options;
-  job_.reset();
+  const QString path = current_->path;
+  const io::ReadOptions options = current_->options;
+  current_.reset();
   emit finished();
+  bool needs_format = false;
+  if (out.error) {
+    try {
+      std::rethrow_exception(out.error);
+    } catch (const io::FormatNeeded&) {  // the user chooses the format
+      needs_format = true;
+    } catch (...) {
+    }
+  }
   if (out.cancelled) {
     emit cancelled();
-  } else if (out.format_needed) {
-    emit format_needed(path, options, out.error);
-  } else if (!out.error.isEmpty()) {
-    emit failed(path, out.error);
+  } else if (needs_format) {
+    emit format_needed(path, options, out.message());
+  } else if (out.error) {
+    emit failed(path, out.message());
   } else {
     percent_ = 100;
     emit progress_changed(100);
-    emit loaded(out.data, out.scene, path, options);
+    emit loaded(out.value->data, out.value->scene, path, options);
   }
   if (queued_) {
     auto [p, o] = *queued_;

@@ -1,7 +1,5 @@
 #include "rotavg/widgets/subset_job.hpp"
 
-#include <QFutureWatcher>
-#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <atomic>
 
@@ -10,14 +8,6 @@
 #include "rotavg/widgets/loader.hpp"
 
 namespace rotavg::widgets {
-
-namespace {
-struct Outcome {
-  std::shared_ptr<const std::vector<MethodResult>> results;
-  QString error;
-  bool cancelled = false;
-};
-}  // namespace
 
 std::vector<MethodResult> average_subset(const SubsetRequest& r, const std::atomic<bool>* cancel) {
   const RotationSet& all = r.data->input.set;
@@ -46,65 +36,35 @@ std::vector<MethodResult> average_subset(const SubsetRequest& r, const std::atom
   return results;
 }
 
-struct SubsetJob::Running {
-  std::vector<bool> included;
-  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
-  // Deleted later: it is the sender of the finished() being handled.
-  QFutureWatcher<Outcome>* watcher = new QFutureWatcher<Outcome>;
-  ~Running() { watcher->deleteLater(); }
-};
-
-SubsetJob::SubsetJob(QObject* parent) : QObject(parent) { setObjectName("subset_job"); }
+SubsetJob::SubsetJob(QObject* parent)
+    : QObject(parent), job_(std::make_unique<Job<Averaged>>(this, [this](JobOutcome<Averaged> out) {
+        on_finished(std::move(out));
+      })) {
+  setObjectName("subset_job");
+}
 
 SubsetJob::~SubsetJob() { cancel_and_wait(); }
 
+bool SubsetJob::busy() const { return job_->busy(); }
+
 void SubsetJob::run(SubsetRequest request) {
-  if (running_) {  // superseded: stop it, run the latest request after it
-    queued_ = std::move(request);
-    running_->cancel->store(true);
-    return;
-  }
-  running_ = std::make_unique<Running>();
-  running_->included = request.included;
-  connect(running_->watcher, &QFutureWatcher<Outcome>::finished, this, &SubsetJob::on_finished);
-  running_->watcher->setFuture(QtConcurrent::run([request = std::move(request),
-                                                  cancel = running_->cancel] {
-    Outcome out;
-    try {
-      out.results =
-          std::make_shared<const std::vector<MethodResult>>(average_subset(request, cancel.get()));
-    } catch (const Cancelled&) {
-      out.cancelled = true;
-    } catch (const std::exception& e) {
-      out.error = QString::fromStdString(e.what());
-    }
-    if (cancel->load()) out.cancelled = true;
+  job_->run([request = std::move(request)](const std::atomic<bool>& cancel) {
+    Averaged out;
+    out.included = request.included;
+    out.results =
+        std::make_shared<const std::vector<MethodResult>>(average_subset(request, &cancel));
     return out;
-  }));
+  });
 }
 
-void SubsetJob::cancel_and_wait() {
-  queued_.reset();
-  if (!running_) return;
-  running_->cancel->store(true);
-  running_->watcher->waitForFinished();
-}
+void SubsetJob::cancel_and_wait() { job_->cancel_and_wait(); }
 
-void SubsetJob::on_finished() {
-  const Outcome out = running_->watcher->result();
-  const std::vector<bool> included = std::move(running_->included);
-  running_.reset();
-  if (queued_) {
-    SubsetRequest next = std::move(*queued_);
-    queued_.reset();
-    run(std::move(next));
-    return;  // this result is stale
-  }
-  if (out.cancelled) return;
-  if (!out.error.isEmpty())
-    emit failed(out.error);
+void SubsetJob::on_finished(JobOutcome<Averaged> out) {
+  if (out.superseded || out.cancelled) return;  // stale, or stopped on purpose
+  if (out.error)
+    emit failed(out.message());
   else
-    emit ready(out.results, included);
+    emit ready(out.value->results, out.value->included);
 }
 
 }  // namespace rotavg::widgets

@@ -13,6 +13,7 @@
 #include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/render/scene.hpp"
 #include "rotavg/widgets/dataset.hpp"
+#include "rotavg/widgets/job.hpp"
 
 class QTimer;
 
@@ -27,7 +28,7 @@ class LoadJob : public QObject {
   void run(const QString& path, const io::ReadOptions& options = {});
   // Sets of at least this many samples have their points drawn first (points_ready).
   static constexpr std::size_t kPointsFirst = 50000;
-  bool busy() const { return job_ != nullptr; }
+  bool busy() const;
   // Asks the running job to stop (reading and the iterations of every method).
   void cancel();
   // Cancels and waits until the worker has stopped (closing the window).
@@ -56,11 +57,17 @@ class LoadJob : public QObject {
                     const std::shared_ptr<const rotavg::RotationSet>& set, const QString& path);
 
  private:
-  struct Job;
-  void poll();
-  void on_finished();
+  struct Current;
 
-  std::unique_ptr<Job> job_;
+ public:
+  struct Loaded;  // the worker's result: the data set and its scene
+
+ private:
+  void poll();
+  void on_finished(JobOutcome<Loaded> out);
+
+  std::unique_ptr<Job<Loaded>> job_;
+  std::unique_ptr<Current> current_;
   std::optional<std::pair<QString, io::ReadOptions>> queued_;
   QTimer* poll_timer_ = nullptr;
   int percent_ = 0;

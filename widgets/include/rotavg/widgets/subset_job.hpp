@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rotavg/widgets/dataset.hpp"
+#include "rotavg/widgets/job.hpp"
 
 namespace rotavg::widgets {
 
@@ -33,7 +34,7 @@ class SubsetJob : public QObject {
   ~SubsetJob() override;  // cancels a running job and waits for it
 
   void run(SubsetRequest request);
-  bool busy() const { return running_ != nullptr; }
+  bool busy() const;
   void cancel_and_wait();
 
  signals:
@@ -43,10 +44,12 @@ class SubsetJob : public QObject {
   void failed(const QString& message);
 
  private:
-  struct Running;
-  void on_finished();
-  std::unique_ptr<Running> running_;
-  std::optional<SubsetRequest> queued_;
+  struct Averaged {
+    std::shared_ptr<const std::vector<MethodResult>> results;
+    std::vector<bool> included;
+  };
+  void on_finished(JobOutcome<Averaged> out);
+  std::unique_ptr<Job<Averaged>> job_;
 };
 
 }  // namespace rotavg::widgets
