@@ -24,7 +24,7 @@ add_library(rotavg_render STATIC
     src/scene_camera.cpp src/scene_data.cpp src/scene_part.cpp src/snapshot.cpp src/text_lines.cpp
     src/vector_fixups.cpp src/vector_overlay.cpp src/vector_text.cpp src/views.cpp
     src/vtk_errors.cpp src/world_parts.cpp src/x11_probe.cpp
-    src/confidence_part.cpp src/outlier_crosses.cpp src/figure_request.cpp)
+    src/confidence_part.cpp src/outlier_crosses.cpp src/figure_request.cpp src/plot_gaps.cpp)
 add_library(rotavg::render ALIAS rotavg_render)
 target_include_directories(rotavg_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -147,7 +147,7 @@ void LivePlot::set_marker(std::optional<std::size_t> sample) {
   set(line, 1, 1, y->GetMaximum());
   line->Modified();
   set(impl_->dot_data, 0, 0, x);
-  set(impl_->dot_data, 1, 0, series_.y[*sample]);
+  set(impl_->dot_data, 1, 0, series_.y[*sample] - impl_->chart.y_offset());
   impl_->dot_data->Modified();
 }
 
@@ -191,7 +191,8 @@ double LivePlot::display_x(double value) const {
 double LivePlot::display_y(double value) const {
   const vtkRectf r = chart()->GetSize();
   vtkAxis* y = impl_->axis(vtkAxis::LEFT);
-  return r.GetY() + (value - y->GetMinimum()) / (y->GetMaximum() - y->GetMinimum()) * r.GetHeight();
+  const double drawn = value - impl_->chart.y_offset();  // as the chart draws it
+  return r.GetY() + (drawn - y->GetMinimum()) / (y->GetMaximum() - y->GetMinimum()) * r.GetHeight();
 }
 
 bool LivePlot::in_plot_area(double display_x, double display_y) const {
@@ -209,7 +210,7 @@ std::optional<std::size_t> LivePlot::nearest_sample(double display_x, double dis
   const double sx = r.GetWidth() / (xa->GetMaximum() - xa->GetMinimum());
   const double sy = r.GetHeight() / (ya->GetMaximum() - ya->GetMinimum());
   const double x0 = xa->GetMinimum() + (display_x - r.GetX()) / sx;
-  const double y0 = ya->GetMinimum() + (display_y - r.GetY()) / sy;
+  const double y0 = ya->GetMinimum() + (display_y - r.GetY()) / sy + impl_->chart.y_offset();
   std::optional<std::size_t> best;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < series_.x.size(); ++i) {

@@ -29,17 +29,18 @@ void style_text(vtkTextProperty* p, int size, bool bold) {
   p->SetColor(kText[0], kText[1], kText[2]);
 }
 
+// The axis shows `range` of the values, drawn at value - `offset`.
 void style_axis(vtkAxis* axis, const std::string& title, Range range, const PlotLayout& l,
-                bool horizontal, bool whole) {
+                bool horizontal, bool whole, double offset = 0) {
   axis->SetTitle(title);
   axis->SetBehavior(vtkAxis::FIXED);
-  axis->SetRange(range.min, range.max);
+  axis->SetRange(range.min - offset, range.max - offset);
   const Ticks ticks =
       round_ticks(range, horizontal ? l.width : l.height, l.tick_font, horizontal, whole);
   vtkNew<vtkDoubleArray> at;
   vtkNew<vtkStringArray> labels;
   for (std::size_t i = 0; i < ticks.at.size(); ++i) {
-    at->InsertNextValue(ticks.at[i]);
+    at->InsertNextValue(ticks.at[i] - offset);
     labels->InsertNextValue(ticks.labels[i]);
   }
   axis->SetCustomTickPositions(at, labels);
@@ -92,19 +93,36 @@ void PlotChart::attach(vtkRenderWindow* window) {
 void PlotChart::set_series(const PlotSeries& s, int width, int height, TextEncoding encoding,
                            double scale) {
   check_series(s);
-  const PlotLayout l = plot_layout(width, height, !s.title.empty(), scale);
-  const DataRange xd = finite_range(s.x), yd = finite_range(s.y);
+  PlotLayout l = plot_layout(width, height, !s.title.empty(), scale);
+  const DataRange yd = finite_range(s.y);
+  const Range y = padded(yd.range, 0.04);
+  std::size_t chars = 1;  // the y labels' width sets the left margin
+  for (const std::string& label : round_ticks(y, l.height, l.tick_font, false, false).labels)
+    chars = std::max(chars, label.size());
+  fit_left_labels(l, chars, width);
+  const DataRange xd = finite_range(s.x);
   const bool envelope = draws_envelope(finite_pairs(s.x, s.y), l);
   const Range x = plot_x_range(xd.range, envelope);
-  const Range y = padded(yd.range, 0.04);
 
   chart_->SetSize(vtkRectf(float(l.left), float(l.bottom), float(l.width), float(l.height)));
   chart_->SetTitle(encode_text(s.title, encoding));
   style_text(chart_->GetTitleProperties(), l.title_font, true);
   style_axis(chart_->GetAxis(vtkAxis::BOTTOM), encode_text(s.x_label, encoding), x, l, true,
              s.x_whole);
-  style_axis(chart_->GetAxis(vtkAxis::LEFT), encode_text(s.y_label, encoding), y, l, false, false);
-  set_series_plots(chart_, s, l, x, y);
+  // VTK 9.1's chart draws nothing of a series far from 0 against its span
+  // (values 100.0 to 100.4, measured): such a series is drawn less its
+  // middle, and its labels say the values.
+  const double mid = 0.5 * (y.min + y.max);
+  y_offset_ = std::abs(mid) > 10 * (y.max - y.min) ? mid : 0.0;
+  style_axis(chart_->GetAxis(vtkAxis::LEFT), encode_text(s.y_label, encoding), y, l, false, false,
+             y_offset_);
+  if (y_offset_ == 0) {
+    set_series_plots(chart_, s, l, x, y);
+    return;
+  }
+  PlotSeries shifted = s;
+  for (double& v : shifted.y) v -= y_offset_;
+  set_series_plots(chart_, shifted, l, x, {y.min - y_offset_, y.max - y_offset_});
 }
 
 }  // namespace rotavg::render::detail

@@ -33,8 +33,11 @@ class PlotChart {
                   TextEncoding encoding = TextEncoding::utf8, double scale = 0);
 
   vtkChartXY* chart() const { return chart_; }
+  // The chart draws y at y - y_offset() (see set_series); 0 for most series.
+  double y_offset() const { return y_offset_; }
 
  private:
+  double y_offset_ = 0;
   vtkSmartPointer<vtkContextView> view_;
   vtkSmartPointer<vtkChartXY> chart_;
 };

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "plot_envelope.hpp"
+#include "plot_gaps.hpp"
 
 namespace rotavg::render::detail {
 namespace {
@@ -49,9 +50,10 @@ void add_plot(vtkChartXY* chart, vtkPlot* plot, const vtkSmartPointer<vtkTable>&
 // tall so a column of equal values still shows; and where a column's last
 // sample and the next non-empty column's first are neighbours in the data,
 // the line between them, so a steep curve stays one line (as the line through
-// all samples would be drawn, pixel for pixel).
+// all samples would be drawn, pixel for pixel), unless a gap in x is between
+// them (plot_gaps.hpp).
 void add_envelope(vtkChartXY* chart, const Envelope& e, Range x, double y_per_pixel, Rgb8 color,
-                  float width) {
+                  float width, const std::vector<double>& xs_data, double max_step) {
   const int columns = int(e.count.size());
   const double w = (x.max - x.min) / columns;
   std::vector<double> xs, ys;
@@ -62,7 +64,9 @@ void add_envelope(vtkChartXY* chart, const Envelope& e, Range x, double y_per_pi
     const auto k = std::size_t(c);
     if (e.count[k] == 0) continue;
     const double at = x.min + (c + 0.5) * w;
-    if (previous >= 0 && e.last[std::size_t(previous)] + 1 == e.first[k]) {
+    const std::size_t from = previous >= 0 ? e.last[std::size_t(previous)] : 0;
+    if (previous >= 0 && from + 1 == e.first[k] &&
+        !(xs_data[e.first[k]] - xs_data[from] > max_step)) {
       xs.insert(xs.end(), {x.min + (previous + 0.5) * w, at});
       ys.insert(ys.end(), {e.last_y[std::size_t(previous)], e.first_y[k]});
     }
@@ -120,12 +124,19 @@ void add_line(vtkChartXY* chart, const PlotSeries& s, Rgb8 color, float width) {
     ox.push_back(xs[i]);
     oy.push_back(ys[i]);
   }
-  if (ox.size() < 2) return;
-  vtkNew<vtkPlotLine> line;
-  line->SetMarkerStyle(vtkPlotPoints::NONE);
-  line->GetPen()->SetColor(color.r, color.g, color.b);
-  line->GetPen()->SetWidth(width);
-  add_plot(chart, line, xy_table(ox, oy));
+  // One line per run between gaps in x (plot_gaps.hpp).
+  const double max_step = joined_step(s.x);
+  for (std::size_t begin = 0, end = 1; begin < ox.size(); begin = end++) {
+    while (end < ox.size() && !(ox[end] - ox[end - 1] > max_step)) ++end;
+    if (end - begin < 2) continue;
+    vtkNew<vtkPlotLine> line;
+    line->SetMarkerStyle(vtkPlotPoints::NONE);
+    line->GetPen()->SetColor(color.r, color.g, color.b);
+    line->GetPen()->SetWidth(width);
+    add_plot(chart, line,
+             xy_table({ox.begin() + std::ptrdiff_t(begin), ox.begin() + std::ptrdiff_t(end)},
+                      {oy.begin() + std::ptrdiff_t(begin), oy.begin() + std::ptrdiff_t(end)}));
+  }
 }
 
 }  // namespace
@@ -150,8 +161,9 @@ void set_series_plots(vtkChartXY* chart, const PlotSeries& s, const PlotLayout& 
     // A pixel per column, or the figure's line width in a large one (where
     // one pixel is too faint): the vertical extent stays the column's own.
     const float width = float(std::max(1.0, std::round(layout.scale)));
-    if (partial) add_envelope(chart, e.excluded, x, y_per_pixel, kExcluded, width);
-    add_envelope(chart, e.selected, x, y_per_pixel, kSelected, width);
+    const double max_step = joined_step(s.x);
+    if (partial) add_envelope(chart, e.excluded, x, y_per_pixel, kExcluded, width, s.x, max_step);
+    add_envelope(chart, e.selected, x, y_per_pixel, kSelected, width, s.x, max_step);
     return;
   }
   add_line(chart, s, partial ? kLinkLine : kSelected, line_px);

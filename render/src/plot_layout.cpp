@@ -22,6 +22,18 @@ PlotLayout plot_layout(int width, int height, bool has_title, double scale) {
   return l;
 }
 
+void fit_left_labels(PlotLayout& l, std::size_t chars, int width) {
+  // plot_layout's margin holds labels such as "-0.75"; each character more
+  // takes about 0.64 em (DejaVu Sans digits).
+  constexpr std::size_t kHeld = 5;
+  if (chars <= kHeld) return;
+  const double more = 0.64 * double(chars - kHeld) * l.tick_font;
+  const int left = std::min(l.left + int(std::ceil(more)), width / 3);
+  if (left <= l.left) return;
+  l.width = std::max(1, l.width - (left - l.left));
+  l.left = left;
+}
+
 DataRange finite_range(const std::vector<double>& values) {
   DataRange out;
   double lo = 0, hi = 0;
@@ -32,7 +44,16 @@ DataRange finite_range(const std::vector<double>& values) {
     hi = std::max(hi, v);
     out.found = true;
   }
-  out.range = lo < hi ? Range{lo, hi} : Range{lo - 0.5, lo + 0.5};
+  // Equal values, or equal but for rounding (case 1's twists, 23.40184 deg
+  // each, differ by 1e-14): the constant they are, +-0.5. Else at least 1e-4
+  // of their size wide, so that tick labels stay short.
+  const double size = std::max(std::abs(lo), std::abs(hi)), mid = 0.5 * (lo + hi);
+  if (!(hi - lo > 1e-9 * size))
+    out.range = Range{mid - 0.5, mid + 0.5};
+  else if (hi - lo < 1e-4 * size)
+    out.range = Range{mid - 0.5e-4 * size, mid + 0.5e-4 * size};
+  else
+    out.range = Range{lo, hi};
   return out;
 }
 

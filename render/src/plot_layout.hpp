@@ -19,12 +19,17 @@ struct PlotLayout {
 // `scale` > 0 fixes the scale instead (a panel on screen: fonts of the
 // screen's size, whatever the panel's).
 PlotLayout plot_layout(int width, int height, bool has_title, double scale = 0);
+// Widens the left margin (narrowing the plot) until tick labels of `chars`
+// characters and the rotated axis title fit beside the axis, within a third
+// of `width`: labels are never cut or drawn over the title.
+void fit_left_labels(PlotLayout& l, std::size_t chars, int width);
 
 struct Range {
   double min = 0, max = 1;
 };
-// The finite values' range, [v - 0.5, v + 0.5] when all are v; nullopt-like
-// `found` false when none is finite.
+// The finite values' range: [v - 0.5, v + 0.5] when all are v (within 1e-9
+// of v, rounding), at least 1e-4 of |v| wide otherwise; `found` false when
+// none is finite.
 struct DataRange {
   Range range;
   bool found = false;
