@@ -15,6 +15,7 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <algorithm>
 #include <stdexcept>
 
 #include "rotavg/core/io/protected_inputs.hpp"
@@ -231,22 +232,47 @@ void MainWindow::wire_load_job() {
           });
 }
 
-// The plot follows the selection and selects; a brushed range becomes the
-// active subset (undoably: Edit > Undo, Samples > Include All) and its rows
-// are highlighted in the table.
+// The plot follows the selection and selects, and greys what the subset
+// leaves out, as the view dims it. A brushed range narrows the active subset
+// to the samples in it (Shift: adds them), undoably (Edit > Undo, Samples >
+// Include All), and its rows are highlighted in the table; a subset the
+// brush did not make (an undo, Keep Positive) takes the band away.
 void MainWindow::wire_plot() {
   connect(selection_, &SelectionSync::selected_changed, plot_, &PlotPanel::set_current);
   connect(plot_, &PlotPanel::sample_chosen, this, [this](std::size_t i) { selection_->select(i); });
-  connect(plot_, &PlotPanel::range_brushed, this, [this](double x0, double x1) {
+  connect(subset_, &ActiveSubset::shown, this, [this] {
+    const std::vector<bool>& included = subset_->model()->included();
+    plot_->set_included(included);
+    if (plot_->view()->brush() && included != brushed_) plot_->view()->drop_brush();
+  });
+  connect(plot_, &PlotPanel::range_brushed, this, [this](double x0, double x1, bool add) {
     if (!data_) return;
     const render::PlotSeries& s = plot_->view()->plot().series();
-    std::vector<std::size_t> rows;
-    for (std::size_t i = 0; i < s.x.size(); ++i)
-      if (s.x[i] >= x0 && s.x[i] <= x1) rows.push_back(i);
+    const std::vector<bool>& now = subset_->model()->included();
+    if (now.size() != s.x.size()) return;
+    std::vector<bool> mask(now.size());
+    std::size_t in_range = 0;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const bool in = s.x[i] >= x0 && s.x[i] <= x1;
+      in_range += in;
+      mask[i] = add ? now[i] || in : now[i] && in;
+    }
     // x counts samples (x_whole) or is the time in seconds.
     const QString text = highlight_brushed_rows(data_panel_->table(), s.x, !s.x_whole, x0, x1);
-    if (!rows.empty() && subset_->model()->exclude_outside(rows))
-      status_text_->setText(text + tr(" Averaging them (Edit ▸ Undo to go back)."));
+    if (in_range == 0) {
+      status_text_->setText(text);
+      return;
+    }
+    const std::size_t kept = std::size_t(std::count(mask.begin(), mask.end(), true));
+    brushed_ = mask;
+    const QString what = add ? tr("Add the brushed samples (%1 averaged)").arg(kept)
+                             : tr("Keep the brushed samples (%1 averaged)").arg(kept);
+    if (subset_->model()->set_included(mask, what))
+      status_text_->setText(
+          text + (add ? tr(" Added to the subset: %1 averaged (Edit ▸ Undo to go back).").arg(kept)
+                      : tr(" Averaging the %1 of them in the subset (a drag narrows the subset, "
+                           "Shift-drag adds to it; Edit ▸ Undo to go back).")
+                            .arg(kept)));
     else
       status_text_->setText(text);
   });

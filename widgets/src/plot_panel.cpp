@@ -8,6 +8,7 @@
 #include <QStyle>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -116,7 +117,8 @@ void PlotPanel::update_y_labels() {
 
 void PlotPanel::set_dataset(std::shared_ptr<const Dataset> data) {
   data_ = std::move(data);
-  current_.reset();  // a new set: nothing selected yet
+  current_.reset();   // a new set: nothing selected yet
+  selected_.clear();  // and all of it averaged
   const bool times = data_ && !data_->input.set.times.empty();
   // A narrow dock cuts the label rather than widening the window.
   const std::size_t n = data_ ? data_->input.set.size() : 0;
@@ -166,6 +168,7 @@ void PlotPanel::rebuild() {
     // The choice above names the quantity in full; the axis title is short
     // enough for a dock's height.
     series->y_label = y.kind == render::SeriesY::Kind::residual ? "distance (°)" : "angle (°)";
+    series->selected = selected_;
     view_->set_series(series);
   } catch (const std::invalid_argument& e) {
     note_->setText(tr("Nothing to plot: %1").arg(QString::fromStdString(e.what())));
@@ -180,6 +183,15 @@ void PlotPanel::rebuild() {
     slider_->setRange(0, int(set.size()) - 1);
   }
   set_current(current_);
+}
+
+void PlotPanel::set_included(const std::vector<bool>& included) {
+  const bool all = std::all_of(included.begin(), included.end(), [](bool b) { return b; });
+  std::vector<std::uint8_t> selected;
+  if (!all) selected.assign(included.begin(), included.end());
+  if (data_ && !selected.empty() && selected.size() != data_->input.set.size()) return;
+  selected_ = std::move(selected);
+  view_->set_selected(selected_);
 }
 
 void PlotPanel::set_current(std::optional<std::size_t> index) {

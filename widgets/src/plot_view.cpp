@@ -19,6 +19,9 @@ constexpr double kScale = 0.9;
 PlotView::PlotView(QWidget* parent) : VtkView(parent) {
   setObjectName("plot_view");
   setMinimumSize(200, 120);
+  setToolTip(tr("Click: select the nearest sample. Drag: average only the samples of the subset "
+                "in that range. Shift-drag: add the range to the subset. Escape: clear the "
+                "band."));
   // Fonts and margins are sized in device pixels by the layout's scale.
   set_text_follows_ratio(false);
   plot_.attach(render_window());
@@ -31,6 +34,7 @@ QSize PlotView::device_pixels() const {
 
 void PlotView::set_series(std::optional<render::PlotSeries> series) {
   brush_.reset();
+  plot_.set_brush(std::nullopt);  // the band goes with the brush
   if (!series) {
     plot_.clear();
     request_render();
@@ -54,6 +58,21 @@ void PlotView::set_marker(std::optional<std::size_t> sample) {
 void PlotView::set_band(std::optional<std::pair<double, double>> range) {
   plot_.set_brush(range);
   request_render();
+}
+
+void PlotView::set_selected(std::vector<std::uint8_t> selected) {
+  if (!plot_.has_series() || plot_.series().selected == selected) return;
+  render::PlotSeries s = plot_.series();
+  if (!selected.empty() && selected.size() != s.x.size()) return;  // not this series' samples
+  s.selected = std::move(selected);
+  const QSize d = device_pixels();
+  plot_.set_series(std::move(s), d.width(), d.height(), kScale * devicePixelRatioF());
+  request_render();
+}
+
+void PlotView::drop_brush() {
+  brush_.reset();
+  set_band(std::nullopt);
 }
 
 void PlotView::clear_brush() {
@@ -122,7 +141,7 @@ void PlotView::mouseReleaseEvent(QMouseEvent* e) {
   const double a = plot_.data_x(at.x()), b = plot_.data_x(p.x());
   brush_ = std::make_pair(std::min(a, b), std::max(a, b));
   set_band(brush_);
-  emit range_brushed(brush_->first, brush_->second);
+  emit range_brushed(brush_->first, brush_->second, e->modifiers().testFlag(Qt::ShiftModifier));
 }
 
 void PlotView::wheelEvent(QWheelEvent* e) { e->ignore(); }  // the panel scrolls, not the chart

@@ -97,6 +97,7 @@ class MainWindow : public QMainWindow {
   QPointer<QMessageBox> error_box_;
 
   std::shared_ptr<const Dataset> data_;
+  std::vector<bool> brushed_;  // the subset the last brush made (its band stays while it holds)
   bool waiting_frame_ = false;
   // The pi ball follows each data set (render::ball_suits) until the user sets it.
   bool ball_auto_ = true;

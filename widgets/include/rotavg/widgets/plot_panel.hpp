@@ -8,9 +8,11 @@
 
 #include <QWidget>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rotavg/widgets/dataset.hpp"
 
@@ -35,6 +37,9 @@ class PlotPanel : public QWidget {
   void set_reference(const std::string& id);
   // The selected sample: the marker and the slider follow, nothing is emitted.
   void set_current(std::optional<std::size_t> index);
+  // The samples averaged (one flag per sample; empty: all): the others are
+  // drawn grey, as the view dims them and `rotavg plot --positive` greys them.
+  void set_included(const std::vector<bool>& included);
 
   PlotView* view() const { return view_; }
   Playback* playback() const { return playback_; }
@@ -48,8 +53,9 @@ class PlotPanel : public QWidget {
  signals:
   // The user chose a sample here: a click in the plot, the slider, Play.
   void sample_chosen(std::size_t index);
-  // A drag across the plot (x0 <= x1, in the x axis's unit: seconds or index).
-  void range_brushed(double x0, double x1);
+  // A drag across the plot (x0 <= x1, in the x axis's unit: seconds or
+  // index); `add`: with Shift (the range is added to the subset, not kept alone).
+  void range_brushed(double x0, double x1, bool add);
   void brush_cleared();
 
  private:
@@ -59,6 +65,7 @@ class PlotPanel : public QWidget {
   QWidget* build_player();
 
   std::shared_ptr<const Dataset> data_;
+  std::vector<std::uint8_t> selected_;  // of the samples averaged; empty: all
   std::string reference_ = "ri-rv";
   std::optional<std::size_t> current_;
   PlotView* view_;

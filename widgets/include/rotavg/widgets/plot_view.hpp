@@ -6,8 +6,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "rotavg/render/live_plot.hpp"
 #include "rotavg/widgets/vtk_view.hpp"
@@ -24,9 +26,14 @@ class PlotView : public VtkView {
   // render_plot (the chart is then empty). Clears the band.
   void set_series(std::optional<render::PlotSeries> series);
   void set_marker(std::optional<std::size_t> sample);
+  // Which samples are averaged (one flag each; empty: all): the others are
+  // drawn grey, as `rotavg plot` draws a selection. Keeps the band.
+  void set_selected(std::vector<std::uint8_t> selected);
   std::optional<std::pair<double, double>> brush() const { return brush_; }
   // Removes the band (and says so, when there was one).
   void clear_brush();
+  // Removes the band without a word (the subset it made was undone).
+  void drop_brush();
 
   // Widget (logical) position of a sample's drawn point, for tests and tools.
   std::optional<QPointF> sample_position(std::size_t index) const;
@@ -35,7 +42,8 @@ class PlotView : public VtkView {
 
  signals:
   void sample_clicked(std::size_t index);
-  void range_brushed(double x0, double x1);  // x0 <= x1, in the x axis's unit
+  // x0 <= x1, in the x axis's unit; `add`: Shift was held (add the range to the subset).
+  void range_brushed(double x0, double x1, bool add);
   void brush_cleared();
 
  protected:
