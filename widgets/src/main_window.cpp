@@ -190,6 +190,16 @@ void MainWindow::build_status_bar() {
 void MainWindow::wire_load_job() {
   connect(job_, &LoadJob::progress_changed, this, &MainWindow::progress_changed);
   connect(job_, &LoadJob::status_changed, status_text_, &QLabel::setText);
+  // The previous file's averages and plot are not shown beside the new file's
+  // cloud: greyed and hidden until its own arrive (or it fails or is cancelled).
+  connect(job_, &LoadJob::started, this, [this](const QString& path) {
+    methods_->setEnabled(false);
+    plot_->set_waiting(tr("Plot of %1: waiting for its averages…").arg(QFileInfo(path).fileName()));
+  });
+  connect(job_, &LoadJob::finished, this, [this] {
+    methods_->setEnabled(true);
+    plot_->set_waiting({});
+  });
   connect(job_, &LoadJob::points_ready, this,
           [this](const std::shared_ptr<render::Scene>& scene,
                  const std::shared_ptr<const RotationSet>& set, const QString& path) {

@@ -42,6 +42,7 @@ PlotPanel::PlotPanel(QWidget* parent)
   y_->setMinimumWidth(fontMetrics().horizontalAdvance("angle about") + 30);
   x_->setMinimumWidth(fontMetrics().horizontalAdvance("index") + 30);
   note_ = new QLabel(this);
+  note_->setObjectName("plot_note");
   note_->setStyleSheet("color:#9a6700");
   note_->hide();
   v->addWidget(note_);
@@ -192,6 +193,22 @@ void PlotPanel::set_included(const std::vector<bool>& included) {
   if (data_ && !selected.empty() && selected.size() != data_->input.set.size()) return;
   selected_ = std::move(selected);
   view_->set_selected(selected_);
+}
+
+void PlotPanel::set_waiting(const QString& text) {
+  if (text.isEmpty()) {  // the series the view still holds, and its note
+    if (!waiting_) return;
+    waiting_ = false;
+    note_->setText(note_before_);
+    note_->setVisible(!note_before_.isEmpty());
+    view_->show();
+    return;
+  }
+  if (!waiting_) note_before_ = note_->isVisibleTo(this) ? note_->text() : QString();
+  waiting_ = true;
+  note_->setText(text);
+  note_->show();
+  view_->hide();
 }
 
 void PlotPanel::set_current(std::optional<std::size_t> index) {

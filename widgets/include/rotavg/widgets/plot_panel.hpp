@@ -40,6 +40,9 @@ class PlotPanel : public QWidget {
   // The samples averaged (one flag per sample; empty: all): the others are
   // drawn grey, as the view dims them and `rotavg plot --positive` greys them.
   void set_included(const std::vector<bool>& included);
+  // While another file loads: the plot is hidden behind `text` ("" shows the
+  // current set's plot again), so no old series stands beside a new cloud.
+  void set_waiting(const QString& text);
 
   PlotView* view() const { return view_; }
   Playback* playback() const { return playback_; }
@@ -66,6 +69,8 @@ class PlotPanel : public QWidget {
 
   std::shared_ptr<const Dataset> data_;
   std::vector<std::uint8_t> selected_;  // of the samples averaged; empty: all
+  bool waiting_ = false;                // set_waiting: hidden while a file loads
+  QString note_before_;                 // the note it covers
   std::string reference_ = "ri-rv";
   std::optional<std::size_t> current_;
   PlotView* view_;
