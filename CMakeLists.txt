@@ -56,6 +56,26 @@ if(NOT ROTAVG_MATIO_SONAME)
 endif()
 find_package(ZLIB REQUIRED)  # deflated .npz entries
 include(GNUInstallDirs)
+# The Python module (python/): Debian's interpreter, which has NumPy (a python3
+# earlier on PATH may not), and pybind11. On by default where both are found;
+# off under the sanitizers: an ASan-built module does not load into a plain
+# interpreter.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+set(ROTAVG_PYTHON_FOUND OFF)
+if(NOT ROTAVG_SANITIZE)
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+    set(ROTAVG_PYTHON_FOUND ${pybind11_FOUND})
+  endif()
+endif()
+option(ROTAVG_PYTHON "Build the rotavg Python module (pybind11, NumPy)" ${ROTAVG_PYTHON_FOUND})
+if(ROTAVG_PYTHON AND NOT ROTAVG_PYTHON_FOUND)
+  message(FATAL_ERROR "ROTAVG_PYTHON needs Python 3 with NumPy and pybind11 (Debian: python3-dev "
+                      "python3-numpy pybind11-dev), and no ROTAVG_SANITIZE")
+endif()
 
 add_subdirectory(core)
 if(ROTAVG_RENDER)
@@ -65,6 +85,9 @@ if(ROTAVG_RENDER AND ROTAVG_GUI)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+if(ROTAVG_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(packaging)  # install rules, man pages, completion, .deb
 if(ROTAVG_TESTS OR ROTAVG_BENCHMARKS OR ROTAVG_FUZZ)
   enable_testing()

@@ -6,7 +6,7 @@ add_library(rotavg_core STATIC
     src/results_record.cpp src/rotation.cpp src/text.cpp
     src/selection/describe_selection.cpp src/selection/parse_selection.cpp
     src/selection/select_samples.cpp
-    src/request/analyse.cpp src/request/analysis_option_tables.cpp
+    src/request/analyse.cpp src/request/analysis_json.cpp src/request/analysis_option_tables.cpp
     src/request/option_table.cpp src/request/read_option_table.cpp
     src/request/request_arguments.cpp
     src/request/selection_option_table.cpp
@@ -19,7 +19,7 @@ add_library(rotavg_core STATIC
     src/io/text/read_stream.cpp src/io/text/read_table.cpp src/io/text/read_text.cpp
     src/io/arrays/array_blocks.cpp src/io/arrays/array_choice.cpp src/io/arrays/array_file.cpp
     src/io/arrays/array_rotations.cpp src/io/arrays/array_shape.cpp src/io/arrays/matio_library.cpp
-    src/io/arrays/npy_header.cpp src/io/arrays/read_mat.cpp src/io/arrays/read_npy.cpp
+    src/io/arrays/npy_header.cpp src/io/arrays/read_mat.cpp src/io/arrays/read_memory.cpp src/io/arrays/read_npy.cpp
     src/io/arrays/zip_directory.cpp
     src/io/markers/c3d_parameters.cpp src/io/markers/marker_columns.cpp
     src/io/markers/marker_text.cpp src/io/markers/markers_c3d.cpp src/io/markers/markers_csv.cpp

@@ -17,6 +17,7 @@
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/request/analyse.hpp"
+#include "rotavg/core/request/analysis_json.hpp"
 #include "rotavg/core/results_expect.hpp"
 #include "rotavg/core/results_json.hpp"
 
@@ -215,8 +216,7 @@ void add_average_command(CLI::App& app) {
       }
     }
     if (opt->json) {
-      nlohmann::json doc = results_to_json(summary, a.results, &a.dispersion);
-      doc["outliers"] = outliers_to_json(a.outliers);
+      const nlohmann::json doc = request::analysis_to_json(req, a);
       // File names need not be UTF-8: replace invalid bytes rather than fail.
       std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {

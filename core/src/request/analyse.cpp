@@ -23,13 +23,19 @@ std::optional<ConfidenceOptions> confidence_options(const ConfidenceRequest& c) 
 }
 
 Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control) {
-  const std::vector<std::string> ids = method_ids(request.methods);
-  Analysis a;
-  a.confidence = confidence_options(request.confidence);
+  method_ids(request.methods);  // an unknown id fails before the read
   io::ReadControl read;
   read.progress = control.read_progress;
   read.cancel = control.cancel;
-  a.input = io::read_rotations(request.path, request.read, read);
+  return analyse(request, io::read_rotations(request.path, request.read, read), control);
+}
+
+Analysis analyse(const AnalysisRequest& request, io::ReadResult input,
+                 const AnalysisControl& control) {
+  const std::vector<std::string> ids = method_ids(request.methods);
+  Analysis a;
+  a.confidence = confidence_options(request.confidence);
+  a.input = std::move(input);
   if (a.input.set.size() == 0) throw std::invalid_argument(a.input.path + ": no rotations");
   if (request.selection.active()) a.selection = select(request.selection, a.input.set);
   const RotationSet& set = a.set();

@@ -58,5 +58,9 @@ std::optional<ConfidenceOptions> confidence_options(const ConfidenceRequest& c);
 // rotations), Cancelled through `control`. Reading's warnings are in
 // input.warnings.
 Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control = {});
+// The same for an input already read (an array in memory, io/read_memory.hpp):
+// request.path and request.read are not used.
+Analysis analyse(const AnalysisRequest& request, io::ReadResult input,
+                 const AnalysisControl& control = {});
 
 }  // namespace rotavg::request
