@@ -1,5 +1,7 @@
 #include "array_input.hpp"
 
+#include <pybind11/stl.h>
+
 #include "rotavg/core/io/input_error.hpp"
 
 namespace py = pybind11;

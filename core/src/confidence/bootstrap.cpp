@@ -75,6 +75,8 @@ ConfidenceOutcome bootstrap_region(std::string_view id, const RotationSet& set,
   // Resampling an empty-weight set can draw only zero weights: that replicate fails.
 #pragma omp parallel for schedule(dynamic)
   for (long long b = 0; b < count; ++b) {
+    // Cancelled: the rest are skipped (failed), and analyse() throws Cancelled.
+    if (solver.cancel != nullptr && solver.cancel->load(std::memory_order_relaxed)) continue;
     const RotationSet sample = resample(set, options.seed, static_cast<std::uint64_t>(b));
     try {
       const MethodResult r = average(id, sample, inner);
