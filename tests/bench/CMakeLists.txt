@@ -14,3 +14,8 @@ if(ROTAVG_BENCHMARKS)
   add_executable(bench_confidence bench_confidence.cpp)
   target_link_libraries(bench_confidence PRIVATE rotavg::core benchmark::benchmark)
 endif()
+if(ROTAVG_BENCHMARKS)
+  # The C++ side of tools/bench-python.py: averaging an array in memory (issue 28).
+  add_executable(bench_memory_average bench_memory_average.cpp)
+  target_link_libraries(bench_memory_average PRIVATE rotavg::core)
+endif()

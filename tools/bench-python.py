@@ -1,0 +1,86 @@
+#!/usr/bin/python3
+"""rotavg.average from Python against the same work in C++ and against SciPy.
+
+Usage: tools/bench-python.py [BUILD_DIR]   (default build/; Debian's python3)
+On one (10^6, 4) float64 array of unit quaternions (w, x, y, z): the best of
+several runs of rotavg.average(q, methods=M) against the C++ program
+BUILD_DIR/tests/bench/bench_memory_average (the same array read from memory by
+io::read_memory_rotations and averaged by analyse(), in process), and against
+SciPy: Rotation.from_quat(q).mean() (the chordal L2 mean, as eu-svd) and a
+Karcher loop (the Riemannian mean, as ri-m/ri-rv); then the call overhead of
+rotavg.average on a 3-row array.
+"""
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+build = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build")
+sys.path.insert(0, os.path.join(build, "python"))
+import rotavg  # noqa: E402
+
+N = 10**6
+
+
+def best_time(fn, repeat):
+    best = float("inf")
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+def karcher(rots, tol=1e-12, max_iter=100):
+    mean = rots.mean()
+    for _ in range(max_iter):
+        step = (mean.inv() * rots).as_rotvec().mean(axis=0)
+        mean = mean * Rotation.from_rotvec(step)
+        if np.linalg.norm(step) < tol:
+            break
+    return mean
+
+
+def main():
+    rng = np.random.default_rng(1)
+    base = Rotation.from_rotvec([0.3, -0.5, 0.8])
+    rots = base * Rotation.from_rotvec(rng.normal(scale=0.3, size=(N, 3)))
+    xyzw = rots.as_quat()
+    q = np.ascontiguousarray(xyzw[:, [3, 0, 1, 2]])  # w, x, y, z
+    exe = os.path.join(build, "tests", "bench", "bench_memory_average")
+    print("N = %d, %d threads (OpenMP default)" % (N, os.cpu_count()))
+    print("%-8s %12s %12s %8s %14s %9s" % ("method", "Python ms", "C++ ms", "ratio", "SciPy ms",
+                                         "speed-up"))
+    with tempfile.TemporaryDirectory() as tmp:
+        raw = os.path.join(tmp, "q.f64")
+        q.tofile(raw)
+        for method, scipy_fn in (("eu-svd", lambda: Rotation.from_quat(xyzw).mean()),
+                                 ("ri-rv", lambda: karcher(Rotation.from_quat(xyzw))),
+                                 ("ri-m", None)):
+            py = best_time(lambda: rotavg.average(q, methods=method), 5)
+            cpp = float(subprocess.run([exe, raw, str(N), method, "5"], check=True,
+                                       capture_output=True, text=True).stdout)
+            sp = best_time(scipy_fn, 3) if scipy_fn else None
+            ref = sp if sp is not None else karcher_time
+            if method == "ri-rv":
+                karcher_time = sp
+            print("%-8s %12.2f %12.2f %8.3f %14s %9.1f" % (
+                method, py * 1e3, cpp * 1e3, py / cpp,
+                "%.2f" % (ref * 1e3) + ("" if sp is not None else " (Karcher)"), ref / py))
+    small = q[:3].copy()
+    for methods in ("eu-svd", "all"):
+        rotavg.average(small, methods=methods)
+        calls = 20000 if methods == "eu-svd" else 5000
+        t = time.perf_counter()
+        for _ in range(calls):
+            rotavg.average(small, methods=methods)
+        print("call overhead, 3 rows, methods=%s: %.1f us per call" % (
+            methods, (time.perf_counter() - t) / calls * 1e6))
+
+
+if __name__ == "__main__":
+    main()
