@@ -1,6 +1,7 @@
 # `cpack -G DEB` in the build folder: rotavg_VERSION_ARCH.deb (the programs,
 # data, menu entry, man pages, completion) and rotavg-dev_VERSION_ARCH.deb
-# (rotavg::core for find_package). Install with `apt install ./rotavg_*.deb`.
+# (rotavg::core for find_package), and python3-rotavg_VERSION_ARCH.deb (the
+# Python module, when built). Install with `apt install ./rotavg_*.deb`.
 set(CPACK_PACKAGE_NAME rotavg)
 set(CPACK_PACKAGE_VENDOR "rotavg")
 set(CPACK_PACKAGE_CONTACT "rotavg maintainers <maintainers@rotavg.invalid>")
@@ -12,6 +13,9 @@ string(JOIN "" CPACK_PACKAGE_DESCRIPTION ${CPACK_PACKAGE_DESCRIPTION})
 set(CPACK_GENERATOR DEB)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_COMPONENTS_ALL Runtime Development)
+if(TARGET _rotavg)
+  list(APPEND CPACK_COMPONENTS_ALL Python)
+endif()
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
@@ -38,5 +42,20 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
     "The averaging library rotavg::core (static; Eigen, zlib) for find_package(rotavg).")
+
+# The Python module (python/), built for this interpreter's minor version: its
+# shared libraries (dpkg-shlibdeps), Debian's python3 of that version and NumPy,
+# which it imports; SciPy only for as_scipy().
+if(TARGET _rotavg)
+  math(EXPR next_minor "${Python3_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-rotavg)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_SHLIBDEPS ON)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS
+      "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}~), python3 (<< ${Python3_VERSION_MAJOR}.${next_minor}), python3-numpy, libmatio11")
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_SUGGESTS "python3-scipy")
+  set(CPACK_COMPONENT_PYTHON_DESCRIPTION
+      "The rotavg Python module: rotavg.average and rotavg.read on NumPy arrays, over rotavg::core.")
+endif()
 
 include(CPack)

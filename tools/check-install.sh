@@ -4,8 +4,9 @@
 # scratch root; then, with the build folder moved aside, the installed
 # programs (version, averaging and a headless figure of an installed sample,
 # the GUI's version and its bundled sample under xvfb-run), the man pages, the
-# bash completion, the menu entry, and a CMake project built against the
-# packaged rotavg::core. Installs nothing into the system.
+# bash completion, the menu entry, a CMake project built against the
+# packaged rotavg::core, and the Python module imported from the installed
+# tree (when built). Installs nothing into the system.
 #   tools/check-install.sh [BUILD_DIR]   (default: $BUILD_DIR or build/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -26,10 +27,18 @@ fail() {
 
 step "cmake --install, cpack -G DEB"
 cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
-rm -f "$build"/rotavg_*.deb "$build"/rotavg-dev_*.deb
+rm -f "$build"/rotavg_*.deb "$build"/rotavg-dev_*.deb "$build"/python3-rotavg_*.deb
 (cd "$build" && cpack -G DEB >"$scratch/cpack.log" 2>&1) || fail "cpack: $(cat "$scratch/cpack.log")"
 mkdir "$scratch/debs" "$scratch/root"
 cp "$build"/rotavg_*.deb "$build"/rotavg-dev_*.deb "$scratch/debs/"
+python=false
+if grep -q '^ROTAVG_PYTHON:BOOL=ON' "$build/CMakeCache.txt"; then
+  python=true
+  cp "$build"/python3-rotavg_*.deb "$scratch/debs/"
+  pydeb=$(echo "$scratch"/debs/python3-rotavg_*.deb)
+  apt-get install -s -q "$pydeb" 2>&1 | grep -q '^Inst python3-rotavg ' ||
+    fail "apt-get cannot resolve $(basename "$pydeb")'s dependencies: $(apt-get install -s -q "$pydeb" 2>&1 | tail -3)"
+fi
 deb=$(echo "$scratch"/debs/rotavg_*.deb)
 for d in "$scratch"/debs/*.deb; do dpkg-deb -x "$d" "$scratch/root"; done
 echo "  $(basename "$deb"): Depends: $(dpkg-deb -f "$deb" Depends)"
@@ -82,6 +91,21 @@ if command -v xvfb-run >/dev/null; then
   grep -qF "\"path\": \"$usr/share/rotavg/datasets/case3.csv\"" "$scratch/case3.json" ||
     fail "rotavg-gui --sample case3 did not open the installed sample: $(head -c 300 "$scratch/case3.json")"
   echo "  rotavg-gui --sample case3: opened $usr/share/rotavg/datasets/case3.csv"
+fi
+
+if $python; then
+  step "the Python module, imported from the installed trees"
+  for usr in "$scratch/root/usr" "$scratch/prefix"; do
+    site=$usr/lib/python3/dist-packages
+    out=$(cd "$scratch" && PYTHONPATH=$site /usr/bin/python3 -c '
+import sys, rotavg
+assert rotavg.__file__.startswith(sys.argv[1]), rotavg.__file__
+r = rotavg.average(sys.argv[2], methods="ri-rv,eu-svd")
+print(rotavg.__version__, r["ri-rv"].status, r.input["count"])
+' "$site" "$usr/share/rotavg/datasets/pendulum.csv") || fail "import rotavg from $site failed"
+    [[ $out == "${version#rotavg } ok "[0-9]* ]] || fail "rotavg from $site said '$out'"
+    echo "  $site: rotavg $out"
+  done
 fi
 
 step "man pages, bash completion, menu entry"

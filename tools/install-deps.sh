@@ -9,7 +9,7 @@ packages=(
   qt6-base-dev libqt6opengl6-dev fonts-dejavu-core
   xvfb xauth
   clang libclang-rt-14-dev ccache
-  python3-numpy python3-scipy
+  python3-numpy python3-scipy python3-dev pybind11-dev python3-pybind11 python3-pytest
   dpkg-dev file man-db desktop-file-utils  # cpack -G DEB and tools/check-install.sh
 )
 missing=()
