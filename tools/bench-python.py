@@ -22,27 +22,9 @@ from scipy.spatial.transform import Rotation
 build = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build")
 sys.path.insert(0, os.path.join(build, "python"))
 import rotavg  # noqa: E402
+from scipy_reference import best_time, karcher  # noqa: E402
 
 N = 10**6
-
-
-def best_time(fn, repeat):
-    best = float("inf")
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t)
-    return best
-
-
-def karcher(rots, tol=1e-12, max_iter=100):
-    mean = rots.mean()
-    for _ in range(max_iter):
-        step = (mean.inv() * rots).as_rotvec().mean(axis=0)
-        mean = mean * Rotation.from_rotvec(step)
-        if np.linalg.norm(step) < tol:
-            break
-    return mean
 
 
 def main():
@@ -53,24 +35,25 @@ def main():
     q = np.ascontiguousarray(xyzw[:, [3, 0, 1, 2]])  # w, x, y, z
     exe = os.path.join(build, "tests", "bench", "bench_memory_average")
     print("N = %d, %d threads (OpenMP default)" % (N, os.cpu_count()))
-    print("%-8s %12s %12s %8s %14s %9s" % ("method", "Python ms", "C++ ms", "ratio", "SciPy ms",
-                                         "speed-up"))
+    print("%-8s %10s %10s %7s %10s %22s %9s" % ("method", "Python ms", "C++ ms", "ratio",
+                                                 "C++ read", "SciPy ms", "speed-up"))
+    karcher_ms = None
     with tempfile.TemporaryDirectory() as tmp:
         raw = os.path.join(tmp, "q.f64")
         q.tofile(raw)
-        for method, scipy_fn in (("eu-svd", lambda: Rotation.from_quat(xyzw).mean()),
-                                 ("ri-rv", lambda: karcher(Rotation.from_quat(xyzw))),
-                                 ("ri-m", None)):
+        for method in ("eu-svd", "ri-rv", "ri-m"):
             py = best_time(lambda: rotavg.average(q, methods=method), 5)
-            cpp = float(subprocess.run([exe, raw, str(N), method, "5"], check=True,
-                                       capture_output=True, text=True).stdout)
-            sp = best_time(scipy_fn, 3) if scipy_fn else None
-            ref = sp if sp is not None else karcher_time
-            if method == "ri-rv":
-                karcher_time = sp
-            print("%-8s %12.2f %12.2f %8.3f %14s %9.1f" % (
-                method, py * 1e3, cpp * 1e3, py / cpp,
-                "%.2f" % (ref * 1e3) + ("" if sp is not None else " (Karcher)"), ref / py))
+            cpp, read = map(float, subprocess.run([exe, raw, str(N), method, "5"], check=True,
+                                                  capture_output=True, text=True).stdout.split())
+            if method == "eu-svd":
+                ref, what = best_time(lambda: Rotation.from_quat(xyzw).mean(), 3) * 1e3, "mean"
+            else:
+                if karcher_ms is None:
+                    karcher_ms = best_time(lambda: karcher(Rotation.from_quat(xyzw)), 3) * 1e3
+                ref, what = karcher_ms, "Karcher"
+            print("%-8s %10.2f %10.2f %7.3f %10.2f %22s %9.1f" % (
+                method, py * 1e3, cpp * 1e3, py / cpp, read * 1e3, "%.2f (%s)" % (ref, what),
+                ref / (py * 1e3)))
     small = q[:3].copy()
     for methods in ("eu-svd", "all"):
         rotavg.average(small, methods=methods)

@@ -11,29 +11,11 @@ import json
 import subprocess
 import sys
 import tempfile
-import time
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-
-def best_time(fn, repeat):
-    best = float("inf")
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t)
-    return best
-
-
-def karcher(rots, tol=1e-12, max_iter=100):
-    mean = rots.mean()
-    for _ in range(max_iter):
-        step = (mean.inv() * rots).as_rotvec().mean(axis=0)
-        mean = mean * Rotation.from_rotvec(step)
-        if np.linalg.norm(step) < tol:
-            break
-    return mean
+from scipy_reference import best_time, karcher
 
 
 def main():

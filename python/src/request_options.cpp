@@ -23,11 +23,11 @@ std::string value_text(const request::Option<R>& o, const py::handle& value) {
     return value.cast<bool>() ? "true" : "false";
   }
   if (py::isinstance<py::bool_>(value))
-    throw py::type_error(o.key + " takes a " + o.type_name + ", not a bool");
+    throw py::type_error(o.key + " takes " + o.type_name + " (a str or a number), not a bool");
   if (py::isinstance<py::str>(value) || py::isinstance<py::int_>(value) ||
       py::isinstance<py::float_>(value))
     return py::str(value);  // repr of a float: the same double read back
-  throw py::type_error(o.key + " takes a " + o.type_name + " (str or number), not " +
+  throw py::type_error(o.key + " takes " + o.type_name + " (a str or a number), not " +
                        std::string(py::str(value.get_type().attr("__name__"))));
 }
 

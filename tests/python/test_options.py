@@ -27,21 +27,21 @@ def test_every_table_entry_is_documented_and_typed():
             assert o["help"] in rotavg.read.__doc__
 
 
-def test_values_are_checked_by_the_tables():
-    with pytest.raises(ValueError, match="confidence: the level must be between 0 and 1"):
-        rotavg.average(Q, confidence=1.5)
-    with pytest.raises(ValueError, match="methods: unknown method"):
-        rotavg.average(Q, methods="eu-svd,nope")
-    with pytest.raises(ValueError, match="bootstrap needs confidence"):
-        rotavg.average(Q, bootstrap=10)
-    with pytest.raises(ValueError, match="format: unknown format 'quat'"):
-        rotavg.average(Q, format="quat")
-    with pytest.raises(TypeError, match="unexpected keyword argument 'colour'"):
-        rotavg.average(Q, colour="red")
-    with pytest.raises(TypeError, match="orthonormalize takes True or False"):
-        rotavg.average(Q, orthonormalize=1)
-    with pytest.raises(TypeError, match="label names a column"):
-        rotavg.average(Q, label="t")
+@pytest.mark.parametrize("kwargs, error, text", [
+    ({"confidence": 1.5}, ValueError, "confidence: the level must be between 0 and 1"),
+    ({"methods": "eu-svd,nope"}, ValueError, "methods: unknown method"),
+    ({"bootstrap": 10}, ValueError, "bootstrap needs confidence"),
+    ({"format": "quat"}, ValueError, "format: unknown format 'quat'"),
+    ({"seed": -1, "confidence": 0.9, "bootstrap": 5}, ValueError, "seed -1: must be a whole"),
+    ({"colour": "red"}, TypeError, "unexpected keyword argument 'colour'"),
+    ({"orthonormalize": 1}, TypeError, "orthonormalize takes True or False"),
+    ({"max_iterations": [1]}, TypeError, "max_iterations takes INT (a str or a number), not list"),
+    ({"label": "t"}, TypeError, "label names a column"),
+])
+def test_values_are_checked_by_the_tables(kwargs, error, text):
+    with pytest.raises(error) as e:
+        rotavg.average(Q, **kwargs)
+    assert text in str(e.value)
 
 
 def test_methods_as_a_list_and_the_results_in_their_order():
