@@ -11,12 +11,17 @@ build=${BUILD_DIR:-$root/build}
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 targets=(rotavg)
 known=$(cmake --build "$build" --target help)  # whole, not piped: grep -q would cut it short
-for t in rotavg-dynamic rotavg-render rotavg-gui; do
+for t in rotavg-dynamic rotavg-render rotavg-gui rotavg_python; do
   if grep -qx "\.\.\. $t" <<<"$known"; then targets+=("$t"); fi
 done
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
 data="$root/resources/datasets/pendulum.csv"
 "$build/app/rotavg" average "$data"
+if [ -d "$build/python/rotavg" ]; then  # the Python module (README, "From Python")
+  echo
+  echo "From Python (PYTHONPATH=$build/python /usr/bin/python3):"
+  PYTHONPATH="$build/python" /usr/bin/python3 -c 'import sys, rotavg; print(rotavg.average(sys.argv[1]))' "$data"
+fi
 if [ -x "$build/app/gui/rotavg-gui" ]; then
   if [ -n "${DISPLAY:-}" ]; then
     exec "$build/app/gui/rotavg-gui" "$data"
