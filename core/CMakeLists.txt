@@ -6,7 +6,7 @@ add_library(rotavg_core STATIC
     src/results_record.cpp src/rotation.cpp src/text.cpp
     src/selection/describe_selection.cpp src/selection/parse_selection.cpp
     src/selection/select_samples.cpp
-    src/request/analyse.cpp src/request/analysis_option_tables.cpp
+    src/request/analyse.cpp src/request/analyse_groups.cpp src/request/analysis_option_tables.cpp
     src/request/option_table.cpp src/request/read_option_table.cpp
     src/request/request_arguments.cpp
     src/request/selection_option_table.cpp
@@ -14,9 +14,9 @@ add_library(rotavg_core STATIC
     src/generators/normal_sampler.cpp src/generators/pendulum.cpp
     src/generators/pendulum_markers.cpp src/generators/rigid_fit.cpp
     src/io/input_error.cpp src/io/read_input.cpp src/io/read_rotations.cpp src/io/sniff.cpp
-    src/io/text/first_line.cpp src/io/text/read_convert.cpp src/io/text/read_diagnostics.cpp
+    src/io/text/column_choice.cpp src/io/text/first_line.cpp src/io/text/read_convert.cpp src/io/text/read_diagnostics.cpp
     src/io/text/read_format.cpp src/io/text/read_layout.cpp src/io/text/read_rows.cpp
-    src/io/text/read_stream.cpp src/io/text/read_table.cpp src/io/text/read_text.cpp
+    src/io/text/read_stream.cpp src/io/text/read_table.cpp src/io/text/read_text.cpp src/io/text/row_keys.cpp
     src/io/arrays/array_blocks.cpp src/io/arrays/array_choice.cpp src/io/arrays/array_file.cpp
     src/io/arrays/array_rotations.cpp src/io/arrays/array_shape.cpp src/io/arrays/matio_library.cpp
     src/io/arrays/npy_header.cpp src/io/arrays/read_mat.cpp src/io/arrays/read_npy.cpp

@@ -29,8 +29,28 @@ void add_marker_options(CLI::App& cmd, io::ReadOptions& read) {
                     {{"markers", "marker_reference"}, {{"marker_reference", "--reference"}}});
 }
 
+namespace {
+
+// "lines 62, 63, 64, 65, 66, ...": the first lines kept of `count` dropped.
+std::string line_list(const std::vector<long>& lines, std::size_t count) {
+  std::string text = lines.size() == 1 ? "line " : "lines ";
+  for (std::size_t i = 0; i < lines.size(); ++i) text += (i ? ", " : "") + std::to_string(lines[i]);
+  return text + (count > lines.size() ? ", ..." : "");
+}
+
+}  // namespace
+
 void print_warnings(const io::ReadResult& result) {
   for (const std::string& w : result.warnings) std::cerr << "rotavg: warning: " << w << '\n';
+  const io::DroppedRows& d = result.dropped;
+  if (d.missing > 0)
+    std::cerr << "rotavg: " << result.path << ": dropped " << d.missing
+              << (d.missing == 1 ? " row" : " rows") << " with a missing cell (--drop-missing), "
+              << line_list(d.missing_lines, d.missing) << '\n';
+  if (d.invalid > 0)
+    std::cerr << "rotavg: " << result.path << ": dropped " << d.invalid
+              << (d.invalid == 1 ? " row" : " rows") << " that are not rotations (--skip-invalid), "
+              << line_list(d.invalid_lines, d.invalid) << '\n';
 }
 
 io::ReadResult load_input(const InputOptions& options) {

@@ -23,7 +23,6 @@ std::optional<ConfidenceOptions> confidence_options(const ConfidenceRequest& c) 
 }
 
 Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control) {
-  const std::vector<std::string> ids = method_ids(request.methods);
   Analysis a;
   a.confidence = confidence_options(request.confidence);
   io::ReadControl read;
@@ -31,8 +30,17 @@ Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control)
   read.cancel = control.cancel;
   a.input = io::read_rotations(request.path, request.read, read);
   if (a.input.set.size() == 0) throw std::invalid_argument(a.input.path + ": no rotations");
-  if (request.selection.active()) a.selection = select(request.selection, a.input.set);
-  const RotationSet& set = a.set();
+  static_cast<SetAnalysis&>(a) = analyse_set(request, a.input.set, control);
+  return a;
+}
+
+SetAnalysis analyse_set(const AnalysisRequest& request, const RotationSet& all,
+                        const AnalysisControl& control) {
+  const std::vector<std::string> ids = method_ids(request.methods);
+  const std::optional<ConfidenceOptions> confidence = confidence_options(request.confidence);
+  SetAnalysis a;
+  if (request.selection.active()) a.selection = select(request.selection, all);
+  const RotationSet& set = a.selection ? a.selection->subset : all;
 
   SolverOptions solver;
   solver.max_iterations = request.methods.max_iterations;
@@ -43,7 +51,7 @@ Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control)
     if (control.method_progress) control.method_progress(double(++done) / double(ids.size()));
   });
   if (control.cancel && control.cancel->load()) throw Cancelled();
-  if (a.confidence) add_confidence(a.results, set, *a.confidence, solver);
+  if (confidence) add_confidence(a.results, set, *confidence, solver);
   a.dispersion = set_dispersion(set, a.results);
   // Flags about ri-trim: free when it was computed; otherwise only when asked for.
   a.outliers_wanted = find_result(a.results, "ri-trim") || control.flag_outliers ||

@@ -94,6 +94,27 @@ OptionTable<ReadOptions> make_table() {
            "every marker of the file)",
            &ReadOptions::markers),
       reference_entry(),
+      text("columns", "--columns", "C1,C2,...",
+           "Text tables: the rotation columns in the format's order, header names or 1-based "
+           "numbers (e.g. --columns Q1,Q2,Q3,Q4 --format quat-wxyz); every other column can then "
+           "be a weight, label, time or group column",
+           &ReadOptions::columns),
+      flag("drop_missing", "--drop-missing",
+           "Text tables: drop rows with an empty, NA, NaN or nan cell in a rotation or weight "
+           "column (counted, the first lines named) instead of refusing the file",
+           &ReadOptions::drop_missing),
+      flag("skip_invalid", "--skip-invalid",
+           "Text tables: drop rows that are not rotations (a matrix with det <= 0 or far from "
+           "orthonormal, a zero or non-unit quaternion, ...) instead of refusing the file",
+           &ReadOptions::skip_invalid),
+      text("group_by", "--group-by", "COL[,COL...]",
+           "Text tables: the columns whose cells (as written) make a row's group; average gives "
+           "one result per group, in the order of first appearance, the selection applied "
+           "within each",
+           &ReadOptions::group_by),
+      text("group", "--group", "COL=VALUE[,...]",
+           "Text tables: only the rows whose cells in these columns are these values (one group)",
+           &ReadOptions::group),
   };
 }
 

@@ -1,34 +1,22 @@
 #include "io/text/read_layout.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <optional>
 
 #include "io/ascii.hpp"
+#include "io/text/column_choice.hpp"
 #include "io/text/first_line.hpp"
 #include "rotavg/core/angles.hpp"
 
 namespace rotavg::io::detail {
 namespace {
 
-std::string join(const std::vector<std::string>& items) {
-  std::string s;
-  for (const std::string& item : items) s += (s.empty() ? "" : ", ") + item;
-  return s;
-}
-
 bool is_number(const std::string& text) {
   double v = 0.0;
   const char* end = text.data() + text.size();
   return parse_double(text.data(), end, v) == end;
-}
-
-bool all_digits(const std::string& s) {
-  if (s.empty() || s.size() > 9) return false;
-  for (char c : s) {
-    if (c < '0' || c > '9') return false;
-  }
-  return true;
 }
 
 bool has_digit(const std::string& s) {
@@ -101,8 +89,10 @@ class LayoutBuilder {
     layout_.weighted = weight_col_ >= 0;
     layout_.labelled = label_col_ >= 0;
     choose_time_column();
+    choose_given_columns();
 
-    if (!(header_ && map_by_name(given))) map_by_position(given);
+    if (!given_cols_.empty() || !(header_ && map_by_name(given))) map_by_position(given);
+    choose_key_columns();
     finish_options();
     return layout_;
   }
@@ -161,6 +151,11 @@ class LayoutBuilder {
          {&options_.weights_column, &options_.label_column, &options_.time_column}) {
       if (!all_digits(*spec) && name == lower_ascii(*spec)) return true;
     }
+    for (const std::string* list : {&options_.columns, &options_.group_by}) {
+      for (const std::string& item : split_list(*list).value_or(std::vector<std::string>{})) {
+        if (!all_digits(item) && name == lower_ascii(item)) return true;
+      }
+    }
     for (Kind kind : {Kind::matrix, Kind::quat, Kind::rotvec, Kind::axis_angle, Kind::euler}) {
       for (const std::vector<std::string>& accepted : component_names(kind)) {
         for (const std::string& a : accepted) {
@@ -217,27 +212,47 @@ class LayoutBuilder {
   // Column index named by --weights/--label: a header name or a 1-based number.
   int find_column(const std::string& spec, const char* option) const {
     if (spec.empty()) return -1;
-    const std::string low = lower_ascii(spec);
-    for (std::size_t i = 0; i < names_.size(); ++i) {
-      if (names_[i] == low) return not_a_component(static_cast<int>(i), spec, option);
+    return not_a_component(locate(spec, option), spec, option);
+  }
+
+  int locate(const std::string& spec, const std::string& option) const {
+    return locate_column({names_, fields_.size(), header_, file_, where_}, spec, option);
+  }
+
+  // --columns: the rotation columns in the format's order.
+  void choose_given_columns() {
+    if (options_.columns.empty()) return;
+    const std::optional<std::vector<std::string>> specs = split_list(options_.columns);
+    if (!specs)
+      throw InputError(file_, where_, 0, "--columns '" + options_.columns + "': an empty column");
+    for (const std::string& spec : *specs) {
+      const int col = locate(spec, "--columns");
+      if (!free_column(static_cast<std::size_t>(col)) ||
+          std::find(given_cols_.begin(), given_cols_.end(), col) != given_cols_.end())
+        throw InputError(file_, where_, fields_[static_cast<std::size_t>(col)].column,
+                         "--columns " + spec + ": column " + std::to_string(col + 1) +
+                             " is already the weight, label or time column, or named twice");
+      given_cols_.push_back(col);
     }
-    const std::string n = std::to_string(fields_.size());
-    if (all_digits(spec)) {
-      const long k = std::stol(spec);
-      if (k >= 1 && k <= static_cast<long>(fields_.size())) {
-        return not_a_component(static_cast<int>(k - 1), spec, option);
-      }
-      throw InputError(file_, where_, 0,
-                       std::string(option) + " " + spec + ": the file has " + n + " columns");
+  }
+
+  // --group-by and --group: the key columns, after the rotation columns are known.
+  void choose_key_columns() {
+    const std::vector<KeySpec> specs = key_specs(options_.group_by, options_.group, file_);
+    for (const KeySpec& spec : specs) {
+      const std::string option = spec.wanted ? "--group" : "--group-by";
+      const int col = locate(spec.column, option);
+      Column& c = layout_.columns[static_cast<std::size_t>(col)];
+      if (c.role == Column::Role::component || c.role == Column::Role::weight || c.key >= 0)
+        throw InputError(
+            file_, where_, fields_[static_cast<std::size_t>(col)].column,
+            option + " " + spec.column + ": column " + std::to_string(col + 1) +
+                (c.key >= 0 ? " is named twice" : " holds rotations or weights, not groups"));
+      c.key = static_cast<int>(layout_.key_names.size());
+      layout_.key_names.push_back(header_ ? fields_[static_cast<std::size_t>(col)].text
+                                          : "column " + std::to_string(col + 1));
+      layout_.key_wanted.push_back(spec.wanted);
     }
-    if (!header_) {
-      throw InputError(file_, where_, 0,
-                       std::string(option) + " '" + spec +
-                           "': the file has no header; give a column number (1 to " + n + ")");
-    }
-    throw InputError(
-        file_, where_, 0,
-        std::string(option) + " '" + spec + "': no such column (columns: " + join(names_) + ")");
   }
 
   // A weight or label column named like a rotation component would silently
@@ -339,15 +354,16 @@ class LayoutBuilder {
   }
 
   void map_by_position(const std::optional<Format>& given) {
-    std::vector<int> cols;
-    for (std::size_t i = 0; i < fields_.size(); ++i) {
+    std::vector<int> cols = given_cols_;
+    for (std::size_t i = 0; i < fields_.size() && given_cols_.empty(); ++i) {
       const bool extra =
           header_ && (names_[i] == "weight" || names_[i] == "label" || names_[i] == "time");
       if (free_column(i) && !extra) cols.push_back(static_cast<int>(i));
     }
     const std::size_t m = cols.size();
-    const std::string what =
-        header_ ? " columns not named in the header" : " columns and no header";
+    const std::string what = !given_cols_.empty() ? " columns given by --columns"
+                             : header_            ? " columns not named in the header"
+                                                  : " columns and no header";
     Format format;
     if (given) {
       format = *given;
@@ -363,7 +379,7 @@ class LayoutBuilder {
       format = *parse_format("matrix");
     } else if (m == 3) {
       format = *parse_format("rotvec");
-      if (header_) {
+      if (header_ && given_cols_.empty()) {
         warnings_.add(where_, 0,
                       "3" + what +
                           ": read as rotvec (rx, ry, rz, radians) by position; give --format if "
@@ -397,6 +413,8 @@ class LayoutBuilder {
       }
     }
     layout_.orthonormalize = options_.orthonormalize;
+    layout_.drop_missing = options_.drop_missing;
+    layout_.skip_invalid = options_.skip_invalid;
     if (options_.orthonormalize && kind != Kind::matrix) {
       warnings_.add(0, 0, "--orthonormalize has no effect on " + layout_.format.name);
     }
@@ -413,6 +431,7 @@ class LayoutBuilder {
   int weight_col_ = -1;
   int label_col_ = -1;
   int time_col_ = -1;
+  std::vector<int> given_cols_;  // --columns
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +21,7 @@ struct Column {
   int component = 0;  // canonical index, for Role::component
   std::string name;   // for messages: the header name, else the component's name
   bool time = false;  // also parsed as the sample's time (a label column may be it too)
+  int key = -1;       // its place in the row's group key (ReadOptions::group_by); -1: none
 };
 
 struct Layout {
@@ -30,16 +32,22 @@ struct Layout {
   bool orthonormalize = false;
   bool weighted = false;
   bool labelled = false;
-  long header_line = 0;             // 0: no header
-  std::size_t data_offset = 0;      // byte offset in the text of the first line after the header
-  long data_line = 1;               // line number at data_offset
-  long weight_line = 0;             // where the weight column is set (header or first row)
-  long weight_field_column = 0;     // 1-based byte column of its field in that line
-  std::string weight_name;          // its header name, else "column N"
-  bool timed = false;               // a column holds the times
-  std::string time_name;            // its header name, else "column N"
-  bool time_is_frame = false;       // the column is `frame`: frame numbers, not seconds
-  std::vector<std::string> header;  // the header's names as written; empty: no header
+  long header_line = 0;                // 0: no header
+  std::size_t data_offset = 0;         // byte offset in the text of the first line after the header
+  long data_line = 1;                  // line number at data_offset
+  long weight_line = 0;                // where the weight column is set (header or first row)
+  long weight_field_column = 0;        // 1-based byte column of its field in that line
+  std::string weight_name;             // its header name, else "column N"
+  bool timed = false;                  // a column holds the times
+  std::string time_name;               // its header name, else "column N"
+  bool time_is_frame = false;          // the column is `frame`: frame numbers, not seconds
+  std::vector<std::string> header;     // the header's names as written; empty: no header
+  bool drop_missing = false;           // ReadOptions::drop_missing
+  bool skip_invalid = false;           // ReadOptions::skip_invalid
+  std::vector<std::string> key_names;  // the key columns (--group-by, then --group's)
+  // Per key column: the value --group wants (rows with another are skipped), or none.
+  std::vector<std::optional<std::string>> key_wanted;
+  bool keyed() const { return !key_names.empty(); }
 };
 
 // Throws InputError (empty input, unknown format or column, ambiguous columns).

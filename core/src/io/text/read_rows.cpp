@@ -23,7 +23,8 @@ class RowParser {
         line_(first_line),
         layout_(layout),
         d_(layout.dialect),
-        out_(out) {}
+        out_(out),
+        key_cells_(layout.key_names.size()) {}
 
   void run() {
     const char* p = begin_;
@@ -109,6 +110,41 @@ class RowParser {
     return malformed(i, start);
   }
 
+  // With --drop-missing: the end of the field at `start` when it is empty,
+  // NA, NaN or nan (quoted or not); nullptr otherwise.
+  const char* missing_cell(const char* start) const {
+    if (!layout_.drop_missing) return nullptr;
+    FieldText f;
+    const char* after = scan_field(start, end_, d_, f);
+    if (after == nullptr || !(after == end_ || d_.ends_field(*after))) return nullptr;
+    const std::string_view c = f.content;
+    return c.empty() || c == "NA" || c == "NaN" || c == "nan" ? after : nullptr;
+  }
+
+  // The row's key cells joined (false after fail()).
+  bool join_key() {
+    joined_.clear();
+    for (std::size_t k = 0; k < key_cells_.size(); ++k) {
+      const std::string_view c = key_cells_[k].content;
+      for (char ch : c) {
+        if (!is_text_byte(ch)) return fail(c.data(), "control character in the group key"), false;
+      }
+      if (!valid_utf8(c)) return fail(c.data(), "group key is not UTF-8 text"), false;
+      if (k > 0) joined_ += kKeySeparator;
+      joined_ += key_cells_[k].quoted ? field_string(key_cells_[k]) : std::string(c);
+    }
+    return true;
+  }
+
+  // Whether the row's key is the one --group wants (every row without --group).
+  bool wanted_key() const {
+    for (std::size_t k = 0; k < key_cells_.size(); ++k) {
+      const std::optional<std::string>& w = layout_.key_wanted[k];
+      if (w && field_string(key_cells_[k]) != *w) return false;
+    }
+    return true;
+  }
+
   // The time in a field already scanned (it may be the label too); false after fail().
   bool parse_time(std::size_t i, const char* start, std::string_view text, double& v) {
     const char* last = text.data() + text.size();
@@ -153,6 +189,7 @@ class RowParser {
     double time = 0.0;
     FieldText label;
     const char* rotation_at = nullptr;
+    bool missing = false;
     const std::size_t n = layout_.columns.size();
     const char* start = p;
     for (std::size_t i = 0; i < n; ++i) {
@@ -161,9 +198,16 @@ class RowParser {
         while (p < end_ && d_.trims(*p)) ++p;
       }
       start = p;
-      if (col.role == Column::Role::component || col.role == Column::Role::weight) {
-        double v = 0.0;
-        const char* e = p < end_ && *p != '"' ? parse_double(p, end_, v) : nullptr;
+      const bool number = col.role == Column::Role::component || col.role == Column::Role::weight;
+      double v = 0.0;
+      const char* e = number && p < end_ && *p != '"' ? parse_double(p, end_, v) : nullptr;
+      const bool plain =
+          e != nullptr && (e == end_ || d_.ends_field(*e) || is_blank(*e)) && std::isfinite(v);
+      const char* gap = number && !plain ? missing_cell(start) : nullptr;
+      if (gap != nullptr) {
+        missing = true;
+        p = gap;
+      } else if (number) {
         if (e == nullptr || !(e == end_ || d_.ends_field(*e) || is_blank(*e))) {
           e = slow_number(i, start, v);
           if (e == nullptr) return nullptr;
@@ -190,6 +234,7 @@ class RowParser {
         if (e == nullptr) return unterminated(i, start);
         if (e < end_ && !d_.ends_field(*e)) return fail(e, "unexpected text after a quoted field");
         if (col.role == Column::Role::label) label = f;
+        if (col.key >= 0) key_cells_[static_cast<std::size_t>(col.key)] = f;
         if (col.time && !parse_time(i, start, f.content, time)) return nullptr;
         p = e;
       }
@@ -221,11 +266,21 @@ class RowParser {
       return fail(line_start_ + kMaxLineBytes, too_long_message());
     }
 
+    const bool keyed = layout_.keyed();
+    if (keyed && !(join_key() && wanted_key())) return out_.error ? nullptr : p;
+    if (missing) {
+      out_.keys.drop(false, line_, keyed ? &joined_ : nullptr);
+      return p;
+    }
     Quat q;
     std::string message;
     int component = -1;
     const Verdict verdict =
         convert_row(layout_, comp, q, message, out_.warnings.wants_text(), component);
+    if (verdict == Verdict::error && layout_.skip_invalid) {
+      out_.keys.drop(true, line_, keyed ? &joined_ : nullptr);
+      return p;
+    }
     if (verdict == Verdict::error) {
       const char* at = component >= 0 ? comp_at[component] : rotation_at;
       if (component >= 0) message = field_name(field_of_component(component)) + ": " + message;
@@ -245,6 +300,7 @@ class RowParser {
       if (!valid_utf8(label.content)) return fail(label.content.data(), "label is not UTF-8 text");
       out_.labels.push_back(field_string(label));
     }
+    if (keyed) out_.keys.of_row.push_back(out_.keys.group(joined_));
     out_.rotations[out_.rows] = q;
     if (layout_.weighted) out_.weights[out_.rows] = weight;
     if (layout_.timed) out_.times[out_.rows] = time;
@@ -259,6 +315,8 @@ class RowParser {
   const Dialect d_;
   ChunkOutput& out_;
   const char* line_start_ = nullptr;
+  std::vector<FieldText> key_cells_;  // this row's key cells, in key order
+  std::string joined_;                // and joined
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "io/text/read_diagnostics.hpp"
 #include "io/text/read_layout.hpp"
+#include "io/text/row_keys.hpp"
 #include "rotavg/core/rotation.hpp"
 
 namespace rotavg::io::detail {
@@ -24,6 +25,7 @@ struct ChunkOutput {
   Warnings warnings;
   const char* stopped = nullptr;  // start of the first row that found no room
   long next_line = 0;             // line number where parsing ended
+  PartKeys keys;                  // each row's group (a keyed layout) and the rows dropped
 };
 
 // Parses [begin, end), which starts at the beginning of line `first_line`

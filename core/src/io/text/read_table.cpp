@@ -11,6 +11,7 @@
 #include <optional>
 #include <system_error>
 #include <thread>
+#include <unordered_map>
 
 #include "io/huge_pages.hpp"
 #include "io/text/first_line.hpp"
@@ -322,6 +323,39 @@ void take_labels(std::deque<Range>& ranges, std::size_t rows, RotationSet& set) 
   }
 }
 
+// Each row's group and the rows dropped, merged in file order (the second
+// half numbered its lines from 1, as in take_problems).
+void take_keys(std::deque<Range>& ranges, const Layout& layout, ReadResult& result) {
+  if (layout.keyed()) {
+    result.groups.emplace();
+    result.groups->columns = layout.key_names;
+  }
+  RowGroups scratch;
+  RowGroups& groups = layout.keyed() ? *result.groups : scratch;
+  std::unordered_map<std::string, std::uint32_t> index;
+  long shift = 0;
+  for (Range& r : ranges) {
+    for (Piece& p : r.pieces)
+      merge_part(p.out.keys, shift, layout.keyed(), groups, index, result.dropped);
+    shift = r.pieces.back().out.next_line - 1;
+  }
+  if (layout.keyed()) split_keys(index, groups);
+}
+
+// No row kept: why.
+[[noreturn]] void refuse_no_rows(const Layout& layout, const DroppedRows& dropped,
+                                 const std::string& name) {
+  if (dropped.total() > 0) {
+    throw InputError(name, 0, 0,
+                     "every data row was dropped (" + std::to_string(dropped.missing) +
+                         " missing, " + std::to_string(dropped.invalid) + " not rotations)");
+  }
+  for (const std::optional<std::string>& w : layout.key_wanted) {
+    if (w) throw InputError(name, 0, 0, "--group: no data row has that key");
+  }
+  throw InputError(name, 0, 0, "empty input (no data rows)");
+}
+
 // What was read, for the caller: format, columns, header and warnings.
 void describe(const Layout& layout, const Warnings& warnings, const std::string& name,
               ReadResult& result) {
@@ -352,9 +386,10 @@ ReadResult read_table(const Input& input, const std::string& name, const ReadOpt
   const std::vector<std::size_t> base = allocate(input, ranges, layout, set);
   parse_ranges(input, ranges, layout, monitor);
   take_problems(ranges, name, warnings);
+  take_keys(ranges, layout, result);
 
   const std::size_t rows = row_count(ranges);
-  if (rows == 0) throw InputError(name, 0, 0, "empty input (no data rows)");
+  if (rows == 0) refuse_no_rows(layout, result.dropped, name);
   if (monitor != nullptr) monitor->check();
   const bool one_piece_each = std::all_of(ranges.begin(), ranges.end(),
                                           [](const Range& r) { return r.pieces.size() == 1; });

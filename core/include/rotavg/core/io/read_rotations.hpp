@@ -17,6 +17,7 @@
 
 #include "rotavg/core/cancelled.hpp"
 #include "rotavg/core/io/input_error.hpp"
+#include "rotavg/core/io/row_groups.hpp"
 #include "rotavg/core/rotation_set.hpp"
 
 namespace rotavg::io {
@@ -43,6 +44,13 @@ struct ReadOptions {
   // (1 / RMS^2 of each frame's fit), "none" or empty (unweighted).
   std::string markers;             // the cluster, "M1,M2,..."; empty: every marker
   std::string reference = "mean";  // "mean" (generalised Procrustes) or "first"
+  // Text tables (row_groups.hpp): the rotation columns, "C1,C2,..." (header
+  // names or 1-based numbers, in the format's order); empty: found by name or position.
+  std::string columns;
+  bool drop_missing = false;  // drop rows with an empty/NA/NaN rotation or weight cell
+  bool skip_invalid = false;  // drop rows that are not rotations (det <= 0, zero quaternion, ...)
+  std::string group_by;       // "COL[,COL...]": each row's key (ReadResult::groups)
+  std::string group;          // "COL=VALUE[,COL=VALUE...]": only the rows of that group
 };
 
 // Watching a read from another thread (the GUI's loading thread and its
@@ -85,6 +93,8 @@ struct ReadResult {
     bool reference_first = false;      // relative to the first complete frame, not the mean pose
   };
   std::optional<MarkerSummary> markers;
+  DroppedRows dropped;              // rows --drop-missing / --skip-invalid left out
+  std::optional<RowGroups> groups;  // with --group-by: the key of every sample
 };
 
 // Reads a file; "-" reads standard input. Throws InputError (ReadCancelled

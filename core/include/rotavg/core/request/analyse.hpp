@@ -32,15 +32,20 @@ struct AnalysisControl {
   bool flag_outliers = false;
 };
 
-struct Analysis {
-  io::ReadResult input;
+// What the analysis finds in one set of samples (a whole file, or one group
+// of a table: analyse_groups.hpp).
+struct SetAnalysis {
   std::optional<SelectionResult> selection;  // when the request selects samples
   std::vector<MethodResult> results;         // in the order of the request's methods
-  std::optional<ConfidenceOptions> confidence;
   SetDispersion dispersion;      // of the averaged samples about ri-rv (or the first result)
   bool outliers_wanted = false;  // flags were asked for (or came free with ri-trim)
   std::optional<OutlierFlags> outliers;  // of the averaged samples, when wanted
   std::string no_outliers;               // why there are none, when wanted and failed
+};
+
+struct Analysis : SetAnalysis {
+  io::ReadResult input;
+  std::optional<ConfidenceOptions> confidence;
 
   // The samples averaged: the selection's, or every sample of the input.
   const RotationSet& set() const { return selection ? selection->subset : input.set; }
@@ -58,5 +63,11 @@ std::optional<ConfidenceOptions> confidence_options(const ConfidenceRequest& c);
 // rotations), Cancelled through `control`. Reading's warnings are in
 // input.warnings.
 Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control = {});
+
+// Everything of analyse() after the reading, on `set`: select, average, the
+// regions, the dispersion and the outlier flags. The selection's samples are
+// `result.selection->subset` when it selects.
+SetAnalysis analyse_set(const AnalysisRequest& request, const RotationSet& set,
+                        const AnalysisControl& control = {});
 
 }  // namespace rotavg::request
