@@ -9,7 +9,7 @@ target_include_directories(rotavg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 
 # `rotavg`: the headless command line.
-set(ROTAVG_CLI_SOURCES cli/main.cpp cli/average_command.cpp cli/confidence_output.cpp cli/samples_output.cpp
+set(ROTAVG_CLI_SOURCES cli/main.cpp cli/average_command.cpp cli/average_groups.cpp cli/results_table.cpp cli/confidence_output.cpp cli/samples_output.cpp
                        cli/generate_command.cpp cli/markers_command.cpp)
 add_executable(rotavg ${ROTAVG_CLI_SOURCES})
 target_link_libraries(rotavg PRIVATE rotavg_cli)

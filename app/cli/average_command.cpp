@@ -5,18 +5,22 @@
 #include <optional>
 #include <sstream>
 
+#include "cli/average_groups.hpp"
 #include "cli/commands.hpp"
 #include "cli/confidence_options.hpp"
 #include "cli/confidence_output.hpp"
 #include "cli/input_options.hpp"
 #include "cli/request_options.hpp"
+#include "cli/results_table.hpp"
 #include "cli/samples_output.hpp"
 #include "cli/selection_options.hpp"
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/confidence.hpp"
+#include "rotavg/core/group_results.hpp"
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/request/analyse.hpp"
+#include "rotavg/core/results_csv.hpp"
 #include "rotavg/core/results_expect.hpp"
 #include "rotavg/core/results_json.hpp"
 
@@ -28,7 +32,8 @@ struct AverageOptions {
   bool json = false;
   std::string expect;  // a stored --json output to check the results against
   double tolerance_deg = 1e-9;
-  std::string samples;  // --samples OUT.csv (the flags' level: selection.outlier_level)
+  std::string samples;      // --samples OUT.csv (the flags' level: selection.outlier_level)
+  std::string results_csv;  // --results-csv OUT.csv
 };
 
 // "column 'weight'" for a header name, "column 5" as the reader names a number.
@@ -56,26 +61,6 @@ std::string method_help() {
   return out.str();
 }
 
-// "[x, y, z]" of a unit axis, fixed width.
-std::string axis_text(const Vec3& a) {
-  char axis[64];
-  std::snprintf(axis, sizeof axis, "[%8.5f, %8.5f, %8.5f]", a.x(), a.y(), a.z());
-  return axis;
-}
-
-// The angle of each method's axis to the hinge axis, when hinge-axis was asked for.
-std::string hinge_column(const std::vector<MethodResult>& results, const MethodResult& r) {
-  if (!find_result(results, "hinge-axis")) return "";
-  const std::optional<double> a = angle_to_hinge_axis(results, r);
-  char text[32];
-  if (a) {
-    std::snprintf(text, sizeof text, " %9.5f", to_degrees(*a));
-  } else {
-    std::snprintf(text, sizeof text, " %9s", "-");
-  }
-  return text;
-}
-
 void print_table(const io::ReadResult& input, const SelectionResult* chosen,
                  const std::vector<MethodResult>& results) {
   const std::string weights = input.set.weighted() ? ", weighted by " + weights_source(input) : "";
@@ -85,46 +70,7 @@ void print_table(const io::ReadResult& input, const SelectionResult* chosen,
     std::printf("%zu of %zu samples selected (%s)\n", chosen->subset.size(), input.set.size(),
                 chosen->description.c_str());
   std::printf("\n");
-  const bool hinge = find_result(results, "hinge-axis") != nullptr;
-  const int w = hinge ? 10 : 7;  // the id column: "hinge-axis" is 10 wide
-  std::printf("%-*s %-13s %10s %10s  %-29s %9s %9s %5s %9s%s\n", w, "method", "status", "angle/rad",
-              "angle/deg", "axis", "rms/deg", "max/deg", "iter", "time/ms",
-              hinge ? " hinge/deg" : "");
-  const double deg = 180.0 / kPi;
-  for (const MethodResult& r : results) {
-    const std::string to_hinge = hinge_column(results, r);
-    if (r.status == Status::failed) {
-      std::printf("%-*s %-13s %10s %10s  %-29s %9s %9s %5d %9.3f%s\n", w, r.id.c_str(),
-                  to_string(r.status), "-", "-", "-", "-", "-", r.iterations, r.time_ms,
-                  to_hinge.c_str());
-      continue;
-    }
-    const std::string status =
-        std::string(to_string(r.status)) + (r.warnings.empty() ? "" : "*");  // * a caveat below
-    if (r.axis_only) {  // an axis, no angle ("—" is one column wide, three bytes)
-      std::printf("%-*s %-13s %12s %12s  %-29s %9.5f %9.5f %5d %9.3f%s\n", w, r.id.c_str(),
-                  status.c_str(), "—", "—", axis_text(*r.axis_only).c_str(), r.residual.rms * deg,
-                  r.residual.max * deg, r.iterations, r.time_ms, to_hinge.c_str());
-      continue;
-    }
-    const AxisAngle aa = axis_angle_from_quat(r.rotation);
-    std::printf("%-*s %-13s %10.6f %10.5f  %-29s %9.5f %9.5f %5d %9.3f%s\n", w, r.id.c_str(),
-                status.c_str(), aa.angle, aa.angle * deg, axis_text(aa.axis).c_str(),
-                r.residual.rms * deg, r.residual.max * deg, r.iterations, r.time_ms,
-                to_hinge.c_str());
-  }
-  bool header = false;
-  for (const MethodResult& r : results) {
-    if (r.message.empty()) continue;
-    if (!header) std::printf("\n");
-    header = true;
-    std::printf("%s: %s\n", r.id.c_str(), r.message.c_str());
-  }
-  for (const MethodResult& r : results) {
-    if (r.warnings.empty()) continue;
-    std::printf("\n*: the result comes with a caveat, in its message above\n");
-    break;
-  }
+  print_results_table(results);
 }
 
 // --expect: after the results are printed (stdout stays the results), the
@@ -133,8 +79,12 @@ void check_expected(const AverageOptions& opt, const ResultsRecord& expected,
                     const ResultsRecord& got) {
   const std::vector<ResultDifference> found = differences(expected, got, opt.tolerance_deg);
   if (found.empty()) {
-    std::fprintf(stderr, "rotavg: the results match %s (%zu methods; rotations within %g°)\n",
-                 opt.expect.c_str(), got.methods.size(), opt.tolerance_deg);
+    if (got.groups.empty())
+      std::fprintf(stderr, "rotavg: the results match %s (%zu methods; rotations within %g°)\n",
+                   opt.expect.c_str(), got.methods.size(), opt.tolerance_deg);
+    else
+      std::fprintf(stderr, "rotavg: the results match %s (%zu groups; rotations within %g°)\n",
+                   opt.expect.c_str(), got.groups.size(), opt.tolerance_deg);
     return;
   }
   std::string text = std::to_string(found.size()) +
@@ -174,6 +124,10 @@ void add_average_command(CLI::App& app) {
                   "Write OUT.csv: one row per sample (of the selection) with its label or time, "
                   "its residual to each method (degrees), its outlier score and flag")
       ->type_name("OUT.csv");
+  cmd->add_option("--results-csv", opt->results_csv,
+                  "Write OUT.csv: one row per method (with --group-by: per group and method, the "
+                  "key columns and the count first), as Export Results' CSV")
+      ->type_name("OUT.csv");
   cmd->footer(method_help() +
               "\nA method that fails or does not converge says so in its status; the exit code "
               "is still 0\n(with --expect: 1 when the results differ from the expected ones, 2 "
@@ -196,9 +150,24 @@ void add_average_command(CLI::App& app) {
         throw UsageError(std::string("--samples ") + e.what());
       }
     }
+    if (!opt->results_csv.empty()) {
+      try {
+        io::check_output_path(opt->results_csv);
+      } catch (const io::OutputError& e) {
+        throw UsageError(std::string("--results-csv ") + e.what());
+      }
+    }
     // Read first: a malformed expected file fails before any work.
     const ResultsRecord expected =
         opt->expect.empty() ? ResultsRecord{} : read_results_record(opt->expect);
+    if (!req.read.group_by.empty()) {
+      if (!opt->samples.empty()) throw UsageError("--samples: not with --group-by");
+      GroupedOutput out{opt->json, opt->results_csv, nullptr};
+      if (!opt->expect.empty())
+        out.expect = [&](const ResultsRecord& got) { check_expected(*opt, expected, got); };
+      run_grouped_average(req, out);
+      return;
+    }
     request::AnalysisControl control;
     control.flag_outliers = !opt->samples.empty();
     const request::Analysis a = request::analyse(req, control);
@@ -214,9 +183,18 @@ void add_average_command(CLI::App& app) {
         throw UsageError(std::string("--samples ") + e.what());
       }
     }
+    if (!opt->results_csv.empty()) {
+      try {
+        io::write_output_file(opt->results_csv, results_csv_text(a.results));
+      } catch (const io::OutputError& e) {
+        throw UsageError(std::string("--results-csv ") + e.what());
+      }
+    }
     if (opt->json) {
       nlohmann::json doc = results_to_json(summary, a.results, &a.dispersion);
       doc["outliers"] = outliers_to_json(a.outliers);
+      if (req.read.drop_missing || req.read.skip_invalid)
+        doc["input"]["dropped"] = dropped_to_json(a.input.dropped);
       // File names need not be UTF-8: replace invalid bytes rather than fail.
       std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {

@@ -1,12 +1,12 @@
+#include <algorithm>
 // The comparison of `rotavg average --expect`: two records, field by field.
-#include "rotavg/core/results_expect.hpp"
-
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/results_expect.hpp"
 
 namespace rotavg {
 namespace {
@@ -87,6 +87,21 @@ std::vector<ResultDifference> differences(const ResultsRecord& expected, const R
   }
   for (const RecordedMethod& g : got.methods)
     if (!find_method(expected, g.id)) out.push_back({g.id, "result", "absent", "present", ""});
+  if (expected.groups.size() != got.groups.size())
+    out.push_back({"", "groups", std::to_string(expected.groups.size()),
+                   std::to_string(got.groups.size()), ""});
+  for (std::size_t i = 0; i < std::min(expected.groups.size(), got.groups.size()); ++i) {
+    const GroupRecord& e = expected.groups[i];
+    const std::string where = "group " + std::to_string(i + 1) + " (" + e.key + ")";
+    if (e.key != got.groups[i].key) {
+      out.push_back({where, "key", e.key, got.groups[i].key, ""});
+      continue;
+    }
+    for (ResultDifference& d : differences(e.record, got.groups[i].record, tolerance_deg)) {
+      d.method = where + (d.method.empty() ? "" : " " + d.method);
+      out.push_back(std::move(d));
+    }
+  }
   return out;
 }
 

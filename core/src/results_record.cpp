@@ -216,9 +216,41 @@ ErrorLocator locate_error(const std::string& text) {
   return where;
 }
 
+// A --group-by document: the rows read, then each group's record.
+ResultsRecord grouped_record(const json& doc) {
+  ResultsRecord r;
+  const json& rows = member(member(doc, "the document", "input"), "input", "rows");
+  if (!rows.is_number_unsigned()) malformed("input", "\"rows\" is not a whole number");
+  r.count = rows.get<std::size_t>();
+  const json& groups = member(doc, "the document", "groups");
+  if (!groups.is_array()) malformed("groups", "is not an array");
+  const json& columns = member(doc["input"], "input", "key_columns");
+  if (!columns.is_array()) malformed("input", "\"key_columns\" is not an array");
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const std::string where = "groups[" + std::to_string(i) + "]";
+    const json& key = member(groups[i], where, "key");
+    GroupRecord g;
+    for (const json& c : columns) {
+      if (!c.is_string() || !key.is_object() || !key.contains(c.get<std::string>()) ||
+          !key[c.get<std::string>()].is_string())
+        malformed(where, "\"key\" does not give every key column as text");
+      g.key += (g.key.empty() ? "" : ", ") + c.get<std::string>() + "=" +
+               key[c.get<std::string>()].get<std::string>();
+    }
+    try {
+      g.record = record_from_json(groups[i]);
+    } catch (const std::invalid_argument& e) {
+      malformed(where, e.what());
+    }
+    r.groups.push_back(std::move(g));
+  }
+  return r;
+}
+
 }  // namespace
 
 ResultsRecord record_from_json(const json& doc) {
+  if (doc.is_object() && doc.contains("groups")) return grouped_record(doc);
   ResultsRecord r;
   const json& input = member(doc, "the document", "input");
   const json& count = member(input, "input", "count");

@@ -21,12 +21,21 @@ struct RecordedMethod {
   std::optional<Vec3> axis;      // an axis-only result (hinge-axis) that is not failed
 };
 
-// The comparable part of one results document.
+struct GroupRecord;
+
+// The comparable part of one results document. Of a --group-by document:
+// `count` is the rows read and `groups` each group's record (group_results.hpp).
 struct ResultsRecord {
   std::size_t count = 0;
   bool weighted = false;
   std::string weights_column;  // empty when unweighted
   std::vector<RecordedMethod> methods;
+  std::vector<GroupRecord> groups;
+};
+
+struct GroupRecord {
+  std::string key;  // "COL=text, ..."
+  ResultsRecord record;
 };
 
 ResultsRecord record_of(const InputSummary& input, const std::vector<MethodResult>& results);
@@ -47,8 +56,8 @@ struct ResultDifference {
 
 // Every difference, input first, then the expected methods in their order,
 // then methods that were not expected. Rotations differ when their geodesic
-// angle exceeds `tolerance_deg`, axes when the angle between their lines does (throws
-// std::invalid_argument if negative or NaN).
+// angle exceeds `tolerance_deg`; groups are compared in order, group by group, axes when the angle
+// between their lines does (throws std::invalid_argument if negative or NaN).
 std::vector<ResultDifference> differences(const ResultsRecord& expected, const ResultsRecord& got,
                                           double tolerance_deg = 1e-9);
 
