@@ -6,17 +6,10 @@
 namespace rotavg {
 namespace {
 
-InputSummary group_summary(const request::GroupedAnalysis& a, const request::GroupResult& g,
+InputSummary group_summary(const io::ReadResult& input, const request::GroupResult& g,
                            const std::string& selection) {
-  return {a.input.path,           a.input.format, g.count,  a.input.set.weighted(),
-          a.input.weights_column, g.selected(),   selection};
-}
-
-std::string key_text(const std::vector<std::string>& columns, const std::vector<std::string>& key) {
-  std::string text;
-  for (std::size_t k = 0; k < columns.size(); ++k)
-    text += (k ? ", " : "") + columns[k] + "=" + key[k];
-  return text;
+  return {input.path,           input.format, g.count,  input.set.weighted(),
+          input.weights_column, g.selected(), selection};
 }
 
 std::string csv_cell(const std::string& s) {
@@ -26,66 +19,90 @@ std::string csv_cell(const std::string& s) {
   return out + "\"";
 }
 
+std::size_t rows_read(const io::ReadResult& input) {
+  return input.set.size() + input.dropped.total();
+}
+
 }  // namespace
 
 nlohmann::json dropped_to_json(const io::DroppedRows& d) {
   return {{"missing", d.missing}, {"invalid", d.invalid}};
 }
 
+nlohmann::json grouped_input_to_json(const io::ReadResult& input) {
+  return {{"path", input.path},
+          {"format", input.format},
+          {"rows", rows_read(input)},
+          {"groups", input.groups->size()},
+          {"key_columns", input.groups->columns},
+          {"dropped", dropped_to_json(input.dropped)}};
+}
+
+nlohmann::json group_to_json(const io::ReadResult& input, const request::GroupResult& g,
+                             const std::string& selection) {
+  const std::vector<std::string>& columns = input.groups->columns;
+  nlohmann::json j = results_to_json(group_summary(input, g, selection), g.results,
+                                     g.failure.empty() ? &g.dispersion : nullptr);
+  if (!g.failure.empty()) j["dispersion"] = nullptr;
+  j["input"]["dropped"] = {{"missing", g.missing}, {"invalid", g.invalid}};
+  nlohmann::json key = nlohmann::json::object();
+  for (std::size_t k = 0; k < columns.size(); ++k) key[columns[k]] = g.key[k];
+  j["key"] = std::move(key);
+  j["outliers"] = outliers_to_json(g.outliers);
+  return j;
+}
+
 nlohmann::json grouped_results_to_json(const request::GroupedAnalysis& a,
                                        const std::string& selection) {
-  const std::vector<std::string>& columns = a.input.groups->columns;
   nlohmann::json doc;
-  doc["input"] = {{"path", a.input.path},   {"format", a.input.format},
-                  {"rows", a.rows()},       {"groups", a.groups.size()},
-                  {"key_columns", columns}, {"dropped", dropped_to_json(a.input.dropped)}};
+  doc["input"] = grouped_input_to_json(a.input);
   nlohmann::json groups = nlohmann::json::array();
-  for (const request::GroupResult& g : a.groups) {
-    nlohmann::json j = results_to_json(group_summary(a, g, selection), g.results,
-                                       g.failure.empty() ? &g.dispersion : nullptr);
-    if (!g.failure.empty()) j["dispersion"] = nullptr;
-    j["input"]["dropped"] = {{"missing", g.missing}, {"invalid", g.invalid}};
-    nlohmann::json key = nlohmann::json::object();
-    for (std::size_t k = 0; k < columns.size(); ++k) key[columns[k]] = g.key[k];
-    j["key"] = std::move(key);
-    j["outliers"] = outliers_to_json(g.outliers);
-    groups.push_back(std::move(j));
-  }
+  for (const request::GroupResult& g : a.groups)
+    groups.push_back(group_to_json(a.input, g, selection));
   doc["groups"] = std::move(groups);
   return doc;
 }
 
-std::string grouped_results_csv(const request::GroupedAnalysis& a) {
+std::string grouped_csv_header(const io::ReadResult& input) {
   std::string head;
-  for (const std::string& c : a.input.groups->columns) head += csv_cell(c) + ",";
-  head += "count,";
+  for (const std::string& c : input.groups->columns) head += csv_cell(c) + ",";
+  const std::string table = results_csv_text({});
+  return head + "count," + table;
+}
+
+std::string group_csv_rows(const request::GroupResult& g) {
+  std::string prefix;
+  for (const std::string& cell : g.key) prefix += csv_cell(cell) + ",";
+  prefix += std::to_string(g.selected()) + ",";
+  const std::string table = results_csv_text(g.results);
   std::string out;
-  bool first = true;
-  for (const request::GroupResult& g : a.groups) {
-    std::string prefix;
-    for (const std::string& cell : g.key) prefix += csv_cell(cell) + ",";
-    prefix += std::to_string(g.selected()) + ",";
-    const std::string table = results_csv_text(g.results);
-    const std::size_t body = table.find('\n') + 1;
-    if (first) out += head + table.substr(0, body);
-    first = false;
-    for (std::size_t at = body; at < table.size();) {
-      const std::size_t end = table.find('\n', at);
-      out += prefix + table.substr(at, end + 1 - at);
-      at = end + 1;
-    }
+  for (std::size_t at = table.find('\n') + 1; at < table.size();) {
+    const std::size_t end = table.find('\n', at);
+    out += prefix + table.substr(at, end + 1 - at);
+    at = end + 1;
   }
-  if (first) out = head + results_csv_text({});
   return out;
+}
+
+std::string grouped_results_csv(const request::GroupedAnalysis& a) {
+  std::string out = grouped_csv_header(a.input);
+  for (const request::GroupResult& g : a.groups) out += group_csv_rows(g);
+  return out;
+}
+
+GroupRecord group_record(const io::ReadResult& input, const request::GroupResult& g,
+                         const std::string& selection) {
+  std::string key;
+  for (std::size_t k = 0; k < g.key.size(); ++k)
+    key += (k ? ", " : "") + input.groups->columns[k] + "=" + g.key[k];
+  return {key, record_of(group_summary(input, g, selection), g.results)};
 }
 
 ResultsRecord record_of(const request::GroupedAnalysis& a, const std::string& selection) {
   ResultsRecord r;
-  r.count = a.rows();
-  for (const request::GroupResult& g : a.groups) {
-    r.groups.push_back({key_text(a.input.groups->columns, g.key),
-                        record_of(group_summary(a, g, selection), g.results)});
-  }
+  r.count = rows_read(a.input);
+  for (const request::GroupResult& g : a.groups)
+    r.groups.push_back(group_record(a.input, g, selection));
   return r;
 }
 

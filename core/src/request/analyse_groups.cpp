@@ -1,8 +1,6 @@
 #include "rotavg/core/request/analyse_groups.hpp"
 
-#include <omp.h>
-
-#include <atomic>
+#include <algorithm>
 #include <exception>
 #include <stdexcept>
 
@@ -75,49 +73,64 @@ GroupResult analyse_group(const AnalysisRequest& request, const std::vector<std:
 
 }  // namespace
 
-GroupedAnalysis analyse_groups(const AnalysisRequest& request, const AnalysisControl& control) {
+io::ReadResult analyse_groups(const AnalysisRequest& request, const AnalysisControl& control,
+                              const GroupSink& sink) {
   if (request.read.group_by.empty()) throw std::invalid_argument("analyse_groups: no --group-by");
   const std::vector<std::string> ids = method_ids(request.methods);
-  GroupedAnalysis a;
-  a.confidence = confidence_options(request.confidence);
   io::ReadControl read;
   read.progress = control.read_progress;
   read.cancel = control.cancel;
-  a.input = io::read_rotations(request.path, request.read, read);
-  if (!a.input.groups)
-    throw std::invalid_argument(a.input.path +
+  io::ReadResult input = io::read_rotations(request.path, request.read, read);
+  if (!input.groups)
+    throw std::invalid_argument(input.path +
                                 ": --group-by needs a text table (CSV, TSV or "
                                 "whitespace-separated), not " +
-                                a.input.format);
-  const GroupRows rows = group_rows(*a.input.groups);
-  const std::size_t n = a.input.groups->size();
-  a.groups.resize(n);
-  std::vector<std::exception_ptr> errors(n);
+                                input.format);
+  if (sink.read) sink.read(input);
+  const GroupRows rows = group_rows(*input.groups);
+  const std::size_t n = input.groups->size();
   AnalysisControl each;  // per group: the cancel flag only (progress is by group)
   each.cancel = control.cancel;
   each.flag_outliers = control.flag_outliers;
-  std::atomic<std::size_t> done{0};
   if (control.method_progress) control.method_progress(0.0);
-  const long long count = static_cast<long long>(n);
-  // Dynamic: groups differ in size. Each group's sums run in fixed blocks
-  // (parallel_sum.hpp), so neither the schedule nor the thread count changes a bit.
-#pragma omp parallel for schedule(dynamic, 8) if (n > 1)
-  for (long long g = 0; g < count; ++g) {
-    if (control.cancel && control.cancel->load()) continue;
-    const auto i = static_cast<std::size_t>(g);
-    try {
-      a.groups[i] = analyse_group(request, ids, a.input, rows, i, each);
-    } catch (...) {
-      errors[i] = std::current_exception();
+  constexpr std::size_t kBlock = 4096;  // groups held at a time
+  std::vector<GroupResult> block;
+  std::vector<std::exception_ptr> errors;
+  for (std::size_t first = 0; first < n; first += kBlock) {
+    const std::size_t size = std::min(kBlock, n - first);
+    block.assign(size, GroupResult{});
+    errors.assign(size, nullptr);
+    const long long count = static_cast<long long>(size);
+    // Dynamic: groups differ in size. Each group's sums run in fixed blocks
+    // (parallel_sum.hpp), so neither the schedule nor the thread count changes a bit.
+#pragma omp parallel for schedule(dynamic, 8) if (size > 1)
+    for (long long k = 0; k < count; ++k) {
+      if (control.cancel && control.cancel->load()) continue;
+      const auto i = static_cast<std::size_t>(k);
+      try {
+        block[i] = analyse_group(request, ids, input, rows, first + i, each);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
     }
-    const std::size_t finished = ++done;
-    if (control.method_progress && omp_get_thread_num() == 0)
-      control.method_progress(double(finished) / double(n));
+    if (control.cancel && control.cancel->load()) throw Cancelled();
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+    for (std::size_t i = 0; i < size; ++i) {
+      if (sink.group) sink.group(first + i, std::move(block[i]));
+    }
+    if (control.method_progress) control.method_progress(double(first + size) / double(n));
   }
-  if (control.cancel && control.cancel->load()) throw Cancelled();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
-  if (control.method_progress) control.method_progress(1.0);
+  return input;
+}
+
+GroupedAnalysis analyse_groups(const AnalysisRequest& request, const AnalysisControl& control) {
+  GroupedAnalysis a;
+  a.confidence = confidence_options(request.confidence);
+  GroupSink sink;
+  sink.read = [&](const io::ReadResult& input) { a.groups.reserve(input.groups->size()); };
+  sink.group = [&](std::size_t, GroupResult&& g) { a.groups.push_back(std::move(g)); };
+  a.input = analyse_groups(request, control, sink);
   return a;
 }
 

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,6 +49,17 @@ RotationSet subset_of(const RotationSet& set, const std::uint32_t* rows, std::si
 // it is empty or the file is not a text table), then analyse_set() on each
 // group, in parallel. control.method_progress gets the fraction of groups done.
 GroupedAnalysis analyse_groups(const AnalysisRequest& request, const AnalysisControl& control = {});
+
+// The same, streamed: `read` gets the table once read (its groups known),
+// then `group` each group's result in group order, on the calling thread.
+// Groups are analysed in parallel a block at a time, so only a block's
+// results are held (10^5 groups need not all be in memory).
+struct GroupSink {
+  std::function<void(const io::ReadResult&)> read;
+  std::function<void(std::size_t g, GroupResult&& result)> group;
+};
+io::ReadResult analyse_groups(const AnalysisRequest& request, const AnalysisControl& control,
+                              const GroupSink& sink);
 
 // One result per method id, each `failed` with `reason` (a group with no samples).
 std::vector<MethodResult> failed_results(const std::vector<std::string>& ids,
