@@ -59,9 +59,8 @@ class CsvOutput {
     }
     out_.open(file_->temp_path(), std::ios::binary | std::ios::trunc);
   }
-  void write(const std::string& text) {
-    if (file_) out_ << text;
-  }
+  bool active() const { return file_.has_value(); }
+  void write(const std::string& text) { out_ << text; }
   void commit() {
     if (!file_) return;
     out_.close();
@@ -89,7 +88,7 @@ void run_grouped_average(const request::AnalysisRequest& req, const GroupedOutpu
   sink.read = [&](const io::ReadResult& input) {
     in = &input;
     print_warnings(input);
-    csv.write(grouped_csv_header(input));
+    if (csv.active()) csv.write(grouped_csv_header(input));
     record.count = input.set.size() + input.dropped.total();
     if (output.json) {
       std::cout << "{\n  \"input\": " << nested(grouped_input_to_json(input), 2)
@@ -99,7 +98,7 @@ void run_grouped_average(const request::AnalysisRequest& req, const GroupedOutpu
     }
   };
   sink.group = [&](std::size_t g, request::GroupResult&& r) {
-    csv.write(group_csv_rows(r));
+    if (csv.active()) csv.write(group_csv_rows(r));
     if (output.json) {
       std::cout << (g ? ",\n    " : "\n    ") << nested(group_to_json(*in, r, selection), 4);
     } else {
