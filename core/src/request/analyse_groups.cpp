@@ -1,8 +1,13 @@
 #include "rotavg/core/request/analyse_groups.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <stdexcept>
+#include <system_error>
+#include <thread>
 
 #include "rotavg/core/cancelled.hpp"
 
@@ -94,25 +99,44 @@ io::ReadResult analyse_groups(const AnalysisRequest& request, const AnalysisCont
   each.flag_outliers = control.flag_outliers;
   if (control.method_progress) control.method_progress(0.0);
   constexpr std::size_t kBlock = 4096;  // groups held at a time
+  const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   std::vector<GroupResult> block;
   std::vector<std::exception_ptr> errors;
   for (std::size_t first = 0; first < n; first += kBlock) {
     const std::size_t size = std::min(kBlock, n - first);
-    block.assign(size, GroupResult{});
+    block.resize(size);  // kept from block to block: each element is assigned below
     errors.assign(size, nullptr);
-    const long long count = static_cast<long long>(size);
-    // Dynamic: groups differ in size. Each group's sums run in fixed blocks
-    // (parallel_sum.hpp), so neither the schedule nor the thread count changes a bit.
-#pragma omp parallel for schedule(dynamic, 8) if (size > 1)
-    for (long long k = 0; k < count; ++k) {
-      if (control.cancel && control.cancel->load()) continue;
-      const auto i = static_cast<std::size_t>(k);
+    // Threads of our own, each taking the next group (groups differ in size):
+    // an OpenMP team here would make every parallel_sum inside a nested region,
+    // whose set-up costs more than a group of 10. Each group's sums run in
+    // fixed blocks (parallel_sum.hpp), so neither the order nor the thread
+    // count changes a bit.
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+      // One thread per group: the methods' own teams (global_minimum's starts)
+      // would only wait on each other here.
+      const int inner = omp_get_max_threads();
+      omp_set_num_threads(1);
+      for (std::size_t i; (i = next++) < size;) {
+        if (control.cancel && control.cancel->load()) continue;
+        try {
+          block[i] = analyse_group(request, ids, input, rows, first + i, each);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      }
+      omp_set_num_threads(inner);
+    };
+    std::vector<std::thread> helpers;
+    for (std::size_t t = 1; t < threads && t < size; ++t) {
       try {
-        block[i] = analyse_group(request, ids, input, rows, first + i, each);
-      } catch (...) {
-        errors[i] = std::current_exception();
+        helpers.emplace_back(work);
+      } catch (const std::system_error&) {
+        break;  // no more threads to be had: fewer do the work
       }
     }
+    work();
+    for (std::thread& t : helpers) t.join();
     if (control.cancel && control.cancel->load()) throw Cancelled();
     for (const std::exception_ptr& e : errors)
       if (e) std::rethrow_exception(e);
