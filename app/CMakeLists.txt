@@ -47,7 +47,7 @@ if(ROTAVG_RENDER)
   add_executable(rotavg-render cli/render/main.cpp cli/render/render_command.cpp
                                cli/render/render_args.cpp cli/render/image_check.cpp
                                cli/render/compare_command.cpp cli/render/plot_command.cpp
-                               cli/render/plot_spec.cpp)
+                               cli/render/plot_spec.cpp cli/render/group_figures.cpp)
   target_link_libraries(rotavg-render PRIVATE rotavg::render_osmesa rotavg::render rotavg_cli)
 
   # Installed off PATH, in ../libexec/rotavg (render_launcher.cpp looks there),

@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
+#include "cli/render/group_figures.hpp"
 #include "cli/render/plot_spec.hpp"
 #include "cli/render/render_args.hpp"
 #include "cli/selection_options.hpp"
@@ -115,7 +116,13 @@ void add_plot_command(CLI::App& app) {
       "values, and a METHOD's average, are of every sample).");
   cmd->callback([opt, title]() {
     try {
-      run(*opt, title->count() > 0);
+      const auto draw = [&](const InputOptions& input, const std::string& output) {
+        auto one = *opt;
+        one.input = input;
+        one.output = output;
+        run(one, title->count() > 0);
+      };
+      if (!for_each_group_figure(opt->input, opt->output, draw)) draw(opt->input, opt->output);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

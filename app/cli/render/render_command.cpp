@@ -16,6 +16,7 @@
 #include "cli/commands.hpp"
 #include "cli/confidence_options.hpp"
 #include "cli/input_options.hpp"
+#include "cli/render/group_figures.hpp"
 #include "cli/render/image_check.hpp"
 #include "cli/render/render_args.hpp"
 #include "cli/selection_options.hpp"
@@ -304,7 +305,17 @@ void add_render_command(CLI::App& app) {
       "where), 2 bad input, options or reference file.");
   cmd->callback([opt, title, camera, lens]() {
     try {
-      run(*opt, title->count() > 0, camera->count() > 0, lens->count() > 0);
+      const auto draw = [&](const InputOptions& input, const std::string& output) {
+        auto one = *opt;
+        one.input = input;
+        one.output = output;
+        run(one, title->count() > 0, camera->count() > 0, lens->count() > 0);
+      };
+      InputOptions table = opt->input;  // --format may name the rotations' format too
+      const std::string rotations =
+          render_args::figure_format(opt->formats, opt->output).rotation_format;
+      if (!rotations.empty()) table.read.format = rotations;
+      if (!for_each_group_figure(table, opt->output, draw)) draw(opt->input, opt->output);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

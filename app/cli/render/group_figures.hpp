@@ -1,0 +1,28 @@
+// `rotavg render` and `plot` with --group-by: one figure per group of a
+// table, to -o 'out-{key}.png'. {key} is the group's cells joined by `_`,
+// every character but letters, digits, `.` and `-` replaced by `-`.
+// (--group COL=VALUE,... draws one group: the reader keeps only its rows.)
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cli/input_options.hpp"
+
+namespace rotavg::cli {
+
+// The {key} of a group's cells.
+std::string figure_key(const std::vector<std::string>& cells);
+
+// When opt.read.group_by is set: reads the table once for its groups, then
+// calls draw(input, output) per group in order of first appearance, with
+// --group set to that group (--group-by cleared) and {key} replaced in
+// `output`; returns true. False (nothing done) without --group-by. Throws
+// UsageError for an -o without {key}, standard input, two groups with the
+// same {key}, or a key cell holding ',' or '='.
+bool for_each_group_figure(
+    const InputOptions& input, const std::string& output,
+    const std::function<void(const InputOptions&, const std::string&)>& draw);
+
+}  // namespace rotavg::cli
