@@ -200,6 +200,9 @@ def corpus(d, rotavg):
         ("markers input via link", ["markers", c3d_link, "-o", c3d]),
         ("render -o = input", ["render", csv, "-o", csv, "--format", "png"]),
         ("plot -o = input", ["plot", png_named_data, "-o", png_named_data]),
+        ("average --results-csv = input", ["average", csv, "--results-csv", csv]),
+        ("average --group-by --results-csv = input",
+         ["average", csv, "--group-by", "1", "--results-csv", csv]),
     ]:
         cases.append(Case("data lost: " + name, args, 2, "(the output would replace it)",
                           reads=[csv, c3d, expected, png_named_data],
@@ -276,6 +279,13 @@ def corpus(d, rotavg):
     quoted = write(d, "quoted.csv", 'label,qw,qx,qy,qz\n"a\nb",1,0,0,0\n')
     cases.append(Case("message: a line break in a quoted label", ["average", quoted], 2,
                       "quoted.csv:2:1", reads=[quoted]))
+    grouped = write(d, "grouped.csv", "g,qw,qx,qy,qz\na,1,0,0,0\nb,NA,0,0,0\n")
+    cases.append(Case("message: --group-by a column the table lacks",
+                      ["average", grouped, "--group-by", "site"], 2,
+                      "grouped.csv:1: --group-by 'site': no such column", reads=[grouped]))
+    cases.append(Case("message: an NA cell without --drop-missing",
+                      ["average", grouped, "--group-by", "g"], 2,
+                      "grouped.csv:3:3: malformed number 'NA'", reads=[grouped]))
     return cases
 
 
