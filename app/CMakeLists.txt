@@ -9,7 +9,7 @@ target_include_directories(rotavg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 
 # `rotavg`: the headless command line.
-set(ROTAVG_CLI_SOURCES cli/main.cpp cli/average_command.cpp cli/confidence_output.cpp cli/samples_output.cpp
+set(ROTAVG_CLI_SOURCES cli/main.cpp cli/average_command.cpp cli/average_groups.cpp cli/results_table.cpp cli/confidence_output.cpp cli/samples_output.cpp
                        cli/generate_command.cpp cli/markers_command.cpp)
 add_executable(rotavg ${ROTAVG_CLI_SOURCES})
 target_link_libraries(rotavg PRIVATE rotavg_cli)
@@ -47,7 +47,7 @@ if(ROTAVG_RENDER)
   add_executable(rotavg-render cli/render/main.cpp cli/render/render_command.cpp
                                cli/render/render_args.cpp cli/render/image_check.cpp
                                cli/render/compare_command.cpp cli/render/plot_command.cpp
-                               cli/render/plot_spec.cpp)
+                               cli/render/plot_spec.cpp cli/render/group_figures.cpp)
   target_link_libraries(rotavg-render PRIVATE rotavg::render_osmesa rotavg::render rotavg_cli)
 
   # Installed off PATH, in ../libexec/rotavg (render_launcher.cpp looks there),
