@@ -39,13 +39,18 @@ run "$gui" "$data/pendulum.csv" --size 1500x950 --timing --screenshot "$out/gui-
 run "$gui" "$data/case3.csv" --size 1500x950 --select 2 --screenshot "$out/gui-case3-selected.png"
 run "$gui" "$data/case1.csv" --size 1500x950 --view +z --screenshot "$out/gui-case1-top.png"
 run "$gui" "$data/case2.csv" --size 1500x950 --screenshot "$out/gui-case2.png"
-# The smallest and a large window: the layout must hold at both.
+# The smallest window, a laptop's, a desktop's and a large one: the layout
+# must hold at each (tabs below 1100 px), and at a scale factor of 2 (high DPI:
+# 1250x720 logical pixels are 2500x1440 on the screen).
 run "$gui" "$data/case3.csv" --size 800x600 --screenshot "$out/gui-case3-800x600.png"
+run "$gui" "$data/case2.csv" --size 1280x800 --screenshot "$out/gui-case2-1280x800.png"
+run "$gui" "$data/pendulum.csv" --size 1600x1000 --screenshot "$out/gui-pendulum-1600x1000.png"
 run "$gui" "$data/pendulum.csv" --size 2560x1440 --screenshot "$out/gui-pendulum-2560x1440.png"
+QT_SCALE_FACTOR=2 run "$gui" "$data/case3.csv" --size 1250x720 --screenshot "$out/gui-case3-scale2.png"
 # States only a driven window reaches: an error dialog, a 10^6-row load in progress.
 tests=$build/tests/widgets/rotavg_widgets_tests
 if [ -x "$tests" ]; then
   ROTAVG_SCREENSHOT_DIR=$out run "$tests" \
     --gtest_filter='Window.MalformedFile*:Window.MillionRows*' >/dev/null
 fi
-echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence,pendulum-confidence}.png, $out/plot-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,pendulum-2560x1440,error,loading}.png"
+echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence,pendulum-confidence}.png, $out/plot-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,case2-1280x800,pendulum-1600x1000,pendulum-2560x1440,case3-scale2,error,loading}.png"

@@ -23,7 +23,7 @@ rotavg_add_test(NAME rotavg_widgets_tests OWN_MAIN LABELS gui PREFIX "widgets."
           display_panel_test.cpp format_dialog_test.cpp file_dialog_test.cpp export_test.cpp
           blocking_open.cpp dialog_driver.cpp residual_reference_test.cpp layout_test.cpp
           moving_view_test.cpp points_first_test.cpp confidence_test.cpp
-          variable_chooser_test.cpp plot_panel_test.cpp subset_test.cpp
+          variable_chooser_test.cpp plot_panel_test.cpp subset_test.cpp desktop_test.cpp
   LIBS rotavg_gui_test_util rotavg_svg_check rotavg_array_writers
        ${CMAKE_DL_LIBS}  # dlsym: blocking_open.cpp
   INCLUDES ${PROJECT_SOURCE_DIR}/tests/fuzz
@@ -44,7 +44,7 @@ foreach(dpr 2 1.5)
   add_test(NAME widgets.Dpr${tag}.ViewAndPicking
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh
                    $<TARGET_FILE:rotavg_widgets_tests>
-                   --gtest_filter=View.*:Window.ClickingAPointSelectsThatSample)
+                   --gtest_filter=View.*:Window.ClickingAPointSelectsThatSample:WindowSize.ANewWindowFitsTheScreen)
   set_tests_properties(widgets.Dpr${tag}.ViewAndPicking PROPERTIES
       ENVIRONMENT "QT_SCALE_FACTOR=${dpr};ROTAVG_EXPECT_DPR=${dpr};QT_XCB_GL_INTEGRATION=xcb_glx"
       TIMEOUT 300 LABELS gui)

@@ -108,13 +108,15 @@ void ActiveSubset::build_menus(QWidget* window) {
   samples_->addSeparator();
   add(tr("&Include All"), "include_all", tr("Average every sample again"),
       &SubsetModel::include_all);
-  add(tr("In&vert Inclusion"), "invert_inclusion",
-      tr("Average the samples left out, and only those"), &SubsetModel::invert);
-  const auto enable = [this, picked, keep] {
+  QAction* invert = add(tr("In&vert Inclusion"), "invert_inclusion",
+                        tr("Average the samples left out, and only those"), &SubsetModel::invert);
+  const auto enable = [this, picked, keep, invert] {
     picked->setEnabled(!model_->picked().empty());
     keep->setEnabled(!model_->picked().empty());
+    invert->setEnabled(!model_->all());  // with nothing left out, nothing to invert to
   };
   connect(model_, &SubsetModel::picked_changed, this, enable);
+  connect(model_, &SubsetModel::changed, this, enable);
   enable();
 }
 

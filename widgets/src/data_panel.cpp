@@ -12,6 +12,7 @@
 #include <algorithm>
 
 #include "rotavg/widgets/sample_model.hpp"
+#include "rotavg/widgets/table_copy.hpp"
 
 namespace rotavg::widgets {
 
@@ -21,6 +22,10 @@ DataPanel::DataPanel(QWidget* parent) : QWidget(parent), model_(new SampleModel(
   auto* top = new QHBoxLayout;
   summary_ = new QLabel(tr("No data set."), this);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  // A long name or warning wraps (or is cut, the tooltip has it all) and never
+  // widens the window: its width is the layout's, not the text's.
+  summary_->setWordWrap(true);
+  summary_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   auto* format_button = new QPushButton(tr("Format…"), this);
   format_button->setToolTip(tr("Re-parse the file in another format, with a preview"));
   connect(format_button, &QPushButton::clicked, this, &DataPanel::format_requested);
@@ -42,6 +47,7 @@ DataPanel::DataPanel(QWidget* parent) : QWidget(parent), model_(new SampleModel(
   table_->setModel(model_);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  add_copy_action(table_, "copy_samples");
   table_->setAlternatingRowColors(true);
   table_->setWordWrap(false);
   table_->verticalHeader()->hide();
@@ -89,6 +95,7 @@ void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
                    .arg(QString::fromStdString(in.warnings.front()).toHtmlEscaped());
   }
   summary_->setText(summary);
+  summary_->setToolTip(summary);
 }
 
 void DataPanel::set_subset(const QString& summary, const QString& command, bool all) {

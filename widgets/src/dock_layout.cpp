@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QEvent>
 #include <QLayout>
 #include <QMainWindow>
 #include <QTimer>
@@ -38,6 +39,36 @@ DockLayout::DockLayout(QMainWindow* window, QWidget* methods, QWidget* data, QWi
   window_->addDockWidget(Qt::BottomDockWidgetArea, plot_);
   window_->addDockWidget(Qt::RightDockWidgetArea, display_);
   apply_default();
+  // A live resize (a window manager's drag sends many): the form changes once
+  // it rests.
+  resized_ = new QTimer(this);
+  resized_->setSingleShot(true);
+  resized_->setInterval(120);
+  connect(resized_, &QTimer::timeout, this, &DockLayout::follow_size);
+  window_->installEventFilter(this);
+}
+
+bool DockLayout::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == window_ && event->type() == QEvent::Resize) resized_->start();
+  return QObject::eventFilter(watched, event);
+}
+
+void DockLayout::adopt_current() {
+  narrow_ = window_->width() < kNarrow;
+  wide_state_.clear();
+  narrow_state_.clear();
+}
+
+void DockLayout::follow_size() {
+  const bool narrow = window_->width() < kNarrow;
+  if (narrow == narrow_) return;
+  (narrow_ ? narrow_state_ : wide_state_) = window_->saveState();
+  const QByteArray& back = narrow ? narrow_state_ : wide_state_;
+  if (back.isEmpty() || !window_->restoreState(back) || squeezed()) {
+    apply_default();
+    return;
+  }
+  narrow_ = narrow;
 }
 
 void DockLayout::apply_default() {
@@ -55,6 +86,7 @@ void DockLayout::apply_default() {
   const int bottom = std::clamp(wanted, std::min(220, size.height() * 45 / 100),
                                 std::max(size.height() * 3 / 10, size.height() * 45 / 100));
   const bool narrow = size.width() < kNarrow;
+  narrow_ = narrow;
   if (narrow) {
     window_->tabifyDockWidget(methods_, data_);
     window_->tabifyDockWidget(data_, plot_);

@@ -17,6 +17,7 @@
 
 #include "rotavg/widgets/file_dialogs.hpp"
 #include "rotavg/widgets/loader.hpp"
+#include "rotavg/widgets/samples.hpp"
 
 namespace rotavg::widgets {
 
@@ -42,30 +43,33 @@ QString FormatDialog::describe(const std::string& f) {
   return QString::fromStdString(f);
 }
 
+QStringList FormatDialog::open_filters() {
+  // Four entries, not one per format: the reader takes the format from the
+  // file (or the format dialog asks), so the filter only narrows the list.
+  const QString rotations = "*.csv *.tsv *.txt *.dat";
+  const QString markers = "*.c3d *.trc";
+  const QString arrays = "*.npy *.npz *.mat";
+  return {tr("Rotations, markers and arrays (%1 %2 %3)").arg(rotations, markers, arrays),
+          tr("Markers (%1 *.csv)").arg(markers), tr("Arrays (%1)").arg(arrays),
+          tr("All files (*)")};
+}
+
+QString FormatDialog::open_start_folder() {
+  const QString last = QSettings().value("last_dir").toString();
+  if (!last.isEmpty() && QFileInfo(last).isDir()) return last;
+  return QFileInfo(sample_path("case1")).path();  // the bundled samples
+}
+
 std::optional<std::pair<QString, io::ReadOptions>> FormatDialog::ask_open_file(QWidget* parent) {
-  QStringList filters;
-  const std::vector<std::string> formats = io::supported_formats();
-  for (const std::string& f : formats) {
-    filters << describe(f) + " [" + QString::fromStdString(f) +
-                   "] (*.csv *.tsv *.txt *.dat *.npy *.npz *.mat)";
-  }
-  // Marker files are detected and fitted by io::read_rotations (format auto).
-  filters << tr("Marker trajectories (*.c3d *.trc *.csv)");
-  filters << tr("All files (*)");
-  QSettings s;
-  std::unique_ptr<QFileDialog> dlg(make_file_dialog(
-      parent, tr("Open rotations"), s.value("last_dir", QDir::homePath()).toString()));
+  std::unique_ptr<QFileDialog> dlg(
+      make_file_dialog(parent, tr("Open rotations"), open_start_folder()));
   dlg->setFileMode(QFileDialog::ExistingFile);
-  dlg->setNameFilters(filters);
+  dlg->setNameFilters(open_filters());
   if (dlg->exec() != QDialog::Accepted || dlg->selectedFiles().isEmpty()) return std::nullopt;
   const QString path = dlg->selectedFiles().first();
-  const QString selected = dlg->selectedNameFilter();
   if (path.isEmpty()) return std::nullopt;
-  s.setValue("last_dir", QFileInfo(path).path());
-  io::ReadOptions o;
-  const int k = int(filters.indexOf(selected));
-  if (k >= 0 && k < int(formats.size())) o.format = formats[std::size_t(k)];
-  return std::make_pair(path, o);
+  QSettings().setValue("last_dir", QFileInfo(path).path());
+  return std::make_pair(path, io::ReadOptions{});  // format auto: the reader asks when unsure
 }
 
 FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, QWidget* parent)

@@ -13,16 +13,19 @@ namespace rotavg::widgets {
 HelpMenu::HelpMenu(QWidget* parent) : QMenu(tr("&Help"), parent) {
   setObjectName("help_menu");
   addAction(tr("&Methods…"), this, &HelpMenu::show_methods);
+  addAction(tr("&Keyboard Shortcuts…"), this, &HelpMenu::show_shortcuts)
+      ->setShortcut(QKeySequence::HelpContents);
   addAction(tr("&About rotavg"), this, &HelpMenu::show_about);
 }
 
-void HelpMenu::show_methods() {
+void HelpMenu::show_html(const QString& title, const QString& html, const char* name) {
   QDialog dlg(parentWidget());
-  dlg.setWindowTitle(tr("The averaging methods"));
+  dlg.setObjectName(name);
+  dlg.setWindowTitle(title);
   auto* v = new QVBoxLayout(&dlg);
   auto* text = new QTextBrowser(&dlg);
   text->setOpenExternalLinks(true);
-  text->setHtml(methods_help_html());
+  text->setHtml(html);
   v->addWidget(text);
   auto* bb = new QDialogButtonBox(QDialogButtonBox::Close, &dlg);
   connect(bb, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
@@ -31,17 +34,16 @@ void HelpMenu::show_methods() {
   dlg.exec();
 }
 
+void HelpMenu::show_methods() {
+  show_html(tr("The averaging methods"), methods_help_html(), "methods_help");
+}
+
+void HelpMenu::show_shortcuts() {
+  show_html(tr("Keyboard shortcuts"), shortcuts_help_html(*parentWidget()), "shortcuts_help");
+}
+
 void HelpMenu::show_about() {
-  QMessageBox::about(
-      parentWidget(), tr("About rotavg"),
-      tr("<h3>rotavg %1</h3>"
-         "<p>The average of a set of 3D rotations by every method of</p>"
-         "<p>I. Sharf, A. Wolf, M. B. Rubin, <i>Arithmetic and geometric solutions for "
-         "average rigid-body rotation</i>, Mechanism and Machine Theory (2010).</p>"
-         "<p>plus the geodesic L1 median (Hartley et al., CVPR 2011). The same numbers and "
-         "figures are available headless: <code>rotavg average</code>, "
-         "<code>rotavg render</code>.</p>")
-          .arg(ROTAVG_VERSION));
+  QMessageBox::about(parentWidget(), tr("About rotavg"), about_html());
 }
 
 }  // namespace rotavg::widgets

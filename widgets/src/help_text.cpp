@@ -1,5 +1,11 @@
 #include "rotavg/widgets/help_text.hpp"
 
+#include <QAction>
+#include <QCoreApplication>
+#include <QKeySequence>
+#include <QWidget>
+#include <map>
+
 #include "rotavg/core/methods.hpp"
 #include "rotavg/render/scene.hpp"
 
@@ -57,6 +63,57 @@ QString methods_help_html() {
       "<li>A method that did not converge or failed says so in its status, with the reason; "
       "its numbers are not shown as a result.</li></ul>";
   return html;
+}
+
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("HelpText", text); }
+}  // namespace
+
+QString shortcuts_help_html(const QWidget& window) {
+  std::map<QString, QString> keys;  // menu text -> keys, sorted by text
+  for (const QAction* a : window.findChildren<QAction*>()) {
+    if (a->shortcuts().isEmpty()) continue;
+    QStringList seqs;
+    for (const QKeySequence& k : a->shortcuts()) seqs << k.toString(QKeySequence::NativeText);
+    QString text = a->text();
+    text.remove(QChar('&')).remove(QString::fromUtf8("…"));
+    keys[text] = seqs.join(", ");
+  }
+  QString html = "<h3>" + tr("Menu commands") + "</h3><table cellpadding='3'>";
+  for (const auto& [text, seq] : keys)
+    html +=
+        "<tr><td><b>" + seq.toHtmlEscaped() + "</b></td><td>" + text.toHtmlEscaped() + "</td></tr>";
+  html += "</table><h3>" + tr("In the 3-D view") + "</h3><table cellpadding='3'>";
+  const char* const view[][2] = {
+      {"Left drag", "turn the view"},
+      {"Middle drag, or Shift + left drag", "move the view"},
+      {"Wheel, or right drag", "zoom"},
+      {"Click a point", "select that sample (in the table and the status bar too)"},
+      {"Shift + Ctrl + left drag", "select the samples in a box"},
+      {"Esc", "clear the selection"},
+      {"R", "reset the camera"},
+  };
+  for (const auto& row : view)
+    html += "<tr><td><b>" + tr(row[0]) + "</b></td><td>" + tr(row[1]) + "</td></tr>";
+  html += "</table><h3>" + tr("In the plot") + "</h3><table cellpadding='3'>";
+  html += "<tr><td><b>" + tr("Left drag") + "</b></td><td>" +
+          tr("brush a time range (see the status bar)") + "</td></tr><tr><td><b>" + tr("Esc") +
+          "</b></td><td>" + tr("cancel the brush") + "</td></tr></table>";
+  return html;
+}
+
+QString about_html() {
+  QString methods;
+  for (const MethodInfo& m : method_catalog())
+    methods += "<li><code>" + QString::fromStdString(m.id).toHtmlEscaped() + "</code> " +
+               QString::fromStdString(m.name).toHtmlEscaped() + "</li>";
+  return tr("<h3>rotavg %1</h3>"
+            "<p>The average of a set of 3D rotations by every method of I. Sharf, A. Wolf, "
+            "M. B. Rubin, <i>Arithmetic and geometric solutions for average rigid-body "
+            "rotation</i>, Mechanism and Machine Theory (2010), and more:</p><ul>%2</ul>"
+            "<p>The same numbers and figures are available headless: "
+            "<code>rotavg average</code>, <code>rotavg render</code>.</p>")
+      .arg(ROTAVG_VERSION, methods);
 }
 
 }  // namespace rotavg::widgets

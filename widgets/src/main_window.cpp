@@ -10,11 +10,13 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <algorithm>
 #include <stdexcept>
 
 #include "rotavg/core/io/protected_inputs.hpp"
@@ -110,7 +112,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             });
   }
 
-  resize(1500, 950);
+  // 1500x950, or less on a small or scaled screen (QT_SCALE_FACTOR=2 on
+  // 1920x1200 leaves 960x600 logical pixels): never larger than the screen.
+  const QRect room = screen() ? screen()->availableGeometry() : QRect(0, 0, 1600, 1000);
+  resize(std::min(1500, room.width() * 95 / 100), std::min(950, room.height() * 9 / 10));
   load_settings();
   update_scene_options();
 }
@@ -181,6 +186,9 @@ void MainWindow::build_menus() {
 void MainWindow::build_status_bar() {
   status_text_ = new QLabel(tr("Open a file of rotations (File ▸ Open, or drop it here)."), this);
   status_text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  // A long message is cut at the window's edge and never widens the window.
+  status_text_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  status_text_->setMinimumWidth(1);
   statusBar()->addWidget(status_text_, 1);
   statusBar()->addPermanentWidget(new LoadProgress(job_, this));
 }
@@ -335,6 +343,8 @@ void MainWindow::load_settings() {
   // docks dragged too far) is never worse than the default: it is replaced.
   if (!restoreState(s.value("window/state").toByteArray()) || docks_->squeezed())
     docks_->apply_default();
+  else
+    docks_->adopt_current();
   display_->restore_settings(s);
   ball_auto_ = s.value("display/ball_auto", true).toBool();
   if (s.contains("methods/shown")) {

@@ -17,6 +17,8 @@
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/rotation.hpp"
 #include "rotavg/render/scene.hpp"
+#include "rotavg/widgets/frozen_column.hpp"
+#include "rotavg/widgets/table_copy.hpp"
 
 namespace rotavg::widgets {
 
@@ -46,6 +48,15 @@ QTableWidgetItem* number_item(const QString& text) {
   auto* it = new QTableWidgetItem(text);
   it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+  return it;
+}
+
+// `shown`, copied (Edit > Copy) as `full` at 17 significant digits.
+QTableWidgetItem* number_item(const QString& shown, std::initializer_list<double> full) {
+  QTableWidgetItem* it = number_item(shown);
+  QStringList parts;
+  for (double v : full) parts << QString::number(v, 'g', 17);
+  it->setData(kFullPrecisionRole, parts.join(' '));
   return it;
 }
 
@@ -119,6 +130,8 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
         QString::fromStdString(cat[i].name + " (" + cat[i].equation + ")\n" + cat[i].summary));
     table_->setItem(int(i), Method, it);
   }
+  add_copy_action(table_, "copy_methods");
+  new FrozenColumn(table_);  // the names stay in view while the numbers scroll
   // Three rows at least; every row where there is room (sizeHint); the caveats
   // scroll below it.
   table_->setMinimumHeight(rows_height(3));
@@ -281,22 +294,33 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
     // An axis-only result (hinge-axis) has an axis and no angle.
     const AxisAngle aa =
         m.axis_only ? AxisAngle{*m.axis_only, 0.0} : axis_angle_from_quat(m.rotation);
-    table_->setItem(r, AngleDeg, number_item(m.axis_only ? "—" : fixed(aa.angle * kDegPerRad, 4)));
-    table_->setItem(r, AngleRad, number_item(m.axis_only ? "—" : fixed(aa.angle, 6)));
+    table_->setItem(
+        r, AngleDeg,
+        (m.axis_only ? number_item("—")
+                     : number_item(fixed(aa.angle * kDegPerRad, 4), {aa.angle * kDegPerRad})));
+    table_->setItem(r, AngleRad,
+                    (m.axis_only ? number_item("—") : number_item(fixed(aa.angle, 6), {aa.angle})));
     table_->setItem(
         r, Axis,
         number_item(QString("[%1, %2, %3]")
-                        .arg(fixed(aa.axis.x(), 4), fixed(aa.axis.y(), 4), fixed(aa.axis.z(), 4))));
+                        .arg(fixed(aa.axis.x(), 4), fixed(aa.axis.y(), 4), fixed(aa.axis.z(), 4)),
+                    {aa.axis.x(), aa.axis.y(), aa.axis.z()}));
     if (m.confidence) {
       table_->setItem(r, ConfidenceDeg,
                       number_item(fixed(m.confidence->semi_axes(0) * kDegPerRad, 3)));
       table_->setItem(r, AxisConeDeg, number_item(fixed(m.confidence->axis_cone * kDegPerRad, 3)));
     }
     const std::optional<double> to_hinge = angle_to_hinge_axis(results, m);
-    table_->setItem(r, HingeDeg,
-                    number_item(to_hinge ? fixed(*to_hinge * kDegPerRad, 4) : QString("—")));
-    table_->setItem(r, RmsDeg, number_item(QString::number(m.residual.rms * kDegPerRad, 'f', 3)));
-    table_->setItem(r, MaxDeg, number_item(QString::number(m.residual.max * kDegPerRad, 'f', 3)));
+    table_->setItem(
+        r, HingeDeg,
+        (to_hinge ? number_item(fixed(*to_hinge * kDegPerRad, 4), {*to_hinge * kDegPerRad})
+                  : number_item("—")));
+    table_->setItem(r, RmsDeg,
+                    number_item(QString::number(m.residual.rms * kDegPerRad, 'f', 3),
+                                {m.residual.rms * kDegPerRad}));
+    table_->setItem(r, MaxDeg,
+                    number_item(QString::number(m.residual.max * kDegPerRad, 'f', 3),
+                                {m.residual.max * kDegPerRad}));
     table_->setItem(r, Iterations, number_item(QString::number(m.iterations)));
     table_->setItem(r, TimeMs, number_item(QString::number(m.time_ms, 'f', 2)));
     if (m.status == rotavg::Status::not_converged) {

@@ -11,6 +11,7 @@
 #include "rotavg/core/rotation.hpp"
 #include "rotavg/core/sample_residual.hpp"
 #include "rotavg/widgets/subset_model.hpp"
+#include "rotavg/widgets/table_copy.hpp"
 
 namespace rotavg::widgets {
 
@@ -101,8 +102,25 @@ QVariant SampleModel::data(const QModelIndex& index, int role) const {
         .arg(flags->threshold, 0, 'f', 2)
         .arg(flags->level);
   }
-  if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
   const Quat& q = set.rotations[i];
+  if (role == kFullPrecisionRole) {  // Copy: as `rotavg average --samples` has them
+    const auto full = [](double v) { return QString::number(v, 'g', 17); };
+    switch (index.column()) {
+      case PhiX:
+      case PhiY:
+      case PhiZ:
+        return full(rotvec_from_quat(q)[index.column() - PhiX]);
+      case AngleDeg:
+        return full(rotation_angle(q) * kDegPerRad);
+      case Weight:
+        return full(set.weight(i));
+      case ResidualDeg:
+        return std::isnan(residual(i)) ? QVariant() : QVariant(full(residual(i) * kDegPerRad));
+      default:
+        return {};
+    }
+  }
+  if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
   switch (index.column()) {
     case Index:
       return QString::number(i);

@@ -64,7 +64,7 @@ bool SubsetModel::set_included(std::vector<bool> included, const QString& descri
   }
   if (std::none_of(included.begin(), included.end(), [](bool b) { return b; })) {
     emit refused(
-        tr("%1 would leave no sample to average; the subset is unchanged.").arg(description));
+        tr("%1: no sample would be left to average; the subset is unchanged.").arg(description));
     return false;
   }
   if (included == included_) return true;  // nothing to undo

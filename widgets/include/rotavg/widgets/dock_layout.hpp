@@ -5,11 +5,16 @@
 // so the view keeps the window's width. View >
 // Reset Layout returns to it, and a restored layout whose view would be
 // squeezed (a layout saved on a bigger screen, say) is replaced by it.
+// Resizing the window across kNarrow switches between the two forms; each
+// form is kept as the user left it (docks moved, tabs raised) and comes back
+// so when the window crosses back.
 #pragma once
 
+#include <QByteArray>
 #include <QObject>
 
 class QAction;
+class QTimer;
 class QDockWidget;
 class QMainWindow;
 class QWidget;
@@ -25,6 +30,9 @@ class DockLayout : public QObject {
 
   // The default layout for the window's current size.
   void apply_default();
+  // The docks as they are (a restored state) are the layout of the window's
+  // current form: a later resize across kNarrow keeps them for coming back.
+  void adopt_current();
   // True when the central view gets less than half the width or a third of
   // the height of the window, or a visible dock less than its minimum.
   bool squeezed() const;
@@ -37,10 +45,17 @@ class DockLayout : public QObject {
 
   static constexpr int kNarrow = 1100;  // px: below this, the docks are tabs
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
+  void follow_size();  // after a resize has rested: the form of the new width
   QMainWindow* window_;
   QDockWidget *methods_, *data_, *plot_, *display_;
   QAction* reset_;
+  QTimer* resized_;
+  bool narrow_ = false;                   // the form in place
+  QByteArray wide_state_, narrow_state_;  // each form as the user left it
 };
 
 }  // namespace rotavg::widgets

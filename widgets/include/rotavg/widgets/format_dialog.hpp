@@ -6,6 +6,7 @@
 #pragma once
 
 #include <QDialog>
+#include <QStringList>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,10 +33,14 @@ class FormatDialog : public QDialog {
 
   // Human-readable name of a format id (e.g. "quaternion (w, x, y, z)").
   static QString describe(const std::string& format);
-  // File > Open: a file dialog whose filters are the formats of `rotavg
-  // average --format`, starting in the last folder opened ("last_dir").
-  // The path and the format of the chosen filter; nothing when cancelled.
+  // File > Open: a file dialog with open_filters(), starting in
+  // open_start_folder(). The path (format auto); nothing when cancelled.
   static std::optional<std::pair<QString, io::ReadOptions>> ask_open_file(QWidget* parent);
+  // The Open dialog's filters: everything readable (the first, the default),
+  // markers, arrays, all files.
+  static QStringList open_filters();
+  // The last folder opened ("last_dir"), else the bundled samples' folder.
+  static QString open_start_folder();
 
  private:
   void reparse();

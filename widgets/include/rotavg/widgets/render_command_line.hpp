@@ -23,7 +23,7 @@ CameraPose camera_pose(const render::Scene& scene);
 
 struct FigureRequest {
   render::FigureFormat format = render::FigureFormat::png;
-  int width = 1600, height = 1200;  // pixels, or points for vector formats
+  int width = 1600, height = 1200;  // pixels, or points for PDF and EPS
   render::SceneOptions options;
   CameraPose camera;
   // The selection options of the active subset (e.g. --exclude-rows 3,17):
