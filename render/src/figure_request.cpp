@@ -59,7 +59,7 @@ request::Option<FigureRequest> checked(std::string key, std::string flag, std::s
 Table make_table() {
   Table t;
   t.push_back(checked("size", "--size", "WxH",
-                      "Image size WxH in pixels (points for vector formats): 16 to 8192 per "
+                      "Image size WxH in pixels (points for PDF and EPS): 16 to 8192 per "
                       "side, at most 4096x4096 in all",
                       &FigureRequest::size, parse_size));
   t.push_back(checked("methods", "--methods", "IDS", "Comma-separated method ids, all, or none",

@@ -74,9 +74,26 @@ std::string escape_svg_text(const std::string& svg) {
   return out;
 }
 
+std::string svg_size_in_pixels(std::string svg, int width, int height) {
+  const auto open = svg.find("<svg");
+  const auto close = open == std::string::npos ? open : svg.find('>', open);
+  if (close == std::string::npos) return svg;
+  // GL2PS gives the root's size in points: a viewer would draw a W-pixel PNG's
+  // SVG at 4/3 of W pixels. The viewBox (the drawing's units) stays.
+  std::string root = svg.substr(open, close - open);
+  const auto set = [&root](const std::string& name, int value) {
+    const std::regex attribute("(\\s)" + name + "=\"[^\"]*\"");
+    root = std::regex_replace(root, attribute, "$1" + name + "=\"" + std::to_string(value) + "px\"",
+                              std::regex_constants::format_first_only);
+  };
+  set("width", width);
+  set("height", height);
+  return svg.replace(open, close - open, root);
+}
+
 void repair_svg(const std::string& svg_path, const std::string& png, const unsigned char solid[3],
                 int width, int height) {
-  std::string svg = escape_svg_text(slurp(svg_path));
+  std::string svg = svg_size_in_pixels(escape_svg_text(slurp(svg_path)), width, height);
   const auto at = svg.find("<g>");
   if (at == std::string::npos)
     throw std::runtime_error("'" + svg_path +

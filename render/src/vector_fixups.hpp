@@ -6,7 +6,9 @@
 
 namespace rotavg::render::detail {
 
-// Two repairs of an SVG written by GL2PS:
+// Three repairs of an SVG written by GL2PS:
+// - its size is in points: it is set in pixels (svg_size_in_pixels), so the
+//   SVG shows at the size of the PNG of the same --size.
 // - GL2PS here has no PNG support, so it drops the raster background; this
 //   puts `png` (the background pass, the size of the figure) under the
 //   vector paths and text, as GL2PS does in PDF, or, when `png` is empty (the
@@ -16,6 +18,9 @@ namespace rotavg::render::detail {
 //   content of every <text> element is escaped here.
 void repair_svg(const std::string& svg_path, const std::string& png, const unsigned char solid[3],
                 int width, int height);
+
+// `svg` with its root element's width and height set to WIDTHpx and HEIGHTpx.
+std::string svg_size_in_pixels(std::string svg, int width, int height);
 
 // The content of each <text ...>...</text> element with &, < and > escaped,
 // invalid UTF-8 and XML-forbidden control characters replaced by U+FFFD.

@@ -111,6 +111,9 @@ TEST(Export, VectorFiguresHaveTextAsText) {
   const std::string svg = slurp(dir + "/fig.svg");
   EXPECT_TRUE(render_test::well_formed_xml(svg));
   EXPECT_NE(svg.find("<svg"), std::string::npos);
+  // The size of the PNG of the same size, in pixels (GL2PS says points).
+  EXPECT_NE(svg.find("width=\"640px\" height=\"480px\" viewBox=\"0 0 640 480\">"),
+            std::string::npos);
   EXPECT_NE(svg.find("ri-rv (Eq. 14-18)</text>"), std::string::npos);  // legend as text
   // The axes box: tick labels and titles as text, lines as paths.
   EXPECT_NE(svg.find(">-3</text>"), std::string::npos);

@@ -37,6 +37,16 @@ TEST(EscapeSvgText, RepairsTextThatIsNotUtf8OrHoldsControls) {
   EXPECT_TRUE(rotavg::render_test::well_formed_xml(out));
 }
 
+TEST(SvgSizeInPixels, SetsTheRootsSizeOnly) {
+  const std::string in =
+      "<?xml version=\"1.0\"?>\n<svg xmlns=\"x\"\n     width=\"640pt\" height=\"480pt\" "
+      "viewBox=\"0 0 640 480\">\n<g><rect x=\"0\" width=\"640\" height=\"480\"/></g></svg>";
+  EXPECT_EQ(svg_size_in_pixels(in, 640, 480),
+            "<?xml version=\"1.0\"?>\n<svg xmlns=\"x\"\n     width=\"640px\" height=\"480px\" "
+            "viewBox=\"0 0 640 480\">\n<g><rect x=\"0\" width=\"640\" height=\"480\"/></g></svg>");
+  EXPECT_EQ(svg_size_in_pixels("no root", 1, 2), "no root");
+}
+
 TEST(RepairPdf, BlanksUndeclaredStatesAndAlphaKeepingEveryOffset) {
   const test_support::TempDir dir("repair-pdf");
   const std::string path = dir.path("rotavg-repair-pdf-test.pdf");

@@ -16,7 +16,7 @@
 namespace rotavg::render {
 
 struct FigureRequest {
-  std::string size = "1600x1200";    // --size WxH, pixels (points for vector formats)
+  std::string size = "1600x1200";    // --size WxH, pixels (points for PDF and EPS)
   std::string methods = "all";       // --methods: ids, all or none
   std::string view = "iso";          // --view, unless --camera is given
   std::string camera;                // --camera P,F,U; "": from --view

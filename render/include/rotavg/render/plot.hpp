@@ -25,7 +25,7 @@ struct PlotSeries {
 };
 
 struct PlotOptions {
-  int width = 1600, height = 1000;  // pixels (points for vector formats), as snapshot.hpp's bounds
+  int width = 1600, height = 1000;  // pixels (points for PDF and EPS), as snapshot.hpp's bounds
   Backend backend = Backend::osmesa;
 };
 
