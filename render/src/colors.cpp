@@ -1,4 +1,4 @@
-// Method colours (Okabe-Ito, colour-blind safe) and the cloud's colour map.
+// Method colours (3:1 on white, colour-blind safe) and the cloud's colour map.
 #include <stdexcept>
 #include <string>
 
@@ -14,16 +14,18 @@ constexpr Rgb hex(unsigned v) {
 }  // namespace
 
 Rgb method_color(std::string_view id) {
-  // Okabe & Ito (2008); the two Euclidean methods share a hue family because
-  // they coincide whenever det > 0.
+  // Okabe & Ito (2008) where those reach 3:1 on white, the rest chosen to
+  // stay apart under deuteranopia, protanopia and tritanopia
+  // (tests/render/palette_test.cpp); the two Euclidean methods share a hue
+  // family because they coincide whenever det > 0.
   if (id == "eu-svd") return hex(0x0072B2);      // blue
-  if (id == "eu-pd") return hex(0x56B4E9);       // sky blue
+  if (id == "eu-pd") return hex(0x2396FF);       // azure (not Okabe-Ito's sky blue: 2.3:1)
   if (id == "ri-m") return hex(0x009E73);        // bluish green
   if (id == "ri-rv") return hex(0xD55E00);       // vermillion
   if (id == "qaa") return hex(0xCC79A7);         // reddish purple
-  if (id == "rva") return hex(0xE69F00);         // orange
+  if (id == "rva") return hex(0x64964B);         // leaf green (not the orange: 2.3:1)
   if (id == "ri-l1") return hex(0x000000);       // black
-  if (id == "ri-trim") return hex(0xF0E442);     // yellow
+  if (id == "ri-trim") return hex(0xEB3CF0);     // magenta (not the yellow: 1.3:1)
   if (id == "hinge-axis") return hex(0x882255);  // wine (Tol), a line only
   return hex(0x999999);
 }

@@ -34,7 +34,7 @@ rotavg_add_test(NAME rotavg_render_tests OWN_MAIN LABELS render
           vector_fixups_test.cpp figure_keys_test.cpp scene_parts_test.cpp vtk_errors_test.cpp
           display_options_test.cpp figure_clarity_test.cpp plot_test.cpp live_plot_test.cpp
           outlier_crosses_test.cpp legend_rows_test.cpp figure_request_test.cpp
-          plot_ranges_test.cpp
+          plot_ranges_test.cpp palette_test.cpp
   LIBS rotavg::render_osmesa rotavg::render rotavg_svg_check rotavg_plot_cases
   INCLUDES ${PROJECT_SOURCE_DIR}/render/src
   DEFINITIONS ROTAVG_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"

@@ -109,7 +109,7 @@ TEST_F(BaselineTamper, RemovedAxisLineFails) {
 
 TEST_F(BaselineTamper, RecolouredAxisLineFails) {
   Image tampered = baseline_;
-  const Rgb c = method_color("eu-pd");  // sky blue instead of blue
+  const Rgb c = method_color("eu-pd");  // azure instead of blue
   const unsigned char sky[3] = {static_cast<unsigned char>(255 * c.r + 0.5),
                                 static_cast<unsigned char>(255 * c.g + 0.5),
                                 static_cast<unsigned char>(255 * c.b + 0.5)};
