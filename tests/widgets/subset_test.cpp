@@ -217,10 +217,17 @@ TEST(Subset, AnEmptySubsetIsRefusedWithAMessage) {
   widgets::ActiveSubset* subset = active_subset(*w);
   ASSERT_TRUE(subset);
   const std::vector<QString> before = angles(*test::methods_panel(*w));
-  trigger(*w, "invert_inclusion");  // of all: none
+  // Inverting all would leave none: not offered (issue 27).
+  EXPECT_FALSE(w->findChild<QAction*>("invert_inclusion")->isEnabled());
+  std::vector<std::size_t> every(40);
+  for (std::size_t i = 0; i < every.size(); ++i) every[i] = i;
+  subset->model()->set_picked(every);
+  trigger(*w, "exclude_selected");  // all of them: none left
   ASSERT_TRUE(QTest::qWaitFor([&] { return w->findChild<QMessageBox*>("subset_refused"); }, 5000));
   QMessageBox* box = w->findChild<QMessageBox*>("subset_refused");
-  EXPECT_TRUE(box->text().contains("no sample to average")) << box->text().toStdString();
+  EXPECT_TRUE(box->text().contains(": no sample would be left to average"))
+      << box->text().toStdString();
+  subset->model()->set_picked({});
   box->close();
   EXPECT_TRUE(subset->model()->all());
   EXPECT_EQ(subset->model()->history()->count(), 0);
