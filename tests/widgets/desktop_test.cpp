@@ -4,8 +4,9 @@
 // back, each as the user left it; the methods table's method column stays
 // in view while its other columns scroll; File > Open lists marker files with four
 // filters and starts in the last folder or the samples; Help > Keyboard
-// Shortcuts and About; Invert is disabled with nothing excluded, and a
-// refused change says so in a sentence.
+// Shortcuts and About; Copy gives the selected rows as TSV at full
+// precision; the wheel zooms towards the cursor; Invert is disabled with
+// nothing excluded, and a refused change says so in a sentence.
 #include <gtest/gtest.h>
 
 #include <QAction>
@@ -22,6 +23,8 @@
 #include <QTableWidget>
 #include <QTest>
 #include <QTextBrowser>
+#include <QWheelEvent>
+#include <cmath>
 
 #include "dialog_driver.hpp"
 #include "gui_test_util.hpp"
@@ -171,6 +174,44 @@ TEST(Desktop, CopyGivesTheSelectedRowAsTsvAtFullPrecision) {
   const QString full = m[1].split('\t')[k];
   EXPECT_GT(full.size(), shown.size()) << full.toStdString();
   EXPECT_NEAR(full.toDouble(), shown.toDouble(), 5e-7);
+}
+
+TEST(Desktop, TheWheelZoomsTowardsTheCursor) {
+  auto w = make_window();
+  ASSERT_TRUE(open_and_wait(*w, data_file("case3.csv")));
+  widgets::SceneView* v = view(*w);
+  const double dpr = v->devicePixelRatioF();
+  const int dev_w = int(std::lround(v->width() * dpr)), dev_h = int(std::lround(v->height() * dpr));
+  // The sample farthest from the middle of the view.
+  std::size_t k = 0;
+  double far = -1;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto d = v->display_position(i);
+    ASSERT_TRUE(d);
+    const double r = std::hypot(d->x() - dev_w / 2.0, d->y() - dev_h / 2.0);
+    if (r > far) far = r, k = i;
+  }
+  ASSERT_GT(far, 40 * dpr);
+  const QPoint before = *v->display_position(k);
+  const QPoint other_before = *v->display_position((k + 1) % 3);
+  const double spread_before =
+      std::hypot(other_before.x() - before.x(), other_before.y() - before.y());
+  const QPointF logical(before.x() / dpr, (dev_h - 1 - before.y()) / dpr);
+  for (int turn = 0; turn < 3; ++turn) {
+    QWheelEvent wheel(logical, v->mapToGlobal(logical), {}, QPoint(0, 120), Qt::NoButton, {},
+                      Qt::NoScrollPhase, false);
+    ASSERT_TRUE(frame_after(*w, [&] { QApplication::sendEvent(v, &wheel); }));
+  }
+  const QPoint after = *v->display_position(k);
+  // Zoomed in (the other samples moved away) with this one under the cursor.
+  EXPECT_LE(std::hypot(after.x() - before.x(), after.y() - before.y()), 3 * dpr)
+      << before.x() << "," << before.y() << " -> " << after.x() << "," << after.y();
+  const std::size_t other = (k + 1) % 3;
+  const auto apart = [&](const QPoint& a) {
+    const QPoint b = *v->display_position(other);
+    return std::hypot(b.x() - a.x(), b.y() - a.y());
+  };
+  EXPECT_GT(apart(after), spread_before * 1.2);
 }
 
 TEST(Desktop, OpenDialogListsMarkersWithFourFiltersInTheSamplesFolder) {

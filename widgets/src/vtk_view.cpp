@@ -1,6 +1,7 @@
 #include "rotavg/widgets/vtk_view.hpp"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -284,15 +285,54 @@ void VtkView::on_interaction(vtkObject*, unsigned long id, void*) {
   }
 }
 
+namespace {
+// The world point under display pixel `p` at the depth of the camera's focal
+// point, or false when nothing there can be projected.
+bool world_under(vtkRenderer* r, const QPoint& p, double out[3]) {
+  double focal[4];
+  r->GetActiveCamera()->GetFocalPoint(focal);
+  focal[3] = 1.0;
+  r->SetWorldPoint(focal);
+  r->WorldToDisplay();
+  const double depth = r->GetDisplayPoint()[2];
+  r->SetDisplayPoint(p.x(), p.y(), depth);
+  r->DisplayToWorld();
+  const double* w = r->GetWorldPoint();
+  if (!(std::abs(w[3]) > 1e-300)) return false;
+  for (int i = 0; i < 3; ++i) out[i] = w[i] / w[3];
+  return std::isfinite(out[0]) && std::isfinite(out[1]) && std::isfinite(out[2]);
+}
+}  // namespace
+
 void VtkView::wheelEvent(QWheelEvent* e) {
   set_event_position(e->position(), e->modifiers());
   const int dy = e->angleDelta().y();
   if (dy != 0 && !wheel_rest_->isActive()) emit moving_changed(true);
   if (dy != 0) wheel_rest_->start();
+  // Zoom towards the cursor: the point under it stays under it.
+  const QPoint at = to_display(e->position());
+  vtkRenderer* r = dy != 0 ? interactor_->FindPokedRenderer(at.x(), at.y()) : nullptr;
+  double before[3] = {0, 0, 0};
+  const bool anchored = r && r->GetActiveCamera() && world_under(r, at, before);
   if (dy > 0) {
     interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent, e);
   } else if (dy < 0) {
     interactor_->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, e);
+  }
+  double after[3];
+  if (anchored && world_under(r, at, after)) {
+    vtkCamera* cam = r->GetActiveCamera();
+    double pos[3], focal[3];
+    cam->GetPosition(pos);
+    cam->GetFocalPoint(focal);
+    for (int i = 0; i < 3; ++i) {
+      pos[i] += before[i] - after[i];
+      focal[i] += before[i] - after[i];
+    }
+    cam->SetPosition(pos);
+    cam->SetFocalPoint(focal);
+    r->ResetCameraClippingRange();
+    update();
   }
   e->accept();
 }
