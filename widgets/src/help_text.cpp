@@ -87,7 +87,8 @@ QString shortcuts_help_html(const QWidget& window) {
   const char* const view[][2] = {
       {"Left drag", "turn the view"},
       {"Middle drag, or Shift + left drag", "move the view"},
-      {"Wheel, or right drag", "zoom"},
+      {"Wheel", "zoom towards the cursor"},
+      {"Right drag", "zoom"},
       {"Click a point", "select that sample (in the table and the status bar too)"},
       {"Shift + Ctrl + left drag", "select the samples in a box"},
       {"Esc", "clear the selection"},
