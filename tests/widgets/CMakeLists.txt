@@ -20,10 +20,11 @@ target_compile_definitions(rotavg_gui_test_util PRIVATE
 rotavg_add_test(NAME rotavg_widgets_tests OWN_MAIN LABELS gui PREFIX "widgets."
   DISCOVERY_MODE PRE_TEST TIMEOUT 300
   SOURCES test_main.cpp corpus_test.cpp window_test.cpp view_test.cpp dialogs_test.cpp
+          desktop_test.cpp
           display_panel_test.cpp format_dialog_test.cpp file_dialog_test.cpp export_test.cpp
           blocking_open.cpp dialog_driver.cpp residual_reference_test.cpp layout_test.cpp
           moving_view_test.cpp points_first_test.cpp confidence_test.cpp
-          variable_chooser_test.cpp plot_panel_test.cpp subset_test.cpp desktop_test.cpp
+          variable_chooser_test.cpp plot_panel_test.cpp subset_test.cpp
   LIBS rotavg_gui_test_util rotavg_svg_check rotavg_array_writers
        ${CMAKE_DL_LIBS}  # dlsym: blocking_open.cpp
   INCLUDES ${PROJECT_SOURCE_DIR}/tests/fuzz
