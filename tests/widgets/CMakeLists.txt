@@ -20,6 +20,7 @@ target_compile_definitions(rotavg_gui_test_util PRIVATE
 rotavg_add_test(NAME rotavg_widgets_tests OWN_MAIN LABELS gui PREFIX "widgets."
   DISCOVERY_MODE PRE_TEST TIMEOUT 300
   SOURCES test_main.cpp corpus_test.cpp window_test.cpp view_test.cpp dialogs_test.cpp
+          desktop_test.cpp
           display_panel_test.cpp format_dialog_test.cpp file_dialog_test.cpp export_test.cpp
           blocking_open.cpp dialog_driver.cpp residual_reference_test.cpp layout_test.cpp
           moving_view_test.cpp points_first_test.cpp confidence_test.cpp
@@ -45,7 +46,7 @@ foreach(dpr 2 1.5)
   add_test(NAME widgets.Dpr${tag}.ViewAndPicking
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh
                    $<TARGET_FILE:rotavg_widgets_tests>
-                   --gtest_filter=View.*:Window.ClickingAPointSelectsThatSample)
+                   --gtest_filter=View.*:Window.ClickingAPointSelectsThatSample:WindowSize.ANewWindowFitsTheScreen)
   set_tests_properties(widgets.Dpr${tag}.ViewAndPicking PROPERTIES
       ENVIRONMENT "QT_SCALE_FACTOR=${dpr};ROTAVG_EXPECT_DPR=${dpr};QT_XCB_GL_INTEGRATION=xcb_glx"
       TIMEOUT 300 LABELS gui)
