@@ -2,7 +2,7 @@
 find_package(GTest REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/rotavg_test.cmake)  # rotavg_add_test()
 add_subdirectory(support)  # rotavg_test_support: TempDir, read_file, run_program
-foreach(area bench bench_cli bench_gui bench_io bench_plot cli conversions core fuzz generators
+foreach(area bench bench_cli bench_gui bench_io bench_plot capture cli conversions core fuzz generators
      hostile install io markers output render selection validation widgets)
   add_subdirectory(${area})
 endforeach()

@@ -4,6 +4,7 @@
 
 #include "c3d_fixture.hpp"
 #include "marker_test_util.hpp"
+#include "rotavg/core/io/read_markers.hpp"
 #include "rotavg/core/io/write_markers.hpp"
 
 namespace {
@@ -20,9 +21,32 @@ void expect_error(const std::string& bytes, const std::string& part) {
 TEST(C3dErrors, Truncated) {
   const std::string b = good();
   expect_error(b.substr(0, 300), "byte offset 300: a C3D file needs a 512-byte header");
-  expect_error(b.substr(0, 1024 + 16 * 4 * 3), "the file ends in frame 4 of 20");
-  expect_error(b.substr(0, 1024 + 16 * 4 * 3), "byte offset 1216");
   expect_error(b.substr(0, 600), "byte offset");
+  expect_error(b.substr(0, 1024 + 10), "the file ends in frame 1 of 20");
+}
+
+// A header frame count larger than the data (Optotrak writes such files):
+// the frames present are read, with a warning (issue 25).
+TEST(C3dErrors, FramesMissingAtTheEndAreAWarning) {
+  const std::string b = good();
+  const rotavg::MarkerTrajectories m =
+      rotavg::io::parse_c3d(b.substr(0, 1024 + 16 * 4 * 3 + 5), "t.c3d");
+  EXPECT_EQ(m.frames, 3u);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("t.c3d: byte offset 1216: the header says 20 frames, the file holds "
+                               "3 and 5 bytes of the next"),
+            std::string::npos)
+      << m.warnings[0];
+  c3dfix::File f;
+  f.records = {c3dfix::group(1, "POINT"), c3dfix::i16(1, "FRAMES", {-2}),
+               c3dfix::chars(1, "LABELS", {"a", "b", "c"}, 1)};
+  expect_error(f.bytes(), "the file ends in frame 1 of 65534");  // no frame at all: refused
+  const std::vector<float> frame = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+  f.data = c3dfix::float_points({frame, frame});
+  const rotavg::MarkerTrajectories u = rotavg::io::parse_c3d(f.bytes(), "u.c3d");
+  EXPECT_EQ(u.frames, 2u);
+  ASSERT_EQ(u.warnings.size(), 1u);
+  EXPECT_NE(u.warnings[0].find("the header says 65534 frames"), std::string::npos) << u.warnings[0];
 }
 
 TEST(C3dErrors, PointersPastTheEnd) {
@@ -45,7 +69,7 @@ TEST(C3dErrors, PointersPastTheEnd) {
   huge.dims = {200, 200};
   f.records = {c3dfix::group(1, "POINT"), huge};
   f.data_block = 0;
-  expect_error(f.bytes(), "the values of parameter LABELS run past the end of the section");
+  expect_error(f.bytes(), "the values of parameter LABELS run past the end of the file");
 }
 
 TEST(C3dErrors, InconsistentCounts) {
@@ -53,9 +77,6 @@ TEST(C3dErrors, InconsistentCounts) {
   f.records = {c3dfix::group(1, "POINT"), c3dfix::i16(1, "USED", {4}),
                c3dfix::chars(1, "LABELS", {"a", "b", "c", "d"}, 1)};
   expect_error(f.bytes(), "parameter POINT:USED: 4 points, the header says 3");
-  f.records = {c3dfix::group(1, "POINT"), c3dfix::i16(1, "FRAMES", {-2}),
-               c3dfix::chars(1, "LABELS", {"a", "b", "c"}, 1)};
-  expect_error(f.bytes(), "the file ends in frame 1 of 65534");
 }
 
 TEST(C3dErrors, UnknownProcessor) {

@@ -132,7 +132,8 @@ TEST(SelectMarkers, NamesOrderAndErrors) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("LASI,RASI,LPSI").find("ambiguous (Sub:LASI, Other:LASI)"), std::string::npos);
+  EXPECT_NE(message("LASI,RASI,LPSI").find("ambiguous (Sub:LASI, Other:LASI; points "),
+            std::string::npos);
   EXPECT_NE(message("RASI,NOPE,LPSI").find("no marker 'NOPE'"), std::string::npos);
   EXPECT_NE(message("RASI,RASI,LPSI").find("named twice"), std::string::npos);
   EXPECT_NE(message("RASI,LPSI").find("at least 3 markers"), std::string::npos);

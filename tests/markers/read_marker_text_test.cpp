@@ -57,9 +57,15 @@ TEST(Trc, BadInput) {
   EXPECT_NE(error(replaced("\tm\t60", "\tfurlong\t60")).find(":3:11: unknown Units 'furlong'"),
             std::string::npos)
       << error(replaced("\tm\t60", "\tfurlong\t60"));
-  EXPECT_NE(
-      error(replaced("60\t60\t2\t3", "60\t60\t5\t3")).find("NumFrames says 5, the file has 2"),
-      std::string::npos);
+  {  // NumFrames unlike the rows present: the rows are read, with a warning (issue 25)
+    const MarkerTrajectories m =
+        rotavg::io::parse_trc(replaced("60\t60\t2\t3", "60\t60\t5\t3"), "x.trc");
+    EXPECT_EQ(m.frames, 2u);
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_NE(m.warnings[0].find("x.trc:3:7: NumFrames says 5, the file has 2 rows"),
+              std::string::npos)
+        << m.warnings[0];
+  }
   EXPECT_NE(
       error(replaced("60\t60\t2\t3", "60\t60\t2\t4")).find(":4: 3 marker names, NumMarkers says 4"),
       std::string::npos);

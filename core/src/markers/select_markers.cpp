@@ -61,8 +61,9 @@ std::vector<std::size_t> select_markers(const MarkerTrajectories& data, const st
     for (std::size_t i = 0; i < data.markers(); ++i) {
       for (std::size_t j = 0; j < i; ++j) {
         if (io::detail::lower_ascii(data.labels[i]) == io::detail::lower_ascii(data.labels[j]))
-          throw std::invalid_argument("two markers are called '" + data.labels[i] +
-                                      "': name the cluster with --markers");
+          throw std::invalid_argument("two markers are called '" + data.labels[i] + "' (points " +
+                                      std::to_string(j + 1) + " and " + std::to_string(i + 1) +
+                                      "): name the cluster with --markers (see --list)");
       }
       chosen.push_back(i);
     }
@@ -79,9 +80,13 @@ std::vector<std::size_t> select_markers(const MarkerTrajectories& data, const st
         throw std::invalid_argument("--markers: no marker '" + name + "' (the file has " +
                                     known_names(data) + ")");
       if (found.size() > 1) {
-        std::string which;
-        for (std::size_t i : found) which += (which.empty() ? "" : ", ") + data.labels[i];
-        throw std::invalid_argument("--markers: '" + name + "' is ambiguous (" + which + ")");
+        std::string which, points;
+        for (std::size_t i : found) {
+          which += (which.empty() ? "" : ", ") + data.labels[i];
+          points += (points.empty() ? "" : " and ") + std::to_string(i + 1);
+        }
+        throw std::invalid_argument("--markers: '" + name + "' is ambiguous (" + which +
+                                    "; points " + points + ")");
       }
       if (std::find(chosen.begin(), chosen.end(), found[0]) != chosen.end())
         throw std::invalid_argument("--markers: '" + name + "' is named twice");

@@ -21,6 +21,11 @@ struct MarkerTrajectories {
   std::vector<double> time;           // seconds, one per frame
   double rate_hz = 0.0;               // 0: unknown
   std::string units = "mm";           // the file's own units, before the conversion to mm
+  // Per marker: 1 for a point a model computed, not a marker (C3D labels listed
+  // under POINT:ANGLES, FORCES, MOMENTS, POWERS); empty: none known.
+  std::vector<std::uint8_t> model_output;
+  // What the reader read in spite of the file ("FILE: ..."), for the caller to show.
+  std::vector<std::string> warnings;
 
   std::size_t markers() const { return labels.size(); }
   const Vec3& at(std::size_t frame, std::size_t marker) const {

@@ -27,9 +27,13 @@ C3dParameters::C3dParameters(std::string_view bytes, std::size_t start, const st
     fail(start + 3,
          "unknown processor type " + std::to_string(proc) + " (84 Intel, 85 DEC, 86 MIPS)");
   processor_ = static_cast<C3dProcessor>(proc);
-  // The section holds byte 3's count of 512-byte blocks; records stay inside it.
+  // The section holds byte 3's count of 512-byte blocks. Some writers (Vicon
+  // Workstation) chain records past it; they are read while they lie in the
+  // file, each with a warning naming it (as BTK and ezc3d read them).
   const std::size_t blocks = b[start + 2];
-  const std::size_t end = std::min(bytes.size(), start + std::max<std::size_t>(blocks, 1) * 512);
+  const std::size_t declared =
+      std::min(bytes.size(), start + std::max<std::size_t>(blocks, 1) * 512);
+  const std::size_t end = bytes.size();
 
   std::map<int, std::string> groups;
   struct Pending {
@@ -37,6 +41,7 @@ C3dParameters::C3dParameters(std::string_view bytes, std::size_t start, const st
     C3dParameter p;
   };
   std::vector<Pending> pending;
+  std::vector<std::pair<int, std::string>> past;  // parameters past the declared section
   std::size_t at = start + 4;
   while (at + 2 <= end) {
     const int name_len = std::abs(static_cast<signed char>(b[at]));  // negative: locked
@@ -45,7 +50,7 @@ C3dParameters::C3dParameters(std::string_view bytes, std::size_t start, const st
     const std::size_t record = at;
     std::size_t p = at + 2;
     if (p + static_cast<std::size_t>(name_len) + 2 > end)
-      fail(record, "a parameter record runs past the end of the parameter section");
+      fail(record, "a parameter record runs past the end of the file");
     const std::string name = upper_ascii(bytes.substr(p, static_cast<std::size_t>(name_len)));
     p += static_cast<std::size_t>(name_len);
     const std::size_t pointer_at = p;
@@ -73,7 +78,8 @@ C3dParameters::C3dParameters(std::string_view bytes, std::size_t start, const st
       param.data = p;
       const std::size_t size = param.count() * static_cast<std::size_t>(std::abs(param.type));
       if (p + size > end)
-        fail(record, "the values of parameter " + name + " run past the end of the section");
+        fail(record, "the values of parameter " + name + " run past the end of the file");
+      if (p + size > declared) past.push_back({id, name});
       pending.push_back({id, std::move(param)});
     }
     if (next == 0) break;  // the last record
@@ -86,6 +92,12 @@ C3dParameters::C3dParameters(std::string_view bytes, std::size_t start, const st
     if (g == groups.end()) continue;  // a parameter of no group: not one we read
     p.p.group = g->second;
     params_.push_back(std::move(p.p));
+  }
+  for (const auto& [group_id, name] : past) {
+    const auto g = groups.find(group_id);
+    warnings_.push_back(file_ + ": parameter " + (g == groups.end() ? "?" : g->second) + ":" +
+                        name + " lies past the declared parameter section (" +
+                        std::to_string(blocks) + " blocks); read from the file");
   }
 }
 

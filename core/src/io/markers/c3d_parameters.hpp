@@ -35,12 +35,15 @@ class C3dParameters {
                                bool unsigned16 = false) const;
   // A char parameter as strings of dims[0] characters, trailing blanks trimmed.
   std::vector<std::string> strings(const C3dParameter& p) const;
+  // What was read in spite of the file: parameters past the declared section.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   std::string_view bytes_;
   std::string file_;
   C3dProcessor processor_ = C3dProcessor::intel;
   std::vector<C3dParameter> params_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace rotavg::io::detail

@@ -76,6 +76,20 @@ std::vector<std::string> point_labels(const C3dParameters& params, std::size_t p
   return labels;
 }
 
+// Marks the points listed under POINT:ANGLES, FORCES, MOMENTS and POWERS
+// (Vicon's model outputs stored as points) in out.model_output.
+void mark_model_outputs(const C3dParameters& params, MarkerTrajectories& out) {
+  out.model_output.assign(out.labels.size(), 0);
+  for (const char* group : {"ANGLES", "FORCES", "MOMENTS", "POWERS"}) {
+    const C3dParameter* p = params.find("POINT", group);
+    if (p == nullptr) continue;
+    for (const std::string& label : params.strings(*p)) {
+      for (std::size_t i = 0; i < out.labels.size(); ++i)
+        if (!label.empty() && out.labels[i] == label) out.model_output[i] = 1;
+    }
+  }
+}
+
 template <C3dProcessor P, bool Float>
 void read_points(const unsigned char* data, std::size_t frames, std::size_t points,
                  std::size_t frame_bytes, double scale, double to_mm, MarkerTrajectories& out) {
@@ -99,8 +113,10 @@ void read_points(const unsigned char* data, std::size_t frames, std::size_t poin
         z = detail::c3d_i16(p + 4, P) * scale;
         residual = detail::c3d_i16(p + 6, P);
       }
-      // A negative residual word marks a point not seen in this frame.
-      const bool ok = residual >= 0.0 && std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+      // A negative residual word marks a point not seen in this frame; so does
+      // (0,0,0) whatever its residual (Vicon Workstation writes gaps so).
+      const bool ok = residual >= 0.0 && std::isfinite(x) && std::isfinite(y) && std::isfinite(z) &&
+                      !(x == 0.0 && y == 0.0 && z == 0.0);
       seen[k] = ok ? 1 : 0;
       pos[k] = ok ? Vec3(x * to_mm, y * to_mm, z * to_mm) : Vec3::Zero();
     }
@@ -153,9 +169,10 @@ MarkerTrajectories parse_c3d(std::string_view bytes, const std::string& name) {
                      ", the header says " + std::to_string(header_start));
   }
   const std::size_t header_frames = last >= first ? static_cast<std::size_t>(last - first + 1) : 0;
-  const std::size_t frames = frame_count(params, header_frames, name);
+  std::size_t frames = frame_count(params, header_frames, name);
 
   MarkerTrajectories out;
+  out.warnings = params.warnings();
   out.rate_hz = rate;
   out.labels = point_labels(params, points, name);
   std::string units = "mm";
@@ -176,10 +193,21 @@ MarkerTrajectories parse_c3d(std::string_view bytes, const std::string& name) {
   const std::size_t begin = (data_start - 1) * kBlock;
   if (begin > bytes.size()) fail(name, 16, "the point data start past the end of the file");
   const std::size_t available = (bytes.size() - begin) / frame_bytes;
-  if (available < frames)
-    fail(name, begin + available * frame_bytes,
-         "the file ends in frame " + std::to_string(available + 1) + " of " +
-             std::to_string(frames) + " (" + std::to_string(frame_bytes) + " bytes per frame)");
+  if (available == 0)
+    fail(name, begin,
+         "the file ends in frame 1 of " + std::to_string(frames) + " (" +
+             std::to_string(frame_bytes) + " bytes per frame)");
+  if (available < frames) {  // Optotrak: the header counts frames never written; read those present
+    const std::size_t rest = bytes.size() - begin - available * frame_bytes;
+    out.warnings.push_back(name + ": byte offset " +
+                           std::to_string(begin + available * frame_bytes) + ": the header says " +
+                           std::to_string(frames) + " frames, the file holds " +
+                           std::to_string(available) +
+                           (rest > 0 ? " and " + std::to_string(rest) + " bytes of the next" : "") +
+                           "; the frames present are read");
+    frames = available;
+  }
+  mark_model_outputs(params, out);
 
   out.frames = frames;
   out.positions.resize(frames * points);  // Eigen's constructor leaves the memory untouched

@@ -13,10 +13,6 @@ namespace {
 using detail::Field;
 using detail::TextLine;
 
-char separator_of(std::string_view line) {
-  return line.find('\t') != std::string_view::npos ? '\t' : ' ';
-}
-
 TextLine need_line(detail::LineCursor& lines, const std::string& file, const char* what) {
   std::optional<TextLine> l = lines.next();
   if (!l) throw InputError(file, 0, 0, std::string("the file ends before ") + what);
@@ -32,9 +28,10 @@ MarkerTrajectories parse_trc(std::string_view text, const std::string& name) {
     throw InputError(name, 1, 1, "a TRC file starts with PathFileType");
   const TextLine keys = need_line(lines, name, "the line of keys (DataRate, ...)");
   const TextLine values = need_line(lines, name, "the line of DataRate, NumMarkers, ... values");
-  const std::vector<Field> key_fields = detail::split_fields(keys.text, separator_of(keys.text));
-  const std::vector<Field> value_fields =
-      detail::split_fields(values.text, separator_of(values.text));
+  // Keys and values split at runs of tabs and spaces: writers pad them
+  // (Rajagopal's "  100.0\t\t  100.0") and end them with tabs.
+  const std::vector<Field> key_fields = detail::split_fields(keys.text, ' ');
+  const std::vector<Field> value_fields = detail::split_fields(values.text, ' ');
   std::map<std::string, Field> header;
   for (std::size_t i = 0; i < key_fields.size() && i < value_fields.size(); ++i)
     header[detail::lower_ascii(key_fields[i].text)] = value_fields[i];
@@ -72,8 +69,9 @@ MarkerTrajectories parse_trc(std::string_view text, const std::string& name) {
   const char sep = '\t';
   while (std::optional<TextLine> l = lines.next()) {
     if (l->text.find_first_not_of(" \t") == std::string_view::npos) continue;  // blank
-    const std::vector<Field> f =
+    std::vector<Field> f =
         detail::split_fields(l->text, l->text.find('\t') == std::string_view::npos ? ' ' : sep);
+    while (f.size() > 2 + 3 * markers && f.back().text.empty()) f.pop_back();  // trailing tabs
     if (f.size() < 2 || f.size() > 2 + 3 * markers)
       throw InputError(name, l->number, 0,
                        std::to_string(f.size()) + " fields, a row has Frame#, Time and " +
@@ -92,9 +90,10 @@ MarkerTrajectories parse_trc(std::string_view text, const std::string& name) {
     ++out.frames;
   }
   if (frames_d != static_cast<double>(out.frames))
-    throw InputError(name, values.number, value("numframes").column,
-                     "NumFrames says " + std::string(value("numframes").text) + ", the file has " +
-                         std::to_string(out.frames) + " rows");
+    out.warnings.push_back(name + ":" + std::to_string(values.number) + ":" +
+                           std::to_string(value("numframes").column) + ": NumFrames says " +
+                           std::string(value("numframes").text) + ", the file has " +
+                           std::to_string(out.frames) + " rows; the rows are read");
   return out;
 }
 

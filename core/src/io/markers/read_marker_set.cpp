@@ -74,6 +74,7 @@ ReadResult read_marker_set(const Input& input, FileKind kind, const std::string&
   if (monitor != nullptr) monitor->check();
 
   ReadResult r;
+  r.warnings = data.warnings;
   r.format = format_name(format);
   r.set = std::move(fit.set);
   if (w == "fit") {
