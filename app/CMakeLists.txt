@@ -10,7 +10,7 @@ target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 
 # `rotavg`: the headless command line.
 set(ROTAVG_CLI_SOURCES cli/main.cpp cli/average_command.cpp cli/confidence_output.cpp cli/samples_output.cpp
-                       cli/generate_command.cpp cli/markers_command.cpp)
+                       cli/generate_command.cpp cli/markers_command.cpp cli/markers_list.cpp)
 add_executable(rotavg ${ROTAVG_CLI_SOURCES})
 target_link_libraries(rotavg PRIVATE rotavg_cli)
 # Linked statically (C and C++ runtimes, OpenMP): resolving shared libraries'

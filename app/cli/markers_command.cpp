@@ -9,7 +9,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_options.hpp"
+#include "cli/markers_list.hpp"
 #include "rotavg/core/io/output_file.hpp"
+#include "rotavg/core/io/read_markers.hpp"
 #include "rotavg/core/rotation.hpp"
 
 namespace rotavg::cli {
@@ -20,7 +22,16 @@ struct MarkersOptions {
   io::ReadOptions read;
   std::string output;  // empty or "-": standard output
   std::string half;    // "X,Y,Z": keep the rotations whose rotation vector points along it
+  bool list = false;   // list the labels, gaps and rigid clusters instead of fitting
 };
+
+void write_text(const std::string& output, const std::string& text) {
+  if (output.empty() || output == "-") {
+    std::cout << text;
+  } else {
+    io::write_output_file(output, text);
+  }
+}
 
 // "X,Y,Z" as a non-zero direction.
 Vec3 parse_direction(const std::string& text) {
@@ -115,6 +126,10 @@ void add_markers_command(CLI::App& app) {
                   "Write to FILE instead of standard output (through rotavg's atomic output "
                   "file)")
       ->type_name("FILE");
+  cmd->add_flag("--list", o->list,
+                "List the file's labels (grouped by subject prefix) with their gaps, the model "
+                "outputs apart, and the rigid marker clusters found in the data, instead of "
+                "fitting; choose one with --markers");
   cmd->callback([o]() {
     if (!o->output.empty() && o->output != "-") {
       try {
@@ -122,6 +137,12 @@ void add_markers_command(CLI::App& app) {
       } catch (const io::OutputError& e) {
         throw UsageError(std::string("-o ") + e.what());
       }
+    }
+    if (o->list) {
+      const MarkerTrajectories data = io::read_markers(o->path);
+      for (const std::string& w : data.warnings) std::cerr << "rotavg: warning: " << w << '\n';
+      write_text(o->output, markers_list_text(o->path, data, survey_markers(data)));
+      return;
     }
     const bool half = !o->half.empty();
     const Vec3 direction = half ? parse_direction(o->half) : Vec3(Vec3::Zero());
@@ -137,12 +158,7 @@ void add_markers_command(CLI::App& app) {
                      rms.end());
     const double median_rms = rms[rms.size() / 2];
     if (half) keep_half(r, direction);
-    const std::string csv = rotations_csv(r, o->half);
-    if (o->output.empty() || o->output == "-") {
-      std::cout << csv;
-    } else {
-      io::write_output_file(o->output, csv);
-    }
+    write_text(o->output, rotations_csv(r, o->half));
     std::cerr << "rotavg: " << fitted << " of " << r.markers->frames << " frames fitted ("
               << r.markers->dropped << " dropped), " << r.markers->markers.size()
               << " markers, median RMS " << number(median_rms, 3) << " mm";

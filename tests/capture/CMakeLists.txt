@@ -15,3 +15,11 @@ rotavg_add_test(NAME rotavg_capture_tests LABELS core
   LIBS rotavg::core
   DEFINITIONS ROTAVG_CAPTURE_DIR="${capture_dir}"
               ROTAVG_CAPTURE_COPIES="${PROJECT_SOURCE_DIR}/tests/data/capture")
+rotavg_add_test(NAME rotavg_capture_cli_tests LABELS cli
+  SOURCES list_capture_test.cpp
+  LIBS rotavg_cli_test_util
+  DEFINITIONS ROTAVG_EXE="$<TARGET_FILE:rotavg>"
+              ROTAVG_DATASETS="${PROJECT_SOURCE_DIR}/resources/datasets"
+              ROTAVG_CAPTURE_DIR="${capture_dir}"
+              ROTAVG_CAPTURE_COPIES="${PROJECT_SOURCE_DIR}/tests/data/capture"
+  DEPENDS rotavg)
