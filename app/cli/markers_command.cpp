@@ -83,6 +83,7 @@ std::string rotations_csv(const io::ReadResult& r, const std::string& half) {
       << " dropped by the fit; rotation of the cluster relative to "
       << (r.markers->reference_first ? "its first complete frame" : "its mean pose")
       << "; time in s, rms_mm = the fit's RMS residual\n";
+  if (!m.nonrigid.empty()) out << "# caveat: " << m.nonrigid << '\n';
   out << "time,qw,qx,qy,qz,rms_mm" << (r.set.weighted() ? ",weight" : "") << '\n';
   for (std::size_t i = 0; i < r.set.size(); ++i) {
     const Quat& q = r.set.rotations[i];
@@ -161,7 +162,8 @@ void add_markers_command(CLI::App& app) {
     write_text(o->output, rotations_csv(r, o->half));
     std::cerr << "rotavg: " << fitted << " of " << r.markers->frames << " frames fitted ("
               << r.markers->dropped << " dropped), " << r.markers->markers.size()
-              << " markers, median RMS " << number(median_rms, 3) << " mm";
+              << " markers, median RMS " << number(median_rms, 3) << " mm ("
+              << number(100.0 * r.markers->rigidity, 2) << "% of the cluster's RMS radius)";
     if (half) std::cerr << "; " << r.set.size() << " in the half along " << o->half;
     std::cerr << '\n';
   });

@@ -15,9 +15,10 @@ rotavg_add_test(NAME rotavg_capture_tests LABELS core
   LIBS rotavg::core
   DEFINITIONS ROTAVG_CAPTURE_DIR="${capture_dir}"
               ROTAVG_CAPTURE_COPIES="${PROJECT_SOURCE_DIR}/tests/data/capture")
+find_package(nlohmann_json 3 REQUIRED)
 rotavg_add_test(NAME rotavg_capture_cli_tests LABELS cli
-  SOURCES list_capture_test.cpp
-  LIBS rotavg_cli_test_util
+  SOURCES list_capture_test.cpp rigidity_capture_test.cpp
+  LIBS rotavg_cli_test_util nlohmann_json::nlohmann_json
   DEFINITIONS ROTAVG_EXE="$<TARGET_FILE:rotavg>"
               ROTAVG_DATASETS="${PROJECT_SOURCE_DIR}/resources/datasets"
               ROTAVG_CAPTURE_DIR="${capture_dir}"

@@ -66,8 +66,8 @@ TEST(MarkersCommand, BadInputIsExitTwo) {
       {{"markers", two}, two + ": a rigid fit needs at least 3 markers, the cluster has 2"},
       {{"markers", dataset("pendulum-markers.c3d"), "--reference", "median"}, "--reference"},
       {{"average",
-        dir.write("cut.c3d", read_file(dataset("pendulum-markers.c3d")).substr(0, 5000))},
-       "cut.c3d: byte offset"},
+        dir.write("cut.c3d", read_file(dataset("pendulum-markers.c3d")).substr(0, 1100))},
+       "cut.c3d: byte offset 1024: the file ends in frame 1 of 4000"},
   };
   for (const Case& c : cases) {
     const RunResult r = run_rotavg(c.args);
@@ -75,6 +75,19 @@ TEST(MarkersCommand, BadInputIsExitTwo) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_EQ(r.out, "");
   }
+}
+
+// A file cut after whole frames reads them, with a warning (issue 25: Optotrak
+// writes such files).
+TEST(MarkersCommand, ACutFileReadsTheFramesPresent) {
+  TempDir dir;
+  const RunResult r = run_rotavg(
+      {"markers", dir.write("cut.c3d", read_file(dataset("pendulum-markers.c3d")).substr(0, 5000)),
+       "-o", "/dev/null"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("the header says 4000 frames, the file holds 49"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("49 of 49 frames fitted"), std::string::npos) << r.err;
 }
 
 TEST(MarkersCommand, HalfAlongKeepsThePositiveSwing) {

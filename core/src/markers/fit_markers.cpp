@@ -32,6 +32,26 @@ struct Cluster {
   }
 };
 
+// Why no frame sees the whole cluster: the markers never seen, else the least seen.
+std::string no_reference_message(const Cluster& cluster) {
+  std::vector<std::pair<std::size_t, std::size_t>> seen;  // frames seeing it, position
+  for (std::size_t k = 0; k < cluster.size(); ++k) {
+    std::size_t n = 0;
+    for (std::size_t f = 0; f < cluster.data.frames; ++f)
+      n += cluster.data.seen(f, cluster.index[k]) ? 1 : 0;
+    seen.emplace_back(n, k);
+  }
+  std::stable_sort(seen.begin(), seen.end());
+  std::string names;
+  const bool never = !seen.empty() && seen[0].first == 0;
+  for (std::size_t i = 0; i < seen.size() && i < 5 && (!never || seen[i].first == 0); ++i)
+    names += (names.empty() ? "" : ", ") + cluster.data.labels[cluster.index[seen[i].second]];
+  return "no frame sees every marker of the cluster (" +
+         std::string(never ? "never seen: " : "seen least: ") + names +
+         "): no reference shape; choose the markers with --markers (rotavg markers FILE --list "
+         "shows each marker's gaps)";
+}
+
 std::vector<Vec3> centred(std::vector<Vec3> shape) {
   Vec3 c = Vec3::Zero();
   for (const Vec3& p : shape) c += p;
@@ -112,6 +132,7 @@ MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& op
   const std::size_t n = cluster.size();
   MarkerFit out;
   for (std::size_t i : cluster.index) out.markers.push_back(data.labels[i]);
+  out.marker_index = cluster.index;
 
   std::vector<Vec3> first(n);
   std::vector<std::uint8_t> seen(n);
@@ -120,8 +141,7 @@ MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& op
     cluster.gather(f0, first.data(), seen.data());
     if (std::all_of(seen.begin(), seen.end(), [](std::uint8_t s) { return s != 0; })) break;
   }
-  if (f0 == data.frames)
-    throw std::invalid_argument("no frame sees every marker of the cluster: no reference shape");
+  if (f0 == data.frames) throw std::invalid_argument(no_reference_message(cluster));
   first = centred(first);
   std::vector<Vec3> reference = first;
   if (options.reference == ReferenceShape::mean) {

@@ -43,6 +43,13 @@ Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control)
     if (control.method_progress) control.method_progress(double(++done) / double(ids.size()));
   });
   if (control.cancel && control.cancel->load()) throw Cancelled();
+  if (a.input.markers && !a.input.markers->nonrigid.empty()) {  // --allow-nonrigid
+    for (MethodResult& r : a.results) {
+      if (r.status == Status::failed) continue;
+      r.warnings.push_back(a.input.markers->nonrigid);
+      r.message += (r.message.empty() ? "" : "; ") + a.input.markers->nonrigid;
+    }
+  }
   if (a.confidence) add_confidence(a.results, set, *a.confidence, solver);
   a.dispersion = set_dispersion(set, a.results);
   // Flags about ri-trim: free when it was computed; otherwise only when asked for.

@@ -94,6 +94,10 @@ OptionTable<ReadOptions> make_table() {
            "every marker of the file)",
            &ReadOptions::markers),
       reference_entry(),
+      flag("allow_nonrigid", "--allow-nonrigid",
+           "Marker files: fit a cluster even when it is not rigid (median fit RMS above 5% of "
+           "its RMS radius, as a whole body); every result then carries a caveat",
+           &ReadOptions::allow_nonrigid),
   };
 }
 

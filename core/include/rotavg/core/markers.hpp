@@ -60,14 +60,15 @@ struct MarkerFitOptions {
 };
 
 struct MarkerFit {
-  RotationSet set;                   // one rotation per kept frame, labels = time in s
-  std::vector<double> time;          // s, per kept frame
-  std::vector<double> rms_mm;        // the fit's RMS residual per kept frame, mm
-  std::vector<std::size_t> frame;    // 0-based index of each kept frame in the file
-  std::vector<std::string> markers;  // the cluster's labels
-  std::vector<Vec3> reference;       // the reference shape, mm, centred, in its pose
-  std::size_t dropped = 0;           // frames with fewer than 3 seen, non-collinear markers
-  int iterations = 0;                // Procrustes rounds used (0 for ReferenceShape::first)
+  RotationSet set;                        // one rotation per kept frame, labels = time in s
+  std::vector<double> time;               // s, per kept frame
+  std::vector<double> rms_mm;             // the fit's RMS residual per kept frame, mm
+  std::vector<std::size_t> frame;         // 0-based index of each kept frame in the file
+  std::vector<std::string> markers;       // the cluster's labels
+  std::vector<std::size_t> marker_index;  // and their indices in the file
+  std::vector<Vec3> reference;            // the reference shape, mm, centred, in its pose
+  std::size_t dropped = 0;                // frames with fewer than 3 seen, non-collinear markers
+  int iterations = 0;                     // Procrustes rounds used (0 for ReferenceShape::first)
 };
 
 // The rotation R of each frame with y_k ~ R p_k + t over the seen markers k

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "rotavg/core/io/read_markers.hpp"
+#include "rotavg/core/markers_rigidity.hpp"
 
 namespace rotavg::io::detail {
 namespace {
@@ -72,6 +73,13 @@ ReadResult read_marker_set(const Input& input, FileKind kind, const std::string&
     throw InputError(name, 0, 0, e.what());
   }
   if (monitor != nullptr) monitor->check();
+  const Rigidity rigidity = check_rigidity(data, fit);
+  if (!rigidity.rigid() && !options.allow_nonrigid)
+    throw InputError(name, 0, 0,
+                     std::to_string(fit.markers.size()) +
+                         " markers are not one rigid body: " + rigidity.describe() +
+                         ". Choose a cluster with --markers (rotavg markers FILE --list shows "
+                         "the rigid clusters found), or --allow-nonrigid");
 
   ReadResult r;
   r.warnings = data.warnings;
@@ -103,6 +111,11 @@ ReadResult read_marker_set(const Input& input, FileKind kind, const std::string&
   summary.rms_mm = std::move(fit.rms_mm);
   summary.time = std::move(fit.time);
   summary.reference_first = fit_options.reference == ReferenceShape::first;
+  summary.rigidity = rigidity.ratio;
+  if (!rigidity.rigid()) {
+    summary.nonrigid = "not a rigid cluster (--allow-nonrigid): " + rigidity.describe();
+    r.warnings.push_back(name + ": " + summary.nonrigid);
+  }
   r.markers = std::move(summary);
   return r;
 }

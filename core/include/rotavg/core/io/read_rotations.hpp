@@ -43,6 +43,9 @@ struct ReadOptions {
   // (1 / RMS^2 of each frame's fit), "none" or empty (unweighted).
   std::string markers;             // the cluster, "M1,M2,..."; empty: every marker
   std::string reference = "mean";  // "mean" (generalised Procrustes) or "first"
+  // A cluster whose fit RMS is a large fraction of its size (markers_rigidity.hpp)
+  // is refused unless this is set; then every result carries a caveat.
+  bool allow_nonrigid = false;
 };
 
 // Watching a read from another thread (the GUI's loading thread and its
@@ -83,6 +86,8 @@ struct ReadResult {
     std::vector<double> rms_mm;        // each kept frame's fit RMS, mm
     std::vector<double> time;          // each kept frame's time, s
     bool reference_first = false;      // relative to the first complete frame, not the mean pose
+    double rigidity = 0.0;             // median fit RMS / the cluster's RMS radius
+    std::string nonrigid;              // the caveat of a cluster let through (--allow-nonrigid)
   };
   std::optional<MarkerSummary> markers;
 };

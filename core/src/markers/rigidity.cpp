@@ -1,0 +1,130 @@
+// The rigidity check of a fitted cluster: median fit RMS over the cluster's
+// RMS radius, and the markers whose distances to the others vary most.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "rotavg/core/markers_rigidity.hpp"
+
+namespace rotavg {
+namespace {
+
+std::string number(double v, const char* format) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// Per kept frame: the median residual of the seen markers over their median
+// distance from their median point in the reference shape; the median over frames.
+double median_residual_ratio(const MarkerTrajectories& data, const MarkerFit& fit) {
+  const std::size_t n = fit.marker_index.size();
+  std::vector<double> per_frame;
+  per_frame.reserve(fit.frame.size());
+  std::vector<double> residual, radius;
+  for (std::size_t i = 0; i < fit.frame.size(); ++i) {
+    const std::size_t f = fit.frame[i];
+    Vec3 ybar = Vec3::Zero(), pbar = Vec3::Zero();
+    std::size_t seen = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!data.seen(f, fit.marker_index[k])) continue;
+      ybar += data.at(f, fit.marker_index[k]);
+      pbar += fit.reference[k];
+      ++seen;
+    }
+    ybar /= static_cast<double>(seen);
+    pbar /= static_cast<double>(seen);
+    const Eigen::Matrix3d r = fit.set.rotations[i].toRotationMatrix();
+    residual.clear();
+    Vec3 centre;  // the seen reference points' coordinate-wise median: far points cannot move it
+    for (int axis = 0; axis < 3; ++axis) {
+      radius.clear();
+      for (std::size_t k = 0; k < n; ++k)
+        if (data.seen(f, fit.marker_index[k])) radius.push_back(fit.reference[k][axis]);
+      centre[axis] = median(radius);
+    }
+    radius.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!data.seen(f, fit.marker_index[k])) continue;
+      const Vec3 p = fit.reference[k] - pbar;
+      residual.push_back((data.at(f, fit.marker_index[k]) - ybar - r * p).norm());
+      radius.push_back((fit.reference[k] - centre).norm());
+    }
+    const double rad = median(radius);
+    if (rad > 0.0) per_frame.push_back(median(residual) / rad);
+  }
+  return median(per_frame);
+}
+
+}  // namespace
+
+std::string Rigidity::describe() const {
+  std::string s = "the fit's median RMS " + number(median_rms_mm, "%.3g") + " mm is " +
+                  number(100.0 * rms_ratio, "%.3g") + "% of the cluster's RMS radius " +
+                  number(rms_radius_mm, "%.3g") + " mm";
+  if (median_ratio > rms_ratio)
+    s += ", a marker's median residual " + number(100.0 * median_ratio, "%.3g") +
+         "% of its median distance from the centre";
+  s += " (a rigid cluster: at most " + number(100.0 * kRigidityBound, "%.3g") + "%)";
+  if (!worst.empty()) {
+    s += "; the markers moving most against the others:";
+    for (std::size_t i = 0; i < worst.size(); ++i)
+      s += (i ? ", " : " ") + worst[i].first + " (" + number(worst[i].second, "%.3g") + " mm)";
+  }
+  return s;
+}
+
+Rigidity check_rigidity(const MarkerTrajectories& data, const MarkerFit& fit) {
+  Rigidity r;
+  double ss = 0.0;
+  for (const Vec3& p : fit.reference) ss += p.squaredNorm();  // the reference is centred
+  r.rms_radius_mm =
+      fit.reference.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(fit.reference.size()));
+  r.median_rms_mm = median(fit.rms_mm);
+  r.rms_ratio = r.rms_radius_mm > 0.0 ? r.median_rms_mm / r.rms_radius_mm : 0.0;
+  r.median_ratio = median_residual_ratio(data, fit);
+  r.ratio = std::max(r.rms_ratio, r.median_ratio);
+  if (r.rigid()) return r;
+  // Each marker's largest pairwise distance spread in the cluster.
+  const std::vector<std::size_t>& index = fit.marker_index;
+  const std::size_t n = index.size();
+  std::vector<double> count(n * n, 0.0), sum(n * n, 0.0), sum_sq(n * n, 0.0);
+  for (std::size_t f = 0; f < data.frames; ++f) {
+    for (std::size_t a = 0; a < n; ++a) {
+      if (!data.seen(f, index[a])) continue;
+      for (std::size_t b = a + 1; b < n; ++b) {
+        if (!data.seen(f, index[b])) continue;
+        const double d = (data.at(f, index[a]) - data.at(f, index[b])).norm();
+        count[a * n + b] += 1.0;
+        sum[a * n + b] += d;
+        sum_sq[a * n + b] += d * d;
+      }
+    }
+  }
+  std::vector<std::pair<std::string, double>> spread;
+  for (std::size_t a = 0; a < n; ++a) {
+    double worst = 0.0;
+    for (std::size_t b = 0; b < n; ++b) {
+      const std::size_t i = std::min(a, b) * n + std::max(a, b);
+      if (a == b || count[i] < 2.0) continue;
+      const double mean = sum[i] / count[i];
+      worst = std::max(worst, std::sqrt(std::max(0.0, sum_sq[i] / count[i] - mean * mean)));
+    }
+    spread.emplace_back(fit.markers[a], worst);
+  }
+  std::stable_sort(spread.begin(), spread.end(),
+                   [](const auto& x, const auto& y) { return x.second > y.second; });
+  spread.resize(std::min<std::size_t>(spread.size(), 5));
+  r.worst = std::move(spread);
+  return r;
+}
+
+}  // namespace rotavg
