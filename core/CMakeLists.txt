@@ -28,7 +28,8 @@ add_library(rotavg_core STATIC
     src/io/output/output_file.cpp src/io/output/protected_inputs.cpp
     src/io/output/temporary_copy.cpp src/io/output/write_rotations.cpp
     src/markers/fit_frame.cpp src/markers/fit_markers.cpp src/markers/select_markers.cpp
-    src/markers/find_clusters.cpp src/markers/rigidity.cpp src/markers/survey_markers.cpp
+    src/markers/find_clusters.cpp src/markers/relative_fit.cpp src/markers/rigidity.cpp
+    src/markers/survey_markers.cpp
     src/methods/arithmetic_means.cpp src/methods/average.cpp src/methods/catalog.cpp
     src/methods/damped_newton.cpp src/methods/euclidean.cpp src/methods/geodesic_median.cpp src/methods/hinge_axis.cpp
     src/methods/kernel_choice.cpp src/methods/l1_stats.cpp src/methods/log_stats.cpp

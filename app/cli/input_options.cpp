@@ -25,9 +25,9 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
 }
 
 void add_marker_options(CLI::App& cmd, io::ReadOptions& read) {
-  add_table_options(
-      cmd, request::read_option_table(), read,
-      {{"markers", "marker_reference", "allow_nonrigid"}, {{"marker_reference", "--reference"}}});
+  add_table_options(cmd, request::read_option_table(), read,
+                    {{"markers", "marker_reference", "relative_to", "allow_nonrigid"},
+                     {{"marker_reference", "--reference"}}});
 }
 
 void print_warnings(const io::ReadResult& result) {

@@ -77,11 +77,17 @@ std::string rotations_csv(const io::ReadResult& r, const std::string& half) {
   std::string markers;
   for (const std::string& name : m.markers) markers += (markers.empty() ? "" : ",") + name;
   std::ostringstream out;
+  std::string parent;
+  for (const std::string& name : m.parent) parent += (parent.empty() ? "" : ",") + name;
   out << "# rotavg " << ROTAVG_VERSION << " markers " << r.path << " --markers " << markers
+      << (parent.empty() ? "" : " --relative-to " + parent)
       << (half.empty() ? "" : " --half-along " + half) << '\n'
       << "# " << r.set.size() << " of " << m.frames << " frames kept, " << m.dropped
-      << " dropped by the fit; rotation of the cluster relative to "
-      << (r.markers->reference_first ? "its first complete frame" : "its mean pose")
+      << " dropped by the fit; rotation of the cluster "
+      << (parent.empty() ? "" : "in the frame of " + parent + " ") << "relative to "
+      << (parent.empty() ? "" : "the joint's ")
+      << (r.markers->reference_first ? (parent.empty() ? "its first complete frame" : "first frame")
+                                     : (parent.empty() ? "its mean pose" : "mean pose"))
       << "; time in s, rms_mm = the fit's RMS residual\n";
   if (!m.nonrigid.empty()) out << "# caveat: " << m.nonrigid << '\n';
   out << "time,qw,qx,qy,qz,rms_mm" << (r.set.weighted() ? ",weight" : "") << '\n';

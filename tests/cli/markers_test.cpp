@@ -77,6 +77,24 @@ TEST(MarkersCommand, BadInputIsExitTwo) {
   }
 }
 
+// One name for the reference shape in every command (issue 25):
+// --marker-reference, with `markers --reference` its old name.
+TEST(MarkersCommand, MarkerReferenceIsOneNameEverywhere) {
+  const std::string c3d = dataset("pendulum-markers.c3d");
+  const RunResult a = run_rotavg({"markers", c3d, "--marker-reference", "first"});
+  const RunResult b = run_rotavg({"markers", c3d, "--reference", "first"});
+  const RunResult mean = run_rotavg({"markers", c3d});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, mean.out);
+  EXPECT_NE(a.out.find("relative to its first complete frame"), std::string::npos);
+  const RunResult avg =
+      run_rotavg({"average", c3d, "--marker-reference", "first", "--methods", "qaa"});
+  EXPECT_EQ(avg.exit_code, 0) << avg.err;
+  const RunResult help = run_rotavg({"markers", "--help"});
+  EXPECT_NE(help.out.find("--marker-reference"), std::string::npos);
+}
+
 // A file cut after whole frames reads them, with a warning (issue 25: Optotrak
 // writes such files).
 TEST(MarkersCommand, ACutFileReadsTheFramesPresent) {

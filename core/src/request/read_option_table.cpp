@@ -94,6 +94,12 @@ OptionTable<ReadOptions> make_table() {
            "every marker of the file)",
            &ReadOptions::markers),
       reference_entry(),
+      text("relative_to", "--relative-to", "M1,M2,M3",
+           "Marker files: a second (parent) cluster; each frame's rotation is then the "
+           "cluster's in the parent's frame, R_parent^T R_child (the knee as thigh -> shank: "
+           "--markers the shank, --relative-to the thigh), relative to the joint's mean or "
+           "first pose",
+           &ReadOptions::relative_to),
       flag("allow_nonrigid", "--allow-nonrigid",
            "Marker files: fit a cluster even when it is not rigid (median fit RMS above 5% of "
            "its RMS radius, as a whole body); every result then carries a caveat",

@@ -81,6 +81,17 @@ struct MarkerFit {
 // be fitted).
 MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& options = {});
 
+// A joint's rotations (issue 25): per frame seen by both fits, the child
+// cluster's rotation in the parent cluster's frame, R_p^T R_c (the knee as
+// thigh -> shank), expressed relative to the joint's reference pose as a single
+// cluster's rotations are: its chordal L2 mean (the normalised sum of the
+// quaternions, Section 3.1) when `reference` is mean, its first frame when
+// first. A hinge about a fixed axis a of the parent then gives rotations about
+// a in the parent's reference frame, which hinge-axis recovers. The result
+// keeps the child's markers and reference; rms_mm is sqrt(rms_c^2 + rms_p^2).
+MarkerFit relative_fit(const MarkerFit& parent, const MarkerFit& child, ReferenceShape reference,
+                       std::size_t frames);
+
 // One frame: the proper rotation and RMS residual fitting the seen points
 // `measured` (seen[k] != 0) to `reference` (both n points). Returns false
 // when fewer than 3 are seen or they are (nearly) collinear.

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "rotavg/core/io/read_markers.hpp"
+#include "rotavg/core/markers.hpp"
 #include "rotavg/core/markers_rigidity.hpp"
 
 namespace rotavg::io::detail {
@@ -28,6 +29,30 @@ std::vector<double> fit_weights(const std::vector<double>& rms_mm) {
     weights.push_back(1.0 / (e * e));
   }
   return weights;
+}
+
+// The fit of one cluster, refused when it is not rigid unless allowed; then
+// its caveat joins `nonrigid`. `rigidity` keeps the largest ratio seen.
+MarkerFit checked_fit(const MarkerTrajectories& data, const MarkerFitOptions& fit_options,
+                      const ReadOptions& options, const std::string& name, const std::string& which,
+                      std::vector<std::string>& nonrigid, double& rigidity) {
+  MarkerFit fit;
+  try {
+    fit = fit_markers(data, fit_options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(name, 0, 0, which + e.what());
+  }
+  const Rigidity check = check_rigidity(data, fit);
+  rigidity = std::max(rigidity, check.ratio);
+  if (check.rigid()) return fit;
+  if (!options.allow_nonrigid)
+    throw InputError(name, 0, 0,
+                     which + std::to_string(fit.markers.size()) +
+                         " markers are not one rigid body: " + check.describe() +
+                         ". Choose a cluster with --markers (rotavg markers FILE --list shows "
+                         "the rigid clusters found), or --allow-nonrigid");
+  nonrigid.push_back(which + "not a rigid cluster (--allow-nonrigid): " + check.describe());
+  return fit;
 }
 
 const char* format_name(MarkerFormat f) {
@@ -57,7 +82,7 @@ ReadResult read_marker_set(const Input& input, FileKind kind, const std::string&
                          ": a marker file's weights are 'fit' (1 / RMS^2 of each "
                          "frame's rigid fit) or none");
   if (options.reference != "mean" && options.reference != "first")
-    throw InputError(name, 0, 0, "--reference " + options.reference + ": mean or first");
+    throw InputError(name, 0, 0, "--marker-reference " + options.reference + ": mean or first");
 
   const std::string_view bytes = input.peek(0, input.size(), scratch);
   const MarkerTrajectories data = parse_markers(bytes, name, format);
@@ -66,20 +91,23 @@ ReadResult read_marker_set(const Input& input, FileKind kind, const std::string&
   fit_options.markers = options.markers;
   fit_options.reference =
       options.reference == "first" ? ReferenceShape::first : ReferenceShape::mean;
-  MarkerFit fit;
-  try {
-    fit = fit_markers(data, fit_options);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(name, 0, 0, e.what());
+  std::vector<std::string> nonrigid;
+  double rigidity = 0.0;
+  MarkerFit fit = checked_fit(data, fit_options, options, name, "", nonrigid, rigidity);
+  std::vector<std::string> parent;
+  if (!options.relative_to.empty()) {  // the joint: this cluster in the parent's frame
+    MarkerFitOptions parent_options = fit_options;
+    parent_options.markers = options.relative_to;
+    const MarkerFit p =
+        checked_fit(data, parent_options, options, name, "--relative-to: ", nonrigid, rigidity);
+    try {
+      fit = relative_fit(p, fit, fit_options.reference, data.frames);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(name, 0, 0, e.what());
+    }
+    parent = p.markers;
   }
   if (monitor != nullptr) monitor->check();
-  const Rigidity rigidity = check_rigidity(data, fit);
-  if (!rigidity.rigid() && !options.allow_nonrigid)
-    throw InputError(name, 0, 0,
-                     std::to_string(fit.markers.size()) +
-                         " markers are not one rigid body: " + rigidity.describe() +
-                         ". Choose a cluster with --markers (rotavg markers FILE --list shows "
-                         "the rigid clusters found), or --allow-nonrigid");
 
   ReadResult r;
   r.warnings = data.warnings;
@@ -90,9 +118,11 @@ ReadResult read_marker_set(const Input& input, FileKind kind, const std::string&
     r.set.weights = fit_weights(fit.rms_mm);
   }
   if (fit.dropped > 0) {
-    r.warnings.push_back(name + ": " + std::to_string(fit.dropped) + " of " +
-                         std::to_string(data.frames) +
-                         " frames dropped (fewer than 3 seen, non-collinear markers)");
+    r.warnings.push_back(
+        name + ": " + std::to_string(fit.dropped) + " of " + std::to_string(data.frames) +
+        (parent.empty() ? " frames dropped (fewer than 3 seen, non-collinear markers)"
+                        : " frames dropped (not fitted in both clusters: fewer "
+                          "than 3 seen, non-collinear markers in either)"));
   }
   if (options.format != "auto")
     r.warnings.push_back(name + ": --format " + options.format + " has no effect on a marker file");
@@ -111,10 +141,11 @@ ReadResult read_marker_set(const Input& input, FileKind kind, const std::string&
   summary.rms_mm = std::move(fit.rms_mm);
   summary.time = std::move(fit.time);
   summary.reference_first = fit_options.reference == ReferenceShape::first;
-  summary.rigidity = rigidity.ratio;
-  if (!rigidity.rigid()) {
-    summary.nonrigid = "not a rigid cluster (--allow-nonrigid): " + rigidity.describe();
-    r.warnings.push_back(name + ": " + summary.nonrigid);
+  summary.parent = std::move(parent);
+  summary.rigidity = rigidity;
+  for (const std::string& c : nonrigid) {
+    summary.nonrigid += (summary.nonrigid.empty() ? "" : "; ") + c;
+    r.warnings.push_back(name + ": " + c);
   }
   r.markers = std::move(summary);
   return r;

@@ -46,6 +46,9 @@ struct ReadOptions {
   // A cluster whose fit RMS is a large fraction of its size (markers_rigidity.hpp)
   // is refused unless this is set; then every result carries a caveat.
   bool allow_nonrigid = false;
+  // A second cluster "M1,M2,M3": the rotations are then the cluster's in its
+  // frame, per frame R_parent^T R_child (markers.hpp, relative_fit).
+  std::string relative_to;
 };
 
 // Watching a read from another thread (the GUI's loading thread and its
@@ -86,7 +89,8 @@ struct ReadResult {
     std::vector<double> rms_mm;        // each kept frame's fit RMS, mm
     std::vector<double> time;          // each kept frame's time, s
     bool reference_first = false;      // relative to the first complete frame, not the mean pose
-    double rigidity = 0.0;             // median fit RMS / the cluster's RMS radius
+    std::vector<std::string> parent;   // --relative-to: the parent cluster; empty: none
+    double rigidity = 0.0;             // median fit RMS / the cluster's RMS radius (worst)
     std::string nonrigid;              // the caveat of a cluster let through (--allow-nonrigid)
   };
   std::optional<MarkerSummary> markers;
