@@ -100,7 +100,7 @@ TEST(MarkersCommand, MarkerReferenceIsOneNameEverywhere) {
 TEST(MarkersCommand, ACutFileReadsTheFramesPresent) {
   TempDir dir;
   const RunResult r = run_rotavg(
-      {"markers", dir.write("cut.c3d", read_file(dataset("pendulum-markers.c3d")).substr(0, 5000)),
+      {"markers", dir.write("cut.c3d", read_file(dataset("pendulum-markers.c3d")).substr(0, 4944)),
        "-o", "/dev/null"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("the header says 4000 frames, the file holds 49"), std::string::npos)

@@ -29,14 +29,18 @@ TEST(C3dErrors, Truncated) {
 // the frames present are read, with a warning (issue 25).
 TEST(C3dErrors, FramesMissingAtTheEndAreAWarning) {
   const std::string b = good();
+  // Cut after three whole frames: read, with a warning.
   const rotavg::MarkerTrajectories m =
-      rotavg::io::parse_c3d(b.substr(0, 1024 + 16 * 4 * 3 + 5), "t.c3d");
+      rotavg::io::parse_c3d(b.substr(0, 1024 + 16 * 4 * 3), "t.c3d");
   EXPECT_EQ(m.frames, 3u);
   ASSERT_EQ(m.warnings.size(), 1u);
-  EXPECT_NE(m.warnings[0].find("t.c3d: byte offset 1216: the header says 20 frames, the file holds "
-                               "3 and 5 bytes of the next"),
+  EXPECT_NE(m.warnings[0].find(
+                "t.c3d: byte offset 1216: the header says 20 frames, the file holds 3; the frames"),
             std::string::npos)
       << m.warnings[0];
+  // Cut in the middle of a frame: truncated, refused.
+  expect_error(b.substr(0, 1024 + 16 * 4 * 3 + 5),
+               "byte offset 1216: the file ends in frame 4 of 20");
   c3dfix::File f;
   f.records = {c3dfix::group(1, "POINT"), c3dfix::i16(1, "FRAMES", {-2}),
                c3dfix::chars(1, "LABELS", {"a", "b", "c"}, 1)};

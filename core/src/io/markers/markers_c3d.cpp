@@ -193,17 +193,20 @@ MarkerTrajectories parse_c3d(std::string_view bytes, const std::string& name) {
   const std::size_t begin = (data_start - 1) * kBlock;
   if (begin > bytes.size()) fail(name, 16, "the point data start past the end of the file");
   const std::size_t available = (bytes.size() - begin) / frame_bytes;
-  if (available == 0)
-    fail(name, begin,
-         "the file ends in frame 1 of " + std::to_string(frames) + " (" +
-             std::to_string(frame_bytes) + " bytes per frame)");
+  const std::size_t rest = bytes.size() - begin - std::min(available, frames) * frame_bytes;
+  const std::string_view tail = bytes.substr(begin + std::min(available, frames) * frame_bytes);
+  const bool cut_in_a_frame =
+      available < frames && tail.find_first_not_of('\0') != std::string_view::npos;
+  if (available == 0 || cut_in_a_frame)  // a file cut in the middle of a frame: truncated
+    fail(name, begin + available * frame_bytes,
+         "the file ends in frame " + std::to_string(available + 1) + " of " +
+             std::to_string(frames) + " (" + std::to_string(frame_bytes) + " bytes per frame)");
   if (available < frames) {  // Optotrak: the header counts frames never written; read those present
-    const std::size_t rest = bytes.size() - begin - available * frame_bytes;
     out.warnings.push_back(name + ": byte offset " +
                            std::to_string(begin + available * frame_bytes) + ": the header says " +
                            std::to_string(frames) + " frames, the file holds " +
                            std::to_string(available) +
-                           (rest > 0 ? " and " + std::to_string(rest) + " bytes of the next" : "") +
+                           (rest > 0 ? " (and " + std::to_string(rest) + " zero bytes)" : "") +
                            "; the frames present are read");
     frames = available;
   }
