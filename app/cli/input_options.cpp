@@ -26,7 +26,8 @@ void add_input_options(CLI::App& cmd, InputOptions& options) {
 
 void add_marker_options(CLI::App& cmd, io::ReadOptions& read) {
   add_table_options(cmd, request::read_option_table(), read,
-                    {{"markers", "marker_reference"}, {{"marker_reference", "--reference"}}});
+                    {{"markers", "marker_reference", "relative_to", "allow_nonrigid"},
+                     {{"marker_reference", "--reference"}}});
 }
 
 namespace {

@@ -66,8 +66,8 @@ TEST(MarkersCommand, BadInputIsExitTwo) {
       {{"markers", two}, two + ": a rigid fit needs at least 3 markers, the cluster has 2"},
       {{"markers", dataset("pendulum-markers.c3d"), "--reference", "median"}, "--reference"},
       {{"average",
-        dir.write("cut.c3d", read_file(dataset("pendulum-markers.c3d")).substr(0, 5000))},
-       "cut.c3d: byte offset"},
+        dir.write("cut.c3d", read_file(dataset("pendulum-markers.c3d")).substr(0, 1100))},
+       "cut.c3d: byte offset 1024: the file ends in frame 1 of 4000"},
   };
   for (const Case& c : cases) {
     const RunResult r = run_rotavg(c.args);
@@ -75,6 +75,37 @@ TEST(MarkersCommand, BadInputIsExitTwo) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_EQ(r.out, "");
   }
+}
+
+// One name for the reference shape in every command (issue 25):
+// --marker-reference, with `markers --reference` its old name.
+TEST(MarkersCommand, MarkerReferenceIsOneNameEverywhere) {
+  const std::string c3d = dataset("pendulum-markers.c3d");
+  const RunResult a = run_rotavg({"markers", c3d, "--marker-reference", "first"});
+  const RunResult b = run_rotavg({"markers", c3d, "--reference", "first"});
+  const RunResult mean = run_rotavg({"markers", c3d});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, mean.out);
+  EXPECT_NE(a.out.find("relative to its first complete frame"), std::string::npos);
+  const RunResult avg =
+      run_rotavg({"average", c3d, "--marker-reference", "first", "--methods", "qaa"});
+  EXPECT_EQ(avg.exit_code, 0) << avg.err;
+  const RunResult help = run_rotavg({"markers", "--help"});
+  EXPECT_NE(help.out.find("--marker-reference"), std::string::npos);
+}
+
+// A file cut after whole frames reads them, with a warning (issue 25: Optotrak
+// writes such files).
+TEST(MarkersCommand, ACutFileReadsTheFramesPresent) {
+  TempDir dir;
+  const RunResult r = run_rotavg(
+      {"markers", dir.write("cut.c3d", read_file(dataset("pendulum-markers.c3d")).substr(0, 4944)),
+       "-o", "/dev/null"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("the header says 4000 frames, the file holds 49"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("49 of 49 frames fitted"), std::string::npos) << r.err;
 }
 
 TEST(MarkersCommand, HalfAlongKeepsThePositiveSwing) {

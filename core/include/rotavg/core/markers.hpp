@@ -21,6 +21,11 @@ struct MarkerTrajectories {
   std::vector<double> time;           // seconds, one per frame
   double rate_hz = 0.0;               // 0: unknown
   std::string units = "mm";           // the file's own units, before the conversion to mm
+  // Per marker: 1 for a point a model computed, not a marker (C3D labels listed
+  // under POINT:ANGLES, FORCES, MOMENTS, POWERS); empty: none known.
+  std::vector<std::uint8_t> model_output;
+  // What the reader read in spite of the file ("FILE: ..."), for the caller to show.
+  std::vector<std::string> warnings;
 
   std::size_t markers() const { return labels.size(); }
   const Vec3& at(std::size_t frame, std::size_t marker) const {
@@ -55,14 +60,15 @@ struct MarkerFitOptions {
 };
 
 struct MarkerFit {
-  RotationSet set;                   // one rotation per kept frame, labels = time in s
-  std::vector<double> time;          // s, per kept frame
-  std::vector<double> rms_mm;        // the fit's RMS residual per kept frame, mm
-  std::vector<std::size_t> frame;    // 0-based index of each kept frame in the file
-  std::vector<std::string> markers;  // the cluster's labels
-  std::vector<Vec3> reference;       // the reference shape, mm, centred, in its pose
-  std::size_t dropped = 0;           // frames with fewer than 3 seen, non-collinear markers
-  int iterations = 0;                // Procrustes rounds used (0 for ReferenceShape::first)
+  RotationSet set;                        // one rotation per kept frame, labels = time in s
+  std::vector<double> time;               // s, per kept frame
+  std::vector<double> rms_mm;             // the fit's RMS residual per kept frame, mm
+  std::vector<std::size_t> frame;         // 0-based index of each kept frame in the file
+  std::vector<std::string> markers;       // the cluster's labels
+  std::vector<std::size_t> marker_index;  // and their indices in the file
+  std::vector<Vec3> reference;            // the reference shape, mm, centred, in its pose
+  std::size_t dropped = 0;                // frames with fewer than 3 seen, non-collinear markers
+  int iterations = 0;                     // Procrustes rounds used (0 for ReferenceShape::first)
 };
 
 // The rotation R of each frame with y_k ~ R p_k + t over the seen markers k
@@ -74,6 +80,17 @@ struct MarkerFit {
 // std::invalid_argument when no frame sees the whole cluster (or no frame can
 // be fitted).
 MarkerFit fit_markers(const MarkerTrajectories& data, const MarkerFitOptions& options = {});
+
+// A joint's rotations (issue 25): per frame seen by both fits, the child
+// cluster's rotation in the parent cluster's frame, R_p^T R_c (the knee as
+// thigh -> shank), expressed relative to the joint's reference pose as a single
+// cluster's rotations are: its chordal L2 mean (the normalised sum of the
+// quaternions, Section 3.1) when `reference` is mean, its first frame when
+// first. A hinge about a fixed axis a of the parent then gives rotations about
+// a in the parent's reference frame, which hinge-axis recovers. The result
+// keeps the child's markers and reference; rms_mm is sqrt(rms_c^2 + rms_p^2).
+MarkerFit relative_fit(const MarkerFit& parent, const MarkerFit& child, ReferenceShape reference,
+                       std::size_t frames);
 
 // One frame: the proper rotation and RMS residual fitting the seen points
 // `measured` (seen[k] != 0) to `reference` (both n points). Returns false

@@ -51,6 +51,12 @@ struct ReadOptions {
   bool skip_invalid = false;  // drop rows that are not rotations (det <= 0, zero quaternion, ...)
   std::string group_by;       // "COL[,COL...]": each row's key (ReadResult::groups)
   std::string group;          // "COL=VALUE[,COL=VALUE...]": only the rows of that group
+  // A cluster whose fit RMS is a large fraction of its size (markers_rigidity.hpp)
+  // is refused unless this is set; then every result carries a caveat.
+  bool allow_nonrigid = false;
+  // A second cluster "M1,M2,M3": the rotations are then the cluster's in its
+  // frame, per frame R_parent^T R_child (markers.hpp, relative_fit).
+  std::string relative_to;
 };
 
 // Watching a read from another thread (the GUI's loading thread and its
@@ -91,6 +97,9 @@ struct ReadResult {
     std::vector<double> rms_mm;        // each kept frame's fit RMS, mm
     std::vector<double> time;          // each kept frame's time, s
     bool reference_first = false;      // relative to the first complete frame, not the mean pose
+    std::vector<std::string> parent;   // --relative-to: the parent cluster; empty: none
+    double rigidity = 0.0;             // median fit RMS / the cluster's RMS radius (worst)
+    std::string nonrigid;              // the caveat of a cluster let through (--allow-nonrigid)
   };
   std::optional<MarkerSummary> markers;
   DroppedRows dropped;              // rows --drop-missing / --skip-invalid left out
