@@ -109,7 +109,8 @@ void print_table(const io::ReadResult& input, const SelectionResult* chosen,
     }
     const AxisAngle aa = axis_angle_from_quat(r.rotation);
     std::printf("%-*s %-13s %10.6f %10.5f  %-29s %9.5f %9.5f %5d %9.3f%s\n", w, r.id.c_str(),
-                status.c_str(), aa.angle, aa.angle * deg, axis_text(aa.axis).c_str(),
+                status.c_str(), aa.angle, aa.angle * deg,
+                r.axis_undefined ? "—                          " : axis_text(aa.axis).c_str(),
                 r.residual.rms * deg, r.residual.max * deg, r.iterations, r.time_ms,
                 to_hinge.c_str());
   }
@@ -214,15 +215,20 @@ void add_average_command(CLI::App& app) {
         throw UsageError(std::string("--samples ") + e.what());
       }
     }
+    // The flags by the input's rows (a selection's too), as the window exports them.
+    const std::optional<OutlierFlags> by_row =
+        a.selection && a.outliers
+            ? flags_of_whole_set(*a.outliers, a.selection->index, a.input.set.size())
+            : a.outliers;
     if (opt->json) {
       nlohmann::json doc = results_to_json(summary, a.results, &a.dispersion);
-      doc["outliers"] = outliers_to_json(a.outliers);
+      doc["outliers"] = outliers_to_json(by_row);
       // File names need not be UTF-8: replace invalid bytes rather than fail.
       std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
       print_table(a.input, a.selection ? &*a.selection : nullptr, a.results);
       print_dispersion(a.dispersion);
-      if (a.outliers_wanted) print_outliers(a.outliers, a.no_outliers);
+      if (a.outliers_wanted) print_outliers(by_row, a.no_outliers);
       if (a.confidence) print_confidence(a.results, *a.confidence);
     }
     std::cout.flush();

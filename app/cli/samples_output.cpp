@@ -58,10 +58,12 @@ void print_outliers(const std::optional<OutlierFlags>& flags, const std::string&
     return;
   }
   std::printf(
-      "\n%zu sample%s flagged as outlier%s (level %g: residual to %s > %.4g sigma, robust "
-      "sigma %.5g deg)",
+      "\n%zu sample%s flagged as outlier%s (level %g for the whole set: Mahalanobis distance "
+      "in the tangent space at %s > %.4g, robust standard deviations %.4g, %.4g, %.4g deg%s)",
       flags->count, flags->count == 1 ? "" : "s", flags->count == 1 ? "" : "s", flags->level,
-      flags->method.c_str(), flags->threshold, to_degrees(flags->scale));
+      flags->method.c_str(), flags->threshold, to_degrees(flags->std_dev(0)),
+      to_degrees(flags->std_dev(1)), to_degrees(flags->std_dev(2)),
+      flags->degenerate ? ", degenerate: the small ones raised to 1/1000 of the largest" : "");
   std::size_t shown = 0;
   for (std::size_t i = 0; i < flags->flagged.size() && shown < 10; ++i) {
     if (!flags->flagged[i]) continue;

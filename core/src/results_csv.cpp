@@ -68,12 +68,15 @@ void write_results_file(const std::string& path, const io::ReadResult& input,
 }
 
 void write_results_file(const std::string& path, const InputSummary& input,
-                        const std::vector<MethodResult>& results) {
+                        const std::vector<MethodResult>& results, const SetDispersion* dispersion,
+                        const std::optional<OutlierFlags>* outliers) {
   std::string text;
   if (io::file_extension(path) == "csv") {
     text = results_csv_text(results);
   } else {
-    text = results_to_json(input, results).dump(2) + "\n";
+    nlohmann::json doc = results_to_json(input, results, dispersion);
+    if (outliers) doc["outliers"] = outliers_to_json(*outliers);
+    text = doc.dump(2) + "\n";
   }
   io::write_output_file(path, text);
 }

@@ -46,8 +46,17 @@ nlohmann::json outliers_to_json(const std::optional<OutlierFlags>& f) {
   nlohmann::json flagged = nlohmann::json::array();
   for (std::size_t i = 0; i < f->flagged.size(); ++i)
     if (f->flagged[i]) flagged.push_back(i + 1);
-  return {{"method", f->method}, {"level", f->level},         {"flagged", flagged},
-          {"count", f->count},   {"threshold", f->threshold}, {"scale_deg", to_degrees(f->scale)}};
+  return {{"method", f->method},
+          {"level", f->level},
+          {"sample_level", f->sample_level},
+          {"flagged", flagged},
+          {"count", f->count},
+          {"threshold", f->threshold},
+          {"scale_deg", to_degrees(f->scale)},
+          {"std_deg", vec_deg(f->std_dev)},
+          {"axes", unit_rows(f->axes)},
+          {"inliers", f->inliers},
+          {"degenerate", f->degenerate}};
 }
 
 nlohmann::json dispersion_to_json(const std::string& about, const Dispersion& d) {
@@ -84,7 +93,8 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
     const Mat3 m = matrix_from_quat(r.rotation);
     j["angle_rad"] = aa.angle;
     j["angle_deg"] = aa.angle * 180.0 / kPi;
-    j["axis"] = {aa.axis.x(), aa.axis.y(), aa.axis.z()};
+    // No axis without a rotation: null when the angle cannot be told from 0.
+    j["axis"] = r.axis_undefined ? json(nullptr) : json({aa.axis.x(), aa.axis.y(), aa.axis.z()});
     j["rotvec"] = {rv.x(), rv.y(), rv.z()};
     j["quat_wxyz"] = {r.rotation.w(), r.rotation.x(), r.rotation.y(), r.rotation.z()};
     j["matrix"] = json::array();

@@ -40,7 +40,7 @@ MethodRows method_rows(const std::vector<std::string>& methods,
                       fixed(a.z(), 4) + "] (no angle)\n";
       continue;
     }
-    rows.drawn.push_back({id, m->rotation, layer});
+    rows.drawn.push_back({id, m->rotation, layer, 0, 1, std::nullopt, m->axis_undefined});
     const AxisAngle aa = axis_angle_from_quat(m->rotation);
     // With the hinge axis drawn, each average's legend says how far its axis is from it.
     const std::optional<double> to_hinge =
@@ -49,9 +49,12 @@ MethodRows method_rows(const std::vector<std::string>& methods,
         {id + eq + (m->status == Status::ok ? "" : ": not converged") +
              (to_hinge ? ", " + fixed(to_degrees(*to_hinge), 3) + "° to hinge" : std::string()),
          method_color(id)});
-    rows.results += id + ": " + fixed(aa.angle, 4) + " rad (" + fixed(aa.angle * 180 / kPi, 2) +
-                    " deg) about [" + fixed(aa.axis.x(), 4) + ", " + fixed(aa.axis.y(), 4) + ", " +
-                    fixed(aa.axis.z(), 4) + "]\n";
+    rows.results +=
+        id + ": " + fixed(aa.angle, 4) + " rad (" + fixed(aa.angle * 180 / kPi, 2) + " deg) " +
+        (m->axis_undefined ? std::string("axis undefined (the identity within 95%)")
+                           : "about [" + fixed(aa.axis.x(), 4) + ", " + fixed(aa.axis.y(), 4) +
+                                 ", " + fixed(aa.axis.z(), 4) + "]") +
+        "\n";
   }
   if (!rows.results.empty()) rows.results.pop_back();
   share_coinciding(rows);
@@ -155,8 +158,8 @@ std::vector<LegendEntry> outlier_rows(std::size_t count, std::size_t every,
 
 std::string outlier_test(const OutlierFlags& flags) {
   char test[160];
-  std::snprintf(test, sizeof test, "residual to %s > %.3g \xCF\x83, level %g", flags.method.c_str(),
-                flags.threshold, flags.level);
+  std::snprintf(test, sizeof test, "Mahalanobis distance at %s > %.3g, set level %g",
+                flags.method.c_str(), flags.threshold, flags.level);
   return test;
 }
 

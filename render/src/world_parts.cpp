@@ -193,7 +193,7 @@ Averages::Averages(const std::vector<Average>& averages, double half_length, dou
     Drawn d{a.id,   rotvec_from_quat(a.rotation), aa.axis, line_pieces(a.slot, a.share), nullptr,
             nullptr};
     d.marker = make_marker(a.id, d.position, marker_size, a.layer);
-    if (aa.angle > 1e-12)
+    if (aa.angle > 1e-12 && !a.axis_undefined)
       d.line = make_axis_line(aa.axis, half_length, method_color(a.id), a.layer, d.pieces);
     drawn_.push_back(std::move(d));
   }

@@ -98,6 +98,8 @@ struct Average {
   int slot = 0, share = 1;
   // An axis-only result (hinge-axis): its line through the origin, no marker.
   std::optional<Vec3> axis_only = std::nullopt;
+  // The angle cannot be told from 0 (axis_trust.hpp): a marker, no axis line.
+  bool axis_undefined = false;
 };
 
 // Axes closer than this are one line on screen at any figure size (0.5 deg

@@ -35,8 +35,8 @@ void BM_RecomputeAllMethodsForANewSubset(benchmark::State& state) {
     std::fill(request.included.begin(), request.included.end(), true);
     for (std::size_t i = round++ % 10; i < n; i += 10) request.included[i] = false;
     state.ResumeTiming();
-    const std::vector<MethodResult> results = widgets::average_subset(request);
-    benchmark::DoNotOptimize(results.data());
+    const widgets::SubsetOutcome outcome = widgets::average_subset(request);
+    benchmark::DoNotOptimize(outcome.results.data());
   }
   state.counters["N"] = double(n);
   state.counters["goal_ms"] = 150;

@@ -65,8 +65,9 @@ TEST(CliSelection, EachOptionAveragesItsSubset) {
       {{"--angle-about", "0,0,1", "--positive"}, {4, 5, 6, 7, 8, 9}},
       {{"--angle-about", "0,0,1", "--negative"}, {0, 1, 2, 3}},
       {{"--angle-about", "0,0,-3", "--positive"}, {0, 1, 2, 3}},
-      // ri-rv of all ten turns +z by 0.1 rad: its axis is +z.
-      {{"--angle-about", "ri-rv", "--positive"}, {4, 5, 6, 7, 8, 9}},
+      // ri-rv of rows 4-9 turns +z by 0.3 rad: its axis is +z. (That of all ten, 0.1 rad,
+      // is the identity within its interval: refused, TheTableSaysHowManyAreSelected.)
+      {{"--rows", "4:", "--angle-about", "ri-rv", "--positive"}, {4, 5, 6, 7, 8, 9}},
       {{"--rows", "2:5", "--invert-selection"}, {0, 1, 5, 6, 7, 8, 9}},
       {{"--rows", "0:8", "--time", "11:", "--angle-about", "0,0,1", "--negative"}, {2, 3}},
   };
@@ -101,11 +102,18 @@ TEST(CliSelection, TheTableSaysHowManyAreSelected) {
   EXPECT_NE(r.out.find("3 of 10 samples selected (rows 2:5)"), std::string::npos) << r.out;
   const RunResult all = run_rotavg({"average", file, "--methods", "rva"});
   EXPECT_EQ(all.out.find("selected"), std::string::npos) << all.out;
-  const RunResult axis =
-      run_rotavg({"average", file, "--angle-about", "ri-rv", "--negative", "--methods", "rva"});
-  EXPECT_NE(axis.out.find("4 of 10 samples selected (negative angle about ["), std::string::npos)
+  const RunResult axis = run_rotavg({"average", file, "--rows", "4:", "--angle-about", "ri-rv",
+                                     "--positive", "--methods", "rva"});
+  EXPECT_NE(axis.out.find("6 of 10 samples selected (rows 4:, positive angle about ["),
+            std::string::npos)
       << axis.out;
   EXPECT_NE(axis.out.find(", 1] (the ri-rv average's axis))"), std::string::npos) << axis.out;
+  // All ten: ri-rv's 0.1 rad is the identity within its 95% interval; no axis to split by.
+  const RunResult noise =
+      run_rotavg({"average", file, "--angle-about", "ri-rv", "--negative", "--methods", "rva"});
+  EXPECT_EQ(noise.exit_code, 2) << noise.out;
+  EXPECT_NE(noise.err.find("its axis is undefined; use hinge-axis"), std::string::npos)
+      << noise.err;
 }
 
 TEST(CliSelection, TimeColumnByNameAndTheIndexWithout) {
@@ -154,9 +162,11 @@ TEST(CliSelection, BadUsageExits2WithAMessage) {
 }
 
 // The paper's test case 4 from the whole capture: the positive half about the
-// ri-rv axis, whose average axis is the simulated hinge's (README).
-TEST(CliSelection, ThePendulumCaptureHalfAboutTheRiRvAxis) {
-  const json doc = average_json({dataset("pendulum-markers.c3d"), "--angle-about", "ri-rv",
+// hinge axis, whose average axis is the simulated hinge's (README). The capture's ri-rv
+// average is the identity within its interval (0.0003 deg): --angle-about ri-rv refuses,
+// naming hinge-axis, and its JSON axis is null (no axis without a rotation).
+TEST(CliSelection, ThePendulumCaptureHalfAboutTheHingeAxis) {
+  const json doc = average_json({dataset("pendulum-markers.c3d"), "--angle-about", "hinge-axis",
                                  "--positive", "--methods", "ri-rv"});
   const std::size_t n = doc.at("input").at("count"), k = doc.at("input").at("selected");
   EXPECT_GT(k, n / 3) << k << " of " << n;
@@ -166,6 +176,24 @@ TEST(CliSelection, ThePendulumCaptureHalfAboutTheRiRvAxis) {
   double dot = 0;
   for (int i = 0; i < 3; ++i) dot += axis[i].get<double>() * hinge[i];
   EXPECT_GT(std::abs(dot), std::cos(0.1 * M_PI / 180.0)) << axis;  // within 0.1 degrees
+
+  const RunResult refused = run_rotavg(
+      {"average", dataset("pendulum-markers.c3d"), "--angle-about", "ri-rv", "--positive"});
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("its axis is undefined; use hinge-axis"), std::string::npos)
+      << refused.err;
+  const json whole = average_json({dataset("pendulum-markers.c3d"), "--methods", "ri-rv,qaa"});
+  for (const json& m : whole.at("methods")) {
+    EXPECT_EQ(m.at("status"), "ok") << m;
+    EXPECT_TRUE(m.at("axis").is_null()) << m;
+    EXPECT_FALSE(m.at("rotvec").is_null()) << m;
+    EXPECT_NE(m.at("message").get<std::string>().find("the average is the identity within"),
+              std::string::npos)
+        << m;
+  }
+  // Where the angle stands out (the full capture's ri-rv at 1.84 deg) the axis stays.
+  const json full = average_json({dataset("pendulum-full.csv"), "--methods", "ri-rv"});
+  EXPECT_FALSE(full.at("methods")[0].at("axis").is_null()) << full;
 }
 
 #ifdef ROTAVG_HAVE_RENDER

@@ -172,21 +172,27 @@ TEST(RobustScale, EqualWeightQuantileIsTheSortedWalks) {
   }
 }
 
+// The level is the family-wise one: the share of clean sets with any flag at all.
 TEST(OutlierFlags, HoldTheirLevelOnCleanGaussianData) {
-  double flagged = 0;
-  const int trials = 200, n = 100;
-  for (int t = 0; t < trials; ++t) {
-    test::NoiseSource src(1000 + t);
-    const RotationSet set = planted(src, src.rotation(), n, 0, 30);
-    const OutlierFlags f = flag_outliers(set, 0.01);
-    EXPECT_EQ(f.method, "ri-trim");
-    flagged += f.count;
+  for (const double level : {0.01, 0.5}) {
+    int sets_flagged = 0;
+    const int trials = 200, n = 100;
+    for (int t = 0; t < trials; ++t) {
+      test::NoiseSource src(1000 + t);
+      const RotationSet set = planted(src, src.rotation(), n, 0, 30);
+      const OutlierFlags f = flag_outliers(set, level);
+      EXPECT_EQ(f.method, "ri-trim");
+      sets_flagged += f.count > 0;
+    }
+    const double rate = double(sets_flagged) / trials;
+    std::printf("clean data, level %g: %.1f%% of the sets flagged\n", level, 100 * rate);
+    if (level == 0.01) {
+      EXPECT_LE(sets_flagged, 6);  // expected 2
+    } else {  // not vacuous: near alpha, a little under (the F law of a new sample is wider)
+      EXPECT_GE(rate, 0.2);
+      EXPECT_LE(rate, 0.6);
+    }
   }
-  const double rate = flagged / (trials * n);
-  EXPECT_LE(rate, 0.02);
-  EXPECT_GE(rate, 0.002);  // the test is not vacuous: about alpha
-  RecordProperty("clean_flag_rate", std::to_string(rate));
-  std::printf("clean data, level 0.01: %.2f%% flagged\n", 100 * rate);
 }
 
 TEST(OutlierFlags, FindPlantedOutliersBeyond30Degrees) {
@@ -200,28 +206,71 @@ TEST(OutlierFlags, FindPlantedOutliersBeyond30Degrees) {
     planted_count += outliers;
   }
   const double rate = double(found) / planted_count;
-  EXPECT_GE(rate, 0.9);
+  EXPECT_GE(rate, 0.95);
   std::printf("planted outliers >= 30 deg: %.2f%% flagged\n", 100 * rate);
 }
 
-TEST(OutlierFlags, ScoreIsTheResidualOverTheScale) {
+// score = Mahalanobis distance of log(C^-1 R_i) to the inliers' mean against the covariance
+// the flags report; the cut is that of Sidak's per-sample level.
+TEST(OutlierFlags, ScoreIsTheMahalanobisDistance) {
   test::NoiseSource src(14);
   const RotationSet set = planted(src, src.rotation(), 60, 6, 40);
   const MethodResult trim = average("ri-trim", set);
   const OutlierFlags f = flag_outliers(set, trim.rotation, 0.05);
-  const std::vector<double> r = residual_angles(set, trim.rotation);
   ASSERT_EQ(f.score.size(), set.size());
-  EXPECT_NEAR(f.threshold, std::sqrt(7.814727903), 1e-6);  // chi^2_3 95% point
-  EXPECT_GT(to_degrees(f.scale), 3.0);
-  EXPECT_LT(to_degrees(f.scale), 7.0);
+  EXPECT_NEAR(std::pow(1 - f.sample_level, double(set.size())), 0.95, 1e-12);
+  EXPECT_GT(f.threshold, std::sqrt(7.814727903));  // above chi^2_3's 95% point: family-wise
+  EXPECT_GT(to_degrees(f.std_dev(2)), 3.0);
+  EXPECT_LT(to_degrees(f.std_dev(0)), 7.0);
+  const Mat3 inverse = f.covariance.inverse();
   std::size_t count = 0;
   for (std::size_t i = 0; i < set.size(); ++i) {
-    EXPECT_NEAR(f.score[i], r[i] / f.scale, 1e-12);
+    const Vec3 e = rotvec_from_quat(trim.rotation.conjugate() * set.rotations[i]) - f.offset;
+    EXPECT_NEAR(f.score[i], std::sqrt(e.dot(inverse * e)), 1e-9 * (1 + f.score[i]));
     EXPECT_EQ(bool(f.flagged[i]), f.score[i] > f.threshold);
     count += f.flagged[i];
   }
   EXPECT_EQ(count, f.count);
   for (int i = 60; i < 66; ++i) EXPECT_TRUE(f.flagged[i]) << i;
+}
+
+// A swing: its ends are no outliers; a sample off its line is. A hinge with no noise at
+// all (degenerate): the rule of kDegenerateRatio, nothing flagged but what leaves the line.
+TEST(OutlierFlags, FollowTheShapeOfTheSet) {
+  for (const double noise_deg : {0.2, 0.0}) {
+    test::NoiseSource src(21);
+    const Quat truth = src.rotation();
+    const Vec3 axis = Vec3(0.3, -0.9, 0.2).normalized();
+    RotationSet set;
+    for (int i = 0; i < 400; ++i) {
+      const Vec3 v = to_radians(30) * std::sin(2 * kPi * src.uniform()) * axis +
+                     to_radians(noise_deg) * src.normal3();
+      set.rotations.push_back(truth * quat_from_rotvec(v));
+    }
+    EXPECT_EQ(flag_outliers(set, 0.01).count, 0u) << noise_deg;
+    const Vec3 off = axis.unitOrthogonal();
+    set.rotations.push_back(truth * quat_from_rotvec(to_radians(3) * off));
+    const OutlierFlags f = flag_outliers(set, 0.01);
+    EXPECT_EQ(f.count, 1u) << noise_deg;
+    EXPECT_TRUE(f.flagged.back()) << noise_deg;
+    EXPECT_EQ(f.degenerate, noise_deg == 0) << noise_deg;
+    // The residual angle of that sample is a tenth of the swing's ends'.
+    EXPECT_LT(residual_angles(set, f.center).back(), to_radians(5));
+  }
+}
+
+// A subset's flags as flags of the whole set: rows left out are unflagged, NaN-scored.
+TEST(OutlierFlags, OfASubsetSpreadOverTheWholeSet) {
+  OutlierFlags sub;
+  sub.score = {1.0, 9.0};
+  sub.flagged = {0, 1};
+  sub.count = 1;
+  const OutlierFlags whole = flags_of_whole_set(sub, {1, 3}, 4);
+  EXPECT_EQ(whole.flagged, (std::vector<char>{0, 0, 0, 1}));
+  EXPECT_TRUE(std::isnan(whole.score[0]));
+  EXPECT_EQ(whole.score[1], 1.0);
+  EXPECT_EQ(whole.score[3], 9.0);
+  EXPECT_EQ(whole.count, 1u);
 }
 
 // The ri-trim result a caller already holds is used, not computed again: the

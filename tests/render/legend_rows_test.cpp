@@ -105,7 +105,7 @@ TEST(LegendRows, OutliersAreCountedAndTheirTestNoted) {
   flags.method = "ri-trim";
   flags.threshold = 3.3682;
   flags.level = 0.01;
-  EXPECT_EQ(outlier_test(flags), "residual to ri-trim > 3.37 \u03c3, level 0.01");
+  EXPECT_EQ(outlier_test(flags), "Mahalanobis distance at ri-trim > 3.37, set level 0.01");
 }
 
 TEST(LegendRows, AThinnedCloudSaysHowMuchIsDrawn) {

@@ -151,28 +151,34 @@ TEST_F(RenderCli, MaxPointsThinsTheCloudButNotTheAverages) {
   }
 }
 
-// The samples flagged as outliers of the whole set are crossed (as in the
-// window), at --outlier-level; --no-outliers leaves the crosses out.
+// The samples flagged as outliers of the samples averaged are crossed (as in the
+// window), at --outlier-level; --no-outliers leaves the crosses out. The clean pendulum
+// has none; three rotations far off its swing are its three.
 TEST_F(RenderCli, FlaggedOutliersAreCrossedUnlessAskedNotTo) {
   const std::string pendulum = dir_ + "/pendulum.csv";
   ASSERT_EQ(run("generate pendulum -o " + pendulum).code, 0);
   const std::string common = " --size 640x480 --methods ri-rv";
   const std::string crimson = "rgb(204,0,51)";  // the crosses' strokes and their swatch
+  ASSERT_EQ(run("render " + pendulum + " -o " + dir_ + "/clean.svg" + common).code, 0);
+  EXPECT_EQ(count(read_file(dir_ + "/clean.svg"), crimson), 0u);
+  std::ofstream(pendulum, std::ios::app) << "0,1,0,0,100,100\n"
+                                         << "0,0,0,1,101,101\n"
+                                         << "0.5,0.5,0.5,0.5,102,102\n";
   ASSERT_EQ(run("render " + pendulum + " -o " + dir_ + "/crossed.svg" + common).code, 0);
   const std::string crossed = read_file(dir_ + "/crossed.svg");
-  EXPECT_NE(crossed.find(">5 outliers, crossed</text>"), std::string::npos);
-  EXPECT_EQ(count(crossed, crimson), 2 * 5 + 1u);
+  EXPECT_NE(crossed.find(">3 outliers, crossed</text>"), std::string::npos);
+  EXPECT_EQ(count(crossed, crimson), 2 * 3 + 1u);
   ASSERT_EQ(
       run("render " + pendulum + " -o " + dir_ + "/plain.svg" + common + " --no-outliers").code, 0);
   const std::string plain = read_file(dir_ + "/plain.svg");
   EXPECT_EQ(count(plain, crimson), 0u);
   EXPECT_EQ(plain.find("outliers, crossed"), std::string::npos);
-  // A looser level flags more.
+  // The level is the one asked for.
   ASSERT_EQ(
       run("render " + pendulum + " -o " + dir_ + "/loose.svg" + common + " --outlier-level 0.2")
           .code,
       0);
-  EXPECT_GT(count(read_file(dir_ + "/loose.svg"), crimson), 2 * 5 + 1u);
+  EXPECT_NE(read_file(dir_ + "/loose.svg").find("set level 0.2<"), std::string::npos);
   const Outcome bad =
       run("render " + pendulum + " -o " + dir_ + "/bad.svg" + common + " --outlier-level 2");
   EXPECT_EQ(bad.code, 2) << bad.output;

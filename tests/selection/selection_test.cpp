@@ -160,11 +160,23 @@ TEST(Selection, AMethodsAxisIsTheAxisOfItsAverage) {
   const RotationSet set = about_axis(a, 9, 0.1, 0.2);
   SampleSelection sel;
   sel.angle = AngleAbout{std::nullopt, "ri-rv", AngleSign::positive};
+  // The mean of all nine (0.2 rad, +-0.21 at 95%) is the identity within its interval: its
+  // axis is undefined, and the selection says to use hinge-axis (issue 29).
+  EXPECT_NE(message_of(set, sel).find("its axis is undefined; use hinge-axis"), std::string::npos)
+      << message_of(set, sel);
+  sel.angle = AngleAbout{std::nullopt, "hinge-axis", AngleSign::positive};
+  const SelectionResult hinge = select_samples(set, sel);
+  ASSERT_TRUE(hinge.axis);
+  EXPECT_NEAR(std::abs(hinge.axis->dot(a)), 1.0, 1e-9);
+  // Rows 3:9 (0.1 ... 0.6 rad): a mean that stands out, about a.
+  sel.angle = AngleAbout{std::nullopt, "ri-rv", AngleSign::positive};
+  sel.rows = RowRange{3, 9};
   const SelectionResult r = select_samples(set, sel);
   ASSERT_TRUE(r.axis);
   EXPECT_NEAR((*r.axis - a).norm(), 0.0, 1e-9);
   EXPECT_EQ(r.index, (std::vector<std::size_t>{3, 4, 5, 6, 7, 8}));
   EXPECT_NE(r.description.find("(the ri-rv average's axis)"), std::string::npos) << r.description;
+  sel.rows.reset();
   // Over rows 0:3 alone (angles -0.2, -0.1, 0) the average turns the other way:
   // its axis is -a, about which rows 0 and 1 are positive.
   sel.rows = RowRange{0, 3};

@@ -15,3 +15,12 @@ target_link_libraries(robustness PRIVATE rotavg::core OpenMP::OpenMP_CXX)
 target_include_directories(robustness PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 add_test(NAME robustness_goals COMMAND robustness --trials 200 --fractions 50,80 --check ri-trim)
 set_tests_properties(robustness_goals PROPERTIES LABELS core)
+# Outlier flags (issue 29): the program prints the README's "Outlier flags" tables (clean
+# sets flagged at all, planted outliers found, against Best-Fisher); the reduced run asserts
+# the goals.
+add_executable(outlier_rates outlier_rates.cpp)
+target_link_libraries(outlier_rates PRIVATE rotavg::core OpenMP::OpenMP_CXX)
+target_include_directories(outlier_rates PRIVATE ${PROJECT_SOURCE_DIR}/tests/core
+                                                 ${PROJECT_SOURCE_DIR}/core/src)
+add_test(NAME outlier_rates_goals COMMAND outlier_rates --trials 100 --ns 30,100,1000 --check)
+set_tests_properties(outlier_rates_goals PROPERTIES LABELS core)

@@ -133,8 +133,14 @@ void ActiveSubset::recompute() {
   const auto data = model_->dataset();
   if (!data) return;
   if (model_->all() && !methods_->confidence_level()) {  // the data set's own results
-    show_results(std::make_shared<const std::vector<MethodResult>>(data->results),
-                 model_->included());
+    auto own = std::make_shared<SubsetOutcome>();
+    own->results = data->results;
+    own->flags = data->outliers;
+    own->flags_note = data->outliers_note;
+    if (!data->flagged)
+      own->flags = outlier_flags_of(data->input.set, data->results, SubsetModel::kOutlierLevel,
+                                    own->flags_note);
+    show_results(own, model_->included());
     return;
   }
   if (!model_->all())
@@ -143,10 +149,15 @@ void ActiveSubset::recompute() {
   job_->run({data, model_->included(), methods_->confidence_level()});
 }
 
-void ActiveSubset::show_results(const std::shared_ptr<const std::vector<MethodResult>>& results,
+void ActiveSubset::show_results(const std::shared_ptr<const SubsetOutcome>& outcome,
                                 const std::vector<bool>& included) {
   if (included != model_->included()) return;  // a newer subset is on its way
-  results_ = results;
+  results_ = std::shared_ptr<const std::vector<MethodResult>>(outcome, &outcome->results);
+  // The flags of the samples averaged, as `rotavg average` gives them for this selection.
+  model_->set_flags(outcome->flags, QString::fromStdString(outcome->flags_note));
+  OutlierFlags none;  // no flags (ri-trim failed): no crosses
+  none.flagged.assign(included.size(), 0);
+  view_->scene().set_outliers(model_->flags() ? *model_->flags() : none);
   shown_included_ = included;
   methods_->set_results(*results_);
   data_->model()->set_results(results_);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <fstream>
 
+#include "rotavg/core/axis_trust.hpp"
+
 namespace rotavg::widgets {
 
 std::vector<MethodResult> compute_methods(const std::vector<std::string>& ids,
@@ -18,6 +20,7 @@ std::vector<MethodResult> compute_methods(const std::vector<std::string>& ids,
     if (progress) progress(double(++done) / double(ids.size()));
   });
   if (cancel && cancel->load()) throw Cancelled();
+  mark_undefined_axes(out, set);  // no axis without a rotation
   return out;
 }
 

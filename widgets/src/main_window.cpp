@@ -73,8 +73,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(methods_, &MethodsPanel::confidence_changed, subset_, &ActiveSubset::recompute);
   connect(subset_, &ActiveSubset::shown, this, &MainWindow::update_scene_options);
   connect(subset_, &ActiveSubset::shown, results_export_, [this] {
+    const OutlierFlags* flags = subset_->model()->flags();
     results_export_->set_results(subset_->shared_results(), subset_->model()->count(),
-                                 subset_->selection_text());
+                                 subset_->selection_text(), subset_->model()->included(),
+                                 flags ? std::optional<OutlierFlags>(*flags) : std::nullopt);
   });
   connect(subset_, &ActiveSubset::status_changed, status_text_, &QLabel::setText);
   // One reference for residuals (issue 10): the highlighted methods row, which

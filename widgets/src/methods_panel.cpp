@@ -285,8 +285,10 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
     table_->setItem(r, AngleRad, number_item(m.axis_only ? "—" : fixed(aa.angle, 6)));
     table_->setItem(
         r, Axis,
-        number_item(QString("[%1, %2, %3]")
-                        .arg(fixed(aa.axis.x(), 4), fixed(aa.axis.y(), 4), fixed(aa.axis.z(), 4))));
+        number_item(m.axis_undefined ? QString("—")
+                                     : QString("[%1, %2, %3]")
+                                           .arg(fixed(aa.axis.x(), 4), fixed(aa.axis.y(), 4),
+                                                fixed(aa.axis.z(), 4))));
     if (m.confidence) {
       table_->setItem(r, ConfidenceDeg,
                       number_item(fixed(m.confidence->semi_axes(0) * kDegPerRad, 3)));

@@ -3,7 +3,9 @@
 #include <QAction>
 #include <stdexcept>
 
+#include "rotavg/core/confidence.hpp"
 #include "rotavg/core/results_csv.hpp"
+#include "rotavg/core/selection.hpp"
 
 namespace rotavg::widgets {
 
@@ -18,14 +20,29 @@ void ResultsExport::export_to(const QString& path) {
   InputSummary input = input_summary(data_->input);
   const bool subset = results_ && selection_ != "all";
   if (subset) input.selected = selected_, input.selection = selection_;
-  write_results_file(path.toStdString(), input, subset ? *results_ : data_->results);
+  const std::vector<MethodResult>& results = subset ? *results_ : data_->results;
+  // The dispersion of the samples averaged, and their flags, as `rotavg average --json`.
+  const RotationSet& all = data_->input.set;
+  std::optional<SelectionResult> kept;
+  if (subset && included_.size() == all.size()) {
+    SampleSelection selection;
+    selection.excluded = included_;
+    selection.excluded.flip();
+    kept = select_samples(all, selection);
+  }
+  const SetDispersion dispersion = set_dispersion(kept ? kept->subset : all, results);
+  const std::optional<OutlierFlags> flags = results_ ? flags_ : data_->outliers;
+  write_results_file(path.toStdString(), input, results, &dispersion, &flags);
 }
 
 void ResultsExport::set_results(std::shared_ptr<const std::vector<MethodResult>> results,
-                                std::size_t selected, const std::string& selection) {
+                                std::size_t selected, const std::string& selection,
+                                std::vector<bool> included, std::optional<OutlierFlags> flags) {
   results_ = std::move(results);
   selected_ = selected;
   selection_ = selection;
+  included_ = std::move(included);
+  flags_ = std::move(flags);
 }
 
 void ResultsExport::run() {

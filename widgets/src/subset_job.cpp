@@ -8,18 +8,19 @@
 #include "rotavg/core/confidence.hpp"
 #include "rotavg/core/selection.hpp"
 #include "rotavg/widgets/loader.hpp"
+#include "rotavg/widgets/subset_model.hpp"
 
 namespace rotavg::widgets {
 
 namespace {
 struct Outcome {
-  std::shared_ptr<const std::vector<MethodResult>> results;
+  std::shared_ptr<const SubsetOutcome> results;
   QString error;
   bool cancelled = false;
 };
 }  // namespace
 
-std::vector<MethodResult> average_subset(const SubsetRequest& r, const std::atomic<bool>* cancel) {
+SubsetOutcome average_subset(const SubsetRequest& r, const std::atomic<bool>* cancel) {
   const RotationSet& all = r.data->input.set;
   const bool whole = std::all_of(r.included.begin(), r.included.end(), [](bool b) { return b; });
   std::optional<SelectionResult> chosen;
@@ -43,7 +44,18 @@ std::vector<MethodResult> average_subset(const SubsetRequest& r, const std::atom
     options.level = *r.confidence_level;
     add_confidence(results, set, options);
   }
-  return results;
+  SubsetOutcome out;
+  if (whole) {
+    out.flags = r.data->outliers;
+    out.flags_note = r.data->outliers_note;
+    if (!r.data->flagged)
+      out.flags = outlier_flags_of(all, results, SubsetModel::kOutlierLevel, out.flags_note);
+  } else {
+    out.flags = outlier_flags_of(set, results, SubsetModel::kOutlierLevel, out.flags_note);
+    if (out.flags) out.flags = flags_of_whole_set(*out.flags, chosen->index, all.size());
+  }
+  out.results = std::move(results);
+  return out;
 }
 
 struct SubsetJob::Running {
@@ -71,8 +83,7 @@ void SubsetJob::run(SubsetRequest request) {
                                                   cancel = running_->cancel] {
     Outcome out;
     try {
-      out.results =
-          std::make_shared<const std::vector<MethodResult>>(average_subset(request, cancel.get()));
+      out.results = std::make_shared<const SubsetOutcome>(average_subset(request, cancel.get()));
     } catch (const Cancelled&) {
       out.cancelled = true;
     } catch (const std::exception& e) {

@@ -49,6 +49,11 @@ void SubsetModel::set_dataset(std::shared_ptr<const Dataset> data) {
   emit changed();
 }
 
+void SubsetModel::set_flags(std::optional<OutlierFlags> flags, const QString& note) {
+  flags_ = std::move(flags);
+  flags_note_ = note;
+}
+
 void SubsetModel::apply(const std::vector<bool>& included) {
   included_ = included;
   count_ = std::size_t(std::count(included_.begin(), included_.end(), true));

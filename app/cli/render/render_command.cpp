@@ -90,17 +90,17 @@ std::vector<const render::DisplayOption*> apply_display_args(const RenderOptions
   return automatic;
 }
 
-// The crosses over the samples flagged as outliers of the whole set, about
-// ri-trim's mean (the one of `whole` when it holds it), as the GUI draws them.
-// Without flags (ri-trim failed) the figure has none, and stderr says why.
-void cross_outliers(render::Scene& scene, const RotationSet& set,
-                    const std::vector<MethodResult>* whole, const RenderOptions& opt) {
-  try {
-    scene.set_outliers(flag_outliers(set, opt.selection.level(), {},
-                                     whole ? *whole : std::vector<MethodResult>{}));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rotavg render: no outlier crosses: %s\n", e.what());
+// The crosses over the samples flagged as outliers of the samples averaged (the
+// selection's, as `rotavg average` prints them and the window draws them). Without flags
+// (ri-trim failed) the figure has none, and stderr says why.
+void cross_outliers(render::Scene& scene, const request::Analysis& a) {
+  if (!a.outliers) {
+    std::fprintf(stderr, "rotavg render: no outlier crosses: %s\n", a.no_outliers.c_str());
+    return;
   }
+  scene.set_outliers(a.selection
+                         ? flags_of_whole_set(*a.outliers, a.selection->index, a.input.set.size())
+                         : *a.outliers);
 }
 
 void run(const RenderOptions& opt, bool title_given, bool camera_given, bool lens_given) {
@@ -169,15 +169,16 @@ void run(const RenderOptions& opt, bool title_given, bool camera_given, bool len
     ids.push_back(scene_options.residual_method);
   req.methods.methods = ids.empty() ? "none" : ids.front();
   for (std::size_t i = 1; i < ids.size(); ++i) req.methods.methods += "," + ids[i];
-  const request::Analysis a = request::analyse(req);
+  request::AnalysisControl control;
+  control.flag_outliers = scene_options.show_outliers;
+  const request::Analysis a = request::analyse(req, control);
   print_warnings(a.input);
   const std::size_t n = a.input.set.size();
   scene_options.title =
       title_given ? opt.title : render_args::default_title(a.input.path, a.set().size(), n);
   scene.set_options(scene_options);
   scene.set_data(a.input.set, a.results);
-  if (scene_options.show_outliers)
-    cross_outliers(scene, a.input.set, a.selection ? nullptr : &a.results, opt);
+  if (scene_options.show_outliers) cross_outliers(scene, a);
   if (a.selection) {
     std::vector<bool> included(n, false);
     for (const std::size_t i : a.selection->index) included[i] = true;

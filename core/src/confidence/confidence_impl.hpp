@@ -19,6 +19,10 @@ double normal_quantile(double p);
 // The p-quantile of Hotelling's T^2 in `dim` dimensions from n samples: the
 // finite-sample radius^2 of a mean's region; chi-square with `dim` dof as n grows.
 double hotelling_quantile(double p, int dim, double n);
+// The same, and chi-square with 3 dof, at an upper tail probability (1e-12 and less):
+// from the survival function, not from 1 - tail.
+double hotelling_upper_quantile(double tail, int dim, double n);
+double chi_square3_upper_quantile(double tail);
 
 // Effective number of samples (sum w)^2 / sum w^2 (Kish 1965).
 double effective_sample_count(const RotationSet& set);

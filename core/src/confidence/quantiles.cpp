@@ -62,6 +62,22 @@ double hotelling_quantile(double p, int dim, double n) {
   return d1 * (n - 1) / d2 * invert(cdf, p, 0.0, 1e7);
 }
 
+double hotelling_upper_quantile(double tail, int dim, double n) {
+  // P(F > f) = I_x(d2/2, d1/2) with x = d2 / (d2 + d1 f) (Abramowitz & Stegun 26.6.2): the
+  // survival side, accurate for tails far below the rounding of 1 - tail.
+  const double d1 = dim, d2 = n - dim;
+  const auto cdf = [&](double f) { return -incomplete_beta(d2 / (d2 + d1 * f), d2 / 2, d1 / 2); };
+  return d1 * (n - 1) / d2 * invert(cdf, -tail, 0.0, 1e12);
+}
+
+double chi_square3_upper_quantile(double tail) {
+  // P(chi2_3 > x) = erfc(sqrt(x/2)) + sqrt(2x/pi) exp(-x/2) (Abramowitz & Stegun 26.4.4).
+  const auto cdf = [](double x) {
+    return -(std::erfc(std::sqrt(x / 2)) + std::sqrt(2 * x / kPi) * std::exp(-x / 2));
+  };
+  return invert(cdf, -tail, 0.0, 2000.0);
+}
+
 double chi_square3_quantile(double p) {
   // P(chi2_3 <= x) = erf(sqrt(x/2)) - sqrt(2x/pi) exp(-x/2) (Abramowitz & Stegun 26.4.4).
   const auto cdf = [](double x) {

@@ -12,6 +12,7 @@ namespace rotavg {
 std::optional<Vec3> result_axis(const MethodResult& r) {
   if (r.status == Status::failed) return std::nullopt;
   if (r.axis_only) return r.axis_only;
+  if (r.axis_undefined) return std::nullopt;  // an angle not told from 0 (axis_trust.hpp)
   const AxisAngle aa = axis_angle_from_quat(r.rotation);
   if (!(aa.angle > 0)) return std::nullopt;  // the identity has no axis
   return aa.axis;

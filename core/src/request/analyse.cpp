@@ -1,5 +1,6 @@
 #include "rotavg/core/request/analyse.hpp"
 
+#include "rotavg/core/axis_trust.hpp"
 #include "rotavg/core/cancelled.hpp"
 #include "rotavg/core/request/select.hpp"
 
@@ -44,6 +45,7 @@ Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control)
   });
   if (control.cancel && control.cancel->load()) throw Cancelled();
   if (a.confidence) add_confidence(a.results, set, *a.confidence, solver);
+  mark_undefined_axes(a.results, set);  // no axis without a rotation
   a.dispersion = set_dispersion(set, a.results);
   // Flags about ri-trim: free when it was computed; otherwise only when asked for.
   a.outliers_wanted = find_result(a.results, "ri-trim") || control.flag_outliers ||

@@ -28,8 +28,9 @@ Entry flag(std::string key, std::string flag_name, std::string help,
 Entry outlier_level_entry() {
   return value_option<SelectionRequest>(
       "outlier_level", "--outlier-level", "A",
-      "The level of the outlier flags, in (0, 1): a sample whose residual to ri-trim exceeds "
-      "sqrt(chi2_3 quantile(1 - A)) robust sigmas is flagged",
+      "The level of the outlier flags, in (0, 1): the chance that a clean set, of any size, "
+      "has any flag at all (each sample's residual at ri-trim's mean, its Mahalanobis "
+      "distance against the inliers' robust covariance, at the Sidak level 1 - (1 - A)^(1/n))",
       [](const SelectionRequest& s) {
         return s.outlier_level ? exact_text(*s.outlier_level) : std::string();
       },
@@ -66,8 +67,8 @@ OptionTable<SelectionRequest> make_table() {
            "Keep the samples --rows, --time and --angle-about leave out, and only those",
            &SelectionRequest::invert),
       flag("exclude_outliers", "--exclude-outliers",
-           "Leave out the samples flagged as outliers (of the whole set, at --outlier-level), "
-           "whatever the other options keep",
+           "Leave out the samples flagged as outliers among those the other options keep (at "
+           "--outlier-level): the flags `average` prints for that selection",
            &SelectionRequest::exclude_outliers),
       outlier_level_entry(),
       text("exclude_rows", "--exclude-rows", "LIST",
@@ -141,15 +142,18 @@ SelectionResult select(const SelectionRequest& request, const RotationSet& set) 
   if (!request.exclude_rows.empty())
     selection.excluded = row_mask(parse_row_list(request.exclude_rows), set.size());
   if (request.exclude_outliers) {
+    // The flags of the samples the rest of the selection keeps: those `average` prints
+    // for that selection (issue 29), not those of the whole set.
+    const SelectionResult kept = select_samples(set, selection);
     OutlierFlags flags;
     try {
-      flags = flag_outliers(set, request.level());
+      flags = flag_outliers(kept.subset, request.level());
     } catch (const std::exception& e) {
       throw std::invalid_argument(std::string("--exclude-outliers: no outlier flags: ") + e.what());
     }
     selection.excluded.resize(set.size(), false);
-    for (std::size_t i = 0; i < set.size(); ++i)
-      if (flags.flagged[i]) selection.excluded[i] = true;
+    for (std::size_t k = 0; k < kept.index.size(); ++k)
+      if (flags.flagged[k]) selection.excluded[kept.index[k]] = true;
   }
   return select_samples(set, selection);
 }

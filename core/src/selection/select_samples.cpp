@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "rotavg/core/axis_trust.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/selection.hpp"
 
@@ -71,6 +72,10 @@ Vec3 resolve_axis(const RotationSet& set, const SampleSelection& sel, std::size_
   const MethodResult r = average(a.method, part);
   if (r.status == Status::failed)
     throw std::invalid_argument(what + ": the average failed (" + r.message + ")");
+  if (r.axis_only) return *r.axis_only;  // hinge-axis: the axis of the swing
+  if (const AxisTrust t = axis_trust(r, part); !t.defined)
+    throw std::invalid_argument(what + ": " + undefined_axis_caveat(t) +
+                                " (--angle-about hinge-axis), or give the direction X,Y,Z");
   const AxisAngle aa = axis_angle_from_quat(r.rotation);
   // Below this the axis of the average is rounding noise, not a direction.
   if (!(aa.angle > 1e-12))

@@ -36,6 +36,9 @@ struct MethodResult {
   // Set for an axis-only result (hinge-axis, MethodInfo::axis_only) that is
   // not failed: the unit axis. Such a result has no rotation or angle.
   std::optional<Vec3> axis_only;
+  // The angle cannot be told from 0 (axis_trust.hpp): the rotation stands, its axis is
+  // noise, left out of the JSON, the tables and the figures.
+  bool axis_undefined = false;
   int iterations = 0;
   double time_ms = 0.0;  // the algorithm proper, without residuals
   Residuals residual;

@@ -24,8 +24,12 @@ std::string results_csv_text(const std::vector<MethodResult>& results);
 // std::runtime_error) naming the path on failure.
 void write_results_file(const std::string& path, const io::ReadResult& input,
                         const std::vector<MethodResult>& results);
-// The same with the input as summarised (a subset: its `selected` and `selection`).
+// The same with the input as summarised (a subset: its `selected` and `selection`), and
+// the JSON's "dispersion" and "outliers" (flags of the input's rows) when given, as
+// `rotavg average --json` writes them.
 void write_results_file(const std::string& path, const InputSummary& input,
-                        const std::vector<MethodResult>& results);
+                        const std::vector<MethodResult>& results,
+                        const SetDispersion* dispersion = nullptr,
+                        const std::optional<OutlierFlags>* outliers = nullptr);
 
 }  // namespace rotavg

@@ -14,6 +14,7 @@
 
 #include "rotavg/core/methods.hpp"
 #include "rotavg/widgets/dataset.hpp"
+#include "rotavg/widgets/subset_job.hpp"
 
 class QMenu;
 class QWidget;
@@ -56,7 +57,7 @@ class ActiveSubset : public QObject {
 
  private:
   void build_menus(QWidget* window);
-  void show_results(const std::shared_ptr<const std::vector<MethodResult>>& results,
+  void show_results(const std::shared_ptr<const SubsetOutcome>& outcome,
                     const std::vector<bool>& included);
   void update_summary();
 

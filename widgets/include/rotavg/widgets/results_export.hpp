@@ -4,9 +4,11 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "rotavg/core/outliers.hpp"
 #include "rotavg/widgets/export_action.hpp"
 
 namespace rotavg::widgets {
@@ -22,14 +24,19 @@ class ResultsExport : public ExportAction {
   void export_to(const QString& path);
   // The averages shown: of the samples `selection` keeps (the options of
   // `rotavg average` that keep them, "all" for every sample).
+  // `included` (one per sample, empty: all) and `flags` (by the data set's rows) give the
+  // JSON's "dispersion" and "outliers", as `rotavg average --json` writes them.
   void set_results(std::shared_ptr<const std::vector<MethodResult>> results, std::size_t selected,
-                   const std::string& selection);
+                   const std::string& selection, std::vector<bool> included = {},
+                   std::optional<OutlierFlags> flags = std::nullopt);
 
  private:
   void run() override;
   std::shared_ptr<const std::vector<MethodResult>> results_;  // null: the data set's
   std::size_t selected_ = 0;
   std::string selection_ = "all";
+  std::vector<bool> included_;
+  std::optional<OutlierFlags> flags_;
 };
 
 }  // namespace rotavg::widgets

@@ -21,10 +21,18 @@ struct SubsetRequest {
   std::optional<double> confidence_level;  // regions (asymptotic) at this level
 };
 
+// What a subset's job gives: its results and the outlier flags of the samples it
+// keeps (as `rotavg average` flags that selection), spread over the whole set.
+struct SubsetOutcome {
+  std::vector<MethodResult> results;
+  std::optional<OutlierFlags> flags;  // none: ri-trim failed (why: flags_note)
+  std::string flags_note;
+};
+
 // The work itself, on the calling thread; `cancel` (may be null) stops the
 // iterations and then this throws Cancelled (loader.hpp).
-std::vector<MethodResult> average_subset(const SubsetRequest& request,
-                                         const std::atomic<bool>* cancel = nullptr);
+SubsetOutcome average_subset(const SubsetRequest& request,
+                             const std::atomic<bool>* cancel = nullptr);
 
 class SubsetJob : public QObject {
   Q_OBJECT
@@ -38,7 +46,7 @@ class SubsetJob : public QObject {
 
  signals:
   // The results of `request` (the latest asked for).
-  void ready(const std::shared_ptr<const std::vector<rotavg::MethodResult>>& results,
+  void ready(const std::shared_ptr<const rotavg::widgets::SubsetOutcome>& outcome,
              const std::vector<bool>& included);
   void failed(const QString& message);
 

@@ -31,9 +31,12 @@ class SubsetModel : public QObject {
   const std::vector<bool>& included() const { return included_; }
   std::size_t count() const { return count_; }  // included samples
   bool all() const { return count_ == included_.size(); }
-  // The flags at kOutlierLevel; null when ri-trim failed (why: flags_note()).
+  // The flags at kOutlierLevel of the samples averaged (set_flags: the subset job's),
+  // one per sample of the data set; null when ri-trim failed (why: flags_note()).
   const OutlierFlags* flags() const { return flags_ ? &*flags_ : nullptr; }
   QString flags_note() const { return flags_note_; }
+  // The flags of the subset now averaged (SubsetJob): those exclude_flagged() leaves out.
+  void set_flags(std::optional<OutlierFlags> flags, const QString& note);
   static constexpr double kOutlierLevel = 0.01;  // `--outlier-level`'s default
   QUndoStack* history() const { return history_; }
   // The samples picked (a click, a row, a box in the view), sorted.

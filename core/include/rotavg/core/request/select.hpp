@@ -10,7 +10,7 @@ namespace rotavg::request {
 // Throws std::invalid_argument for usage the options' own checks cannot see
 // (a sign without --angle-about, both signs), a selection that does not fit
 // the set or keeps nothing. The flags of --exclude-outliers are those of the
-// whole set (about its ri-trim mean).
+// samples the rest of the selection keeps (about their ri-trim mean).
 SelectionResult select(const SelectionRequest& request, const RotationSet& set);
 
 }  // namespace rotavg::request
