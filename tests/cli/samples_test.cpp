@@ -150,3 +150,31 @@ TEST(Samples, BadUsageIsExitCode2AndWritesNothing) {
 
 }  // namespace
 }  // namespace rotavg::cli_test
+
+namespace rotavg::cli_test {
+namespace {
+
+// Issue 29: the bundled clean captures (a decaying swing, the whole of it, and the marker
+// capture fitted to its mean pose) flag nothing at the default family-wise level, and the
+// --positive half flags what --exclude-outliers leaves out (the same selection).
+TEST(Samples, TheCleanPendulumCapturesFlagNothing) {
+  for (const char* name : {"pendulum.csv", "pendulum-full.csv", "pendulum-markers.c3d"}) {
+    const RunResult r = run_rotavg({"average", dataset(name), "--json"});
+    ASSERT_EQ(r.exit_code, 0) << name << r.err;
+    const nlohmann::json doc = nlohmann::json::parse(r.out);
+    EXPECT_EQ(doc.at("outliers").at("count"), 0) << name;
+    EXPECT_GT(doc.at("outliers").at("threshold").get<double>(), 5.0) << name;  // family-wise
+  }
+  const std::vector<std::string> half = {
+      "average", dataset("pendulum-full.csv"), "--json", "--angle-about", "0,-1,0", "--positive"};
+  std::vector<std::string> excluding = half;
+  excluding.push_back("--exclude-outliers");
+  const nlohmann::json flagged = nlohmann::json::parse(run_rotavg(half).out);
+  const nlohmann::json left = nlohmann::json::parse(run_rotavg(excluding).out);
+  EXPECT_EQ(
+      flagged.at("input").at("selected").get<int>() - left.at("input").at("selected").get<int>(),
+      flagged.at("outliers").at("count").get<int>());
+}
+
+}  // namespace
+}  // namespace rotavg::cli_test
