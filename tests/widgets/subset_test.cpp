@@ -127,12 +127,12 @@ TEST(Subset, ExcludeFlaggedOutliersUndoAndIncludeAll) {
   EXPECT_TRUE(data->subset_summary().startsWith("36 of 40 samples averaged (4 excluded)."))
       << data->subset_summary().toStdString();
 
-  // The table: excluded rows greyed and marked, every outlier flagged.
+  // The table: excluded rows greyed and marked; the flags are those of the samples averaged
+  // (issue 29), so the rows left out have no score.
   SampleModel* model = test::sample_model(*w);
   for (int row : {5, 17, 30, 31}) {
     EXPECT_EQ(model->index(row, SampleModel::Subset).data().toString(), "excl.") << row;
-    EXPECT_TRUE(model->index(row, SampleModel::Outlier).data().toString().endsWith("!"));
-    EXPECT_FALSE(model->index(row, SampleModel::Outlier).data(Qt::DecorationRole).isNull());
+    EXPECT_EQ(model->index(row, SampleModel::Outlier).data().toString(), "—") << row;
     EXPECT_TRUE(model->index(row, SampleModel::AngleDeg).data(Qt::ForegroundRole).isValid());
   }
   EXPECT_EQ(model->index(0, SampleModel::Subset).data().toString(), "");

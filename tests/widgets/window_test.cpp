@@ -28,6 +28,8 @@
 
 #include "gui_test_util.hpp"
 #include "rotavg/core/angles.hpp"
+#include "rotavg/core/axis_trust.hpp"
+#include "rotavg/core/confidence.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
@@ -73,7 +75,9 @@ TEST(Window, SamplesShowTheCoreLibrarysNumbers) {
     const io::ReadResult in = io::read_rotations(path.toStdString());
     ASSERT_EQ(test::dataset(*w)->input.set.size(), in.set.size());
     for (const MethodInfo& m : method_catalog()) {
-      const MethodResult r = average(m.id, in.set);
+      std::vector<MethodResult> one{average(m.id, in.set)};
+      mark_undefined_axes(one, in.set);  // as every front end does (issue 29)
+      const MethodResult& r = one[0];
       // "ok, caveat" where the CLI says ok*, and each caveat in plain sight
       // under the table, in the CLI's words.
       const QString status = QString(to_string(r.status)) +
@@ -335,7 +339,12 @@ TEST(Window, ExportResultsWritesTheJsonOfRotavgAverage) {
   const nlohmann::json got = nlohmann::json::parse(f.readAll().toStdString());
   const auto& d = *test::dataset(*w);
   const InputSummary in = input_summary(d.input);
-  EXPECT_EQ(got, results_to_json(in, d.results));
+  // With the dispersion and the outlier flags, as `rotavg average --json` writes them.
+  const SetDispersion dispersion = set_dispersion(d.input.set, d.results);
+  nlohmann::json expected = results_to_json(in, d.results, &dispersion);
+  expected["outliers"] = outliers_to_json(d.outliers);
+  EXPECT_EQ(got, expected);
+  EXPECT_TRUE(got.contains("dispersion") && got.contains("outliers"));
   EXPECT_EQ(got["methods"].size(), method_catalog().size());
 
   const QString csv_path = test::temp_path("results.csv");

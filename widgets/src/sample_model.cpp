@@ -90,12 +90,14 @@ QVariant SampleModel::data(const QModelIndex& index, int role) const {
                ? (role == Qt::DisplayRole ? tr("excl.") : tr("Excluded: left out of the averages"))
                : QString();
   if (index.column() == Outlier && (role == Qt::DisplayRole || role == Qt::ToolTipRole)) {
-    if (!flags || i >= flags->score.size()) return QString("—");
+    // No score: no flags, or a sample left out of the subset (the flags are the subset's).
+    if (!flags || i >= flags->score.size() || std::isnan(flags->score[i])) return QString("—");
     const double v = flags->score[i];
     const QString score = QString::number(v, 'f', v < 100 ? 2 : 0);  // fits the column
     // Narrow, so the input column keeps its width: "!" and the icon mark a flag.
     if (role == Qt::DisplayRole) return flagged ? score + "!" : score;
-    return tr("%1: residual to ri-trim in robust sigmas: %2 (flagged above %3, level %4)")
+    return tr("%1: Mahalanobis distance at ri-trim's mean: %2 (flagged above %3, level %4 for "
+              "the samples averaged)")
         .arg(flagged ? tr("Flagged as an outlier") : tr("Not flagged"))
         .arg(score)
         .arg(flags->threshold, 0, 'f', 2)

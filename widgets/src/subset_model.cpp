@@ -118,6 +118,18 @@ bool SubsetModel::exclude_flagged() {
   std::vector<bool> mask = included_;
   for (std::size_t i = 0; i < mask.size(); ++i)
     if (flags_->flagged[i]) mask[i] = false;
+  // The flags are those of the samples averaged: `--exclude-outliers` beside the options that
+  // chose them (all, or the angle test that made this subset) keeps the same samples.
+  std::optional<request::SelectionRequest> named;
+  if (all())
+    named = request::SelectionRequest{};
+  else if (named_ && included_ == named_mask_)
+    named = *named_;
+  if (named) {
+    named->exclude_outliers = true;
+    named_ = named;
+    named_mask_ = mask;
+  }
   return set_included(std::move(mask), tr("Exclude %1 flagged outliers").arg(flags_->count));
 }
 
