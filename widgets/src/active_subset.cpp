@@ -80,7 +80,8 @@ void ActiveSubset::build_menus(QWidget* window) {
     return a;
   };
   add(tr("Exclude &Flagged Outliers"), "exclude_flagged",
-      tr("Leave out the samples the outlier column flags (residual to ri-trim, level 0.01)"),
+      tr("Leave out the samples the outlier column flags (of the samples averaged, level 0.01 "
+         "for the whole set)"),
       &SubsetModel::exclude_flagged);
   QAction* picked = add(tr("Exclude &Selected Sample(s)"), "exclude_selected",
                         tr("Leave out the sample(s) picked in the view or the table"),
