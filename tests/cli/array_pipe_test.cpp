@@ -80,7 +80,8 @@ std::string body(const std::string& out) {
     std::size_t end = out.find('\n', pos + 1);
     if (end == std::string::npos) end = out.size();
     std::string line = out.substr(pos, end - pos);
-    if (line.find(" ok ") != std::string::npos) {
+    // A result row, "ok" or "ok*" (with a caveat, e.g. an undefined axis): its time varies.
+    if (line.find(" ok ") != std::string::npos || line.find(" ok* ") != std::string::npos) {
       line = line.substr(0, line.find_last_of(' '));
       line = line.substr(0, line.find_last_not_of(' ') + 1);  // the times' column width varies
     }
