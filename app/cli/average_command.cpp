@@ -184,6 +184,8 @@ void add_average_command(CLI::App& app) {
         throw UsageError(std::string("--samples ") + e.what());
       }
     }
+    // The flags by the input's rows (a selection's too), as the window exports them.
+    const std::optional<OutlierFlags> by_row = a.outliers_by_row();
     if (!opt->results_csv.empty()) {
       try {
         io::write_output_file(opt->results_csv, results_csv_text(a.results));
@@ -198,7 +200,7 @@ void add_average_command(CLI::App& app) {
     } else {
       print_table(a.input, a.selection ? &*a.selection : nullptr, a.results);
       print_dispersion(a.dispersion);
-      if (a.outliers_wanted) print_outliers(a.outliers, a.no_outliers);
+      if (a.outliers_wanted) print_outliers(by_row, a.no_outliers);
       if (a.confidence) print_confidence(a.results, *a.confidence);
     }
     std::cout.flush();

@@ -55,7 +55,8 @@ void print_results_table(const std::vector<MethodResult>& results) {
     }
     const AxisAngle aa = axis_angle_from_quat(r.rotation);
     std::printf("%-*s %-13s %10.6f %10.5f  %-29s %9.5f %9.5f %5d %9.3f%s\n", w, r.id.c_str(),
-                status.c_str(), aa.angle, aa.angle * deg, axis_text(aa.axis).c_str(),
+                status.c_str(), aa.angle, aa.angle * deg,
+                r.axis_undefined ? "—                          " : axis_text(aa.axis).c_str(),
                 r.residual.rms * deg, r.residual.max * deg, r.iterations, r.time_ms,
                 to_hinge.c_str());
   }

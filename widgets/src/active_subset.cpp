@@ -80,7 +80,8 @@ void ActiveSubset::build_menus(QWidget* window) {
     return a;
   };
   add(tr("Exclude &Flagged Outliers"), "exclude_flagged",
-      tr("Leave out the samples the outlier column flags (residual to ri-trim, level 0.01)"),
+      tr("Leave out the samples the outlier column flags (of the samples averaged, level 0.01 "
+         "for the whole set)"),
       &SubsetModel::exclude_flagged);
   QAction* picked = add(tr("Exclude &Selected Sample(s)"), "exclude_selected",
                         tr("Leave out the sample(s) picked in the view or the table"),
@@ -135,8 +136,14 @@ void ActiveSubset::recompute() {
   const auto data = model_->dataset();
   if (!data) return;
   if (model_->all() && !methods_->confidence_level()) {  // the data set's own results
-    show_results(std::make_shared<const std::vector<MethodResult>>(data->results),
-                 model_->included());
+    auto own = std::make_shared<SubsetOutcome>();
+    own->results = data->results;
+    own->flags = data->outliers;
+    own->flags_note = data->outliers_note;
+    if (!data->flagged)
+      own->flags = outlier_flags_of(data->input.set, data->results, SubsetModel::kOutlierLevel,
+                                    own->flags_note);
+    show_results(own, model_->included());
     return;
   }
   if (!model_->all())
@@ -145,10 +152,15 @@ void ActiveSubset::recompute() {
   job_->run({data, model_->included(), methods_->confidence_level()});
 }
 
-void ActiveSubset::show_results(const std::shared_ptr<const std::vector<MethodResult>>& results,
+void ActiveSubset::show_results(const std::shared_ptr<const SubsetOutcome>& outcome,
                                 const std::vector<bool>& included) {
   if (included != model_->included()) return;  // a newer subset is on its way
-  results_ = results;
+  results_ = std::shared_ptr<const std::vector<MethodResult>>(outcome, &outcome->results);
+  // The flags of the samples averaged, as `rotavg average` gives them for this selection.
+  model_->set_flags(outcome->flags, QString::fromStdString(outcome->flags_note));
+  OutlierFlags none;  // no flags (ri-trim failed): no crosses
+  none.flagged.assign(included.size(), 0);
+  view_->scene().set_outliers(model_->flags() ? *model_->flags() : none);
   shown_included_ = included;
   methods_->set_results(*results_);
   data_->model()->set_results(results_);

@@ -300,11 +300,13 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
                      : number_item(fixed(aa.angle * kDegPerRad, 4), {aa.angle * kDegPerRad})));
     table_->setItem(r, AngleRad,
                     (m.axis_only ? number_item("—") : number_item(fixed(aa.angle, 6), {aa.angle})));
-    table_->setItem(
-        r, Axis,
-        number_item(QString("[%1, %2, %3]")
-                        .arg(fixed(aa.axis.x(), 4), fixed(aa.axis.y(), 4), fixed(aa.axis.z(), 4)),
-                    {aa.axis.x(), aa.axis.y(), aa.axis.z()}));
+    table_->setItem(r, Axis,
+                    m.axis_undefined
+                        ? number_item(QString("—"))
+                        : number_item(QString("[%1, %2, %3]")
+                                          .arg(fixed(aa.axis.x(), 4), fixed(aa.axis.y(), 4),
+                                               fixed(aa.axis.z(), 4)),
+                                      {aa.axis.x(), aa.axis.y(), aa.axis.z()}));
     if (m.confidence) {
       table_->setItem(r, ConfidenceDeg,
                       number_item(fixed(m.confidence->semi_axes(0) * kDegPerRad, 3)));

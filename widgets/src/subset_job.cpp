@@ -6,10 +6,11 @@
 #include "rotavg/core/confidence.hpp"
 #include "rotavg/core/selection.hpp"
 #include "rotavg/widgets/loader.hpp"
+#include "rotavg/widgets/subset_model.hpp"
 
 namespace rotavg::widgets {
 
-std::vector<MethodResult> average_subset(const SubsetRequest& r, const std::atomic<bool>* cancel) {
+SubsetOutcome average_subset(const SubsetRequest& r, const std::atomic<bool>* cancel) {
   const RotationSet& all = r.data->input.set;
   const bool whole = std::all_of(r.included.begin(), r.included.end(), [](bool b) { return b; });
   std::optional<SelectionResult> chosen;
@@ -33,7 +34,18 @@ std::vector<MethodResult> average_subset(const SubsetRequest& r, const std::atom
     options.level = *r.confidence_level;
     add_confidence(results, set, options);
   }
-  return results;
+  SubsetOutcome out;
+  if (whole) {
+    out.flags = r.data->outliers;
+    out.flags_note = r.data->outliers_note;
+    if (!r.data->flagged)
+      out.flags = outlier_flags_of(all, results, SubsetModel::kOutlierLevel, out.flags_note);
+  } else {
+    out.flags = outlier_flags_of(set, results, SubsetModel::kOutlierLevel, out.flags_note);
+    if (out.flags) out.flags = flags_of_whole_set(*out.flags, chosen->index, all.size());
+  }
+  out.results = std::move(results);
+  return out;
 }
 
 SubsetJob::SubsetJob(QObject* parent)
@@ -51,8 +63,7 @@ void SubsetJob::run(SubsetRequest request) {
   job_->run([request = std::move(request)](const std::atomic<bool>& cancel) {
     Averaged out;
     out.included = request.included;
-    out.results =
-        std::make_shared<const std::vector<MethodResult>>(average_subset(request, &cancel));
+    out.results = std::make_shared<const SubsetOutcome>(average_subset(request, &cancel));
     return out;
   });
 }

@@ -1,5 +1,6 @@
 #include "rotavg/core/request/analyse.hpp"
 
+#include "rotavg/core/axis_trust.hpp"
 #include "rotavg/core/cancelled.hpp"
 #include "rotavg/core/request/select.hpp"
 
@@ -20,6 +21,11 @@ std::optional<ConfidenceOptions> confidence_options(const ConfidenceRequest& c) 
   }
   conf.seed = c.seed;
   return conf;
+}
+
+std::optional<OutlierFlags> Analysis::outliers_by_row() const {
+  if (!selection || !outliers) return outliers;
+  return flags_of_whole_set(*outliers, selection->index, input.set.size());
 }
 
 Analysis analyse(const AnalysisRequest& request, const AnalysisControl& control) {
@@ -65,6 +71,7 @@ SetAnalysis analyse_set(const AnalysisRequest& request, const RotationSet& all,
   });
   if (control.cancel && control.cancel->load()) throw Cancelled();
   if (confidence) add_confidence(a.results, set, *confidence, solver);
+  mark_undefined_axes(a.results, set);  // no axis without a rotation
   a.dispersion = set_dispersion(set, a.results);
   // Flags about ri-trim: free when it was computed; otherwise only when asked for.
   a.outliers_wanted = find_result(a.results, "ri-trim") || control.flag_outliers ||

@@ -10,7 +10,7 @@ nlohmann::json analysis_to_json(const AnalysisRequest& request, const Analysis& 
   summary.selected = a.set().size();
   summary.selection = selection_text(request.selection);
   nlohmann::json doc = results_to_json(summary, a.results, &a.dispersion);
-  doc["outliers"] = outliers_to_json(a.outliers);
+  doc["outliers"] = outliers_to_json(a.outliers_by_row());
   if (request.read.drop_missing || request.read.skip_invalid)
     doc["input"]["dropped"] = dropped_to_json(a.input.dropped);
   return doc;

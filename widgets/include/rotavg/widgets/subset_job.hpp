@@ -22,10 +22,18 @@ struct SubsetRequest {
   std::optional<double> confidence_level;  // regions (asymptotic) at this level
 };
 
+// What a subset's job gives: its results and the outlier flags of the samples it
+// keeps (as `rotavg average` flags that selection), spread over the whole set.
+struct SubsetOutcome {
+  std::vector<MethodResult> results;
+  std::optional<OutlierFlags> flags;  // none: ri-trim failed (why: flags_note)
+  std::string flags_note;
+};
+
 // The work itself, on the calling thread; `cancel` (may be null) stops the
 // iterations and then this throws Cancelled (loader.hpp).
-std::vector<MethodResult> average_subset(const SubsetRequest& request,
-                                         const std::atomic<bool>* cancel = nullptr);
+SubsetOutcome average_subset(const SubsetRequest& request,
+                             const std::atomic<bool>* cancel = nullptr);
 
 class SubsetJob : public QObject {
   Q_OBJECT
@@ -39,13 +47,13 @@ class SubsetJob : public QObject {
 
  signals:
   // The results of `request` (the latest asked for).
-  void ready(const std::shared_ptr<const std::vector<rotavg::MethodResult>>& results,
+  void ready(const std::shared_ptr<const rotavg::widgets::SubsetOutcome>& outcome,
              const std::vector<bool>& included);
   void failed(const QString& message);
 
  private:
   struct Averaged {
-    std::shared_ptr<const std::vector<MethodResult>> results;
+    std::shared_ptr<const SubsetOutcome> results;
     std::vector<bool> included;
   };
   void on_finished(JobOutcome<Averaged> out);

@@ -49,6 +49,9 @@ struct Analysis : SetAnalysis {
 
   // The samples averaged: the selection's, or every sample of the input.
   const RotationSet& set() const { return selection ? selection->subset : input.set; }
+  // The outlier flags with the input's row numbers (a selection's flags are
+  // by position in the subset): what the JSON and the window name.
+  std::optional<OutlierFlags> outliers_by_row() const;
 };
 
 // The method ids of the request ("none": none); std::invalid_argument for an
