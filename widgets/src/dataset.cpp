@@ -59,9 +59,4 @@ std::optional<OutlierFlags> outlier_flags_of(const RotationSet& set,
   }
 }
 
-void flag_dataset_outliers(Dataset& data, double level) {
-  data.flagged = true;
-  data.outliers = outlier_flags_of(data.input.set, data.results, level, data.outliers_note);
-}
-
 }  // namespace rotavg::widgets

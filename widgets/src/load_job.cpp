@@ -6,6 +6,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "rotavg/core/request/analyse.hpp"
 #include "rotavg/widgets/loader.hpp"
 #include "rotavg/widgets/subset_model.hpp"
 
@@ -13,9 +14,10 @@ namespace rotavg::widgets {
 
 namespace {
 
-std::vector<std::string> all_method_ids() {
-  std::vector<std::string> ids;
-  for (const auto& m : method_catalog()) ids.push_back(m.id);
+// Every method of the catalogue, axis fits too ("all" leaves them out).
+std::string all_method_ids() {
+  std::string ids;
+  for (const auto& m : method_catalog()) ids += (ids.empty() ? "" : ",") + m.id;
   return ids;
 }
 
@@ -60,11 +62,22 @@ LoadJob::Loaded load(const std::string& path, const io::ReadOptions& options,
       points->scene = std::move(scene);
       points->set = std::shared_ptr<const RotationSet>(data, &data->input.set);
     }
-    data->results = compute_methods(all_method_ids(), data->input.set, cancel, [&](double f) {
-      permille->store(700 + int(std::lround(280 * f)));
-    });
+    // Every method and the outlier flags, as `rotavg average --methods all,hinge-axis`
+    // analyses the read set (request::analyse_set: the axes it cannot trust, the caveats).
+    request::AnalysisRequest req;
+    req.methods.methods = all_method_ids();
+    req.selection.outlier_level = SubsetModel::kOutlierLevel;
+    request::AnalysisControl run;
+    run.cancel = cancel;
+    run.flag_outliers = true;
+    run.method_progress = [&](double f) { permille->store(700 + int(std::lround(280 * f))); };
+    request::SetAnalysis a = request::analyse_set(req, data->input.set, run);
+    request::add_input_caveats(data->input, a.results);
+    data->results = std::move(a.results);
+    data->outliers = std::move(a.outliers);
+    if (!a.no_outliers.empty()) data->outliers_note = "no outlier flags: " + a.no_outliers;
+    data->flagged = true;
     out.scene->set_results(data->results);
-    flag_dataset_outliers(*data, SubsetModel::kOutlierLevel);  // not on the GUI thread
     permille->store(1000);
     out.data = std::move(data);
   }

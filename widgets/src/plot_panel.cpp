@@ -43,6 +43,10 @@ PlotPanel::PlotPanel(QWidget* parent)
   x_->setMinimumWidth(fontMetrics().horizontalAdvance("index") + 30);
   note_ = new QLabel(this);
   note_->setObjectName("plot_note");
+  // A long file name wraps or is cut, never widens the window.
+  note_->setWordWrap(true);
+  note_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  note_->setMinimumWidth(1);
   note_->setStyleSheet("color:#9a6700");
   note_->hide();
   v->addWidget(note_);

@@ -4,47 +4,56 @@
 #include <atomic>
 
 #include "rotavg/core/confidence.hpp"
+#include "rotavg/core/request/analyse.hpp"
 #include "rotavg/core/selection.hpp"
-#include "rotavg/widgets/loader.hpp"
 #include "rotavg/widgets/subset_model.hpp"
 
 namespace rotavg::widgets {
 
-SubsetOutcome average_subset(const SubsetRequest& r, const std::atomic<bool>* cancel) {
-  const RotationSet& all = r.data->input.set;
-  const bool whole = std::all_of(r.included.begin(), r.included.end(), [](bool b) { return b; });
-  std::optional<SelectionResult> chosen;
-  if (!whole) {
-    SampleSelection selection;
-    selection.excluded = r.included;
-    selection.excluded.flip();
-    chosen = select_samples(all, selection);  // throws for an empty subset
-  }
-  const RotationSet& set = chosen ? chosen->subset : all;
-  std::vector<MethodResult> results;
-  if (whole) {
-    results = r.data->results;  // computed with the data set
-  } else {
-    std::vector<std::string> ids;
-    for (const MethodResult& m : r.data->results) ids.push_back(m.id);
-    results = compute_methods(ids, set, cancel);
-  }
+namespace {
+
+// The data set's own results (every sample kept), with the regions asked for.
+SubsetOutcome whole_set(const SubsetRequest& r) {
+  SubsetOutcome out;
+  out.results = r.data->results;  // computed with the data set
   if (r.confidence_level) {
     ConfidenceOptions options;
     options.level = *r.confidence_level;
-    add_confidence(results, set, options);
+    add_confidence(out.results, r.data->input.set, options);
   }
+  out.flags = r.data->outliers;
+  out.flags_note = r.data->outliers_note;
+  if (!r.data->flagged)
+    out.flags = outlier_flags_of(r.data->input.set, out.results, SubsetModel::kOutlierLevel,
+                                 out.flags_note);
+  return out;
+}
+
+}  // namespace
+
+SubsetOutcome average_subset(const SubsetRequest& r, const std::atomic<bool>* cancel) {
+  if (std::all_of(r.included.begin(), r.included.end(), [](bool b) { return b; }))
+    return whole_set(r);
+  // The kept samples analysed as `rotavg average --exclude-rows ...` analyses
+  // them (request::analyse_set: its methods, regions, flags and trusted axes).
+  request::AnalysisRequest req;
+  for (const MethodResult& m : r.data->results)
+    req.methods.methods += (req.methods.methods.empty() ? "" : ",") + m.id;
+  if (req.methods.methods.empty()) req.methods.methods = "none";
+  req.selection = request::selection_keeping(r.included);  // select() refuses an empty one
+  req.selection.outlier_level = SubsetModel::kOutlierLevel;
+  req.confidence.level = r.confidence_level;
+  request::AnalysisControl control;
+  control.cancel = cancel;
+  control.flag_outliers = true;
+  request::SetAnalysis a = request::analyse_set(req, r.data->input.set, control);
+  request::add_input_caveats(r.data->input, a.results);
   SubsetOutcome out;
-  if (whole) {
-    out.flags = r.data->outliers;
-    out.flags_note = r.data->outliers_note;
-    if (!r.data->flagged)
-      out.flags = outlier_flags_of(all, results, SubsetModel::kOutlierLevel, out.flags_note);
-  } else {
-    out.flags = outlier_flags_of(set, results, SubsetModel::kOutlierLevel, out.flags_note);
-    if (out.flags) out.flags = flags_of_whole_set(*out.flags, chosen->index, all.size());
-  }
-  out.results = std::move(results);
+  out.results = std::move(a.results);
+  if (a.outliers && a.selection)  // by the data set's rows, as the window shows them
+    out.flags = flags_of_whole_set(*a.outliers, a.selection->index, r.included.size());
+  else if (!a.no_outliers.empty())
+    out.flags_note = "no outlier flags: " + a.no_outliers;
   return out;
 }
 

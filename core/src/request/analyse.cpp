@@ -43,14 +43,17 @@ Analysis analyse(const AnalysisRequest& request, io::ReadResult input,
   a.input = std::move(input);
   if (a.input.set.size() == 0) throw std::invalid_argument(a.input.path + ": no rotations");
   static_cast<SetAnalysis&>(a) = analyse_set(request, a.input.set, control);
-  if (a.input.markers && !a.input.markers->nonrigid.empty()) {  // --allow-nonrigid
-    for (MethodResult& r : a.results) {
-      if (r.status == Status::failed) continue;
-      r.warnings.push_back(a.input.markers->nonrigid);
-      r.message += (r.message.empty() ? "" : "; ") + a.input.markers->nonrigid;
-    }
-  }
+  add_input_caveats(a.input, a.results);
   return a;
+}
+
+void add_input_caveats(const io::ReadResult& input, std::vector<MethodResult>& results) {
+  if (!input.markers || input.markers->nonrigid.empty()) return;  // --allow-nonrigid
+  for (MethodResult& r : results) {
+    if (r.status == Status::failed) continue;
+    r.warnings.push_back(input.markers->nonrigid);
+    r.message += (r.message.empty() ? "" : "; ") + input.markers->nonrigid;
+  }
 }
 
 SetAnalysis analyse_set(const AnalysisRequest& request, const RotationSet& all,

@@ -16,7 +16,7 @@ struct Dataset {
   io::ReadResult input;
   io::ReadOptions options;  // as used to read it (format resolved in input.format)
   std::vector<MethodResult> results;
-  // The outlier flags about ri-trim's mean at level 0.01 (flag_dataset_outliers,
+  // The outlier flags about ri-trim's mean at level 0.01 (LoadJob, request::analyse_set,
   // off the GUI thread); `flagged` false: not computed yet.
   std::optional<OutlierFlags> outliers;
   std::string outliers_note;  // why there are none
@@ -30,8 +30,6 @@ struct Dataset {
 std::optional<OutlierFlags> outlier_flags_of(const RotationSet& set,
                                              const std::vector<MethodResult>& results, double level,
                                              std::string& note);
-// Fills `outliers` (or `outliers_note`) so.
-void flag_dataset_outliers(Dataset& data, double level);
 
 // The sample in the representation of `format` (e.g. "w, x, y, z" for
 // quat-wxyz), 6 significant digits; angles in degrees when `degrees`.

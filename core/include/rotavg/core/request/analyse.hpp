@@ -74,6 +74,10 @@ Analysis analyse(const AnalysisRequest& request, io::ReadResult input,
 // Everything of analyse() after the reading, on `set`: select, average, the
 // regions, the dispersion and the outlier flags. The selection's samples are
 // `result.selection->subset` when it selects.
+// The caveats the reading puts on every result that is not failed (a marker
+// cluster let through by --allow-nonrigid); analyse() adds them after analyse_set.
+void add_input_caveats(const io::ReadResult& input, std::vector<MethodResult>& results);
+
 SetAnalysis analyse_set(const AnalysisRequest& request, const RotationSet& set,
                         const AnalysisControl& control = {});
 
