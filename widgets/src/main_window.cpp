@@ -27,6 +27,7 @@
 #include "rotavg/widgets/dock_layout.hpp"
 #include "rotavg/widgets/figure_export.hpp"
 #include "rotavg/widgets/format_dialog.hpp"
+#include "rotavg/widgets/groups_panel.hpp"
 #include "rotavg/widgets/help_menu.hpp"
 #include "rotavg/widgets/load_job.hpp"
 #include "rotavg/widgets/load_progress.hpp"
@@ -130,6 +131,7 @@ void MainWindow::build_docks() {
   data_panel_ = new DataPanel(this);
   plot_ = new PlotPanel(this);
   docks_ = new DockLayout(this, methods_, data_panel_, plot_, display_);
+  groups_ = new GroupsPanel(this);
 }
 
 void MainWindow::reset_layout() { docks_->apply_default(); }
@@ -197,6 +199,9 @@ void MainWindow::build_status_bar() {
 
 // The job's status and its outcome in the window.
 void MainWindow::wire_load_job() {
+  connect(groups_, &GroupsPanel::group_chosen, job_, &LoadJob::run);  // a group alone
+  connect(groups_, &GroupsPanel::failed, job_, &LoadJob::failed);
+  results_export_->set_groups(groups_->model());
   connect(job_, &LoadJob::progress_changed, this, &MainWindow::progress_changed);
   connect(job_, &LoadJob::status_changed, status_text_, &QLabel::setText);
   // The previous file's averages and plot are not shown beside the new file's
@@ -304,7 +309,7 @@ void MainWindow::wire_plot() {
 std::vector<ExportAction*> MainWindow::exports() const { return {figure_export_, results_export_}; }
 
 void MainWindow::open_file(const QString& path, const io::ReadOptions& options) {
-  job_->run(path, options);
+  if (!groups_->browse(path, options)) job_->run(path, options);  // --group-by: the groups
 }
 
 void MainWindow::select_sample(std::optional<std::size_t> index) { selection_->select(index); }

@@ -4,8 +4,11 @@
 #include <stdexcept>
 
 #include "rotavg/core/confidence.hpp"
+#include "rotavg/core/group_results.hpp"
+#include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/results_csv.hpp"
 #include "rotavg/core/selection.hpp"
+#include "rotavg/widgets/groups_model.hpp"
 
 namespace rotavg::widgets {
 
@@ -17,6 +20,14 @@ ResultsExport::ResultsExport(QWidget* window) : ExportAction(tr("Export Results"
 
 void ResultsExport::export_to(const QString& path) {
   if (!data_) throw std::runtime_error("no data set loaded");
+  if (const request::GroupedAnalysis* groups = groups_ ? groups_->analysis() : nullptr) {
+    const std::string out = path.toStdString();  // every group, as the CLI writes them
+    io::write_output_file(
+        out, io::file_extension(out) == "csv"
+                 ? grouped_results_csv(*groups)
+                 : grouped_results_to_json(*groups, request::selection_text({})).dump(2) + "\n");
+    return;
+  }
   InputSummary input = input_summary(data_->input);
   const bool subset = results_ && selection_ != "all";
   if (subset) input.selected = selected_, input.selection = selection_;

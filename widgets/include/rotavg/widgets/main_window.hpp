@@ -28,6 +28,7 @@ class DisplayPanel;
 class DockLayout;
 class ExportAction;
 class FigureExport;
+class GroupsPanel;
 class LoadJob;
 class MethodsPanel;
 class PlotPanel;
@@ -87,6 +88,7 @@ class MainWindow : public QMainWindow {
   DataPanel* data_panel_ = nullptr;
   PlotPanel* plot_ = nullptr;
   DockLayout* docks_ = nullptr;
+  GroupsPanel* groups_ = nullptr;
   LoadJob* job_ = nullptr;
   SelectionSync* selection_ = nullptr;
   ActiveSubset* subset_ = nullptr;

@@ -1,6 +1,7 @@
 // File > Export Results: the JSON of `rotavg average --json` or a CSV table
 // with one row per method (rotavg::write_results_file, core/results_csv.hpp),
-// of the active subset's averages.
+// of the active subset's averages; while the Groups panel shows a table's
+// groups, their table (as `rotavg average --group-by --json / --results-csv`).
 #pragma once
 
 #include <memory>
@@ -12,6 +13,8 @@
 #include "rotavg/widgets/export_action.hpp"
 
 namespace rotavg::widgets {
+
+class GroupsModel;
 
 class ResultsExport : public ExportAction {
   Q_OBJECT
@@ -29,6 +32,8 @@ class ResultsExport : public ExportAction {
   void set_results(std::shared_ptr<const std::vector<MethodResult>> results, std::size_t selected,
                    const std::string& selection, std::vector<bool> included = {},
                    std::optional<OutlierFlags> flags = std::nullopt);
+  // The Groups panel's groups: written instead while it has some.
+  void set_groups(const GroupsModel* groups) { groups_ = groups; }
 
  private:
   void run() override;
@@ -37,6 +42,7 @@ class ResultsExport : public ExportAction {
   std::string selection_ = "all";
   std::vector<bool> included_;
   std::optional<OutlierFlags> flags_;
+  const GroupsModel* groups_ = nullptr;
 };
 
 }  // namespace rotavg::widgets

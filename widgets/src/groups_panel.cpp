@@ -1,0 +1,127 @@
+#include "rotavg/widgets/groups_panel.hpp"
+
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMainWindow>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include "rotavg/core/request/analyse_groups.hpp"
+#include "rotavg/widgets/groups_model.hpp"
+
+namespace rotavg::widgets {
+
+namespace {
+using Grouped = std::shared_ptr<const request::GroupedAnalysis>;
+
+// The filter matches the group's key ("Subject=1,Joint=2"), not the numbers.
+class KeyFilter : public QSortFilterProxyModel {
+ public:
+  using QSortFilterProxyModel::QSortFilterProxyModel;
+
+ protected:
+  bool filterAcceptsRow(int row, const QModelIndex& parent) const override {
+    const QString key = sourceModel()->index(row, 0, parent).data(GroupsModel::KeyRole).toString();
+    return key.contains(filterRegularExpression());
+  }
+};
+}  // namespace
+
+GroupsPanel::GroupsPanel(QMainWindow* window) : QDockWidget(tr("Groups"), window) {
+  setObjectName("groups_dock");
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+  filter_ = new QLineEdit(body);
+  filter_->setObjectName("groups_filter");
+  filter_->setPlaceholderText(tr("Filter the groups, e.g. Subject=3,"));
+  filter_->setClearButtonEnabled(true);
+  status_ = new QLabel(body);
+  model_ = new GroupsModel(this);
+  proxy_ = new KeyFilter(this);
+  proxy_->setSourceModel(model_);
+  proxy_->setSortRole(Qt::UserRole);
+  proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+  table_ = new QTableView(body);
+  table_->setObjectName("groups");
+  table_->setModel(proxy_);
+  table_->setSortingEnabled(true);
+  table_->sortByColumn(-1, Qt::AscendingOrder);  // the order of first appearance until clicked
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
+  layout->addWidget(filter_);
+  layout->addWidget(table_, 1);
+  layout->addWidget(status_);
+  setWidget(body);
+  connect(filter_, &QLineEdit::textChanged, proxy_, [this](const QString& text) {
+    proxy_->setFilterFixedString(text);
+    status_->setText(tr("%1 of %2 groups").arg(proxy_->rowCount()).arg(model_->rowCount()));
+  });
+  connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+          [this](const QModelIndex& now) { choose(now); });
+  job_ = std::make_unique<Job<Grouped>>(this, [this](auto out) { on_done(std::move(out)); });
+  window->addDockWidget(Qt::LeftDockWidgetArea, this);
+  hide();
+}
+
+void GroupsPanel::setVisible(bool visible) { QDockWidget::setVisible(visible && active_); }
+
+GroupsPanel::~GroupsPanel() { cancel_and_wait(); }
+
+void GroupsPanel::cancel_and_wait() { job_->cancel_and_wait(); }
+
+bool GroupsPanel::browse(const QString& path, const io::ReadOptions& options) {
+  if (options.group_by.empty() || !options.group.empty()) {
+    job_->cancel_and_wait();
+    model_->set_analysis(nullptr);
+    active_ = false;
+    hide();
+    return false;
+  }
+  path_ = path;
+  options_ = options;
+  model_->set_analysis(nullptr);
+  active_ = true;
+  status_->setText(tr("Averaging each group of %1…").arg(path));
+  show();
+  raise();
+  request::AnalysisRequest r;
+  r.path = path.toStdString();
+  r.read = options;
+  job_->run([r](const std::atomic<bool>& cancel) -> Grouped {
+    request::AnalysisControl control;
+    control.cancel = &cancel;
+    return std::make_shared<const request::GroupedAnalysis>(request::analyse_groups(r, control));
+  });
+  return true;
+}
+
+void GroupsPanel::on_done(JobOutcome<Grouped> out) {
+  if (out.superseded || out.cancelled) return;
+  if (!out.value) {
+    status_->setText(tr("Could not average the groups."));
+    emit failed(path_, out.message());
+    return;
+  }
+  model_->set_analysis(*out.value);
+  table_->resizeColumnsToContents();
+  status_->setText(tr("%1 groups by %2; choose one to see it in the window.")
+                       .arg(model_->rowCount())
+                       .arg(QString::fromStdString(options_.group_by)));
+  emit groups_ready(model_->rowCount());
+  if (proxy_->rowCount() > 0) table_->selectRow(0);  // opens the first group (choose)
+}
+
+void GroupsPanel::choose(const QModelIndex& proxy_index) {
+  if (!proxy_index.isValid()) return;
+  io::ReadOptions one = options_;
+  one.group = proxy_index.data(GroupsModel::KeyRole).toString().toStdString();
+  one.group_by.clear();  // the reader keeps only that group's rows
+  emit group_chosen(path_, one);
+}
+
+}  // namespace rotavg::widgets
