@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QFile>
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QSignalSpy>
@@ -132,6 +133,60 @@ TEST(GroupsPanel, DrillListsItsGroupsAndOpensTheOneClicked) {
                     .data(widgets::GroupsModel::KeyRole)
                     .toString()
                     .startsWith("Subject=3,"));
+}
+
+// A CSV line's cells (a quoted cell may hold commas).
+QStringList csv_cells(const QString& line) {
+  QStringList cells{QString()};
+  bool quoted = false;
+  for (const QChar c : line) {
+    if (c == '"') quoted = !quoted;
+    if (c == ',' && !quoted)
+      cells << QString();
+    else
+      cells.last() += c;
+  }
+  return cells;
+}
+
+// The CSV's rows of cells, without the column `drop` (run times differ).
+std::vector<QStringList> csv_rows(const QString& text, const QString& drop) {
+  std::vector<QStringList> rows;
+  const QStringList lines = text.split('\n', Qt::SkipEmptyParts);
+  const int skip = lines.isEmpty() ? -1 : int(csv_cells(lines.first()).indexOf(drop));
+  for (const QString& line : lines) {
+    QStringList cells = csv_cells(line);
+    if (skip >= 0 && skip < cells.size()) cells.removeAt(skip);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+QString read_text(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
+
+// Export Results, while the groups are shown, writes the per-group table of
+// `rotavg average --group-by ... --results-csv`.
+TEST(GroupsPanel, ExportResultsWritesThePerGroupTable) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, kDrill, drill_options(), 120000));
+  const QString gui = test::temp_path("groups-gui.csv"), cli = test::temp_path("groups-cli.csv");
+  test::results_export(*w)->export_to(gui);
+  const auto r = test::run(
+      ROTAVG_CLI,
+      {"average", kDrill, "--format", "quat-wxyz", "--columns", "Q1,Q2,Q3,Q4", "--drop-missing",
+       "--group-by", "Subject,Joint,Position", "--methods", "all", "--results-csv", cli},
+      60000);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto exported = csv_rows(read_text(gui), "time_ms");
+  const auto expected = csv_rows(read_text(cli), "time_ms");
+  ASSERT_GT(expected.size(), 144u);
+  ASSERT_GT(expected.front().indexOf("angle_deg"), 0);
+  ASSERT_EQ(exported.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    EXPECT_EQ(exported[i], expected[i]) << "line " << i + 1;
 }
 
 TEST(GroupsPanel, AFileWithoutGroupsHidesIt) {
