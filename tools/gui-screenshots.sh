@@ -47,10 +47,13 @@ run "$gui" "$data/case2.csv" --size 1280x800 --screenshot "$out/gui-case2-1280x8
 run "$gui" "$data/pendulum.csv" --size 1600x1000 --screenshot "$out/gui-pendulum-1600x1000.png"
 run "$gui" "$data/pendulum.csv" --size 2560x1440 --screenshot "$out/gui-pendulum-2560x1440.png"
 QT_SCALE_FACTOR=2 run "$gui" "$data/case3.csv" --size 1250x720 --screenshot "$out/gui-case3-scale2.png"
+# The drill table's 144 groups in the Groups panel, the first one opened.
+run "$gui" "$root/tests/groups/tables/drill.csv" --format quat-wxyz --columns Q1,Q2,Q3,Q4 \
+  --drop-missing --group-by Subject,Joint,Position --size 1500x950 --screenshot "$out/gui-drill-groups.png"
 # States only a driven window reaches: an error dialog, a 10^6-row load in progress.
 tests=$build/tests/widgets/rotavg_widgets_tests
 if [ -x "$tests" ]; then
   ROTAVG_SCREENSHOT_DIR=$out run "$tests" \
     --gtest_filter='Window.MalformedFile*:Window.MillionRows*' >/dev/null
 fi
-echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence,pendulum-confidence}.png, $out/plot-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,case2-1280x800,pendulum-1600x1000,pendulum-2560x1440,case3-scale2,error,loading}.png"
+echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence,pendulum-confidence}.png, $out/plot-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,case2-1280x800,pendulum-1600x1000,pendulum-2560x1440,case3-scale2,drill-groups,error,loading}.png"
