@@ -189,6 +189,20 @@ TEST(GroupsPanel, ExportResultsWritesThePerGroupTable) {
     EXPECT_EQ(exported[i], expected[i]) << "line " << i + 1;
 }
 
+// Without --format the drill table fits more than one: the format dialog
+// asks, and keeps the grouping for the load it starts.
+TEST(GroupsPanel, AFormatToChooseAsksAndKeepsTheGroups) {
+  auto w = test::make_window();
+  io::ReadOptions o = drill_options();
+  o.format.clear();
+  w->open_file(kDrill, o);
+  widgets::FormatDialog* dlg = nullptr;
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return (dlg = w->findChild<widgets::FormatDialog*>()) && dlg->isVisible(); }, 60000));
+  EXPECT_EQ(dlg->options().group_by, o.group_by);
+  dlg->reject();
+}
+
 TEST(GroupsPanel, AFileWithoutGroupsHidesIt) {
   auto w = test::make_window();
   ASSERT_TRUE(test::open_and_wait(*w, kDrill, drill_options(), 120000));

@@ -9,8 +9,10 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include "rotavg/core/io/input_error.hpp"
 #include "rotavg/core/request/analyse_groups.hpp"
 #include "rotavg/widgets/groups_model.hpp"
+#include "rotavg/widgets/load_job.hpp"
 
 namespace rotavg::widgets {
 
@@ -74,6 +76,12 @@ GroupsPanel::~GroupsPanel() { cancel_and_wait(); }
 
 void GroupsPanel::cancel_and_wait() { job_->cancel_and_wait(); }
 
+void GroupsPanel::open_with(LoadJob* job) {
+  connect(this, &GroupsPanel::group_chosen, job, &LoadJob::run);
+  connect(this, &GroupsPanel::failed, job, &LoadJob::failed);
+  connect(this, &GroupsPanel::format_needed, job, &LoadJob::format_needed);
+}
+
 bool GroupsPanel::browse(const QString& path, const io::ReadOptions& options) {
   if (options.group_by.empty() || !options.group.empty()) {
     job_->cancel_and_wait();
@@ -104,6 +112,13 @@ void GroupsPanel::on_done(JobOutcome<Grouped> out) {
   if (out.superseded || out.cancelled) return;
   if (!out.value) {
     status_->setText(tr("Could not average the groups."));
+    try {
+      if (out.error) std::rethrow_exception(out.error);
+    } catch (const io::FormatNeeded&) {  // the format dialog, then browse() again
+      emit format_needed(path_, options_, out.message());
+      return;
+    } catch (...) {
+    }
     emit failed(path_, out.message());
     return;
   }

@@ -199,8 +199,7 @@ void MainWindow::build_status_bar() {
 
 // The job's status and its outcome in the window.
 void MainWindow::wire_load_job() {
-  connect(groups_, &GroupsPanel::group_chosen, job_, &LoadJob::run);  // a group alone
-  connect(groups_, &GroupsPanel::failed, job_, &LoadJob::failed);
+  groups_->open_with(job_);  // a group alone, and the groups' errors
   results_export_->set_groups(groups_->model());
   connect(job_, &LoadJob::progress_changed, this, &MainWindow::progress_changed);
   connect(job_, &LoadJob::status_changed, status_text_, &QLabel::setText);

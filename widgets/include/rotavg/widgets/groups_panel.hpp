@@ -25,6 +25,7 @@ struct GroupedAnalysis;
 namespace rotavg::widgets {
 
 class GroupsModel;
+class LoadJob;
 
 class GroupsPanel : public QDockWidget {
   Q_OBJECT
@@ -38,6 +39,9 @@ class GroupsPanel : public QDockWidget {
   // hides the dock (another data set) and returns false.
   bool browse(const QString& path, const io::ReadOptions& options);
   void cancel_and_wait();
+  // A chosen group is opened by `job`, and a failure (or a file that needs
+  // its format chosen) is reported as `job` reports its own.
+  void open_with(LoadJob* job);
 
   GroupsModel* model() const { return model_; }
   QSortFilterProxyModel* proxy() const { return proxy_; }
@@ -51,6 +55,8 @@ class GroupsPanel : public QDockWidget {
   void group_chosen(const QString& path, const rotavg::io::ReadOptions& options);
   void groups_ready(int groups);
   void failed(const QString& path, const QString& message);
+  void format_needed(const QString& path, const rotavg::io::ReadOptions& options,
+                     const QString& message);
 
  private:
   void on_done(JobOutcome<std::shared_ptr<const request::GroupedAnalysis>> out);
