@@ -93,6 +93,7 @@ bool GroupsPanel::browse(const QString& path, const io::ReadOptions& options) {
   path_ = path;
   options_ = options;
   model_->set_analysis(nullptr);
+  chosen_.clear();
   active_ = true;
   status_->setText(tr("Averaging each group of %1…").arg(path));
   show();
@@ -132,9 +133,11 @@ void GroupsPanel::on_done(JobOutcome<Grouped> out) {
 }
 
 void GroupsPanel::choose(const QModelIndex& proxy_index) {
-  if (!proxy_index.isValid()) return;
+  const QString key = proxy_index.data(GroupsModel::KeyRole).toString();
+  if (!proxy_index.isValid() || key == chosen_) return;
+  chosen_ = key;
   io::ReadOptions one = options_;
-  one.group = proxy_index.data(GroupsModel::KeyRole).toString().toStdString();
+  one.group = key.toStdString();
   one.group_by.clear();  // the reader keeps only that group's rows
   emit group_chosen(path_, one);
 }

@@ -69,6 +69,7 @@ class GroupsPanel : public QDockWidget {
   QLabel* status_ = nullptr;
   bool active_ = false;
   QString path_;
+  QString chosen_;  // the key last opened (a sort keeps it current: no reload)
   io::ReadOptions options_;
   std::unique_ptr<Job<std::shared_ptr<const request::GroupedAnalysis>>> job_;
 };
