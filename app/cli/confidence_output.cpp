@@ -3,18 +3,10 @@
 #include <cstdio>
 #include <string>
 
+#include "cli/vector_text.hpp"
 #include "rotavg/core/angles.hpp"
 
 namespace rotavg::cli {
-namespace {
-
-std::string unit_vector(const Vec3& v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "[%8.5f, %8.5f, %8.5f]", v.x(), v.y(), v.z());
-  return text;
-}
-
-}  // namespace
 
 void print_confidence(const std::vector<MethodResult>& results, const ConfidenceOptions& options) {
   std::printf("\nConfidence regions, %g%% %s", 100 * options.level, to_string(options.kind));
@@ -47,8 +39,8 @@ void print_dispersion(const SetDispersion& d) {
   std::printf("\nDispersion of the samples about %s: standard deviations %.5f, %.5f, %.5f deg\n",
               d.about.c_str(), to_degrees(d.value.std_dev(0)), to_degrees(d.value.std_dev(1)),
               to_degrees(d.value.std_dev(2)));
-  std::printf("  along %s, %s, %s\n", unit_vector(d.value.axes.col(0)).c_str(),
-              unit_vector(d.value.axes.col(1)).c_str(), unit_vector(d.value.axes.col(2)).c_str());
+  std::printf("  along %s, %s, %s\n", vector_text(d.value.axes.col(0)).c_str(),
+              vector_text(d.value.axes.col(1)).c_str(), vector_text(d.value.axes.col(2)).c_str());
 }
 
 }  // namespace rotavg::cli

@@ -3,17 +3,11 @@
 
 #include <cstdio>
 
+#include "cli/vector_text.hpp"
 #include "rotavg/core/angles.hpp"
 
 namespace rotavg::cli {
 namespace {
-
-// "[x, y, z]" of a unit axis, fixed width.
-std::string axis_text(const Vec3& a) {
-  char axis[64];
-  std::snprintf(axis, sizeof axis, "[%8.5f, %8.5f, %8.5f]", a.x(), a.y(), a.z());
-  return axis;
-}
 
 // The angle of each method's axis to the hinge axis, when hinge-axis was asked for.
 std::string hinge_column(const std::vector<MethodResult>& results, const MethodResult& r) {
@@ -49,14 +43,14 @@ void print_results_table(const std::vector<MethodResult>& results) {
         std::string(to_string(r.status)) + (r.warnings.empty() ? "" : "*");  // * a caveat below
     if (r.axis_only) {  // an axis, no angle ("—" is one column wide, three bytes)
       std::printf("%-*s %-13s %12s %12s  %-29s %9.5f %9.5f %5d %9.3f%s\n", w, r.id.c_str(),
-                  status.c_str(), "—", "—", axis_text(*r.axis_only).c_str(), r.residual.rms * deg,
+                  status.c_str(), "—", "—", vector_text(*r.axis_only).c_str(), r.residual.rms * deg,
                   r.residual.max * deg, r.iterations, r.time_ms, to_hinge.c_str());
       continue;
     }
     const AxisAngle aa = axis_angle_from_quat(r.rotation);
     std::printf("%-*s %-13s %10.6f %10.5f  %-29s %9.5f %9.5f %5d %9.3f%s\n", w, r.id.c_str(),
                 status.c_str(), aa.angle, aa.angle * deg,
-                r.axis_undefined ? "—                          " : axis_text(aa.axis).c_str(),
+                r.axis_undefined ? "—                          " : vector_text(aa.axis).c_str(),
                 r.residual.rms * deg, r.residual.max * deg, r.iterations, r.time_ms,
                 to_hinge.c_str());
   }
