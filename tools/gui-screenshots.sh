@@ -51,6 +51,6 @@ QT_SCALE_FACTOR=2 run "$gui" "$data/case3.csv" --size 1250x720 --screenshot "$ou
 tests=$build/tests/widgets/rotavg_widgets_tests
 if [ -x "$tests" ]; then
   ROTAVG_SCREENSHOT_DIR=$out run "$tests" \
-    --gtest_filter='Window.MalformedFile*:Window.MillionRows*' >/dev/null
+    --gtest_filter='Window.MalformedFile*:Window.MillionRows*:MarkerChooser.*' >/dev/null
 fi
-echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence,pendulum-confidence}.png, $out/plot-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,case2-1280x800,pendulum-1600x1000,pendulum-2560x1440,case3-scale2,error,loading}.png"
+echo "gui-screenshots: wrote $out/figure-{pendulum,case2-confidence,pendulum-confidence}.png, $out/plot-pendulum.png and $out/gui-{pendulum,case3-selected,case1-top,case2,case3-800x600,case2-1280x800,pendulum-1600x1000,pendulum-2560x1440,case3-scale2,error,loading,marker-chooser}.png"

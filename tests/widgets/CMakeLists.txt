@@ -25,7 +25,7 @@ rotavg_add_test(NAME rotavg_widgets_tests OWN_MAIN LABELS gui PREFIX "widgets."
           blocking_open.cpp dialog_driver.cpp residual_reference_test.cpp layout_test.cpp
           moving_view_test.cpp points_first_test.cpp confidence_test.cpp
           variable_chooser_test.cpp plot_panel_test.cpp plot_subset_test.cpp loading_state_test.cpp
-          subset_test.cpp
+          subset_test.cpp marker_chooser_test.cpp
   LIBS rotavg_gui_test_util rotavg_svg_check rotavg_array_writers
        ${CMAKE_DL_LIBS}  # dlsym: blocking_open.cpp
   INCLUDES ${PROJECT_SOURCE_DIR}/tests/fuzz
@@ -34,6 +34,7 @@ rotavg_add_test(NAME rotavg_widgets_tests OWN_MAIN LABELS gui PREFIX "widgets."
               ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets"
               ROTAVG_TEST_RENDER_PROGRAM="$<TARGET_FILE:rotavg-render>"
               ROTAVG_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"
+              ROTAVG_CAPTURE_DIR="${PROJECT_SOURCE_DIR}/tests/data/capture"
   DEPENDS rotavg rotavg-render  # `rotavg render` execs rotavg-render
   ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx")
 set_target_properties(rotavg_widgets_tests PROPERTIES AUTOMOC ON

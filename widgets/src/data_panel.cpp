@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QStringList>
 #include <QTableView>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -31,6 +32,13 @@ DataPanel::DataPanel(QWidget* parent) : QWidget(parent), model_(new SampleModel(
   connect(format_button, &QPushButton::clicked, this, &DataPanel::format_requested);
   top->addWidget(summary_, 1);
   top->addWidget(format_button);
+  auto* markers_button = new QPushButton(tr("Markers…"), this);
+  markers_button->setObjectName("markers_button");
+  markers_button->setToolTip(tr("Choose the markers fitted (the segment), with a preview"));
+  markers_button->setVisible(false);  // a marker file only
+  connect(markers_button, &QPushButton::clicked, this, &DataPanel::markers_requested);
+  top->addWidget(markers_button);
+  markers_button_ = markers_button;
   v->addLayout(top);
   auto* subset = new QHBoxLayout;
   subset_ = new QLabel(this);
@@ -89,6 +97,16 @@ void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
                    ? tr(", <b>weighted</b> by %1")
                          .arg(QString::fromStdString(in.weights_column).toHtmlEscaped())
                    : QString());
+  markers_button_->setVisible(in.markers.has_value());
+  if (in.markers) {
+    auto join = [](const std::vector<std::string>& v) {
+      QStringList l;
+      for (const std::string& s : v) l << QString::fromStdString(s);
+      return l.join(",").toHtmlEscaped();
+    };
+    summary += tr(" — markers <b>%1</b>").arg(join(in.markers->markers));
+    if (!in.markers->parent.empty()) summary += tr(" relative to %1").arg(join(in.markers->parent));
+  }
   if (!in.warnings.empty()) {
     summary += tr(" — <span style='color:#9a6700'>%1 warning(s): %2</span>")
                    .arg(in.warnings.size())

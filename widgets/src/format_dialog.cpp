@@ -72,6 +72,16 @@ std::optional<std::pair<QString, io::ReadOptions>> FormatDialog::ask_open_file(Q
   return std::make_pair(path, io::ReadOptions{});  // format auto: the reader asks when unsure
 }
 
+QPushButton* FormatDialog::add_load_buttons(QDialog* dialog, QBoxLayout* layout) {
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, dialog);
+  QPushButton* load = buttons->button(QDialogButtonBox::Ok);
+  load->setText(tr("Load"));
+  connect(buttons, &QDialogButtonBox::accepted, dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+  layout->addWidget(buttons);
+  return load;
+}
+
 FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, QWidget* parent)
     : QDialog(parent), path_(path), base_(options) {
   setWindowTitle(tr("Format of %1").arg(path));
@@ -136,12 +146,7 @@ FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, 
   verdict_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(verdict_);
 
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-  load_ = buttons->button(QDialogButtonBox::Ok);
-  load_->setText(tr("Load"));
-  connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-  layout->addWidget(buttons);
+  load_ = add_load_buttons(this, layout);
 
   if (variable_ != nullptr) {
     fill_variables(options.variable);

@@ -30,6 +30,7 @@
 #include "rotavg/widgets/help_menu.hpp"
 #include "rotavg/widgets/load_job.hpp"
 #include "rotavg/widgets/load_progress.hpp"
+#include "rotavg/widgets/marker_choice.hpp"
 #include "rotavg/widgets/methods_panel.hpp"
 #include "rotavg/widgets/plot_panel.hpp"
 #include "rotavg/widgets/plot_view.hpp"
@@ -104,6 +105,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(display_, &DisplayPanel::ball_chosen, this, [this] { ball_auto_ = false; });
   connect(data_panel_, &DataPanel::format_requested, this, &MainWindow::on_change_format);
+  markers_ = new MarkerChoice(this);  // a marker file's segment, asked when unclear
+  connect(markers_, &MarkerChoice::chosen, this, &MainWindow::open_file);
+  connect(data_panel_, &DataPanel::markers_requested, this, [this] { markers_->ask(data_); });
   for (ExportAction* e : exports()) {
     connect(e, &ExportAction::done, status_text_, &QLabel::setText);
     // An export's failure replaces any older status; the data set is not its concern.
@@ -304,7 +308,7 @@ void MainWindow::wire_plot() {
 std::vector<ExportAction*> MainWindow::exports() const { return {figure_export_, results_export_}; }
 
 void MainWindow::open_file(const QString& path, const io::ReadOptions& options) {
-  job_->run(path, options);
+  if (const auto o = markers_->resolve(path, options)) job_->run(path, *o);
 }
 
 void MainWindow::select_sample(std::optional<std::size_t> index) { selection_->select(index); }

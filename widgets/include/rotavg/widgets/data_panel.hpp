@@ -34,11 +34,14 @@ class DataPanel : public QWidget {
  signals:
   // Format… was clicked: re-parse the file in another format.
   void format_requested();
+  // Markers… was clicked (a marker file only): choose the segment again.
+  void markers_requested();
 
  private:
   SampleModel* model_;
   QTableView* table_;
   QLabel* summary_;
+  QWidget* markers_button_;
   QLabel* subset_;
   QLineEdit* command_;
 };

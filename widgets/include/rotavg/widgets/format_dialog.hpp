@@ -14,6 +14,7 @@
 
 #include "rotavg/core/io/read_rotations.hpp"
 
+class QBoxLayout;
 class QComboBox;
 class QCheckBox;
 class QLabel;
@@ -41,6 +42,8 @@ class FormatDialog : public QDialog {
   static QStringList open_filters();
   // The last folder opened ("last_dir"), else the bundled samples' folder.
   static QString open_start_folder();
+  // Load and Cancel at the foot of `layout` (accept, reject): the Load button.
+  static QPushButton* add_load_buttons(QDialog* dialog, QBoxLayout* layout);
 
  private:
   void reparse();

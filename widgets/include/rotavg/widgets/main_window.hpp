@@ -29,6 +29,7 @@ class DockLayout;
 class ExportAction;
 class FigureExport;
 class LoadJob;
+class MarkerChoice;
 class MethodsPanel;
 class PlotPanel;
 class RecentFilesMenu;
@@ -93,6 +94,7 @@ class MainWindow : public QMainWindow {
   FigureExport* figure_export_ = nullptr;
   ResultsExport* results_export_ = nullptr;
   RecentFilesMenu* recent_ = nullptr;
+  MarkerChoice* markers_ = nullptr;
   QLabel* status_text_ = nullptr;
   QPointer<QMessageBox> error_box_;
 
