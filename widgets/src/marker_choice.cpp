@@ -3,8 +3,10 @@
 #include <QFileInfo>
 #include <QSettings>
 #include <QWidget>
+#include <exception>
 
 #include "rotavg/core/io/read_markers.hpp"
+#include "rotavg/core/markers_rigidity.hpp"
 #include "rotavg/core/markers_survey.hpp"
 #include "rotavg/widgets/marker_chooser.hpp"
 
@@ -23,10 +25,16 @@ QString key_of(const QString& path) {
   return k.replace('/', '|');  // QSettings reads '/' as a group
 }
 
-// One cluster holding every marker that is not a model output: fit the file as it is.
-bool one_body(const MarkerSurvey& s) {
-  if (s.clusters.size() != 1) return false;
-  return s.clusters.front().markers.size() + s.model_outputs == s.markers.size();
+// Ask when the data holds several candidate clusters, or one that a fit of
+// every marker is not (markers_rigidity.hpp refuses it); with none found there
+// is nothing to offer: the loader's refusal says what to do.
+bool needs_choice(const MarkerTrajectories& data, const MarkerSurvey& s) {
+  if (s.clusters.size() != 1) return s.clusters.size() > 1;
+  try {
+    return !check_rigidity(data, fit_markers(data)).rigid();
+  } catch (const std::exception&) {
+    return false;  // no fit at all: the loader says why
+  }
 }
 }  // namespace
 
@@ -57,7 +65,7 @@ std::optional<io::ReadOptions> MarkerChoice::resolve(const QString& path,
     return options;  // the loader reports what is wrong with the file
   }
   MarkerSurvey survey = survey_markers(data);
-  if (one_body(survey)) return options;
+  if (!needs_choice(data, survey)) return options;
   open_chooser(path, options, data, survey);
   return std::nullopt;
 }

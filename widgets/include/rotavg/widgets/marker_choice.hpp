@@ -1,8 +1,8 @@
 // When the window opens a marker file (C3D, TRC) without --markers, and the
-// file holds more than one candidate cluster (or markers that are no cluster
-// as a whole), the marker chooser asks which segment to fit; the answer is
-// remembered per file (QSettings "marker_choice/..."), as the recent files
-// remember a format.
+// file holds more than one candidate cluster (or one, and a fit of all its
+// markers that the rigidity check refuses), the marker chooser asks which segment to fit; the
+// answer is remembered per file (QSettings "marker_choice/..."), as the recent files remember a
+// format.
 #pragma once
 
 #include <QObject>
