@@ -46,4 +46,24 @@ QString highlight_brushed_rows(QTableView* table, const std::vector<double>& x, 
   return text + QObject::tr(" brushed; Escape in the plot clears it.");
 }
 
+std::vector<bool> brushed_subset(const std::vector<bool>& now, const std::vector<double>& x,
+                                 double x0, double x1, bool add, std::size_t& in_range) {
+  std::vector<bool> mask(now.size());
+  in_range = 0;
+  for (std::size_t i = 0; i < x.size() && i < now.size(); ++i) {
+    const bool in = x[i] >= x0 && x[i] <= x1;
+    in_range += in;
+    mask[i] = add ? now[i] || in : now[i] && in;
+  }
+  return mask;
+}
+
+QString brushed_status(bool add, std::size_t kept) {
+  return add ? QObject::tr(" Added to the subset: %1 averaged (Edit ▸ Undo to go back).").arg(kept)
+             : QObject::tr(
+                   " Averaging the %1 of them in the subset (a drag narrows the subset, "
+                   "Shift-drag adds to it; Edit ▸ Undo to go back).")
+                   .arg(kept);
+}
+
 }  // namespace rotavg::widgets

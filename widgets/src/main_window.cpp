@@ -31,6 +31,7 @@
 #include "rotavg/widgets/help_menu.hpp"
 #include "rotavg/widgets/load_job.hpp"
 #include "rotavg/widgets/load_progress.hpp"
+#include "rotavg/widgets/marker_choice.hpp"
 #include "rotavg/widgets/methods_panel.hpp"
 #include "rotavg/widgets/plot_panel.hpp"
 #include "rotavg/widgets/plot_view.hpp"
@@ -105,6 +106,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(display_, &DisplayPanel::ball_chosen, this, [this] { ball_auto_ = false; });
   connect(data_panel_, &DataPanel::format_requested, this, &MainWindow::on_change_format);
+  markers_ = new MarkerChoice(this);  // a marker file's segment, asked when unclear
+  connect(markers_, &MarkerChoice::chosen, this, &MainWindow::open_file);
+  connect(data_panel_, &DataPanel::markers_requested, this, [this] { markers_->ask(data_); });
   for (ExportAction* e : exports()) {
     connect(e, &ExportAction::done, status_text_, &QLabel::setText);
     // An export's failure replaces any older status; the data set is not its concern.
@@ -273,13 +277,8 @@ void MainWindow::wire_plot() {
     const render::PlotSeries& s = plot_->view()->plot().series();
     const std::vector<bool>& now = subset_->model()->included();
     if (now.size() != s.x.size()) return;
-    std::vector<bool> mask(now.size());
     std::size_t in_range = 0;
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
-      const bool in = s.x[i] >= x0 && s.x[i] <= x1;
-      in_range += in;
-      mask[i] = add ? now[i] || in : now[i] && in;
-    }
+    const std::vector<bool> mask = brushed_subset(now, s.x, x0, x1, add, in_range);
     // x counts samples (x_whole) or is the time in seconds.
     const QString text = highlight_brushed_rows(data_panel_->table(), s.x, !s.x_whole, x0, x1);
     if (in_range == 0) {
@@ -290,14 +289,8 @@ void MainWindow::wire_plot() {
     brushed_ = mask;
     const QString what = add ? tr("Add the brushed samples (%1 averaged)").arg(kept)
                              : tr("Keep the brushed samples (%1 averaged)").arg(kept);
-    if (subset_->model()->set_included(mask, what))
-      status_text_->setText(
-          text + (add ? tr(" Added to the subset: %1 averaged (Edit ▸ Undo to go back).").arg(kept)
-                      : tr(" Averaging the %1 of them in the subset (a drag narrows the subset, "
-                           "Shift-drag adds to it; Edit ▸ Undo to go back).")
-                            .arg(kept)));
-    else
-      status_text_->setText(text);
+    const bool changed = subset_->model()->set_included(mask, what);
+    status_text_->setText(changed ? text + brushed_status(add, kept) : text);
   });
   connect(plot_, &PlotPanel::brush_cleared, this, [this] {
     selection_->select(view_->selected());  // the table shows the selected row alone again
@@ -308,7 +301,9 @@ void MainWindow::wire_plot() {
 std::vector<ExportAction*> MainWindow::exports() const { return {figure_export_, results_export_}; }
 
 void MainWindow::open_file(const QString& path, const io::ReadOptions& options) {
-  if (!groups_->browse(path, options)) job_->run(path, options);  // --group-by: the groups
+  // The markers to fit (the chooser may ask first), then the groups (--group-by) or the file.
+  if (const auto o = markers_->resolve(path, options))
+    if (!groups_->browse(path, *o)) job_->run(path, *o);
 }
 
 void MainWindow::select_sample(std::optional<std::size_t> index) { selection_->select(index); }

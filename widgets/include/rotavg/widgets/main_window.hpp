@@ -30,6 +30,7 @@ class ExportAction;
 class FigureExport;
 class GroupsPanel;
 class LoadJob;
+class MarkerChoice;
 class MethodsPanel;
 class PlotPanel;
 class RecentFilesMenu;
@@ -95,6 +96,7 @@ class MainWindow : public QMainWindow {
   FigureExport* figure_export_ = nullptr;
   ResultsExport* results_export_ = nullptr;
   RecentFilesMenu* recent_ = nullptr;
+  MarkerChoice* markers_ = nullptr;
   QLabel* status_text_ = nullptr;
   QPointer<QMessageBox> error_box_;
 
