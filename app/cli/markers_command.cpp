@@ -13,6 +13,7 @@
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/read_markers.hpp"
 #include "rotavg/core/rotation.hpp"
+#include "rotavg/core/selection.hpp"
 
 namespace rotavg::cli {
 namespace {
@@ -45,25 +46,26 @@ Vec3 parse_direction(const std::string& text) {
 }
 
 // The paper's half of the swing (Section 4.5): rotations with a positive
-// angle about `direction`.
+// angle about `direction`, chosen by core's select_samples as --angle-about
+// X,Y,Z --positive chooses them.
 void keep_half(io::ReadResult& r, const Vec3& direction) {
-  io::ReadResult::MarkerSummary& m = *r.markers;
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < r.set.size(); ++i) {
-    if (rotvec_from_quat(r.set.rotations[i]).dot(direction) <= 0.0) continue;
-    r.set.rotations[kept] = r.set.rotations[i];
-    r.set.labels[kept] = r.set.labels[i];
-    if (r.set.weighted()) r.set.weights[kept] = r.set.weights[i];
-    m.rms_mm[kept] = m.rms_mm[i];
-    m.time[kept] = m.time[i];
-    ++kept;
+  SampleSelection selection;
+  selection.angle = AngleAbout{direction.normalized(), "", AngleSign::positive};
+  SelectionResult kept;
+  try {
+    kept = select_samples(r.set, selection);
+  } catch (const std::invalid_argument&) {
+    throw UsageError("--half-along: no rotation has a positive angle about it");
   }
-  if (kept == 0) throw UsageError("--half-along: no rotation has a positive angle about it");
-  r.set.rotations.resize(kept);
-  r.set.labels.resize(kept);
-  if (r.set.weighted()) r.set.weights.resize(kept);
-  m.rms_mm.resize(kept);
-  m.time.resize(kept);
+  io::ReadResult::MarkerSummary& m = *r.markers;
+  std::vector<double> rms, time;
+  for (const std::size_t i : kept.index) {
+    rms.push_back(m.rms_mm[i]);
+    time.push_back(m.time[i]);
+  }
+  m.rms_mm = std::move(rms);
+  m.time = std::move(time);
+  r.set = std::move(kept.subset);
 }
 
 std::string number(double v, int digits) {

@@ -8,6 +8,7 @@
 
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/methods.hpp"
+#include "rotavg/core/request/analyse.hpp"
 #include "rotavg/widgets/loader.hpp"
 #include "rotavg/widgets/subset_job.hpp"
 
@@ -18,9 +19,11 @@ using namespace rotavg;
 std::shared_ptr<const widgets::Dataset> dataset(std::size_t n) {
   auto data = std::make_shared<widgets::Dataset>();
   data->input.set = generate_case2(int(n), 0.2, case2_default_mean(), 42);
-  std::vector<std::string> ids;
-  for (const MethodInfo& m : method_catalog()) ids.push_back(m.id);
-  data->results = widgets::compute_methods(ids, data->input.set);
+  request::AnalysisRequest req;  // every method, as the window's LoadJob asks
+  req.methods.methods.clear();
+  for (const MethodInfo& m : method_catalog())
+    req.methods.methods += (req.methods.methods.empty() ? "" : ",") + m.id;
+  data->results = request::analyse_set(req, data->input.set).results;
   return data;
 }
 

@@ -1,10 +1,8 @@
 #include "rotavg/widgets/figure_job.hpp"
 
 #include <QDir>
-#include <QFutureWatcher>
 #include <QProcess>
 #include <QTemporaryDir>
-#include <QtConcurrent/QtConcurrentRun>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -16,28 +14,6 @@
 namespace rotavg::widgets {
 
 namespace {
-// "" when the worker succeeded, else the reason; "cancelled" is never shown.
-using Outcome = QString;
-
-// Runs `work` on the thread pool and `then(outcome)` back on `owner`'s thread.
-template <typename Work, typename Then>
-void run_then(QObject* owner, Work work, Then then) {
-  auto* watcher = new QFutureWatcher<Outcome>(owner);
-  QObject::connect(watcher, &QFutureWatcher<Outcome>::finished, owner, [watcher, then] {
-    const Outcome outcome = watcher->result();
-    watcher->deleteLater();
-    then(outcome);
-  });
-  watcher->setFuture(QtConcurrent::run([work]() -> Outcome {
-    try {
-      work();
-      return {};
-    } catch (const std::exception& e) {
-      return QString::fromStdString(e.what());
-    }
-  }));
-}
-
 // Copies `from` into `to` through io::OutputFile, checking `cancel` between
 // blocks: a cancelled or failed copy leaves `to` untouched.
 void copy_into_place(const std::string& from, const std::string& to,
@@ -71,7 +47,13 @@ QString child_message(QString text, const QString& figure, const QString& path) 
 }
 }  // namespace
 
-FigureJob::FigureJob(QObject* parent) : QObject(parent) {}
+FigureJob::FigureJob(QObject* parent)
+    : QObject(parent), worker_(this, [this](JobOutcome<bool> outcome) {
+        if (stage_ == Stage::preparing)
+          prepared(outcome);
+        else
+          saved(outcome);
+      }) {}
 
 FigureJob::~FigureJob() {
   if (process_) {
@@ -79,9 +61,7 @@ FigureJob::~FigureJob() {
     process_->kill();
     process_->waitForFinished(5000);
   }
-  // A worker still running holds copies only (its folder is gone, its copy
-  // stops at the flag): it ends on its own.
-  if (cancel_) *cancel_ = true;
+  // worker_'s destructor cancels a running step and waits for it.
 }
 
 void FigureJob::start(const QString& path, std::shared_ptr<const Dataset> data,
@@ -89,7 +69,7 @@ void FigureJob::start(const QString& path, std::shared_ptr<const Dataset> data,
   if (busy()) throw std::logic_error("an export is already running");
   path_ = path;
   request_ = request;
-  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  cancelled_ = false;
   tmp_ = std::make_unique<QTemporaryDir>(QDir::tempPath() + "/rotavg-figure-XXXXXX");
   if (!tmp_->isValid()) {
     const QString why = tmp_->errorString();
@@ -101,19 +81,22 @@ void FigureJob::start(const QString& path, std::shared_ptr<const Dataset> data,
   stage_ = Stage::preparing;
   emit step_changed(tr("Preparing the data…"));
   const std::string csv = tmp_->filePath("data.csv").toStdString();
-  run_then(
-      this, [data, csv] { io::write_rotations_file(csv, data->input.set, "quat-wxyz", ""); },
-      [this](const Outcome& error) {
-        if (*cancel_ || !error.isEmpty()) {
-          finish();
-          if (*cancel_)
-            emit cancelled();
-          else
-            emit failed(path_, error);
-          return;
-        }
-        draw();
-      });
+  worker_.run([data, csv](const std::atomic<bool>&) {
+    io::write_rotations_file(csv, data->input.set, "quat-wxyz", "");
+    return true;
+  });
+}
+
+void FigureJob::prepared(const JobOutcome<bool>& outcome) {
+  if (cancelled_ || outcome.cancelled || !outcome.value) {
+    finish();
+    if (cancelled_ || outcome.cancelled)
+      emit cancelled();
+    else
+      emit failed(path_, outcome.message());
+    return;
+  }
+  draw();
 }
 
 void FigureJob::draw() {
@@ -134,7 +117,7 @@ void FigureJob::draw() {
     const QString err = QString::fromLocal8Bit(process_->readAllStandardError());
     process_->deleteLater();
     process_ = nullptr;
-    if (*cancel_) {
+    if (cancelled_) {
       finish();
       emit cancelled();
     } else if (status != QProcess::NormalExit || code != 0) {
@@ -158,25 +141,27 @@ void FigureJob::draw() {
 void FigureJob::save() {
   stage_ = Stage::saving;
   emit step_changed(tr("Saving…"));
-  run_then(
-      this,
-      [from = figure_.toStdString(), to = path_.toStdString(), cancel = cancel_] {
-        copy_into_place(from, to, *cancel);
-      },
-      [this](const Outcome& error) {
-        finish();  // a cancel that came after the commit is too late: the file is there
-        if (error.isEmpty())
-          emit done(path_);
-        else if (*cancel_)
-          emit cancelled();
-        else
-          emit failed(path_, error);
+  worker_.run(
+      [from = figure_.toStdString(), to = path_.toStdString()](const std::atomic<bool>& cancel) {
+        copy_into_place(from, to, cancel);
+        return true;
       });
 }
 
+void FigureJob::saved(const JobOutcome<bool>& outcome) {
+  finish();  // a cancel that came after the commit is too late: the file is there
+  if (outcome.value)
+    emit done(path_);
+  else if (cancelled_ || outcome.cancelled)
+    emit cancelled();
+  else
+    emit failed(path_, outcome.message());
+}
+
 void FigureJob::cancel() {
-  if (!busy() || *cancel_) return;
-  *cancel_ = true;
+  if (!busy() || cancelled_) return;
+  cancelled_ = true;
+  worker_.cancel();
   emit step_changed(tr("Cancelling…"));
   if (process_) process_->kill();  // finished() follows
 }

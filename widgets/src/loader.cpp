@@ -3,26 +3,7 @@
 #include <algorithm>
 #include <fstream>
 
-#include "rotavg/core/axis_trust.hpp"
-
 namespace rotavg::widgets {
-
-std::vector<MethodResult> compute_methods(const std::vector<std::string>& ids,
-                                          const RotationSet& set, const std::atomic<bool>* cancel,
-                                          const std::function<void(double)>& progress) {
-  // average_all, as `rotavg average` runs them: shared starts, and the cancel
-  // flag reaches the iterations of every iterative method.
-  SolverOptions options;
-  options.cancel = cancel;
-  std::size_t done = 0;
-  if (progress) progress(0.0);
-  std::vector<MethodResult> out = average_all(ids, set, options, [&](const MethodResult&) {
-    if (progress) progress(double(++done) / double(ids.size()));
-  });
-  if (cancel && cancel->load()) throw Cancelled();
-  mark_undefined_axes(out, set);  // no axis without a rotation
-  return out;
-}
 
 std::vector<std::string> read_head(const std::string& path, int max_lines) {
   // Bounded: a file with no newline (or a device that never ends) is not read whole.

@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "rotavg/widgets/dataset.hpp"
+#include "rotavg/widgets/job.hpp"
 #include "rotavg/widgets/render_command_line.hpp"
 
 class QProcess;
@@ -45,8 +46,10 @@ class FigureJob : public QObject {
 
  private:
   enum class Stage { idle, preparing, drawing, saving };
+  void prepared(const JobOutcome<bool>& outcome);
   void draw();
   void save();
+  void saved(const JobOutcome<bool>& outcome);
   void finish();  // back to idle, the temporary folder removed
 
   Stage stage_ = Stage::idle;
@@ -55,7 +58,10 @@ class FigureJob : public QObject {
   FigureRequest request_;
   std::unique_ptr<QTemporaryDir> tmp_;
   QProcess* process_ = nullptr;
-  std::shared_ptr<std::atomic<bool>> cancel_;
+  bool cancelled_ = false;  // this export was cancelled (the worker or the child)
+  // The two worker steps (writing the data, copying the figure into place),
+  // run as the window runs all its work (job.hpp).
+  Job<bool> worker_;
 };
 
 }  // namespace rotavg::widgets
