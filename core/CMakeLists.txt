@@ -16,7 +16,7 @@ add_library(rotavg_core STATIC
     src/generators/pendulum_markers.cpp src/generators/rigid_fit.cpp
     src/io/input_error.cpp src/io/read_input.cpp src/io/read_rotations.cpp src/io/sniff.cpp
     src/io/text/column_choice.cpp src/io/text/first_line.cpp src/io/text/read_convert.cpp src/io/text/read_diagnostics.cpp
-    src/io/text/read_format.cpp src/io/text/read_layout.cpp src/io/text/read_rows.cpp
+    src/io/rotation_format.cpp src/io/text/read_layout.cpp src/io/text/read_rows.cpp
     src/io/text/read_stream.cpp src/io/text/read_table.cpp src/io/text/read_text.cpp src/io/text/row_keys.cpp
     src/io/arrays/array_blocks.cpp src/io/arrays/array_choice.cpp src/io/arrays/array_file.cpp
     src/io/arrays/array_rotations.cpp src/io/arrays/array_shape.cpp src/io/arrays/matio_library.cpp

@@ -13,6 +13,7 @@
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/output_file.hpp"
+#include "rotavg/core/io/rotation_format.hpp"
 #include "rotavg/core/io/write_markers.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
 
@@ -114,8 +115,7 @@ void add_output_options(CLI::App* cmd, OutputOptions& out) {
                   "symbolic link written through, a FIFO or character device written in place)")
       ->type_name("FILE");
   cmd->add_option("--format", out.format,
-                  "Output representation: matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle or "
-                  "euler-<seq> (radians; euler-ZYX intrinsic, euler-zyx extrinsic)")
+                  "Output representation: " + io::rotation_format_list() + "; angles in radians")
       ->type_name("FORMAT")
       ->capture_default_str();
 }
@@ -124,9 +124,8 @@ void add_output_options(CLI::App* cmd, OutputOptions& out) {
 // any work.
 void check_format(const OutputOptions& out) {
   if (!io::is_writable_format(out.format))
-    throw UsageError("--format: unknown output format '" + out.format +
-                     "' (matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle, euler-<seq> such as "
-                     "euler-ZYX or euler-zxz)");
+    throw UsageError("--format: unknown output format '" + out.format + "' (" +
+                     io::rotation_format_list() + ")");
   if (out.path.empty() || out.path == "-") return;
   try {
     io::check_output_path(out.path);

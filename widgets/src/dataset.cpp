@@ -3,19 +3,19 @@
 #include <cstdio>
 
 #include "rotavg/core/angles.hpp"
-#include "rotavg/core/euler.hpp"
-#include "rotavg/core/rotation.hpp"
+#include "rotavg/core/io/rotation_format.hpp"
 
 namespace rotavg::widgets {
 
 namespace {
 
-std::string join(std::initializer_list<double> values) {
+// The values, six digits each, ", " between and "; " after every `row`.
+std::string join(const double* values, int n, int row) {
   std::string out;
   char buf[32];
-  for (double v : values) {
-    std::snprintf(buf, sizeof buf, "%.6g", v == 0.0 ? 0.0 : v);  // no "-0"
-    if (!out.empty()) out += ", ";
+  for (int k = 0; k < n; ++k) {
+    std::snprintf(buf, sizeof buf, "%.6g", values[k] == 0.0 ? 0.0 : values[k]);  // no "-0"
+    if (k > 0) out += k % row == 0 ? "; " : ", ";
     out += buf;
   }
   return out;
@@ -23,29 +23,16 @@ std::string join(std::initializer_list<double> values) {
 }  // namespace
 
 std::string format_input(const Quat& q, const std::string& format, bool degrees) {
-  const double a = degrees ? kDegPerRad : 1.0;
-  if (format == "quat-wxyz") return join({q.w(), q.x(), q.y(), q.z()});
-  if (format == "quat-xyzw") return join({q.x(), q.y(), q.z(), q.w()});
-  if (format == "rotvec") {
-    const Vec3 v = rotvec_from_quat(q) * a;
-    return join({v.x(), v.y(), v.z()});
+  const io::RotationFormat f =
+      io::parse_rotation_format(format).value_or(io::canonical_format(io::RotationKind::quat));
+  double v[9];
+  const int n = io::rotation_components(f, q, v);
+  if (degrees && io::has_angles(f.kind)) {
+    // Axis-angle's angle is its last column; the others are all angles.
+    for (int k = f.kind == io::RotationKind::axis_angle ? 3 : 0; k < n; ++k) v[k] *= kDegPerRad;
   }
-  if (format == "axis-angle") {
-    const AxisAngle aa = axis_angle_from_quat(q);
-    return join({aa.axis.x(), aa.axis.y(), aa.axis.z(), aa.angle * a});
-  }
-  if (format == "matrix") {
-    const Mat3 m = matrix_from_quat(q);
-    return "[" + join({m(0, 0), m(0, 1), m(0, 2)}) + "; " + join({m(1, 0), m(1, 1), m(1, 2)}) +
-           "; " + join({m(2, 0), m(2, 1), m(2, 2)}) + "]";
-  }
-  if (format.rfind("euler-", 0) == 0) {
-    if (const auto seq = parse_euler_sequence(format.substr(6))) {
-      const Vec3 e = euler_from_quat(q, *seq) * a;
-      return join({e.x(), e.y(), e.z()});
-    }
-  }
-  return join({q.w(), q.x(), q.y(), q.z()});
+  if (f.kind == io::RotationKind::matrix) return "[" + join(v, n, 3) + "]";
+  return join(v, n, n);
 }
 
 std::optional<OutlierFlags> outlier_flags_of(const RotationSet& set,

@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 #include <memory>
 
+#include "rotavg/core/io/rotation_format.hpp"
 #include "rotavg/widgets/file_dialogs.hpp"
 #include "rotavg/widgets/loader.hpp"
 #include "rotavg/widgets/samples.hpp"
@@ -28,19 +29,26 @@ constexpr int kShownLines = 14;     // shown as text
 
 QString FormatDialog::describe(const std::string& f) {
   if (f == "auto") return QObject::tr("auto-detect (header names or column count)");
-  if (f == "matrix") return QObject::tr("rotation matrix (9 columns, row-major)");
-  if (f == "quat-wxyz") return QObject::tr("quaternion (w, x, y, z)");
-  if (f == "quat-xyzw") return QObject::tr("quaternion (x, y, z, w)");
-  if (f == "rotvec") return QObject::tr("rotation vector (x, y, z)");
-  if (f == "axis-angle") return QObject::tr("axis-angle (x, y, z, angle)");
-  if (f.rfind("euler-", 0) == 0) {
-    const std::string seq = f.substr(6);
-    const bool intrinsic = !seq.empty() && seq[0] >= 'A' && seq[0] <= 'Z';
-    return QObject::tr("Euler angles %1 (%2)")
-        .arg(QString::fromStdString(seq),
-             intrinsic ? QObject::tr("intrinsic") : QObject::tr("extrinsic"));
+  const std::optional<io::RotationFormat> format = io::parse_rotation_format(f);
+  if (!format) return QString::fromStdString(f);
+  QStringList columns;
+  for (const std::string& c : io::column_names(*format)) columns << QString::fromStdString(c);
+  const QString list = columns.join(", ");
+  switch (format->kind) {
+    case io::RotationKind::matrix:
+      return QObject::tr("rotation matrix (9 columns, row-major)");
+    case io::RotationKind::quat:
+      return QObject::tr("quaternion (%1)").arg(list);
+    case io::RotationKind::rotvec:
+      return QObject::tr("rotation vector (%1)").arg(list);
+    case io::RotationKind::axis_angle:
+      return QObject::tr("axis-angle (%1)").arg(list);
+    case io::RotationKind::euler:
+      break;
   }
-  return QString::fromStdString(f);
+  return QObject::tr("Euler angles %1 (%2)")
+      .arg(QString::fromStdString(f.substr(6)),
+           format->euler.intrinsic ? QObject::tr("intrinsic") : QObject::tr("extrinsic"));
 }
 
 QStringList FormatDialog::open_filters() {

@@ -13,8 +13,8 @@
 #include "io/output/temporary_copy.hpp"
 #include "io/read_input.hpp"
 #include "io/read_monitor.hpp"
-#include "io/text/read_format.hpp"
 #include "io/text/read_table.hpp"
+#include "rotavg/core/io/rotation_format.hpp"
 #include "rotavg/core/io/sniff.hpp"
 
 namespace rotavg::io {
@@ -137,6 +137,6 @@ std::optional<std::vector<ArrayVariable>> list_arrays(const std::string& path) {
   return out;
 }
 
-std::vector<std::string> supported_formats() { return detail::format_names(); }
+std::vector<std::string> supported_formats() { return rotation_format_names(); }
 
 }  // namespace rotavg::io

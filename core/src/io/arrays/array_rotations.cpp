@@ -10,10 +10,10 @@
 
 #include "io/arrays/array_blocks.hpp"
 #include "io/text/read_convert.hpp"
-#include "io/text/read_format.hpp"
 #include "io/text/read_layout.hpp"
 #include "io/text/read_text.hpp"
 #include "rotavg/core/angles.hpp"
+#include "rotavg/core/io/rotation_format.hpp"
 
 namespace rotavg::io::detail {
 namespace {
@@ -103,7 +103,8 @@ class RangeConverter {
   std::size_t first_offset_;
 };
 
-Layout conversion_layout(const Format& format, const ReadOptions& options, Warnings& warnings) {
+Layout conversion_layout(const RotationFormat& format, const ReadOptions& options,
+                         Warnings& warnings) {
   Layout layout;
   layout.format = format;
   if (options.degrees) {
@@ -114,7 +115,7 @@ Layout conversion_layout(const Format& format, const ReadOptions& options, Warni
     }
   }
   layout.orthonormalize = options.orthonormalize;
-  if (options.orthonormalize && format.kind != Kind::matrix) {
+  if (options.orthonormalize && format.kind != RotationKind::matrix) {
     warnings.add(0, 0, "--orthonormalize has no effect on " + format.name);
   }
   return layout;

@@ -48,7 +48,7 @@ class ShapeReader {
   Interpretation interpret() {
     const std::string low = lower_ascii(options_.format);
     if (!low.empty() && low != "auto") {
-      given_ = parse_format(options_.format);
+      given_ = parse_rotation_format(options_.format);
       if (!given_) throw error("unknown format '" + options_.format + "'");
     }
     const std::vector<std::size_t>& s = a_.shape;
@@ -81,7 +81,7 @@ class ShapeReader {
     const std::vector<std::size_t>& s = a_.shape;
     const bool last = s[0] == 3 && s[1] == 3, first = s[1] == 3 && s[2] == 3;
     if (!last && !first) throw error(a_.name + " has shape " + shape_text(s) + ": " + kShapes);
-    if (given_ && given_->kind != Kind::matrix) {
+    if (given_ && given_->kind != RotationKind::matrix) {
       throw error("--format " + given_->name + " does not fit " + a_.name + " " + shape_text(s) +
                   " (matrices)");
     }
@@ -97,13 +97,13 @@ class ShapeReader {
     for (std::size_t i = 0; i < 3; ++i) {
       for (std::size_t j = 0; j < 3; ++j) other.push_back({i, j});  // R(i, j): r11..r33
     }
-    return {*parse_format("matrix"), address(a_, sample_first, std::move(other))};
+    return {canonical_format(RotationKind::matrix), address(a_, sample_first, std::move(other))};
   }
 
   Interpretation rows() {
     const std::vector<std::size_t>& s = a_.shape;
     const std::size_t k = s[1];
-    Format format;
+    RotationFormat format;
     if (given_) {
       format = *given_;
       if (static_cast<std::size_t>(component_count(format.kind)) != k) {
@@ -111,9 +111,9 @@ class ShapeReader {
                     " columns, " + a_.name + " is " + shape_text(s) + transposed_hint());
       }
     } else if (k == 9) {
-      format = *parse_format("matrix");
+      format = canonical_format(RotationKind::matrix);
     } else if (k == 3) {
-      format = *parse_format("rotvec");
+      format = canonical_format(RotationKind::rotvec);
       if (s[0] == 3) {
         warnings_.add(0, 0,
                       a_.name + " 3x3: read as 3 rotation vectors (rows); one matrix is 1x3x3");
@@ -145,7 +145,7 @@ class ShapeReader {
   const std::string& file_;
   const ReadOptions& options_;
   Warnings& warnings_;
-  std::optional<Format> given_;
+  std::optional<RotationFormat> given_;
 };
 
 }  // namespace

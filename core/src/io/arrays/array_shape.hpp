@@ -9,8 +9,8 @@
 
 #include "io/read_input.hpp"
 #include "io/text/read_diagnostics.hpp"
-#include "io/text/read_format.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
+#include "rotavg/core/io/rotation_format.hpp"
 
 namespace rotavg::io::detail {
 
@@ -53,7 +53,7 @@ Addressing vector_addressing(const ArrayInfo& a);
 std::string index_text(const Addressing& ad, std::size_t sample, int component);
 
 struct Interpretation {
-  Format format;
+  RotationFormat format;
   Addressing addressing;
 };
 // The format and addressing of `a` for `options` (format): InputError for a

@@ -7,57 +7,18 @@
 #include <optional>
 #include <stdexcept>
 
-#include "rotavg/core/euler.hpp"
 #include "rotavg/core/io/output_file.hpp"
+#include "rotavg/core/io/rotation_format.hpp"
 
 namespace rotavg::io {
 namespace {
 
-const char* const kFixedFormats[] = {"matrix", "quat-wxyz", "quat-xyzw", "rotvec", "axis-angle"};
-
-std::optional<EulerSequence> euler_of(const std::string& format) {
-  if (format.rfind("euler-", 0) != 0) return std::nullopt;
-  return parse_euler_sequence(std::string_view(format).substr(6));
-}
-
-std::string header_of(const std::string& format) {
-  if (format == "matrix") return "r11,r12,r13,r21,r22,r23,r31,r32,r33";
-  if (format == "quat-wxyz") return "qw,qx,qy,qz";
-  if (format == "quat-xyzw") return "qx,qy,qz,qw";
-  if (format == "rotvec") return "rx,ry,rz";
-  if (format == "axis-angle") return "ax,ay,az,angle";
-  return "a1,a2,a3";  // euler-<seq>
-}
-
-// The row's numbers in the format's column order.
-int components(const Quat& q, const std::string& format, const std::optional<EulerSequence>& seq,
-               double* v) {
-  if (seq) {
-    const Vec3 e = euler_from_quat(q, *seq);
-    for (int i = 0; i < 3; ++i) v[i] = e[i];
-    return 3;
-  }
-  if (format == "matrix") {
-    const Mat3 m = matrix_from_quat(q);
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) v[3 * r + c] = m(r, c);
-    return 9;
-  }
-  if (format == "quat-wxyz" || format == "quat-xyzw") {
-    const bool w_first = format == "quat-wxyz";
-    const double c[4] = {q.w(), q.x(), q.y(), q.z()};
-    for (int i = 0; i < 4; ++i) v[i] = c[w_first ? i : (i + 1) % 4];
-    return 4;
-  }
-  if (format == "rotvec") {
-    const Vec3 r = rotvec_from_quat(q);
-    for (int i = 0; i < 3; ++i) v[i] = r[i];
-    return 3;
-  }
-  const AxisAngle aa = axis_angle_from_quat(q);
-  for (int i = 0; i < 3; ++i) v[i] = aa.axis[i];
-  v[3] = aa.angle;
-  return 4;
+// The format the writer takes: a canonical name only ("matrix", "euler-ZYX";
+// not "Matrix"), as writable_formats() lists them.
+std::optional<RotationFormat> writable(const std::string& format) {
+  std::optional<RotationFormat> f = parse_rotation_format(format);
+  if (!f || f->name != format) return std::nullopt;
+  return f;
 }
 
 // Labels are quoted ("" for a quote) when they hold a delimiter, a comment
@@ -92,9 +53,8 @@ void write_comment(std::ostream& out, const std::string& comment) {
 
 void check_arguments(const RotationSet& set, const std::string& format) {
   if (!is_writable_format(format))
-    throw std::invalid_argument("unknown output format '" + format +
-                                "' (matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle, "
-                                "euler-<seq>)");
+    throw std::invalid_argument("unknown output format '" + format + "' (" +
+                                rotation_format_list() + ")");
   if (set.weighted() && set.weights.size() != set.size())
     throw std::invalid_argument("the set has a different number of weights and rotations");
   if (!set.labels.empty() && set.labels.size() != set.size())
@@ -106,35 +66,28 @@ void check_arguments(const RotationSet& set, const std::string& format) {
 }  // namespace
 
 std::vector<std::string> writable_formats() {
-  std::vector<std::string> out(std::begin(kFixedFormats), std::end(kFixedFormats));
-  for (bool intrinsic : {true, false})
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        for (int c = 0; c < 3; ++c)
-          if (a != b && b != c)
-            out.push_back("euler-" + to_string(EulerSequence{{a, b, c}, intrinsic}));
+  std::vector<std::string> out = rotation_format_names();
+  out.erase(out.begin());  // "auto" reads only
   return out;
 }
 
-bool is_writable_format(const std::string& format) {
-  for (const char* f : kFixedFormats)
-    if (format == f) return true;
-  return euler_of(format).has_value();
-}
+bool is_writable_format(const std::string& format) { return writable(format).has_value(); }
 
 void write_rotations_csv(std::ostream& out, const RotationSet& set, const std::string& format,
                          const std::string& comment) {
   check_arguments(set, format);
-  const std::optional<EulerSequence> seq = euler_of(format);
+  const RotationFormat f = *writable(format);
 
   write_comment(out, comment);
-  out << header_of(format) << (set.weighted() ? ",weight" : "")
-      << (set.times.empty() ? "" : ",time") << (set.labels.empty() ? "" : ",label") << '\n';
+  std::string header;
+  for (const std::string& name : column_names(f)) header += (header.empty() ? "" : ",") + name;
+  out << header << (set.weighted() ? ",weight" : "") << (set.times.empty() ? "" : ",time")
+      << (set.labels.empty() ? "" : ",label") << '\n';
   char buf[40];
   std::string row;
   for (std::size_t i = 0; i < set.size(); ++i) {
     double v[9];
-    const int n = components(set.rotations[i], format, seq, v);
+    const int n = rotation_components(f, set.rotations[i], v);
     row.clear();
     for (int k = 0; k < n; ++k) {
       std::snprintf(buf, sizeof buf, k == 0 ? "%.17g" : ",%.17g", v[k]);

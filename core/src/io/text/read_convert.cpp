@@ -109,7 +109,7 @@ Verdict convert_row(const Layout& layout, const double* c, Quat& out, std::strin
                     bool want_warning_text, int& component) {
   component = -1;
   switch (layout.format.kind) {
-    case Kind::euler:
+    case RotationKind::euler:
       for (int k = 0; k < 3; ++k) {
         if (absurd_angle(layout, c[k], "angle", message)) {
           component = k;
@@ -117,13 +117,13 @@ Verdict convert_row(const Layout& layout, const double* c, Quat& out, std::strin
         }
       }
       break;
-    case Kind::axis_angle:
+    case RotationKind::axis_angle:
       if (absurd_angle(layout, c[3], "angle", message)) {
         component = 3;
         return Verdict::error;
       }
       break;
-    case Kind::rotvec: {
+    case RotationKind::rotvec: {
       // The angle is the vector's length (scaled first: the norm of 1e200 overflows).
       const double scale = std::max({std::abs(c[0]), std::abs(c[1]), std::abs(c[2])});
       const double angle =
@@ -138,25 +138,26 @@ Verdict convert_row(const Layout& layout, const double* c, Quat& out, std::strin
   }
   Verdict v = Verdict::ok;
   switch (layout.format.kind) {
-    case Kind::quat:
+    case RotationKind::quat:
       v = from_quat(c, out, message, want_warning_text);
       break;
-    case Kind::matrix:
+    case RotationKind::matrix:
       v = from_matrix(layout, c, out, message, want_warning_text);
       break;
-    case Kind::rotvec:
+    case RotationKind::rotvec:
       out = quat_from_rotvec(Vec3(c[0], c[1], c[2]) * layout.angle_scale);
       break;
-    case Kind::axis_angle:
+    case RotationKind::axis_angle:
       v = from_axis_angle(layout, c, out, message);
       break;
-    case Kind::euler:
+    case RotationKind::euler:
       out = quat_from_euler(Vec3(c[0], c[1], c[2]) * layout.angle_scale, layout.format.euler);
       break;
   }
   // Quaternions and matrices were checked above; the other formats go through
   // trigonometry that huge values could break.
-  const bool checked = layout.format.kind == Kind::quat || layout.format.kind == Kind::matrix;
+  const bool checked =
+      layout.format.kind == RotationKind::quat || layout.format.kind == RotationKind::matrix;
   if (v != Verdict::error && !checked &&
       !(out.coeffs().allFinite() && std::abs(out.norm() - 1.0) < 1e-9)) {
     message = "the values do not give a finite unit rotation";  // e.g. angles too large to use

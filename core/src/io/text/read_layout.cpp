@@ -32,7 +32,7 @@ class LayoutBuilder {
       : file_(file), options_(options), warnings_(warnings) {}
 
   Layout build(std::string_view text) {
-    std::optional<Format> given = given_format();
+    std::optional<RotationFormat> given = given_format();
     const std::optional<ContentLine> first = first_content_line(text, file_);
     if (!first) throw InputError(file_, 0, 0, "empty input (no data rows)");
     if (first->end - first->begin > kMaxLineBytes)
@@ -98,15 +98,14 @@ class LayoutBuilder {
   }
 
  private:
-  std::optional<Format> given_format() const {
+  std::optional<RotationFormat> given_format() const {
     const std::string low = lower_ascii(options_.format);
     if (low.empty() || low == "auto") return std::nullopt;
-    std::optional<Format> f = parse_format(options_.format);
+    std::optional<RotationFormat> f = parse_rotation_format(options_.format);
     if (!f) {
       throw InputError(file_, 0, 0,
-                       "unknown format '" + options_.format +
-                           "' (formats: auto, matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle, "
-                           "euler-<seq> such as euler-ZYX intrinsic or euler-zyx extrinsic)");
+                       "unknown format '" + options_.format + "' (formats: auto, " +
+                           rotation_format_list() + ")");
     }
     return f;
   }
@@ -156,7 +155,8 @@ class LayoutBuilder {
         if (!all_digits(item) && name == lower_ascii(item)) return true;
       }
     }
-    for (Kind kind : {Kind::matrix, Kind::quat, Kind::rotvec, Kind::axis_angle, Kind::euler}) {
+    for (RotationKind kind : {RotationKind::matrix, RotationKind::quat, RotationKind::rotvec,
+                              RotationKind::axis_angle, RotationKind::euler}) {
       for (const std::vector<std::string>& accepted : component_names(kind)) {
         for (const std::string& a : accepted) {
           if (name == a) return true;
@@ -260,7 +260,8 @@ class LayoutBuilder {
   int not_a_component(int col, const std::string& spec, const char* option) const {
     if (!header_) return col;
     const std::string& name = names_[static_cast<std::size_t>(col)];
-    for (Kind kind : {Kind::matrix, Kind::quat, Kind::rotvec, Kind::axis_angle}) {
+    for (RotationKind kind : {RotationKind::matrix, RotationKind::quat, RotationKind::rotvec,
+                              RotationKind::axis_angle}) {
       for (const std::vector<std::string>& accepted : component_names(kind)) {
         for (const std::string& a : accepted) {
           if (name == a) {
@@ -303,7 +304,7 @@ class LayoutBuilder {
   }
 
   // Column of each component of `kind` found by header name, if all are there.
-  std::optional<std::vector<int>> columns_named(Kind kind) const {
+  std::optional<std::vector<int>> columns_named(RotationKind kind) const {
     std::vector<int> cols;
     for (const std::vector<std::string>& accepted : component_names(kind)) {
       int found = -1;
@@ -319,25 +320,24 @@ class LayoutBuilder {
     return cols;
   }
 
-  bool map_by_name(const std::optional<Format>& given) {
+  bool map_by_name(const std::optional<RotationFormat>& given) {
     std::optional<std::vector<int>> cols;
-    Format format;
+    RotationFormat format;
     if (given) {
       format = *given;
       cols = columns_named(format.kind);
     } else {
-      for (Kind kind : {Kind::matrix, Kind::quat, Kind::axis_angle, Kind::rotvec}) {
+      for (RotationKind kind : {RotationKind::matrix, RotationKind::quat, RotationKind::axis_angle,
+                                RotationKind::rotvec}) {
         cols = columns_named(kind);
         if (!cols) continue;
-        const char* name = kind == Kind::matrix       ? "matrix"
-                           : kind == Kind::axis_angle ? "axis-angle"
-                           : kind == Kind::rotvec     ? "rotvec"
-                           : (*cols)[0] < (*cols)[1]  ? "quat-wxyz"
-                                                      : "quat-xyzw";
-        format = *parse_format(name);
+        // Named quaternion columns are taken by name; the order only names the format.
+        format = kind == RotationKind::quat && (*cols)[0] > (*cols)[1]
+                     ? *parse_rotation_format("quat-xyzw")
+                     : canonical_format(kind);
         break;
       }
-      if (!cols && columns_named(Kind::euler)) {
+      if (!cols && columns_named(RotationKind::euler)) {
         throw FormatNeeded(file_, where_, 0,
                            "columns a1, a2, a3 hold Euler angles: give --format euler-<seq> "
                            "(e.g. euler-ZYX intrinsic, euler-zyx extrinsic) and --degrees if "
@@ -353,7 +353,7 @@ class LayoutBuilder {
     return true;
   }
 
-  void map_by_position(const std::optional<Format>& given) {
+  void map_by_position(const std::optional<RotationFormat>& given) {
     std::vector<int> cols = given_cols_;
     for (std::size_t i = 0; i < fields_.size() && given_cols_.empty(); ++i) {
       const bool extra =
@@ -364,7 +364,7 @@ class LayoutBuilder {
     const std::string what = !given_cols_.empty() ? " columns given by --columns"
                              : header_            ? " columns not named in the header"
                                                   : " columns and no header";
-    Format format;
+    RotationFormat format;
     if (given) {
       format = *given;
       const auto need = static_cast<std::size_t>(component_count(format.kind));
@@ -376,9 +376,9 @@ class LayoutBuilder {
                 (layout_.weighted || layout_.labelled ? " besides weight and label" : ""));
       }
     } else if (m == 9) {
-      format = *parse_format("matrix");
+      format = canonical_format(RotationKind::matrix);
     } else if (m == 3) {
-      format = *parse_format("rotvec");
+      format = canonical_format(RotationKind::rotvec);
       if (header_ && given_cols_.empty()) {
         warnings_.add(where_, 0,
                       "3" + what +
@@ -404,7 +404,7 @@ class LayoutBuilder {
   }
 
   void finish_options() {
-    const Kind kind = layout_.format.kind;
+    const RotationKind kind = layout_.format.kind;
     if (options_.degrees) {
       if (has_angles(kind)) {
         layout_.angle_scale = kPi / 180.0;
@@ -415,7 +415,7 @@ class LayoutBuilder {
     layout_.orthonormalize = options_.orthonormalize;
     layout_.drop_missing = options_.drop_missing;
     layout_.skip_invalid = options_.skip_invalid;
-    if (options_.orthonormalize && kind != Kind::matrix) {
+    if (options_.orthonormalize && kind != RotationKind::matrix) {
       warnings_.add(0, 0, "--orthonormalize has no effect on " + layout_.format.name);
     }
   }

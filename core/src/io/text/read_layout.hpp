@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "io/text/read_diagnostics.hpp"
-#include "io/text/read_format.hpp"
 #include "io/text/read_text.hpp"
 #include "rotavg/core/io/read_rotations.hpp"
+#include "rotavg/core/io/rotation_format.hpp"
 
 namespace rotavg::io::detail {
 
@@ -25,7 +25,7 @@ struct Column {
 };
 
 struct Layout {
-  Format format;
+  RotationFormat format;
   Dialect dialect;
   std::vector<Column> columns;  // one per field of every data row
   double angle_scale = 1.0;     // pi/180 with --degrees
