@@ -16,6 +16,7 @@
 #include "rotavg/core/io/rotation_format.hpp"
 #include "rotavg/core/io/write_markers.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::cli {
 namespace {
@@ -69,16 +70,9 @@ Vec3 parse_vec3(const std::string& text, const char* option) {
 }
 
 // The shortest text that reads back as exactly v (at most 17 digits).
-std::string num(double v) {
-  char buf[32];
-  for (int digits = 15; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
+std::string vec(const Vec3& v) {
+  return round_trip_number(v.x()) + "," + round_trip_number(v.y()) + "," + round_trip_number(v.z());
 }
-
-std::string vec(const Vec3& v) { return num(v.x()) + "," + num(v.y()) + "," + num(v.z()); }
 
 // A generator's out-of-range parameter as a usage error naming the option, with the text
 // the user typed when the option was given: "--theta 1e300: must be a finite angle ...".
@@ -96,7 +90,7 @@ void naming_options(const CLI::App& cmd, F&& body) {
 }
 
 // The ranges of validate() (generators.hpp), for the options' help.
-const std::string kAngleRange = " (|value| <= " + num(kMaxGeneratorAngle) + ")";
+const std::string kAngleRange = " (|value| <= " + round_trip_number(kMaxGeneratorAngle) + ")";
 const std::string kCountHelp = ", 1 to " + std::to_string(kMaxGeneratedCount);
 
 CLI::Option* add_count(CLI::App* cmd, const std::string& names, int& count,
@@ -106,7 +100,8 @@ CLI::Option* add_count(CLI::App* cmd, const std::string& names, int& count,
 }
 
 std::string range(double lo, double hi, const char* unit) {
-  return " (" + num(lo) + " to " + num(hi) + (*unit ? " " : "") + unit + ")";
+  return " (" + round_trip_number(lo) + " to " + round_trip_number(hi) + (*unit ? " " : "") + unit +
+         ")";
 }
 
 void add_output_options(CLI::App* cmd, OutputOptions& out) {
@@ -175,8 +170,9 @@ void add_case1(CLI::App& generate_cmd) {
       const double alpha = parse_angle(o->alpha, "--alpha");
       const RotationSet set = generate_case1(o->n, theta, alpha);
       write_output(o->out, set,
-                   "generate case1 --count " + std::to_string(o->n) + " --theta " + num(theta) +
-                       " --alpha " + num(alpha) + " (Sharf, Wolf & Rubin 2010, test case 1)");
+                   "generate case1 --count " + std::to_string(o->n) + " --theta " +
+                       round_trip_number(theta) + " --alpha " + round_trip_number(alpha) +
+                       " (Sharf, Wolf & Rubin 2010, test case 1)");
     });
   });
 }
@@ -188,7 +184,7 @@ void add_case2(CLI::App& generate_cmd) {
     std::string sigma, mean;
   };
   auto o = std::make_shared<Options>();
-  o->sigma = num(o->p.sigma);
+  o->sigma = round_trip_number(o->p.sigma);
   CLI::App* cmd = generate_cmd.add_subcommand(
       "case2", "Test case 2 (Section 4.3): random rotations scattered about a mean");
   cmd->footer(
@@ -203,7 +199,7 @@ void add_case2(CLI::App& generate_cmd) {
   cmd->add_option("--mean", o->mean,
                   "Mean rotation vector X,Y,Z, radians (default: pi/5 [1,1,1]/sqrt(3), the "
                   "paper's; |X|, |Y|, |Z| <= " +
-                      num(kMaxGeneratorAngle) + ")")
+                      round_trip_number(kMaxGeneratorAngle) + ")")
       ->type_name("X,Y,Z");
   add_seed_option(*cmd, o->p.seed, "Random seed");
   add_output_options(cmd, o->out);
@@ -216,7 +212,7 @@ void add_case2(CLI::App& generate_cmd) {
       const RotationSet set = generate_case2(p);
       write_output(o->out, set,
                    "generate case2 --count " + std::to_string(p.count) + " --sigma " +
-                       num(p.sigma) + " --mean " + vec(p.mean_rotvec) + " --seed " +
+                       round_trip_number(p.sigma) + " --mean " + vec(p.mean_rotvec) + " --seed " +
                        std::to_string(p.seed) + " (Sharf, Wolf & Rubin 2010, test case 2)");
     });
   });
@@ -242,7 +238,10 @@ struct PendulumArgs {
   std::string axis, amplitude, offset, phase;
 
   explicit PendulumArgs(const PendulumOptions& d)
-      : p(d), amplitude(num(d.amplitude_rad)), offset(num(d.offset_rad)), phase(num(d.phase_rad)) {}
+      : p(d),
+        amplitude(round_trip_number(d.amplitude_rad)),
+        offset(round_trip_number(d.offset_rad)),
+        phase(round_trip_number(d.phase_rad)) {}
 
   void add_to(CLI::App* cmd) {
     add_seed_option(*cmd, p.seed, "Random seed of the marker noise");
@@ -252,7 +251,8 @@ struct PendulumArgs {
     cmd->add_option("--axis", axis,
                     "Hinge axis X,Y,Z, normalised (default: the paper's [0.06137,-0.99338,"
                     "-0.09713]; |X|, |Y|, |Z| <= " +
-                        num(kMaxGeneratorAngle) + ", length >= " + num(kMinAxisLength) + ")")
+                        round_trip_number(kMaxGeneratorAngle) +
+                        ", length >= " + round_trip_number(kMinAxisLength) + ")")
         ->type_name("X,Y,Z");
     cmd->add_option("--amplitude", amplitude, "Initial swing amplitude, radians" + kAngleRange)
         ->type_name("ANGLE")
@@ -266,11 +266,13 @@ struct PendulumArgs {
     cmd->add_option("--phase", phase, "Swing phase at t = 0, radians" + kAngleRange)
         ->type_name("ANGLE")
         ->capture_default_str();
-    cmd->add_option("--decay", p.decay_time_s,
-                    "Amplitude decay time (above 0, at most " + num(kMaxDecayTime) + " s)")
+    cmd->add_option(
+           "--decay", p.decay_time_s,
+           "Amplitude decay time (above 0, at most " + round_trip_number(kMaxDecayTime) + " s)")
         ->capture_default_str();
     cmd->add_option("--rod-length", p.rod_length_m,
-                    "Hinge to mass at rest (above 0, at most " + num(kMaxGeneratorLength) + " m)")
+                    "Hinge to mass at rest (above 0, at most " +
+                        round_trip_number(kMaxGeneratorLength) + " m)")
         ->capture_default_str();
     cmd->add_option("--spring-amplitude", p.spring_amplitude_m,
                     "Oscillation of the mass along the rod" + range(0, kMaxGeneratorLength, "m"))
@@ -295,13 +297,15 @@ struct PendulumArgs {
 
   static std::string describe(const PendulumOptions& p) {
     std::ostringstream c;
-    c << " --seed " << p.seed << " --frames " << p.frames << " --rate " << num(p.rate_hz)
-      << " --axis " << vec(p.hinge_axis) << " --amplitude " << num(p.amplitude_rad) << " --offset "
-      << num(p.offset_rad) << " --frequency " << num(p.frequency_hz) << " --phase "
-      << num(p.phase_rad) << " --decay " << num(p.decay_time_s) << " --rod-length "
-      << num(p.rod_length_m) << " --spring-amplitude " << num(p.spring_amplitude_m)
-      << " --spring-frequency " << num(p.spring_frequency_hz) << " --noise "
-      << num(p.marker_noise_m);
+    c << " --seed " << p.seed << " --frames " << p.frames << " --rate "
+      << round_trip_number(p.rate_hz) << " --axis " << vec(p.hinge_axis) << " --amplitude "
+      << round_trip_number(p.amplitude_rad) << " --offset " << round_trip_number(p.offset_rad)
+      << " --frequency " << round_trip_number(p.frequency_hz) << " --phase "
+      << round_trip_number(p.phase_rad) << " --decay " << round_trip_number(p.decay_time_s)
+      << " --rod-length " << round_trip_number(p.rod_length_m) << " --spring-amplitude "
+      << round_trip_number(p.spring_amplitude_m) << " --spring-frequency "
+      << round_trip_number(p.spring_frequency_hz) << " --noise "
+      << round_trip_number(p.marker_noise_m);
     return c.str();
   }
 };

@@ -14,6 +14,7 @@
 #include "rotavg/core/io/read_markers.hpp"
 #include "rotavg/core/rotation.hpp"
 #include "rotavg/core/selection.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::cli {
 namespace {
@@ -68,12 +69,6 @@ void keep_half(io::ReadResult& r, const Vec3& direction) {
   r.set = std::move(kept.subset);
 }
 
-std::string number(double v, int digits) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
-
 std::string rotations_csv(const io::ReadResult& r, const std::string& half) {
   const io::ReadResult::MarkerSummary& m = *r.markers;
   std::string markers;
@@ -95,9 +90,10 @@ std::string rotations_csv(const io::ReadResult& r, const std::string& half) {
   out << "time,qw,qx,qy,qz,rms_mm" << (r.set.weighted() ? ",weight" : "") << '\n';
   for (std::size_t i = 0; i < r.set.size(); ++i) {
     const Quat& q = r.set.rotations[i];
-    out << number(m.time[i], 10) << ',' << number(q.w(), 17) << ',' << number(q.x(), 17) << ','
-        << number(q.y(), 17) << ',' << number(q.z(), 17) << ',' << number(m.rms_mm[i], 6);
-    if (r.set.weighted()) out << ',' << number(r.set.weights[i], 6);
+    out << significant(m.time[i], 10) << ',' << significant(q.w(), 17) << ','
+        << significant(q.x(), 17) << ',' << significant(q.y(), 17) << ',' << significant(q.z(), 17)
+        << ',' << significant(m.rms_mm[i], 6);
+    if (r.set.weighted()) out << ',' << significant(r.set.weights[i], 6);
     out << '\n';
   }
   return out.str();
@@ -170,8 +166,8 @@ void add_markers_command(CLI::App& app) {
     write_text(o->output, rotations_csv(r, o->half));
     std::cerr << "rotavg: " << fitted << " of " << r.markers->frames << " frames fitted ("
               << r.markers->dropped << " dropped), " << r.markers->markers.size()
-              << " markers, median RMS " << number(median_rms, 3) << " mm ("
-              << number(100.0 * r.markers->rigidity, 2) << "% of the cluster's RMS radius)";
+              << " markers, median RMS " << significant(median_rms, 3) << " mm ("
+              << significant(100.0 * r.markers->rigidity, 2) << "% of the cluster's RMS radius)";
     if (half) std::cerr << "; " << r.set.size() << " in the half along " << o->half;
     std::cerr << '\n';
   });

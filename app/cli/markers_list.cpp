@@ -4,16 +4,10 @@
 #include <map>
 #include <sstream>
 
+#include "rotavg/core/text.hpp"
+
 namespace rotavg::cli {
-namespace {
-
-std::string fixed(double v, int digits) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string markers_list_text(const std::string& path, const MarkerTrajectories& data,
                               const MarkerSurvey& survey) {

@@ -4,25 +4,10 @@
 #include <sstream>
 
 #include "rotavg/core/angles.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::cli {
-namespace {
-
-// A CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break.
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string number(double x) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string samples_csv(const RotationSet& set, const std::vector<MethodResult>& results,
                         const std::optional<OutlierFlags>& flags) {
@@ -39,13 +24,13 @@ std::string samples_csv(const RotationSet& set, const std::vector<MethodResult>&
   for (std::size_t i = 0; i < set.size(); ++i) {
     out << i + 1 << ',';
     if (timed)
-      out << number(set.times[i]);
+      out << exact_number(set.times[i]);
     else if (i < set.labels.size())
       out << csv_field(set.labels[i]);
     for (const std::vector<double>& r : residuals)
-      out << ',' << (r.empty() ? std::string() : number(to_degrees(r[i])));
+      out << ',' << (r.empty() ? std::string() : exact_number(to_degrees(r[i])));
     if (flags)
-      out << ',' << number(flags->score[i]) << ',' << int(flags->flagged[i]) << '\n';
+      out << ',' << exact_number(flags->score[i]) << ',' << int(flags->flagged[i]) << '\n';
     else
       out << ",,\n";
   }

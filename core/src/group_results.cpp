@@ -2,6 +2,7 @@
 
 #include "rotavg/core/results_csv.hpp"
 #include "rotavg/core/results_json.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg {
 namespace {
@@ -10,13 +11,6 @@ InputSummary group_summary(const io::ReadResult& input, const request::GroupResu
                            const std::string& selection) {
   return {input.path,           input.format, g.count,  input.set.weighted(),
           input.weights_column, g.selected(), selection};
-}
-
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 std::size_t rows_read(const io::ReadResult& input) {
@@ -65,14 +59,14 @@ nlohmann::json grouped_results_to_json(const request::GroupedAnalysis& a,
 
 std::string grouped_csv_header(const io::ReadResult& input) {
   std::string head;
-  for (const std::string& c : input.groups->columns) head += csv_cell(c) + ",";
+  for (const std::string& c : input.groups->columns) head += csv_field(c) + ",";
   const std::string table = results_csv_text({});
   return head + "count," + table;
 }
 
 std::string group_csv_rows(const request::GroupResult& g) {
   std::string prefix;
-  for (const std::string& cell : g.key) prefix += csv_cell(cell) + ",";
+  for (const std::string& cell : g.key) prefix += csv_field(cell) + ",";
   prefix += std::to_string(g.selected()) + ",";
   const std::string table = results_csv_text(g.results);
   std::string out;

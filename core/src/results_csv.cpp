@@ -6,25 +6,11 @@
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/results_json.hpp"
 #include "rotavg/core/rotation.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg {
 
-namespace {
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string csv_quote(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string results_csv_text(const std::vector<MethodResult>& results) {
   std::string out =
@@ -32,18 +18,20 @@ std::string results_csv_text(const std::vector<MethodResult>& results) {
       "quat_w,quat_x,quat_y,quat_z,iterations,time_ms,residual_rms_deg,residual_median_deg,"
       "residual_max_deg\n";
   for (const MethodResult& m : results) {
-    out += m.id + "," + to_string(m.status) + "," + csv_quote(m.message);
+    out += m.id + "," + to_string(m.status) + "," + csv_field(m.message);
     if (m.status == Status::failed) {
       // No number dressed as a result (as in the JSON).
-      out += ",,,,,,,,,,,,," + std::to_string(m.iterations) + "," + num(m.time_ms) + ",,,\n";
+      out +=
+          ",,,,,,,,,,,,," + std::to_string(m.iterations) + "," + exact_number(m.time_ms) + ",,,\n";
       continue;
     }
     if (m.axis_only) {  // an axis, no rotation: the angle, rotvec and quat fields are empty
       const Vec3& a = *m.axis_only;
-      out += ",,," + num(a.x()) + "," + num(a.y()) + "," + num(a.z()) + ",,,,,,,,";
-      out += std::to_string(m.iterations) + "," + num(m.time_ms);
+      out += ",,," + exact_number(a.x()) + "," + exact_number(a.y()) + "," + exact_number(a.z()) +
+             ",,,,,,,,";
+      out += std::to_string(m.iterations) + "," + exact_number(m.time_ms);
       for (double x : {m.residual.rms, m.residual.median, m.residual.max})
-        out += "," + num(x * kDegPerRad);
+        out += "," + exact_number(x * kDegPerRad);
       out += "\n";
       continue;
     }
@@ -52,11 +40,11 @@ std::string results_csv_text(const std::vector<MethodResult>& results) {
     const Quat q = canonical(m.rotation);
     for (double x : {aa.angle, aa.angle * kDegPerRad, aa.axis.x(), aa.axis.y(), aa.axis.z(), v.x(),
                      v.y(), v.z(), q.w(), q.x(), q.y(), q.z()}) {
-      out += "," + num(x);
+      out += "," + exact_number(x);
     }
-    out += "," + std::to_string(m.iterations) + "," + num(m.time_ms);
+    out += "," + std::to_string(m.iterations) + "," + exact_number(m.time_ms);
     for (double x : {m.residual.rms, m.residual.median, m.residual.max})
-      out += "," + num(x * kDegPerRad);
+      out += "," + exact_number(x * kDegPerRad);
     out += "\n";
   }
   return out;

@@ -7,6 +7,7 @@
 #include "rotavg/core/angles.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/results_expect.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg {
 namespace {
@@ -23,12 +24,6 @@ std::string quat_text(const Quat& q) {
 }
 
 std::string axis_text(const Vec3& a) { return nlohmann::json{a.x(), a.y(), a.z()}.dump(); }
-
-std::string degrees_text(double deg) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g°", deg);
-  return buf;
-}
 
 const RecordedMethod* find_method(const ResultsRecord& r, const std::string& id) {
   for (const RecordedMethod& m : r.methods)
@@ -75,15 +70,17 @@ std::vector<ResultDifference> differences(const ResultsRecord& expected, const R
       const double deg = to_degrees(line_angle(*e.axis, *g->axis));
       if (deg > tolerance_deg)
         out.push_back({e.id, "axis", axis_text(*e.axis), axis_text(*g->axis),
-                       degrees_text(deg) + " apart, tolerance " + degrees_text(tolerance_deg)});
+                       significant(deg, 3) + "°" + " apart, tolerance " +
+                           significant(tolerance_deg, 3) + "°"});
       continue;
     }
     // A failed side has no rotation: its status difference says it all.
     if (!e.rotation || !g->rotation) continue;
     const double deg = geodesic_distance(*e.rotation, *g->rotation) * 180.0 / kPi;
     if (deg > tolerance_deg)
-      out.push_back({e.id, "rotation", quat_text(*e.rotation), quat_text(*g->rotation),
-                     degrees_text(deg) + " apart, tolerance " + degrees_text(tolerance_deg)});
+      out.push_back(
+          {e.id, "rotation", quat_text(*e.rotation), quat_text(*g->rotation),
+           significant(deg, 3) + "°" + " apart, tolerance " + significant(tolerance_deg, 3) + "°"});
   }
   for (const RecordedMethod& g : got.methods)
     if (!find_method(expected, g.id)) out.push_back({g.id, "result", "absent", "present", ""});

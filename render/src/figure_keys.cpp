@@ -17,6 +17,7 @@
 #include <cstdio>
 
 #include "box_axes.hpp"
+#include "rotavg/core/text.hpp"
 #include "scene_actors.hpp"
 
 namespace rotavg::render::detail {
@@ -77,13 +78,6 @@ void RectLayer::add_to(VectorGeometry& out) const {
 
 namespace {
 
-// Characters of UTF-8 text (continuation bytes do not count).
-std::size_t glyphs(const std::string& text) {
-  return std::size_t(std::count_if(text.begin(), text.end(), [](char c) {
-    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
-  }));
-}
-
 // `text` cut at spaces into lines of at most `width` characters (a longer
 // word stays whole).
 std::vector<std::string> wrap(const std::string& text, std::size_t width) {
@@ -94,7 +88,7 @@ std::vector<std::string> wrap(const std::string& text, std::size_t width) {
     std::size_t end = text.find(' ', start);
     if (end == std::string::npos) end = text.size();
     const std::string word = text.substr(start, end - start);
-    if (!line.empty() && glyphs(line) + 1 + glyphs(word) > width) {
+    if (!line.empty() && utf8_length(line) + 1 + utf8_length(word) > width) {
       lines.push_back(line);
       line.clear();
     }
@@ -111,7 +105,7 @@ Legend::Legend(const std::vector<LegendEntry>& entries) {
   // Notes wrap to the width of the widest method entry (its swatch counted).
   std::size_t width = 32;
   for (const auto& e : entries)
-    if (e.swatch) width = std::max(width, glyphs(e.text) + 6);
+    if (e.swatch) width = std::max(width, utf8_length(e.text) + 6);
   for (const auto& e : entries) {
     if (e.swatch) {
       entries_.push_back(e);
@@ -133,7 +127,7 @@ void Legend::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
   const double w = metrics.width, h = metrics.height;
   double longest = 1;  // in characters, a note's counting the swatch's room too
   for (const auto& e : entries_)
-    longest = std::max(longest, double(glyphs(e.text)) - (e.swatch ? 0.0 : 2 * 2.8));
+    longest = std::max(longest, double(utf8_length(e.text)) - (e.swatch ? 0.0 : 2 * 2.8));
   // Box: at most 0.3 of the width, its right edge at 0.99 w, its top at
   // 0.92 h; the text shrinks to fit and the box to the text.
   const double swatch_em = 2.2, gap_em = 0.6, pad_em = 0.8;

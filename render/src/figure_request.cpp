@@ -150,7 +150,7 @@ Camera parse_camera(const std::string& text) {
 std::string camera_text(const Camera& camera) {
   std::string text;
   for (const Vec3* v : {&camera.position, &camera.focal, &camera.up})
-    for (int i = 0; i < 3; ++i) text += (text.empty() ? "" : ",") + request::exact_text((*v)[i]);
+    for (int i = 0; i < 3; ++i) text += (text.empty() ? "" : ",") + exact_number((*v)[i]);
   return text;
 }
 
@@ -173,7 +173,7 @@ Lens parse_lens(const std::string& text) {
 }
 
 std::string lens_text(const Lens& lens) {
-  return (lens.parallel ? "parallel:" : "perspective:") + request::exact_text(lens.value);
+  return (lens.parallel ? "parallel:" : "perspective:") + exact_number(lens.value);
 }
 
 std::string check_title(const std::string& title) {

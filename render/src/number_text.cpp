@@ -1,20 +1,6 @@
 #include "number_text.hpp"
 
-#include <cstdio>
-
 namespace rotavg::render::detail {
-
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string significant(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
 
 std::string ordinal(std::size_t k) {
   const std::size_t tens = k % 100, ones = k % 10;

@@ -5,12 +5,13 @@
 #include <cstddef>
 #include <string>
 
+#include "rotavg/core/text.hpp"
+
 namespace rotavg::render::detail {
 
-// `digits` decimals: fixed(0.5, 2) is "0.50".
-std::string fixed(double v, int digits);
-// `digits` significant digits, as the legend quotes a size: 4.5, 0.012.
-std::string significant(double v, int digits);
+// fixed(0.5, 2) is "0.50", significant(0.0123, 2) "0.012": core/text.hpp's.
+using rotavg::fixed;
+using rotavg::significant;
 // "2nd", "3rd", "10th", "21st": for "every 10th of the samples".
 std::string ordinal(std::size_t k);
 

@@ -1,5 +1,7 @@
 #include "vector_text.hpp"
 
+#include "rotavg/core/text.hpp"
+
 namespace rotavg::render::detail {
 namespace {
 
@@ -7,17 +9,9 @@ thread_local TextEncoding g_encoding = TextEncoding::utf8;
 
 // The next code point of UTF-8 `s` at `i` (advanced); U+FFFD for a bad byte.
 char32_t next_code_point(const std::string& s, std::size_t& i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char b = byte(i++);
-  if (b < 0x80) return b;
-  const int extra = (b >> 5) == 6 ? 1 : (b >> 4) == 14 ? 2 : (b >> 3) == 30 ? 3 : 0;
-  if (extra == 0 || i + std::size_t(extra) > s.size()) return 0xFFFD;
-  char32_t c = b & (0x3F >> extra);
-  for (int k = 0; k < extra; ++k) {
-    if ((byte(i) & 0xC0) != 0x80) return 0xFFFD;
-    c = (c << 6) | (byte(i++) & 0x3F);
-  }
-  return c;
+  const Utf8Char c = decode_utf8(s, i);
+  i += c.length == 0 ? 1 : c.length;
+  return c.length == 0 ? char32_t(0xFFFD) : c.code;
 }
 
 // What a standard font can show for `c`, in ASCII (VTK checks every text it

@@ -25,4 +25,18 @@ bool for_each_group_figure(
     const InputOptions& input, const std::string& output,
     const std::function<void(const InputOptions&, const std::string&)>& draw);
 
+// run(options) once per group figure, on a copy of `opt` (an Options with
+// `input` and `output`) whose input and output are the group's; once on `opt`
+// without --group-by. `table` is the input the groups are read with.
+template <typename Options, typename Run>
+void run_per_group_figure(const Options& opt, const InputOptions& table, Run run) {
+  const auto draw = [&](const InputOptions& input, const std::string& output) {
+    Options one = opt;
+    one.input = input;
+    one.output = output;
+    run(one);
+  };
+  if (!for_each_group_figure(table, opt.output, draw)) draw(opt.input, opt.output);
+}
+
 }  // namespace rotavg::cli

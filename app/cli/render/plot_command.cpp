@@ -118,13 +118,7 @@ void add_plot_command(CLI::App& app) {
       "values, and a METHOD's average, are of every sample).");
   cmd->callback([opt]() {
     try {
-      const auto draw = [&](const InputOptions& input, const std::string& output) {
-        auto one = *opt;
-        one.input = input;
-        one.output = output;
-        run(one);
-      };
-      if (!for_each_group_figure(opt->input, opt->output, draw)) draw(opt->input, opt->output);
+      run_per_group_figure(*opt, opt->input, run);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

@@ -254,17 +254,11 @@ void add_render_command(CLI::App& app) {
       "where), 2 bad input, options or reference file.");
   cmd->callback([opt]() {
     try {
-      const auto draw = [&](const InputOptions& input, const std::string& output) {
-        auto one = *opt;
-        one.input = input;
-        one.output = output;
-        run(one);
-      };
       InputOptions table = opt->input;  // --format may name the rotations' format too
       const std::string rotations =
           render_args::figure_format(opt->formats, opt->output).rotation_format;
       if (!rotations.empty()) table.read.format = rotations;
-      if (!for_each_group_figure(table, opt->output, draw)) draw(opt->input, opt->output);
+      run_per_group_figure(*opt, table, run);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

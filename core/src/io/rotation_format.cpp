@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "io/ascii.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io {
 namespace {
@@ -53,7 +53,7 @@ const std::vector<std::vector<std::string>>& component_names(RotationKind kind) 
 
 std::optional<RotationFormat> parse_rotation_format(std::string_view name) {
   RotationFormat f;
-  const std::string low = detail::lower_ascii(name);
+  const std::string low = lower_ascii(name);
   if (low == "matrix") {
     f.kind = RotationKind::matrix;
   } else if (low == "quat-wxyz") {
@@ -84,7 +84,7 @@ std::vector<std::string> rotation_format_names() {
   std::vector<std::string> names{"auto",      "matrix", "quat-wxyz",
                                  "quat-xyzw", "rotvec", "axis-angle"};
   for (const char* seq : kEulerSequences) {
-    names.push_back("euler-" + detail::upper_ascii(seq));
+    names.push_back("euler-" + upper_ascii(seq));
   }
   for (const char* seq : kEulerSequences) names.push_back(std::string("euler-") + seq);
   return names;

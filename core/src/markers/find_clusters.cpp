@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "rotavg/core/markers_survey.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg {
 namespace {
@@ -101,13 +102,9 @@ bool nameable(const MarkerTrajectories& data, std::size_t k) {
   const std::string& l = data.labels[k];
   if (l.empty() || l.find(',') != std::string::npos || l.front() == ' ' || l.back() == ' ')
     return false;
-  const auto lower = [](std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-  };
-  const std::string low = lower(l);
+  const std::string low = lower_ascii(l);
   for (std::size_t i = 0; i < data.markers(); ++i)
-    if (i != k && lower(data.labels[i]) == low) return false;
+    if (i != k && lower_ascii(data.labels[i]) == low) return false;
   return true;
 }
 

@@ -6,15 +6,10 @@
 #include <cstdio>
 
 #include "rotavg/core/markers_rigidity.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg {
 namespace {
-
-std::string number(double v, const char* format) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -67,17 +62,17 @@ double median_residual_ratio(const MarkerTrajectories& data, const MarkerFit& fi
 }  // namespace
 
 std::string Rigidity::describe() const {
-  std::string s = "the fit's median RMS " + number(median_rms_mm, "%.3g") + " mm is " +
-                  number(100.0 * rms_ratio, "%.3g") + "% of the cluster's RMS radius " +
-                  number(rms_radius_mm, "%.3g") + " mm";
+  std::string s = "the fit's median RMS " + significant(median_rms_mm, 3) + " mm is " +
+                  significant(100.0 * rms_ratio, 3) + "% of the cluster's RMS radius " +
+                  significant(rms_radius_mm, 3) + " mm";
   if (median_ratio > rms_ratio)
-    s += ", a marker's median residual " + number(100.0 * median_ratio, "%.3g") +
+    s += ", a marker's median residual " + significant(100.0 * median_ratio, 3) +
          "% of its median distance from the centre";
-  s += " (a rigid cluster: at most " + number(100.0 * kRigidityBound, "%.3g") + "%)";
+  s += " (a rigid cluster: at most " + significant(100.0 * kRigidityBound, 3) + "%)";
   if (!worst.empty()) {
     s += "; the markers moving most against the others:";
     for (std::size_t i = 0; i < worst.size(); ++i)
-      s += (i ? ", " : " ") + worst[i].first + " (" + number(worst[i].second, "%.3g") + " mm)";
+      s += (i ? ", " : " ") + worst[i].first + " (" + significant(worst[i].second, 3) + " mm)";
   }
   return s;
 }

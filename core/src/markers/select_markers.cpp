@@ -4,8 +4,8 @@
 #include <cctype>
 #include <stdexcept>
 
-#include "io/ascii.hpp"
 #include "rotavg/core/markers.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg {
 namespace {
@@ -31,12 +31,12 @@ std::vector<std::size_t> matches(const MarkerTrajectories& data, const std::stri
     if (data.labels[i] == name) found.push_back(i);
   if (!found.empty()) return found;
   for (std::size_t i = 0; i < data.markers(); ++i)
-    if (io::detail::lower_ascii(data.labels[i]) == io::detail::lower_ascii(name))
+    if (lower_ascii(data.labels[i]) == lower_ascii(name))
       found.push_back(i);
   if (!found.empty()) return found;
-  const std::string suffix = ":" + io::detail::lower_ascii(name);  // C3D's "Subject:Marker" labels
+  const std::string suffix = ":" + lower_ascii(name);  // C3D's "Subject:Marker" labels
   for (std::size_t i = 0; i < data.markers(); ++i) {
-    const std::string l = io::detail::lower_ascii(data.labels[i]);
+    const std::string l = lower_ascii(data.labels[i]);
     if (l.size() > suffix.size() && l.compare(l.size() - suffix.size(), suffix.size(), suffix) == 0)
       found.push_back(i);
   }
@@ -46,7 +46,7 @@ std::vector<std::size_t> matches(const MarkerTrajectories& data, const std::stri
 }  // namespace
 
 double millimetres_per_unit(const std::string& unit) {
-  const std::string u = io::detail::lower_ascii(trim(unit));
+  const std::string u = lower_ascii(trim(unit));
   if (u == "mm" || u == "millimeters" || u == "millimetres") return 1.0;
   if (u == "cm" || u == "centimeters" || u == "centimetres") return 10.0;
   if (u == "m" || u == "meters" || u == "metres") return 1000.0;
@@ -60,7 +60,7 @@ std::vector<std::size_t> select_markers(const MarkerTrajectories& data, const st
   if (trim(list).empty()) {
     for (std::size_t i = 0; i < data.markers(); ++i) {
       for (std::size_t j = 0; j < i; ++j) {
-        if (io::detail::lower_ascii(data.labels[i]) == io::detail::lower_ascii(data.labels[j]))
+        if (lower_ascii(data.labels[i]) == lower_ascii(data.labels[j]))
           throw std::invalid_argument("two markers are called '" + data.labels[i] + "' (points " +
                                       std::to_string(j + 1) + " and " + std::to_string(i + 1) +
                                       "): name the cluster with --markers (see --list)");

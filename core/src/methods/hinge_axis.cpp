@@ -8,6 +8,7 @@
 
 #include "methods/method_impl.hpp"
 #include "rotavg/core/angles.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::detail {
 namespace {
@@ -23,12 +24,6 @@ constexpr double kWeakRatio = 0.1;
 // The angle between a and R a from the mean of |(R - I) a|^2 = mu: chord 2 sin(psi / 2).
 double moved_deg(double mu) {
   return to_degrees(2.0 * std::asin(std::min(1.0, 0.5 * std::sqrt(std::max(0.0, mu)))));
-}
-
-std::string deg_text(double deg) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g°", deg);
-  return buf;
 }
 
 // The sign of the axis: the weighted mean twist about it is >= 0 (a pendulum's
@@ -82,8 +77,8 @@ RawResult hinge_axis(const RotationSet& set, const SolverOptions&, SharedWork& w
     out.warnings.push_back("one sample: the axis is that rotation's own axis, not a fit");
   if (mu1 > kWeakRatio * mu2)
     out.warnings.push_back("the samples do not turn about one fixed axis: the best axis moves " +
-                           deg_text(moved_deg(mu1)) + " rms, the next-best direction " +
-                           deg_text(moved_deg(mu2)));
+                           significant(moved_deg(mu1), 3) + "°" + " rms, the next-best direction " +
+                           significant(moved_deg(mu2), 3) + "°");
   return out;
 }
 

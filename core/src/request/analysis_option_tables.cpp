@@ -2,6 +2,7 @@
 #include "rotavg/core/methods.hpp"
 #include "rotavg/core/request/analysis_request.hpp"
 #include "rotavg/core/request/whole_number.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::request {
 namespace {
@@ -46,7 +47,7 @@ OptionTable<ConfidenceRequest> make_confidence_table() {
           "confidence", "--confidence", "LEVEL",
           "Add to each method a confidence region of its average at LEVEL, in (0, 1), e.g. "
           "0.95: asymptotic unless --bootstrap",
-          [](const ConfidenceRequest& c) { return c.level ? exact_text(*c.level) : ""; },
+          [](const ConfidenceRequest& c) { return c.level ? exact_number(*c.level) : ""; },
           [](ConfidenceRequest& c, const std::string& v) {
             c.level = fraction_from(
                 v, "--confidence: the level must be between 0 and 1 (exclusive), e.g. 0.95");

@@ -1,15 +1,8 @@
 #include "rotavg/core/request/option_table.hpp"
 
-#include <cstdio>
 #include <cstdlib>
 
 namespace rotavg::request {
-
-std::string exact_text(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
 
 double fraction_from(const std::string& text, const std::string& refusal) {
   char* end = nullptr;

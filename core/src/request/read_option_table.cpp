@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "rotavg/core/request/analysis_request.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::request {
 namespace {
@@ -22,8 +23,7 @@ Entry flag(std::string key, std::string flag_name, std::string help, bool ReadOp
 
 // Only Euler sequences are case-sensitive (upper case intrinsic, lower extrinsic).
 std::string normalised_format(const std::string& value) {
-  std::string low = value;
-  for (char& c : low) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string low = lower_ascii(value);
   return low.rfind("euler-", 0) == 0 ? value : low;
 }
 

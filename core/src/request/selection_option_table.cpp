@@ -7,6 +7,7 @@
 #include "rotavg/core/request/analysis_request.hpp"
 #include "rotavg/core/request/select.hpp"
 #include "rotavg/core/selection.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::request {
 namespace {
@@ -32,7 +33,7 @@ Entry outlier_level_entry() {
       "has any flag at all (each sample's residual at ri-trim's mean, its Mahalanobis "
       "distance against the inliers' robust covariance, at the Sidak level 1 - (1 - A)^(1/n))",
       [](const SelectionRequest& s) {
-        return s.outlier_level ? exact_text(*s.outlier_level) : std::string();
+        return s.outlier_level ? exact_number(*s.outlier_level) : std::string();
       },
       [](SelectionRequest& s, const std::string& v) {
         s.outlier_level =

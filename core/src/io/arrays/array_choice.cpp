@@ -3,7 +3,7 @@
 #include <cctype>
 
 #include "io/arrays/array_rotations.hpp"
-#include "io/ascii.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io::detail {
 namespace {

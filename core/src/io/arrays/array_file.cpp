@@ -2,7 +2,7 @@
 
 #include <cctype>
 
-#include "io/ascii.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io::detail {
 ReadResult read_array_file(const ArrayFile& arrays, const std::string& file,

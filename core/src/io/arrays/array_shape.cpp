@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "io/ascii.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io::detail {
 namespace {

@@ -3,8 +3,8 @@
 #include <cctype>
 #include <map>
 
-#include "io/ascii.hpp"
 #include "rotavg/core/io/input_error.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io::detail {
 std::size_t C3dParameter::count() const {

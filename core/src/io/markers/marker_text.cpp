@@ -5,7 +5,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "io/ascii.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io::detail {
 

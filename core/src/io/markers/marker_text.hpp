@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "io/ascii.hpp"
 #include "rotavg/core/io/input_error.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io::detail {
 

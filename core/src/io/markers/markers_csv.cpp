@@ -18,7 +18,7 @@ MarkerTrajectories parse_marker_csv(std::string_view text, const std::string& na
     const std::string_view t = head->text;
     if (t.find_first_not_of(" \t") == std::string_view::npos) continue;
     if (t[0] != '#') break;
-    const std::string low = detail::lower_ascii(t);
+    const std::string low = lower_ascii(t);
     const std::size_t u = low.find("units:");
     if (u != std::string::npos) {
       const std::size_t b = low.find_first_not_of(" \t", u + 6);

@@ -34,7 +34,7 @@ MarkerTrajectories parse_trc(std::string_view text, const std::string& name) {
   const std::vector<Field> value_fields = detail::split_fields(values.text, ' ');
   std::map<std::string, Field> header;
   for (std::size_t i = 0; i < key_fields.size() && i < value_fields.size(); ++i)
-    header[detail::lower_ascii(key_fields[i].text)] = value_fields[i];
+    header[lower_ascii(key_fields[i].text)] = value_fields[i];
   const auto value = [&](const char* key) -> const Field& {
     const auto it = header.find(key);
     if (it == header.end())

@@ -5,21 +5,14 @@
 #include <string>
 
 #include "rotavg/core/io/write_markers.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io {
-namespace {
-
-std::string number(double v, const char* format) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string trc_text(const MarkerTrajectories& data, const std::string& file_name) {
   const std::size_t m = data.markers();
-  const std::string rate = number(data.rate_hz > 0 ? data.rate_hz : 1.0, "%.10g");
+  const std::string rate = significant(data.rate_hz > 0 ? data.rate_hz : 1.0, 10);
   const std::string frames = std::to_string(data.frames);
   std::string out = "PathFileType\t4\t(X/Y/Z)\t" + file_name + "\n";
   out +=
@@ -37,14 +30,14 @@ std::string trc_text(const MarkerTrajectories& data, const std::string& file_nam
   out += "\n\n";
   out.reserve(out.size() + data.frames * (16 + m * 30));
   for (std::size_t f = 0; f < data.frames; ++f) {
-    out += std::to_string(f + 1) + "\t" + number(f < data.time.size() ? data.time[f] : 0.0, "%.9g");
+    out += std::to_string(f + 1) + "\t" + significant(f < data.time.size() ? data.time[f] : 0.0, 9);
     for (std::size_t k = 0; k < m; ++k) {
       if (!data.seen(f, k)) {
         out += "\t\t\t";
         continue;
       }
       const Vec3& p = data.at(f, k);
-      for (int j = 0; j < 3; ++j) out += "\t" + number(p[j], "%.6f");
+      for (int j = 0; j < 3; ++j) out += "\t" + fixed(p[j], 6);
     }
     out += "\n";
   }

@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "rotavg/core/io/protected_inputs.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io {
 namespace {
@@ -343,9 +344,7 @@ std::string file_extension(const std::string& path) {
   const std::string name = base_of(path);
   const std::size_t dot = name.find_last_of('.');
   if (dot == std::string::npos) return {};
-  std::string ext = name.substr(dot + 1);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
+  return lower_ascii(name.substr(dot + 1));
 }
 
 void write_output_file(const std::string& path, std::string_view bytes) {

@@ -9,6 +9,7 @@
 
 #include "rotavg/core/io/output_file.hpp"
 #include "rotavg/core/io/rotation_format.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io {
 namespace {
@@ -29,9 +30,7 @@ std::string label_field(const std::string& label) {
     if (c == '\n' || c == '\r') c = ' ';
   const bool plain = !s.empty() && s.find_first_of(",\"# \t") == std::string::npos;
   if (plain) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
+  return csv_quoted(s);
 }
 
 void write_comment(std::ostream& out, const std::string& comment) {

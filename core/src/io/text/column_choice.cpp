@@ -1,8 +1,8 @@
 #include "io/text/column_choice.hpp"
 
-#include "io/ascii.hpp"
 #include "io/text/read_text.hpp"
 #include "rotavg/core/io/input_error.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io::detail {
 namespace {

@@ -5,10 +5,10 @@
 #include <cstring>
 #include <optional>
 
-#include "io/ascii.hpp"
 #include "io/text/column_choice.hpp"
 #include "io/text/first_line.hpp"
 #include "rotavg/core/angles.hpp"
+#include "rotavg/core/text.hpp"
 
 namespace rotavg::io::detail {
 namespace {

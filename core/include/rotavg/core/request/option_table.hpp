@@ -85,8 +85,6 @@ Option<R> flag_option(std::string key, std::string flag, std::string help, bool 
   return o;
 }
 
-// A double as text that reads back to the same bits ("%.17g").
-std::string exact_text(double v);
 // A number in (0, 1) (a level) from all of `text`; std::invalid_argument(refusal) otherwise.
 double fraction_from(const std::string& text, const std::string& refusal);
 
