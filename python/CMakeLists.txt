@@ -7,8 +7,9 @@ set(ROTAVG_PYTHON_DIR lib/python3/dist-packages CACHE STRING
     "Where the rotavg package is installed, relative to the prefix (Debian's site path)")
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/rotavg)
 
-pybind11_add_module(_rotavg MODULE NO_EXTRAS src/module.cpp src/array_input.cpp
-                    src/interruptible.cpp src/json_to_python.cpp src/request_options.cpp)
+pybind11_add_module(_rotavg MODULE NO_EXTRAS src/module.cpp src/analysis_call.cpp
+                    src/array_input.cpp src/groups.cpp src/interruptible.cpp
+                    src/json_to_python.cpp src/markers.cpp src/request_options.cpp)
 target_link_libraries(_rotavg PRIVATE rotavg::core)
 set_target_properties(_rotavg PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 

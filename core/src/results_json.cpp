@@ -7,15 +7,33 @@
 namespace rotavg {
 namespace {
 
+// [a, b, c] (or more), built in place: an initializer list copies every element.
+nlohmann::json numbers(std::initializer_list<double> values) {
+  nlohmann::json j = nlohmann::json::array();
+  auto& a = j.get_ref<nlohmann::json::array_t&>();
+  a.reserve(values.size());
+  for (const double v : values) a.emplace_back(v);
+  return j;
+}
+
 nlohmann::json vec_deg(const Vec3& v) {
-  return {to_degrees(v.x()), to_degrees(v.y()), to_degrees(v.z())};
+  return numbers({to_degrees(v.x()), to_degrees(v.y()), to_degrees(v.z())});
 }
 
 // Rows: the columns of `m`, each a unit vector.
 nlohmann::json unit_rows(const Mat3& m) {
   nlohmann::json rows = nlohmann::json::array();
-  for (int k = 0; k < 3; ++k) rows.push_back({m(0, k), m(1, k), m(2, k)});
+  for (int k = 0; k < 3; ++k) rows.push_back(numbers({m(0, k), m(1, k), m(2, k)}));
   return rows;
+}
+
+nlohmann::json residuals_deg(const Residuals& r) {
+  const double deg = 180.0 / kPi;
+  nlohmann::json j = nlohmann::json::object();
+  j["rms"] = r.rms * deg;
+  j["median"] = r.median * deg;
+  j["max"] = r.max * deg;
+  return j;
 }
 
 }  // namespace
@@ -73,7 +91,6 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
   j["status"] = to_string(r.status);
   j["message"] = r.message;
   j["warnings"] = r.warnings;
-  const double deg = 180.0 / kPi;
   if (r.status == Status::failed) {
     for (const char* k : {"angle_rad", "axis", "rotvec", "quat_wxyz", "matrix", "residual_deg"}) {
       j[k] = nullptr;
@@ -83,10 +100,8 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
     for (const char* k : {"angle_rad", "angle_deg", "rotvec", "quat_wxyz", "matrix"})
       j[k] = nullptr;
     const Vec3& a = *r.axis_only;
-    j["axis"] = {a.x(), a.y(), a.z()};
-    j["residual_deg"] = {{"rms", r.residual.rms * deg},
-                         {"median", r.residual.median * deg},
-                         {"max", r.residual.max * deg}};
+    j["axis"] = numbers({a.x(), a.y(), a.z()});
+    j["residual_deg"] = residuals_deg(r.residual);
   } else {
     const AxisAngle aa = axis_angle_from_quat(r.rotation);
     const Vec3 rv = rotvec_from_quat(r.rotation);
@@ -94,14 +109,11 @@ nlohmann::json method_result_to_json(const MethodResult& r) {
     j["angle_rad"] = aa.angle;
     j["angle_deg"] = aa.angle * 180.0 / kPi;
     // No axis without a rotation: null when the angle cannot be told from 0.
-    j["axis"] = r.axis_undefined ? json(nullptr) : json({aa.axis.x(), aa.axis.y(), aa.axis.z()});
-    j["rotvec"] = {rv.x(), rv.y(), rv.z()};
-    j["quat_wxyz"] = {r.rotation.w(), r.rotation.x(), r.rotation.y(), r.rotation.z()};
-    j["matrix"] = json::array();
-    for (int i = 0; i < 3; ++i) j["matrix"].push_back({m(i, 0), m(i, 1), m(i, 2)});
-    j["residual_deg"] = {{"rms", r.residual.rms * deg},
-                         {"median", r.residual.median * deg},
-                         {"max", r.residual.max * deg}};
+    j["axis"] = r.axis_undefined ? json(nullptr) : numbers({aa.axis.x(), aa.axis.y(), aa.axis.z()});
+    j["rotvec"] = numbers({rv.x(), rv.y(), rv.z()});
+    j["quat_wxyz"] = numbers({r.rotation.w(), r.rotation.x(), r.rotation.y(), r.rotation.z()});
+    j["matrix"] = unit_rows(m.transpose());  // the rows of m
+    j["residual_deg"] = residuals_deg(r.residual);
   }
   j["confidence"] = confidence_to_json(r.confidence);
   j["iterations"] = r.iterations;

@@ -10,21 +10,26 @@ and Rubin (2010), from NumPy arrays or files, over the same core as the
 
 ``average`` returns a :class:`Results` (method id -> :class:`Result`);
 ``Results.to_dict()`` is the document ``rotavg average --json`` prints.
-``read`` loads a data set file as arrays. Bad input raises
-:class:`InputError` with the command line's ``FILE:LINE:COL: message``.
-Markers and groups of samples are not here yet.
+``average(..., groups=keys)`` gives one result per group of samples
+(:class:`GroupedResults`, as ``rotavg average --group-by ... --json``).
+``read`` loads a data set file as arrays; ``markers`` fits a marker capture's
+rigid cluster frame by frame (:class:`MarkerFit`, as ``rotavg markers``).
+Bad input raises :class:`InputError` with the command line's
+``FILE:LINE:COL: message``.
 """
 
 import copy as _copy
 import os as _os
 from collections.abc import Mapping as _Mapping
+from collections.abc import Sequence as _Sequence
 
 import numpy as _np
 
 from . import _rotavg
 from ._rotavg import InputError, __version__
 
-__all__ = ["average", "read", "options", "methods", "Results", "Result", "InputError"]
+__all__ = ["average", "read", "markers", "options", "methods", "Results", "Result",
+           "GroupedResults", "MarkerFit", "InputError"]
 
 _OPTIONS = _rotavg.option_entries()
 
@@ -117,6 +122,7 @@ class Results(_Mapping):
         return len(self._index)
 
     input = property(lambda self: _copy.deepcopy(self._doc["input"]))
+    key = property(lambda self: _copy.copy(self._doc.get("key")))  # of a group, else None
     dispersion = property(lambda self: _copy.deepcopy(self._doc.get("dispersion")))
     outliers = property(lambda self: _copy.deepcopy(self._doc.get("outliers")))
 
@@ -128,6 +134,66 @@ class Results(_Mapping):
         return "Results(%s)" % ", ".join(
             "%s: %s" % (m["id"], m["status"]) for m in self._doc["methods"]
         )
+
+
+class GroupedResults(_Sequence):
+    """The groups of ``average(..., groups=...)``, in the order of their first
+    sample: each a :class:`Results` with its ``key`` (column -> cell text);
+    ``group(*cells)`` finds one by its key; ``to_dict()`` is the document
+    ``rotavg average --group-by ... --json`` prints."""
+
+    def __init__(self, doc, warnings):
+        self._doc = doc
+        self.warnings = list(warnings)
+        self._groups = [Results(g, ()) for g in doc["groups"]]
+        names = doc["input"]["key_columns"]
+        self._by_key = {tuple(g.key[c] for c in names): g for g in self._groups}
+
+    def __getitem__(self, i):
+        return self._groups[i]
+
+    def __len__(self):
+        return len(self._groups)
+
+    input = property(lambda self: _copy.deepcopy(self._doc["input"]))
+    key_columns = property(lambda self: list(self._doc["input"]["key_columns"]))
+
+    def group(self, *cells):
+        """The group whose key cells (as text, one per key column) are `cells`."""
+        return self._by_key[tuple(str(c) for c in cells)]
+
+    def to_dict(self):
+        """The document ``rotavg average --group-by ... --json`` prints."""
+        return _copy.deepcopy(self._doc)
+
+    def __repr__(self):
+        return "GroupedResults(%d groups by %s)" % (len(self), ",".join(self.key_columns))
+
+
+def _group_columns(groups, rows):
+    """(names, [[str] per column]) of the keys average() was given: a dict of
+    columns, an object with .columns (a pandas DataFrame), a 2-D array (N, K),
+    a sequence of K columns of N keys, or one column of N keys."""
+    if isinstance(groups, _Mapping):
+        names, cols = list(map(str, groups.keys())), list(groups.values())
+    elif hasattr(groups, "columns") and not isinstance(groups, _np.ndarray):
+        names = [str(c) for c in groups.columns]
+        cols = [groups[c] for c in groups.columns]
+    else:
+        a = groups if isinstance(groups, _np.ndarray) else _np.asarray(groups, dtype=object)
+        if a.ndim == 2 and a.shape[0] == rows and (a.shape[1] != rows or rows == 1):
+            cols = [a[:, k] for k in range(a.shape[1])]
+        elif a.ndim == 2:
+            cols = list(a)
+        elif a.ndim == 1:
+            cols = [a]
+        else:
+            raise ValueError("groups: one key per rotation (N,), or columns of them (N, K)")
+        name = getattr(groups, "name", None)
+        names = [str(name)] if len(cols) == 1 and name else (
+            ["group"] if len(cols) == 1 else ["group%d" % (k + 1) for k in range(len(cols))])
+    keys = [[str(v) for v in (c.tolist() if hasattr(c, "tolist") else c)] for c in cols]
+    return names, keys
 
 
 def _array_of(rotations, fmt):
@@ -149,7 +215,7 @@ def _array_of(rotations, fmt):
 
 
 def average(rotations, *, format=None, degrees=False, weights=None, methods="all",
-            confidence=None, bootstrap=None, seed=None, **options):
+            confidence=None, bootstrap=None, seed=None, groups=None, **options):
     opts = options
     opts["degrees"] = degrees
     opts["methods"] = methods if isinstance(methods, str) else ",".join(methods)
@@ -167,11 +233,64 @@ def average(rotations, *, format=None, degrees=False, weights=None, methods="all
                 raise TypeError("weights of a file: the name or 1-based number of a column, "
                                 "as a str")
             opts["weights"] = weights
-        out = _rotavg.average_path(_os.fspath(rotations), opts)
-    else:
-        a, opts["format"] = _array_of(rotations, format)
-        out = _rotavg.average_array(a, weights, opts)
+        if groups is None:
+            return _results(_rotavg.average_path(_os.fspath(rotations), opts))
+        if not isinstance(groups, str):
+            groups = ",".join(map(str, groups))  # key column names or numbers
+        opts["group_by"] = groups
+        return _grouped(_rotavg.average_groups_path(_os.fspath(rotations), opts))
+    a, opts["format"] = _array_of(rotations, format)
+    if groups is None:
+        return _results(_rotavg.average_array(a, weights, opts))
+    names, keys = _group_columns(groups, a.shape[0] if a.ndim else 0)
+    return _grouped(_rotavg.average_groups_array(a, weights, names, keys, opts))
+
+
+def _results(out):
     return Results(out["doc"], out["warnings"])
+
+
+def _grouped(out):
+    return GroupedResults(out["doc"], out["warnings"])
+
+
+class MarkerFit:
+    """A marker capture's rigid cluster fitted frame by frame (``rotavg
+    markers``): ``rotations`` (N, 4) unit quaternions (w, x, y, z) of the kept
+    frames, ``times`` (N,) s, ``rms_mm`` (N,) each fit's RMS residual,
+    ``weights`` (N,) 1/RMS^2 with ``weights="fit"``, else None; ``markers``,
+    ``relative_to`` (the parent cluster or None), ``reference`` ("mean" or
+    "first"), ``frames`` (in the file), ``dropped`` (frames without 3 seen,
+    non-collinear markers), ``rigidity`` (median RMS / the cluster's RMS
+    radius), ``caveat`` (of a cluster let through by allow_nonrigid, or None),
+    ``warnings``."""
+
+    def __init__(self, d):
+        self.__dict__.update(d)
+
+    def as_scipy(self):
+        """The rotations as a ``scipy.spatial.transform.Rotation``."""
+        from scipy.spatial.transform import Rotation
+
+        return Rotation.from_quat(self.rotations[:, [1, 2, 3, 0]])
+
+    def __len__(self):
+        return len(self.rotations)
+
+    def __repr__(self):
+        return "MarkerFit(%d of %d frames, markers %s%s)" % (
+            len(self), self.frames, ",".join(self.markers),
+            "" if self.relative_to is None else ", relative to " + ",".join(self.relative_to))
+
+
+def _names(v):
+    return v if v is None or isinstance(v, str) else ",".join(v)
+
+
+def markers(path, markers=None, *, reference="mean", relative_to=None, **options):
+    return MarkerFit(_rotavg.markers(_os.fspath(path), dict(
+        options, markers=_names(markers), marker_reference=reference,
+        relative_to=_names(relative_to))))
 
 
 def read(path, **options):
@@ -201,8 +320,27 @@ contiguous, no copy); a scipy.spatial.transform.Rotation; or the path of a data
 set file, read as ``rotavg average PATH`` reads it (then ``to_dict()`` equals its
 ``--json`` output, timings aside).
 `weights`: an (N,) array of non-negative weights (of a file: its column's name).
+`groups`: one analysis per group of samples -> GroupedResults (as ``rotavg
+average --group-by ... --json``): for an array, the key of each rotation (an
+(N,) sequence or array), or several key columns (a dict name -> column, a
+pandas DataFrame, a sequence of columns or an (N, K) array); keys are compared
+as text (str()), groups come in the order of their first rotation. For a file,
+the key columns' names or 1-based numbers ("Subject,Joint" or a list).
 The GIL is released while the core works; Ctrl-C stops it (KeyboardInterrupt).
 
 Keyword options (the command line's, from the same tables: key (type; flag): help):
 """ + _options_doc(("read", "selection", "methods", "confidence"))
 read.__doc__ += "\n" + _options_doc(("read",))
+markers.__doc__ = """The rotations of a marker capture's rigid cluster (C3D, TRC, marker
+CSV), one least-squares rigid fit per frame, as ``rotavg markers PATH`` writes
+them -> MarkerFit.
+
+`markers`: the cluster's marker names (a list, or "M1,M2,M3"; default: every
+marker of the file); `reference`: "mean" (the mean shape in the mean pose) or
+"first" (the first frame that sees every marker); `relative_to`: a parent
+cluster (the rotations are then the cluster's in the parent's frame). Reading
+options as keywords; InputError for a file that is not a marker file, an
+unknown marker, a cluster that is not rigid, with the command line's message.
+
+Keyword options (key (type; flag): help):
+""" + _options_doc(("read",))

@@ -15,13 +15,44 @@ std::string shape_text(const py::array& a) {
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
+}  // namespace
+
 py::array vector_array(const std::vector<double>& v) {
   py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), out.mutable_data());
   return std::move(out);
 }
 
-}  // namespace
+ArrayInput array_input(const py::array& rotations, const py::object& weights) {
+  ArrayInput in;
+  in.rotations = memory_array(rotations, "rotations");
+  if (!weights.is_none()) {
+    in.weights_array = float_array(weights, "weights");
+    in.weights = memory_array(in.weights_array, "weights");
+  }
+  in.rows = rotations.ndim() > 0 ? std::size_t(rotations.shape(0)) : 0;
+  return in;
+}
+
+io::ReadResult read_array(const ArrayInput& in, const io::ReadOptions& options,
+                          const std::atomic<bool>& cancel) {
+  io::ReadControl read;
+  read.cancel = &cancel;
+  io::ReadResult input = io::read_memory_rotations(in.rotations, "rotations", options, read);
+  if (input.set.size() == 0) {
+    std::string shape = "(";
+    for (std::size_t i = 0; i < in.rotations.shape.size(); ++i)
+      shape += (i ? ", " : "") + std::to_string(in.rotations.shape[i]);
+    throw io::InputError("rotations", 0, 0,
+                         "no rotations: the array has shape " + shape +
+                             (in.rotations.shape.size() == 1 ? ",)" : ")"));
+  }
+  if (in.weights) {
+    input.set.weights = io::read_memory_weights(*in.weights, input.set.size(), "weights");
+    input.weights_column = "weights";
+  }
+  return input;
+}
 
 io::MemoryArray memory_array(const py::array& a, const std::string& name) {
   const py::dtype dt = a.dtype();
@@ -72,12 +103,8 @@ void check_array_read_options(const io::ReadOptions& read) {
   if (read.time_column != none.time_column) refuse("time_column");
   if (read.variable != none.variable) refuse("variable");
   if (read.markers != none.markers) refuse("markers");
-}
-
-void check_not_empty(const io::ReadResult& input, const py::array& rotations) {
-  if (input.set.size() == 0)
-    throw io::InputError("rotations", 0, 0,
-                         "no rotations: the array has shape " + shape_text(rotations));
+  if (read.group_by != none.group_by) refuse("group_by (use groups=)");
+  if (read.group != none.group) refuse("group");
 }
 
 py::tuple sample_arrays(const io::ReadResult& input) {

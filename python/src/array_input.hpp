@@ -6,7 +6,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <atomic>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "rotavg/core/io/read_memory.hpp"
 
@@ -24,8 +27,21 @@ pybind11::array float_array(const pybind11::handle& value, const std::string& na
 // Options that name columns or arrays of a file mean nothing for an array.
 void check_array_read_options(const io::ReadOptions& read);
 
-// InputError for an array without rotations (shape (0, 4)).
-void check_not_empty(const io::ReadResult& input, const pybind11::array& rotations);
+// An array of rotations and its optional weights, ready to be read without
+// the GIL (the weights converted to float64 and kept alive here).
+struct ArrayInput {
+  io::MemoryArray rotations;
+  std::optional<io::MemoryArray> weights;
+  pybind11::array weights_array;
+  std::size_t rows = 0;
+};
+ArrayInput array_input(const pybind11::array& rotations, const pybind11::object& weights);
+// Reads it as average() does (no GIL needed): InputError for no rows or bad weights.
+io::ReadResult read_array(const ArrayInput& in, const io::ReadOptions& read,
+                          const std::atomic<bool>& cancel);
+
+// A vector of doubles as a 1-D float64 array.
+pybind11::array vector_array(const std::vector<double>& v);
 
 // (rotations (N, 4) quat_wxyz, weights (N,) or None, times (N,) or None, labels list or None).
 pybind11::tuple sample_arrays(const io::ReadResult& input);

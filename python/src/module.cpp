@@ -5,9 +5,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "analysis_call.hpp"
 #include "array_input.hpp"
+#include "groups.hpp"
 #include "interruptible.hpp"
-#include "json_to_python.hpp"
+#include "markers.hpp"
 #include "request_options.hpp"
 #include "rotavg/core/io/read_memory.hpp"
 #include "rotavg/core/methods.hpp"
@@ -24,77 +26,41 @@ namespace {
 // and the methods.
 constexpr std::size_t kWatchedSamples = 1 << 16;
 
-const std::vector<std::string> kAllGroups = {"read", "selection", "methods", "confidence"};
-
-struct AnalysisOutput {
-  nlohmann::json doc;
-  std::vector<std::string> warnings;
-};
-
-py::dict to_dict(const AnalysisOutput& out) {
-  py::dict d;
-  d["doc"] = python::to_python(out.doc);
-  d["warnings"] = out.warnings;
-  return d;
-}
-
-request::AnalysisControl control_of(const std::atomic<bool>& cancel,
-                                    const std::function<void()>& checkpoint) {
-  request::AnalysisControl control;
-  control.cancel = &cancel;
-  control.read_progress = [checkpoint](double) { checkpoint(); };
-  control.method_progress = [checkpoint](double) { checkpoint(); };
-  return control;
-}
-
-AnalysisOutput output_of(const request::AnalysisRequest& req, const request::Analysis& a) {
-  return {request::analysis_to_json(req, a), a.input.warnings};
-}
-
 // average() of an array (N,4), (N,3,3), (N,3) with optional weights.
 py::dict average_array(const py::array& rotations, const py::object& weights,
                        const py::dict& options) {
   request::AnalysisRequest req;
-  python::apply_options(req, options, kAllGroups);
+  python::apply_options(req, options, python::kAllGroups);
   python::check_array_read_options(req.read);
-  const io::MemoryArray q = python::memory_array(rotations, "rotations");
-  std::optional<io::MemoryArray> w;
-  py::array weights_array;
-  if (!weights.is_none()) {
-    weights_array = python::float_array(weights, "weights");
-    w = python::memory_array(weights_array, "weights");
-  }
-  const std::size_t rows = rotations.ndim() > 0 ? std::size_t(rotations.shape(0)) : 0;
-  AnalysisOutput out;
+  const python::ArrayInput in = python::array_input(rotations, weights);
+  nlohmann::json doc;
+  std::vector<std::string> warnings;
   python::run_interruptible(
-      rows >= kWatchedSamples || req.confidence.bootstrap.has_value(),
+      in.rows >= kWatchedSamples || req.confidence.bootstrap.has_value(),
       [&](const std::atomic<bool>& cancel, const std::function<void()>& checkpoint) {
-        const request::AnalysisControl control = control_of(cancel, checkpoint);
-        io::ReadControl read;
-        read.cancel = &cancel;
-        io::ReadResult input = io::read_memory_rotations(q, "rotations", req.read, read);
-        python::check_not_empty(input, rotations);
-        if (w) input.set.weights = io::read_memory_weights(*w, input.set.size(), "weights");
-        if (w) input.weights_column = "weights";
-        const request::Analysis a = request::analyse(req, std::move(input), control);
-        out = output_of(req, a);
+        const request::Analysis a = request::analyse(req, python::read_array(in, req.read, cancel),
+                                                     python::control_of(cancel, checkpoint));
+        doc = request::analysis_to_json(req, a);
+        warnings = a.input.warnings;
       });
-  return to_dict(out);
+  return python::document(doc, warnings);
 }
 
 // average() of a file, read as `rotavg average PATH` reads it.
 py::dict average_path(const std::string& path, const py::dict& options) {
   request::AnalysisRequest req;
   req.path = path;
-  python::apply_options(req, options, kAllGroups);
+  python::apply_options(req, options, python::kAllGroups);
   request::method_ids(req.methods);
-  AnalysisOutput out;
+  nlohmann::json doc;
+  std::vector<std::string> warnings;
   python::run_interruptible(
       true, [&](const std::atomic<bool>& cancel, const std::function<void()>& checkpoint) {
-        const request::Analysis a = request::analyse(req, control_of(cancel, checkpoint));
-        out = output_of(req, a);
+        const request::Analysis a = request::analyse(req, python::control_of(cancel, checkpoint));
+        doc = request::analysis_to_json(req, a);
+        warnings = a.input.warnings;
       });
-  return to_dict(out);
+  return python::document(doc, warnings);
 }
 
 // read(): the samples of a file as arrays.
@@ -144,6 +110,10 @@ PYBIND11_MODULE(_rotavg, m) {
         py::arg("options"));
   m.def("average_path", &average_path, py::arg("path"), py::arg("options"));
   m.def("read", &read_file, py::arg("path"), py::arg("options"));
+  m.def("markers", &python::marker_fit, py::arg("path"), py::arg("options"));
+  m.def("average_groups_path", &python::average_groups_path, py::arg("path"), py::arg("options"));
+  m.def("average_groups_array", &python::average_groups_array, py::arg("rotations"),
+        py::arg("weights"), py::arg("columns"), py::arg("keys"), py::arg("options"));
   m.def("option_entries", &python::option_entries);
   m.def("method_catalog", &method_catalog_list);
   m.attr("__version__") = ROTAVG_VERSION;

@@ -5,7 +5,7 @@ if(NOT ROTAVG_PYTHON OR NOT ROTAVG_TESTS)
   return()
 endif()
 set(ROTAVG_PYTHON_TESTS test_cli_equality test_scipy test_bad_input test_leaks test_readme
-    test_interrupt test_options)
+    test_interrupt test_options test_markers test_groups)
 foreach(name ${ROTAVG_PYTHON_TESTS})
   add_test(NAME python_${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider

@@ -167,12 +167,16 @@ std::vector<double> residual_angles(const RotationSet& set, const Quat& mean) {
   std::vector<double> angles(set.size());
   const long long n = static_cast<long long>(set.size());
   const Quat* q = set.rotations.data();
-#pragma omp parallel for schedule(static) if (n >= (long long)detail::kParallelThreshold)
+  if (n < (long long)detail::kParallelThreshold) {  // no OpenMP region (its start-up) for a few
+    for (long long i = 0; i < n; ++i) angles[i] = geodesic_distance(mean, q[i]);
+    return angles;
+  }
+#pragma omp parallel for schedule(static)
   for (long long i = 0; i < n; ++i) angles[i] = geodesic_distance(mean, q[i]);
   return angles;
 }
 
-Residuals summarize_residuals(const RotationSet& set, const std::vector<double>& angles) {
+Residuals summarize_residuals(const RotationSet& set, std::vector<double> angles) {
   Residuals r;
   // Weights scaled by a power of two (exact) so their sum cannot overflow.
   int exponent = 0;
@@ -185,6 +189,21 @@ Residuals summarize_residuals(const RotationSet& set, const std::vector<double>&
     c += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
     sum = t;
   };
+  if (!set.weighted()) {  // every weight 1: the median of the angles themselves
+    if (angles.empty()) return r;
+    for (const double a : angles) {
+      add(sum_w, c_w, 1.0);
+      add(sum_sq, c_sq, a * a);
+      r.max = std::max(r.max, a);
+    }
+    r.rms = std::sqrt((sum_sq + c_sq) / (sum_w + c_w));
+    const std::size_t mid = angles.size() / 2;
+    std::nth_element(angles.begin(), angles.begin() + mid, angles.end());
+    r.median = angles[mid];
+    if (angles.size() % 2 == 0)
+      r.median = 0.5 * (r.median + *std::max_element(angles.begin(), angles.begin() + mid));
+    return r;
+  }
   std::vector<std::pair<double, double>> pairs;  // (angle, weight) with weight > 0
   pairs.reserve(angles.size());
   for (std::size_t i = 0; i < angles.size(); ++i) {
@@ -200,16 +219,6 @@ Residuals summarize_residuals(const RotationSet& set, const std::vector<double>&
   sum_w += c_w;
   sum_sq += c_sq;
   r.rms = std::sqrt(sum_sq / sum_w);
-  if (!set.weighted()) {
-    const std::size_t mid = pairs.size() / 2;
-    std::nth_element(pairs.begin(), pairs.begin() + mid, pairs.end());
-    r.median = pairs[mid].first;
-    if (pairs.size() % 2 == 0) {
-      const double lower = std::max_element(pairs.begin(), pairs.begin() + mid)->first;
-      r.median = 0.5 * (r.median + lower);
-    }
-    return r;
-  }
   std::sort(pairs.begin(), pairs.end());
   double acc = 0;
   for (std::size_t i = 0; i < pairs.size(); ++i) {  // weighted median: half the weight below

@@ -81,7 +81,7 @@ GroupResult analyse_group(const AnalysisRequest& request, const std::vector<std:
 io::ReadResult analyse_groups(const AnalysisRequest& request, const AnalysisControl& control,
                               const GroupSink& sink) {
   if (request.read.group_by.empty()) throw std::invalid_argument("analyse_groups: no --group-by");
-  const std::vector<std::string> ids = method_ids(request.methods);
+  method_ids(request.methods);  // an unknown id fails before the read
   io::ReadControl read;
   read.progress = control.read_progress;
   read.cancel = control.cancel;
@@ -91,6 +91,13 @@ io::ReadResult analyse_groups(const AnalysisRequest& request, const AnalysisCont
                                 ": --group-by needs a text table (CSV, TSV or "
                                 "whitespace-separated), not " +
                                 input.format);
+  return analyse_groups(request, std::move(input), control, sink);
+}
+
+io::ReadResult analyse_groups(const AnalysisRequest& request, io::ReadResult input,
+                              const AnalysisControl& control, const GroupSink& sink) {
+  if (!input.groups) throw std::invalid_argument(input.path + ": no groups");
+  const std::vector<std::string> ids = method_ids(request.methods);
   if (sink.read) sink.read(input);
   const GroupRows rows = group_rows(*input.groups);
   const std::size_t n = input.groups->size();

@@ -37,7 +37,7 @@ Entry format_entry() {
       [](const ReadOptions& o) { return o.format; },
       [](ReadOptions& o, const std::string& v) {
         const std::string value = normalised_format(v);
-        const std::vector<std::string> formats = io::supported_formats();
+        static const std::vector<std::string> formats = io::supported_formats();
         if (std::find(formats.begin(), formats.end(), value) == formats.end())
           throw std::invalid_argument("--format: unknown format '" + value +
                                       "' (auto, matrix, quat-wxyz, quat-xyzw, rotvec, axis-angle "

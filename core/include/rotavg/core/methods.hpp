@@ -109,6 +109,6 @@ double axis_residual_angle(const Quat& sample, const Vec3& axis);
 
 // Geodesic angle from `mean` to every sample, radians.
 std::vector<double> residual_angles(const RotationSet& set, const Quat& mean);
-Residuals summarize_residuals(const RotationSet& set, const std::vector<double>& angles);
+Residuals summarize_residuals(const RotationSet& set, std::vector<double> angles);
 
 }  // namespace rotavg

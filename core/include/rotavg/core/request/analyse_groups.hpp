@@ -60,6 +60,10 @@ struct GroupSink {
 };
 io::ReadResult analyse_groups(const AnalysisRequest& request, const AnalysisControl& control,
                               const GroupSink& sink);
+// The same for an input already read whose input.groups is set (an array in
+// memory with the Python module's keys): request.path and request.read are not used.
+io::ReadResult analyse_groups(const AnalysisRequest& request, io::ReadResult input,
+                              const AnalysisControl& control, const GroupSink& sink);
 
 // One result per method id, each `failed` with `reason` (a group with no samples).
 std::vector<MethodResult> failed_results(const std::vector<std::string>& ids,
