@@ -8,6 +8,7 @@ sys.path.pop(0)  # this folder holds the sources of rotavg/: import the built on
 import rotavg  # noqa: E402
 
 NAMED = ("format", "degrees", "weights", "methods", "confidence", "bootstrap", "seed")
+MARKER_NAMED = ("markers", "marker_reference", "relative_to")
 INTS = ("N", "INT", "S")
 FLOATS = ("LEVEL", "P", "ALPHA")
 
@@ -70,12 +71,38 @@ class Result:
 class Results(Mapping[str, Result]):
     warnings: list[str]
     input: dict[str, Any]
+    key: dict[str, str] | None
     dispersion: dict[str, Any] | None
     outliers: dict[str, Any] | None
     def __getitem__(self, method_id: str) -> Result: ...
     def __iter__(self) -> Iterator[str]: ...
     def __len__(self) -> int: ...
     def to_dict(self) -> dict[str, Any]: ...
+
+class GroupedResults(Sequence[Results]):
+    warnings: list[str]
+    input: dict[str, Any]
+    key_columns: list[str]
+    def __getitem__(self, i: int) -> Results: ...  # type: ignore[override]
+    def __len__(self) -> int: ...
+    def group(self, *cells: Any) -> Results: ...
+    def to_dict(self) -> dict[str, Any]: ...
+
+class MarkerFit:
+    rotations: npt.NDArray[np.float64]
+    weights: npt.NDArray[np.float64] | None
+    times: npt.NDArray[np.float64]
+    rms_mm: npt.NDArray[np.float64]
+    markers: list[str]
+    relative_to: list[str] | None
+    reference: str
+    frames: int
+    dropped: int
+    rigidity: float
+    caveat: str | None
+    warnings: list[str]
+    def as_scipy(self) -> Any: ...
+    def __len__(self) -> int: ...
 
 def options() -> list[dict[str, str]]: ...
 def methods() -> list[dict[str, str]]: ...
@@ -89,18 +116,28 @@ def average(
     confidence: float | None = None,
     bootstrap: int | None = None,
     seed: int | None = None,
+    groups: Any = None,
 %(average)s
-) -> Results: ...
+) -> Results | GroupedResults: ...
 def read(
     path: str | PathLike[str],
     *,
 %(read)s
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64] | None,
            npt.NDArray[np.float64] | None, list[str] | None]: ...
+def markers(
+    path: str | PathLike[str],
+    markers: str | Sequence[str] | None = None,
+    *,
+    reference: str = "mean",
+    relative_to: str | Sequence[str] | None = None,
+%(markers)s
+) -> MarkerFit: ...
 '''
 
 with open(sys.argv[1], "w") as f:
     f.write(STUB % {
         "average": keywords(("read", "selection", "methods", "confidence"), NAMED),
         "read": keywords(("read",)),
+        "markers": keywords(("read",), MARKER_NAMED),
     })

@@ -78,7 +78,11 @@ nlohmann::json outliers_to_json(const std::optional<OutlierFlags>& f) {
 }
 
 nlohmann::json dispersion_to_json(const std::string& about, const Dispersion& d) {
-  return {{"about", about}, {"std_deg", vec_deg(d.std_dev)}, {"axes", unit_rows(d.axes)}};
+  nlohmann::json j = nlohmann::json::object();  // assigned, not a list of pairs: fewer copies
+  j["about"] = about;
+  j["std_deg"] = vec_deg(d.std_dev);
+  j["axes"] = unit_rows(d.axes);
+  return j;
 }
 
 nlohmann::json method_result_to_json(const MethodResult& r) {
@@ -130,14 +134,15 @@ InputSummary input_summary(const io::ReadResult& input) {
 nlohmann::json results_to_json(const InputSummary& input, const std::vector<MethodResult>& results,
                                const SetDispersion* dispersion) {
   nlohmann::json j;
-  j["input"] = {{"path", input.path},
-                {"format", input.format},
-                {"count", input.count},
-                {"weighted", input.weighted},
-                {"weights_column",
-                 input.weighted ? nlohmann::json(input.weights_column) : nlohmann::json(nullptr)},
-                {"selected", input.selected},
-                {"selection", input.selection}};
+  nlohmann::json& in = j["input"];
+  in["path"] = input.path;
+  in["format"] = input.format;
+  in["count"] = input.count;
+  in["weighted"] = input.weighted;
+  in["weights_column"] =
+      input.weighted ? nlohmann::json(input.weights_column) : nlohmann::json(nullptr);
+  in["selected"] = input.selected;
+  in["selection"] = input.selection;
   j["methods"] = nlohmann::json::array();
   const bool hinge = find_result(results, "hinge-axis") != nullptr;
   for (const MethodResult& r : results) {
