@@ -60,3 +60,28 @@ def test_no_leak_on_errors():
     gc.collect()
     assert sys.getrefcount(bad) == refs
     assert resident_kib() - rss < 4 * 1024
+
+
+def test_no_leak_with_groups():
+    rng = np.random.default_rng(5)
+    q = rng.normal(size=(40, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    keys = np.arange(40) % 4
+    for _ in range(50):
+        rotavg.average(q, groups=keys, methods="ri-rv").to_dict()
+    gc.collect()
+    refs = (sys.getrefcount(q), sys.getrefcount(keys))
+    rss = resident_kib()
+    tracemalloc.start()
+    before = tracemalloc.take_snapshot()
+    for _ in range(CALLS // 10):
+        g = rotavg.average(q, groups=keys, methods="ri-rv")
+        g.to_dict()
+        g.group(3)["ri-rv"].quat_wxyz
+    gc.collect()
+    after = tracemalloc.take_snapshot()
+    tracemalloc.stop()
+    grown = sum(s.size_diff for s in after.compare_to(before, "filename"))
+    assert grown < 64 * 1024, grown
+    assert (sys.getrefcount(q), sys.getrefcount(keys)) == refs
+    assert resident_kib() - rss < 4 * 1024
