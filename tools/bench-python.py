@@ -38,6 +38,7 @@ def main():
     print("%-8s %10s %10s %7s %10s %22s %9s" % ("method", "Python ms", "C++ ms", "ratio",
                                                  "C++ read", "SciPy ms", "speed-up"))
     karcher_ms = None
+    goals = []
     with tempfile.TemporaryDirectory() as tmp:
         raw = os.path.join(tmp, "q.f64")
         q.tofile(raw)
@@ -54,6 +55,12 @@ def main():
             print("%-8s %10.2f %10.2f %7.3f %10.2f %22s %9.1f" % (
                 method, py * 1e3, cpp * 1e3, py / cpp, read * 1e3, "%.2f (%s)" % (ref, what),
                 ref / (py * 1e3)))
+            want = 5 if method == "eu-svd" else 50
+            goals.append("%s >= %dx SciPy's %s: %.1fx, %s" % (
+                method, want, what, ref / (py * 1e3), "met" if ref / (py * 1e3) >= want
+                else "not met"))
+            goals.append("%s within 1.2x of C++: %.3f, %s" % (
+                method, py / cpp, "met" if py / cpp <= 1.2 else "not met"))
     small = q[:3].copy()
     for methods in ("eu-svd", "all"):
         rotavg.average(small, methods=methods)
@@ -61,8 +68,11 @@ def main():
         t = time.perf_counter()
         for _ in range(calls):
             rotavg.average(small, methods=methods)
-        print("call overhead, 3 rows, methods=%s: %.1f us per call" % (
-            methods, (time.perf_counter() - t) / calls * 1e6))
+        us = (time.perf_counter() - t) / calls * 1e6
+        print("call overhead, 3 rows, methods=%s: %.1f us per call" % (methods, us))
+        if methods == "eu-svd":
+            goals.append("3-row call < 20 us: %.1f us, %s" % (us, "met" if us < 20 else "not met"))
+    print("goals: " + "; ".join(goals))
 
 
 if __name__ == "__main__":
