@@ -170,26 +170,37 @@ class GroupedResults(_Sequence):
         return "GroupedResults(%d groups by %s)" % (len(self), ",".join(self.key_columns))
 
 
+def _is_column(c):
+    return hasattr(c, "__len__") and not isinstance(c, (str, bytes))
+
+
 def _group_columns(groups, rows):
     """(names, [[str] per column]) of the keys average() was given: a dict of
-    columns, an object with .columns (a pandas DataFrame), a 2-D array (N, K),
-    a sequence of K columns of N keys, or one column of N keys."""
+    columns, an object with .columns (a pandas DataFrame), an (N,) or (N, K)
+    array, a sequence of K columns of N keys, a sequence of N tuples of K keys,
+    or one sequence of N keys."""
+    name = None
     if isinstance(groups, _Mapping):
         names, cols = list(map(str, groups.keys())), list(groups.values())
     elif hasattr(groups, "columns") and not isinstance(groups, _np.ndarray):
         names = [str(c) for c in groups.columns]
         cols = [groups[c] for c in groups.columns]
     else:
-        a = groups if isinstance(groups, _np.ndarray) else _np.asarray(groups, dtype=object)
-        if a.ndim == 2 and a.shape[0] == rows and (a.shape[1] != rows or rows == 1):
-            cols = [a[:, k] for k in range(a.shape[1])]
-        elif a.ndim == 2:
-            cols = list(a)
-        elif a.ndim == 1:
-            cols = [a]
-        else:
+        names, name = None, getattr(groups, "name", None)
+        if isinstance(groups, _np.ndarray) and groups.ndim == 2:
+            if groups.shape[0] != rows and groups.shape[1] == rows:
+                groups = groups.T  # (K, N): K columns
+            cols = [groups[:, k] for k in range(groups.shape[1])]
+        elif isinstance(groups, _np.ndarray) and groups.ndim != 1:
             raise ValueError("groups: one key per rotation (N,), or columns of them (N, K)")
-        name = getattr(groups, "name", None)
+        else:
+            items = list(groups)
+            if items and all(_is_column(c) for c in items):
+                by_row = len(items) == rows and any(len(c) != rows for c in items)
+                cols = [list(c) for c in zip(*items)] if by_row else items
+            else:
+                cols = [items]
+    if names is None:
         names = [str(name)] if len(cols) == 1 and name else (
             ["group"] if len(cols) == 1 else ["group%d" % (k + 1) for k in range(len(cols))])
     keys = [[str(v) for v in (c.tolist() if hasattr(c, "tolist") else c)] for c in cols]

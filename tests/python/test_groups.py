@@ -94,6 +94,8 @@ def test_keys_as_one_column_a_2d_array_or_columns():
     by_text = rotavg.average(q, groups=joined, methods="ri-rv")
     by_array = rotavg.average(q, groups=np.stack(list(keys.values()), axis=1), methods="ri-rv")
     by_list = rotavg.average(q, groups=list(keys.values()), methods="ri-rv")
+    by_row = rotavg.average(q, groups=list(zip(*keys.values())), methods="ri-rv")
+    assert [g.key for g in by_row] == [g.key for g in by_list]
     assert by_text.key_columns == ["group"]
     assert by_array.key_columns == by_list.key_columns == ["group1", "group2", "group3"]
     assert len(by_text) == len(by_array) == len(by_list) == 130
