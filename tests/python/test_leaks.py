@@ -78,6 +78,7 @@ def test_no_leak_with_groups():
         g = rotavg.average(q, groups=keys, methods="ri-rv")
         g.to_dict()
         g.group(3)["ri-rv"].quat_wxyz
+    del g  # the last result (its document, about 80 KiB) is no leak
     gc.collect()
     after = tracemalloc.take_snapshot()
     tracemalloc.stop()
