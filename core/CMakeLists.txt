@@ -2,7 +2,7 @@
 add_library(rotavg_core STATIC
     src/confidence/asymptotic.cpp src/confidence/bootstrap.cpp src/confidence/confidence.cpp
     src/confidence/dispersion.cpp src/confidence/quantiles.cpp src/confidence/region_geometry.cpp
-    src/axis_trust.cpp src/euler.cpp src/outliers.cpp src/group_results.cpp src/results_csv.cpp src/results_expect.cpp src/results_json.cpp
+    src/axis_trust.cpp src/euler.cpp src/outliers.cpp src/group_results.cpp src/results_csv.cpp src/samples_csv.cpp src/results_expect.cpp src/results_json.cpp
     src/results_record.cpp src/rotation.cpp src/text.cpp
     src/selection/describe_selection.cpp src/selection/parse_selection.cpp
     src/selection/select_samples.cpp

@@ -14,7 +14,7 @@ set(ROTAVG_WIDGETS_SOURCES
     src/format_dialog.cpp src/help_menu.cpp src/help_text.cpp src/load_job.cpp src/load_progress.cpp src/loader.cpp
     src/main_window.cpp src/methods_panel.cpp src/recent_files_menu.cpp src/results_export.cpp
     src/playback.cpp src/plot_panel.cpp src/plot_view.cpp
-    src/sample_model.cpp src/samples.cpp src/scene_view.cpp
+    src/sample_model.cpp src/sample_order.cpp src/samples.cpp src/samples_export.cpp src/session.cpp src/window_settings.cpp src/scene_view.cpp
     src/selection_sync.cpp src/vtk_view.cpp src/subset_model.cpp src/subset_job.cpp
     src/active_subset.cpp src/equivalent_command.cpp src/box_select.cpp src/frozen_column.cpp
     src/table_copy.cpp src/groups_model.cpp src/groups_panel.cpp src/marker_choice.cpp
@@ -24,7 +24,7 @@ set(ROTAVG_WIDGETS_HEADERS
     job.hpp figure_export.hpp figure_job.hpp file_dialogs.hpp render_command_line.hpp format_dialog.hpp
     help_menu.hpp help_text.hpp load_job.hpp load_progress.hpp loader.hpp main_window.hpp methods_panel.hpp
     playback.hpp plot_panel.hpp plot_view.hpp
-    recent_files_menu.hpp results_export.hpp sample_model.hpp samples.hpp
+    recent_files_menu.hpp results_export.hpp sample_model.hpp samples.hpp samples_export.hpp session.hpp
     scene_view.hpp selection_sync.hpp vtk_view.hpp subset_model.hpp subset_job.hpp
     active_subset.hpp equivalent_command.hpp box_select.hpp frozen_column.hpp table_copy.hpp
     groups_model.hpp groups_panel.hpp marker_choice.hpp marker_chooser.hpp marker_preview.hpp)

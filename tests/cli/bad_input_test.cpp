@@ -240,6 +240,30 @@ TEST(CliBadInputMisc, UnknownThreeColumnHeaderIsNotReadSilently) {
   }
 }
 
+// Euler angles named without a sequence (yaw, pitch, roll; phi, theta, psi; with a unit
+// after the word) are refused, naming --format euler-..., as the window's format dialog
+// asks (tests/widgets/format_dialog_test.cpp); a sequence given reads them. Names that
+// repeat one word (phi1, phi2, phi3) or are none (a, b, c) stay a rotation vector.
+TEST(CliBadInputMisc, EulerNamesWithoutASequenceAreRefused) {
+  TempDir dir;
+  for (const char* header :
+       {"yaw,pitch,roll", "Roll,Pitch,Yaw", "yaw_deg,pitch_deg,roll_deg", "phi,theta,psi"}) {
+    SCOPED_TRACE(header);
+    const std::string path = dir.write("e.csv", std::string(header) + "\n10,20,30\n12,18,33\n");
+    expect_rejected(run_rotavg({"average", path}),
+                    escape_regex(path) + ":1:.*Euler angles.*--format euler-");
+    const RunResult given = run_rotavg({"average", path, "--format", "euler-ZYX", "--degrees"});
+    EXPECT_EQ(given.exit_code, 0) << given.err;
+  }
+  for (const char* header : {"phi1,phi2,phi3", "a,b,c"}) {
+    SCOPED_TRACE(header);
+    const std::string path = dir.write("v.csv", std::string(header) + "\n0.1,0.2,0.3\n0,0,0.1\n");
+    const RunResult r = run_rotavg({"average", path});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("read as rotvec"), std::string::npos) << r.err;
+  }
+}
+
 // --weights naming a rotation component must not turn the rest into another format.
 TEST(CliBadInputMisc, WeightsOnARotationColumnIsRefused) {
   TempDir dir;

@@ -39,7 +39,9 @@ TEST(ReadHeader, TextInTheFirstColumnOfAHeaderlessFileNeedsLabel) {
 }
 
 TEST(ReadHeader, NamesMakeAHeader) {
-  EXPECT_EQ(parse("roll,pitch,yaw\n1,2,3\n").set.size(), 1u);        // no field is a number
+  EXPECT_EQ(parse("up,down,left\n1,2,3\n").set.size(), 1u);  // no field is a number
+  // Euler angles named without a sequence: a header, whose format must be given.
+  EXPECT_THROW(parse("roll,pitch,yaw\n1,2,3\n"), rotavg::io::FormatNeeded);
   EXPECT_EQ(parse("Qw, QX ,qy,qz\n1,0,0,0\n").format, "quat-wxyz");  // known, any case
   // Known names make a header even with a number among them.
   const rotavg::io::ReadResult r = parse("rx,ry,rz,5\n0.1,0,0,7\n0,0.2,0,8\n");

@@ -26,6 +26,7 @@ rotavg_add_test(NAME rotavg_widgets_tests OWN_MAIN LABELS gui PREFIX "widgets."
           moving_view_test.cpp points_first_test.cpp confidence_test.cpp
           variable_chooser_test.cpp plot_panel_test.cpp plot_subset_test.cpp loading_state_test.cpp
           subset_test.cpp groups_panel_test.cpp marker_chooser_test.cpp
+          sort_test.cpp samples_export_test.cpp session_test.cpp
   LIBS rotavg_gui_test_util rotavg_svg_check rotavg_array_writers
        ${CMAKE_DL_LIBS}  # dlsym: blocking_open.cpp
   INCLUDES ${PROJECT_SOURCE_DIR}/tests/fuzz

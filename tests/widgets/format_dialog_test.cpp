@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "gui_test_util.hpp"
+#include "rotavg/core/io/read_rotations.hpp"
 #include "rotavg/core/methods.hpp"
 
 using namespace rotavg;
@@ -111,6 +113,42 @@ TEST(FormatDialog, AnAmbiguousFileAsksForItsFormat) {
   ASSERT_TRUE(loaded.count() > 0 || loaded.wait(60000));
   EXPECT_EQ(test::dataset(*w)->input.set.size(), 2u);
   EXPECT_EQ(test::dataset(*w)->input.format, "quat-wxyz");
+}
+
+// yaw, pitch, roll without a sequence: the window asks for the format, as
+// `rotavg average` refuses the file naming --format euler-... (both with the
+// reader's one message); euler-ZYX in degrees chosen there reads the
+// rotations the command reads with those options.
+TEST(FormatDialog, EulerColumnsWithoutASequenceAskForTheSequence) {
+  const QString path = test::temp_path("yaw-pitch-roll.csv");
+  {
+    QFile f(path);
+    f.open(QIODevice::WriteOnly);
+    f.write("yaw,pitch,roll\n10,20,30\n12,18,33\n");
+  }
+  const test_support::RunResult cli = test::run(ROTAVG_CLI, {"average", path}, 60000);
+  EXPECT_EQ(cli.exit_code, 2) << cli.out;
+  EXPECT_NE(cli.err.find("--format euler-"), std::string::npos) << cli.err;
+  auto w = test::make_window();
+  widgets::FormatDialog* dlg = test::format_dialog_after_open(*w, path, "--format euler-");
+  ASSERT_NE(dlg, nullptr);
+  EXPECT_TRUE(cli.err.find(test::last_load_error().toStdString()) != std::string::npos)
+      << "window: " << test::last_load_error().toStdString() << "\ncli: " << cli.err;
+  EXPECT_TRUE(w->findChildren<QMessageBox*>().isEmpty());  // asked, not failed
+  ASSERT_TRUE(choose_format(*dlg, "euler-ZYX"));
+  dlg->findChild<QCheckBox*>("degrees")->setChecked(true);
+  QSignalSpy loaded(w.get(), &widgets::MainWindow::dataset_loaded);
+  dlg->accept();
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(60000));
+  EXPECT_EQ(test::dataset(*w)->input.format, "euler-ZYX");
+  const Quat q = test::dataset(*w)->input.set.rotations[0];
+  const io::ReadResult cli_read = [&] {
+    io::ReadOptions o;
+    o.format = "euler-ZYX";
+    o.degrees = true;
+    return io::read_rotations(path.toStdString(), o);
+  }();
+  EXPECT_LT(q.angularDistance(cli_read.set.rotations[0]), 1e-15);
 }
 
 // A NumPy file of two quaternions (N x 4): written by hand from the format's

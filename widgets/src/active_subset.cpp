@@ -46,7 +46,7 @@ ActiveSubset::ActiveSubset(SceneView* view, MethodsPanel* methods, DataPanel* da
           [this](std::size_t i) { model_->set_picked({i}); });
   connect(data_->table()->selectionModel(), &QItemSelectionModel::currentRowChanged, model_,
           [this](const QModelIndex& row) {
-            if (row.isValid()) model_->set_picked({std::size_t(row.row())});
+            if (row.isValid()) model_->set_picked({data_->model()->sample_of(row.row())});
           });
   // Shift+Ctrl-drag in the view: the samples in the box, marked there.
   auto* box = new BoxSelect(view_);

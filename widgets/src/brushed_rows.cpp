@@ -4,30 +4,24 @@
 #include <QItemSelection>
 #include <QItemSelectionModel>
 #include <QTableView>
+#include <algorithm>
 #include <cstddef>
+
+#include "rotavg/widgets/sample_model.hpp"
 
 namespace rotavg::widgets {
 
 QString highlight_brushed_rows(QTableView* table, const std::vector<double>& x, bool times,
                                double x0, double x1) {
   QAbstractItemModel* model = table->model();
+  const auto* samples = qobject_cast<const SampleModel*>(model);  // maybe sorted
   const int columns = model->columnCount();
-  QItemSelection rows;
   std::size_t count = 0, first = 0, last = 0;
   double t0 = 0, t1 = 0;
-  // One selection range per run of consecutive rows (one for a time series).
-  int run = -1;
-  const auto close_run = [&](int end) {
-    if (run >= 0) rows.select(model->index(run, 0), model->index(end - 1, columns - 1));
-    run = -1;
-  };
+  std::vector<int> in_rows;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const bool in = x[i] >= x0 && x[i] <= x1;
-    if (!in) {
-      close_run(int(i));
-      continue;
-    }
-    if (run < 0) run = int(i);
+    if (!(x[i] >= x0 && x[i] <= x1)) continue;
+    in_rows.push_back(samples ? samples->row_of(i) : int(i));
     if (count++ == 0) {
       first = i;
       t0 = t1 = x[i];
@@ -36,7 +30,15 @@ QString highlight_brushed_rows(QTableView* table, const std::vector<double>& x, 
     t0 = std::min(t0, x[i]);
     t1 = std::max(t1, x[i]);
   }
-  close_run(int(x.size()));
+  // One selection range per run of consecutive rows (one for a time series in its order).
+  std::sort(in_rows.begin(), in_rows.end());
+  QItemSelection rows;
+  for (std::size_t k = 0; k < in_rows.size();) {
+    std::size_t end = k + 1;
+    while (end < in_rows.size() && in_rows[end] == in_rows[end - 1] + 1) ++end;
+    rows.select(model->index(in_rows[k], 0), model->index(in_rows[end - 1], columns - 1));
+    k = end;
+  }
   table->selectionModel()->select(rows, QItemSelectionModel::ClearAndSelect);
   if (count == 0)
     return QObject::tr("No sample in the brushed range (Escape in the plot clears it).");

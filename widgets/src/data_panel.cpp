@@ -61,11 +61,16 @@ DataPanel::DataPanel(QWidget* parent) : QWidget(parent), model_(new SampleModel(
   table_->verticalHeader()->hide();
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
   table_->horizontalHeader()->setStretchLastSection(false);
+  // A click on a header sorts by that column's numbers (SampleModel::sort).
+  table_->horizontalHeader()->setSortIndicator(-1, Qt::AscendingOrder);
+  table_->setSortingEnabled(true);
+  table_->horizontalHeader()->setSortIndicatorClearable(true);
   v->addWidget(table_);
 }
 
 void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
-  model_->set_dataset(data);
+  model_->set_dataset(data);  // in the file's order
+  table_->horizontalHeader()->setSortIndicator(-1, Qt::AscendingOrder);
   const auto& in = data->input;
   table_->setColumnHidden(SampleModel::Label, in.set.labels.empty());
   table_->setColumnHidden(SampleModel::Weight, !in.set.weighted());

@@ -93,6 +93,7 @@ FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, 
   }
   format_->setCurrentIndex(std::max(0, format_->findData(QString::fromStdString(options.format))));
   degrees_ = new QCheckBox(tr("angles in degrees (Euler, axis-angle, rotation vector)"), this);
+  degrees_->setObjectName("degrees");
   degrees_->setChecked(options.degrees);
   weights_ = new QComboBox(this);
   weights_->setObjectName("weights");

@@ -39,8 +39,10 @@
 #include "rotavg/widgets/results_export.hpp"
 #include "rotavg/widgets/sample_model.hpp"
 #include "rotavg/widgets/samples.hpp"
+#include "rotavg/widgets/samples_export.hpp"
 #include "rotavg/widgets/scene_view.hpp"
 #include "rotavg/widgets/selection_sync.hpp"
+#include "rotavg/widgets/session.hpp"
 #include "rotavg/widgets/subset_model.hpp"
 
 namespace rotavg::widgets {
@@ -60,6 +62,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   figure_export_ = new FigureExport(view_, this);
   results_export_ = new ResultsExport(this);
   subset_ = new ActiveSubset(view_, methods_, data_panel_, this);
+  samples_export_ = new SamplesExport(this, subset_);
+  session_ = new Session(this, view_, methods_, subset_);
   build_menus();
   build_status_bar();
   wire_load_job();
@@ -151,9 +155,12 @@ void MainWindow::build_menus() {
   auto* samples = new SamplesMenu(file);
   connect(samples, &SamplesMenu::open_requested, this, [this](const QString& p) { open_file(p); });
   file->addMenu(samples);
+  file->addAction(session_->open_action());
+  file->addAction(session_->action());
   file->addSeparator();
   file->addAction(figure_export_->action());
   file->addAction(results_export_->action());
+  file->addAction(samples_export_->action());
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
   menuBar()->addMenu(subset_->edit_menu());
@@ -298,7 +305,9 @@ void MainWindow::wire_plot() {
   });
 }
 
-std::vector<ExportAction*> MainWindow::exports() const { return {figure_export_, results_export_}; }
+std::vector<ExportAction*> MainWindow::exports() const {
+  return {figure_export_, results_export_, samples_export_, session_};
+}
 
 void MainWindow::open_file(const QString& path, const io::ReadOptions& options) {
   // The markers to fit (the chooser may ask first), then the groups (--group-by) or the file.
@@ -370,36 +379,6 @@ void MainWindow::show_error(const QString& title, const QString& message,
   error_box_->setInformativeText(informative);
   error_box_->setAttribute(Qt::WA_DeleteOnClose);
   error_box_->open();  // window-modal, does not block the event loop
-}
-
-void MainWindow::load_settings() {
-  QSettings s;
-  restoreGeometry(s.value("window/geometry").toByteArray());
-  // A saved layout that would squeeze the view (saved on a bigger screen, or
-  // docks dragged too far) is never worse than the default: it is replaced.
-  if (!restoreState(s.value("window/state").toByteArray()) || docks_->squeezed())
-    docks_->apply_default();
-  else
-    docks_->adopt_current();
-  display_->restore_settings(s);
-  ball_auto_ = s.value("display/ball_auto", true).toBool();
-  if (s.contains("methods/shown")) {
-    std::vector<std::string> ids;
-    for (const QString& id : s.value("methods/shown").toStringList())
-      ids.push_back(id.toStdString());
-    methods_->set_shown(ids);
-  }
-}
-
-void MainWindow::save_settings() const {
-  QSettings s;
-  s.setValue("window/geometry", saveGeometry());
-  s.setValue("window/state", saveState());
-  display_->save_settings(s);
-  s.setValue("display/ball_auto", ball_auto_);
-  QStringList shown;
-  for (const auto& id : methods_->shown()) shown << QString::fromStdString(id);
-  s.setValue("methods/shown", shown);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -44,8 +44,27 @@ QString fixed(double v, int decimals) {
   return nonzero ? t : QString::number(0.0, 'f', decimals);
 }
 
+// Sorts by its number (kSortRole), not its text; a cell without one (text, "—")
+// after every number, and such cells by their text.
+class NumberItem : public QTableWidgetItem {
+ public:
+  using QTableWidgetItem::QTableWidgetItem;
+  bool operator<(const QTableWidgetItem& other) const override {
+    const QVariant a = data(kSortRole), b = other.data(kSortRole);
+    // Qt reverses the order for a descending sort: no number stays last either way.
+    const bool up = !tableWidget() ||
+                    tableWidget()->horizontalHeader()->sortIndicatorOrder() == Qt::AscendingOrder;
+    if (a.isValid() != b.isValid()) return a.isValid() == up;
+    if (!a.isValid()) return text() < other.text();
+    return a.toDouble() < b.toDouble();
+  }
+};
+
 QTableWidgetItem* number_item(const QString& text) {
-  auto* it = new QTableWidgetItem(text);
+  auto* it = new NumberItem(text);
+  bool number = false;
+  const double v = text.toDouble(&number);
+  if (number) it->setData(kSortRole, v);
   it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
   return it;
@@ -57,6 +76,7 @@ QTableWidgetItem* number_item(const QString& shown, std::initializer_list<double
   QStringList parts;
   for (double v : full) parts << QString::number(v, 'g', 17);
   it->setData(kFullPrecisionRole, parts.join(' '));
+  if (full.size() > 0) it->setData(kSortRole, *full.begin());
   return it;
 }
 
@@ -79,6 +99,25 @@ class FitColumnsOnce {
   QHeaderView* h_;
   bool fitting_;
 };
+
+// setItem in a sorted QTableWidget moves rows while they are filled: sorting
+// is off while the guard lives, and sorts again (by the header's column) after.
+class PauseSorting {
+ public:
+  explicit PauseSorting(QTableWidget* t) : t_(t), on_(t->isSortingEnabled()) {
+    t_->setSortingEnabled(false);
+  }
+  ~PauseSorting() { t_->setSortingEnabled(on_); }
+  PauseSorting(const PauseSorting&) = delete;
+  PauseSorting& operator=(const PauseSorting&) = delete;
+
+ private:
+  QTableWidget* t_;
+  bool on_;
+};
+
+// A failed method's reason spans the number columns (kFailedRole on its cell).
+constexpr int kFailedRole = Qt::UserRole + 1;
 }  // namespace
 
 int MethodsPanel::row_of(const std::string& id) {
@@ -86,6 +125,20 @@ int MethodsPanel::row_of(const std::string& id) {
   for (std::size_t i = 0; i < cat.size(); ++i)
     if (cat[i].id == id) return int(i);
   return -1;
+}
+
+int MethodsPanel::row_now(const std::string& id) const {
+  for (int r = 0; r < table_->rowCount(); ++r)
+    if (table_->item(r, Method)->data(Qt::UserRole).toString().toStdString() == id) return r;
+  return -1;
+}
+
+void MethodsPanel::place_spans() {
+  table_->clearSpans();
+  for (int r = 0; r < table_->rowCount(); ++r)
+    if (const QTableWidgetItem* it = table_->item(r, AngleDeg);
+        it && it->data(kFailedRole).toBool())
+      table_->setSpan(r, AngleDeg, 1, Count - AngleDeg);
 }
 
 MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
@@ -131,6 +184,12 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
     table_->setItem(int(i), Method, it);
   }
   add_copy_action(table_, "copy_methods");
+  // A click on a number column's header sorts by its numbers (the catalogue
+  // order until then); the frozen method column stays where it is.
+  table_->horizontalHeader()->setSortIndicator(-1, Qt::AscendingOrder);
+  table_->setSortingEnabled(true);
+  table_->horizontalHeader()->setSortIndicatorClearable(true);
+  connect(table_->model(), &QAbstractItemModel::layoutChanged, this, &MethodsPanel::place_spans);
   new FrozenColumn(table_);  // the names stay in view while the numbers scroll
   // Three rows at least; every row where there is room (sizeHint); the caveats
   // scroll below it.
@@ -192,11 +251,11 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
 
 void MethodsPanel::clear_results(const QString& why) {
   const FitColumnsOnce fit(table_->horizontalHeader());
+  const PauseSorting pause(table_);
   updating_ = true;
-  for (int r = 0; r < table_->rowCount(); ++r) {
-    if (table_->columnSpan(r, AngleDeg) > 1) table_->setSpan(r, AngleDeg, 1, 1);
+  table_->clearSpans();
+  for (int r = 0; r < table_->rowCount(); ++r)
     for (int c = Status; c < Count; ++c) table_->setItem(r, c, number_item("—"));
-  }
   updating_ = false;
   caveats_->clear();
   caveat_area_->hide();
@@ -263,11 +322,12 @@ QString caveat_lines(const std::vector<MethodResult>& results) {
 
 void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
   const FitColumnsOnce fit(table_->horizontalHeader());
+  const PauseSorting pause(table_);
   updating_ = true;
   clear_results({});
   updating_ = true;
   for (const MethodResult& m : results) {
-    const int r = row_of(m.id);
+    const int r = row_now(m.id);
     if (r < 0) continue;
     const bool caveat = m.status != rotavg::Status::failed && !m.warnings.empty();
     auto* status =
@@ -283,7 +343,8 @@ void MethodsPanel::set_results(const std::vector<MethodResult>& results) {
     table_->setItem(r, Status, status);
     if (m.status == rotavg::Status::failed) {
       // The reason instead of numbers.
-      auto* why = new QTableWidgetItem(QString::fromStdString(m.message));
+      auto* why = new NumberItem(QString::fromStdString(m.message));
+      why->setData(kFailedRole, true);
       why->setToolTip(QString::fromStdString(m.message));
       why->setForeground(QColor(180, 40, 20));
       why->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
@@ -351,13 +412,15 @@ std::optional<double> MethodsPanel::confidence_level() const {
   return level_->value();
 }
 
+void MethodsPanel::set_confidence_level(std::optional<double> level) {
+  if (level) level_->setValue(*level);
+  if (regions_->isChecked() != level.has_value()) regions_->setChecked(level.has_value());
+}
+
 std::vector<std::string> MethodsPanel::shown() const {
-  std::vector<std::string> ids;
-  for (int r = 0; r < table_->rowCount(); ++r) {
-    const auto* it = table_->item(r, Method);
-    if (it->checkState() == Qt::Checked)
-      ids.push_back(it->data(Qt::UserRole).toString().toStdString());
-  }
+  std::vector<std::string> ids;  // in the catalogue's order, however the table is sorted
+  for (const MethodInfo& m : method_catalog())
+    if (table_->item(row_now(m.id), Method)->checkState() == Qt::Checked) ids.push_back(m.id);
   return ids;
 }
 
@@ -380,7 +443,7 @@ std::string MethodsPanel::current() const {
 }
 
 void MethodsPanel::set_current(const std::string& id) {
-  const int r = row_of(id);
+  const int r = row_now(id);
   if (r >= 0) table_->selectRow(r);
 }
 

@@ -20,6 +20,9 @@ SampleModel::SampleModel(QObject* parent) : QAbstractTableModel(parent) {}
 void SampleModel::set_dataset(std::shared_ptr<const Dataset> data) {
   beginResetModel();
   data_ = std::move(data);
+  order_.clear();
+  rank_.clear();
+  sort_column_ = -1;
   results_.reset();
   residual_result_ = nullptr;
   const std::string keep = residual_method_;
@@ -35,6 +38,8 @@ const std::vector<MethodResult>& SampleModel::results() const {
 void SampleModel::set_subset(const SubsetModel* subset) {
   subset_ = subset;
   if (rowCount() > 0) emit dataChanged(index(0, 0), index(rowCount() - 1, Count - 1));
+  resort(Subset);
+  resort(Outlier);
 }
 
 void SampleModel::set_results(std::shared_ptr<const std::vector<MethodResult>> results) {
@@ -51,6 +56,7 @@ void SampleModel::set_residual_method(const std::string& id) {
   }
   emit headerDataChanged(Qt::Horizontal, ResidualDeg, ResidualDeg);
   if (rowCount() > 0) emit dataChanged(index(0, ResidualDeg), index(rowCount() - 1, ResidualDeg));
+  resort(ResidualDeg);
 }
 
 double SampleModel::residual(std::size_t i) const {
@@ -72,8 +78,8 @@ int SampleModel::columnCount(const QModelIndex& parent) const {
 QVariant SampleModel::data(const QModelIndex& index, int role) const {
   if (!data_ || !index.isValid()) return {};
   const auto& set = data_->input.set;
-  const std::size_t i = static_cast<std::size_t>(index.row());
-  if (i >= set.size()) return {};
+  if (index.row() < 0 || std::size_t(index.row()) >= set.size()) return {};
+  const std::size_t i = sample_of(index.row());
   const bool excluded = subset_ && i < subset_->included().size() && !subset_->included()[i];
   const OutlierFlags* flags = subset_ ? subset_->flags() : nullptr;
   const bool flagged = flags && i < flags->flagged.size() && flags->flagged[i];

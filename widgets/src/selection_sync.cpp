@@ -20,7 +20,7 @@ SelectionSync::SelectionSync(SceneView* view, QTableView* table, SampleModel* mo
   connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& cur) {
             if (syncing_) return;
-            if (cur.isValid()) select(std::size_t(cur.row()));
+            if (cur.isValid()) select(model_->sample_of(cur.row()));
           });
   // Escape in the view or the table clears the selection.
   view_->installEventFilter(this);
@@ -42,7 +42,7 @@ void SelectionSync::select(std::optional<std::size_t> index) {
   view_->set_selected(index);
   syncing_ = true;
   if (index) {
-    const QModelIndex mi = model_->index(int(*index), 0);
+    const QModelIndex mi = model_->index(model_->row_of(*index), 0);
     table_->selectionModel()->setCurrentIndex(
         mi, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     table_->scrollTo(mi);

@@ -1,5 +1,6 @@
 #include "io/text/read_format.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 #include "io/ascii.hpp"
@@ -11,7 +12,35 @@ namespace {
 const char* const kEulerSequences[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
                                        "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
 
+// The angle a column name starts with ("yaw" of "yaw_deg"), "" when it names none.
+std::string euler_word(const std::string& name) {
+  static const char* const kWords[] = {"yaw",   "pitch", "roll",    "heading",   "attitude",
+                                       "bank",  "tilt",  "azimuth", "elevation", "phi",
+                                       "theta", "psi",   "alpha",   "beta",      "gamma"};
+  std::size_t n = 0;
+  while (n < name.size() && std::isalpha(static_cast<unsigned char>(name[n]))) ++n;
+  const std::string word = name.substr(0, n);
+  for (const char* w : kWords)
+    if (word == w) return word;
+  return {};
+}
+
 }  // namespace
+
+std::string euler_header_refusal(const std::vector<std::string>& names) {
+  std::vector<std::string> words;
+  for (const std::string& n : names) {
+    const std::string w = euler_word(n);
+    // Three different angles (phi_x, phi_y, phi_z is a rotation vector).
+    if (w.empty() || std::find(words.begin(), words.end(), w) != words.end()) return {};
+    words.push_back(w);
+  }
+  if (words.size() != 3) return {};
+  return "columns " + names[0] + ", " + names[1] + ", " + names[2] +
+         " hold Euler angles in an unknown sequence: give --format euler-<seq> (e.g. euler-ZYX "
+         "intrinsic for yaw, pitch, roll; euler-zyx extrinsic) and --degrees if they are in "
+         "degrees";
+}
 
 int component_count(Kind kind) {
   switch (kind) {

@@ -29,6 +29,12 @@ int component_count(Kind kind);
 // Accepted header names (lower case) of each component, canonical name first.
 const std::vector<std::vector<std::string>>& component_names(Kind kind);
 
+// Three header names (lower case) that are Euler angles without a sequence
+// (yaw, pitch, roll; heading, attitude, bank; phi, theta, psi; alpha, beta,
+// gamma; a unit after the word, as in yaw_deg, is allowed): the refusal that
+// asks for --format euler-<seq>; "" for anything else.
+std::string euler_header_refusal(const std::vector<std::string>& names);
+
 // A format name other than "auto"; nullopt if unknown.
 std::optional<Format> parse_format(std::string_view name);
 std::vector<std::string> format_names();  // "auto" first

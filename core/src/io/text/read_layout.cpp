@@ -365,6 +365,7 @@ class LayoutBuilder {
                              : header_            ? " columns not named in the header"
                                                   : " columns and no header";
     Format format;
+    std::string euler;
     if (given) {
       format = *given;
       const auto need = static_cast<std::size_t>(component_count(format.kind));
@@ -377,6 +378,10 @@ class LayoutBuilder {
       }
     } else if (m == 9) {
       format = *parse_format("matrix");
+    } else if (m == 3 && header_ && given_cols_.empty() &&
+               !(euler = euler_header_refusal({names_[cols[0]], names_[cols[1]], names_[cols[2]]}))
+                    .empty()) {
+      throw FormatNeeded(file_, where_, 0, euler);  // yaw, pitch, roll: not a rotation vector
     } else if (m == 3) {
       format = *parse_format("rotvec");
       if (header_ && given_cols_.empty()) {

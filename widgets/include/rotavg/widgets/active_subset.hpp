@@ -45,6 +45,8 @@ class ActiveSubset : public QObject {
   // The latest results shown (those of the subset).
   const std::vector<MethodResult>& results() const { return *results_; }
   std::shared_ptr<const std::vector<MethodResult>> shared_results() const { return results_; }
+  // The subset those results are of (one per sample; the mask may be newer while a job runs).
+  const std::vector<bool>& shown_included() const { return shown_included_; }
   // The options of `rotavg average` that keep the subset, "all" for every sample.
   std::string selection_text() const;
   // `rotavg average FILE [read options] [subset options]`, as shown.

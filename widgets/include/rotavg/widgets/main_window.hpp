@@ -35,6 +35,8 @@ class MethodsPanel;
 class PlotPanel;
 class RecentFilesMenu;
 class ResultsExport;
+class SamplesExport;
+class Session;
 class SceneView;
 class SelectionSync;
 
@@ -95,6 +97,8 @@ class MainWindow : public QMainWindow {
   ActiveSubset* subset_ = nullptr;
   FigureExport* figure_export_ = nullptr;
   ResultsExport* results_export_ = nullptr;
+  SamplesExport* samples_export_ = nullptr;
+  Session* session_ = nullptr;
   RecentFilesMenu* recent_ = nullptr;
   MarkerChoice* markers_ = nullptr;
   QLabel* status_text_ = nullptr;

@@ -53,12 +53,16 @@ class MethodsPanel : public QWidget {
   // The level of the confidence regions asked for below the table (asymptotic,
   // the kind `rotavg average --confidence` gives), or none when they are off.
   std::optional<double> confidence_level() const;
+  void set_confidence_level(std::optional<double> level);  // none: off
 
   QTableWidget* table() const { return table_; }
   // The caveats shown under the table ("" when there are none).
   QString caveats_text() const;
-  // Row of a method id, -1 if unknown.
+  // Row of a method id in the catalogue's order (the table's until a header
+  // is clicked to sort it), -1 if unknown.
   static int row_of(const std::string& id);
+  // Its row now (after any sort), -1 if unknown.
+  int row_now(const std::string& id) const;
 
   // Tall enough for every method's row; the table scrolls when the panel is
   // shorter (a small window keeps its view), and the note under it then hides.
@@ -76,7 +80,9 @@ class MethodsPanel : public QWidget {
  private:
   // The table's height with `rows` rows in view (all of them when negative).
   int rows_height(int rows = -1) const;
-  void fit_note();  // hides the note when the rows do not fit, shows it when they do with it
+  void fit_note();
+  void place_spans();  // a failed method's reason across its row, wherever the sort put it  //
+                       // hides the note when the rows do not fit, shows it when they do with it
 
   QTableWidget* table_;
   QLabel* note_;

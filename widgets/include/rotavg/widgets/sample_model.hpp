@@ -7,6 +7,7 @@
 #pragma once
 
 #include <QAbstractTableModel>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,6 +52,12 @@ class SampleModel : public QAbstractTableModel {
   const std::string& residual_method() const { return residual_method_; }
   // Residual of one sample to the residual method, radians (NaN when none).
   double residual(std::size_t i) const;
+  // A click on a column's header sorts the rows by its numbers (labels as
+  // numbers when they all are; no value last), stably; the sample of a row
+  // and the row of a sample (the same until sorted; a new data set: unsorted).
+  std::size_t sample_of(int row) const { return order_.empty() ? std::size_t(row) : order_[row]; }
+  int row_of(std::size_t sample) const { return rank_.empty() ? int(sample) : int(rank_[sample]); }
+  void sort(int column, Qt::SortOrder order = Qt::AscendingOrder) override;
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
@@ -63,6 +70,12 @@ class SampleModel : public QAbstractTableModel {
   const SubsetModel* subset_ = nullptr;
   std::string residual_method_;
   const MethodResult* residual_result_ = nullptr;  // in data_; null: no column
+  // The sort (sample_order.cpp): the sample of each row and the row of each
+  // sample, both empty in the file's order; re-sorted when its column changes.
+  std::vector<std::uint32_t> order_, rank_;
+  int sort_column_ = -1;
+  Qt::SortOrder sort_order_ = Qt::AscendingOrder;
+  void resort(int changed_column);
 };
 
 }  // namespace rotavg::widgets

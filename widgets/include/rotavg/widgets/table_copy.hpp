@@ -14,6 +14,8 @@ namespace rotavg::widgets {
 
 // A cell's value for copying ("%.17g"), where the shown text is rounded.
 constexpr int kFullPrecisionRole = Qt::UserRole + 100;
+// A cell's value for sorting (a double: "10" after "9"; none: after every number).
+constexpr int kSortRole = Qt::UserRole + 101;
 
 // The selected cells of `view` as TSV: the columns any selected cell is in
 // (hidden ones left out), their headers first.
