@@ -286,6 +286,9 @@ def corpus(d, rotavg):
     cases.append(Case("message: an NA cell without --drop-missing",
                       ["average", grouped, "--group-by", "g"], 2,
                       "grouped.csv:3:3: malformed number 'NA'", reads=[grouped]))
+    ypr = write(d, "ypr.csv", "yaw,pitch,roll\n10,20,30\n12,18,33\n")
+    cases.append(Case("wrong ok: Euler columns without a sequence", ["average", ypr], 2,
+                      ("ypr.csv:1:", "--format euler-"), reads=[ypr]))
     return cases
 
 
