@@ -6,17 +6,21 @@
 //   xvfb-run -a -s "-screen 0 1920x1200x24" build/tests/bench_gui/bench_gui_view
 #include <benchmark/benchmark.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 #include "gui_test_util.hpp"
 #include "rotavg/core/generators.hpp"
 #include "rotavg/core/io/write_rotations.hpp"
+#include "rotavg/widgets/active_subset.hpp"
+#include "rotavg/widgets/subset_model.hpp"
 #include "rotavg/widgets/vtk_view.hpp"
 
 namespace {
@@ -34,6 +38,49 @@ const QString& million_file() {
     return p;
   }();
   return path;
+}
+
+// The same with every 100th sample 2 rad about x: 10^4 outliers the window flags.
+const QString& million_outliers_file() {
+  static const QString path = [] {
+    const QString p = rotavg::test::temp_path("million-outliers.csv");
+    rotavg::Case2Options o;
+    o.count = 1000000;
+    rotavg::RotationSet set = rotavg::generate_case2(o);
+    const rotavg::Quat far(std::cos(1.0), std::sin(1.0), 0, 0);
+    for (std::size_t i = 0; i < set.size(); i += 100) set.rotations[i] = far;
+    rotavg::io::write_rotations_file(p.toStdString(), set, "quat-wxyz", "");
+    return p;
+  }();
+  return path;
+}
+
+// Samples > Exclude Flagged Outliers on the 10^6 set (10^4 flagged): until the
+// subset's averages, tables and colours are shown (ActiveSubset::shown; the
+// view is recoloured in the same step), then until that frame is drawn.
+void BM_ExcludeFlagged(benchmark::State& state) {
+  const QString path = million_outliers_file();
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto w = make_window();
+    if (!open_and_wait(*w, path)) state.SkipWithError("the file did not load");
+    auto* subset = w->findChild<rotavg::widgets::ActiveSubset*>("active_subset");
+    QSignalSpy shown(subset, &rotavg::widgets::ActiveSubset::shown);
+    QSignalSpy frame(rotavg::test::view(*w), &rotavg::widgets::VtkView::frame_rendered);
+    QTest::qWait(300);
+    frame.clear();
+    state.ResumeTiming();
+    QElapsedTimer clock;
+    clock.start();
+    w->findChild<QAction*>("exclude_flagged")->trigger();
+    if (!shown.wait(60000)) state.SkipWithError("no new averages");
+    const double to_shown = clock.nsecsElapsed() * 1e-9;
+    frame.clear();
+    if (!frame.wait(20000)) state.SkipWithError("no frame drawn");
+    state.SetIterationTime(clock.nsecsElapsed() * 1e-9);
+    state.counters["shown_s"] = to_shown;
+    state.counters["kept"] = double(subset->model()->count());
+  }
 }
 
 // File > Open of the 10^6-row file until it is drawn with its averages.
@@ -118,6 +165,7 @@ BENCHMARK(BM_OpenToDrawnCloud)->UseManualTime()->Iterations(3)->Unit(benchmark::
 BENCHMARK(BM_OpenToDrawnPoints)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DragFrame)->UseManualTime()->Iterations(60)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DragFrame100)->UseManualTime()->Iterations(60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExcludeFlagged)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StillFrame)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
 
 }  // namespace
