@@ -146,12 +146,12 @@ void BoxAxes::add_vector_geometry(VectorGeometry& out) const {
         {s.a, s.b, s.grid ? grid_color() : axis_color(), s.grid ? 1.0 : edge_px_, s.grid});
 }
 
-void BoxAxes::place_text(std::size_t index, const std::string& text, int font_px, double x,
+void BoxAxes::place_text(std::size_t index, const std::string& text, int font_size, double x,
                          double y) {
   if (index >= texts_.size()) return;
   vtkTextActor* t = texts_[index];
   t->SetInput(text.c_str());
-  t->GetTextProperty()->SetFontSize(font_px);
+  t->GetTextProperty()->SetFontSize(font_size);
   t->SetDisplayPosition(int(std::lround(x)), int(std::lround(y)));
   t->VisibilityOn();
 }
@@ -168,6 +168,7 @@ void BoxAxes::keep_clear(vtkRenderer* renderer, const std::vector<ScreenBox>& ke
 
 void BoxAxes::layout(vtkRenderer* ren, const FrameMetrics& metrics) {
   const int font_px = metrics.font_px(0.019);
+  const int font_size = metrics.font_size(font_px);  // VTK draws it font_px tall
   edge_px_ = std::max(1.0, 0.5 * metrics.line_px);
   segments_.clear();
   for (auto& t : texts_) t->VisibilityOff();
@@ -234,7 +235,7 @@ void BoxAxes::layout(vtkRenderer* ren, const FrameMetrics& metrics) {
         const double reach =
             tick_px + 0.4 * text_h + 0.5 * (std::abs(ox) * w + std::abs(oy) * text_h);
         const Screen s = project(ren, p);
-        place_text(next_text++, label, font_px, s.x + reach * ox, s.y + reach * oy);
+        place_text(next_text++, label, font_size, s.x + reach * ox, s.y + reach * oy);
       }
       // The title beyond the labels, at the middle of the edge.
       const std::string title = std::string(1, char('x' + a)) + " (rad)";
@@ -242,7 +243,7 @@ void BoxAxes::layout(vtkRenderer* ren, const FrameMetrics& metrics) {
       const double reach = tick_px + 0.9 * text_h + std::abs(ox) * widest + std::abs(oy) * text_h +
                            0.5 * (std::abs(ox) * tw + std::abs(oy) * text_h);
       const Screen s = project(ren, offset);
-      place_text(next_text++, title, font_px, s.x + reach * ox, s.y + reach * oy);
+      place_text(next_text++, title, font_size, s.x + reach * ox, s.y + reach * oy);
     }
   }
   if (grid_) {

@@ -61,7 +61,7 @@ class BoxAxes : public ScenePart {
 
  private:
   // Shows text actor `index` with `text`, centred at display (x, y).
-  void place_text(std::size_t index, const std::string& text, int font_px, double x, double y);
+  void place_text(std::size_t index, const std::string& text, int font_size, double x, double y);
 
   double half_;
   bool labels_, grid_;

@@ -143,15 +143,16 @@ void Legend::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
   for (const auto& e : entries_) box_h_ems += e.swatch ? 1.9 : 1.35;
   // At most 0.3 of the width and 0.55 of the height (a short view keeps room
   // for the colour bar under the box).
-  const int font = std::max(6, std::min({font_px, int(std::floor(0.3 * w / box_ems)),
-                                         int(std::floor(0.55 * h / box_h_ems))}));
+  const int font =
+      std::max(metrics.font_px(0), std::min({font_px, int(std::floor(0.3 * w / box_ems)),
+                                             int(std::floor(0.55 * h / box_h_ems))}));
   // A method's line is taller than a note's: its swatch needs air.
   const double line = 1.9 * font, note_line = 1.35 * font, pad = pad_em * font;
   // The estimate errs for lines of wide letters: the box is at least as wide
   // as the text measured, so no line runs out of it (or off the figure).
   double box_w = box_ems * font;
   for (std::size_t i = 0; i < entries_.size(); ++i) {
-    texts_[i]->GetTextProperty()->SetFontSize(font);
+    texts_[i]->GetTextProperty()->SetFontSize(metrics.font_size(font));
     double b[4];
     texts_[i]->GetBoundingBox(renderer, b);
     const double indent = entries_[i].swatch ? (swatch_em + gap_em) * font : 0.0;
@@ -170,7 +171,7 @@ void Legend::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
     const double cy = y - 0.5 * step;
     y -= step;
     const double sx = x0 + pad;
-    texts_[i]->GetTextProperty()->SetFontSize(font);
+    texts_[i]->GetTextProperty()->SetFontSize(metrics.font_size(font));
     if (!entries_[i].swatch) {
       texts_[i]->SetDisplayPosition(int(std::lround(sx)), int(std::lround(cy)));
       continue;
@@ -239,7 +240,7 @@ void ColorBar::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
   }
   shapes_.set(std::move(rects));
   for (std::size_t k = 0; k < labels_.size(); ++k) {
-    labels_[k]->GetTextProperty()->SetFontSize(label_px);
+    labels_[k]->GetTextProperty()->SetFontSize(metrics.font_size(label_px));
     const double y = y0 + (y1 - y0) * double(k) / double(labels_.size() - 1);
     labels_[k]->SetDisplayPosition(int(std::lround(x0 - 0.5 * label_px)), int(std::lround(y)));
   }

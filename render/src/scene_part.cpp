@@ -4,6 +4,7 @@
 #include <vtkCoordinate.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
+#include <vtkWindow.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,7 +32,11 @@ double world_per_pixel(vtkRenderer* renderer, const FrameMetrics& metrics, const
 }
 
 int FrameMetrics::font_px(double fraction) const {
-  return std::max(9, int(std::lround(fraction * unit)));
+  return std::max(int(std::lround(9 * text_ratio)), int(std::lround(fraction * unit)));
+}
+
+int FrameMetrics::font_size(double px) const {
+  return std::max(1, int(std::lround(px / text_ratio)));
 }
 
 FrameMetrics FrameMetrics::of_size(int width, int height) {
@@ -47,7 +52,10 @@ FrameMetrics FrameMetrics::of_size(int width, int height) {
 
 FrameMetrics FrameMetrics::of(vtkRenderer* renderer) {
   const int* size = renderer->GetSize();
-  return of_size(size[0], size[1]);
+  FrameMetrics m = of_size(size[0], size[1]);
+  if (vtkWindow* w = renderer->GetVTKWindow(); w && w->GetDPI() > 0)
+    m.text_ratio = w->GetDPI() / 72.0;
+  return m;
 }
 
 }  // namespace rotavg::render::detail

@@ -24,9 +24,15 @@ struct FrameMetrics {
   double unit = 1;            // the figure's scale: min(width * 3 / 4, height), at least 1
   double line_px = 2;         // width of the figure's lines (the method axes)
   double point_scale = 1;     // points keep their size up to window-sized views, then grow
+  // The window's DPI / 72: VTK draws a font size of F as F * text_ratio pixels (the
+  // window's device pixel ratio: 2 at QT_SCALE_FACTOR=2; 1 in exported figures).
+  double text_ratio = 1;
 
-  // Text of `fraction` of the unit, in pixels (at least 9).
+  // Text of `fraction` of the unit, in pixels (at least 9 logical pixels: 9 * text_ratio).
   int font_px(double fraction) const;
+  // The font size that VTK draws `px` pixels tall (what SetFontSize takes): the layout
+  // counts in pixels, so lines are spaced for the text drawn at any DPI.
+  int font_size(double px) const;
 
   static FrameMetrics of_size(int width, int height);
   static FrameMetrics of(vtkRenderer* renderer);  // its current size

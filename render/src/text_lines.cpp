@@ -38,7 +38,7 @@ void TextLines::layout(vtkRenderer*, const FrameMetrics& metrics) {
       metrics.height > 0 ? 1.2 * font_px / metrics.height : 0.0;
   const std::size_t n = lines_.size();
   for (std::size_t k = 0; k < n; ++k) {
-    lines_[k]->GetTextProperty()->SetFontSize(font_px);
+    lines_[k]->GetTextProperty()->SetFontSize(metrics.font_size(font_px));
     const double offset = double(top_ ? k : n - 1 - k) * step;
     lines_[k]->SetPosition(x_, top_ ? y_ - offset : y_ + offset);
   }

@@ -49,6 +49,47 @@ TEST(Legend, BoxAtTheTopRightWithOneSwatchPerMethod) {
   EXPECT_LE(legend.shapes().rects()[0].x1 - legend.shapes().rects()[0].x0, 0.3 * 800 + 1e-9);
 }
 
+// The window draws text at its device pixel ratio (DPI 72 * ratio: QT_SCALE_FACTOR=2 is DPI
+// 144): the legend spaces its lines for the text as drawn, so no two lines overlap and every
+// line stays in the box, and the text is at least 9 logical pixels, at any ratio (issue 27).
+TEST(Legend, LinesDoNotOverlapAtAnyDevicePixelRatio) {
+  const std::vector<LegendEntry> entries = {
+      {"eu-svd (Eq. 4)", {0.0, 0.45, 0.70}},
+      {"ri-rv (Eq. 22)", {0.8, 0.3, 0.1}},
+      {"qaa (Eq. 31)", {0.2, 0.6, 0.2}},
+      {"rva and qaa coincide with ri-rv within 0.001 degrees; confidence regions at 0.95 are "
+       "drawn about each average",
+       {0.3, 0.3, 0.3},
+       false}};
+  for (const int dpi : {72, 108, 144}) {
+    SCOPED_TRACE(dpi);
+    const double ratio = dpi / 72.0;
+    Legend legend(entries);
+    // The view of a 1280x800 window (about 860x640 logical pixels) at this ratio.
+    Window win(int(860 * ratio), int(640 * ratio));
+    win.window->SetDPI(dpi);
+    const FrameMetrics metrics = FrameMetrics::of(win.renderer);
+    EXPECT_DOUBLE_EQ(metrics.text_ratio, ratio);
+    legend.layout(win.renderer, metrics);
+    const ScreenBox box = legend.box();
+    std::vector<ScreenBox> lines;
+    for (vtkProp* p : legend.props())
+      if (auto* t = vtkTextActor::SafeDownCast(p)) lines.push_back(text_box(t, win.renderer));
+    ASSERT_GE(lines.size(), 5u);  // the note wraps
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const ScreenBox& l = lines[i];
+      EXPECT_GE(l.y1 - l.y0, 0.9 * 9 * ratio) << "line " << i << " is too small to read";
+      EXPECT_GE(l.x0, box.x0) << i;
+      EXPECT_LE(l.x1, box.x1 + 1) << i;
+      EXPECT_GE(l.y0, box.y0 - 1) << i;
+      EXPECT_LE(l.y1, box.y1 + 1) << i;
+      if (i > 0) {
+        EXPECT_LE(l.y1, lines[i - 1].y0 + 1) << "line " << i << " overlaps the one above";
+      }
+    }
+  }
+}
+
 TEST(ColorBar, BandsFollowTheColormapAndLabelsAreTheRoundTicks) {
   const std::vector<double> ticks = range_ticks(4.9, 39.6, 6, false);
   EXPECT_EQ(ticks, (std::vector<double>{0, 10, 20, 30, 40}));
