@@ -141,11 +141,14 @@ void Legend::layout(vtkRenderer* renderer, const FrameMetrics& metrics) {
   const double box_ems = 2 * pad_em + swatch_em + gap_em + em_per_char * longest;
   double box_h_ems = 2 * pad_em;  // as box_h below, in ems
   for (const auto& e : entries_) box_h_ems += e.swatch ? 1.9 : 1.35;
-  // At most 0.3 of the width and 0.55 of the height (a short view keeps room
-  // for the colour bar under the box).
-  const int font =
-      std::max(metrics.font_px(0), std::min({font_px, int(std::floor(0.3 * w / box_ems)),
-                                             int(std::floor(0.55 * h / box_h_ems))}));
+  // At most 0.3 of the width and 0.55 of the height (a short view keeps room for the
+  // colour bar under the box, which else stands beside it). Not below 9 logical pixels
+  // (the box grows instead) while it fits in the view (0.88 of its height): a box cut at
+  // the view's edge would lose rows.
+  const int readable = metrics.font_px(0);
+  const int fit_w = std::max(readable, std::min(font_px, int(std::floor(0.3 * w / box_ems))));
+  const int font = std::max({6, std::min(fit_w, int(std::floor(0.55 * h / box_h_ems))),
+                             std::min(readable, int(std::floor(0.88 * h / box_h_ems)))});
   // A method's line is taller than a note's: its swatch needs air.
   const double line = 1.9 * font, note_line = 1.35 * font, pad = pad_em * font;
   // The estimate errs for lines of wide letters: the box is at least as wide

@@ -207,7 +207,7 @@ MethodsPanel::MethodsPanel(QWidget* parent) : QWidget(parent) {
   caveat_area_->setWidgetResizable(true);
   caveat_area_->setFrameShape(QFrame::NoFrame);
   caveat_area_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  caveat_area_->setMaximumHeight(caveats_->fontMetrics().lineSpacing() * 3 + 4);  // it scrolls
+  caveat_area_->setFixedHeight(caveats_->fontMetrics().lineSpacing() * 3 + 4);  // it scrolls
   caveat_area_->hide();
   layout->addWidget(caveat_area_);
   auto* regions_row = new QHBoxLayout;
