@@ -75,7 +75,10 @@ void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
   table_->setColumnHidden(SampleModel::Label, in.set.labels.empty());
   table_->setColumnHidden(SampleModel::Weight, !in.set.weighted());
   table_->setColumnHidden(SampleModel::Subset, true);  // shown once a sample is excluded
+  // Widths for the contents, not for a sort arrow in every header (the input takes the rest).
+  table_->horizontalHeader()->setSortIndicatorShown(false);
   table_->resizeColumnsToContents();
+  table_->horizontalHeader()->setSortIndicatorShown(true);
   // Qt sizes columns from the first 1000 rows: "#" must fit the last index too.
   const int digits = int(QString::number(std::max<std::size_t>(in.set.size(), 1) - 1).size());
   table_->setColumnWidth(
