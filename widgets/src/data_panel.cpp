@@ -61,16 +61,24 @@ DataPanel::DataPanel(QWidget* parent) : QWidget(parent), model_(new SampleModel(
   table_->verticalHeader()->hide();
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
   table_->horizontalHeader()->setStretchLastSection(false);
+  // A click on a header sorts by that column's numbers (SampleModel::sort).
+  table_->horizontalHeader()->setSortIndicator(-1, Qt::AscendingOrder);
+  table_->setSortingEnabled(true);
+  table_->horizontalHeader()->setSortIndicatorClearable(true);
   v->addWidget(table_);
 }
 
 void DataPanel::set_dataset(std::shared_ptr<const Dataset> data) {
-  model_->set_dataset(data);
+  model_->set_dataset(data);  // in the file's order
+  table_->horizontalHeader()->setSortIndicator(-1, Qt::AscendingOrder);
   const auto& in = data->input;
   table_->setColumnHidden(SampleModel::Label, in.set.labels.empty());
   table_->setColumnHidden(SampleModel::Weight, !in.set.weighted());
   table_->setColumnHidden(SampleModel::Subset, true);  // shown once a sample is excluded
+  // Widths for the contents, not for a sort arrow in every header (the input takes the rest).
+  table_->horizontalHeader()->setSortIndicatorShown(false);
   table_->resizeColumnsToContents();
+  table_->horizontalHeader()->setSortIndicatorShown(true);
   // Qt sizes columns from the first 1000 rows: "#" must fit the last index too.
   const int digits = int(QString::number(std::max<std::size_t>(in.set.size(), 1) - 1).size());
   table_->setColumnWidth(

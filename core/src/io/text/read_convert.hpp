@@ -22,7 +22,7 @@ enum class Verdict { ok, warning, error };
 constexpr double kMaxAngle = 1e6;
 
 // `c` holds the components in the canonical order of the layout's format
-// (read_format.hpp). On Verdict::error `message` says why and `component` is
+// (rotavg/core/io/rotation_format.hpp). On Verdict::error `message` says why and `component` is
 // the canonical index of the component at fault (-1: the row as a whole); on
 // Verdict::warning `message` is filled only when `want_warning_text`.
 Verdict convert_row(const Layout& layout, const double* c, Quat& out, std::string& message,

@@ -32,6 +32,11 @@ struct RotationFormat {
 int component_count(RotationKind kind);
 // Accepted header names (lower case) of each component, canonical name first.
 const std::vector<std::vector<std::string>>& component_names(RotationKind kind);
+// Three header names (lower case) that are Euler angles without a sequence
+// (yaw, pitch, roll; heading, attitude, bank; phi, theta, psi; alpha, beta,
+// gamma; a unit after the word, as in yaw_deg, is allowed): the refusal that
+// asks for --format euler-<seq>; "" for anything else.
+std::string euler_header_refusal(const std::vector<std::string>& names);
 // Whether angles in this kind are affected by --degrees.
 bool has_angles(RotationKind kind);
 
