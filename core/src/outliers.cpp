@@ -12,6 +12,13 @@ namespace rotavg {
 namespace {
 
 constexpr int kMaxRounds = 50;  // inlier-set updates
+// The reweighting cut on the squared distance: chi^2_3's 0.975 quantile.
+constexpr double kReweightCut = 9.348403604496148;
+// A covariance of the m samples within that cut, corrected for the truncation, varies as a
+// sample covariance of fewer: the flags' F law takes kReweightEfficiency * m (in the manner
+// of Hardin & Rocke 2005's Wishart degrees of freedom for the MCD; measured by
+// tests/validation/outlier_rates: clean sets of 30 flagged at 1.8% with m, 1.0% with it).
+constexpr double kReweightEfficiency = 0.85;
 
 // Weights relative to the largest: their sums cannot overflow.
 std::vector<double> relative_weights(const RotationSet& set) {
@@ -84,6 +91,68 @@ double squared_cut(double tail, double m) {
   return (m + 1) / m * detail::hotelling_upper_quantile(tail, 3, m);
 }
 
+// Fits `in` (cut at c2) and puts each sample's squared distance under that fit in d2.
+bool refit(const std::vector<Vec3>& e, const std::vector<double>& w, const std::vector<char>& in,
+           double c2, OutlierFlags& out, std::vector<double>& d2) {
+  if (!fit_inliers(e, w, in, c2, out)) return false;
+  const Mat3 inverse = floored_inverse(out);
+  for (std::size_t i = 0; i < e.size(); ++i)
+    d2[i] = (e[i] - out.offset).dot(inverse * (e[i] - out.offset));
+  return true;
+}
+
+enum class Rule { grow, reweight };
+
+// Refits `in` and takes the samples within the rule's cut until the set repeats; c2 is the
+// cut `in` was taken at (its truncation), updated. Growing: the flags' own cut. Reweighting:
+// also within chi^2_3(0.975). False when no fit was made.
+bool settle(const std::vector<Vec3>& e, const std::vector<double>& w, Rule rule,
+            std::vector<char>& in, double& c2, OutlierFlags& out, std::vector<double>& d2) {
+  bool fitted = false;
+  std::vector<char> previous;
+  for (int round = 0; round < kMaxRounds && in != previous; ++round) {
+    if (!refit(e, w, in, c2, out, d2)) break;
+    fitted = true;
+    previous = in;
+    c2 = squared_cut(out.sample_level, out.inliers);
+    if (rule == Rule::reweight) c2 = std::min(kReweightCut, c2);
+    for (std::size_t i = 0; i < e.size(); ++i) in[i] = w[i] > 0 && d2[i] <= c2;
+  }
+  return fitted;
+}
+
+double weight_in(const std::vector<double>& w, const std::vector<char>& in) {
+  double sum = 0;
+  for (std::size_t i = 0; i < w.size(); ++i) sum += in[i] ? w[i] : 0;
+  return sum;
+}
+
+// The MCD's concentration steps (Rousseeuw & Van Driessen 1999): the MCD's coverage,
+// (n + 4)/2 of n samples' weight, nearest under the current fit, refitted until that
+// set repeats; c2 becomes its truncation (chi^2_3 at its share).
+void concentrate(const std::vector<Vec3>& e, const std::vector<double>& w, std::vector<char>& in,
+                 double& c2, OutlierFlags& out, std::vector<double>& d2) {
+  const double total = weight_in(w, std::vector<char>(w.size(), 1));
+  const double need = total * std::min(1.0, (double(e.size()) + 4) / (2.0 * double(e.size())));
+  std::vector<std::size_t> order(e.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::vector<char> previous;
+  for (int round = 0; round < kMaxRounds && in != previous; ++round) {
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return d2[a] < d2[b]; });
+    previous = in;
+    in.assign(e.size(), 0);
+    double sum = 0;
+    for (std::size_t k = 0; k < order.size() && sum < need; ++k) {
+      if (!(w[order[k]] > 0)) continue;
+      in[order[k]] = 1;
+      sum += w[order[k]];
+    }
+    c2 = detail::chi_square3_upper_quantile(std::max(1 - sum / total, 1e-6));
+    if (!refit(e, w, in, c2, out, d2)) return;
+  }
+}
+
 }  // namespace
 
 OutlierFlags flag_outliers(const RotationSet& set, const Quat& center, double level,
@@ -111,24 +180,21 @@ OutlierFlags flag_outliers(const RotationSet& set, const Quat& center, double le
   std::vector<char> in(n, 0), previous;
   for (std::size_t i = 0; i < n; ++i)
     in[i] = weight[i] > 0 && residual[i] <= detail::kInlierCut * out.scale;
-  // Then the samples not flagged (the cut of the test itself, so a sparse swing's gaps do
-  // not stop the set growing), until the set repeats: the flags are those of the samples
-  // the covariance rests on.
+  // Then until the inlier set repeats, growing: the samples not flagged (the cut of the test
+  // itself, so a sparse swing's gaps do not stop the set growing). When that leaves under
+  // half of the weight (a swing of few samples, stuck on one end), the MCD's concentration
+  // steps from there and growing again. Last, reweighting: the samples within chi^2_3(0.975)
+  // (the reweighted MCD's cut, Rousseeuw & Van Driessen 1999), well inside the flags' cut,
+  // so a sample near the flags' cut is left out of the covariance it is tested against (it
+  // does not mask itself): a sample tested is a new observation, the law of squared_cut.
   std::vector<double> d2(n, 0.0);
   double c2 = detail::kInlierCut * detail::kInlierCut;
-  bool fitted = false;
-  for (int round = 0; round < kMaxRounds && in != previous; ++round) {
-    if (!fit_inliers(e, weight, in, c2, out)) break;
-    fitted = true;
-    const Mat3 inverse = floored_inverse(out);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 r = e[i] - out.offset;
-      d2[i] = r.dot(inverse * r);
-    }
-    previous = in;
-    c2 = squared_cut(out.sample_level, out.inliers);
-    for (std::size_t i = 0; i < n; ++i) in[i] = weight[i] > 0 && d2[i] <= c2;
+  bool fitted = settle(e, weight, Rule::grow, in, c2, out, d2);
+  if (fitted && 2 * weight_in(weight, in) < weight_in(weight, std::vector<char>(n, 1))) {
+    concentrate(e, weight, in, c2, out, d2);
+    settle(e, weight, Rule::grow, in, c2, out, d2);
   }
+  if (fitted) settle(e, weight, Rule::reweight, in, c2, out, d2);
   if (!fitted) {  // fewer than four inliers: the isotropic scale alone
     out.offset = Vec3::Zero();
     out.covariance = out.scale * out.scale * Mat3::Identity();
@@ -136,7 +202,7 @@ OutlierFlags flag_outliers(const RotationSet& set, const Quat& center, double le
     out.inliers = 4;
     for (std::size_t i = 0; i < n; ++i) d2[i] = residual[i] * residual[i] / (out.scale * out.scale);
   }
-  out.threshold = std::sqrt(fitted ? c2 : squared_cut(out.sample_level, out.inliers));
+  out.threshold = std::sqrt(squared_cut(out.sample_level, kReweightEfficiency * out.inliers));
   out.score.resize(n);
   out.flagged.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

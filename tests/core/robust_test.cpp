@@ -259,6 +259,48 @@ TEST(OutlierFlags, FollowTheShapeOfTheSet) {
   }
 }
 
+// Close to the cloud (issue 29): 5 of 100 samples at a Mahalanobis distance of 5.64 (the
+// chi^2_3 distance of a two-sided 5-sigma tail) are found nearly always (the best a
+// family-wise cut allows is 97.9%, tools/outlier-power.py); a guard on the power the
+// small-sample factor kReweightEfficiency costs.
+TEST(OutlierFlags, FindSamplesAtFiveSigmaInSmallSets) {
+  int found = 0, planted_count = 0;
+  for (int t = 0; t < 200; ++t) {
+    test::NoiseSource src(9000 + t);
+    const Quat truth = src.rotation();
+    RotationSet set = test::tangent_noise(src, truth, 95, kNoise * Mat3::Identity());
+    for (int i = 0; i < 5; ++i)
+      set.rotations.push_back(truth * quat_from_rotvec(5.64 * kNoise * src.normal3().normalized()));
+    const OutlierFlags f = flag_outliers(set, 0.01);
+    for (int i = 95; i < 100; ++i) found += f.flagged[i];
+    planted_count += 5;
+  }
+  const double rate = double(found) / planted_count;
+  std::printf("5 of 100 at 5.64 sigma: %.1f%% flagged\n", 100 * rate);
+  EXPECT_GE(rate, 0.9);
+}
+
+// A swing of 30 samples is mostly its two ends (the arcsine law): a start on one end grows
+// to the whole swing (the MCD's concentration steps), so the other end is never flagged.
+TEST(OutlierFlags, SmallSwingsAreNotFlaggedFromOneEnd) {
+  int sets_flagged = 0, most = 0;
+  for (int t = 0; t < 400; ++t) {
+    test::NoiseSource src(7919u * 30 + 104729u * t + 5);
+    const Quat truth = src.rotation();
+    const Vec3 axis = Vec3(0.3, -0.9, 0.2).normalized();
+    RotationSet set;
+    for (int i = 0; i < 30; ++i)
+      set.rotations.push_back(
+          truth * quat_from_rotvec(to_radians(30) * std::sin(2 * kPi * src.uniform()) * axis +
+                                   to_radians(0.2) * src.normal3()));
+    const OutlierFlags f = flag_outliers(set, 0.01);
+    sets_flagged += f.count > 0;
+    most = std::max(most, int(f.count));
+  }
+  EXPECT_LE(sets_flagged, 10);  // expected 4 at the level
+  EXPECT_LE(most, 2);
+}
+
 // A subset's flags as flags of the whole set: rows left out are unflagged, NaN-scored.
 TEST(OutlierFlags, OfASubsetSpreadOverTheWholeSet) {
   OutlierFlags sub;

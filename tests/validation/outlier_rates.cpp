@@ -165,19 +165,31 @@ int main(int argc, char** argv) {
     }
   }
   // Planted outliers: a 3 deg isotropic cloud, a share of it replaced by rotations at 30-90
-  // deg (random axes); and for n <= 100, 5% at 5 sigma (Mahalanobis 5, 15 deg).
+  // deg (random axes); and for n <= 100, 5% at a Mahalanobis distance d (3d deg) in a random
+  // direction: 5 sigma along each axis (d = 5 sqrt 3), the chi^2_3 distance of a two-sided
+  // 5-sigma tail (d = 5.64), and d = 5 and 6 (below what a family-wise cut allows at n = 30:
+  // tools/outlier-power.py).
   std::printf("\nPlanted outliers found (and clean samples of those sets flagged)\n");
   std::printf(row, "outliers", "n", "rotavg", "Best-Fisher");
   if (o.markdown) std::printf("|---|---|---|---|\n");
   struct Plant {
     double share, low_deg, high_deg;
+    const char* sigma;  // the row's name for a distance in sigma, else null
+    bool goal;          // --check wants 95% found
   };
-  const std::vector<Plant> plants = {{0.01, 30, 90}, {0.05, 30, 90}, {0.10, 30, 90},
-                                     {0.20, 30, 90}, {0.05, 15, 15}, {0.05, 18, 18}};
+  const double per_axis = 3 * 5 * std::sqrt(3.0), chi_tail = 3 * 5.6402;
+  const std::vector<Plant> plants = {{0.01, 30, 90, nullptr, true},
+                                     {0.05, 30, 90, nullptr, true},
+                                     {0.10, 30, 90, nullptr, true},
+                                     {0.20, 30, 90, nullptr, true},
+                                     {0.05, per_axis, per_axis, "5 sigma per axis (d 8.66)", true},
+                                     {0.05, chi_tail, chi_tail, "5 sigma chi2 tail (d 5.64)", false},
+                                     {0.05, 15, 15, "d 5", false},
+                                     {0.05, 18, 18, "d 6", false}};
   for (const Plant& p : plants) {
     for (int n : o.ns) {
       if (n > 100000) continue;
-      if (p.low_deg < 30 && n > 100) continue;
+      if (p.sigma && n > 100) continue;
       const int trials = trials_for(n, o.trials);
       Rate ours, bf, ours_clean;
 #pragma omp parallel for schedule(dynamic)
@@ -199,11 +211,10 @@ int main(int argc, char** argv) {
         bf.add(found_bf, k);
         ours_clean.add(wrong, n - k);
       }
-      if (p.low_deg >= 30 && ours.percent() < 95) ok = false;
+      if (p.goal && ours.percent() < 95) ok = false;
       char name[64], a[96], b[64];
       std::snprintf(name, sizeof name, "%g%% at %g-%g deg", 100 * p.share, p.low_deg, p.high_deg);
-      if (p.low_deg == p.high_deg)
-        std::snprintf(name, sizeof name, "%g%% at %g sigma", 100 * p.share, p.low_deg / 3);
+      if (p.sigma) std::snprintf(name, sizeof name, "%g%% at %s", 100 * p.share, p.sigma);
       std::snprintf(a, sizeof a, "%.1f%% (clean flagged %.2f%%)", ours.percent(),
                     ours_clean.percent());
       std::snprintf(b, sizeof b, "%.1f%%", bf.percent());

@@ -6,7 +6,8 @@
 // Van Driessen, Technometrics 1999). A sample is flagged when its squared score exceeds the
 // Sidak level alpha_n = 1 - (1 - alpha)^(1/n) of a new observation's law against a covariance
 // estimated from m inliers: (m + 1)/m * 3 (m - 1)/(m - 3) F(3, m - 3) (Hotelling's T^2 of a
-// prediction; chi^2_3 for m > kChiSquareInliers). So a swing's ends are not outliers; a
+// prediction; chi^2_3 for m > kChiSquareInliers), m the inliers' count times a small-sample
+// factor (kReweightEfficiency, outliers.cpp). So a swing's ends are not outliers; a
 // sample off the swing's line is.
 #pragma once
 
@@ -45,9 +46,11 @@ struct OutlierFlags {
 
 // Flags about `center` (e.g. ri-trim's result). The start is the isotropic robust scale
 // sigma (from the 10%-quantile of the residual angles up to the scale consistent with the
-// inliers within 4.03 sigma; it survives up to 90% of outliers far from the core); its
-// inliers give the first covariance, then the samples within a Mahalanobis distance of
-// 4.03 until the inlier set repeats. Throws std::invalid_argument for a level outside
+// inliers within 4.03 sigma); its inliers give the first covariance, then the samples not
+// flagged until the inlier set repeats (from the MCD's half-coverage concentration steps
+// when that leaves under half of the weight), then the samples within chi^2_3(0.975), the
+// reweighted MCD's cut, until that set repeats: the flags hold up to half of the samples as
+// outliers, as the MCD. Throws std::invalid_argument for a level outside
 // (0, 1), an empty set or bad weights.
 OutlierFlags flag_outliers(const RotationSet& set, const Quat& center, double level,
                            std::string method = "ri-trim");
