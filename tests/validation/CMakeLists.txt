@@ -5,7 +5,7 @@ target_link_libraries(coverage PRIVATE rotavg::core OpenMP::OpenMP_CXX)
 target_include_directories(coverage PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 add_test(NAME coverage_reduced
          COMMAND coverage --trials 300 --bootstrap-trials 50 --replicates 100 --ns 30,100
-                 --bootstrap-ns 100 --spreads 1,10 --noises iso,aniso --check 88 99
+                 --bootstrap-ns 100 --spreads 1,10 --noises iso,aniso --check 90 99
                  --check-bootstrap 78 100)
 set_tests_properties(coverage_reduced PROPERTIES LABELS core)
 # Robustness to outliers (issue 11): the program prints the README's "Robust means"

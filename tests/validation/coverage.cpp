@@ -7,7 +7,7 @@
 //            [--bootstrap-ns 10,30] [--spreads 1,10] [--noises iso,aniso,heavy] [--markdown]
 //            [--check LOW HIGH] [--check-bootstrap LOW HIGH]
 // --check: exit 1 unless every asymptotic coverage where the method's assumptions hold
-// (Gaussian noise, n >= 30 (ri-l1: 100), spread <= 10 degrees (rva: 1)) is within
+// (Gaussian noise, n >= 30, spread <= 10 degrees (rva: 1)) is within
 // [LOW, HIGH] percent; --check-bootstrap: the same for the bootstrap regions.
 #include <omp.h>
 
@@ -106,8 +106,7 @@ std::vector<double> coverage(const Cell& cell, int trials, const ConfidenceOptio
 // Where the methods' assumptions hold: Gaussian noise, n >= 30, spread <= 10 degrees
 // (rva's rotation-vector mean is biased by the curvature: only 1 degree).
 bool assumptions_hold(const Cell& cell, const std::string& method) {
-  return cell.noise != "heavy" && cell.n >= (method == "ri-l1" ? 100 : 30) &&
-         cell.spread_deg <= (method == "rva" ? 1 : 10);
+  return cell.noise != "heavy" && cell.n >= 30 && cell.spread_deg <= (method == "rva" ? 1 : 10);
 }
 
 Options parse(int argc, char** argv) {

@@ -72,6 +72,31 @@ void add_sample(Score score, const Relative& r, double w, Sandwich& s) {
   s.meat += (w * w) * psi * psi.transpose();
 }
 
+// The median's bread with each sample's distance to the median of the others, t_i + w_i
+// u_i^T H^-1 u_i (the median moves H^-1 w_i u_i away from sample i when it is left out:
+// Sigma u_j = 0 to first order), twice: the estimate is drawn to the samples near it, so
+// their 1/t overstates the density at the median and the plain sandwich is too small at
+// small n. Returns the inverse.
+Mat3 median_bread_left_out(const RotationSet& set, const Quat& estimate, double scale,
+                           Mat3 inverse) {
+  for (int pass = 0; pass < 2; ++pass) {
+    Mat3 bread = Mat3::Zero();
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      const double w = set.weight(i) / scale;
+      const Relative r = relative(estimate, set.rotations[i]);
+      if (!(w > 0) || r.angle < 1e-10) continue;
+      const Vec3 u = r.vec / r.norm;
+      const double t = std::min(r.angle + w * u.dot(inverse * u), kPi);
+      bread += w * (0.5 / std::tan(t / 2)) * (Mat3::Identity() - u * u.transpose());
+    }
+    const Eigen::SelfAdjointEigenSolver<Mat3> eig(bread);
+    if (!(eig.eigenvalues()(0) > 0)) return inverse;
+    inverse = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
+              eig.eigenvectors().transpose();
+  }
+  return inverse;
+}
+
 // Cov of rva's estimate: Jr C_phi Jr^T, C_phi = sum w_i^2 (phi_i - mean)(..)^T / (sum w)^2.
 Mat3 rotvec_mean_covariance(const RotationSet& set, double scale) {
   Vec3 mean = Vec3::Zero();
@@ -146,8 +171,10 @@ ConfidenceOutcome asymptotic_region(std::string_view id, const RotationSet& set,
       return none(
           "the method's cost is not locally convex at the estimate: the samples are too spread "
           "for the asymptotic formula (try --bootstrap)");
-    const Mat3 inverse = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
-                         eig.eigenvectors().transpose();
+    Mat3 inverse = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
+                   eig.eigenvectors().transpose();
+    if (score == Score::geodesic_median)
+      inverse = median_bread_left_out(set, estimate, scale, inverse);
     cov = inverse * s.meat * inverse;  // H^-1 B H^-1
   }
   cov *= n_eff / (n_eff - 1);  // the residuals are about the estimate, not the truth
