@@ -147,11 +147,11 @@ LegendEntry thinning_note(std::size_t every, std::size_t of, std::size_t drawn) 
           false};
 }
 
-std::vector<LegendEntry> outlier_rows(std::size_t count, std::size_t every,
+std::vector<LegendEntry> outlier_rows(std::size_t count, std::size_t crossed,
                                       const std::string& test) {
   // Short beside the swatch (the legend fits its widest entry); the test in a note.
-  return {{std::to_string(count) + (count == 1 ? " outlier" : " outliers") + ", crossed" +
-               (every > 1 ? " (every " + ordinal(every) + ")" : std::string()),
+  return {{std::to_string(count) + (count == 1 ? " outlier" : " outliers") +
+               (crossed < count ? ", " + std::to_string(crossed) + " crossed" : ", crossed"),
            outlier_color()},
           {"Outliers: " + test, {}, false}};
 }

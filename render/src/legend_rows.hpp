@@ -42,9 +42,9 @@ std::string confidence_note(const MethodRows& rows, const std::vector<MethodResu
 // samples, `drawn` in all.
 LegendEntry thinning_note(std::size_t every, std::size_t of, std::size_t drawn);
 
-// The crosses' swatch ("12 outliers, crossed (every 3rd)") and a note on the
-// test that flagged them (outlier_test).
-std::vector<LegendEntry> outlier_rows(std::size_t count, std::size_t every,
+// The crosses' swatch ("7 outliers, crossed", "12000 outliers, 1000 crossed" when
+// thinned) and a note on the test that flagged them (outlier_test).
+std::vector<LegendEntry> outlier_rows(std::size_t count, std::size_t crossed,
                                       const std::string& test);
 std::string outlier_test(const OutlierFlags& flags);
 

@@ -10,11 +10,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene_data.hpp"
+
 namespace rotavg::render::detail {
 
 OutlierCrosses::OutlierCrosses(std::shared_ptr<const std::vector<Vec3>> phi,
-                               std::vector<std::size_t> flagged, double point_size)
-    : phi_(std::move(phi)), flagged_(std::move(flagged)), point_size_(point_size) {
+                               std::vector<std::size_t> flagged, double point_size,
+                               std::size_t moving_step)
+    : phi_(std::move(phi)),
+      flagged_(std::move(flagged)),
+      point_size_(point_size),
+      moving_step_(std::max<std::size_t>(1, moving_step)) {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(data_);
   actor_->SetMapper(mapper);
@@ -35,17 +41,26 @@ void OutlierCrosses::layout(vtkRenderer* renderer, const FrameMetrics& metrics) 
   const Vec3 forward = (focal - position).normalized();
   const Vec3 right = forward.cross(up).normalized();
   up = right.cross(forward);
-  // Arms reach past the point's rim (half-diagonal in pixels).
-  const double arm_px = std::max(5.0, 1.1 * point_size_ * metrics.point_scale);
-  line_px_ = std::max(1.5, 0.75 * metrics.line_px);
+  // Four arms from just past the point's rim (its radius and a stroke) out by
+  // the point's size again, at least 4 px; strokes a quarter of the point.
+  const double point_px = point_size_ * metrics.point_scale;
+  line_px_ = std::clamp(0.25 * point_px, 1.0, 0.75 * std::max(1.5, metrics.line_px));
+  const double inner_px = 0.5 * point_px + line_px_, outer_px = inner_px + std::max(4.0, point_px);
+  const std::size_t step =
+      moving_ && flagged_.size() > kAlwaysCrossed
+          ? std::min(moving_step_, std::max<std::size_t>(1, flagged_.size() / kAlwaysCrossed))
+          : 1;
   segments_.clear();
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
-  for (const std::size_t i : flagged_) {
-    const Vec3& p = (*phi_)[i];
-    const double a = arm_px * world_per_pixel(renderer, metrics, p) / std::sqrt(2.0);
-    for (const Vec3& d : {Vec3(a * (right + up)), Vec3(a * (right - up))}) {
-      const Vec3 a0 = p - d, a1 = p + d;
+  for (std::size_t k = 0; k < flagged_.size(); k += step) {
+    // A cross lies a cross's size behind its point, in the cloud's depth: the
+    // points in front of it, its own too, are drawn over it.
+    const double px = world_per_pixel(renderer, metrics, (*phi_)[flagged_[k]]) / std::sqrt(2.0);
+    const Vec3 p = (*phi_)[flagged_[k]] + 2 * outer_px * px * forward;
+    for (const Vec3& d :
+         {Vec3(right + up), Vec3(right - up), Vec3(-right + up), Vec3(-right - up)}) {
+      const Vec3 a0 = p + inner_px * px * d, a1 = p + outer_px * px * d;
       segments_.emplace_back(a0, a1);
       const vtkIdType ids[2] = {points->InsertNextPoint(a0.data()),
                                 points->InsertNextPoint(a1.data())};

@@ -107,6 +107,7 @@ void Scene::set_moving(bool moving) {
   impl_->moving = moving;
   if (impl_->cloud) impl_->cloud->set_moving(moving);
   if (impl_->dimmed) impl_->dimmed->set_moving(moving);
+  if (impl_->crosses) impl_->crosses->set_moving(moving);
 }
 
 void Scene::reset_camera() { impl_->data.pending_view = std::string("iso"); }

@@ -54,6 +54,7 @@ void Scene::Impl::rebuild() {
   parts.clear();
   cloud = nullptr;
   dimmed = nullptr;
+  crosses = nullptr;
   results_text = nullptr;
 
   const SceneOptions& options = data.options;
@@ -71,9 +72,7 @@ void Scene::Impl::rebuild() {
   // A figure of at most max_points samples draws every k-th of the averaged
   // ones and of those left out (SceneOptions::max_points).
   const std::size_t n = data.set->size();
-  const std::size_t k = options.max_points > 0 && n > options.max_points
-                            ? (n + options.max_points - 1) / options.max_points
-                            : 1;
+  const std::size_t k = data.thinning_step();
   std::shared_ptr<std::vector<std::size_t>> kept;  // null: all
   std::size_t drawn = n;
   if (!included.empty() || k > 1) {
@@ -100,9 +99,17 @@ void Scene::Impl::rebuild() {
   if (cloud) cloud->set_moving(moving);
   if (k > 1) rows.legend.push_back(detail::thinning_note(k, n, drawn));
   if (std::vector<std::size_t> shown = data.crossed_samples(); !shown.empty()) {
-    add(std::make_unique<detail::OutlierCrosses>(phi, std::move(shown), options.point_size));
+    const std::size_t crossed = shown.size();
+    // While the camera moves, thinned as the cloud's preview.
+    const std::size_t preview =
+        drawn > 2 * detail::Cloud::kPreviewPoints
+            ? (drawn + detail::Cloud::kPreviewPoints - 1) / detail::Cloud::kPreviewPoints
+            : 1;
+    crosses = add(std::make_unique<detail::OutlierCrosses>(phi, std::move(shown),
+                                                           options.point_size, preview));
+    crosses->set_moving(moving);
     for (detail::LegendEntry& row :
-         detail::outlier_rows(data.outliers.size(), data.crossing_step(), data.outliers_test))
+         detail::outlier_rows(data.outliers.size(), crossed, data.outliers_test))
       rows.legend.push_back(std::move(row));
   }
   std::vector<detail::RegionToDraw> regions;

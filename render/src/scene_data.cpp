@@ -7,8 +7,19 @@
 
 namespace rotavg::render::detail {
 
+std::size_t SceneData::thinning_step() const {
+  const std::size_t n = set->size();
+  return options.max_points > 0 && n > options.max_points
+             ? (n + options.max_points - 1) / options.max_points
+             : 1;
+}
+
 std::size_t SceneData::crossing_step() const {
-  return (outliers.size() + kMostCrosses - 1) / kMostCrosses;
+  if (outliers.size() <= kAlwaysCrossed) return 1;
+  const std::size_t step =
+      std::max(thinning_step(), (outliers.size() + kMostCrosses - 1) / kMostCrosses);
+  // Never fewer than kAlwaysCrossed crosses.
+  return std::min(step, outliers.size() / kAlwaysCrossed);
 }
 
 std::vector<std::size_t> SceneData::crossed_samples() const {

@@ -26,6 +26,8 @@ namespace rotavg::render::detail {
 
 // At most this many samples flagged as outliers are crossed (every k-th of more).
 constexpr std::size_t kMostCrosses = 5000;
+// Up to this many flagged samples are all crossed, however thinned the cloud.
+constexpr std::size_t kAlwaysCrossed = 100;
 
 struct SceneData {
   std::shared_ptr<const RotationSet> set = std::make_shared<RotationSet>();
@@ -45,7 +47,10 @@ struct SceneData {
 
   const MethodResult* result(std::string_view id) const { return find_result(*results, id); }
 
-  // The flagged samples crossed: all, or every k-th of thousands (they would
+  // A figure of at most options.max_points samples draws every k-th (1: all).
+  std::size_t thinning_step() const;
+  // The flagged samples crossed: all up to kAlwaysCrossed; more are thinned with
+  // the cloud (every thinning_step()-th) and to at most kMostCrosses (they would
   // be a smear, rebuilt at each camera move); none while show_outliers is off.
   std::size_t crossing_step() const;
   std::vector<std::size_t> crossed_samples() const;

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "outlier_crosses.hpp"
 #include "rotavg/render/scene.hpp"
 #include "scene_data.hpp"
 #include "scene_part.hpp"
@@ -39,6 +40,7 @@ struct Scene::Impl {
   std::vector<std::unique_ptr<detail::ScenePart>> parts;
   detail::Cloud* cloud = nullptr;             // picked
   detail::Cloud* dimmed = nullptr;            // the samples left out (set_included)
+  detail::OutlierCrosses* crosses = nullptr;  // thinned while moving, as the cloud
   bool moving = false;                        // the camera moves (set_moving)
   detail::TextLines* results_text = nullptr;  // the camera makes room for it
   vtkNew<detail::VectorOverlay> vectors;      // the parts' shapes, in vector export

@@ -91,7 +91,7 @@ TEST(LegendRows, SamplesLeftOutAreCounted) {
 
 TEST(LegendRows, OutliersAreCountedAndTheirTestNoted) {
   const Rgb c = outlier_color();
-  std::vector<LegendEntry> rows = outlier_rows(7, 1, "a test");
+  std::vector<LegendEntry> rows = outlier_rows(7, 7, "a test");
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].text, "7 outliers, crossed");
   EXPECT_TRUE(rows[0].swatch);
@@ -99,7 +99,7 @@ TEST(LegendRows, OutliersAreCountedAndTheirTestNoted) {
   EXPECT_EQ(rows[1].text, "Outliers: a test");
   EXPECT_FALSE(rows[1].swatch);
   EXPECT_EQ(outlier_rows(1, 1, "t")[0].text, "1 outlier, crossed");
-  EXPECT_EQ(outlier_rows(12000, 3, "t")[0].text, "12000 outliers, crossed (every 3rd)");
+  EXPECT_EQ(outlier_rows(12000, 1000, "t")[0].text, "12000 outliers, 1000 crossed");
 
   OutlierFlags flags;
   flags.method = "ri-trim";

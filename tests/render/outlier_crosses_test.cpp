@@ -1,6 +1,8 @@
 // The crosses over the samples flagged as outliers (issue 11): a shape of its
 // own over the cloud, of one size on screen at any zoom, in the legend and in
 // vector export, off with show_outliers, and thinned when there are thousands.
+// Issue 29: they never hide the data (an open centre, sized with the points) and
+// are thinned with the cloud, the count in the legend.
 #include "outlier_crosses.hpp"
 
 #include <gtest/gtest.h>
@@ -56,8 +58,8 @@ TEST(OutlierCrosses, FlaggedSamplesAreCrossedAndOnlyWhileShown) {
   scene.set_options(o);
   const Image crossed = render_image(scene, 400, 300);
   EXPECT_EQ(scene.outliers_crossed(), flags.count);
-  // Two strokes of about 2 x 7 px each per cross, less where they overlap.
-  EXPECT_GT(pixels_of(crossed, detail::outlier_color()), 10 * flags.count);
+  // Four arms of about 1 x 4 px each per cross, less where they overlap.
+  EXPECT_GT(pixels_of(crossed, detail::outlier_color()), 8 * flags.count);
   o.show_outliers = false;
   scene.set_options(o);
   const Image plain = render_image(scene, 400, 300);
@@ -131,8 +133,8 @@ TEST(OutlierCrosses, TheLegendAndTheVectorFigureHaveThem) {
             std::string::npos);
   EXPECT_NE(svg.find(">Outliers: Mahalanobis distance"), std::string::npos);  // wrapped
   EXPECT_NE(svg.find("0.01"), std::string::npos);
-  // Two strokes per cross and the legend's swatch, in the crosses' colour.
-  EXPECT_EQ(count(svg, "rgb(204,0,51)"), 2 * flags.count + 1);
+  // Four arms per cross and the legend's swatch, in the crosses' colour.
+  EXPECT_EQ(count(svg, "rgb(204,0,51)"), 4 * flags.count + 1);
 }
 
 TEST(OutlierCrosses, ThousandsAreThinnedAndTheLegendSaysSo) {
@@ -153,7 +155,70 @@ TEST(OutlierCrosses, ThousandsAreThinnedAndTheLegendSaysSo) {
   scene.set_options(o);
   const std::string svg = export_svg(scene, "thinned.svg");
   EXPECT_EQ(scene.outliers_crossed(), 4000u);  // every 3rd
-  EXPECT_NE(svg.find(">12000 outliers, crossed (every 3rd)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">12000 outliers, 4000 crossed</text>"), std::string::npos);
+  // Thinned with the cloud: a figure of at most 1000 points crosses every 12th.
+  o.max_points = 1000;
+  scene.set_options(o);
+  const std::string thin = export_svg(scene, "thinned-cloud.svg");
+  EXPECT_EQ(scene.outliers_crossed(), 1000u);
+  EXPECT_NE(thin.find(">12000 outliers, 1000 crossed</text>"), std::string::npos);
+  EXPECT_EQ(count(thin, "rgb(204,0,51)"), 4 * 1000 + 1);
+  // A few flags are all crossed, however thin the cloud.
+  flags.flagged.assign(set.size(), 0);
+  for (int i = 0; i < 30; ++i) flags.flagged[i * 397] = 1;
+  flags.count = 30;
+  scene.set_outliers(flags);
+  o.max_points = 100;
+  scene.set_options(o);
+  EXPECT_EQ(scene.outliers_crossed(), 30u);
+}
+
+// The crosses never hide the data (issue 29): a dense cloud, every sample flagged, keeps
+// most of its points in sight (a solid crimson disc before), at point sizes 4 and 12, and
+// the point under a lone cross is drawn whole.
+TEST(OutlierCrosses, NeverHideThePoints) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 0.15);
+  RotationSet set;
+  for (int i = 0; i < 3000; ++i)
+    set.rotations.push_back(quat_from_rotvec(Vec3(g(rng), g(rng), g(rng))));
+  OutlierFlags flags;
+  flags.method = "ri-trim";
+  flags.flagged.assign(set.size(), 1);
+  flags.count = set.size();
+  Scene scene;
+  scene.set_data(set, {});
+  for (const double size : {4.0, 12.0}) {
+    SceneOptions o = bare();
+    o.point_size = size;
+    o.show_outliers = false;
+    scene.set_options(o);
+    scene.set_outliers(flags);
+    const std::size_t plain = pixels_of(render_image(scene, 400, 300), cloud_color());
+    o.show_outliers = true;
+    scene.set_options(o);
+    const Image crossed_image = render_image(scene, 400, 300);
+    const std::size_t crossed = pixels_of(crossed_image, cloud_color());
+    ASSERT_GT(plain, 1000u) << size;
+    EXPECT_GT(double(crossed), 0.6 * double(plain)) << "point size " << size;
+    EXPECT_GT(pixels_of(crossed_image, detail::outlier_color()), 1000u) << size;
+  }
+  RotationSet one;
+  one.rotations = {quat_from_rotvec(Vec3(0.3, 0, 0))};
+  OutlierFlags lone;
+  lone.method = "ri-trim";
+  lone.flagged = {1};
+  lone.count = 1;
+  scene.set_data(one, {});
+  SceneOptions o = bare();
+  o.point_size = 12;
+  o.show_outliers = false;
+  scene.set_options(o);
+  scene.set_outliers(lone);
+  const std::size_t alone = pixels_of(render_image(scene, 400, 300), cloud_color());
+  o.show_outliers = true;
+  scene.set_options(o);
+  EXPECT_EQ(pixels_of(render_image(scene, 400, 300), cloud_color()), alone);
 }
 
 }  // namespace

@@ -360,6 +360,70 @@ TEST(Subset, KeepPositiveAnglesIsThePapersStep) {
   EXPECT_TRUE(data->command().endsWith("--angle-about ri-rv --negative"));
 }
 
+// Keep Positive's direction choice (issue 29): the reference method's axis, the hinge axis
+// or X,Y,Z (Samples > Angle Direction), each the subset `rotavg average --angle-about
+// ID|hinge-axis|X,Y,Z --positive` keeps: the same rows (by their times, from --samples),
+// the command the data panel shows. A direction the selection table refuses leaves the
+// choice as it was.
+TEST(Subset, KeepPositiveAboutEachDirectionIsTheCommands) {
+  auto w = test::make_window();
+  const QString path = test::data_file("pendulum-full.csv");
+  ASSERT_TRUE(test::open_and_wait(*w, path));
+  ASSERT_TRUE(settled(*w));
+  widgets::ActiveSubset* subset = active_subset(*w);
+  auto* data = w->findChild<widgets::DataPanel*>();
+  ASSERT_TRUE(subset && data);
+  const std::vector<double>& times = test::dataset(*w)->input.set.times;
+  ASSERT_FALSE(times.empty());
+  struct Choice {
+    const char* action;  // null: set_angle_about(about)
+    std::string about, flag;
+  };
+  const std::vector<Choice> choices = {
+      {"angle_about_hinge", "", "hinge-axis"},
+      {nullptr, "0.06146,-0.99334,-0.09748", "0.06146,-0.99334,-0.09748"},
+      {nullptr, "0,0,1", "0,0,1"},
+      {"angle_about_reference", "", "ri-rv"}};
+  for (const Choice& c : choices) {
+    if (c.action)
+      trigger(*w, c.action);
+    else
+      ASSERT_TRUE(subset->set_angle_about(c.about)) << c.about;
+    EXPECT_EQ(subset->angle_about(), c.flag);
+    trigger(*w, "include_all");
+    ASSERT_TRUE(settled(*w));
+    trigger(*w, "keep_positive_angle");
+    ASSERT_TRUE(settled(*w));
+    const QString command = data->command();
+    EXPECT_EQ(command, "rotavg average " + path + " --angle-about " +
+                           QString::fromStdString(c.flag) + " --positive");
+    const QString samples = test::temp_path("keep-positive-samples.csv");
+    const test_support::RunResult cli =
+        test::run(ROTAVG_CLI, command.split(' ').mid(1) << "--samples" << samples, 60000);
+    ASSERT_FALSE(cli.timed_out);
+    ASSERT_EQ(cli.exit_code, 0) << cli.err;
+    std::vector<double> cli_times, window_times;
+    std::ifstream in(samples.toStdString());
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      const std::size_t a = line.find(','), b = line.find(',', a + 1);
+      cli_times.push_back(std::stod(line.substr(a + 1, b - a - 1)));
+    }
+    const std::vector<bool>& included = subset->model()->included();
+    for (std::size_t i = 0; i < included.size(); ++i)
+      if (included[i]) window_times.push_back(times[i]);
+    EXPECT_GT(window_times.size(), times.size() / 5) << c.flag;
+    EXPECT_LT(window_times.size(), times.size()) << c.flag;
+    EXPECT_EQ(window_times, cli_times) << c.flag;
+  }
+  // Refused: not a direction; the choice stays.
+  EXPECT_FALSE(subset->set_angle_about("1,2"));
+  EXPECT_EQ(subset->angle_about(), "ri-rv");
+  QTest::qWait(50);
+  for (QMessageBox* box : w->findChildren<QMessageBox*>("subset_refused")) box->close();
+}
+
 // Flagged samples are crossed in the view (a shape, not only the table's
 // colour), and Display > outliers hides the crosses.
 TEST(Subset, FlaggedOutliersAreCrossedInTheViewUntilTheDisplayHidesThem) {

@@ -1,12 +1,17 @@
 #include "rotavg/widgets/active_subset.hpp"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QFileInfo>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
 #include <QTableView>
 #include <QUndoStack>
 
+#include "rotavg/core/request/analysis_request.hpp"
+#include "rotavg/core/request/option_table.hpp"
 #include "rotavg/widgets/box_select.hpp"
 #include "rotavg/widgets/data_panel.hpp"
 #include "rotavg/widgets/equivalent_command.hpp"
@@ -91,21 +96,22 @@ void ActiveSubset::build_menus(QWidget* window) {
                       tr("Average only the sample(s) picked in the view or the table"),
                       &SubsetModel::keep_only_picked);
   samples_->addSeparator();
-  // The paper's step in test case 4, about the highlighted (reference) method's axis.
+  // The paper's step in test case 4, about the direction of Angle Direction.
   for (const bool positive : {true, false}) {
-    QAction* a =
-        samples_->addAction(positive ? tr("Keep &Positive Angles About the Reference Axis")
-                                     : tr("Keep &Negative Angles About the Reference Axis"));
+    QAction* a = samples_->addAction(positive ? tr("Keep &Positive Angles About the Axis")
+                                              : tr("Keep &Negative Angles About the Axis"));
     a->setObjectName(positive ? "keep_positive_angle" : "keep_negative_angle");
     const QString tip =
-        tr("Average only the samples turned %1 about the axis of the highlighted method's "
-           "average (the paper's test case 4: rotavg average --angle-about ID --%2)")
+        tr("Average only the samples turned %1 about the direction chosen in Angle Direction "
+           "(the highlighted method's axis, the hinge axis or X,Y,Z; the paper's test case 4: "
+           "rotavg average --angle-about ID|hinge-axis|X,Y,Z --%2)")
             .arg(positive ? tr("forwards") : tr("backwards"), positive ? "positive" : "negative");
     a->setToolTip(tip);
     a->setStatusTip(tip);
     connect(a, &QAction::triggered, model_,
-            [this, positive] { model_->keep_angle_sign(methods_->current(), positive); });
+            [this, positive] { model_->keep_angle_sign(angle_about(), positive); });
   }
+  build_angle_menu(window);
   samples_->addSeparator();
   add(tr("&Include All"), "include_all", tr("Average every sample again"),
       &SubsetModel::include_all);
@@ -119,6 +125,65 @@ void ActiveSubset::build_menus(QWidget* window) {
   connect(model_, &SubsetModel::picked_changed, this, enable);
   connect(model_, &SubsetModel::changed, this, enable);
   enable();
+}
+
+void ActiveSubset::build_angle_menu(QWidget* window) {
+  QMenu* menu = samples_->addMenu(tr("Angle &Direction"));
+  menu->setObjectName("angle_direction");
+  auto* group = new QActionGroup(menu);
+  const auto choice = [&](const QString& text, const char* name, const QString& tip) {
+    QAction* a = menu->addAction(text);
+    a->setObjectName(name);
+    a->setCheckable(true);
+    a->setToolTip(tip);
+    a->setStatusTip(tip);
+    group->addAction(a);
+    return a;
+  };
+  QAction* reference =
+      choice(tr("The &Reference Method's Axis"), "angle_about_reference",
+             tr("The axis of the highlighted method's average (--angle-about ID)"));
+  QAction* hinge = choice(tr("The &Hinge Axis"), "angle_about_hinge",
+                          tr("The fitted axis of a swing (--angle-about hinge-axis)"));
+  QAction* direction = choice(tr("A D&irection X,Y,Z..."), "angle_about_direction",
+                              tr("A direction of your own (--angle-about X,Y,Z)"));
+  reference->setChecked(true);
+  connect(reference, &QAction::triggered, this, [this] { set_angle_about(""); });
+  connect(hinge, &QAction::triggered, this, [this] { set_angle_about("hinge-axis"); });
+  connect(direction, &QAction::triggered, this, [this, window] {
+    bool ok = false;
+    const QString text =
+        QInputDialog::getText(window, tr("Angle Direction"), tr("Direction X,Y,Z:"),
+                              QLineEdit::Normal, QString::fromStdString(angle_about_), &ok);
+    if (!ok || !set_angle_about(text.trimmed().toStdString())) set_angle_about(angle_about_);
+  });
+  // The check marks follow the choice, however it was made.
+  connect(this, &ActiveSubset::angle_about_changed, this, [this, reference, hinge, direction] {
+    (angle_about_.empty()           ? reference
+     : angle_about_ == "hinge-axis" ? hinge
+                                    : direction)
+        ->setChecked(true);
+  });
+}
+
+bool ActiveSubset::set_angle_about(const std::string& about) {
+  if (!about.empty()) {
+    try {  // the selection table's own check of --angle-about
+      request::SelectionRequest r;
+      request::find_option(request::selection_option_table(), "--angle-about")->set(r, about);
+    } catch (const std::invalid_argument& e) {
+      emit model_->refused(QString::fromUtf8(e.what()));
+      emit angle_about_changed();
+      return false;
+    }
+  }
+  angle_about_ = about;
+  emit angle_about_changed();
+  return true;
+}
+
+std::string ActiveSubset::angle_about() const {
+  return angle_about_.empty() ? methods_->current() : angle_about_;
 }
 
 void ActiveSubset::set_dataset(std::shared_ptr<const Dataset> data) {

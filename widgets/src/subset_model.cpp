@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "rotavg/core/request/select.hpp"
 #include "rotavg/core/rotation.hpp"
 #include "rotavg/core/selection.hpp"
 
@@ -84,30 +85,24 @@ bool SubsetModel::exclude_outside(const std::vector<std::size_t>& keep) {
   return set_included(std::move(mask), tr("Keep %1 samples").arg(keep.size()));
 }
 
-bool SubsetModel::keep_angle_sign(const std::string& id, bool positive) {
+bool SubsetModel::keep_angle_sign(const std::string& about, bool positive) {
   if (!data_) return false;
-  const MethodResult* m = data_->result(id);
-  const std::optional<Vec3> axis = m ? result_axis(*m) : std::nullopt;
-  if (!axis) {
-    emit refused(tr("%1 has no average axis on this data set: no angle to test.")
-                     .arg(QString::fromStdString(id)));
+  request::SelectionRequest named;
+  named.angle_about = about;
+  (positive ? named.positive : named.negative) = true;
+  const QString sign = positive ? tr("positive") : tr("negative");
+  std::vector<bool> mask(data_->input.set.size(), false);
+  try {  // the command's own selection, so the subset is the command's
+    for (const std::size_t i : request::select(named, data_->input.set).index) mask[i] = true;
+  } catch (const std::invalid_argument& e) {
+    emit refused(tr("Keep the %1 angles about %2: %3")
+                     .arg(sign, QString::fromStdString(about), QString::fromUtf8(e.what())));
     return false;
   }
-  const RotationSet& set = data_->input.set;
-  std::vector<bool> mask(set.size());
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    const double angle = twist_angle(set.rotations[i], *axis);  // 0 has neither sign
-    mask[i] = positive ? angle > 0 : angle < 0;
-  }
-  const QString sign = positive ? tr("positive") : tr("negative");
   named_mask_ = mask;
-  request::SelectionRequest named;
-  named.angle_about = id;
-  (positive ? named.positive : named.negative) = true;
   named_ = named;
-  return set_included(
-      std::move(mask),
-      tr("Keep the %1 angles about the %2 axis").arg(sign, QString::fromStdString(id)));
+  return set_included(std::move(mask),
+                      tr("Keep the %1 angles about %2").arg(sign, QString::fromStdString(about)));
 }
 
 bool SubsetModel::exclude_flagged() {

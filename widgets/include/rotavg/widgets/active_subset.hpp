@@ -49,14 +49,23 @@ class ActiveSubset : public QObject {
   std::string selection_text() const;
   // `rotavg average FILE [read options] [subset options]`, as shown.
   QString command_line() const;
+  // The direction Keep Positive/Negative Angles test about (Samples > Angle
+  // Direction): "" the reference (highlighted) method's axis, "hinge-axis", or
+  // "X,Y,Z", checked by the selection table's --angle-about; false (and a
+  // message) when refused, the choice unchanged.
+  bool set_angle_about(const std::string& about);
+  // As the command gives it: the reference method's id for "".
+  std::string angle_about() const;
 
  signals:
   // The table, scene and summary show new results: the scene wants drawing.
   void shown();
   void status_changed(const QString& text);
+  void angle_about_changed();
 
  private:
   void build_menus(QWidget* window);
+  void build_angle_menu(QWidget* window);
   void show_results(const std::shared_ptr<const SubsetOutcome>& outcome,
                     const std::vector<bool>& included);
   void update_summary();
@@ -68,6 +77,7 @@ class ActiveSubset : public QObject {
   SubsetJob* job_;
   QMenu* edit_ = nullptr;
   QMenu* samples_ = nullptr;
+  std::string angle_about_;  // set_angle_about
   std::shared_ptr<const std::vector<MethodResult>> results_ =
       std::make_shared<std::vector<MethodResult>>();
   std::vector<bool> shown_included_;  // the subset the shown results are of

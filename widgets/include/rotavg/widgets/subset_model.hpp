@@ -55,9 +55,10 @@ class SubsetModel : public QObject {
   bool exclude_outside(const std::vector<std::size_t>& keep);
   bool exclude_flagged();
   // The paper's step in test case 4: keeps the samples whose twist angle about
-  // the axis of method `id`'s average over the whole set has the sign asked
-  // for (`rotavg average --angle-about ID --positive|--negative`).
-  bool keep_angle_sign(const std::string& id, bool positive);
+  // `about` has the sign asked for, as `rotavg average --angle-about ABOUT
+  // --positive|--negative` keeps them (request::select): ABOUT a method's id
+  // (the axis of its average over the whole set), hinge-axis or X,Y,Z.
+  bool keep_angle_sign(const std::string& about, bool positive);
   bool exclude_picked();
   bool keep_only_picked();
   bool include_all();
