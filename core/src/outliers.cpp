@@ -177,7 +177,7 @@ OutlierFlags flag_outliers(const RotationSet& set, const Quat& center, double le
   }
   // The start: the isotropic scale's inliers (robust_scale.hpp).
   out.scale = detail::robust_scale(residual, weight);
-  std::vector<char> in(n, 0), previous;
+  std::vector<char> in(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     in[i] = weight[i] > 0 && residual[i] <= detail::kInlierCut * out.scale;
   // Then until the inlier set repeats, growing: the samples not flagged (the cut of the test
@@ -202,7 +202,8 @@ OutlierFlags flag_outliers(const RotationSet& set, const Quat& center, double le
     out.inliers = 4;
     for (std::size_t i = 0; i < n; ++i) d2[i] = residual[i] * residual[i] / (out.scale * out.scale);
   }
-  out.threshold = std::sqrt(squared_cut(out.sample_level, kReweightEfficiency * out.inliers));
+  out.threshold =
+      std::sqrt(squared_cut(out.sample_level, std::max(4.0, kReweightEfficiency * out.inliers)));
   out.score.resize(n);
   out.flagged.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
