@@ -167,7 +167,7 @@ TEST_F(RenderCli, FlaggedOutliersAreCrossedUnlessAskedNotTo) {
   ASSERT_EQ(run("render " + pendulum + " -o " + dir_ + "/crossed.svg" + common).code, 0);
   const std::string crossed = read_file(dir_ + "/crossed.svg");
   EXPECT_NE(crossed.find(">3 outliers, crossed</text>"), std::string::npos);
-  EXPECT_EQ(count(crossed, crimson), 2 * 3 + 1u);
+  EXPECT_EQ(count(crossed, crimson), 4 * 3 + 1u);  // four arms a cross (issue 29)
   ASSERT_EQ(
       run("render " + pendulum + " -o " + dir_ + "/plain.svg" + common + " --no-outliers").code, 0);
   const std::string plain = read_file(dir_ + "/plain.svg");
