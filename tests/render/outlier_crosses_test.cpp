@@ -13,6 +13,7 @@
 #include <iterator>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include "pixels_of.hpp"
 #include "rotavg/core/outliers.hpp"
@@ -36,6 +37,20 @@ RotationSet with_far_samples(int far) {
     set.rotations.push_back(quat_from_rotvec(
         (1.0 + 0.1 * (k % 10)) * Vec3(std::cos(0.7 * k), std::sin(0.7 * k), 0.4).normalized()));
   return set;
+}
+
+// n rotation vectors of a Gaussian cloud of `sigma` rad per axis, every one flagged.
+std::pair<RotationSet, OutlierFlags> flagged_cloud(int n, double sigma, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, sigma);
+  RotationSet set;
+  for (int i = 0; i < n; ++i)
+    set.rotations.push_back(quat_from_rotvec(Vec3(g(rng), g(rng), g(rng))));
+  OutlierFlags flags;
+  flags.method = "ri-trim";
+  flags.flagged.assign(set.size(), 1);
+  flags.count = set.size();
+  return {set, flags};
 }
 
 SceneOptions bare() {
@@ -138,15 +153,7 @@ TEST(OutlierCrosses, TheLegendAndTheVectorFigureHaveThem) {
 }
 
 TEST(OutlierCrosses, ThousandsAreThinnedAndTheLegendSaysSo) {
-  std::mt19937_64 rng(8);
-  std::normal_distribution<double> g(0.0, 1.0);
-  RotationSet set;
-  for (int i = 0; i < 12000; ++i)
-    set.rotations.push_back(quat_from_rotvec(0.5 * Vec3(g(rng), g(rng), g(rng))));
-  OutlierFlags flags;
-  flags.method = "ri-trim";
-  flags.flagged.assign(set.size(), 1);
-  flags.count = set.size();
+  auto [set, flags] = flagged_cloud(12000, 0.5, 8);
   Scene scene;
   scene.set_data(set, {});
   scene.set_outliers(flags);
@@ -177,15 +184,7 @@ TEST(OutlierCrosses, ThousandsAreThinnedAndTheLegendSaysSo) {
 // most of its points in sight (a solid crimson disc before), at point sizes 4 and 12, and
 // the point under a lone cross is drawn whole.
 TEST(OutlierCrosses, NeverHideThePoints) {
-  std::mt19937_64 rng(5);
-  std::normal_distribution<double> g(0.0, 0.15);
-  RotationSet set;
-  for (int i = 0; i < 3000; ++i)
-    set.rotations.push_back(quat_from_rotvec(Vec3(g(rng), g(rng), g(rng))));
-  OutlierFlags flags;
-  flags.method = "ri-trim";
-  flags.flagged.assign(set.size(), 1);
-  flags.count = set.size();
+  const auto [set, flags] = flagged_cloud(3000, 0.15, 5);
   Scene scene;
   scene.set_data(set, {});
   for (const double size : {4.0, 12.0}) {
