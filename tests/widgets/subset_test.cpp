@@ -309,9 +309,9 @@ TEST(Subset, ConfidenceRegionsAreThoseOfTheSubset) {
 }
 
 // The paper's test case 4 in the window: File > Open Sample > Pendulum (full
-// capture), then Samples > Keep Positive Angles About the Reference Axis; the
-// averages are those of `rotavg average … --angle-about ri-rv --positive`, the
-// command the data panel shows.
+// capture), then Samples > Keep Positive Angles About the Axis (the reference method's by default);
+// the averages are those of `rotavg average … --angle-about ri-rv --positive`, the command the data
+// panel shows.
 TEST(Subset, KeepPositiveAnglesIsThePapersStep) {
   auto w = test::make_window();
   const QString path = test::data_file("pendulum-full.csv");
