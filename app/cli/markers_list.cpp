@@ -4,6 +4,8 @@
 #include <map>
 #include <sstream>
 
+#include "rotavg/core/markers_rigidity.hpp"
+
 namespace rotavg::cli {
 namespace {
 
@@ -58,7 +60,8 @@ std::string markers_list_text(const std::string& path, const MarkerTrajectories&
       << "% (standard deviation) over the frames that see both): " << survey.clusters.size()
       << '\n';
   const double seconds = data.rate_hz > 0.0 ? static_cast<double>(data.frames) / data.rate_hz : 0.0;
-  if (!survey.clusters.empty() && (data.frames < 30 || (seconds > 0.0 && seconds < 1.0)))
+  if (!survey.clusters.empty() &&
+      (data.frames < kRigidityMinFrames || (seconds > 0.0 && seconds < 1.0)))
     out << "  (only " << data.frames << " frames"
         << (seconds > 0.0 ? ", " + fixed(seconds, 2) + " s" : std::string())
         << ": a body that hardly moves looks rigid over so short a capture)\n";

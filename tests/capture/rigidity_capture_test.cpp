@@ -103,4 +103,59 @@ TEST(CaptureRigidity, AllowNonrigidPutsACaveatOnEveryResult) {
   EXPECT_NE(csv.out.find("# caveat: not a rigid cluster"), std::string::npos);
 }
 
+// Three markers across the knee (two on the thigh, one on the shank) fit with
+// a small residual (4.7% and 3.2% of their radius, under the 5% bound), but
+// the thigh-to-shank distance moves by 15 and 10 mm: the pair bound refuses
+// them and names the pair.
+TEST(CaptureRigidity, ThreeMarkersAcrossAJointAreRefused) {
+  const Named across[] = {
+      {"opensim_sideCutting_MotionAnalysisCortex.c3d", "R.TH1,R.TH2,R.SH1"},
+      {"opensim_walking2_ViconNexus.c3d", "RTH1,RTH2,RTB1"},
+      {"opensim-models_Rajagopal_motion_capture_walk.trc", "R.TH1,R.TH2,R.SH1"},
+  };
+  std::size_t tried = 0;
+  for (const Named& c : across) {
+    const std::filesystem::path p = capture::find(c.file);
+    if (p.empty()) continue;  // only in the shared folder
+    ++tried;
+    SCOPED_TRACE(std::string(c.file) + " " + c.markers);
+    const RunResult r = run_rotavg({"average", p.string(), "--markers", c.markers});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("are not one rigid body"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("markers across a joint?"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--list"), std::string::npos) << r.err;
+  }
+  EXPECT_GE(tried, 1u);  // sideCutting is copied into tests/data/capture
+  // The thigh alone of the same file passes.
+  const RunResult thigh = run_rotavg({"average", capture::find(across[0].file).string(),
+                                      "--markers", "R.TH1,R.TH2,R.TH3,R.TH4", "--json"});
+  ASSERT_EQ(thigh.exit_code, 0) << thigh.err;
+  EXPECT_EQ(thigh.out.find("rigidity seen over only"), std::string::npos);  // 115 frames
+}
+
+// A capture of fewer than 30 frames is too little evidence of rigidity: the
+// cluster fits, and every result says how few frames it rests on.
+TEST(CaptureRigidity, AFewFramesCaptureSaysSoOnEveryResult) {
+  const std::string optotrak = capture::find("ezc3d_Optotrak.c3d").string();  // 29 frames
+  ASSERT_FALSE(optotrak.empty());
+  const RunResult r = run_rotavg(
+      {"average", optotrak, "--markers", "Marker_1,Marker_2,Marker_3,Marker_4", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  std::size_t results = 0;
+  for (const auto& m : j["methods"]) {
+    if (m["status"] == "failed") continue;
+    ++results;
+    EXPECT_NE(
+        m["message"].get<std::string>().find("rigidity seen over only 29 frames (fewer than 30)"),
+        std::string::npos)
+        << m.dump().substr(0, 300);
+  }
+  EXPECT_GT(results, 3u);
+  const RunResult csv =
+      run_rotavg({"markers", optotrak, "--markers", "Marker_1,Marker_2,Marker_3,Marker_4"});
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_NE(csv.out.find("# caveat: rigidity seen over only 29 frames"), std::string::npos);
+}
+
 }  // namespace

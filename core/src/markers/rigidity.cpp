@@ -1,5 +1,6 @@
 // The rigidity check of a fitted cluster: median fit RMS over the cluster's
-// RMS radius, and the markers whose distances to the others vary most.
+// RMS radius, each pair's distance spread against its bound, and the markers
+// whose distances to the others vary most.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -64,7 +65,46 @@ double median_residual_ratio(const MarkerTrajectories& data, const MarkerFit& fi
   return median(per_frame);
 }
 
+// Over the frames that see both markers of each pair: the count, mean and
+// standard deviation of their distance.
+struct PairSpreads {
+  std::size_t n;
+  std::vector<double> count, sum, sum_sq;
+  std::size_t at(std::size_t a, std::size_t b) const { return std::min(a, b) * n + std::max(a, b); }
+  bool counted(std::size_t a, std::size_t b) const { return count[at(a, b)] >= 2.0; }
+  double mean(std::size_t a, std::size_t b) const { return sum[at(a, b)] / count[at(a, b)]; }
+  double spread(std::size_t a, std::size_t b) const {
+    const double m = mean(a, b);
+    return std::sqrt(std::max(0.0, sum_sq[at(a, b)] / count[at(a, b)] - m * m));
+  }
+};
+
+PairSpreads pair_spreads(const MarkerTrajectories& data, const std::vector<std::size_t>& index) {
+  const std::size_t n = index.size();
+  PairSpreads p{n, std::vector<double>(n * n, 0.0), std::vector<double>(n * n, 0.0),
+                std::vector<double>(n * n, 0.0)};
+  for (std::size_t f = 0; f < data.frames; ++f) {
+    for (std::size_t a = 0; a < n; ++a) {
+      if (!data.seen(f, index[a])) continue;
+      for (std::size_t b = a + 1; b < n; ++b) {
+        if (!data.seen(f, index[b])) continue;
+        const double d = (data.at(f, index[a]) - data.at(f, index[b])).norm();
+        p.count[a * n + b] += 1.0;
+        p.sum[a * n + b] += d;
+        p.sum_sq[a * n + b] += d * d;
+      }
+    }
+  }
+  return p;
+}
+
 }  // namespace
+
+std::string Rigidity::few_frames_caveat() const {
+  return "rigidity seen over only " + std::to_string(frames) + " frames (fewer than " +
+         std::to_string(kRigidityMinFrames) +
+         "): a body that hardly moves looks rigid over so short a capture";
+}
 
 std::string Rigidity::describe() const {
   std::string s = "the fit's median RMS " + number(median_rms_mm, "%.3g") + " mm is " +
@@ -74,6 +114,12 @@ std::string Rigidity::describe() const {
     s += ", a marker's median residual " + number(100.0 * median_ratio, "%.3g") +
          "% of its median distance from the centre";
   s += " (a rigid cluster: at most " + number(100.0 * kRigidityBound, "%.3g") + "%)";
+  if (pair_excess > 1.0)
+    s += "; " + pair + " are " + number(pair_distance_mm, "%.3g") +
+         " mm apart and that varies by " + number(pair_spread_mm, "%.3g") +
+         " mm (a rigid pair: at most " + number(kPairSpreadMm, "%.3g") + " mm or " +
+         number(100.0 * kPairSpreadFraction, "%.3g") +
+         "% of its distance): markers across a joint?";
   if (!worst.empty()) {
     s += "; the markers moving most against the others:";
     for (std::size_t i = 0; i < worst.size(); ++i)
@@ -92,34 +138,27 @@ Rigidity check_rigidity(const MarkerTrajectories& data, const MarkerFit& fit) {
   r.rms_ratio = r.rms_radius_mm > 0.0 ? r.median_rms_mm / r.rms_radius_mm : 0.0;
   r.median_ratio = median_residual_ratio(data, fit);
   r.ratio = std::max(r.rms_ratio, r.median_ratio);
-  if (r.rigid()) return r;
-  // Each marker's largest pairwise distance spread in the cluster.
-  const std::vector<std::size_t>& index = fit.marker_index;
-  const std::size_t n = index.size();
-  std::vector<double> count(n * n, 0.0), sum(n * n, 0.0), sum_sq(n * n, 0.0);
-  for (std::size_t f = 0; f < data.frames; ++f) {
-    for (std::size_t a = 0; a < n; ++a) {
-      if (!data.seen(f, index[a])) continue;
-      for (std::size_t b = a + 1; b < n; ++b) {
-        if (!data.seen(f, index[b])) continue;
-        const double d = (data.at(f, index[a]) - data.at(f, index[b])).norm();
-        count[a * n + b] += 1.0;
-        sum[a * n + b] += d;
-        sum_sq[a * n + b] += d * d;
-      }
-    }
-  }
-  std::vector<std::pair<std::string, double>> spread;
+  r.frames = fit.frame.size();
+  const PairSpreads pairs = pair_spreads(data, fit.marker_index);
+  const std::size_t n = fit.marker_index.size();
+  std::vector<std::pair<std::string, double>> spread;  // each marker's largest pair spread
   for (std::size_t a = 0; a < n; ++a) {
     double worst = 0.0;
     for (std::size_t b = 0; b < n; ++b) {
-      const std::size_t i = std::min(a, b) * n + std::max(a, b);
-      if (a == b || count[i] < 2.0) continue;
-      const double mean = sum[i] / count[i];
-      worst = std::max(worst, std::sqrt(std::max(0.0, sum_sq[i] / count[i] - mean * mean)));
+      if (a == b || !pairs.counted(a, b)) continue;
+      const double sd = pairs.spread(a, b), mean = pairs.mean(a, b);
+      worst = std::max(worst, sd);
+      const double excess = sd / std::max(kPairSpreadMm, kPairSpreadFraction * mean);
+      if (a < b && excess > r.pair_excess) {
+        r.pair_excess = excess;
+        r.pair_spread_mm = sd;
+        r.pair_distance_mm = mean;
+        r.pair = fit.markers[a] + "-" + fit.markers[b];
+      }
     }
     spread.emplace_back(fit.markers[a], worst);
   }
+  if (r.rigid()) return r;
   std::stable_sort(spread.begin(), spread.end(),
                    [](const auto& x, const auto& y) { return x.second > y.second; });
   spread.resize(std::min<std::size_t>(spread.size(), 5));

@@ -4,6 +4,7 @@
 // (a whole body fitted as one, markers of two segments).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,22 @@ namespace rotavg {
 // 0.45-1.1%, the box 0.07%, pelvis markers 0.8-3.0% (skin moves); whole
 // bodies 15% (c3d.org's Eb015, 26 markers) and 53% (the jogging file).
 constexpr double kRigidityBound = 0.05;
+// A cluster is also refused when a pair of its markers changes its distance
+// (standard deviation over the frames that see both) by more than
+// max(kPairSpreadMm, kPairSpreadFraction x the pair's mean distance): three
+// markers across a joint pass the ratio above (sideCutting R.TH1,R.TH2,R.SH1:
+// 4.7%) but not this. Measured on ../shared/data/capture: every real cluster
+// named in its README and every cluster `--list` finds keeps each pair within
+// 5.4 mm (skin-mounted pelvis markers; plates 0.6-2.9 mm, the box 0.4 mm);
+// thigh-to-shank triples of sideCutting, walking2, Rajagopal, subject01 and
+// jogging vary by 10-42 mm. Markers near the joint's axis hardly move apart
+// (Eb015's LTH3,LSK1,LSK2: 5.8 mm, as much as a skin pelvis): no distance
+// bound tells those from skin motion.
+constexpr double kPairSpreadMm = 8.0;
+constexpr double kPairSpreadFraction = 0.02;
+// Fewer frames than this are too little evidence: a whole body that hardly
+// moves looks rigid over so short a capture, so every result says so.
+constexpr std::size_t kRigidityMinFrames = 30;
 
 struct Rigidity {
   double rms_radius_mm = 0.0;  // of the reference shape: sqrt(mean |p_k - centroid|^2)
@@ -33,7 +50,17 @@ struct Rigidity {
   // (largest standard deviation over the frames that see both), worst first:
   // label and that spread in mm; at most 5.
   std::vector<std::pair<std::string, double>> worst;
-  bool rigid() const { return ratio <= kRigidityBound; }
+  // The pair whose distance varies most against its bound (spread / bound,
+  // the bound max(kPairSpreadMm, kPairSpreadFraction x mean distance)).
+  double pair_spread_mm = 0.0;
+  double pair_distance_mm = 0.0;  // that pair's mean distance
+  double pair_excess = 0.0;       // its spread / its bound: above 1 is refused
+  std::string pair;               // "A-B"
+  std::size_t frames = 0;         // the frames fitted: the evidence
+  bool rigid() const { return ratio <= kRigidityBound && pair_excess <= 1.0; }
+  bool few_frames() const { return frames < kRigidityMinFrames; }
+  // "rigidity seen over only 29 frames (fewer than 30): ..." (few_frames()).
+  std::string few_frames_caveat() const;
   // "the fit's median RMS 540 mm is 80% of the cluster's RMS radius 676 mm
   // (at most 5%): not a rigid body; the markers moving most against the others:
   // LFIN (310 mm), ..."

@@ -32,7 +32,8 @@ std::vector<double> fit_weights(const std::vector<double>& rms_mm) {
 }
 
 // The fit of one cluster, refused when it is not rigid unless allowed; then
-// its caveat joins `nonrigid`. `rigidity` keeps the largest ratio seen.
+// its caveat joins `nonrigid`, as does too short a capture's (few_frames). `rigidity` keeps the
+// largest ratio seen.
 MarkerFit checked_fit(const MarkerTrajectories& data, const MarkerFitOptions& fit_options,
                       const ReadOptions& options, const std::string& name, const std::string& which,
                       std::vector<std::string>& nonrigid, double& rigidity) {
@@ -44,6 +45,7 @@ MarkerFit checked_fit(const MarkerTrajectories& data, const MarkerFitOptions& fi
   }
   const Rigidity check = check_rigidity(data, fit);
   rigidity = std::max(rigidity, check.ratio);
+  if (check.few_frames()) nonrigid.push_back(which + check.few_frames_caveat());
   if (check.rigid()) return fit;
   if (!options.allow_nonrigid)
     throw InputError(name, 0, 0,

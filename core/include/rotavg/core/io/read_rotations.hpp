@@ -99,7 +99,8 @@ struct ReadResult {
     bool reference_first = false;      // relative to the first complete frame, not the mean pose
     std::vector<std::string> parent;   // --relative-to: the parent cluster; empty: none
     double rigidity = 0.0;             // median fit RMS / the cluster's RMS radius (worst)
-    std::string nonrigid;              // the caveat of a cluster let through (--allow-nonrigid)
+    std::string nonrigid;  // the rigidity caveats: a cluster let through (--allow-nonrigid),
+                           // too few frames to tell (kRigidityMinFrames)
   };
   std::optional<MarkerSummary> markers;
   DroppedRows dropped;              // rows --drop-missing / --skip-invalid left out
