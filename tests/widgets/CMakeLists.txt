@@ -13,6 +13,12 @@ target_link_libraries(rotavg_gui_test_util PUBLIC rotavg::widgets Qt6::Test GTes
 target_compile_definitions(rotavg_gui_test_util PRIVATE
     ROTAVG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/datasets")
 
+# The 277-marker jogging capture (tests/capture's ROTAVG_CAPTURE_DATA) times the survey.
+set(shared_capture "${ROTAVG_CAPTURE_DATA}")
+if(NOT shared_capture)
+  set(shared_capture "${PROJECT_SOURCE_DIR}/../shared/data/capture")
+endif()
+
 # Exported SVG figures are parsed (rotavg_svg_check); matio and zlib write the
 # test's MAT-file and .npz (rotavg_array_writers); corpus_options.hpp decodes
 # tests/fuzz/corpus. Every test (and the discovery run) goes through the display
@@ -36,6 +42,7 @@ rotavg_add_test(NAME rotavg_widgets_tests OWN_MAIN LABELS gui PREFIX "widgets."
               ROTAVG_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"
               ROTAVG_GROUPS_TABLE="${PROJECT_SOURCE_DIR}/tests/groups/tables/drill.csv"
               ROTAVG_CAPTURE_DIR="${PROJECT_SOURCE_DIR}/tests/data/capture"
+              ROTAVG_SHARED_CAPTURE_DIR="${shared_capture}"
   DEPENDS rotavg rotavg-render  # `rotavg render` execs rotavg-render
   ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx")
 set_target_properties(rotavg_widgets_tests PROPERTIES AUTOMOC ON

@@ -6,14 +6,19 @@
 
 #include <gtest/gtest.h>
 
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTimer>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -22,6 +27,7 @@
 #include "rotavg/core/io/read_markers.hpp"
 #include "rotavg/core/methods.hpp"
 #include "rotavg/widgets/main_window.hpp"
+#include "rotavg/widgets/marker_choice.hpp"
 
 using namespace rotavg;
 
@@ -148,4 +154,189 @@ TEST(MarkerChooser, ThighClusterLoadsTheCommandLinesAveragesAndIsRemembered) {
   ASSERT_TRUE(test::open_and_wait(*w2, kFile)) << test::last_load_error().toStdString();
   EXPECT_EQ(w2->findChild<widgets::MarkerChooser*>(), nullptr);
   EXPECT_EQ(test::dataset(*w2)->options.markers, shank.join(",").toStdString());
+}
+
+namespace {
+
+// The window's MarkerChoice (the survey's job).
+widgets::MarkerChoice* marker_choice(widgets::MainWindow& w) {
+  return w.findChild<widgets::MarkerChoice*>();
+}
+
+// `data` as a marker CSV: time, then NAME_x, NAME_y, NAME_z per marker; gaps empty.
+QString write_marker_csv(const MarkerTrajectories& data, const QString& name) {
+  std::string text = "time";
+  for (const std::string& l : data.labels) text += "," + l + "_x," + l + "_y," + l + "_z";
+  text += "\n";
+  char cell[64];
+  for (std::size_t f = 0; f < data.frames; ++f) {
+    std::snprintf(cell, sizeof cell, "%.17g", data.time.empty() ? double(f) : data.time[f]);
+    text += cell;
+    for (std::size_t i = 0; i < data.markers(); ++i) {
+      const Vec3 p = data.at(f, i);
+      for (int k = 0; k < 3; ++k) {
+        if (data.seen(f, i))
+          std::snprintf(cell, sizeof cell, ",%.17g", p[k]);
+        else
+          std::snprintf(cell, sizeof cell, ",");
+        text += cell;
+      }
+    }
+    text += "\n";
+  }
+  const QString path = test::temp_path(name);
+  QFile out(path);
+  EXPECT_TRUE(out.open(QIODevice::WriteOnly));
+  out.write(text.data(), qint64(text.size()));
+  return path;
+}
+
+}  // namespace
+
+// The file is read and its markers surveyed on a Job: open_file returns at
+// once, the event loop runs (a 5 ms timer ticks) until the chooser comes; the
+// 277-marker jogging capture is the slowest survey.
+TEST(MarkerChooser, TheSurveyRunsOffTheGuiThread) {
+  const QString file =
+      QStringLiteral(ROTAVG_SHARED_CAPTURE_DIR) + "/opensim_jogging_ViconNexus_277points.c3d";
+  ASSERT_TRUE(QFileInfo::exists(file)) << file.toStdString();
+  auto w = test::make_window();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));
+  QTest::qWait(500);  // the window's first frames drawn: not the survey's concern
+  QElapsedTimer clock;
+  qint64 last = 0, longest = 0;
+  QTimer tick;
+  tick.setInterval(5);
+  int ticks = 0;
+  QObject::connect(&tick, &QTimer::timeout, [&] {
+    ++ticks;
+    longest = std::max(longest, clock.elapsed() - last);
+    last = clock.elapsed();
+  });
+  clock.start();
+  w->open_file(file);
+  const qint64 open_ms = clock.elapsed();       // the file's first bytes sniffed, no more
+  EXPECT_TRUE(marker_choice(*w)->surveying());  // not done in open_file
+  EXPECT_EQ(w->findChild<widgets::MarkerChooser*>(), nullptr);
+  EXPECT_TRUE(test::status_text(*w).contains("looking for rigid clusters"))
+      << test::status_text(*w).toStdString();
+  // Until the survey's outcome arrives (the chooser is then built on the GUI thread).
+  qint64 survey_ms = -1;
+  QObject::connect(marker_choice(*w), &widgets::MarkerChoice::surveyed, &tick, [&] {
+    longest = std::max(longest, clock.elapsed() - last);
+    survey_ms = clock.elapsed();
+    tick.stop();
+  });
+  last = clock.elapsed();
+  tick.start();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return survey_ms >= 0; }, 30000));
+  std::printf("open_file %lld ms, survey done at %lld ms, %d ticks, longest gap %lld ms\n",
+              static_cast<long long>(open_ms), static_cast<long long>(survey_ms), ticks,
+              static_cast<long long>(longest));
+  // open_file returned at once (the read and survey of 277 markers take
+  // 0.2 s), and the event loop ran meanwhile (each turn repaints the window,
+  // which software GL makes slow: the gaps are paints, not the survey).
+  EXPECT_LT(open_ms, 60);
+  EXPECT_GE(ticks, 1);
+  widgets::MarkerChooser* c = wait_chooser(*w);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->findChild<QListWidget*>("marker_labels")->count(), 277);
+  c->reject();
+}
+
+// A survey cancelled, or overtaken by a newer file, opens no chooser.
+TEST(MarkerChooser, ACancelledSurveyOpensNoChooser) {
+  auto w = test::make_window();
+  w->open_file(kFile);
+  ASSERT_TRUE(marker_choice(*w)->surveying());
+  marker_choice(*w)->cancel();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !marker_choice(*w)->surveying(); }, 30000));
+  QTest::qWait(200);
+  EXPECT_EQ(w->findChild<widgets::MarkerChooser*>(), nullptr);
+  EXPECT_TRUE(test::status_text(*w).contains("Cancelled reading the markers"))
+      << test::status_text(*w).toStdString();
+
+  // Opened again and then another file at once: that file loads, no chooser.
+  QSignalSpy loaded(w.get(), &widgets::MainWindow::dataset_loaded);
+  w->open_file(kFile);
+  w->open_file(test::data_file("case1.csv"));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return loaded.count() > 0; }, 60000));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !marker_choice(*w)->surveying(); }, 30000));
+  QTest::qWait(200);
+  EXPECT_EQ(w->findChild<widgets::MarkerChooser*>(), nullptr);
+  EXPECT_TRUE(test::dataset(*w)->input.path.find("case1.csv") != std::string::npos);
+}
+
+// A marker CSV (the table `--markers` reads) opens the chooser as C3D and TRC do.
+TEST(MarkerChooser, AMarkerCsvOpensTheChooser) {
+  const MarkerTrajectories data = io::read_markers(kFile.toStdString());
+  const QString csv = write_marker_csv(data, "side_cutting_markers.csv");
+  EXPECT_TRUE(widgets::MarkerChoice::is_marker_file(csv));
+  EXPECT_FALSE(widgets::MarkerChoice::is_marker_file(test::data_file("case1.csv")));
+  auto w = test::make_window();
+  w->open_file(csv);
+  widgets::MarkerChooser* c = wait_chooser(*w);
+  ASSERT_NE(c, nullptr) << "no marker chooser on the marker CSV";
+  EXPECT_EQ(c->findChild<QListWidget*>("marker_labels")->count(), int(data.markers()));
+  const QStringList chosen = click_cluster(*c, "R.TH");
+  ASSERT_EQ(chosen.size(), 4);
+  load(*w, *c);
+  auto set = test::dataset(*w);
+  ASSERT_NE(set, nullptr);
+  ASSERT_TRUE(set->input.markers.has_value());
+  EXPECT_EQ(set->options.markers, chosen.join(",").toStdString());
+  EXPECT_EQ(set->input.set.size(), data.frames);
+}
+
+// The knee's hinge axis from the window: the shank R.SH relative to the thigh
+// R.TH, as `rotavg average --markers R.SH... --relative-to R.TH...` gives it.
+TEST(MarkerChooser, RelativeToGivesTheCommandLinesHingeAxis) {
+  auto w = test::make_window();
+  w->open_file(kFile);
+  widgets::MarkerChooser* c = wait_chooser(*w);
+  ASSERT_NE(c, nullptr);
+  const QStringList thigh = click_cluster(*c, "R.TH");
+  const QStringList shank = click_cluster(*c, "R.SH");
+  ASSERT_EQ(thigh.size(), 4);
+  ASSERT_EQ(shank.size(), 3);
+  auto* relative = c->findChild<QComboBox*>("relative_to");
+  ASSERT_NE(relative, nullptr);
+  const int k = relative->findData(thigh.join(","));
+  ASSERT_GE(k, 0) << "the thigh cluster is not offered as Relative to";
+  relative->setCurrentIndex(k);
+  EXPECT_EQ(checked_labels(*c), shank);  // choosing the parent keeps the child
+  load(*w, *c);
+  auto set = test::dataset(*w);
+  ASSERT_NE(set, nullptr);
+  EXPECT_EQ(set->options.relative_to, thigh.join(",").toStdString());
+  ASSERT_TRUE(set->input.markers.has_value());
+  EXPECT_FALSE(set->input.markers->parent.empty());
+  const MethodResult* hinge = find_result(set->results, "hinge-axis");
+  ASSERT_NE(hinge, nullptr);
+  const std::optional<Vec3> axis = result_axis(*hinge);
+  ASSERT_TRUE(axis.has_value()) << hinge->message;
+
+  const test_support::RunResult cli =
+      test::run(ROTAVG_CLI,
+                {"average", kFile, "--markers", shank.join(","), "--relative-to", thigh.join(","),
+                 "--methods", "hinge-axis", "--json"},
+                60000);
+  ASSERT_EQ(cli.exit_code, 0) << cli.err;
+  const nlohmann::json j = nlohmann::json::parse(cli.out);
+  const auto& a = j["methods"][0]["axis"];
+  ASSERT_TRUE(a.is_array()) << cli.out;
+  const Vec3 expected(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
+  // The same line (an axis and its opposite are one hinge) within 1e-9 rad.
+  EXPECT_LT(std::acos(std::min(1.0, std::abs(axis->normalized().dot(expected.normalized())))), 1e-9)
+      << axis->transpose() << " vs " << expected.transpose();
+  // Not the shank's own axis in the lab: the parent changed the answer.
+  const test_support::RunResult alone = test::run(
+      ROTAVG_CLI,
+      {"average", kFile, "--markers", shank.join(","), "--methods", "hinge-axis", "--json"}, 60000);
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  const nlohmann::json alone_doc = nlohmann::json::parse(alone.out);
+  const auto& b = alone_doc["methods"][0]["axis"];
+  ASSERT_TRUE(b.is_array());
+  const Vec3 lab(b[0].get<double>(), b[1].get<double>(), b[2].get<double>());
+  EXPECT_GT(std::acos(std::min(1.0, std::abs(axis->normalized().dot(lab.normalized())))), 1e-3);
 }

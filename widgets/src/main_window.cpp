@@ -108,6 +108,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(data_panel_, &DataPanel::format_requested, this, &MainWindow::on_change_format);
   markers_ = new MarkerChoice(this);  // a marker file's segment, asked when unclear
   connect(markers_, &MarkerChoice::chosen, this, &MainWindow::open_file);
+  connect(markers_, &MarkerChoice::ready, this, [this](const QString& p, const io::ReadOptions& o) {
+    if (!groups_->browse(p, o)) job_->run(p, o);  // the groups (--group-by) or the file
+  });
+  connect(markers_, &MarkerChoice::status_changed, status_text_, &QLabel::setText);
   connect(data_panel_, &DataPanel::markers_requested, this, [this] { markers_->ask(data_); });
   for (ExportAction* e : exports()) {
     connect(e, &ExportAction::done, status_text_, &QLabel::setText);
@@ -301,9 +305,7 @@ void MainWindow::wire_plot() {
 std::vector<ExportAction*> MainWindow::exports() const { return {figure_export_, results_export_}; }
 
 void MainWindow::open_file(const QString& path, const io::ReadOptions& options) {
-  // The markers to fit (the chooser may ask first), then the groups (--group-by) or the file.
-  if (const auto o = markers_->resolve(path, options))
-    if (!groups_->browse(path, *o)) job_->run(path, *o);
+  markers_->open(path, options);  // the markers to fit (the chooser may ask first), then ready()
 }
 
 void MainWindow::select_sample(std::optional<std::size_t> index) { selection_->select(index); }
