@@ -17,7 +17,7 @@ set(ROTAVG_WIDGETS_SOURCES
     src/sample_model.cpp src/samples.cpp src/scene_view.cpp
     src/selection_sync.cpp src/vtk_view.cpp src/subset_model.cpp src/subset_job.cpp
     src/active_subset.cpp src/equivalent_command.cpp src/box_select.cpp src/frozen_column.cpp
-    src/table_copy.cpp src/groups_model.cpp src/groups_panel.cpp src/marker_choice.cpp
+    src/table_copy.cpp src/groups_model.cpp src/groups_panel.cpp src/group_figures.cpp src/marker_choice.cpp
     src/marker_chooser.cpp src/marker_preview.cpp)
 set(ROTAVG_WIDGETS_HEADERS
     brushed_rows.hpp data_panel.hpp dataset.hpp display_panel.hpp dock_layout.hpp export_action.hpp
@@ -27,7 +27,7 @@ set(ROTAVG_WIDGETS_HEADERS
     recent_files_menu.hpp results_export.hpp sample_model.hpp samples.hpp
     scene_view.hpp selection_sync.hpp vtk_view.hpp subset_model.hpp subset_job.hpp
     active_subset.hpp equivalent_command.hpp box_select.hpp frozen_column.hpp table_copy.hpp
-    groups_model.hpp groups_panel.hpp marker_choice.hpp marker_chooser.hpp marker_preview.hpp)
+    groups_model.hpp groups_panel.hpp group_figures.hpp marker_choice.hpp marker_chooser.hpp marker_preview.hpp)
 list(TRANSFORM ROTAVG_WIDGETS_HEADERS PREPEND include/rotavg/widgets/)
 add_library(rotavg_widgets STATIC ${ROTAVG_WIDGETS_SOURCES} ${ROTAVG_WIDGETS_HEADERS}
             ${PROJECT_SOURCE_DIR}/resources/rotavg.qrc)

@@ -8,9 +8,15 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QComboBox>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QHeaderView>
 #include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
 #include <QTableView>
@@ -19,6 +25,7 @@
 
 #include "gui_test_util.hpp"
 #include "rotavg/widgets/data_panel.hpp"
+#include "rotavg/widgets/format_dialog.hpp"
 #include "rotavg/widgets/groups_model.hpp"
 
 using namespace rotavg;
@@ -83,7 +90,12 @@ TEST(GroupsPanel, DrillListsItsGroupsAndOpensTheOneClicked) {
   const int angle = model.angle_column("ri-rv");
   ASSERT_GE(angle, 0);
   const int count = model.first_method_column() - 2;
+  const int axis = model.method_column("ri-rv", widgets::GroupsModel::axis);
+  const int rms = model.method_column("ri-rv", widgets::GroupsModel::rms);
+  ASSERT_GT(axis, angle);
+  ASSERT_GT(rms, angle);
   std::size_t compared = 0;  // the groups the drill's NA rows leave empty have no angle
+  std::size_t axes = 0;
   for (const nlohmann::json& g : doc["groups"]) {
     const int r = row_of(model, key_option(g));
     ASSERT_GE(r, 0) << key_option(g);
@@ -95,10 +107,27 @@ TEST(GroupsPanel, DrillListsItsGroupsAndOpensTheOneClicked) {
       EXPECT_NEAR(model.index(r, angle).data(Qt::UserRole).toDouble(), m["angle_deg"].get<double>(),
                   1e-9)
           << key_option(g);
+      EXPECT_NEAR(model.index(r, rms).data(Qt::UserRole).toDouble(),
+                  m["residual_deg"]["rms"].get<double>(), 1e-9)
+          << key_option(g);
+      // The axis as the CLI prints it to 4 decimals, or a dash where it is undefined.
+      const QString shown = model.index(r, axis).data().toString();
+      if (m["axis"].is_array()) {
+        ++axes;
+        const QString expected = QStringLiteral("[%1, %2, %3]")
+                                     .arg(m["axis"][0].get<double>(), 0, 'f', 4)
+                                     .arg(m["axis"][1].get<double>(), 0, 'f', 4)
+                                     .arg(m["axis"][2].get<double>(), 0, 'f', 4);
+        EXPECT_EQ(shown, expected) << key_option(g);
+      } else {
+        EXPECT_EQ(shown, QStringLiteral("—")) << key_option(g);
+      }
       ++compared;
     }
   }
   EXPECT_GT(compared, 100u);
+  EXPECT_GT(axes, 0u);
+  EXPECT_EQ(model.headerData(rms, Qt::Horizontal).toString(), QStringLiteral("ri-rv RMS (°)"));
 
   // Sorted by count, the last row clicked: that group alone in the window.
   QTableView* table = panel->table();
@@ -211,4 +240,79 @@ TEST(GroupsPanel, AFileWithoutGroupsHidesIt) {
   ASSERT_TRUE(test::open_and_wait(*w, test::data_file("case1.csv")));
   EXPECT_FALSE(panel->isVisible());
   EXPECT_EQ(panel->model()->rowCount(), 0);
+}
+
+// The format dialog offers the table's text and integer columns as "group
+// by" (not the rotation columns): checking Subject, Joint and Position and
+// loading opens the Groups panel with the 144 groups of --group-by.
+TEST(GroupsPanel, TheFormatDialogOffersGroupBy) {
+  auto w = test::make_window();
+  io::ReadOptions o = drill_options();
+  o.format.clear();
+  o.group_by.clear();
+  w->open_file(kDrill, o);
+  widgets::FormatDialog* dlg = nullptr;
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return (dlg = w->findChild<widgets::FormatDialog*>()) && dlg->isVisible(); }, 60000));
+  auto* group_by = dlg->findChild<QListWidget*>("group_by");
+  ASSERT_NE(group_by, nullptr) << "no group-by choice in the format dialog";
+  QStringList offered;
+  for (int i = 0; i < group_by->count(); ++i) offered << group_by->item(i)->text();
+  EXPECT_EQ(offered, (QStringList{"Subject", "Joint", "Position", "Replicate"}));
+  for (int i = 0; i < 3; ++i) group_by->item(i)->setCheckState(Qt::Checked);
+  for (QComboBox* c : dlg->findChildren<QComboBox*>())
+    if (const int k = c->findData(QStringLiteral("quat-wxyz")); k >= 0) c->setCurrentIndex(k);
+  EXPECT_EQ(dlg->options().group_by, "Subject,Joint,Position");
+  EXPECT_EQ(dlg->options().format, "quat-wxyz");
+  auto* panel = w->findChild<widgets::GroupsPanel*>("groups_dock");
+  ASSERT_NE(panel, nullptr);
+  QSignalSpy ready(panel, &widgets::GroupsPanel::groups_ready);
+  dlg->accept();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return ready.count() > 0; }, 120000));
+  EXPECT_TRUE(panel->isVisible());
+  EXPECT_EQ(panel->model()->rowCount(), 144);
+}
+
+// Small multiples: Export figures draws the first groups shown (here the
+// filtered Subject=3 rows) one figure each, named by the key as `rotavg
+// render --group-by ... -o 'drill-{key}.png'` names them, and each figure is
+// the command line's for that group, byte for byte.
+TEST(GroupsPanel, ExportFiguresDrawsTheFirstGroupsShown) {
+  auto w = test::make_window();
+  ASSERT_TRUE(test::open_and_wait(*w, kDrill, drill_options(), 120000));
+  auto* panel = w->findChild<widgets::GroupsPanel*>("groups_dock");
+  ASSERT_NE(panel, nullptr);
+  ASSERT_NE(panel->findChild<QPushButton*>("groups_figures"), nullptr);
+  QTest::keyClicks(panel->filter(), "Subject=3,");
+  ASSERT_GE(panel->proxy()->rowCount(), 3);
+  QStringList keys;  // the first three shown with samples
+  for (int r = 0; r < panel->proxy()->rowCount() && keys.size() < 3; ++r) {
+    const int g = panel->proxy()->mapToSource(panel->proxy()->index(r, 0)).row();
+    if (panel->model()->analysis()->groups[std::size_t(g)].count > 0)
+      keys << panel->model()->group_option(g);
+  }
+  ASSERT_EQ(keys.size(), 3);
+  const QString dir = test::temp_path("small-multiples");
+  QDir().mkpath(dir);
+  QSignalSpy done(panel, &widgets::GroupsPanel::figures_done);
+  panel->export_figures(dir + "/drill-{key}.png", 3, QSize(320, 240));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return done.count() > 0; }, 180000));
+  EXPECT_EQ(done.first().at(0).toInt(), 3);
+  const QStringList written = QDir(dir).entryList({"drill-*.png"}, QDir::Files, QDir::Name);
+  EXPECT_EQ(written.size(), 3) << written.join(" ").toStdString();
+  // Subject=3,Joint=J,Position=P is drill-3_J_P.png.
+  QString first = keys.first();
+  first.replace(QRegularExpression("[A-Za-z]+="), "").replace(',', '_');
+  const QString figure = dir + "/drill-" + first + ".png";
+  ASSERT_TRUE(QFileInfo::exists(figure)) << figure.toStdString();
+  const QString cli = dir + "/cli.png";
+  const auto r =
+      test::run(ROTAVG_CLI,
+                {"render", kDrill, "--format", "quat-wxyz", "--columns", "Q1,Q2,Q3,Q4",
+                 "--drop-missing", "--group", keys.first(), "--size", "320x240", "-o", cli},
+                120000);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  QFile a(figure), b(cli);
+  ASSERT_TRUE(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(a.readAll() == b.readAll()) << "the window's figure differs from rotavg render's";
 }

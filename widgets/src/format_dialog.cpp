@@ -9,6 +9,7 @@
 #include <QFontDatabase>
 #include <QFormLayout>
 #include <QLabel>
+#include <QListWidget>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSettings>
@@ -153,6 +154,11 @@ FormatDialog::FormatDialog(const QString& path, const io::ReadOptions& options, 
     connect(variable_, &QComboBox::currentIndexChanged, this, &FormatDialog::reparse);
   }
   fill_weights(options.weights_column);
+  if (!binary_) fill_group_by(options.group_by);
+  if (group_by_ != nullptr) {
+    form->addRow(tr("Group by"), group_by_);
+    connect(group_by_, &QListWidget::itemChanged, this, &FormatDialog::reparse);
+  }
   connect(format_, &QComboBox::currentIndexChanged, this, &FormatDialog::reparse);
   connect(degrees_, &QCheckBox::toggled, this, &FormatDialog::reparse);
   connect(weights_, &QComboBox::currentIndexChanged, this, &FormatDialog::reparse);
@@ -218,12 +224,71 @@ void FormatDialog::fill_weights(const std::string& current) {
   }
 }
 
+void FormatDialog::fill_group_by(const std::string& current) {
+  // A column groups the table when the reader takes it as --group-by (not a
+  // rotation or weight column) and its cells in the head are text or integers.
+  // The format chosen, else the first that parses the head (a table whose
+  // format is to be chosen): the header and the keys do not depend on it.
+  io::ReadOptions plain = base_;
+  plain.group_by.clear();
+  plain.group.clear();
+  std::vector<std::string> formats{format_->currentData().toString().toStdString()};
+  for (const std::string& f : io::supported_formats()) formats.push_back(f);
+  std::vector<std::string> header;
+  for (const std::string& f : formats) {
+    plain.format = f;
+    try {
+      header = parse_preview(plain).header;
+      break;
+    } catch (const io::InputError&) {
+      // the verdict says why; the next format may read it
+    }
+  }
+  const QStringList chosen = QString::fromStdString(current).split(',', Qt::SkipEmptyParts);
+  for (std::size_t i = 0; i < header.size() && i < 64; ++i) {
+    io::ReadOptions o = plain;
+    o.group_by = header[i];
+    bool groups = false;
+    try {
+      const io::ReadResult r = parse_preview(o);
+      groups = r.groups.has_value();
+      for (std::size_t g = 0; groups && g < r.groups->size(); ++g) {
+        const QString cell = QString::fromStdString(r.groups->keys[g].front());
+        bool integer = false, number = false;
+        cell.toLongLong(&integer);
+        cell.toDouble(&number);
+        groups = integer || !number;  // "3" or "knee", not "0.25"
+      }
+    } catch (const io::InputError&) {
+    }
+    if (!groups) continue;
+    if (group_by_ == nullptr) {
+      group_by_ = new QListWidget(this);
+      group_by_->setObjectName("group_by");
+      group_by_->setToolTip(
+          tr("Average each group of rows with the same values in the checked columns, as "
+             "`rotavg average --group-by` (the Groups panel lists them)"));
+      group_by_->setMaximumHeight(90);
+    }
+    const QString name = QString::fromStdString(header[i]);
+    auto* item = new QListWidgetItem(name, group_by_);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(chosen.contains(name) ? Qt::Checked : Qt::Unchecked);
+  }
+}
+
 io::ReadOptions FormatDialog::options() const {
   io::ReadOptions o = base_;
   o.format = format_->currentData().toString().toStdString();
   o.degrees = degrees_->isChecked();
   o.weights_column = weights_->currentData().toString().toStdString();
   if (variable_ != nullptr) o.variable = variable_->currentData().toString().toStdString();
+  if (group_by_ != nullptr) {
+    QStringList checked;
+    for (int i = 0; i < group_by_->count(); ++i)
+      if (group_by_->item(i)->checkState() == Qt::Checked) checked << group_by_->item(i)->text();
+    o.group_by = checked.join(',').toStdString();
+  }
   return o;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rotavg/core/angles.hpp"
+#include "rotavg/core/methods.hpp"
 #include "rotavg/core/rotation.hpp"
 
 namespace rotavg::widgets {
@@ -30,11 +31,11 @@ int GroupsModel::keys() const {
 
 int GroupsModel::first_method_column() const { return keys() + 2; }
 
-int GroupsModel::angle_column(const std::string& id) const {
+int GroupsModel::method_column(const std::string& id, Field field) const {
   if (!analysis_ || analysis_->groups.empty()) return -1;
   const auto& results = analysis_->groups.front().results;
   for (std::size_t m = 0; m < results.size(); ++m)
-    if (results[m].id == id) return first_method_column() + 2 * int(m);
+    if (results[m].id == id) return first_method_column() + kFields * int(m) + int(field);
   return -1;
 }
 
@@ -53,7 +54,7 @@ int GroupsModel::rowCount(const QModelIndex& parent) const {
 
 int GroupsModel::columnCount(const QModelIndex& parent) const {
   if (parent.isValid() || !analysis_ || analysis_->groups.empty()) return 0;
-  return first_method_column() + 2 * int(analysis_->groups.front().results.size());
+  return first_method_column() + kFields * int(analysis_->groups.front().results.size());
 }
 
 QVariant GroupsModel::data(const QModelIndex& index, int role) const {
@@ -72,13 +73,29 @@ QVariant GroupsModel::data(const QModelIndex& index, int role) const {
       return tr("%1 rows with a missing cell, %2 not rotations").arg(g.missing).arg(g.invalid);
     return qulonglong(g.missing + g.invalid);
   }
-  const int m = (c - first_method_column()) / 2;
+  const int m = (c - first_method_column()) / kFields;
   const MethodResult& r = g.results[std::size_t(m)];
-  if ((c - first_method_column()) % 2 == 1) {  // status
+  const auto field = Field((c - first_method_column()) % kFields);
+  if (field == status) {
     if (role == Qt::ToolTipRole) return QString::fromStdString(r.message);
     return QString::fromUtf8(to_string(r.status));
   }
-  if (r.status == Status::failed || r.axis_only) return role == Qt::UserRole ? QVariant(-1.0) : "";
+  const bool none = r.status == Status::failed;
+  if (field == axis) {  // the unit axis (hinge-axis's too); none when undefined
+    const std::optional<Vec3> a = none ? std::nullopt : result_axis(r);
+    if (!a) return role == Qt::UserRole ? QVariant(QString()) : QVariant(QStringLiteral("—"));
+    const QString text = QStringLiteral("[%1, %2, %3]")
+                             .arg((*a)(0), 0, 'f', 4)
+                             .arg((*a)(1), 0, 'f', 4)
+                             .arg((*a)(2), 0, 'f', 4);
+    return text;
+  }
+  if (field == rms) {  // the residuals' RMS about the result (deg)
+    if (none) return role == Qt::UserRole ? QVariant(-1.0) : "";
+    const double deg = to_degrees(r.residual.rms);
+    return role == Qt::UserRole ? QVariant(deg) : QVariant(QString::number(deg, 'f', 4));
+  }
+  if (none || r.axis_only) return role == Qt::UserRole ? QVariant(-1.0) : "";
   const double deg = to_degrees(rotation_angle(r.rotation));
   return role == Qt::UserRole ? QVariant(deg) : QVariant(QString::number(deg, 'f', 4));
 }
@@ -90,9 +107,18 @@ QVariant GroupsModel::headerData(int section, Qt::Orientation o, int role) const
     return QString::fromStdString(analysis_->input.groups->columns[std::size_t(section)]);
   if (section == keys()) return tr("count");
   if (section == keys() + 1) return tr("dropped");
-  const int m = (section - first_method_column()) / 2;
+  const int m = (section - first_method_column()) / kFields;
   const QString id = QString::fromStdString(analysis_->groups.front().results[std::size_t(m)].id);
-  return (section - first_method_column()) % 2 ? tr("%1 status").arg(id) : tr("%1 (°)").arg(id);
+  switch (Field((section - first_method_column()) % kFields)) {
+    case angle:
+      return tr("%1 (°)").arg(id);
+    case axis:
+      return tr("%1 axis").arg(id);
+    case rms:
+      return tr("%1 RMS (°)").arg(id);
+    default:
+      return tr("%1 status").arg(id);
+  }
 }
 
 }  // namespace rotavg::widgets

@@ -1,16 +1,22 @@
 #include "rotavg/widgets/groups_panel.hpp"
 
+#include <QFileDialog>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMainWindow>
+#include <QPushButton>
 #include <QSortFilterProxyModel>
+#include <QSpinBox>
 #include <QTableView>
 #include <QVBoxLayout>
 
 #include "rotavg/core/io/input_error.hpp"
 #include "rotavg/core/request/analyse_groups.hpp"
+#include "rotavg/widgets/file_dialogs.hpp"
+#include "rotavg/widgets/group_figures.hpp"
 #include "rotavg/widgets/groups_model.hpp"
 #include "rotavg/widgets/load_job.hpp"
 
@@ -58,6 +64,35 @@ GroupsPanel::GroupsPanel(QMainWindow* window) : QDockWidget(tr("Groups"), window
   layout->addWidget(filter_);
   layout->addWidget(table_, 1);
   layout->addWidget(status_);
+  auto* row = new QHBoxLayout;
+  auto* figures = new QPushButton(tr("Export figures…"), body);
+  figures->setObjectName("groups_figures");
+  figures->setToolTip(
+      tr("A figure of each of the first groups shown (small multiples), as "
+         "`rotavg render --group-by ... -o 'out-{key}.png'`"));
+  figures_count_ = new QSpinBox(body);
+  figures_count_->setObjectName("groups_figures_count");
+  figures_count_->setRange(1, 1000);
+  figures_count_->setValue(12);
+  figures_count_->setPrefix(tr("first "));
+  row->addWidget(figures);
+  row->addWidget(figures_count_);
+  row->addStretch(1);
+  layout->addLayout(row);
+  figures_ = new GroupFigures(this);
+  connect(figures, &QPushButton::clicked, this, [this] {
+    std::unique_ptr<QFileDialog> dlg(make_file_dialog(this, tr("Export figures"), QString()));
+    dlg->setAcceptMode(QFileDialog::AcceptSave);
+    dlg->selectFile("group-{key}.png");
+    if (dlg->exec() == QDialog::Accepted && !dlg->selectedFiles().isEmpty())
+      export_figures(dlg->selectedFiles().first(), figures_count_->value());
+  });
+  connect(figures_, &GroupFigures::done, this, [this](int written, const QString& first) {
+    status_->setText(tr("%1 figures written (%2, …).").arg(written).arg(first));
+    emit figures_done(written, first);
+  });
+  connect(figures_, &GroupFigures::failed, this,
+          [this](const QString& message) { status_->setText(message); });
   setWidget(body);
   connect(filter_, &QLineEdit::textChanged, proxy_, [this](const QString& text) {
     proxy_->setFilterFixedString(text);
@@ -73,6 +108,25 @@ GroupsPanel::GroupsPanel(QMainWindow* window) : QDockWidget(tr("Groups"), window
 void GroupsPanel::setVisible(bool visible) { QDockWidget::setVisible(visible && active_); }
 
 GroupsPanel::~GroupsPanel() { cancel_and_wait(); }
+
+void GroupsPanel::export_figures(const QString& pattern, int count, QSize size) {
+  const request::GroupedAnalysis* a = model_->analysis();
+  if (a == nullptr) return;
+  std::vector<std::string> groups;
+  std::vector<std::vector<std::string>> cells;
+  for (int r = 0; r < proxy_->rowCount() && int(groups.size()) < count; ++r) {
+    const int g = proxy_->mapToSource(proxy_->index(r, 0)).row();
+    if (a->groups[std::size_t(g)].count == 0) continue;  // no samples: no figure
+    groups.push_back(model_->group_option(g).toStdString());
+    cells.push_back(a->groups[std::size_t(g)].key);
+  }
+  status_->setText(tr("Drawing %1 figures…").arg(groups.size()));
+  try {
+    figures_->start(path_, options_, GroupFigures::figures(pattern, groups, cells), size);
+  } catch (const std::exception& e) {  // no rotavg-render
+    status_->setText(QString::fromStdString(e.what()));
+  }
+}
 
 void GroupsPanel::cancel_and_wait() { job_->cancel_and_wait(); }
 

@@ -1,24 +1,11 @@
 #include "cli/render/group_figures.hpp"
 
-#include <cctype>
 #include <cstdio>
 #include <set>
 
 #include "cli/commands.hpp"
 
 namespace rotavg::cli {
-
-std::string figure_key(const std::vector<std::string>& cells) {
-  std::string key;
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    if (k > 0) key += '_';
-    for (char c : cells[k]) {
-      const auto b = static_cast<unsigned char>(c);
-      key += (b < 0x80 && std::isalnum(b)) || c == '.' || c == '-' ? c : '-';
-    }
-  }
-  return key;
-}
 
 bool for_each_group_figure(
     const InputOptions& input, const std::string& output,
@@ -43,7 +30,7 @@ bool for_each_group_figure(
                          " holds ',' or '=': draw it with --group");
       group += (k ? "," : "") + table.groups->columns[k] + "=" + cells[k];
     }
-    const std::string path = output.substr(0, at) + figure_key(cells) + output.substr(at + 5);
+    const std::string path = output.substr(0, at) + io::figure_key(cells) + output.substr(at + 5);
     if (!names.insert(path).second)
       throw UsageError("--group-by: two groups give the figure " + path);
     InputOptions one = input;

@@ -12,9 +12,6 @@
 
 namespace rotavg::cli {
 
-// The {key} of a group's cells.
-std::string figure_key(const std::vector<std::string>& cells);
-
 // When opt.read.group_by is set: reads the table once for its groups, then
 // calls draw(input, output) per group in order of first appearance, with
 // --group set to that group (--group-by cleared) and {key} replaced in

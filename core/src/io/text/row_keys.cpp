@@ -1,5 +1,7 @@
 #include "io/text/row_keys.hpp"
 
+#include <cctype>
+
 namespace rotavg::io::detail {
 namespace {
 
@@ -80,6 +82,18 @@ std::string key_text(const RowGroups& groups, std::size_t g) {
     text += (k ? ", " : "") + groups.columns[k] + "=" + groups.keys[g][k];
   }
   return text;
+}
+
+std::string figure_key(const std::vector<std::string>& cells) {
+  std::string key;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (k > 0) key += '_';
+    for (char c : cells[k]) {
+      const auto b = static_cast<unsigned char>(c);
+      key += (b < 0x80 && std::isalnum(b)) || c == '.' || c == '-' ? c : '-';
+    }
+  }
+  return key;
 }
 
 }  // namespace rotavg::io

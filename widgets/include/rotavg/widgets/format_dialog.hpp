@@ -2,7 +2,8 @@
 // file's first lines and of what the parser makes of them (or its error). For a
 // MAT-file or .npz, also the variable of the rotations (io::list_arrays: name,
 // shape, what it reads as), none chosen when several could be, and the weights
-// by the name of a vector.
+// by the name of a vector. For a text table, the columns that can group it
+// (text or integer cells, not rotation columns: `--group-by`), any number checked.
 #pragma once
 
 #include <QDialog>
@@ -18,6 +19,7 @@ class QBoxLayout;
 class QComboBox;
 class QCheckBox;
 class QLabel;
+class QListWidget;
 class QPlainTextEdit;
 class QPushButton;
 
@@ -51,6 +53,7 @@ class FormatDialog : public QDialog {
   io::ReadResult parse_preview(const io::ReadOptions& o) const;
   void fill_weights(const std::string& current);
   void fill_variables(const std::string& current);
+  void fill_group_by(const std::string& current);
   void update_load_button();
 
   QString path_;
@@ -60,7 +63,8 @@ class FormatDialog : public QDialog {
   QComboBox* format_;
   QCheckBox* degrees_;
   QComboBox* weights_;
-  QComboBox* variable_ = nullptr;  // MAT-files and .npz only
+  QComboBox* variable_ = nullptr;    // MAT-files and .npz only
+  QListWidget* group_by_ = nullptr;  // text tables with a column that can group them
   std::vector<io::ArrayVariable> arrays_;
   QPushButton* load_ = nullptr;
   QPlainTextEdit* head_;

@@ -1,7 +1,7 @@
 // The Groups panel's table: one row per group of a GroupedAnalysis (a table
 // read with --group-by), its key columns, its count and dropped rows, and
-// each method's angle (deg) and status. Qt::UserRole holds the value sorted
-// by (numbers as numbers); KeyRole the row's key as "--group" takes it.
+// each method's angle (deg), axis, residual RMS (deg) and status. Qt::UserRole holds the value
+// sorted by (numbers as numbers); KeyRole the row's key as "--group" takes it.
 #pragma once
 
 #include <QAbstractTableModel>
@@ -19,10 +19,14 @@ class GroupsModel : public QAbstractTableModel {
   explicit GroupsModel(QObject* parent = nullptr);
   void set_analysis(std::shared_ptr<const request::GroupedAnalysis> analysis);
   const request::GroupedAnalysis* analysis() const { return analysis_.get(); }
-  // The first method column (angle of method 0; its status is the next).
+  // Each method's columns, in this order.
+  enum Field { angle, axis, rms, status };
+  static constexpr int kFields = 4;
+  // The first method column (angle of method 0; its axis, RMS and status follow).
   int first_method_column() const;
-  // The column of method `id`'s angle (deg), -1 when not computed.
-  int angle_column(const std::string& id) const;
+  // The column of method `id`'s field, -1 when not computed.
+  int method_column(const std::string& id, Field field) const;
+  int angle_column(const std::string& id) const { return method_column(id, angle); }
   // "COL=VALUE,..." of group g: the reader keeps only its rows (ReadOptions::group).
   QString group_option(int g) const;
 

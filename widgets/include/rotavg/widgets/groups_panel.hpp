@@ -6,6 +6,7 @@
 #pragma once
 
 #include <QDockWidget>
+#include <QSize>
 #include <QString>
 #include <memory>
 
@@ -14,6 +15,7 @@
 
 class QLabel;
 class QMainWindow;
+class QSpinBox;
 class QLineEdit;
 class QSortFilterProxyModel;
 class QTableView;
@@ -24,6 +26,7 @@ struct GroupedAnalysis;
 
 namespace rotavg::widgets {
 
+class GroupFigures;
 class GroupsModel;
 class LoadJob;
 
@@ -47,6 +50,11 @@ class GroupsPanel : public QDockWidget {
   QSortFilterProxyModel* proxy() const { return proxy_; }
   QTableView* table() const { return table_; }
   QLineEdit* filter() const { return filter_; }
+  // Small multiples: a figure of each of the first `count` groups shown (the
+  // filter and sort as they are), to `pattern` with {key} (group_figures.hpp),
+  // off the GUI thread; figures_done() when written. The Figures… button asks
+  // for the name, `count` from the spin box beside it.
+  void export_figures(const QString& pattern, int count, QSize size = {800, 600});
   // Shown only while browsing (a restored layout does not show it empty).
   void setVisible(bool visible) override;
 
@@ -54,6 +62,7 @@ class GroupsPanel : public QDockWidget {
   // Open `path` read with `options`: one group (group set, group_by cleared).
   void group_chosen(const QString& path, const rotavg::io::ReadOptions& options);
   void groups_ready(int groups);
+  void figures_done(int written, const QString& first);
   void failed(const QString& path, const QString& message);
   void format_needed(const QString& path, const rotavg::io::ReadOptions& options,
                      const QString& message);
@@ -67,6 +76,8 @@ class GroupsPanel : public QDockWidget {
   QTableView* table_ = nullptr;
   QLineEdit* filter_ = nullptr;
   QLabel* status_ = nullptr;
+  QSpinBox* figures_count_ = nullptr;
+  GroupFigures* figures_ = nullptr;
   bool active_ = false;
   QString path_;
   QString chosen_;  // the key last opened (a sort keeps it current: no reload)

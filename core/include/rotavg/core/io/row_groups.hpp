@@ -30,5 +30,9 @@ struct RowGroups {
 
 // "Subject=1, Joint=2" of group g.
 std::string key_text(const RowGroups& groups, std::size_t g);
+// The {key} of a figure per group (`render -o 'out-{key}.png'`, the window's
+// small multiples): the cells joined by `_`, every character but letters,
+// digits, `.` and `-` replaced by `-`.
+std::string figure_key(const std::vector<std::string>& cells);
 
 }  // namespace rotavg::io
