@@ -1,7 +1,9 @@
 // Quantiles of the chi-square (2 and 3 degrees of freedom) and normal laws,
 // from their closed-form distribution functions.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "confidence/confidence_impl.hpp"
 #include "rotavg/core/angles.hpp"
@@ -50,9 +52,40 @@ double incomplete_beta(double x, double a, double b) {
   return std::exp(log_front) / a * f;
 }
 
-}  // namespace
+// The last few quantiles asked on this thread, by their exact arguments: a
+// table of many small groups (--group-by) asks the same (level, dim, n) once
+// per group and method, and each costs a bisection of up to 200 incomplete
+// betas. A hit returns the very value computed, so no bit changes.
+class QuantileMemo {
+ public:
+  template <class Compute>
+  double get(int kind, double p, int dim, double n, Compute compute) {
+    for (const Entry& e : entries_)
+      if (e.used && e.kind == kind && e.p == p && e.dim == dim && e.n == n) return e.value;
+    Entry& e = entries_[next_++ % entries_.size()];
+    e = {true, kind, p, dim, n, compute()};
+    return e.value;
+  }
 
-double hotelling_quantile(double p, int dim, double n) {
+ private:
+  struct Entry {
+    bool used = false;
+    int kind = 0;
+    double p = 0;
+    int dim = 0;
+    double n = 0;
+    double value = 0;
+  };
+  std::array<Entry, 16> entries_{};
+  std::size_t next_ = 0;
+};
+
+QuantileMemo& memo() {
+  thread_local QuantileMemo m;
+  return m;
+}
+
+double hotelling_quantile_uncached(double p, int dim, double n) {
   // T^2 = dim (n - 1) / (n - dim) F(dim, n - dim) (Hotelling 1931); P(F <= f) = I_x(d1/2, d2/2)
   // with x = d1 f / (d1 f + d2) (Abramowitz & Stegun 26.6.2).
   const double d1 = dim, d2 = n - dim;
@@ -62,12 +95,23 @@ double hotelling_quantile(double p, int dim, double n) {
   return d1 * (n - 1) / d2 * invert(cdf, p, 0.0, 1e7);
 }
 
-double hotelling_upper_quantile(double tail, int dim, double n) {
+double hotelling_upper_quantile_uncached(double tail, int dim, double n) {
   // P(F > f) = I_x(d2/2, d1/2) with x = d2 / (d2 + d1 f) (Abramowitz & Stegun 26.6.2): the
   // survival side, accurate for tails far below the rounding of 1 - tail.
   const double d1 = dim, d2 = n - dim;
   const auto cdf = [&](double f) { return -incomplete_beta(d2 / (d2 + d1 * f), d2 / 2, d1 / 2); };
   return d1 * (n - 1) / d2 * invert(cdf, -tail, 0.0, 1e12);
+}
+
+}  // namespace
+
+double hotelling_quantile(double p, int dim, double n) {
+  return memo().get(0, p, dim, n, [&] { return hotelling_quantile_uncached(p, dim, n); });
+}
+
+double hotelling_upper_quantile(double tail, int dim, double n) {
+  return memo().get(1, tail, dim, n,
+                    [&] { return hotelling_upper_quantile_uncached(tail, dim, n); });
 }
 
 double chi_square3_upper_quantile(double tail) {
