@@ -233,11 +233,11 @@ TEST(MarkerChooser, TheSurveyRunsOffTheGuiThread) {
   std::printf("open_file %lld ms, survey done at %lld ms, %d ticks, longest gap %lld ms\n",
               static_cast<long long>(open_ms), static_cast<long long>(survey_ms), ticks,
               static_cast<long long>(longest));
-  // open_file returned at once (the read and survey of 277 markers take
-  // 0.2 s), and the event loop ran meanwhile (each turn repaints the window,
-  // which software GL makes slow: the gaps are paints, not the survey).
+  // open_file returned at once: the read and survey of 277 markers (0.1-0.3 s)
+  // ran meanwhile, while the event loop turned (each turn repaints the window,
+  // which software GL makes slow on a busy machine: the gaps are paints).
   EXPECT_LT(open_ms, 60);
-  EXPECT_GE(ticks, 1);
+  EXPECT_LT(2 * open_ms, survey_ms);
   widgets::MarkerChooser* c = wait_chooser(*w);
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->findChild<QListWidget*>("marker_labels")->count(), 277);
