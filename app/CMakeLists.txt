@@ -8,12 +8,15 @@ add_library(rotavg_cli STATIC cli/cli_app.cpp cli/confidence_options.cpp cli/inp
 target_include_directories(rotavg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotavg_cli PUBLIC rotavg::core CLI11::CLI11)
 
-# `rotavg`: the headless command line.
-set(ROTAVG_CLI_SOURCES cli/main.cpp cli/average_command.cpp cli/average_groups.cpp cli/results_table.cpp cli/confidence_output.cpp cli/samples_output.cpp
-                       cli/generate_command.cpp cli/markers_command.cpp
-                       cli/markers_list.cpp)
-add_executable(rotavg ${ROTAVG_CLI_SOURCES})
-target_link_libraries(rotavg PRIVATE rotavg_cli)
+# `rotavg`: the headless command line. Its commands are compiled once, for it
+# and rotavg-dynamic; only main.cpp differs between the two (ROTAVG_STATIC).
+add_library(rotavg_commands OBJECT cli/average_command.cpp cli/average_groups.cpp
+                                   cli/results_table.cpp cli/confidence_output.cpp
+                                   cli/samples_output.cpp cli/generate_command.cpp
+                                   cli/markers_command.cpp cli/markers_list.cpp)
+target_link_libraries(rotavg_commands PUBLIC rotavg_cli)
+add_executable(rotavg cli/main.cpp)
+target_link_libraries(rotavg PRIVATE rotavg_commands rotavg_cli)
 # Linked statically (C and C++ runtimes, OpenMP): resolving shared libraries'
 # symbols and faulting in their pages was most of `rotavg --version` (issue 9;
 # tests/bench_cli). Not for rotavg-render or the GUI, which share the runtime
@@ -26,8 +29,8 @@ if(ROTAVG_STATIC_CLI AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ROTAVG_SAN
   target_compile_definitions(rotavg PRIVATE ROTAVG_STATIC=1)
   set_target_properties(rotavg PROPERTIES ROTAVG_STATIC ON)  # tests/cli/render_launch_test.cpp
   # `rotavg-dynamic`: the same program, for MAT-files (cli/mat_twin.hpp).
-  add_executable(rotavg-dynamic ${ROTAVG_CLI_SOURCES})
-  target_link_libraries(rotavg-dynamic PRIVATE rotavg_cli)
+  add_executable(rotavg-dynamic cli/main.cpp)
+  target_link_libraries(rotavg-dynamic PRIVATE rotavg_commands rotavg_cli)
   target_link_options(rotavg-dynamic PRIVATE -static-libstdc++ -static-libgcc)
   add_dependencies(rotavg rotavg-dynamic)  # built together: rotavg runs it
   install(TARGETS rotavg-dynamic RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/rotavg
