@@ -22,7 +22,7 @@ if(ROTAVG_FUZZ)
     ${PROJECT_SOURCE_DIR}/core/src/io/text/first_line.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_convert.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_diagnostics.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/io/text/read_format.cpp
+    ${PROJECT_SOURCE_DIR}/core/src/io/rotation_format.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/read_input.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/text/read_layout.cpp
     ${PROJECT_SOURCE_DIR}/core/src/io/read_rotations.cpp
