@@ -195,11 +195,13 @@ QString write_marker_csv(const MarkerTrajectories& data, const QString& name) {
 
 // The file is read and its markers surveyed on a Job: open_file returns at
 // once, the event loop runs (a 5 ms timer ticks) until the chooser comes; the
-// 277-marker jogging capture is the slowest survey.
+// 277-marker jogging capture is the slowest survey. It is in the shared capture
+// folder only (no licence stated for a copy): without it the test is skipped,
+// which ctest reports as not run.
 TEST(MarkerChooser, TheSurveyRunsOffTheGuiThread) {
   const QString file =
       QStringLiteral(ROTAVG_SHARED_CAPTURE_DIR) + "/opensim_jogging_ViconNexus_277points.c3d";
-  ASSERT_TRUE(QFileInfo::exists(file)) << file.toStdString();
+  if (!QFileInfo::exists(file)) GTEST_SKIP() << "no shared capture " << file.toStdString();
   auto w = test::make_window();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));
   QTest::qWait(500);  // the window's first frames drawn: not the survey's concern

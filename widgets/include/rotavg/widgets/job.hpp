@@ -102,6 +102,8 @@ class Job {
 
   void on_finished() {
     JobOutcome<T> out = running_->watcher->result();
+    // A cancel that came after the work ended, before this delivery, counts too.
+    if (running_->cancel->load()) out.cancelled = true;
     running_.reset();
     out.superseded = queued_.has_value();
     done_(std::move(out));
